@@ -1,0 +1,72 @@
+# hpn: a compiler and planner for hierarchical task and motion planning.
+# One CMake library per folder; dependencies point one way:
+#   ir <- frontend <- planner <- stdlib <- cli   (geometry beside, used by stdlib)
+cmake_minimum_required(VERSION 3.20)
+project(hpn VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HPN_WERROR "Treat warnings as errors" OFF)
+option(HPN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HPN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(HPN_BENCH "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false positives on std::string concatenation at -O2+ (GCC bug 105329).
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
+endif()
+if(HPN_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(HPN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)
+find_package(ompl 1.5 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost REQUIRED COMPONENTS filesystem)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+
+# OMPL ships variables, not a target: wrap them.
+add_library(hpn_ompl INTERFACE IMPORTED)
+target_include_directories(hpn_ompl INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(hpn_ompl INTERFACE ${OMPL_LIBRARIES} Boost::filesystem)
+
+# The stdlib preludes are found in the source tree when run from a build folder.
+set(HPN_SOURCE_STDLIB "${CMAKE_CURRENT_SOURCE_DIR}/stdlib/prelude")
+
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(ir)
+add_subdirectory(frontend)
+add_subdirectory(planner)
+add_subdirectory(geometry)
+add_subdirectory(stdlib)
+add_subdirectory(cli)
+
+enable_testing()
+add_subdirectory(tests)
+if(HPN_BENCH)
+  add_subdirectory(bench)
+endif()
+
+install(TARGETS hpn RUNTIME DESTINATION bin)
+install(DIRECTORY stdlib/prelude/ DESTINATION share/hpn/stdlib)

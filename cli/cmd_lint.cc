@@ -1,0 +1,142 @@
+// `hpn lint`, `hpn ir` and `hpn fmt`: the authoring tools over the front end.
+#include <fstream>
+#include <iostream>
+#include <set>
+
+#include "cli/commands.h"
+#include "frontend/compile.h"
+#include "frontend/format.h"
+#include "frontend/lint.h"
+#include "ir/dump.h"
+#include <nlohmann/json.hpp>
+
+namespace hpn::cli {
+namespace {
+
+// One compilation per file: a domain alone, or a problem with its domain.
+struct Unit {
+  std::string domain, problem;
+};
+
+std::vector<Unit> plan_units(const std::vector<std::string>& files) {
+  std::vector<Unit> units;
+  std::string last_domain;
+  for (const auto& f : files) {
+    if (frontend::sniff_kind(f) == frontend::FileKind::kProblem) {
+      std::string dname;
+      std::string d = frontend::Compilation::find_domain_for(f, last_domain, &dname);
+      units.push_back({d, f});
+    } else {
+      if (frontend::sniff_kind(f) == frontend::FileKind::kDomain) last_domain = f;
+      units.push_back({f, ""});
+    }
+  }
+  return units;
+}
+
+// Compiles a unit; a problem without a findable domain gets its own diagnostic.
+bool compile_unit(frontend::Compilation& c, const Unit& u) {
+  if (u.domain.empty()) {
+    uint32_t idx = 0;
+    std::string err;
+    if (!c.sources().load(u.problem, &idx, &err)) {
+      idx = c.sources().add(u.problem, "");
+      c.diags().report(frontend::DiagKind::CannotRead, ir::SourceLoc::make(idx, 0, 0), {u.problem, err});
+      return false;
+    }
+    std::string dname;
+    frontend::Compilation::find_domain_for(u.problem, "", &dname);
+    c.diags().report(frontend::DiagKind::NoDomain, ir::SourceLoc::make(idx, 0, 7),
+                     {u.problem, dname.empty() ? "domain.hpn" : dname + ".hpn or domain.hpn"});
+    return false;
+  }
+  return c.compile(u.domain, u.problem);
+}
+
+}  // namespace
+
+int run_lint(const Context& ctx, const LintOptions& o) {
+  std::set<std::string> seen;
+  std::string text;
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  int errors = 0, warnings = 0;
+  for (const auto& u : plan_units(o.files)) {
+    frontend::Compilation c(ctx.stdlib_dir);
+    if (compile_unit(c, u)) frontend::lint_module(c.module(), c.diags());
+    c.diags().sort();
+    // Print each diagnostic once, even when a domain is checked alone and with its problem.
+    for (const auto& d : c.diags().diagnostics()) {
+      frontend::DiagView v = frontend::view_of(c.sources(), d);
+      std::string key = v.file + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) +
+                        ":" + v.code + ":" + v.message;
+      if (!seen.insert(key).second) continue;
+      text += frontend::DiagEngine::render_one(c.sources(), d);
+      all.push_back({{"file", v.file}, {"line", v.line}, {"column", v.column},
+                     {"severity", v.severity}, {"code", v.code}, {"message", v.message}});
+      if (d.severity == frontend::Severity::Error) ++errors;
+      else ++warnings;
+    }
+  }
+  if (o.json) std::cout << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  else std::cerr << text;
+  if (errors > 0) return kExitInputError;
+  if (o.werror && warnings > 0) return kExitInputError;
+  return kExitOk;
+}
+
+int run_ir(const Context& ctx, const IrOptions& o) {
+  int rc = kExitOk;
+  bool first = true;
+  for (const auto& u : plan_units(o.files)) {
+    frontend::Compilation c(ctx.stdlib_dir);
+    if (!compile_unit(c, u)) {
+      c.diags().sort();
+      std::cerr << c.diags().render_text(c.sources());
+      rc = kExitInputError;
+      continue;
+    }
+    if (!first) std::cout << "\n";
+    first = false;
+    std::cout << ir::dump_module(c.module());
+  }
+  return rc;
+}
+
+int run_fmt(const Context&, const FmtOptions& o) {
+  int rc = kExitOk;
+  for (const auto& f : o.files) {
+    frontend::SourceManager sm;
+    frontend::DiagEngine diags;
+    uint32_t idx = 0;
+    std::string err;
+    if (!sm.load(f, &idx, &err)) {
+      idx = sm.add(f, "");
+      diags.report(frontend::DiagKind::CannotRead, ir::SourceLoc::make(idx, 0, 0), {f, err});
+      std::cerr << diags.render_text(sm);
+      rc = kExitInputError;
+      continue;
+    }
+    std::string out;
+    if (!frontend::format_source(sm, idx, diags, &out)) {
+      diags.sort();
+      std::cerr << diags.render_text(sm);
+      rc = kExitInputError;
+      continue;
+    }
+    if (out == sm.file(idx).text) continue;
+    if (o.check) {
+      std::cout << "would reformat " << f << "\n";
+      rc = kExitInputError;
+      continue;
+    }
+    std::ofstream w(f, std::ios::binary | std::ios::trunc);
+    w << out;
+    if (!w) {
+      std::cerr << f << ": error: cannot write the formatted file\n";
+      rc = kExitInputError;
+    }
+  }
+  return rc;
+}
+
+}  // namespace hpn::cli

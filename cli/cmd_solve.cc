@@ -1,0 +1,91 @@
+// `hpn solve`: compile, build the world, run HPN, print the result.
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/output.h"
+#include "cli/solve_run.h"
+#include "frontend/compile.h"
+#include "planner/hpn.h"
+#include "planner/symbolic_world.h"
+#include "planner/task.h"
+#include "stdlib/world_factory.h"
+
+namespace hpn::cli {
+
+SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
+  SolveOutput r;
+  frontend::Compilation c(ctx.stdlib_dir);
+  if (!c.compile(o.domain, o.problem)) {
+    c.diags().sort();
+    r.err = c.diags().render_text(c.sources());
+    r.code = kExitInputError;
+    return r;
+  }
+  const ir::Module& m = c.module();
+  planner::Task task(m);
+  if (!task.init_errors.empty()) {
+    r.err = o.problem + ": error: " + task.init_errors.front() + "\n";
+    r.code = kExitInputError;
+    return r;
+  }
+  std::string world_error;
+  std::unique_ptr<planner::World> world;
+  if (m.problem.world.present) {
+    stdlib::WorldOptions wo;
+    wo.seed = o.seed;
+    wo.slip = o.slip;
+    world = stdlib::make_geometric_world(m, task, wo, &world_error);
+    if (!world) {
+      r.err = o.problem + ": error: " + world_error + "\n";
+      r.code = kExitInputError;
+      return r;
+    }
+  } else {
+    world = std::make_unique<planner::SymbolicWorld>();
+  }
+  planner::HpnOptions ho;
+  ho.max_expansions = o.max_expansions;
+  ho.timeout_seconds = o.timeout;
+  ho.max_replans = o.max_replans;
+  ho.flat = o.flat;
+  ho.weight = o.weight;
+  ho.fail_rate = o.fail_rate;
+  ho.seed = o.seed;
+  planner::RunResult run = planner::run_hpn(task, *world, ho);
+
+  if (o.json) {
+    r.out = json_output(run, m.name(m.domain_name), m.name(m.problem.name), o.tree).dump(2) + "\n";
+  } else {
+    r.out = text_output(run, o.tree);
+    if (run.status != planner::Outcome::kSolved) r.err = run.explanation + "\n";
+  }
+  if (!o.tree_dot.empty()) {
+    std::ofstream(o.tree_dot) << tree_dot(run.tree);
+  }
+  if (!o.plan_out.empty()) {
+    std::ofstream(o.plan_out) << ipc_plan(run);
+  }
+  if (!o.svg.empty()) {
+    std::string svg_error;
+    if (!stdlib::draw_svg(m, task, *world, &run, o.svg, &svg_error)) {
+      r.err += "error: " + svg_error + "\n";
+    }
+  }
+  switch (run.status) {
+    case planner::Outcome::kSolved: r.code = kExitOk; break;
+    case planner::Outcome::kNoPlan: r.code = kExitNoPlan; break;
+    case planner::Outcome::kFailed: r.code = kExitFailed; break;
+    case planner::Outcome::kLimit: r.code = kExitLimit; break;
+  }
+  return r;
+}
+
+int run_solve(const Context& ctx, const SolveOptions& o) {
+  SolveOutput r = solve_to_strings(ctx, o);
+  std::cout << r.out;
+  std::cerr << r.err;
+  return r.code;
+}
+
+}  // namespace hpn::cli

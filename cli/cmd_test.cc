@@ -1,0 +1,175 @@
+// `hpn test`: golden-output tests for domain authors. Finds problem files
+// P.hpn with P.expected beside them, solves each with the options of its
+// `# hpn-test:` line, and compares the text output (ignoring seconds=).
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <sstream>
+
+#include "cli/solve_run.h"
+#include "frontend/compile.h"
+
+namespace hpn::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string strip_seconds(const std::string& s) {
+  static const std::regex re("seconds=[0-9.]+");
+  return std::regex_replace(s, re, "seconds=*");
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(line);
+  return out;
+}
+
+// A unified diff of two short texts (LCS on lines, all changes in one hunk per region).
+std::string unified_diff(const std::string& a, const std::string& b, const std::string& name) {
+  auto x = lines_of(a), y = lines_of(b);
+  size_t n = x.size(), m = y.size();
+  std::vector<std::vector<uint32_t>> L(n + 1, std::vector<uint32_t>(m + 1, 0));
+  for (size_t i = n; i-- > 0;) {
+    for (size_t j = m; j-- > 0;) {
+      L[i][j] = x[i] == y[j] ? L[i + 1][j + 1] + 1 : std::max(L[i + 1][j], L[i][j + 1]);
+    }
+  }
+  std::string out = "--- " + name + ".expected\n+++ " + name + " (actual)\n@@ -1," + std::to_string(n) +
+                    " +1," + std::to_string(m) + " @@\n";
+  size_t i = 0, j = 0;
+  while (i < n || j < m) {
+    if (i < n && j < m && x[i] == y[j]) {
+      out += " " + x[i] + "\n";
+      ++i, ++j;
+    } else if (j < m && (i == n || L[i][j + 1] >= L[i + 1][j])) {
+      out += "+" + y[j++] + "\n";
+    } else {
+      out += "-" + x[i++] + "\n";
+    }
+  }
+  return out;
+}
+
+bool parse_test_options(const std::string& text, SolveOptions* o, std::string* error) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  for (size_t i = 0; i < words.size(); ++i) {
+    const std::string& w = words[i];
+    auto value = [&](std::string* v) {
+      if (i + 1 >= words.size()) {
+        *error = "option " + w + " needs a value";
+        return false;
+      }
+      *v = words[++i];
+      return true;
+    };
+    std::string v;
+    try {
+      if (w == "--flat") o->flat = true;
+      else if (w == "--tree") o->tree = true;
+      else if (w == "--quiet") o->quiet = true;
+      else if (w == "--seed") { if (!value(&v)) return false; o->seed = std::stoull(v); }
+      else if (w == "--fail-rate") { if (!value(&v)) return false; o->fail_rate = std::stod(v); }
+      else if (w == "--slip") { if (!value(&v)) return false; o->slip = std::stod(v); }
+      else if (w == "--max-expansions") { if (!value(&v)) return false; o->max_expansions = std::stoull(v); }
+      else if (w == "--timeout") { if (!value(&v)) return false; o->timeout = std::stod(v); }
+      else if (w == "--max-replans") { if (!value(&v)) return false; o->max_replans = std::stoull(v); }
+      else if (w == "--weight") { if (!value(&v)) return false; o->weight = std::stod(v); }
+      else {
+        *error = "unknown option '" + w + "' in the hpn-test line";
+        return false;
+      }
+    } catch (const std::exception&) {
+      *error = "bad value '" + v + "' for " + w;
+      return false;
+    }
+  }
+  return true;
+}
+
+void collect(const fs::path& p, std::vector<fs::path>* out) {
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) {
+    for (auto it = fs::recursive_directory_iterator(p, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+      if (it->is_regular_file() && it->path().extension() == ".hpn") out->push_back(it->path());
+    }
+  } else if (fs::is_regular_file(p, ec)) {
+    out->push_back(p);
+  }
+}
+
+}  // namespace
+
+int run_test(const Context& ctx, const TestOptions& o) {
+  std::vector<fs::path> files;
+  std::vector<std::string> roots = o.paths.empty() ? std::vector<std::string>{"."} : o.paths;
+  for (const auto& r : roots) {
+    std::error_code ec;
+    if (!fs::exists(r, ec)) {
+      std::cerr << "hpn test: no such file or folder: " << r << "\n";
+      return kExitUsage;
+    }
+    collect(r, &files);
+  }
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  int passed = 0, failed = 0;
+  for (const auto& f : files) {
+    fs::path expected = f;
+    expected.replace_extension(".expected");
+    std::error_code ec;
+    if (!fs::exists(expected, ec) && !o.update) continue;
+    if (frontend::sniff_kind(f.string()) != frontend::FileKind::kProblem) continue;
+    if (!fs::exists(expected, ec)) continue;
+    SolveOptions so;
+    so.problem = f.string();
+    so.domain = frontend::Compilation::find_domain_for(so.problem, "", nullptr);
+    std::string text = read_file(f), error;
+    static const std::regex opt_line("#\\s*hpn-test:(.*)");
+    std::smatch mt;
+    for (const auto& line : lines_of(text)) {
+      if (std::regex_search(line, mt, opt_line)) {
+        if (!parse_test_options(mt[1].str(), &so, &error)) break;
+      }
+    }
+    if (!error.empty() || so.domain.empty()) {
+      std::cout << "FAIL " << f.string() << ": " << (error.empty() ? "cannot find its domain" : error) << "\n";
+      ++failed;
+      continue;
+    }
+    SolveOutput r = solve_to_strings(ctx, so);
+    std::string actual = r.out;
+    if (o.update) {
+      std::ofstream(expected, std::ios::binary | std::ios::trunc) << actual;
+      std::cout << "updated " << expected.string() << "\n";
+      ++passed;
+      continue;
+    }
+    std::string want = read_file(expected);
+    if (strip_seconds(want) == strip_seconds(actual)) {
+      ++passed;
+    } else {
+      ++failed;
+      std::cout << "FAIL " << f.string() << "\n" << unified_diff(strip_seconds(want), strip_seconds(actual), f.string());
+      if (!r.err.empty()) std::cout << "stderr:\n" << r.err;
+    }
+  }
+  std::cout << passed << " passed, " << failed << " failed\n";
+  return failed == 0 ? kExitOk : kExitInputError;
+}
+
+}  // namespace hpn::cli

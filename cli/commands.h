@@ -1,0 +1,66 @@
+// The `hpn` subcommands. Each takes the parsed options and returns the
+// process exit code of CLI.md (0 ok, 1 input errors, 2 usage, 3 no-plan,
+// 4 failed, 5 limit).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace hpn::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInputError = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitNoPlan = 3;
+constexpr int kExitFailed = 4;
+constexpr int kExitLimit = 5;
+
+struct Context {
+  std::string argv0;
+  std::string stdlib_dir;
+};
+
+struct LintOptions {
+  std::vector<std::string> files;
+  bool json = false;
+  bool werror = false;
+};
+int run_lint(const Context& ctx, const LintOptions& o);
+
+struct IrOptions {
+  std::vector<std::string> files;
+};
+int run_ir(const Context& ctx, const IrOptions& o);
+
+struct FmtOptions {
+  std::vector<std::string> files;
+  bool check = false;
+};
+int run_fmt(const Context& ctx, const FmtOptions& o);
+
+struct SolveOptions {
+  std::string domain, problem;
+  bool json = false, tree = false, flat = false, quiet = false;
+  uint64_t seed = 0;
+  double fail_rate = 0, slip = 0;
+  uint64_t max_expansions = 200000;
+  double timeout = 300;
+  uint64_t max_replans = 100;
+  double weight = 1.0;
+  std::string svg, tree_dot, plan_out;
+};
+int run_solve(const Context& ctx, const SolveOptions& o);
+
+struct TestOptions {
+  std::vector<std::string> paths;
+  bool update = false;
+};
+int run_test(const Context& ctx, const TestOptions& o);
+
+struct RenderOptions {
+  std::string domain, problem, out;
+  bool plan = false;
+  uint64_t seed = 0;
+};
+int run_render(const Context& ctx, const RenderOptions& o);
+
+}  // namespace hpn::cli

@@ -1,0 +1,116 @@
+// The `hpn` executable: parses the command line with CLI11 and dispatches to
+// the subcommands of CLI.md. Usage errors exit 2.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "frontend/compile.h"
+
+#ifndef HPN_VERSION
+#define HPN_VERSION "0.0.0"
+#endif
+
+namespace {
+
+const char* kOverview =
+    "hpn: a compiler and planner for hierarchical task and motion planning\n"
+    "(Hierarchical Planning in the Now, Kaelbling and Lozano-Perez, ICRA 2011).\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hpn::cli;
+  Context ctx;
+  ctx.argv0 = argc > 0 ? argv[0] : "hpn";
+  ctx.stdlib_dir = hpn::frontend::find_stdlib_dir(ctx.argv0);
+
+  CLI::App app{kOverview, "hpn"};
+  app.set_version_flag("--version", std::string("hpn ") + HPN_VERSION);
+  app.require_subcommand(0, 1);
+
+  SolveOptions so;
+  auto* solve = app.add_subcommand("solve", "compile a domain and a problem, run HPN, print the executed primitives");
+  solve->add_option("domain", so.domain, "the domain file")->required();
+  solve->add_option("problem", so.problem, "the problem file")->required();
+  solve->add_flag("--json", so.json, "machine output on stdout");
+  solve->add_flag("--tree", so.tree, "print the planning-and-execution tree");
+  solve->add_option("--tree-dot", so.tree_dot, "write the planning-and-execution tree as Graphviz DOT");
+  solve->add_option("--seed", so.seed, "seed of every random choice (default 0)");
+  solve->add_option("--fail-rate", so.fail_rate, "probability that a primitive fails")->check(CLI::Range(0.0, 1.0));
+  solve->add_option("--slip", so.slip, "displace each placed body by up to D metres")->check(CLI::Range(0.0, 1e6));
+  solve->add_option("--max-expansions", so.max_expansions, "expansions per PLAN call (default 200000)");
+  solve->add_option("--timeout", so.timeout, "seconds for the whole run (default 300)")->check(CLI::Range(0.0, 1e9));
+  solve->add_option("--max-replans", so.max_replans, "replans over the whole run (default 100)");
+  solve->add_option("--weight", so.weight, "heuristic weight of the A* search (default 1)")->check(CLI::Range(0.0, 1e6));
+  solve->add_flag("--flat", so.flat, "every precondition at level 0: no hierarchy");
+  solve->add_flag("--quiet", so.quiet, "no progress output");
+  solve->add_option("--svg", so.svg, "draw the world and the executed plan to this SVG file");
+  solve->add_option("--plan-out", so.plan_out, "write the executed primitives in the IPC plan format");
+
+  LintOptions lo;
+  auto* lint = app.add_subcommand("lint", "parse, resolve and type-check files, plus authoring checks");
+  lint->add_option("files", lo.files, "domain and problem files")->required();
+  lint->add_flag("--json", lo.json, "print the diagnostics as a JSON array on stdout");
+  lint->add_flag("--werror", lo.werror, "treat warnings as errors");
+
+  IrOptions io;
+  auto* irc = app.add_subcommand("ir", "print the compiled IR in a stable text form");
+  irc->add_option("files", io.files, "domain and problem files")->required();
+
+  FmtOptions fo;
+  auto* fmt = app.add_subcommand("fmt", "rewrite files in canonical layout");
+  fmt->add_option("files", fo.files, "files to format")->required();
+  fmt->add_flag("--check", fo.check, "change nothing; exit 1 if any file would change");
+
+  RenderOptions ro;
+  auto* render = app.add_subcommand("render", "draw the world as SVG");
+  render->add_option("domain", ro.domain, "the domain file")->required();
+  render->add_option("problem", ro.problem, "the problem file")->required();
+  render->add_option("-o,--output", ro.out, "the SVG file to write")->required();
+  render->add_flag("--plan", ro.plan, "solve first and draw the executed paths and the final state");
+  render->add_option("--seed", ro.seed, "seed for --plan");
+
+  TestOptions to;
+  auto* test = app.add_subcommand("test", "run golden-output tests (P.hpn beside P.expected)");
+  test->add_option("paths", to.paths, "files and folders to search (default .)");
+  test->add_flag("--update", to.update, "rewrite the expected files instead of comparing");
+
+  std::string help_topic;
+  auto* help = app.add_subcommand("help", "show help for hpn or for one command");
+  help->add_option("command", help_topic, "the command");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "hpn: " << e.what() << "\n";
+    std::cerr << "run 'hpn help' for usage\n";
+    return kExitUsage;
+  }
+
+  if (app.got_subcommand(help)) {
+    if (help_topic.empty()) {
+      std::cout << app.help();
+      return kExitOk;
+    }
+    for (auto* sub : app.get_subcommands({})) {
+      if (sub->get_name() == help_topic) {
+        std::cout << sub->help();
+        return kExitOk;
+      }
+    }
+    std::cerr << "hpn: unknown command '" << help_topic << "'\n";
+    return kExitUsage;
+  }
+  if (app.got_subcommand(solve)) return run_solve(ctx, so);
+  if (app.got_subcommand(lint)) return run_lint(ctx, lo);
+  if (app.got_subcommand(irc)) return run_ir(ctx, io);
+  if (app.got_subcommand(fmt)) return run_fmt(ctx, fo);
+  if (app.got_subcommand(render)) return run_render(ctx, ro);
+  if (app.got_subcommand(test)) return run_test(ctx, to);
+  std::cout << app.help();
+  return kExitUsage;
+}

@@ -1,0 +1,8 @@
+# frontend: lexer, parser, AST, lowering to IR, diagnostics, lint, fmt.
+# Depends on ir and the stdlib signatures only (never on geometry).
+add_library(hpn_frontend
+  source.cc diagnostics.cc lexer.cc parser.cc
+  lower.cc lower_expr.cc lower_problem.cc conflict_match.cc
+  compile.cc lint.cc format.cc)
+target_link_libraries(hpn_frontend PUBLIC hpn_ir hpn_signatures PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(hpn_frontend PRIVATE HPN_SOURCE_STDLIB="${HPN_SOURCE_STDLIB}")

@@ -1,0 +1,192 @@
+// Reading, importing, parsing and lowering files.
+#include "frontend/compile.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "frontend/lexer.h"
+#include "frontend/lower.h"
+#include "frontend/parser.h"
+#include "ir/verify.h"
+
+#ifndef HPN_SOURCE_STDLIB
+#define HPN_SOURCE_STDLIB ""
+#endif
+
+namespace hpn::frontend {
+namespace fs = std::filesystem;
+
+namespace {
+constexpr size_t kMaxImportDepth = 64;
+
+std::string canonical(const std::string& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? p : c.string();
+}
+
+bool is_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+}  // namespace
+
+std::string find_stdlib_dir(const std::string& argv0) {
+  if (const char* env = std::getenv("HPN_STDLIB"); env && *env) return env;
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) exe = fs::path(argv0);
+  fs::path installed = exe.parent_path() / ".." / "share" / "hpn" / "stdlib";
+  if (fs::is_directory(installed, ec)) return installed.lexically_normal().string();
+  return HPN_SOURCE_STDLIB;
+}
+
+FileKind sniff_kind(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return FileKind::kUnknown;
+  std::string word, line;
+  // Skip blank lines and comments; the first word decides.
+  while (std::getline(in, line)) {
+    size_t i = line.find_first_not_of(" \t\r");
+    if (i == std::string::npos || line[i] == '#') continue;
+    size_t j = line.find_first_of(" \t\r#", i);
+    word = line.substr(i, j == std::string::npos ? std::string::npos : j - i);
+    break;
+  }
+  if (word == "domain") return FileKind::kDomain;
+  if (word == "problem") return FileKind::kProblem;
+  return FileKind::kUnknown;
+}
+
+std::string Compilation::find_domain_for(const std::string& problem_path, const std::string& given,
+                                         std::string* domain_name) {
+  if (!given.empty()) return given;
+  // Read the domain name from `problem NAME for DOMAIN` (comments skipped).
+  std::ifstream in(problem_path, std::ios::binary);
+  std::vector<std::string> words;
+  std::string line;
+  while (words.size() < 4 && std::getline(in, line)) {
+    line = line.substr(0, line.find('#'));
+    size_t i = 0;
+    while (words.size() < 4) {
+      i = line.find_first_not_of(" \t\r", i);
+      if (i == std::string::npos) break;
+      size_t j = line.find_first_of(" \t\r", i);
+      words.push_back(line.substr(i, j == std::string::npos ? std::string::npos : j - i));
+      if (j == std::string::npos) break;
+      i = j;
+    }
+  }
+  std::string name;
+  if (words.size() == 4 && words[0] == "problem" && words[2] == "for") name = words[3];
+  if (domain_name) *domain_name = name;
+  fs::path dir = fs::path(problem_path).parent_path();
+  if (!name.empty() && name.find('/') == std::string::npos && is_file(dir / (name + ".hpn"))) {
+    return (dir / (name + ".hpn")).string();
+  }
+  if (is_file(dir / "domain.hpn")) return (dir / "domain.hpn").string();
+  return "";
+}
+
+const ast::File* Compilation::load(const std::string& path, ir::SourceLoc from) {
+  std::string canon = canonical(path);
+  for (size_t i = 0; i < loaded_paths_.size(); ++i) {
+    if (loaded_paths_[i] == canon) return &files_[i];
+  }
+  uint32_t index = 0;
+  std::string error;
+  if (!sources_.load(path, &index, &error)) {
+    uint32_t f = from.valid ? from.file : sources_.add(path, "");
+    diags_.report(DiagKind::CannotRead, from.valid ? from : ir::SourceLoc::make(f, 0, 0), {path, error});
+    return nullptr;
+  }
+  files_.push_back(parse_file(sources_, index, diags_));
+  loaded_paths_.push_back(canon);
+  return &files_.back();
+}
+
+void Compilation::collect_imports(const ast::File& f, std::vector<const ast::Domain*>* parts,
+                                  std::vector<std::string>* stack) {
+  std::string self = canonical(sources_.file(f.file).path);
+  if (std::find(spliced_.begin(), spliced_.end(), self) != spliced_.end()) return;
+  stack->push_back(self);
+  fs::path dir = fs::path(sources_.file(f.file).path).parent_path();
+  for (const auto& imp : f.domain.imports) {
+    fs::path local = dir / imp.path;
+    fs::path lib = fs::path(stdlib_dir_) / imp.path;
+    std::string chosen;
+    if (is_file(local)) chosen = local.string();
+    else if (!stdlib_dir_.empty() && is_file(lib)) chosen = lib.string();
+    if (chosen.empty()) {
+      diags_.report(DiagKind::ImportNotFound, imp.loc,
+                    {imp.path, "'" + dir.string() + "'" + (stdlib_dir_.empty() ? "" : " and '" + stdlib_dir_ + "'")});
+      continue;
+    }
+    std::string canon = canonical(chosen);
+    auto cyc = std::find(stack->begin(), stack->end(), canon);
+    if (cyc != stack->end()) {
+      std::string chain;
+      for (auto it = cyc; it != stack->end(); ++it) chain += fs::path(*it).filename().string() + " -> ";
+      chain += fs::path(canon).filename().string();
+      diags_.report(DiagKind::ImportCycle, imp.loc, {chain});
+      continue;
+    }
+    if (stack->size() >= kMaxImportDepth) {
+      diags_.report(DiagKind::ImportCycle, imp.loc, {"imports nest deeper than 64 files"});
+      continue;
+    }
+    const ast::File* g = load(chosen, imp.loc);
+    if (!g) continue;
+    if (g->kind != ast::File::kDomain) {
+      if (g->kind == ast::File::kProblem) {
+        diags_.report(DiagKind::WrongFileKind, imp.loc, {"domain", imp.path, "problem"});
+      }
+      continue;
+    }
+    collect_imports(*g, parts, stack);
+  }
+  stack->pop_back();
+  spliced_.push_back(self);
+  parts->push_back(&f.domain);
+}
+
+bool Compilation::compile(const std::string& domain_path, const std::string& problem_path) {
+  const ast::File* d = load(domain_path, {});
+  const ast::File* p = problem_path.empty() ? nullptr : load(problem_path, {});
+  if (d && d->kind == ast::File::kProblem) {
+    diags_.report(DiagKind::WrongFileKind, ir::SourceLoc::make(d->file, 0, 7),
+                  {"domain", domain_path, "problem"});
+    d = nullptr;
+  }
+  if (p && p->kind == ast::File::kDomain) {
+    diags_.report(DiagKind::WrongFileKind, ir::SourceLoc::make(p->file, 0, 6),
+                  {"problem", problem_path, "domain"});
+    p = nullptr;
+  }
+  domain_ast_ = d;
+  problem_ast_ = p;
+  if (!d || d->kind != ast::File::kDomain) return false;
+  if (!problem_path.empty() && (!p || p->kind != ast::File::kProblem)) return false;
+  LowerInput in;
+  std::vector<std::string> stack;
+  collect_imports(*d, &in.domain_parts, &stack);
+  in.main_domain = &d->domain;
+  in.problem = p ? &p->problem : nullptr;
+  in.sources = &sources_;
+  if (p && p->problem.domain != d->domain.name) {
+    diags_.report(DiagKind::DomainMismatch, p->problem.domain_loc,
+                  {p->problem.name, p->problem.domain, d->domain.name});
+  }
+  // Lower even after syntax errors: the parts that parsed still get checked.
+  lower(in, diags_, module_.get());
+  if (!diags_.has_errors()) {
+    for (const auto& e : ir::verify_module(*module_)) {
+      diags_.report(DiagKind::BadNumber, module_->domain_loc, {"internal compiler error: " + e});
+    }
+  }
+  return !diags_.has_errors();
+}
+
+}  // namespace hpn::frontend

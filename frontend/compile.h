@@ -1,0 +1,62 @@
+// The front-end driver: reads files, follows imports (with cycle detection),
+// parses, lowers and verifies, collecting every diagnostic in one engine.
+// Used by every `hpn` command that reads .hpn files.
+#pragma once
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "frontend/ast.h"
+#include "frontend/diagnostics.h"
+#include "frontend/source.h"
+#include "ir/module.h"
+
+namespace hpn::frontend {
+
+// Where `import "x.hpn"` looks after the importing file's folder: $HPN_STDLIB,
+// else <exe>/../share/hpn/stdlib, else the source tree's stdlib/prelude.
+std::string find_stdlib_dir(const std::string& argv0);
+
+enum class FileKind { kUnknown, kDomain, kProblem };
+
+// The kind of a file from its first token, without a full parse ("" when unreadable).
+FileKind sniff_kind(const std::string& path);
+
+class Compilation {
+ public:
+  explicit Compilation(std::string stdlib_dir) : stdlib_dir_(std::move(stdlib_dir)) {}
+
+  // Compiles a domain alone (problem_path empty) or a domain with a problem.
+  // Returns true when there are no errors; module() is then complete.
+  bool compile(const std::string& domain_path, const std::string& problem_path);
+
+  // For `lint`/`ir` of one problem file: finds its domain (explicit, else
+  // DOMAIN.hpn beside it, else domain.hpn beside it).
+  static std::string find_domain_for(const std::string& problem_path, const std::string& given,
+                                     std::string* domain_name);
+
+  SourceManager& sources() { return sources_; }
+  DiagEngine& diags() { return diags_; }
+  const ir::Module& module() const { return *module_; }
+  std::unique_ptr<ir::Module> take_module() { return std::move(module_); }
+  // The root AST files (for fmt and tools).
+  const ast::File* domain_ast() const { return domain_ast_; }
+  const ast::File* problem_ast() const { return problem_ast_; }
+
+ private:
+  const ast::File* load(const std::string& path, ir::SourceLoc from);
+  void collect_imports(const ast::File& f, std::vector<const ast::Domain*>* parts,
+                       std::vector<std::string>* stack);
+
+  std::string stdlib_dir_;
+  SourceManager sources_;
+  DiagEngine diags_;
+  std::deque<ast::File> files_;
+  std::vector<std::string> loaded_paths_;  // canonical, parallel to files_
+  std::vector<std::string> spliced_;       // canonical paths already spliced
+  const ast::File* domain_ast_ = nullptr;
+  const ast::File* problem_ast_ = nullptr;
+  std::unique_ptr<ir::Module> module_ = std::make_unique<ir::Module>();
+};
+
+}  // namespace hpn::frontend

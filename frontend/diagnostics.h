@@ -1,0 +1,80 @@
+// Diagnostics as data: each kind is declared once in diagnostics.def with a
+// stable code, a severity and a message template. The front end collects
+// diagnostics, keeps going, and prints them at the end in text (with the
+// source line and a caret) or as JSON.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "frontend/source.h"
+#include "ir/source_loc.h"
+
+namespace hpn::frontend {
+
+enum class Severity : uint8_t { Error, Warning };
+
+enum class DiagKind : uint16_t {
+#define DIAG(name, code, sev, msg) name,
+#include "frontend/diagnostics.def"
+#undef DIAG
+  kCount
+};
+
+struct DiagInfo {
+  const char* code;
+  Severity severity;
+  const char* message;
+  const char* name;
+};
+
+const DiagInfo& diag_info(DiagKind k);
+std::vector<DiagKind> all_diag_kinds();
+
+struct Diagnostic {
+  DiagKind kind;
+  Severity severity;
+  ir::SourceLoc loc;
+  std::string message;
+};
+
+class DiagEngine {
+ public:
+  // Per-file cap, so binary garbage gives a screenful, not a flood.
+  static constexpr int kMaxErrorsPerFile = 40;
+
+  void report(DiagKind kind, ir::SourceLoc loc, std::vector<std::string> args = {});
+  const std::vector<Diagnostic>& diagnostics() const { return diags_; }
+  int error_count() const { return errors_; }
+  int warning_count() const { return warnings_; }
+  bool has_errors() const { return errors_ > 0; }
+  // True once the file has hit the cap; parsers use it to stop early.
+  bool file_saturated(uint32_t file) const;
+  // Sort by file, then position, and drop exact duplicates.
+  void sort();
+
+  std::string render_text(const SourceManager& sm) const;
+  std::string render_json(const SourceManager& sm) const;
+  // One diagnostic: "file:line:col: severity: message", the source line and the caret.
+  static std::string render_one(const SourceManager& sm, const Diagnostic& d);
+
+ private:
+  std::vector<Diagnostic> diags_;
+  std::vector<int> per_file_;
+  int errors_ = 0;
+  int warnings_ = 0;
+};
+
+// A diagnostic resolved to file, line and column, as `--json` prints it.
+struct DiagView {
+  std::string file;
+  uint32_t line = 0, column = 0;
+  std::string severity, code, message;
+};
+DiagView view_of(const SourceManager& sm, const Diagnostic& d);
+
+// "did you mean" over candidate names (Damerau-free Levenshtein), or "".
+std::string suggest(const std::string& name, const std::vector<std::string>& candidates);
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
+
+}  // namespace hpn::frontend

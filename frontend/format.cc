@@ -1,0 +1,166 @@
+// The token-stream formatter.
+#include "frontend/format.h"
+
+#include <vector>
+
+#include "frontend/lexer.h"
+
+namespace hpn::frontend {
+namespace {
+
+bool is_top_starter(const Token& t) {
+  switch (t.kind) {
+    case Tok::kDomain: case Tok::kProblem: case Tok::kImport: case Tok::kType: case Tok::kFluent:
+    case Tok::kConflict: case Tok::kOperator: case Tok::kInit: case Tok::kGoal: case Tok::kWorld:
+      return true;
+    default:
+      return t.kind == Tok::kIdent && t.text == "object" && t.newlines_before > 0;
+  }
+}
+
+bool is_clause_start(Tok k) {
+  return k == Tok::kDefine || k == Tok::kExists || k == Tok::kPre || k == Tok::kEffect ||
+         k == Tok::kPrim || k == Tok::kCost;
+}
+
+bool is_world_starter(const Token& t) {
+  if (t.kind == Tok::kHome) return true;
+  if (t.kind != Tok::kIdent) return false;
+  return t.text == "workspace" || t.text == "robot" || t.text == "region" ||
+         t.text == "obstacle" || t.text == "body";
+}
+
+// Tokens after which a '-' is unary.
+bool expects_operand(Tok k) {
+  switch (k) {
+    case Tok::kLParen: case Tok::kLBrace: case Tok::kComma: case Tok::kColon: case Tok::kAssign:
+    case Tok::kEqEq: case Tok::kNe: case Tok::kLt: case Tok::kLe: case Tok::kGt: case Tok::kGe:
+    case Tok::kPlus: case Tok::kMinus: case Tok::kStar: case Tok::kSlash: case Tok::kDot:
+      return true;
+    default:
+      return is_reserved(k);
+  }
+}
+
+}  // namespace
+
+bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, std::string* out) {
+  int before = diags.error_count();
+  std::vector<Token> toks = lex(sm, file, diags, /*keep_comments=*/true);
+  if (diags.error_count() != before) return false;
+  const std::string& src = sm.file(file).text;
+
+  enum Brace { kBlock, kInline };
+  std::vector<Brace> braces;
+  int block_depth = 0, paren = 0, angle = 0;
+  bool block_pending = false, world_pending = false, in_world = false;
+  bool prev_unary = false, prev_comment = false;
+  std::string o;
+  const Token* prev = nullptr;
+
+  auto newline = [&](int indent, bool blank) {
+    while (!o.empty() && o.back() == ' ') o.pop_back();
+    if (!o.empty()) o += blank ? "\n\n" : "\n";
+    o += std::string(static_cast<size_t>(std::max(indent, 0)) * 2, ' ');
+  };
+  auto spelling = [&](const Token& t) { return src.substr(t.offset, t.length); };
+
+  for (const Token& t : toks) {
+    if (t.kind == Tok::kEof) break;
+    bool inline_open = !braces.empty() && braces.back() == kInline;
+    bool at_stmt_level = paren == 0 && !inline_open;
+    bool blank = t.newlines_before >= 2;
+    bool closes_block = t.kind == Tok::kRBrace && !braces.empty() && braces.back() == kBlock;
+    bool opens_block = t.kind == Tok::kLBrace && at_stmt_level && (block_pending || world_pending);
+
+    if (!prev) {
+      // first token: nothing before it
+    } else if (t.kind == Tok::kComment) {
+      if (t.newlines_before > 0 || prev_comment) newline(block_depth + (paren > 0 ? 2 : 0), blank);
+      else o += " ";
+    } else if (prev_comment) {
+      newline(closes_block ? block_depth - 1 : block_depth + (paren > 0 || inline_open ? 2 : 0), blank);
+    } else if (closes_block) {
+      newline(block_depth - 1, false);
+    } else if (block_depth == 0 && at_stmt_level && is_top_starter(t)) {
+      newline(0, blank || t.kind == Tok::kOperator || t.kind == Tok::kWorld);
+    } else if (t.kind == Tok::kAchieves && at_stmt_level) {
+      newline(block_depth + 1, false);
+    } else if (opens_block && block_pending) {
+      newline(block_depth, false);
+    } else if (block_depth > 0 && at_stmt_level && !in_world && is_clause_start(t.kind)) {
+      newline(block_depth, blank);
+    } else if (in_world && at_stmt_level && is_world_starter(t) &&
+               (prev->kind == Tok::kRParen || prev->kind == Tok::kLBrace)) {
+      newline(block_depth, blank);
+    } else if (prev->kind == Tok::kLBrace && braces.size() && braces.back() == kBlock) {
+      newline(block_depth, false);
+    } else if (t.newlines_before > 0) {
+      newline(block_depth + 2, false);
+    } else {
+      // Same line: decide the space.
+      bool space = true;
+      Tok p = prev->kind;
+      if (p == Tok::kLParen || t.kind == Tok::kRParen || t.kind == Tok::kComma ||
+          t.kind == Tok::kColon || t.kind == Tok::kQuestion || t.kind == Tok::kDot || prev_unary) {
+        space = false;
+      } else if (t.kind == Tok::kLParen) {
+        space = !((p == Tok::kIdent && prev->text != "at") || p == Tok::kObjects || p == Tok::kLParen);
+      } else if (t.kind == Tok::kLt && p == Tok::kIdent && prev->text == "set") {
+        space = false;
+      } else if (p == Tok::kLt && angle > 0) {
+        space = false;
+      } else if (t.kind == Tok::kGt && angle > 0) {
+        space = false;
+      } else if (p == Tok::kLBrace && t.kind == Tok::kRBrace) {
+        space = false;
+      }
+      if (space) o += " ";
+    }
+
+    o += t.kind == Tok::kComment ? t.text : spelling(t);
+    while (t.kind == Tok::kComment && !o.empty() && (o.back() == ' ' || o.back() == '\t' || o.back() == '\r')) {
+      o.pop_back();
+    }
+
+    // Update the structure.
+    prev_unary = t.kind == Tok::kMinus && (!prev || expects_operand(prev->kind));
+    prev_comment = t.kind == Tok::kComment;
+    switch (t.kind) {
+      case Tok::kOperator: if (block_depth == 0) block_pending = true; break;
+      case Tok::kWorld: if (block_depth == 0) world_pending = true; break;
+      case Tok::kLParen: ++paren; break;
+      case Tok::kRParen: if (paren > 0) --paren; break;
+      case Tok::kLt: if (prev && prev->kind == Tok::kIdent && prev->text == "set") ++angle; break;
+      case Tok::kGt: if (angle > 0) --angle; break;
+      case Tok::kLBrace:
+        if (opens_block) {
+          braces.push_back(kBlock);
+          ++block_depth;
+          if (world_pending) in_world = true;
+          block_pending = world_pending = false;
+        } else {
+          braces.push_back(kInline);
+        }
+        break;
+      case Tok::kRBrace:
+        if (!braces.empty()) {
+          if (braces.back() == kBlock) {
+            --block_depth;
+            if (block_depth == 0) in_world = false;
+          }
+          braces.pop_back();
+        }
+        break;
+      default: break;
+    }
+    if (t.kind != Tok::kComment) prev = &t;
+    else if (!prev) prev = &t;
+  }
+  while (!o.empty() && (o.back() == ' ' || o.back() == '\n')) o.pop_back();
+  if (!o.empty()) o += "\n";
+  *out = std::move(o);
+  return true;
+}
+
+}  // namespace hpn::frontend

@@ -1,0 +1,404 @@
+// Lowering of declarations, operators and problems: the visible pipeline of
+// passes that turns an AST into an ir::Module.
+#include "frontend/lower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "frontend/lower_internal.h"
+#include "ir/dump.h"
+#include "stdlib/signatures.h"
+
+namespace hpn::frontend {
+
+using ir::ExprKind;
+using ir::TypeKind;
+
+Lowerer::Lowerer(const LowerInput& in, DiagEngine& diags, ir::Module& m)
+    : in_(in), diags_(diags), m_(m), sm_(in.sources) {
+  t_unknown_ = m_.types.unknown();
+  t_bool_ = m_.types.get(TypeKind::kBool);
+  t_int_ = m_.types.get(TypeKind::kInt);
+  t_real_ = m_.types.get(TypeKind::kReal);
+  t_string_ = m_.types.get(TypeKind::kString);
+  t_region_ = m_.types.get(TypeKind::kRegion);
+  t_pose_ = m_.types.get(TypeKind::kPose);
+  t_path_ = m_.types.get(TypeKind::kPath);
+  t_state_ = m_.types.get(TypeKind::kState);
+  t_goal_ = m_.types.get(TypeKind::kGoal);
+  t_nothing_ = m_.types.get(TypeKind::kNothing);
+}
+
+void Lowerer::declare(const std::string& name, GlobalName g) {
+  auto [it, inserted] = globals_.emplace(name, g);
+  if (inserted) return;
+  static const char* kinds[] = {"a type", "a fluent", "a built-in", "an object", "a region"};
+  std::string line = it->second.loc.valid ? std::to_string(line_of(it->second.loc)) : "0";
+  if (it->second.kind == GlobalName::kBuiltin) {
+    diags_.report(DiagKind::Duplicate, g.loc, {name, "a built-in of the stdlib", "0"});
+  } else {
+    diags_.report(DiagKind::Duplicate, g.loc, {name, kinds[it->second.kind], line});
+  }
+}
+
+bool Lowerer::run() {
+  has_problem_ = in_.problem != nullptr;
+  symbolic_problem_ = has_problem_ && !in_.problem->has_world;
+  m_.builtins = stdlib::builtin_signatures();
+  for (size_t i = 0; i < m_.builtins.size(); ++i) {
+    const auto& b = m_.builtins[i];
+    globals_.emplace(b.name, GlobalName{GlobalName::kBuiltin, static_cast<uint32_t>(i), {}});
+    std::vector<ir::TypeRef> ps;
+    for (const auto& p : b.params) ps.push_back(parse_sig_type(p.type));
+    builtin_params_.push_back(ps);
+    builtin_results_.push_back(parse_sig_type(b.result));
+  }
+  if (in_.main_domain) {
+    m_.domain_name = m_.symbols.intern(in_.main_domain->name);
+    m_.domain_loc = in_.main_domain->name_loc;
+  }
+  int before = diags_.error_count();
+  collect_types();
+  th_ = m_.hierarchy();
+  collect_fluents();
+  collect_problem_names();
+  lower_conflicts();
+  lower_operators();
+  if (has_problem_) lower_problem();
+  return diags_.error_count() == before;
+}
+
+void Lowerer::collect_types() {
+  std::vector<const ast::TypeDecl*> decls;
+  for (const auto* d : in_.domain_parts) {
+    for (const auto& t : d->types) {
+      GlobalName g{GlobalName::kType, static_cast<uint32_t>(m_.entity_types.size()), t.loc};
+      if (globals_.count(t.name)) {
+        declare(t.name, g);
+        continue;
+      }
+      declare(t.name, g);
+      m_.entity_types.push_back(ir::EntityType{m_.symbols.intern(t.name), {}, t.loc});
+      decls.push_back(&t);
+    }
+  }
+  for (size_t i = 0; i < decls.size(); ++i) {
+    const auto* t = decls[i];
+    if (t->parent.empty()) continue;
+    const GlobalName* g = global(t->parent);
+    if (!g || g->kind != GlobalName::kType) {
+      diags_.report(DiagKind::UnknownType, t->parent_loc,
+                    {t->parent, did_you_mean(t->parent, names_of(GlobalName::kType))});
+      continue;
+    }
+    m_.entity_types[i].parent = ir::TypeId(g->index);
+  }
+  // Cycles: walk up from each type; more steps than types means a cycle.
+  for (size_t i = 0; i < m_.entity_types.size(); ++i) {
+    ir::TypeId t = m_.entity_types[i].parent;
+    for (size_t steps = 0; t.valid(); ++steps) {
+      if (t.index() == i || steps > m_.entity_types.size()) {
+        diags_.report(DiagKind::TypeCycle, m_.entity_types[i].loc, {m_.name(m_.entity_types[i].name)});
+        m_.entity_types[i].parent = ir::TypeId();
+        break;
+      }
+      t = m_.entity_types[t.index()].parent;
+    }
+  }
+}
+
+void Lowerer::collect_fluents() {
+  for (const auto* d : in_.domain_parts) {
+    for (const auto& f : d->fluents) {
+      GlobalName g{GlobalName::kFluent, static_cast<uint32_t>(m_.fluents.size()), f.loc};
+      if (globals_.count(f.name)) {
+        declare(f.name, g);
+        continue;
+      }
+      declare(f.name, g);
+      ir::Fluent out;
+      out.name = m_.symbols.intern(f.name);
+      out.loc = f.loc;
+      std::set<std::string> seen;
+      for (const auto& p : f.params) {
+        if (!seen.insert(p.name).second) {
+          diags_.report(DiagKind::DuplicateVariable, p.loc, {p.name, "fluent"});
+        }
+        out.params.push_back(ir::Param{m_.symbols.intern(p.name), lower_type(p.type)});
+      }
+      out.value = lower_type(f.value);
+      if (!f.test.empty()) {
+        out.computed = true;
+        const GlobalName* t = global(f.test);
+        if (!t || t->kind != GlobalName::kBuiltin) {
+          std::vector<std::string> tests;
+          for (const auto& b : m_.builtins) {
+            if (b.kind == ir::BuiltinKind::kTest) tests.push_back(b.name);
+          }
+          diags_.report(DiagKind::UnknownBuiltin, f.test_loc, {f.test, did_you_mean(f.test, tests)});
+        } else if (m_.builtins[t->index].kind != ir::BuiltinKind::kTest) {
+          diags_.report(DiagKind::WrongBuiltinKind, f.test_loc,
+                        {f.test, ir::builtin_kind_name(m_.builtins[t->index].kind),
+                         "a computed fluent needs a test"});
+        } else {
+          out.test = ir::BuiltinId(t->index);
+          const auto& ps = builtin_params_[t->index];
+          bool fits = ps.size() == out.params.size() &&
+                      ir::comparable(m_.types, th_, builtin_results_[t->index], out.value);
+          for (size_t i = 0; fits && i < ps.size(); ++i) {
+            fits = ir::assignable(m_.types, th_, out.params[i].type, ps[i]);
+          }
+          if (!fits) {
+            const auto& sig = m_.builtins[t->index];
+            std::string s = "(";
+            for (size_t i = 0; i < sig.params.size(); ++i) {
+              s += (i ? ", " : "") + sig.params[i].name + ": " + sig.params[i].type;
+            }
+            s += ") -> " + sig.result;
+            diags_.report(DiagKind::TestSignature, f.test_loc, {f.test, s, f.name});
+          }
+        }
+      }
+      m_.fluents.push_back(std::move(out));
+    }
+  }
+}
+
+void Lowerer::collect_problem_names() {
+  if (!has_problem_) return;
+  const ast::Problem& p = *in_.problem;
+  for (const auto& d : p.objects) {
+    ir::TypeRef t = lower_type(d.type);
+    ir::TypeId tid;
+    if (m_.types.kind(t) == TypeKind::kEntity) {
+      tid = m_.types.node(t).entity;
+    } else if (m_.types.kind(t) != TypeKind::kUnknown) {
+      diags_.report(DiagKind::TypeMismatch, d.type.loc, {"object type", "an entity type", tname(t)});
+    }
+    for (const auto& [name, loc] : d.names) {
+      GlobalName g{GlobalName::kObject, static_cast<uint32_t>(m_.problem.objects.size()), loc};
+      if (globals_.count(name)) {
+        declare(name, g);
+        continue;
+      }
+      declare(name, g);
+      m_.problem.objects.push_back(ir::Object{m_.symbols.intern(name), tid.valid() ? tid : ir::TypeId(0), loc});
+      if (!tid.valid() && m_.entity_types.empty()) {
+        m_.entity_types.push_back(ir::EntityType{m_.symbols.intern("?"), {}, {}});
+        th_ = m_.hierarchy();
+      }
+    }
+  }
+  for (const auto& w : p.world) {
+    if (w.kind != ast::WorldItem::kRegion) continue;
+    GlobalName g{GlobalName::kRegion, static_cast<uint32_t>(m_.problem.world.regions.size()), w.name_loc};
+    if (globals_.count(w.name)) {
+      declare(w.name, g);
+      continue;
+    }
+    declare(w.name, g);
+    m_.problem.world.regions.push_back(ir::NamedRegion{m_.symbols.intern(w.name), lower_area(w.shape, false), w.loc});
+  }
+}
+
+void Lowerer::lower_conflicts() {
+  for (const auto* d : in_.domain_parts) {
+    for (const auto& c : d->conflicts) {
+      ir::Conflict out;
+      out.loc = c.loc;
+      Scope s;
+      s.mode = Scope::kConflict;
+      s.slots = &out.slots;
+      s.what = "conflict";
+      for (const auto& l : c.lits) out.lits.push_back(lower_literal(l, s));
+      if (c.when) {
+        out.has_when = true;
+        out.when = lower_expr(*c.when, s);
+        check_assignable(out.when.type, t_bool_, out.when.loc, "the condition of a conflict");
+      }
+      m_.conflicts.push_back(std::move(out));
+    }
+  }
+}
+
+void Lowerer::lower_operators() {
+  for (const auto* d : in_.domain_parts) {
+    for (const auto& o : d->operators) lower_operator(o);
+  }
+}
+
+namespace {
+void collect_vars(const ir::Expr& e, std::set<uint32_t>* out) {
+  if (e.kind == ExprKind::kVar) out->insert(e.ref);
+  for (const auto& k : e.kids) collect_vars(k, out);
+}
+}  // namespace
+
+void Lowerer::lower_operator(const ast::OperatorDecl& od) {
+  auto [it, inserted] = operator_names_.emplace(od.name, line_of(od.name_loc));
+  if (!inserted) {
+    diags_.report(DiagKind::DuplicateOperator, od.name_loc, {od.name, std::to_string(it->second)});
+    return;
+  }
+  ir::Operator op;
+  op.name = m_.symbols.intern(od.name);
+  op.loc = od.name_loc;
+  Scope s;
+  s.slots = &op.slots;
+  for (const auto& p : od.params) {
+    if (s.visible.count(p.name)) {
+      diags_.report(DiagKind::DuplicateVariable, p.loc, {p.name, "operator"});
+      continue;
+    }
+    add_slot(s, p.name, lower_type(p.type), ir::SlotKind::kParam, p.loc);
+  }
+  op.num_params = static_cast<uint32_t>(op.slots.size());
+  for (const auto& c : od.clauses) {
+    if ((c.kind == ast::ClauseKind::kDefine || c.kind == ast::ClauseKind::kExists) &&
+        !s.bound_later.count(c.var)) {
+      s.bound_later[c.var] = line_of(c.var_loc);
+    }
+  }
+  op.target = lower_literal(od.target, s);
+  std::set<uint32_t> used;
+  for (const auto& a : op.target.args) collect_vars(a, &used);
+  collect_vars(op.target.value, &used);
+  for (uint32_t i = 0; i < op.num_params; ++i) {
+    if (!used.count(i)) {
+      diags_.report(DiagKind::ParamNotInTarget, op.slots[i].loc, {m_.name(op.slots[i].name), od.name});
+    }
+  }
+  bool seen_prim = false, seen_cost = false;
+  for (const auto& c : od.clauses) lower_clause(c, op, s, &seen_prim, &seen_cost);
+  std::sort(op.levels.begin(), op.levels.end());
+  op.levels.erase(std::unique(op.levels.begin(), op.levels.end()), op.levels.end());
+  m_.operators.push_back(std::move(op));
+}
+
+void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim,
+                           bool* seen_cost) {
+  ir::Clause out;
+  out.loc = c.loc;
+  const std::string& opname = m_.name(op.name);
+  auto bind = [&](ir::TypeRef t, ir::SlotKind kind) {
+    if (s.visible.count(c.var)) {
+      diags_.report(DiagKind::DuplicateVariable, c.var_loc, {c.var, "operator"});
+    }
+    s.bound_later.erase(c.var);
+    out.slot = ir::SlotId(add_slot(s, c.var, t, kind, c.var_loc));
+  };
+  switch (c.kind) {
+    case ast::ClauseKind::kDefine:
+      out.kind = ir::ClauseKind::kDefine;
+      out.expr = lower_expr(*c.expr, s);
+      bind(out.expr.type, ir::SlotKind::kDefine);
+      break;
+    case ast::ClauseKind::kExists: {
+      out.kind = ir::ClauseKind::kExists;
+      out.expr = lower_expr(*c.expr, s);
+      ir::TypeRef t = t_unknown_;
+      if (!ir::is_collection(m_.types, out.expr.type)) {
+        diags_.report(DiagKind::NotCollection, out.expr.loc, {"'exists'", tname(out.expr.type)});
+      } else {
+        t = ir::strip_optional(m_.types, elem_type(out.expr.type));
+      }
+      bind(t, ir::SlotKind::kExists);
+      break;
+    }
+    case ast::ClauseKind::kPre: {
+      if (c.level < 0 || c.level > 1000000) {
+        diags_.report(DiagKind::BadLevel, c.level_loc, {std::to_string(c.level)});
+      }
+      out.level = static_cast<uint32_t>(std::clamp<int64_t>(c.level, 0, 1000000));
+      op.levels.push_back(out.level);
+      if (!c.forall) {
+        out.kind = ir::ClauseKind::kPre;
+        out.lit = lower_literal(c.lit, s);
+        break;
+      }
+      out.kind = ir::ClauseKind::kPreForall;
+      out.expr = lower_expr(*c.expr, s);
+      ir::TypeRef t = t_unknown_;
+      if (!ir::is_collection(m_.types, out.expr.type)) {
+        diags_.report(DiagKind::NotCollection, out.expr.loc, {"'forall'", tname(out.expr.type)});
+      } else {
+        t = elem_type(out.expr.type);
+      }
+      bool shadow = s.visible.count(c.var) > 0;
+      uint32_t prev = shadow ? s.visible[c.var] : 0;
+      out.slot = ir::SlotId(add_slot(s, c.var, t, ir::SlotKind::kQuantifier, c.var_loc));
+      out.lit = lower_literal(c.lit, s);
+      if (shadow) s.visible[c.var] = prev;
+      else s.visible.erase(c.var);
+      break;
+    }
+    case ast::ClauseKind::kEffect: {
+      if (!c.forall) {
+        out.kind = ir::ClauseKind::kEffect;
+        out.lit = lower_literal(c.lit, s);
+        break;
+      }
+      out.kind = ir::ClauseKind::kEffectForall;
+      ir::TypeRef t = lower_type(c.forall_type);
+      bool shadow = s.visible.count(c.var) > 0;
+      uint32_t prev = shadow ? s.visible[c.var] : 0;
+      out.slot = ir::SlotId(add_slot(s, c.var, t, ir::SlotKind::kQuantifier, c.var_loc));
+      out.lit = lower_literal(c.lit, s);
+      if (shadow) s.visible[c.var] = prev;
+      else s.visible.erase(c.var);
+      break;
+    }
+    case ast::ClauseKind::kPrim: {
+      out.kind = ir::ClauseKind::kPrim;
+      if (*seen_prim) diags_.report(DiagKind::DuplicateClause, c.loc, {opname, "prim"});
+      *seen_prim = true;
+      for (const auto& a : c.args) out.args.push_back(lower_expr(*a, s));
+      if (c.prim.empty()) return;  // prim none: definitional
+      out.prim = m_.symbols.intern(c.prim);
+      const GlobalName* g = global(c.prim);
+      if (g && g->kind == GlobalName::kBuiltin) {
+        const auto& sig = m_.builtins[g->index];
+        if (sig.kind != ir::BuiltinKind::kPrimitive) {
+          diags_.report(DiagKind::WrongBuiltinKind, c.prim_loc,
+                        {c.prim, ir::builtin_kind_name(sig.kind), "'prim' needs a primitive"});
+        } else if (!symbolic_problem_) {
+          out.prim_builtin = ir::BuiltinId(g->index);
+          const auto& ps = builtin_params_[g->index];
+          if (ps.size() != out.args.size()) {
+            diags_.report(DiagKind::Arity, c.loc,
+                          {"primitive", c.prim, std::to_string(ps.size()), ps.size() == 1 ? "" : "s",
+                           std::to_string(out.args.size()), out.args.size() == 1 ? "was" : "were"});
+          } else {
+            for (size_t i = 0; i < ps.size(); ++i) {
+              check_assignable(out.args[i].type, ps[i], out.args[i].loc,
+                               "argument " + std::to_string(i + 1) + " ('" + sig.params[i].name +
+                                   "') of '" + c.prim + "'");
+            }
+          }
+        }
+      } else if (has_problem_ && !symbolic_problem_) {
+        std::vector<std::string> prims;
+        for (const auto& b : m_.builtins) {
+          if (b.kind == ir::BuiltinKind::kPrimitive) prims.push_back(b.name);
+        }
+        diags_.report(DiagKind::UnregisteredPrim, c.prim_loc, {c.prim, did_you_mean(c.prim, prims)});
+      }
+      op.has_prim = true;
+      break;
+    }
+    case ast::ClauseKind::kCost:
+      out.kind = ir::ClauseKind::kCost;
+      if (*seen_cost) diags_.report(DiagKind::DuplicateClause, c.loc, {opname, "cost"});
+      *seen_cost = true;
+      out.expr = lower_expr(*c.expr, s);
+      check_assignable(out.expr.type, t_real_, out.expr.loc, "cost");
+      if ((out.expr.kind == ExprKind::kInt && out.expr.i < 0) || out.expr.kind == ExprKind::kNeg) {
+        diags_.report(DiagKind::BadNumber, out.expr.loc, {"cost must not be negative"});
+      }
+      break;
+  }
+  op.clauses.push_back(std::move(out));
+}
+
+}  // namespace hpn::frontend

@@ -1,0 +1,24 @@
+// Lowering: name resolution, type checking and translation of the AST into
+// ir::Module, in one visible pipeline (declarations, problem names, conflicts,
+// operators, problem contents). Errors are reported and lowering carries on,
+// substituting `unknown` types so that one mistake does not cascade.
+#pragma once
+#include <vector>
+
+#include "frontend/ast.h"
+#include "frontend/diagnostics.h"
+#include "ir/module.h"
+
+namespace hpn::frontend {
+
+struct LowerInput {
+  std::vector<const ast::Domain*> domain_parts;  // imports first, the main domain last
+  const ast::Domain* main_domain = nullptr;
+  const ast::Problem* problem = nullptr;         // may be null: a domain alone
+  const SourceManager* sources = nullptr;
+};
+
+// Fills `out`. Returns false when errors were reported.
+bool lower(const LowerInput& in, DiagEngine& diags, ir::Module* out);
+
+}  // namespace hpn::frontend

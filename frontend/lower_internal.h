@@ -1,0 +1,96 @@
+// Internal to lowering: the Lowerer's state, shared by lower.cc (declarations
+// and problems) and lower_expr.cc (expressions, literals, types).
+#pragma once
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "frontend/lower.h"
+
+namespace hpn::frontend {
+
+// What a global name denotes. Types, fluents, objects, regions and built-ins
+// share one namespace.
+struct GlobalName {
+  enum Kind : uint8_t { kType, kFluent, kBuiltin, kObject, kRegion } kind;
+  uint32_t index;
+  ir::SourceLoc loc;
+};
+
+// The variables visible while lowering one operator, conflict or problem.
+struct Scope {
+  enum Mode : uint8_t { kOperator, kConflict, kProblem } mode = kOperator;
+  std::vector<ir::Slot>* slots = nullptr;
+  std::unordered_map<std::string, uint32_t> visible;      // name -> slot
+  std::unordered_map<std::string, uint32_t> bound_later;  // define/exists name -> line
+  const char* what = "operator";                          // for messages
+};
+
+class Lowerer {
+ public:
+  Lowerer(const LowerInput& in, DiagEngine& diags, ir::Module& m);
+  bool run();
+
+  // lower_expr.cc
+  ir::TypeRef lower_type(const ast::TypeExpr& t);
+  ir::Expr lower_expr(const ast::Expr& e, Scope& s);
+  ir::Literal lower_literal(const ast::Literal& l, Scope& s);
+  ir::TypeRef elem_type(ir::TypeRef collection);
+
+ private:
+  // lower.cc
+  void declare(const std::string& name, GlobalName g);
+  void collect_types();
+  void collect_fluents();
+  void collect_problem_names();
+  void lower_conflicts();
+  void lower_operators();
+  void lower_operator(const ast::OperatorDecl& od);
+  void lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim,
+                    bool* seen_cost);
+  void lower_problem();
+  void lower_world();
+  ir::Polygon lower_area(const ast::ShapeExpr& s, bool centred);
+  void check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what);
+  void check_goal_consistency();
+  void check_initialisation();
+
+  // lower_expr.cc
+  ir::Expr lower_name(const ast::Expr& e, Scope& s);
+  ir::Expr lower_call(const ast::Expr& e, Scope& s);
+  ir::Expr lower_compr(const ast::Expr& e, Scope& s);
+  ir::Expr lower_binary(const ast::Expr& e, Scope& s);
+  ir::Expr lower_candidates(const ast::Expr& e, Scope& s);
+  ir::Expr lower_pattern(const ast::Expr& e, Scope& s, ir::TypeRef type,
+                         std::vector<std::string>* fresh);
+  void check_assignable(ir::TypeRef from, ir::TypeRef to, ir::SourceLoc loc,
+                        const std::string& what);
+  uint32_t add_slot(Scope& s, const std::string& name, ir::TypeRef type, ir::SlotKind kind,
+                    ir::SourceLoc loc);
+  ir::TypeRef parse_sig_type(const std::string& text);
+  std::vector<std::string> names_of(GlobalName::Kind k) const;
+  std::vector<std::string> value_names(const Scope& s) const;
+  std::string tname(ir::TypeRef t) const { return m_.type_name(t); }
+  const GlobalName* global(const std::string& name) const;
+  uint32_t line_of(ir::SourceLoc l) const;
+
+ public:
+  const LowerInput& in_;
+  DiagEngine& diags_;
+  ir::Module& m_;
+  ir::TypeHierarchy th_;
+  std::unordered_map<std::string, GlobalName> globals_;
+  std::unordered_map<std::string, uint32_t> operator_names_;  // -> line
+  std::vector<ir::TypeRef> builtin_params_flat_;
+  std::vector<std::vector<ir::TypeRef>> builtin_params_;
+  std::vector<ir::TypeRef> builtin_results_;
+  bool has_problem_ = false;
+  bool symbolic_problem_ = false;
+  // Shared scalar types.
+  ir::TypeRef t_bool_, t_int_, t_real_, t_string_, t_region_, t_pose_, t_path_, t_state_,
+      t_goal_, t_nothing_, t_unknown_;
+  const SourceManager* sm_ = nullptr;
+};
+
+}  // namespace hpn::frontend

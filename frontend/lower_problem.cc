@@ -1,0 +1,246 @@
+// Lowering of a problem: its world geometry (with the checks that need no
+// geometry library), init and goal, and the problem-wide checks: stored
+// fluents that must be initialised, init set twice, inconsistent goals.
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "frontend/conflict_match.h"
+#include "frontend/lower_internal.h"
+#include "ir/dump.h"
+
+namespace hpn::frontend {
+
+using ir::ExprKind;
+using ir::TypeKind;
+
+namespace {
+
+double cross(ir::Point o, ir::Point a, ir::Point b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+bool segments_cross(ir::Point a, ir::Point b, ir::Point c, ir::Point d) {
+  double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+    return true;
+  }
+  auto on = [](ir::Point p, ir::Point q, ir::Point r) {
+    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
+           r.y <= std::max(p.y, q.y);
+  };
+  return (d1 == 0 && on(c, d, a)) || (d2 == 0 && on(c, d, b)) || (d3 == 0 && on(a, b, c)) ||
+         (d4 == 0 && on(a, b, d));
+}
+
+// A literal's identity for problem-wide checks: fluent and printed arguments.
+std::string atom_key(const ir::Module& m, const ir::Literal& l) {
+  std::string k = std::to_string(l.fluent.index()) + "(";
+  for (const auto& a : l.args) k += ir::expr_to_string(m, a, nullptr) + ",";
+  return k + ")";
+}
+
+}  // namespace
+
+void Lowerer::check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what) {
+  size_t n = p.pts.size();
+  if (n < 3) {
+    diags_.report(DiagKind::BadGeometry, loc, {what + " needs at least 3 points, found " + std::to_string(n)});
+    return;
+  }
+  double area = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const auto& a = p.pts[i];
+    const auto& b = p.pts[(i + 1) % n];
+    area += a.x * b.y - b.x * a.y;
+  }
+  if (std::fabs(area) < 1e-12) {
+    diags_.report(DiagKind::BadGeometry, loc, {what + " has zero area"});
+    return;
+  }
+  if (n > 2000) return;  // too large to check pairwise here; the geometry layer re-checks
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
+      if (segments_cross(p.pts[i], p.pts[(i + 1) % n], p.pts[j], p.pts[(j + 1) % n])) {
+        diags_.report(DiagKind::BadGeometry, loc,
+                      {what + " is not simple: edges " + std::to_string(i + 1) + " and " +
+                       std::to_string(j + 1) + " cross"});
+        return;
+      }
+    }
+  }
+}
+
+// rect/polygon areas in world coordinates; box/polygon shapes around the origin.
+ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s, bool centred) {
+  ir::Polygon p;
+  p.loc = s.loc;
+  if (s.kind == ast::ShapeExpr::kPolygon) {
+    for (const auto& pt : s.points) p.pts.push_back({pt.x.value, pt.y.value});
+    check_polygon(p, s.loc, "polygon");
+    return p;
+  }
+  double x0, y0, x1, y1;
+  if (s.kind == ast::ShapeExpr::kBox) {
+    double w = s.nums[0].value, h = s.nums[1].value;
+    if (!(w > 0) || !(h > 0)) {
+      diags_.report(DiagKind::BadGeometry, s.loc, {"box needs a positive width and height"});
+    }
+    x0 = -w / 2, y0 = -h / 2, x1 = w / 2, y1 = h / 2;
+  } else {
+    x0 = s.nums[0].value, y0 = s.nums[1].value, x1 = s.nums[2].value, y1 = s.nums[3].value;
+    if (!(x1 > x0) || !(y1 > y0)) {
+      diags_.report(DiagKind::BadGeometry, s.loc,
+                    {"rect(x0, y0, x1, y1) needs x0 < x1 and y0 < y1"});
+    }
+  }
+  (void)centred;
+  p.pts = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  return p;
+}
+
+void Lowerer::lower_world() {
+  const ast::Problem& p = *in_.problem;
+  ir::WorldSpec& w = m_.problem.world;
+  w.present = p.has_world;
+  w.loc = p.world_loc;
+  std::map<uint32_t, ir::SourceLoc> bodies;
+  auto pose = [](const ast::PoseExpr& e) { return ir::Pose{e.x.value, e.y.value, e.theta.value}; };
+  auto once = [&](bool* flag, const ast::WorldItem& item, const char* what) {
+    if (*flag) {
+      diags_.report(DiagKind::DuplicateWorld, item.loc,
+                    {std::string("the world has more than one '") + what + "'"});
+      return false;
+    }
+    *flag = true;
+    return true;
+  };
+  for (const auto& item : p.world) {
+    switch (item.kind) {
+      case ast::WorldItem::kWorkspace:
+        if (once(&w.has_workspace, item, "workspace")) w.workspace = lower_area(item.shape, false);
+        break;
+      case ast::WorldItem::kRobot:
+        if (once(&w.has_robot, item, "robot")) {
+          w.robot_shape = lower_area(item.shape, true);
+          w.robot_pose = pose(item.pose);
+        }
+        break;
+      case ast::WorldItem::kHome:
+        if (once(&w.has_home, item, "home")) w.home = pose(item.pose);
+        break;
+      case ast::WorldItem::kRegion: break;  // collected with the problem's names
+      case ast::WorldItem::kObstacle: w.obstacles.push_back(lower_area(item.shape, false)); break;
+      case ast::WorldItem::kBody: {
+        const GlobalName* g = global(item.name);
+        if (!g || g->kind != GlobalName::kObject) {
+          diags_.report(DiagKind::UnknownObject, item.name_loc,
+                        {item.name, did_you_mean(item.name, names_of(GlobalName::kObject))});
+          break;
+        }
+        if (bodies.count(g->index)) {
+          diags_.report(DiagKind::DuplicateWorld, item.loc,
+                        {"object '" + item.name + "' has more than one body"});
+          break;
+        }
+        bodies[g->index] = item.loc;
+        w.bodies.push_back(ir::Body{ir::ObjectId(g->index), lower_area(item.shape, true), pose(item.pose), item.loc});
+        break;
+      }
+    }
+  }
+  if (w.has_robot && !w.has_home) w.home = w.robot_pose;
+}
+
+void Lowerer::lower_problem() {
+  const ast::Problem& p = *in_.problem;
+  m_.problem.present = true;
+  m_.problem.name = m_.symbols.intern(p.name);
+  m_.problem.domain = m_.symbols.intern(p.domain);
+  m_.problem.loc = p.name_loc;
+  lower_world();
+  std::vector<ir::Slot> none;
+  Scope s;
+  s.mode = Scope::kProblem;
+  s.slots = &none;
+  for (const auto& l : p.init) {
+    ir::Literal lit = lower_literal(l, s);
+    if (lit.fluent.valid() && m_.fluent(lit.fluent).computed) {
+      diags_.report(DiagKind::ComputedInInit, l.fluent_loc, {l.fluent});
+      continue;
+    }
+    if (lit.fluent.valid()) m_.problem.init.push_back(std::move(lit));
+  }
+  for (const auto& l : p.goal) {
+    ir::Literal lit = lower_literal(l, s);
+    if (lit.fluent.valid()) m_.problem.goal.push_back(std::move(lit));
+  }
+  check_initialisation();
+  check_goal_consistency();
+}
+
+void Lowerer::check_initialisation() {
+  std::set<uint32_t> initialised;
+  std::map<std::string, const ir::Literal*> seen;
+  for (const auto& l : m_.problem.init) {
+    initialised.insert(l.fluent.index());
+    std::string key = atom_key(m_, l);
+    auto [it, inserted] = seen.emplace(key, &l);
+    if (!inserted) {
+      std::string a = ir::expr_to_string(m_, it->second->value, nullptr);
+      std::string b = ir::expr_to_string(m_, l.value, nullptr);
+      if (a != b) {
+        std::string atom = ir::literal_to_string(m_, l, nullptr);
+        atom = atom.substr(0, atom.rfind(" = "));
+        diags_.report(DiagKind::ConflictingInit, l.loc, {atom, a, b});
+      }
+    }
+  }
+  for (size_t i = 0; i < m_.fluents.size(); ++i) {
+    const auto& f = m_.fluents[i];
+    if (f.computed || m_.types.kind(f.value) == TypeKind::kBool || initialised.count(i)) continue;
+    if (m_.types.kind(f.value) == TypeKind::kUnknown) continue;
+    diags_.report(DiagKind::Uninitialised, m_.problem.loc, {m_.name(f.name), tname(f.value)});
+  }
+}
+
+void Lowerer::check_goal_consistency() {
+  const auto& goal = m_.problem.goal;
+  std::map<std::string, size_t> seen;
+  for (size_t i = 0; i < goal.size(); ++i) {
+    auto [it, inserted] = seen.emplace(atom_key(m_, goal[i]), i);
+    if (inserted) continue;
+    std::string a = ir::literal_to_string(m_, goal[it->second], nullptr);
+    std::string b = ir::literal_to_string(m_, goal[i], nullptr);
+    if (ir::expr_to_string(m_, goal[it->second].value, nullptr) !=
+        ir::expr_to_string(m_, goal[i].value, nullptr)) {
+      diags_.report(DiagKind::InconsistentGoal, goal[i].loc, {a + " and " + b + " cannot both hold"});
+    }
+  }
+  // Domain conflicts without a `when` are decided here; conditional ones by the planner.
+  for (const auto& c : m_.conflicts) {
+    if (c.has_when || goal.size() > 200) continue;
+    bool valid = true;
+    for (const auto& l : c.lits) valid = valid && l.fluent.valid();
+    if (!valid) continue;
+    std::vector<const ir::Literal*> lits;
+    for (const auto& g : goal) lits.push_back(&g);
+    std::vector<size_t> used;
+    if (conflict_matches(m_, c, lits, nullptr, &used)) {
+      std::string lits;
+      for (size_t k = 0; k < used.size(); ++k) {
+        lits += (k ? " and " : "") + ir::literal_to_string(m_, goal[used[k]], nullptr);
+      }
+      diags_.report(DiagKind::InconsistentGoal, goal[used.back()].loc,
+                    {lits + " match the conflict declared at line " + std::to_string(line_of(c.loc))});
+    }
+  }
+}
+
+bool lower(const LowerInput& in, DiagEngine& diags, ir::Module* out) {
+  Lowerer l(in, diags, *out);
+  return l.run();
+}
+
+}  // namespace hpn::frontend

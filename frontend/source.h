@@ -1,0 +1,35 @@
+// Source buffers: the text of every file the front end reads, with line
+// starts computed once so that a byte offset turns into line:column only when
+// a diagnostic is printed.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hpn::frontend {
+
+struct SourceFile {
+  std::string path;
+  std::string text;
+  std::vector<uint32_t> line_starts;  // byte offset of each line's first character
+
+  void index_lines();
+  // 1-based line and column (in bytes) of `offset`.
+  std::pair<uint32_t, uint32_t> line_col(uint32_t offset) const;
+  std::string_view line_text(uint32_t line) const;  // without the newline
+};
+
+class SourceManager {
+ public:
+  // Adds a file from memory; returns its index.
+  uint32_t add(std::string path, std::string text);
+  // Reads a file from disk. Returns false (and leaves `error` set) when it cannot be read.
+  bool load(const std::string& path, uint32_t* index, std::string* error);
+  const SourceFile& file(uint32_t i) const { return files_[i]; }
+  size_t size() const { return files_.size(); }
+
+ private:
+  std::vector<SourceFile> files_;
+};
+
+}  // namespace hpn::frontend

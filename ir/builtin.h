@@ -1,0 +1,27 @@
+// The shape of a built-in's signature as the stdlib registry declares it.
+// Types are written in .hpn syntax ("entity", "set<region>", "seq<path>") so a
+// signature reads like the documentation; the front end turns them into TypeRefs.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace hpn::ir {
+
+enum class BuiltinKind : uint8_t { kTest, kFunction, kSuggester, kPrimitive };
+
+const char* builtin_kind_name(BuiltinKind k);
+
+struct BuiltinParam {
+  std::string name;
+  std::string type;
+};
+
+struct BuiltinSig {
+  std::string name;
+  BuiltinKind kind = BuiltinKind::kFunction;
+  std::vector<BuiltinParam> params;
+  std::string result;  // empty for primitives
+  std::string doc;     // one line: what it returns or does
+};
+
+}  // namespace hpn::ir

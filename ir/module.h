@@ -1,0 +1,213 @@
+// The compiled module: what the planner interprets.
+//
+// A Module holds one domain and, optionally, one problem, fully resolved:
+// names are SymbolIds, references are strong ids, every expression is typed,
+// and every node keeps its SourceLoc. Operators are schemas whose variables
+// live in numbered slots (parameters first), so evaluation is array indexing.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ir/builtin.h"
+#include "ir/ids.h"
+#include "ir/source_loc.h"
+#include "ir/symbols.h"
+#include "ir/types.h"
+
+namespace hpn::ir {
+
+enum class ExprKind : uint8_t {
+  kVar,         // ref = slot
+  kBool,        // i = 0/1
+  kInt,         // i
+  kReal,        // r
+  kString,      // s
+  kNothing,
+  kObject,      // ref = ObjectId
+  kRegion,      // ref = RegionId (a named region of the problem's world)
+  kUnresolved,  // ref = SymbolId: a name the problem must supply (domain compiled alone)
+  kStart,       // the world state at planning time
+  kGoal,        // the goal being regressed
+  kHome,        // the robot's home pose
+  kCall,        // ref = BuiltinId, kids = arguments
+  kObjects,     // ref = TypeId: all objects of the type, in declaration order
+  kSetLit,      // kids = elements
+  kCandidates,  // kids = candidates of an `exists` (flattened, nothing skipped)
+  kCompr,       // ref = FluentId, i = 0 goal / 1 start; kids = [elem, args..., value, cond?]
+  kBind,        // a fresh pattern variable of a comprehension: ref = slot
+  kUnion, kDiff, kIn, kNotIn, kAnd, kOr, kNot,
+  kEq, kNe, kLt, kLe, kGt, kGe,
+  kAdd, kSub, kMul, kDiv, kNeg,
+};
+
+const char* expr_kind_name(ExprKind k);
+
+struct Expr {
+  ExprKind kind = ExprKind::kNothing;
+  TypeRef type;
+  SourceLoc loc;
+  int64_t i = 0;
+  double r = 0;
+  uint32_t ref = 0;
+  std::string s;
+  std::vector<Expr> kids;
+
+  bool compr_has_cond(size_t arity) const { return kids.size() == arity + 3; }
+};
+
+struct Literal {
+  FluentId fluent;
+  std::vector<Expr> args;
+  Expr value;
+  SourceLoc loc;
+};
+
+enum class SlotKind : uint8_t { kParam, kDefine, kExists, kQuantifier, kPattern };
+
+struct Slot {
+  SymbolId name;
+  TypeRef type;
+  SlotKind kind = SlotKind::kParam;
+  SourceLoc loc;
+};
+
+enum class ClauseKind : uint8_t {
+  kDefine,        // slot = expr
+  kExists,        // slot in expr (branching)
+  kPre,           // level: lit
+  kPreForall,     // level: forall slot in expr. lit
+  kEffect,        // lit
+  kEffectForall,  // forall slot: slot's type. lit
+  kPrim,          // prim name(args); prim_builtin valid when registered
+  kCost,          // expr
+};
+
+struct Clause {
+  ClauseKind kind = ClauseKind::kDefine;
+  SourceLoc loc;
+  uint32_t level = 0;
+  SlotId slot;
+  Expr expr;
+  Literal lit;
+  SymbolId prim;
+  BuiltinId prim_builtin;
+  std::vector<Expr> args;
+};
+
+struct Operator {
+  SymbolId name;
+  SourceLoc loc;
+  std::vector<Slot> slots;
+  uint32_t num_params = 0;
+  Literal target;
+  std::vector<Clause> clauses;
+  std::vector<uint32_t> levels;  // distinct precondition levels, ascending
+  bool has_prim = false;         // false: definitional (prim none)
+
+  uint32_t max_level() const { return levels.empty() ? 0 : levels.back(); }
+};
+
+struct Param {
+  SymbolId name;
+  TypeRef type;
+};
+
+struct Fluent {
+  SymbolId name;
+  std::vector<Param> params;
+  TypeRef value;
+  bool computed = false;
+  BuiltinId test;
+  SourceLoc loc;
+};
+
+struct Conflict {
+  std::vector<Literal> lits;
+  bool has_when = false;
+  Expr when;
+  std::vector<Slot> slots;
+  SourceLoc loc;
+};
+
+struct EntityType {
+  SymbolId name;
+  TypeId parent;
+  SourceLoc loc;
+};
+
+struct Object {
+  SymbolId name;
+  TypeId type;
+  SourceLoc loc;
+};
+
+struct Point {
+  double x = 0, y = 0;
+};
+struct Pose {
+  double x = 0, y = 0, theta = 0;
+};
+struct Polygon {
+  std::vector<Point> pts;
+  SourceLoc loc;
+};
+struct NamedRegion {
+  SymbolId name;
+  Polygon area;
+  SourceLoc loc;
+};
+struct Body {
+  ObjectId object;
+  Polygon shape;  // around its own origin
+  Pose pose;
+  SourceLoc loc;
+};
+
+struct WorldSpec {
+  bool present = false;
+  SourceLoc loc;
+  bool has_workspace = false;
+  Polygon workspace;
+  bool has_robot = false;
+  Polygon robot_shape;
+  Pose robot_pose;
+  bool has_home = false;
+  Pose home;
+  std::vector<NamedRegion> regions;  // indexed by RegionId
+  std::vector<Polygon> obstacles;
+  std::vector<Body> bodies;
+};
+
+struct Problem {
+  bool present = false;
+  SymbolId name;
+  SymbolId domain;
+  SourceLoc loc;
+  std::vector<Object> objects;  // indexed by ObjectId
+  WorldSpec world;
+  std::vector<Literal> init;  // ground
+  std::vector<Literal> goal;  // ground, in the order written
+};
+
+struct Module {
+  SymbolTable symbols;
+  TypeTable types;
+  SymbolId domain_name;
+  SourceLoc domain_loc;
+  std::vector<EntityType> entity_types;  // indexed by TypeId
+  std::vector<Fluent> fluents;           // indexed by FluentId
+  std::vector<Conflict> conflicts;
+  std::vector<Operator> operators;       // indexed by OperatorId
+  std::vector<BuiltinSig> builtins;      // the registry, indexed by BuiltinId
+  Problem problem;
+
+  const std::string& name(SymbolId s) const { return symbols.name(s); }
+  TypeHierarchy hierarchy() const;
+  std::vector<std::string> entity_names() const;
+  std::string type_name(TypeRef t) const;
+  const Fluent& fluent(FluentId f) const { return fluents[f.index()]; }
+  const Operator& op(OperatorId o) const { return operators[o.index()]; }
+};
+
+}  // namespace hpn::ir

@@ -1,0 +1,31 @@
+// Interned names. The front end interns every identifier once; later stages
+// hold SymbolIds and only turn them back into text when printing.
+#pragma once
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "ir/ids.h"
+
+namespace hpn::ir {
+
+class SymbolTable {
+ public:
+  SymbolId intern(std::string_view name) {
+    auto it = index_.find(std::string(name));
+    if (it != index_.end()) return it->second;
+    SymbolId id(static_cast<uint32_t>(names_.size()));
+    names_.emplace_back(name);
+    index_.emplace(names_.back(), id);
+    return id;
+  }
+  const std::string& name(SymbolId id) const { return names_[id.index()]; }
+  size_t size() const { return names_.size(); }
+
+ private:
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, SymbolId> index_;
+};
+
+}  // namespace hpn::ir

@@ -1,0 +1,40 @@
+// The expression evaluator: computes the value of an IR expression for one
+// binding of an operator's slots, against the start state (the store and the
+// world) and the goal being regressed. A failure (an unbound variable, a
+// built-in that cannot answer, division by zero) is a value, not an
+// exception: eval returns kNoValue and error() says why.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "ir/module.h"
+#include "planner/state.h"
+#include "planner/task.h"
+#include "planner/world.h"
+
+namespace hpn::planner {
+
+class Evaluator {
+ public:
+  Evaluator(Task& task, World& world, const Goal* goal) : task_(task), world_(world), goal_(goal) {}
+
+  ValueId eval(const ir::Expr& e, std::vector<ValueId>& env);
+  const std::string& error() const { return error_; }
+
+ private:
+  ValueId fail(std::string why);
+  ValueId compr(const ir::Expr& e, std::vector<ValueId>& env);
+  ValueId arith(const ir::Expr& e, ValueId a, ValueId b);
+  bool match(const ir::Expr& pat, ValueId v, std::vector<ValueId>& env, std::vector<uint32_t>* bound);
+
+  Task& task_;
+  World& world_;
+  const Goal* goal_;
+  std::string error_;
+};
+
+// The value of a constant expression of init or goal (objects, regions,
+// numbers, strings, booleans, nothing, sets of those); kNoValue otherwise.
+ValueId constant_value(Task& task, const ir::Expr& e);
+
+}  // namespace hpn::planner

@@ -1,0 +1,236 @@
+// The HPN recursion with execution monitoring and replanning.
+#include "planner/hpn.h"
+
+#include <algorithm>
+
+#include "planner/instantiate.h"
+
+namespace hpn::planner {
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::kSolved: return "solved";
+    case Outcome::kNoPlan: return "no-plan";
+    case Outcome::kFailed: return "failed";
+    case Outcome::kLimit: return "limit";
+  }
+  return "?";
+}
+
+namespace {
+
+enum class Ret { kOk, kNoPlan, kBudget, kLimit };
+
+class Hpn {
+ public:
+  Hpn(Task& task, World& world, const HpnOptions& opt)
+      : task_(task), world_(world), opt_(opt), inst_(task, world, nullptr) {
+    task_.rng.seed(opt.seed);
+    start_ = Clock::now();
+    double t = std::min(opt.timeout_seconds, 1e7);
+    deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t));
+  }
+
+  RunResult run() {
+    Goal top = goal_of(task_.goal);
+    Levels alpha;
+    alpha.of.assign(task_.module.operators.size(), 0);
+    alpha.flat = opt_.flat;
+    std::string why;
+    Ret r = hpn(top, alpha, 0, result_.tree, &why);
+    result_.final_holds = true;
+    for (Lit l : task_.goal) {
+      result_.final_literals.push_back(task_.print_lit(l));
+      result_.final_holds = result_.final_holds && task_.holds(l, world_);
+    }
+    switch (r) {
+      case Ret::kOk:
+        result_.status = result_.final_holds ? Outcome::kSolved : Outcome::kFailed;
+        if (!result_.final_holds) result_.explanation = "the goal does not hold in the world after execution";
+        break;
+      case Ret::kNoPlan: result_.status = Outcome::kNoPlan; break;
+      case Ret::kBudget: result_.status = Outcome::kFailed; break;
+      case Ret::kLimit: result_.status = Outcome::kLimit; break;
+    }
+    if (r != Ret::kOk) result_.explanation = why;
+    result_.stats.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    return std::move(result_);
+  }
+
+ private:
+  Goal goal_of(const std::vector<Lit>& lits) {
+    std::vector<uint64_t> p;
+    for (Lit l : lits) p.push_back(l.packed());
+    return Goal(std::move(p));
+  }
+
+  bool holds(const Goal& g) {
+    for (size_t i = 0; i < g.size(); ++i) {
+      if (!task_.holds(g.at(i), world_)) return false;
+    }
+    return true;
+  }
+
+  std::vector<std::string> print_goal(const Goal& g) {
+    std::vector<std::string> out;
+    for (size_t i = 0; i < g.size(); ++i) out.push_back(task_.print_lit(g.at(i)));
+    return out;
+  }
+
+  std::string describe(const StepInstance& s) {
+    const ir::Operator& o = task_.module.op(s.op);
+    std::string out = task_.module.name(o.name) + "(";
+    for (uint32_t i = 0; i < o.num_params; ++i) out += (i ? ", " : "") + task_.print(s.env[i]);
+    return out + ")";
+  }
+
+  bool concrete(const Levels& a, ir::OperatorId op) const {
+    return a.flat || a.of[op.index()] >= task_.module.op(op).max_level();
+  }
+
+  uint32_t next_level(const Levels& a, ir::OperatorId op) const {
+    for (uint32_t l : task_.module.op(op).levels) {
+      if (l > a.of[op.index()]) return l;
+    }
+    return task_.module.op(op).max_level();
+  }
+
+  bool all_pres_hold(const StepInstance& s) {
+    for (const auto& [level, p] : s.pres) {
+      if (!task_.holds(p, world_)) return false;
+    }
+    return true;
+  }
+
+  void execute(const StepInstance& s, int depth) {
+    if (!s.has_prim) {
+      // A definitional step is achieved once its preconditions hold.
+      if (all_pres_hold(s)) inst_.apply_effects(s);
+      return;
+    }
+    ExecutedStep rec;
+    rec.prim = task_.module.name(s.prim);
+    for (ValueId a : s.prim_args) {
+      rec.args.push_back(task_.print(a));
+      if (rec.path == kNoValue && task_.values.get(a).kind == VKind::kPath) rec.path = a;
+    }
+    rec.op = task_.module.name(task_.module.op(s.op).name);
+    rec.depth = depth;
+    ++result_.stats.steps;
+    bool fault = opt_.fail_rate > 0 && task_.uniform() < opt_.fail_rate;
+    if (fault) {
+      rec.ok = false;
+      last_failure_ = rec.prim + " failed (injected fault)";
+    } else {
+      ExecResult r = world_.execute(s, task_);
+      rec.ok = r.ok;
+      if (!r.ok) last_failure_ = rec.prim + " was refused by the world: " + r.reason;
+    }
+    if (rec.ok) inst_.apply_effects(s);
+    result_.steps.push_back(std::move(rec));
+  }
+
+  Ret hpn(const Goal& goal, const Levels& alpha, int depth, TreeNode& node, std::string* why) {
+    node.goal = print_goal(goal);
+    if (holds(goal)) {
+      node.outcome = "holds";
+      return Ret::kOk;
+    }
+    SearchLimits limits{opt_.max_expansions, deadline_, opt_.weight};
+    for (;;) {
+      PlanResult p = plan(task_, world_, goal, alpha, limits);
+      result_.stats.expansions += p.expansions;
+      ++node.plans;
+      std::string where = depth == 0 ? "the top goal" : "the subgoal {" + join(node.goal) + "}";
+      if (p.status == PlanStatus::kExpansionLimit || p.status == PlanStatus::kTimeout) {
+        *why = "planning for " + where + ": " + join_lines(p.explanation);
+        node.outcome = "limit";
+        return Ret::kLimit;
+      }
+      if (p.status == PlanStatus::kNoPlan) {
+        *why = "no plan for " + where + ":\n  " + join_lines(p.explanation);
+        node.outcome = "no-plan";
+        return Ret::kNoPlan;
+      }
+      ++result_.stats.problems;
+      result_.stats.longest = std::max<uint64_t>(result_.stats.longest, p.steps.size());
+      node.plan.clear();
+      node.levels.clear();
+      for (const auto& st : p.steps) {
+        node.plan.push_back(describe(st.inst) + (concrete(alpha, st.inst.op) ? "" : " [abstract]"));
+        std::string name = task_.module.name(task_.module.op(st.inst.op).name);
+        uint32_t level = alpha.flat ? task_.module.op(st.inst.op).max_level() : alpha.of[st.inst.op.index()];
+        bool seen = false;
+        for (const auto& [n, l] : node.levels) seen = seen || n == name;
+        if (!seen) node.levels.emplace_back(name, level);
+      }
+      std::string deviation;
+      for (const auto& st : p.steps) {
+        if (Clock::now() > deadline_) {
+          *why = "the time limit was reached while executing";
+          node.outcome = "limit";
+          return Ret::kLimit;
+        }
+        if (concrete(alpha, st.inst.op)) {
+          last_failure_.clear();
+          execute(st.inst, depth);
+        } else {
+          Levels refined = alpha;
+          refined.of[st.inst.op.index()] = next_level(alpha, st.inst.op);
+          node.children.emplace_back();
+          std::string sub_why;
+          Ret r = hpn(st.goal, refined, depth + 1, node.children.back(), &sub_why);
+          if (r == Ret::kLimit || r == Ret::kBudget) {
+            *why = sub_why;
+            node.outcome = r == Ret::kLimit ? "limit" : "failed";
+            return r;
+          }
+          if (r == Ret::kNoPlan) last_failure_ = sub_why;
+        }
+        if (!holds(st.goal)) {
+          deviation = "after " + describe(st.inst) + ", {" + join(print_goal(st.goal)) +
+                      "} does not hold" + (last_failure_.empty() ? "" : " (" + last_failure_ + ")");
+          break;
+        }
+      }
+      if (deviation.empty()) {
+        node.outcome = "achieved";
+        return Ret::kOk;
+      }
+      if (result_.stats.replans >= opt_.max_replans) {
+        *why = "the replanning budget of " + std::to_string(opt_.max_replans) +
+               " is spent; last deviation: " + deviation;
+        node.outcome = "failed";
+        return Ret::kBudget;
+      }
+      ++result_.stats.replans;
+    }
+  }
+
+  static std::string join(const std::vector<std::string>& xs) {
+    std::string s;
+    for (size_t i = 0; i < xs.size(); ++i) s += (i ? ", " : "") + xs[i];
+    return s;
+  }
+  static std::string join_lines(const std::vector<std::string>& xs) {
+    std::string s;
+    for (size_t i = 0; i < xs.size(); ++i) s += (i ? "\n  " : "") + xs[i];
+    return s;
+  }
+
+  Task& task_;
+  World& world_;
+  const HpnOptions& opt_;
+  Instantiator inst_;
+  RunResult result_;
+  Clock::time_point start_, deadline_;
+  std::string last_failure_;
+};
+
+}  // namespace
+
+RunResult run_hpn(Task& task, World& world, const HpnOptions& options) {
+  return Hpn(task, world, options).run();
+}
+
+}  // namespace hpn::planner

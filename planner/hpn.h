@@ -1,0 +1,66 @@
+// HPN(s, γ, α, world): plan at the current abstraction, execute concrete
+// steps, refine abstract ones recursively with next(α, o), check each
+// subgoal g_i after its step, and replan within the run's budget when the
+// world did something else. Records the executed primitives, the statistics
+// of CLI.md and the planning-and-execution tree.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/search.h"
+#include "planner/task.h"
+#include "planner/world.h"
+
+namespace hpn::planner {
+
+struct HpnOptions {
+  uint64_t max_expansions = 200000;
+  double timeout_seconds = 300;
+  uint64_t max_replans = 100;
+  bool flat = false;
+  double weight = 1.0;
+  double fail_rate = 0;
+  uint64_t seed = 0;
+};
+
+struct ExecutedStep {
+  std::string prim;
+  std::vector<std::string> args;
+  std::string op;
+  int depth = 0;
+  bool ok = true;
+  ValueId path = kNoValue;  // the first path argument, for drawing
+};
+
+struct TreeNode {
+  std::vector<std::string> goal;
+  std::vector<std::pair<std::string, uint32_t>> levels;  // operators of the plan, with their level
+  std::vector<std::string> plan;                           // the last plan of this call
+  std::vector<TreeNode> children;
+  uint32_t plans = 0;                                      // PLAN calls made here
+  std::string outcome;
+};
+
+enum class Outcome { kSolved, kNoPlan, kFailed, kLimit };
+
+struct RunStats {
+  uint64_t problems = 0, longest = 0, steps = 0, replans = 0, expansions = 0;
+  double seconds = 0;
+};
+
+struct RunResult {
+  Outcome status = Outcome::kNoPlan;
+  std::vector<ExecutedStep> steps;
+  RunStats stats;
+  std::string explanation;
+  TreeNode tree;
+  bool final_holds = false;
+  std::vector<std::string> final_literals;
+};
+
+RunResult run_hpn(Task& task, World& world, const HpnOptions& options);
+
+const char* outcome_name(Outcome o);
+
+}  // namespace hpn::planner

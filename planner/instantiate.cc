@@ -1,0 +1,331 @@
+// Unification, clause evaluation, preimages and effect application.
+#include "planner/instantiate.h"
+
+#include "planner/eval.h"
+
+namespace hpn::planner {
+
+using ir::ClauseKind;
+using ir::ExprKind;
+
+void Rejections::add(ir::OperatorId op, const std::string& why) {
+  auto& m = counts_[op.value];
+  if (m.size() < 8 || m.count(why)) ++m[why];
+}
+
+std::vector<std::string> Rejections::describe(const ir::Module& m) const {
+  std::vector<std::string> out;
+  for (const auto& [op, reasons] : counts_) {
+    std::string line = "operator " + m.name(m.operators[op].name) + " rejected:";
+    bool first = true;
+    for (const auto& [why, n] : reasons) {
+      line += (first ? " " : "; ") + why + " (" + std::to_string(n) + "x)";
+      first = false;
+    }
+    out.push_back(line);
+  }
+  return out;
+}
+
+void Instantiator::reject(const ir::Operator& o, const std::string& why) {
+  if (rejections_) rejections_->add(ir::OperatorId(static_cast<uint32_t>(&o - task_.module.operators.data())), why);
+}
+
+bool Instantiator::unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& env) {
+  const Atom& atom = task_.atoms.get(lit.atom);
+  if (atom.fluent != o.target.fluent) return false;
+  auto bind = [&](const ir::Expr& e, ValueId v) {
+    if (e.kind != ExprKind::kVar) return true;
+    uint32_t s = e.ref;
+    if (env[s] == kNoValue) {
+      if (!task_.has_type(v, o.slots[s].type)) return false;
+      env[s] = v;
+      return true;
+    }
+    return task_.values.equal(env[s], v);
+  };
+  std::vector<ValueId> args = atom.args;  // copy: evaluation may intern atoms
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (!bind(o.target.args[i], args[i])) return false;
+  }
+  if (!bind(o.target.value, lit.value)) return false;
+  Evaluator ev(task_, world_, nullptr);
+  auto check = [&](const ir::Expr& e, ValueId v) {
+    if (e.kind == ExprKind::kVar) return true;
+    ValueId x = ev.eval(e, env);
+    return x != kNoValue && task_.values.equal(x, v);
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (!check(o.target.args[i], args[i])) return false;
+  }
+  return check(o.target.value, lit.value);
+}
+
+bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out) {
+  Evaluator ev(task_, world_, &g);
+  std::vector<ValueId> args;
+  args.reserve(l.args.size());
+  for (const auto& a : l.args) {
+    ValueId v = ev.eval(a, env);
+    if (v == kNoValue) return false;
+    args.push_back(v);
+  }
+  ValueId v = ev.eval(l.value, env);
+  if (v == kNoValue) return false;
+  *out = Lit{task_.atoms.intern(l.fluent, std::move(args)), v};
+  return true;
+}
+
+void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g,
+                        bool fixed, const std::function<void(StepInstance&)>& yield) {
+  if (ci == o.clauses.size()) {
+    yield(inst);
+    return;
+  }
+  const ir::Clause& c = o.clauses[ci];
+  std::vector<ValueId>& env = inst.env;
+  const std::string& opname = task_.module.name(o.name);
+  auto var = [&](ir::SlotId s) { return task_.module.name(o.slots[s.index()].name); };
+  switch (c.kind) {
+    case ClauseKind::kDefine: {
+      if (fixed) return walk(o, ci + 1, inst, g, fixed, yield);
+      Evaluator ev(task_, world_, &g);
+      ValueId v = ev.eval(c.expr, env);
+      if (v == kNoValue) return reject(o, "define " + var(c.slot) + ": " + ev.error());
+      env[c.slot.index()] = v;
+      walk(o, ci + 1, inst, g, fixed, yield);
+      env[c.slot.index()] = kNoValue;
+      return;
+    }
+    case ClauseKind::kExists: {
+      if (fixed) return walk(o, ci + 1, inst, g, fixed, yield);
+      Evaluator ev(task_, world_, &g);
+      ValueId v = ev.eval(c.expr, env);
+      if (v == kNoValue) return reject(o, "exists " + var(c.slot) + ": " + ev.error());
+      std::vector<ValueId> cands = task_.values.get(v).elems;  // copy: values may grow
+      bool any = false;
+      for (ValueId x : cands) {
+        if (x == kNothing || !task_.has_type(x, o.slots[c.slot.index()].type)) continue;
+        any = true;
+        env[c.slot.index()] = x;
+        walk(o, ci + 1, inst, g, fixed, yield);
+      }
+      env[c.slot.index()] = kNoValue;
+      if (!any) reject(o, "no candidates for " + var(c.slot));
+      return;
+    }
+    case ClauseKind::kPre: {
+      Lit l;
+      if (!ground(c.lit, env, g, &l)) return reject(o, "a precondition could not be evaluated");
+      inst.pres.emplace_back(c.level, l);
+      walk(o, ci + 1, inst, g, fixed, yield);
+      inst.pres.pop_back();
+      return;
+    }
+    case ClauseKind::kPreForall: {
+      Evaluator ev(task_, world_, &g);
+      ValueId v = ev.eval(c.expr, env);
+      if (v == kNoValue) return reject(o, "forall: " + ev.error());
+      std::vector<ValueId> elems = task_.values.get(v).elems;
+      size_t mark = inst.pres.size();
+      for (ValueId x : elems) {
+        env[c.slot.index()] = x;
+        Lit l;
+        if (!ground(c.lit, env, g, &l)) {
+          env[c.slot.index()] = kNoValue;
+          inst.pres.resize(mark);
+          return reject(o, "a quantified precondition could not be evaluated");
+        }
+        inst.pres.emplace_back(c.level, l);
+      }
+      env[c.slot.index()] = kNoValue;
+      walk(o, ci + 1, inst, g, fixed, yield);
+      inst.pres.resize(mark);
+      return;
+    }
+    case ClauseKind::kEffect:
+    case ClauseKind::kEffectForall: {
+      EffectPattern e;
+      e.fluent = c.lit.fluent;
+      Evaluator ev(task_, world_, &g);
+      uint32_t q = c.kind == ClauseKind::kEffectForall ? c.slot.index() : UINT32_MAX;
+      for (const auto& a : c.lit.args) {
+        if (a.kind == ExprKind::kVar && a.ref == q) {
+          e.args.push_back(kNoValue);
+          e.wild_types.push_back(o.slots[q].type);
+          continue;
+        }
+        ValueId v = ev.eval(a, env);
+        if (v == kNoValue) return reject(o, "a side effect could not be evaluated: " + ev.error());
+        e.args.push_back(v);
+        e.wild_types.push_back(task_.module.types.unknown());
+      }
+      e.value = ev.eval(c.lit.value, env);
+      if (e.value == kNoValue) return reject(o, "a side effect's value could not be evaluated");
+      inst.effects.push_back(std::move(e));
+      walk(o, ci + 1, inst, g, fixed, yield);
+      inst.effects.pop_back();
+      return;
+    }
+    case ClauseKind::kPrim: {
+      Evaluator ev(task_, world_, &g);
+      std::vector<ValueId> args;
+      for (const auto& a : c.args) {
+        ValueId v = ev.eval(a, env);
+        if (v == kNoValue) return reject(o, "prim arguments: " + ev.error());
+        args.push_back(v);
+      }
+      inst.has_prim = true;
+      inst.prim = c.prim;
+      inst.prim_builtin = c.prim_builtin;
+      inst.prim_args = std::move(args);
+      walk(o, ci + 1, inst, g, fixed, yield);
+      return;
+    }
+    case ClauseKind::kCost: {
+      Evaluator ev(task_, world_, &g);
+      ValueId v = ev.eval(c.expr, env);
+      if (v == kNoValue || !task_.values.is_numeric(v) || task_.values.number(v) < 0) {
+        return reject(o, "cost of " + opname + " is not a non-negative number");
+      }
+      double saved = inst.cost;
+      inst.cost = task_.values.number(v);
+      walk(o, ci + 1, inst, g, fixed, yield);
+      inst.cost = saved;
+      return;
+    }
+  }
+}
+
+bool Instantiator::instances(ir::OperatorId op, Lit lit, const Goal& g,
+                             const std::function<void(StepInstance&)>& yield) {
+  const ir::Operator& o = task_.module.op(op);
+  StepInstance inst;
+  inst.op = op;
+  inst.env.assign(o.slots.size(), kNoValue);
+  if (!unify(o, lit, inst.env)) return false;
+  inst.target = lit;
+  walk(o, 0, inst, g, false, yield);
+  return true;
+}
+
+bool Instantiator::rebuild(ir::OperatorId op, const std::vector<ValueId>& env, const Goal& g,
+                           StepInstance* out) {
+  const ir::Operator& o = task_.module.op(op);
+  StepInstance inst;
+  inst.op = op;
+  inst.env = env;
+  Lit target;
+  if (!ground(o.target, inst.env, g, &target)) return false;
+  inst.target = target;
+  bool found = false;
+  walk(o, 0, inst, g, true, [&](StepInstance& i) {
+    if (!found) *out = i;
+    found = true;
+  });
+  return found;
+}
+
+bool Instantiator::effect_matches(const EffectPattern& e, AtomId atom) const {
+  const Atom& a = task_.atoms.get(atom);
+  if (a.fluent != e.fluent) return false;
+  for (size_t i = 0; i < e.args.size(); ++i) {
+    if (e.args[i] == kNoValue) {
+      if (!task_.has_type(a.args[i], e.wild_types[i])) return false;
+    } else if (!task_.values.equal(e.args[i], a.args[i])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string Instantiator::describe_effect(const EffectPattern& e) const {
+  std::string s = task_.module.name(task_.module.fluent(e.fluent).name) + "(";
+  for (size_t i = 0; i < e.args.size(); ++i) {
+    s += (i ? ", " : "") + (e.args[i] == kNoValue ? std::string("*") : task_.print(e.args[i]));
+  }
+  return s + ") = " + task_.print(e.value);
+}
+
+bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels,
+                            Goal* out, std::string* why) {
+  std::vector<uint64_t> lits;
+  lits.reserve(g.size() + inst.pres.size());
+  for (size_t i = 0; i < g.size(); ++i) {
+    Lit x = g.at(i);
+    if (x == lit) continue;
+    bool achieved = false;
+    for (const auto& e : inst.effects) {
+      if (!effect_matches(e, x.atom)) continue;
+      if (task_.values.equal(e.value, x.value)) {
+        achieved = true;
+      } else {
+        *why = "clobbers " + task_.print_lit(x);
+        return false;
+      }
+    }
+    if (!achieved) lits.push_back(x.packed());
+  }
+  for (const auto& [level, p] : inst.pres) {
+    if (levels.active(inst.op, level)) lits.push_back(p.packed());
+  }
+  *out = Goal(std::move(lits));
+  return true;
+}
+
+void Instantiator::apply_effects(const StepInstance& inst) {
+  const ir::Module& m = task_.module;
+  for (const auto& e : inst.effects) {
+    if (m.fluent(e.fluent).computed) continue;
+    bool wild = false;
+    for (ValueId a : e.args) wild = wild || a == kNoValue;
+    if (!wild) {
+      task_.store.set(task_.atoms.intern(e.fluent, e.args), e.value);
+      continue;
+    }
+    // Over the finite domain: every object of an entity-typed wildcard position;
+    // other wildcard positions range over the atoms already in the store.
+    bool enumerable = true;
+    for (size_t i = 0; i < e.args.size(); ++i) {
+      if (e.args[i] == kNoValue) {
+        auto k = m.types.kind(e.wild_types[i]);
+        enumerable = enumerable && (k == ir::TypeKind::kEntity || k == ir::TypeKind::kAnyEntity);
+      }
+    }
+    if (enumerable) {
+      std::vector<std::vector<ValueId>> choices;
+      for (size_t i = 0; i < e.args.size(); ++i) {
+        std::vector<ValueId> c;
+        if (e.args[i] != kNoValue) {
+          c.push_back(e.args[i]);
+        } else {
+          for (ValueId ov : task_.object_values) {
+            if (task_.has_type(ov, e.wild_types[i])) c.push_back(ov);
+          }
+        }
+        choices.push_back(std::move(c));
+      }
+      std::vector<size_t> idx(choices.size(), 0);
+      bool empty = false;
+      for (const auto& c : choices) empty = empty || c.empty();
+      while (!empty) {
+        std::vector<ValueId> args;
+        for (size_t i = 0; i < idx.size(); ++i) args.push_back(choices[i][idx[i]]);
+        task_.store.set(task_.atoms.intern(e.fluent, std::move(args)), e.value);
+        size_t k = 0;
+        while (k < idx.size() && ++idx[k] == choices[k].size()) idx[k++] = 0;
+        if (k == idx.size()) break;
+      }
+    } else {
+      std::vector<AtomId> atoms = task_.atoms.of_fluent(e.fluent);
+      for (AtomId a : atoms) {
+        if (effect_matches(e, a)) task_.store.set(a, e.value);
+      }
+    }
+  }
+  if (!m.fluent(task_.atoms.get(inst.target.atom).fluent).computed) {
+    task_.store.set(inst.target.atom, inst.target.value);
+  }
+}
+
+}  // namespace hpn::planner

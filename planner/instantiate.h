@@ -1,0 +1,71 @@
+// Operator instances for regression: unification of an operator's target with
+// a goal literal, evaluation of its clauses in order (branching on `exists`),
+// grounding of preconditions and side effects, and the preimage of a goal.
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ir/module.h"
+#include "planner/state.h"
+#include "planner/task.h"
+#include "planner/world.h"
+
+namespace hpn::planner {
+
+// Per-operator level assignment (α); `flat` makes every precondition level 0.
+struct Levels {
+  std::vector<uint32_t> of;  // by OperatorId
+  bool flat = false;
+  bool active(ir::OperatorId op, uint32_t level) const { return flat || level <= of[op.index()]; }
+};
+
+// Why operator instances were rejected, counted, for explanations.
+class Rejections {
+ public:
+  void add(ir::OperatorId op, const std::string& why);
+  // "Pick: 12x clobbers In(a, storage) = true; ..." lines, in operator order.
+  std::vector<std::string> describe(const ir::Module& m) const;
+  bool empty() const { return counts_.empty(); }
+
+ private:
+  std::map<uint32_t, std::map<std::string, uint64_t>> counts_;
+};
+
+class Instantiator {
+ public:
+  Instantiator(Task& task, World& world, Rejections* rejections)
+      : task_(task), world_(world), rejections_(rejections) {}
+
+  // Calls `yield` with each instance of `op` whose target unifies with `lit`,
+  // evaluated against goal `g`. Returns false when the target does not unify.
+  bool instances(ir::OperatorId op, Lit lit, const Goal& g,
+                 const std::function<void(StepInstance&)>& yield);
+  // Rebuilds one instance from its complete slot binding (exists fixed).
+  bool rebuild(ir::OperatorId op, const std::vector<ValueId>& env, const Goal& g, StepInstance* out);
+
+  // The preimage of `g` through `inst` regressing `lit` under `levels`; false
+  // (with the reason) when a side effect clobbers a literal of g.
+  bool preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels, Goal* out,
+                std::string* why);
+
+  // Stored side effects and the target, applied after a successful execution.
+  void apply_effects(const StepInstance& inst);
+
+  bool effect_matches(const EffectPattern& e, AtomId atom) const;
+  std::string describe_effect(const EffectPattern& e) const;
+
+ private:
+  bool unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& env);
+  void walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
+            const std::function<void(StepInstance&)>& yield);
+  bool ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out);
+  void reject(const ir::Operator& o, const std::string& why);
+
+  Task& task_;
+  World& world_;
+  Rejections* rejections_;
+};
+
+}  // namespace hpn::planner

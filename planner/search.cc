@@ -1,0 +1,156 @@
+// The A* regression search.
+#include "planner/search.h"
+
+#include <queue>
+#include <unordered_map>
+
+#include "planner/conflicts.h"
+
+namespace hpn::planner {
+namespace {
+
+struct Node {
+  Goal goal;
+  double g = 0;
+  uint32_t h = 0;
+  uint32_t parent = UINT32_MAX;
+  ir::OperatorId op;
+  Lit lit;                   // the literal of the parent that was regressed
+  std::vector<ValueId> env;  // the instance's binding, rebuilt on extraction
+};
+
+struct OpenEntry {
+  double f;
+  uint32_t h;
+  uint32_t id;
+  bool operator>(const OpenEntry& o) const {
+    if (f != o.f) return f > o.f;
+    if (h != o.h) return h > o.h;
+    return id > o.id;
+  }
+};
+
+uint32_t false_count(Task& task, World& world, const Goal& g) {
+  uint32_t n = 0;
+  for (size_t i = 0; i < g.size(); ++i) n += task.holds(g.at(i), world) ? 0 : 1;
+  return n;
+}
+
+}  // namespace
+
+PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
+                const SearchLimits& limits) {
+  PlanResult result;
+  Rejections rejections;
+  Instantiator inst(task, world, &rejections);
+  ConflictChecker conflicts(task, world);
+  const ir::Module& m = task.module;
+
+  // Operators by target fluent, in declaration order.
+  std::vector<std::vector<ir::OperatorId>> by_fluent(m.fluents.size());
+  for (size_t o = 0; o < m.operators.size(); ++o) {
+    by_fluent[m.operators[o].target.fluent.index()].push_back(ir::OperatorId(static_cast<uint32_t>(o)));
+  }
+
+  std::string why;
+  if (conflicts.inconsistent(root, nullptr, &why)) {
+    result.explanation.push_back("the goal is inconsistent: " + why);
+    return result;
+  }
+
+  std::vector<Node> nodes;
+  std::unordered_map<Goal, uint32_t, GoalHash> best;
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
+  nodes.push_back(Node{root, 0, false_count(task, world, root), UINT32_MAX, {}, {}, {}});
+  best.emplace(root, 0);
+  open.push({limits.weight * nodes[0].h, nodes[0].h, 0});
+  std::vector<bool> root_unified(root.size(), false);
+  uint64_t conflicts_pruned = 0;
+
+  while (!open.empty()) {
+    OpenEntry top = open.top();
+    open.pop();
+    uint32_t id = top.id;
+    if (best.find(nodes[id].goal)->second != id) continue;  // superseded by a cheaper path
+    if (nodes[id].h == 0) {
+      // Extract: from the found node up to the root.
+      for (uint32_t n = id; nodes[n].parent != UINT32_MAX; n = nodes[n].parent) {
+        const Node& child = nodes[n];
+        const Goal& parent_goal = nodes[child.parent].goal;
+        PlanStep step;
+        if (!inst.rebuild(child.op, child.env, parent_goal, &step.inst)) {
+          result.explanation.push_back("internal error: a plan step could not be rebuilt");
+          result.status = PlanStatus::kNoPlan;
+          return result;
+        }
+        step.goal = parent_goal;
+        result.steps.push_back(std::move(step));
+      }
+      result.cost = nodes[id].g;
+      result.status = PlanStatus::kFound;
+      return result;
+    }
+    if (result.expansions >= limits.max_expansions) {
+      result.status = PlanStatus::kExpansionLimit;
+      result.explanation.push_back("the expansion limit of " + std::to_string(limits.max_expansions) +
+                                   " was reached");
+      return result;
+    }
+    if ((result.expansions & 127) == 0 && Clock::now() > limits.deadline) {
+      result.status = PlanStatus::kTimeout;
+      result.explanation.push_back("the time limit was reached");
+      return result;
+    }
+    ++result.expansions;
+    Goal g = nodes[id].goal;  // copy: nodes may reallocate
+    double g_cost = nodes[id].g;
+    for (size_t li = 0; li < g.size(); ++li) {
+      Lit lit = g.at(li);
+      ir::FluentId f = task.atoms.get(lit.atom).fluent;
+      for (ir::OperatorId op : by_fluent[f.index()]) {
+        bool unified = inst.instances(op, lit, g, [&](StepInstance& s) {
+          Goal pre;
+          std::string reason;
+          if (!inst.preimage(s, lit, g, levels, &pre, &reason)) {
+            rejections.add(op, reason);
+            return;
+          }
+          std::vector<uint64_t> fresh;
+          for (const auto& [level, p] : s.pres) {
+            if (levels.active(op, level)) fresh.push_back(p.packed());
+          }
+          std::sort(fresh.begin(), fresh.end());
+          if (conflicts.inconsistent(pre, &fresh, &reason)) {
+            ++conflicts_pruned;
+            rejections.add(op, "its preimage is inconsistent");
+            return;
+          }
+          double ng = g_cost + s.cost;
+          auto it = best.find(pre);
+          if (it != best.end() && nodes[it->second].g <= ng) return;
+          uint32_t nid = static_cast<uint32_t>(nodes.size());
+          uint32_t h = it != best.end() ? nodes[it->second].h : false_count(task, world, pre);
+          if (it != best.end()) it->second = nid;
+          else best.emplace(pre, nid);
+          nodes.push_back(Node{std::move(pre), ng, h, id, op, lit, s.env});
+          ++result.generated;
+          open.push({ng + limits.weight * h, h, nid});
+        });
+        if (unified && id == 0) root_unified[li] = true;
+      }
+    }
+  }
+  // No plan: say why, starting with the root literals nothing can achieve.
+  for (size_t i = 0; i < root.size(); ++i) {
+    if (!root_unified[i] && !task.holds(root.at(i), world)) {
+      result.explanation.push_back("no operator achieves " + task.print_lit(root.at(i)));
+    }
+  }
+  for (auto& line : rejections.describe(m)) result.explanation.push_back(std::move(line));
+  result.explanation.push_back("searched " + std::to_string(result.expansions) +
+                               " goals; none of them holds in the current state");
+  result.status = PlanStatus::kNoPlan;
+  return result;
+}
+
+}  // namespace hpn::planner

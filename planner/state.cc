@@ -1,0 +1,50 @@
+// Atom interning and goal canonicalisation.
+#include "planner/state.h"
+
+#include <algorithm>
+
+namespace hpn::planner {
+
+size_t AtomHash::operator()(const Atom& a) const {
+  uint64_t h = a.fluent.value * 0x9E3779B97F4A7C15ull;
+  for (ValueId v : a.args) h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  return static_cast<size_t>(h);
+}
+
+AtomId AtomTable::intern(ir::FluentId f, std::vector<ValueId> args) {
+  Atom key{f, std::move(args)};
+  auto it = index_.find(key);
+  if (it != index_.end()) return it->second;
+  AtomId id = static_cast<AtomId>(atoms_.size());
+  index_.emplace(key, id);
+  atoms_.push_back(std::move(key));
+  if (f.index() >= by_fluent_.size()) by_fluent_.resize(f.index() + 1);
+  by_fluent_[f.index()].push_back(id);
+  return id;
+}
+
+const std::vector<AtomId>& AtomTable::of_fluent(ir::FluentId f) const {
+  static const std::vector<AtomId> kEmpty;
+  return f.index() < by_fluent_.size() ? by_fluent_[f.index()] : kEmpty;
+}
+
+Goal::Goal(std::vector<uint64_t> lits) : lits_(std::move(lits)) {
+  std::sort(lits_.begin(), lits_.end());
+  lits_.erase(std::unique(lits_.begin(), lits_.end()), lits_.end());
+  uint64_t h = 1469598103934665603ull;
+  for (uint64_t l : lits_) {
+    h ^= l;
+    h *= 1099511628211ull;
+    h ^= h >> 29;
+  }
+  hash_ = static_cast<size_t>(h);
+}
+
+bool Goal::has_builtin_conflict() const {
+  for (size_t i = 1; i < lits_.size(); ++i) {
+    if ((lits_[i] >> 32) == (lits_[i - 1] >> 32)) return true;
+  }
+  return false;
+}
+
+}  // namespace hpn::planner

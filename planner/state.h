@@ -1,0 +1,88 @@
+// Ground atoms, literals, goals and the symbolic store.
+//
+// An atom is a fluent applied to argument values, interned to an AtomId. A
+// literal is (atom, value), packed into one 64-bit word. A goal is a sorted,
+// duplicate-free vector of literals with a precomputed hash, so duplicate
+// detection in search is one hash lookup. The store holds the value of every
+// stored atom in a dense array indexed by AtomId.
+#pragma once
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "ir/ids.h"
+#include "planner/values.h"
+
+namespace hpn::planner {
+
+using AtomId = uint32_t;
+
+struct Atom {
+  ir::FluentId fluent;
+  std::vector<ValueId> args;
+  bool operator==(const Atom& o) const { return fluent == o.fluent && args == o.args; }
+};
+
+struct AtomHash {
+  size_t operator()(const Atom& a) const;
+};
+
+class AtomTable {
+ public:
+  AtomId intern(ir::FluentId f, std::vector<ValueId> args);
+  const Atom& get(AtomId a) const { return atoms_[a]; }
+  size_t size() const { return atoms_.size(); }
+  // Atoms of one fluent, in interning order.
+  const std::vector<AtomId>& of_fluent(ir::FluentId f) const;
+
+ private:
+  std::vector<Atom> atoms_;
+  std::unordered_map<Atom, AtomId, AtomHash> index_;
+  std::vector<std::vector<AtomId>> by_fluent_;
+};
+
+struct Lit {
+  AtomId atom = 0;
+  ValueId value = 0;
+  uint64_t packed() const { return (static_cast<uint64_t>(atom) << 32) | value; }
+  static Lit unpack(uint64_t p) { return Lit{static_cast<AtomId>(p >> 32), static_cast<ValueId>(p)}; }
+  friend bool operator==(Lit a, Lit b) { return a.atom == b.atom && a.value == b.value; }
+};
+
+class Goal {
+ public:
+  Goal() = default;
+  explicit Goal(std::vector<uint64_t> lits);  // sorts, deduplicates, hashes
+  const std::vector<uint64_t>& lits() const { return lits_; }
+  size_t size() const { return lits_.size(); }
+  Lit at(size_t i) const { return Lit::unpack(lits_[i]); }
+  size_t hash() const { return hash_; }
+  bool operator==(const Goal& o) const { return hash_ == o.hash_ && lits_ == o.lits_; }
+  // Two literals on one atom with different values: inconsistent.
+  bool has_builtin_conflict() const;
+
+ private:
+  std::vector<uint64_t> lits_;
+  size_t hash_ = 0;
+};
+
+struct GoalHash {
+  size_t operator()(const Goal& g) const { return g.hash(); }
+};
+
+// Values of stored atoms. Unset bool atoms read as false; other unset atoms as kNoValue.
+class Store {
+ public:
+  ValueId get(AtomId a) const { return a < values_.size() ? values_[a] : kNoValue; }
+  void set(AtomId a, ValueId v) {
+    if (a >= values_.size()) values_.resize(a + 1, kNoValue);
+    values_[a] = v;
+  }
+  const std::vector<ValueId>& raw() const { return values_; }
+  bool operator==(const Store& o) const { return values_ == o.values_; }
+
+ private:
+  std::vector<ValueId> values_;
+};
+
+}  // namespace hpn::planner

@@ -1,0 +1,19 @@
+// Execution in the symbolic world.
+#include "planner/symbolic_world.h"
+
+#include "planner/task.h"
+
+namespace hpn::planner {
+
+ExecResult SymbolicWorld::execute(const StepInstance& step, Task& task) {
+  for (const auto& [level, p] : step.pres) {
+    if (!task.holds(p, *this)) {
+      return ExecResult{false, "precondition " + task.print_lit(p) + " (level " +
+                                   std::to_string(level) + ") does not hold"};
+    }
+  }
+  ++version_;
+  return ExecResult{true, ""};
+}
+
+}  // namespace hpn::planner

@@ -1,0 +1,25 @@
+// The symbolic world of WORLD.md section 1: the state is the stored fluents
+// alone. Executing a concrete step checks all of its operator's
+// preconditions, at every level, in the current store; if any fails the step
+// fails and nothing changes. Primitive names only label steps here.
+#pragma once
+#include "planner/world.h"
+
+namespace hpn::planner {
+
+class SymbolicWorld : public World {
+ public:
+  bool geometric() const override { return false; }
+  uint64_t version() const override { return version_; }
+  ValueId test(ir::BuiltinId, const std::vector<ValueId>&, Task&) override { return kNoValue; }
+  CallResult call(ir::BuiltinId, const std::vector<ValueId>&, Task&) override {
+    return CallResult{false, kNothing, "built-ins need a problem with a world"};
+  }
+  ExecResult execute(const StepInstance& step, Task& task) override;
+  ValueId home(Task&) override { return kNothing; }
+
+ private:
+  uint64_t version_ = 0;
+};
+
+}  // namespace hpn::planner

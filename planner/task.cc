@@ -1,0 +1,130 @@
+// Building the run-time task from a module, and the queries on it.
+#include "planner/task.h"
+
+#include "planner/eval.h"
+
+namespace hpn::planner {
+
+Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
+  for (size_t i = 0; i < m.problem.objects.size(); ++i) {
+    Value v = Value::of(VKind::kEntity);
+    v.i = static_cast<int64_t>(i);
+    object_values.push_back(values.intern(v));
+    object_names.push_back(m.name(m.problem.objects[i].name));
+  }
+  for (size_t i = 0; i < m.problem.world.regions.size(); ++i) {
+    region_values.push_back(
+        values.named_region(static_cast<uint32_t>(i), m.name(m.problem.world.regions[i].name)));
+  }
+  auto ground = [&](const ir::Literal& l, Lit* out) {
+    std::vector<ValueId> args;
+    for (const auto& a : l.args) {
+      ValueId v = constant_value(*this, a);
+      if (v == kNoValue) return false;
+      args.push_back(v);
+    }
+    ValueId v = constant_value(*this, l.value);
+    if (v == kNoValue) return false;
+    *out = Lit{atoms.intern(l.fluent, std::move(args)), v};
+    return true;
+  };
+  for (const auto& l : m.problem.init) {
+    Lit lit;
+    if (ground(l, &lit)) store.set(lit.atom, lit.value);
+    else init_errors.push_back("cannot evaluate an init literal");
+  }
+  for (const auto& l : m.problem.goal) {
+    Lit lit;
+    if (ground(l, &lit)) goal.push_back(lit);
+    else init_errors.push_back("cannot evaluate a goal literal");
+  }
+}
+
+bool Task::is_bool(ir::FluentId f) const {
+  return module.types.kind(module.fluent(f).value) == ir::TypeKind::kBool;
+}
+
+bool Task::is_computed(AtomId atom) const { return module.fluent(atoms.get(atom).fluent).computed; }
+
+ValueId Task::current(AtomId atom, World& world) {
+  const Atom& a = atoms.get(atom);
+  const ir::Fluent& f = module.fluent(a.fluent);
+  if (!f.computed) {
+    ValueId v = store.get(atom);
+    if (v == kNoValue && is_bool(a.fluent)) return kFalse;
+    return v;
+  }
+  if (atom >= test_memo_.size()) test_memo_.resize(atom + 1, {0, kNoValue});
+  auto& slot = test_memo_[atom];
+  uint64_t key = world.version() + 1;
+  if (slot.first != key) {
+    // The atom's args are copied: the world may intern atoms while testing.
+    std::vector<ValueId> args = a.args;
+    ValueId v = world.test(f.test, args, *this);
+    test_memo_[atom] = {key, v};
+    return v;
+  }
+  return slot.second;
+}
+
+bool Task::holds(Lit lit, World& world) {
+  ValueId v = current(lit.atom, world);
+  return v != kNoValue && values.equal(v, lit.value);
+}
+
+bool Task::has_type(ValueId v, ir::TypeRef t) const {
+  const ir::TypeNode& n = module.types.node(t);
+  const Value& x = values.get(v);
+  switch (n.kind) {
+    case ir::TypeKind::kUnknown: return true;
+    case ir::TypeKind::kOptional: return x.kind == VKind::kNothing || has_type(v, n.elem);
+    case ir::TypeKind::kBool: return x.kind == VKind::kBool;
+    case ir::TypeKind::kInt: return x.kind == VKind::kInt;
+    case ir::TypeKind::kReal: return x.kind == VKind::kInt || x.kind == VKind::kReal;
+    case ir::TypeKind::kString: return x.kind == VKind::kString;
+    case ir::TypeKind::kRegion: return x.kind == VKind::kRegion;
+    case ir::TypeKind::kPose: return x.kind == VKind::kPose;
+    case ir::TypeKind::kPath: return x.kind == VKind::kPath;
+    case ir::TypeKind::kState: return x.kind == VKind::kState;
+    case ir::TypeKind::kGoal: return x.kind == VKind::kGoal;
+    case ir::TypeKind::kNothing: return x.kind == VKind::kNothing;
+    case ir::TypeKind::kAnyEntity: return x.kind == VKind::kEntity;
+    case ir::TypeKind::kEntity:
+      return x.kind == VKind::kEntity &&
+             hierarchy.is_subtype(module.problem.objects[static_cast<size_t>(x.i)].type, n.entity);
+    case ir::TypeKind::kSet:
+    case ir::TypeKind::kSeq:
+      if (x.kind != VKind::kSet && x.kind != VKind::kSeq) return false;
+      for (ValueId e : x.elems) {
+        if (!has_type(e, n.elem)) return false;
+      }
+      return true;
+  }
+  return false;
+}
+
+size_t Task::CallKeyHash::operator()(const CallKey& k) const {
+  uint64_t h = k.builtin * 0x9E3779B97F4A7C15ull ^ k.version;
+  for (ValueId v : k.args) h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  return static_cast<size_t>(h);
+}
+
+CallResult Task::call(ir::BuiltinId b, const std::vector<ValueId>& args, World& world) {
+  CallKey key{b.value, world.version(), args};
+  auto it = call_memo_.find(key);
+  if (it != call_memo_.end()) return it->second;
+  CallResult r = world.call(b, args, *this);
+  call_memo_.emplace(std::move(key), r);
+  return r;
+}
+
+std::string Task::print_atom(AtomId a) const {
+  const Atom& at = atoms.get(a);
+  std::string s = module.name(module.fluent(at.fluent).name) + "(";
+  for (size_t i = 0; i < at.args.size(); ++i) s += (i ? ", " : "") + print(at.args[i]);
+  return s + ")";
+}
+
+std::string Task::print_lit(Lit l) const { return print_atom(l.atom) + " = " + print(l.value); }
+
+}  // namespace hpn::planner

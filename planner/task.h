@@ -1,0 +1,72 @@
+// The run-time form of a compiled problem: the interned values of its
+// objects and regions, the atom table, the symbolic store initialised from
+// `init`, the top goal, and the memo tables for computed fluents and
+// built-in calls (keyed by the world's version). Everything the search and
+// execution share lives here, passed explicitly: no globals.
+#pragma once
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "ir/module.h"
+#include "planner/state.h"
+#include "planner/values.h"
+#include "planner/world.h"
+
+namespace hpn::planner {
+
+class Task {
+ public:
+  explicit Task(const ir::Module& m);
+
+  const ir::Module& module;
+  ir::TypeHierarchy hierarchy;
+  ValueTable values;
+  AtomTable atoms;
+  Store store;
+  std::vector<ValueId> object_values;  // by ObjectId, interned in declaration order
+  std::vector<ValueId> region_values;  // by RegionId
+  std::vector<std::string> object_names;
+  std::vector<Lit> goal;               // the top goal, in the order written
+  std::vector<std::string> init_errors;  // literals init could not evaluate
+  std::mt19937_64 rng{0};              // the run's one generator: faults, slips, sampling
+
+  // A uniform draw in [0, 1) from `rng`, the same on every platform.
+  double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+  // Does `lit` hold now? Stored atoms from the store (unset bools are false),
+  // computed ones from the world's test (memoised per world version).
+  bool holds(Lit lit, World& world);
+  ValueId current(AtomId atom, World& world);
+  bool is_computed(AtomId atom) const;
+  bool is_bool(ir::FluentId f) const;
+
+  // Does value v belong to type t (entity subtyping, T? accepting nothing)?
+  bool has_type(ValueId v, ir::TypeRef t) const;
+
+  // Memoised built-in call (functions and suggesters).
+  CallResult call(ir::BuiltinId b, const std::vector<ValueId>& args, World& world);
+
+  std::string print(ValueId v) const { return values.print(v, object_names); }
+  std::string print_atom(AtomId a) const;
+  std::string print_lit(Lit l) const;  // "In(a, storage) = true"
+  ValueId entity(ir::ObjectId o) const { return object_values[o.index()]; }
+
+ private:
+  struct CallKey {
+    uint32_t builtin;
+    uint64_t version;
+    std::vector<ValueId> args;
+    bool operator==(const CallKey& o) const {
+      return builtin == o.builtin && version == o.version && args == o.args;
+    }
+  };
+  struct CallKeyHash {
+    size_t operator()(const CallKey& k) const;
+  };
+  std::unordered_map<CallKey, CallResult, CallKeyHash> call_memo_;
+  std::vector<std::pair<uint64_t, ValueId>> test_memo_;  // by atom: (version + 1, value)
+};
+
+}  // namespace hpn::planner

@@ -1,0 +1,77 @@
+// Run-time values, interned: every value the planner handles (entities,
+// numbers, regions, paths, sets, suggester sequences) is a ValueId, so
+// literals are pairs of integers and equality is integer comparison.
+// Sets are canonical (sorted by ValueId, and entities are interned in
+// declaration order, so sets of entities iterate in declaration order).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace hpn::planner {
+
+using ValueId = uint32_t;
+constexpr ValueId kNothing = 0;
+constexpr ValueId kFalse = 1;
+constexpr ValueId kTrue = 2;
+constexpr ValueId kNoValue = 0xffffffffu;  // "unset" / "unbound"
+
+enum class VKind : uint8_t {
+  kNothing, kBool, kInt, kReal, kString, kEntity, kRegion, kPose, kPath, kSet, kSeq, kState, kGoal,
+};
+
+struct Value {
+  VKind kind = VKind::kNothing;
+  int64_t i = 0;                // bool, int, entity (ObjectId)
+  double r = 0;                 // real
+  uint32_t handle = 0;          // region/pose/path: the world's handle
+  uint32_t label = 0;           // made region/path/pose: its number in region#N (0: named)
+  std::string s;                // string; name of a named region
+  std::vector<ValueId> elems;   // set (sorted, unique) or seq (ordered)
+
+  static Value of(VKind k) {
+    Value v;
+    v.kind = k;
+    return v;
+  }
+  bool operator==(const Value& o) const {
+    return kind == o.kind && i == o.i && r == o.r && handle == o.handle && s == o.s &&
+           elems == o.elems;
+  }
+};
+
+struct ValueHash {
+  size_t operator()(const Value& v) const;
+};
+
+class ValueTable {
+ public:
+  ValueTable();
+  ValueId intern(Value v);
+  const Value& get(ValueId id) const { return values_[id]; }
+  size_t size() const { return values_.size(); }
+
+  ValueId boolean(bool b) const { return b ? kTrue : kFalse; }
+  ValueId integer(int64_t i);
+  ValueId real(double r);
+  ValueId string(const std::string& s);
+  ValueId set(std::vector<ValueId> elems);   // sorts and deduplicates
+  ValueId seq(std::vector<ValueId> elems);
+  // A value made by the world (a region, pose or path) gets the next label.
+  ValueId made(VKind kind, uint32_t handle);
+  ValueId named_region(uint32_t region_id, const std::string& name);
+
+  bool is_numeric(ValueId v) const;
+  double number(ValueId v) const;
+  bool equal(ValueId a, ValueId b) const;  // numbers compare by value: 1 == 1.0
+  // Printing: entity names come from `entity_names`.
+  std::string print(ValueId v, const std::vector<std::string>& entity_names) const;
+
+ private:
+  std::vector<Value> values_;
+  std::unordered_map<Value, ValueId, ValueHash> index_;
+  uint32_t next_label_ = 1;
+};
+
+}  // namespace hpn::planner

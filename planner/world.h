@@ -1,0 +1,67 @@
+// The world interface: all the planner knows of geometry. A world evaluates
+// the tests behind computed fluents, answers built-in functions and
+// suggesters, and executes primitives, which it may refuse. The symbolic
+// world and the geometric world (stdlib/) implement it; tests use stubs.
+// Shaped after OMPL's narrow interfaces: outcomes are values, not exceptions.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "ir/ids.h"
+#include "ir/types.h"
+#include "planner/state.h"
+
+namespace hpn::planner {
+
+class Task;
+
+// A side effect: literal pattern, with kNoValue arguments matching any value of wild_types[i].
+struct EffectPattern {
+  ir::FluentId fluent;
+  std::vector<ValueId> args;
+  std::vector<ir::TypeRef> wild_types;  // per argument; meaningful where args[i] == kNoValue
+  ValueId value = kNoValue;
+};
+
+// One ground operator instance: what regression chose and execution runs.
+struct StepInstance {
+  ir::OperatorId op;
+  std::vector<ValueId> env;                      // every slot's value (kNoValue: unbound)
+  Lit target;
+  std::vector<std::pair<uint32_t, Lit>> pres;    // (level, literal), every level
+  std::vector<EffectPattern> effects;
+  bool has_prim = false;
+  ir::SymbolId prim;
+  ir::BuiltinId prim_builtin;                    // valid for registered primitives
+  std::vector<ValueId> prim_args;
+  double cost = 1;
+};
+
+struct CallResult {
+  bool ok = false;
+  ValueId value = kNothing;
+  std::string error;  // why it could not be answered
+};
+
+struct ExecResult {
+  bool ok = false;
+  std::string reason;  // why the world refused
+};
+
+class World {
+ public:
+  virtual ~World() = default;
+  virtual bool geometric() const = 0;
+  // Changes whenever the world's state changes; memoised answers are keyed by it.
+  virtual uint64_t version() const = 0;
+  // The value of a computed fluent's test on the current state.
+  virtual ValueId test(ir::BuiltinId test, const std::vector<ValueId>& args, Task& task) = 0;
+  // A function or suggester.
+  virtual CallResult call(ir::BuiltinId fn, const std::vector<ValueId>& args, Task& task) = 0;
+  // Executes a concrete step's primitive; on refusal nothing changes.
+  virtual ExecResult execute(const StepInstance& step, Task& task) = 0;
+  // The robot's home pose, as a value.
+  virtual ValueId home(Task& task) = 0;
+};
+
+}  // namespace hpn::planner

@@ -1,0 +1,7 @@
+# stdlib: the built-in signatures (read by the type checker) and, later, their
+# implementations over geometry. The .hpn preludes live in prelude/.
+add_library(hpn_signatures signatures.cc)
+target_link_libraries(hpn_signatures PUBLIC hpn_ir)
+
+add_library(hpn_stdlib world_factory.cc)
+target_link_libraries(hpn_stdlib PUBLIC hpn_planner hpn_signatures)
