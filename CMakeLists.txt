@@ -55,6 +55,9 @@ set(HPN_SOURCE_STDLIB "${CMAKE_CURRENT_SOURCE_DIR}/stdlib/prelude")
 
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
+include(CTest)
+include(GoogleTest)
+
 add_subdirectory(ir)
 add_subdirectory(frontend)
 add_subdirectory(planner)
@@ -62,8 +65,9 @@ add_subdirectory(geometry)
 add_subdirectory(stdlib)
 add_subdirectory(cli)
 
-enable_testing()
-add_subdirectory(tests)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
 if(HPN_BENCH)
   add_subdirectory(bench)
 endif()

@@ -152,9 +152,27 @@ void Compilation::collect_imports(const ast::File& f, std::vector<const ast::Dom
   parts->push_back(&f.domain);
 }
 
+const ast::File* Compilation::add_text(const std::string& path, const std::string& text) {
+  uint32_t index = sources_.add(path, text);
+  files_.push_back(parse_file(sources_, index, diags_));
+  loaded_paths_.push_back(path);
+  return &files_.back();
+}
+
+bool Compilation::compile_text(const std::string& domain_text, const std::string& problem_text) {
+  const ast::File* d = add_text("domain.hpn", domain_text);
+  const ast::File* p = problem_text.empty() ? nullptr : add_text("problem.hpn", problem_text);
+  return compile_files(d, p, "domain.hpn", problem_text.empty() ? "" : "problem.hpn");
+}
+
 bool Compilation::compile(const std::string& domain_path, const std::string& problem_path) {
   const ast::File* d = load(domain_path, {});
   const ast::File* p = problem_path.empty() ? nullptr : load(problem_path, {});
+  return compile_files(d, p, domain_path, problem_path);
+}
+
+bool Compilation::compile_files(const ast::File* d, const ast::File* p,
+                                const std::string& domain_path, const std::string& problem_path) {
   if (d && d->kind == ast::File::kProblem) {
     diags_.report(DiagKind::WrongFileKind, ir::SourceLoc::make(d->file, 0, 7),
                   {"domain", domain_path, "problem"});

@@ -30,6 +30,10 @@ class Compilation {
   // Returns true when there are no errors; module() is then complete.
   bool compile(const std::string& domain_path, const std::string& problem_path);
 
+  // The same from text in memory (for tests and tools); the files are named
+  // domain.hpn and problem.hpn; an empty problem text means a domain alone.
+  bool compile_text(const std::string& domain_text, const std::string& problem_text);
+
   // For `lint`/`ir` of one problem file: finds its domain (explicit, else
   // DOMAIN.hpn beside it, else domain.hpn beside it).
   static std::string find_domain_for(const std::string& problem_path, const std::string& given,
@@ -45,6 +49,9 @@ class Compilation {
 
  private:
   const ast::File* load(const std::string& path, ir::SourceLoc from);
+  const ast::File* add_text(const std::string& path, const std::string& text);
+  bool compile_files(const ast::File* d, const ast::File* p, const std::string& domain_path,
+                     const std::string& problem_path);
   void collect_imports(const ast::File& f, std::vector<const ast::Domain*>* parts,
                        std::vector<std::string>* stack);
 

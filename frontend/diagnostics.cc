@@ -54,7 +54,8 @@ std::vector<DiagKind> all_diag_kinds() {
 }
 
 std::string suggest(const std::string& name, const std::vector<std::string>& candidates) {
-  if (name.size() > 200) return "";
+  // Very short names (X, L) suggest nothing useful.
+  if (name.size() < 3 || name.size() > 200) return "";
   size_t best = std::max<size_t>(1, name.size() / 3) + 1;
   std::string found;
   for (const auto& c : candidates) {

@@ -71,7 +71,8 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
     bool at_stmt_level = paren == 0 && !inline_open;
     bool blank = t.newlines_before >= 2;
     bool closes_block = t.kind == Tok::kRBrace && !braces.empty() && braces.back() == kBlock;
-    bool opens_block = t.kind == Tok::kLBrace && at_stmt_level && (block_pending || world_pending);
+    bool opens_block = t.kind == Tok::kLBrace && at_stmt_level && (block_pending || world_pending) &&
+                       !(prev && expects_operand(prev->kind) && prev->kind != Tok::kWorld);
 
     if (!prev) {
       // first token: nothing before it

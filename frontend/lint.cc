@@ -33,6 +33,21 @@ bool is_constant(const ir::Expr& e) {
   }
 }
 
+// Values that can never be equal: two different constants, or `nothing` and a
+// variable whose type does not admit it.
+bool different_values(const ir::Module& m, const std::vector<ir::Slot>& slots, const ir::Expr& a,
+                      const ir::Expr& b) {
+  if (is_constant(a) && is_constant(b)) {
+    return ir::expr_to_string(m, a, &slots) != ir::expr_to_string(m, b, &slots);
+  }
+  auto var_vs_nothing = [&](const ir::Expr& v, const ir::Expr& n) {
+    return v.kind == ExprKind::kVar && n.kind == ExprKind::kNothing && v.ref < slots.size() &&
+           m.types.kind(slots[v.ref].type) != ir::TypeKind::kOptional &&
+           m.types.kind(slots[v.ref].type) != ir::TypeKind::kUnknown;
+  };
+  return var_vs_nothing(a, b) || var_vs_nothing(b, a);
+}
+
 struct Linter {
   const ir::Module& m;
   DiagEngine& d;
@@ -129,7 +144,7 @@ struct Linter {
       pres.push_back(&c.lit);
       std::string atom = text.substr(0, text.rfind(" = "));
       auto [it, inserted] = by_atom.emplace(atom, &c.lit);
-      if (!inserted && is_constant(c.lit.value) && is_constant(it->second->value)) {
+      if (!inserted && different_values(m, o.slots, c.lit.value, it->second->value)) {
         d.report(DiagKind::Contradictory, c.lit.loc,
                  {m.name(o.name), ir::literal_to_string(m, *it->second, slots) + " and " + text});
       }

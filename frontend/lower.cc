@@ -36,9 +36,9 @@ void Lowerer::declare(const std::string& name, GlobalName g) {
   static const char* kinds[] = {"a type", "a fluent", "a built-in", "an object", "a region"};
   std::string line = it->second.loc.valid ? std::to_string(line_of(it->second.loc)) : "0";
   if (it->second.kind == GlobalName::kBuiltin) {
-    diags_.report(DiagKind::Duplicate, g.loc, {name, "a built-in of the stdlib", "0"});
+    diags_.report(DiagKind::Duplicate, g.loc, {name, "a built-in of the stdlib"});
   } else {
-    diags_.report(DiagKind::Duplicate, g.loc, {name, kinds[it->second.kind], line});
+    diags_.report(DiagKind::Duplicate, g.loc, {name, std::string(kinds[it->second.kind]) + " at line " + line});
   }
 }
 

@@ -155,6 +155,11 @@ ir::Expr Lowerer::lower_call(const ast::Expr& e, Scope& s) {
   out.loc = e.loc;
   out.type = t_unknown_;
   out.kind = ExprKind::kCall;
+  if (s.mode == Scope::kProblem) {
+    diags_.report(DiagKind::NotConstant, e.loc, {"init and goal", e.name});
+    out.kind = ExprKind::kNothing;
+    return out;
+  }
   std::vector<ir::Expr> args;
   for (const auto& a : e.kids) args.push_back(lower_expr(*a, s));
   const GlobalName* g = global(e.name);
@@ -163,8 +168,6 @@ ir::Expr Lowerer::lower_call(const ast::Expr& e, Scope& s) {
     if (g && g->kind == GlobalName::kFluent) {
       diags_.report(DiagKind::NotAValue, e.name_loc,
                     {e.name, "a fluent (use it in a 'pre' literal or a comprehension)"});
-    } else if (s.mode == Scope::kProblem) {
-      diags_.report(DiagKind::NotConstant, e.loc, {"init and goal", e.name});
     } else {
       diags_.report(DiagKind::UnknownBuiltin, e.name_loc,
                     {e.name, did_you_mean(e.name, names_of(GlobalName::kBuiltin))});
@@ -172,12 +175,11 @@ ir::Expr Lowerer::lower_call(const ast::Expr& e, Scope& s) {
     return out;
   }
   const ir::BuiltinSig& sig = m_.builtins[g->index];
-  if (s.mode == Scope::kProblem) {
-    diags_.report(DiagKind::NotConstant, e.loc, {"init and goal", e.name});
-  }
   if (sig.kind == ir::BuiltinKind::kPrimitive) {
     diags_.report(DiagKind::WrongBuiltinKind, e.name_loc,
                   {e.name, "primitive", "it can only be named by a 'prim' clause"});
+    out.kind = ExprKind::kNothing;
+    return out;
   }
   if (symbolic_problem_) diags_.report(DiagKind::NeedsWorld, e.name_loc, {"built-in", e.name});
   out.ref = g->index;
@@ -403,6 +405,9 @@ ir::Expr Lowerer::lower_expr(const ast::Expr& e, Scope& s) {
                       {"init and goal", e.kind == ast::ExprKind::kStart  ? "start"
                                         : e.kind == ast::ExprKind::kGoal ? "goal"
                                                                           : "home"});
+        out.kind = ExprKind::kNothing;
+        out.type = t_unknown_;
+        return out;
       }
       out.kind = e.kind == ast::ExprKind::kStart  ? ExprKind::kStart
                  : e.kind == ast::ExprKind::kGoal ? ExprKind::kGoal

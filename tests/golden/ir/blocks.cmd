@@ -1,0 +1,1 @@
+ir ../../../examples/blocks/domain.hpn ../../../examples/blocks/problem.hpn

@@ -1,0 +1,1 @@
+ir wash.hpn inputs/wash_one.hpn

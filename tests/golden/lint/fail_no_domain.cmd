@@ -1,0 +1,1 @@
+lint inputs/nodomain/problem.hpn

@@ -1,0 +1,1 @@
+lint inputs/names_domain.hpn inputs/names_problem.hpn

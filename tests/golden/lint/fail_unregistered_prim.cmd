@@ -1,0 +1,1 @@
+lint inputs/prim_domain.hpn inputs/prim_problem.hpn

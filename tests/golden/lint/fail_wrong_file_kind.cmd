@@ -1,0 +1,1 @@
+lint inputs/mismatch.hpn simple.hpn --werror

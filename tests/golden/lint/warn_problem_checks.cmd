@@ -1,0 +1,1 @@
+lint inputs/warn_domain.hpn inputs/warn_problem.hpn

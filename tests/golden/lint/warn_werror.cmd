@@ -1,0 +1,1 @@
+lint warn_level_gap.hpn --werror
