@@ -132,9 +132,9 @@ int run_test(const Context& ctx, const TestOptions& o) {
     fs::path expected = f;
     expected.replace_extension(".expected");
     std::error_code ec;
-    if (!fs::exists(expected, ec) && !o.update) continue;
-    if (frontend::sniff_kind(f.string()) != frontend::FileKind::kProblem) continue;
+    // Only problems with an expected file are tests (--update rewrites, never creates).
     if (!fs::exists(expected, ec)) continue;
+    if (frontend::sniff_kind(f.string()) != frontend::FileKind::kProblem) continue;
     SolveOptions so;
     so.problem = f.string();
     so.domain = frontend::Compilation::find_domain_for(so.problem, "", nullptr);

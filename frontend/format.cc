@@ -37,9 +37,32 @@ bool expects_operand(Tok k) {
     case Tok::kEqEq: case Tok::kNe: case Tok::kLt: case Tok::kLe: case Tok::kGt: case Tok::kGe:
     case Tok::kPlus: case Tok::kMinus: case Tok::kStar: case Tok::kSlash: case Tok::kDot:
       return true;
+    case Tok::kTrue: case Tok::kFalse: case Tok::kNothing: case Tok::kStart: case Tok::kGoal:
+    case Tok::kHome:
+      return false;  // values
     default:
       return is_reserved(k);
   }
+}
+
+// A braced list is written `{ a, b }` (spaced) when it has several elements or
+// is a comprehension, and `{a}` otherwise.
+bool spaced_braces(const std::vector<Token>& toks, size_t open) {
+  int depth = 0;
+  for (size_t i = open + 1; i < toks.size(); ++i) {
+    Tok k = toks[i].kind;
+    if (k == Tok::kLBrace || k == Tok::kLParen) ++depth;
+    else if (k == Tok::kRParen) --depth;
+    else if (k == Tok::kRBrace) {
+      if (depth == 0) return false;
+      --depth;
+    } else if (depth == 0 && (k == Tok::kComma || k == Tok::kFor)) {
+      return true;
+    } else if (k == Tok::kEof) {
+      return false;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -50,7 +73,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
   if (diags.error_count() != before) return false;
   const std::string& src = sm.file(file).text;
 
-  enum Brace { kBlock, kInline };
+  enum Brace { kBlock, kInline, kTight };
   std::vector<Brace> braces;
   int block_depth = 0, paren = 0, angle = 0;
   bool block_pending = false, world_pending = false, in_world = false;
@@ -67,7 +90,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
 
   for (const Token& t : toks) {
     if (t.kind == Tok::kEof) break;
-    bool inline_open = !braces.empty() && braces.back() == kInline;
+    bool inline_open = !braces.empty() && braces.back() != kBlock;
     bool at_stmt_level = paren == 0 && !inline_open;
     bool blank = t.newlines_before >= 2;
     bool closes_block = t.kind == Tok::kRBrace && !braces.empty() && braces.back() == kBlock;
@@ -115,6 +138,10 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
         space = false;
       } else if (p == Tok::kLBrace && t.kind == Tok::kRBrace) {
         space = false;
+      } else if (p == Tok::kLBrace && !braces.empty() && braces.back() == kTight) {
+        space = false;
+      } else if (t.kind == Tok::kRBrace && !braces.empty() && braces.back() == kTight) {
+        space = false;
       }
       if (space) o += " ";
     }
@@ -141,7 +168,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
           if (world_pending) in_world = true;
           block_pending = world_pending = false;
         } else {
-          braces.push_back(kInline);
+          braces.push_back(spaced_braces(toks, static_cast<size_t>(&t - toks.data())) ? kInline : kTight);
         }
         break;
       case Tok::kRBrace:

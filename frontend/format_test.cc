@@ -29,7 +29,7 @@ std::vector<std::string> tokens(const std::string& text) {
 
 TEST(Format, CanonicalLayout) {
   EXPECT_EQ(fmt("domain   d type A<B fluent F( o:A ):set<A>? operator X(O:A) achieves F(O)={O} { pre 1 :F(O)={} prim none }"),
-            "domain d\ntype A < B\nfluent F(o: A): set<A>?\n\noperator X(O: A)\n  achieves F(O) = { O }\n{\n"
+            "domain d\ntype A < B\nfluent F(o: A): set<A>?\n\noperator X(O: A)\n  achieves F(O) = {O}\n{\n"
             "  pre 1: F(O) = {}\n  prim none\n}\n");
 }
 

@@ -362,7 +362,8 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
         if (sig.kind != ir::BuiltinKind::kPrimitive) {
           diags_.report(DiagKind::WrongBuiltinKind, c.prim_loc,
                         {c.prim, ir::builtin_kind_name(sig.kind), "'prim' needs a primitive"});
-        } else if (!symbolic_problem_) {
+        } else if (has_problem_ && !symbolic_problem_) {
+          // Only a problem with a world executes primitives; elsewhere the name is a label.
           out.prim_builtin = ir::BuiltinId(g->index);
           const auto& ps = builtin_params_[g->index];
           if (ps.size() != out.args.size()) {

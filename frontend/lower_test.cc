@@ -41,8 +41,8 @@ operator Pick(O: Object) achieves Holding() = O {
   effect forall R: region. In(O, R) = false
   prim pick(O, L, nothing)
 }
-)");
-  // `nothing` is not a path: that is the one error.
+)", "problem p for d\nobject a: Object\nworld {\n workspace rect(0, 0, 2, 2)\n robot box(0.2, 0.2) at (1, 1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
+  // `nothing` is not a path: that is the one error (a world executes registered primitives).
   EXPECT_EQ(r.messages(), "argument 3 ('p') of 'pick': expected path, found nothing\n");
 }
 

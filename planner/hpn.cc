@@ -141,7 +141,7 @@ class Hpn {
       PlanResult p = plan(task_, world_, goal, alpha, limits);
       result_.stats.expansions += p.expansions;
       ++node.plans;
-      std::string where = depth == 0 ? "the top goal" : "the subgoal {" + join(node.goal) + "}";
+      std::string where = (depth == 0 ? "the top goal {" : "the subgoal {") + join(node.goal) + "}";
       if (p.status == PlanStatus::kExpansionLimit || p.status == PlanStatus::kTimeout) {
         *why = "planning for " + where + ": " + join_lines(p.explanation);
         node.outcome = "limit";

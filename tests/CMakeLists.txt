@@ -1,1 +1,13 @@
-# tests
+# tests: property tests, golden tests of the front end, the examples' golden
+# plans (through `hpn test`), end-to-end checks of exit codes and output.
+add_executable(property_test property_test.cc)
+target_link_libraries(property_test PRIVATE hpn_planner hpn_frontend GTest::gtest_main)
+target_compile_definitions(property_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(property_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+add_test(NAME golden_frontend
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh $<TARGET_FILE:hpn>)
+add_test(NAME golden_examples
+         COMMAND $<TARGET_FILE:hpn> test ${PROJECT_SOURCE_DIR}/examples)
+add_test(NAME end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.sh $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})

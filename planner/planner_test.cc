@@ -1,0 +1,271 @@
+// Unit tests of the planner: unification, regression and clobbering,
+// conflicts, search limits, abstraction levels, replanning and determinism.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "frontend/compile.h"
+#include "planner/hpn.h"
+#include "planner/instantiate.h"
+#include "planner/search.h"
+#include "planner/symbolic_world.h"
+#include "planner/task.h"
+
+namespace hpn::planner {
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Fixture {
+  frontend::Compilation c{""};
+  std::unique_ptr<Task> task;
+  SymbolicWorld world;
+
+  Fixture(const std::string& domain, const std::string& problem) {
+    bool ok = c.compile_text(domain, problem);
+    if (!ok) {
+      c.diags().sort();
+      ADD_FAILURE() << c.diags().render_text(c.sources());
+      return;
+    }
+    task = std::make_unique<Task>(c.module());
+  }
+  Goal top() const {
+    std::vector<uint64_t> lits;
+    for (Lit l : task->goal) lits.push_back(l.packed());
+    return Goal(lits);
+  }
+  Levels levels(bool flat = true) const {
+    Levels a;
+    a.of.assign(c.module().operators.size(), 0);
+    a.flat = flat;
+    return a;
+  }
+  std::vector<std::string> prims(const RunResult& r) const {
+    std::vector<std::string> out;
+    for (const auto& s : r.steps) {
+      std::string line = s.prim + "(";
+      for (size_t i = 0; i < s.args.size(); ++i) line += (i ? ", " : "") + s.args[i];
+      out.push_back(line + ")" + (s.ok ? "" : " [failed]"));
+    }
+    return out;
+  }
+};
+
+const std::string kBlocks = read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn");
+const std::string kBlocksHier = read(HPN_SOURCE_DIR "/examples/blocks/blocks_hier.hpn");
+const std::string kSussman = read(HPN_SOURCE_DIR "/examples/blocks/problem.hpn");
+
+TEST(Goal, CanonicalAndHashed) {
+  uint64_t x = Lit{1, 2}.packed(), y = Lit{3, 1}.packed(), z = Lit{5, 2}.packed();
+  Goal a({z, y, z, x}), b({x, y, z});
+  EXPECT_EQ(a.lits(), (std::vector<uint64_t>{x, y, z}));
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.hash(), b.hash());
+  EXPECT_FALSE(a.has_builtin_conflict());
+  EXPECT_TRUE(Goal({Lit{7, 1}.packed(), Lit{7, 2}.packed()}).has_builtin_conflict());
+}
+
+TEST(Unify, VariablesUnifyOnlyWithTheirType) {
+  const std::string dom = R"(domain d
+type Object
+type Dish < Object
+fluent Clean(o: Object): bool
+operator WashDish(D: Dish) achieves Clean(D) { prim wash(D) }
+)";
+  Fixture f(dom, "problem p for d\nobject cup: Dish\nobject rock: Object\ngoal Clean(cup) and Clean(rock)\n");
+  Instantiator inst(*f.task, f.world, nullptr);
+  Goal g = f.top();
+  int unified = 0;
+  for (size_t i = 0; i < g.size(); ++i) {
+    unified += inst.instances(ir::OperatorId(0), g.at(i), g, [](StepInstance&) {}) ? 1 : 0;
+  }
+  EXPECT_EQ(unified, 1);  // only the dish
+  PlanResult p = plan(*f.task, f.world, g, f.levels(), SearchLimits{});
+  EXPECT_EQ(p.status, PlanStatus::kNoPlan);
+  ASSERT_FALSE(p.explanation.empty());
+  EXPECT_EQ(p.explanation[0], "no operator achieves Clean(rock) = true");
+}
+
+TEST(Regress, SideEffectsClobberAndAchieve) {
+  // Paint clobbers Dry; Dry must therefore be achieved after Paint.
+  const std::string dom = R"(domain d
+type Object
+fluent Painted(o: Object): bool
+fluent Dry(o: Object): bool
+operator Paint(O: Object) achieves Painted(O) {
+  effect Dry(O) = false
+  prim paint(O)
+}
+operator Wait(O: Object) achieves Dry(O) { prim wait(O) }
+)";
+  Fixture f(dom, "problem p for d\nobject a: Object\ninit Dry(a)\ngoal Dry(a) and Painted(a)\n");
+  RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
+  EXPECT_EQ(r.status, Outcome::kSolved);
+  EXPECT_EQ(f.prims(r), (std::vector<std::string>{"paint(a)", "wait(a)"}));
+}
+
+TEST(Regress, QuantifiedSideEffectIsAPattern) {
+  const std::string dom = R"(domain d
+type Object
+fluent Marked(o: Object): bool
+fluent Reset(): bool
+operator Clear achieves Reset() {
+  effect forall X: Object. Marked(X) = false
+  prim clear()
+}
+operator Mark(O: Object) achieves Marked(O) { prim mark(O) }
+)";
+  Fixture f(dom, "problem p for d\nobject a, b: Object\ngoal Marked(a) and Reset()\n");
+  RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
+  ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+  EXPECT_EQ(f.prims(r), (std::vector<std::string>{"clear()", "mark(a)"}));
+}
+
+TEST(Search, ConflictsPruneAndInconsistentGoalsFail) {
+  Fixture f(kBlocks, "problem p for blocks\nobject a, b: Block\ninit Holding() = nothing, OnTable(a), OnTable(b), Clear(a), Clear(b)\ngoal On(a, b) and OnTable(b)\n");
+  PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), SearchLimits{});
+  ASSERT_EQ(p.status, PlanStatus::kFound);
+  EXPECT_EQ(p.steps.size(), 2u);
+  // On(a, b) and On(b, a): no operator order can make both true; conflicts prune every preimage.
+  Fixture g(kBlocks, "problem p for blocks\nobject a, b, c: Block\ninit Holding() = nothing, OnTable(a), OnTable(b), OnTable(c), Clear(a), Clear(b), Clear(c)\ngoal On(a, c) and On(b, c)\n");
+  PlanResult q = plan(*g.task, g.world, g.top(), g.levels(), SearchLimits{});
+  EXPECT_EQ(q.status, PlanStatus::kNoPlan);
+  ASSERT_FALSE(q.explanation.empty());
+  EXPECT_NE(q.explanation[0].find("the goal is inconsistent"), std::string::npos);
+}
+
+TEST(Search, ExpansionLimit) {
+  Fixture f(kBlocks, kSussman);
+  SearchLimits lim;
+  lim.max_expansions = 2;
+  PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), lim);
+  EXPECT_EQ(p.status, PlanStatus::kExpansionLimit);
+  HpnOptions o;
+  o.max_expansions = 2;
+  Fixture g(kBlocks, kSussman);
+  RunResult r = run_hpn(*g.task, g.world, o);
+  EXPECT_EQ(r.status, Outcome::kLimit);
+}
+
+TEST(Search, SussmanOptimalFlat) {
+  Fixture f(kBlocks, kSussman);
+  RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
+  ASSERT_EQ(r.status, Outcome::kSolved);
+  EXPECT_EQ(f.prims(r), (std::vector<std::string>{"unstack(c, a)", "putdown(c)", "pickup(b)",
+                                                  "stack(b, c)", "pickup(a)", "stack(a, b)"}));
+  EXPECT_EQ(r.stats.problems, 1u);
+}
+
+TEST(Hpn, LevelsRefineRecursively) {
+  std::string prob = kSussman;
+  prob.replace(prob.find("for blocks"), 10, "for blocks_hier");
+  Fixture f(kBlocksHier, prob);
+  RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
+  ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+  EXPECT_GT(r.stats.problems, 1u);
+  EXPECT_FALSE(r.tree.children.empty());
+  bool deeper = false;
+  for (const auto& s : r.steps) deeper = deeper || s.depth > 0;
+  EXPECT_TRUE(deeper);
+  // --flat on the same domain: one PLAN call, the optimal plan.
+  Fixture g(kBlocksHier, prob);
+  HpnOptions flat;
+  flat.flat = true;
+  RunResult q = run_hpn(*g.task, g.world, flat);
+  EXPECT_EQ(q.stats.problems, 1u);
+  EXPECT_EQ(q.steps.size(), 6u);
+}
+
+// A world that refuses the first `refusals` executions, then behaves.
+class FlakyWorld : public SymbolicWorld {
+ public:
+  explicit FlakyWorld(int refusals) : refusals_(refusals) {}
+  ExecResult execute(const StepInstance& s, Task& t) override {
+    if (refusals_ > 0) {
+      --refusals_;
+      return ExecResult{false, "the gripper slipped"};
+    }
+    return SymbolicWorld::execute(s, t);
+  }
+
+ private:
+  int refusals_;
+};
+
+TEST(Hpn, ReplansAfterARefusedStep) {
+  Fixture f(kBlocks, kSussman);
+  FlakyWorld world(1);
+  RunResult r = run_hpn(*f.task, world, HpnOptions{});
+  ASSERT_EQ(r.status, Outcome::kSolved);
+  EXPECT_EQ(r.stats.replans, 1u);
+  EXPECT_EQ(f.prims(r)[0], "unstack(c, a) [failed]");
+  EXPECT_EQ(r.stats.steps, 7u);
+}
+
+TEST(Hpn, ReplanBudgetEndsTheRun) {
+  Fixture f(kBlocks, kSussman);
+  FlakyWorld world(1000);
+  HpnOptions o;
+  o.max_replans = 3;
+  RunResult r = run_hpn(*f.task, world, o);
+  EXPECT_EQ(r.status, Outcome::kFailed);
+  EXPECT_EQ(r.stats.replans, 3u);
+  EXPECT_NE(r.explanation.find("replanning budget of 3"), std::string::npos);
+  EXPECT_NE(r.explanation.find("the gripper slipped"), std::string::npos);
+  EXPECT_FALSE(r.final_holds);
+}
+
+TEST(Hpn, InjectedFaultsAreSeededAndDeterministic) {
+  auto once = [&](uint64_t seed) {
+    Fixture f(kBlocks, kSussman);
+    HpnOptions o;
+    o.fail_rate = 0.3;
+    o.seed = seed;
+    RunResult r = run_hpn(*f.task, f.world, o);
+    EXPECT_EQ(r.status, Outcome::kSolved);
+    return f.prims(r);
+  };
+  EXPECT_EQ(once(4), once(4));
+  bool differs = false;
+  for (uint64_t s = 0; s < 8 && !differs; ++s) differs = once(s) != once(s + 1);
+  EXPECT_TRUE(differs);
+}
+
+TEST(Hpn, DefinitionalStepsAreNotPrinted) {
+  const std::string dom = R"(domain d
+type Object
+fluent Clean(o: Object): bool
+fluent Ready(o: Object): bool
+fluent Done(o: Object): bool
+operator Finish(O: Object) achieves Done(O) {
+  pre: Clean(O)
+  pre: Ready(O)
+  prim none
+}
+operator Wash(O: Object) achieves Clean(O) { prim wash(O) }
+operator Prepare(O: Object) achieves Ready(O) { prim prepare(O) }
+)";
+  Fixture f(dom, "problem p for d\nobject a: Object\ngoal Done(a)\n");
+  RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
+  ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+  EXPECT_EQ(r.stats.steps, 2u);
+  EXPECT_EQ(r.steps.size(), 2u);
+}
+
+TEST(Hpn, AlreadyTrueGoalNeedsNoPlan) {
+  Fixture f(kBlocks, "problem p for blocks\nobject a: Block\ninit Holding() = nothing, OnTable(a), Clear(a)\ngoal OnTable(a)\n");
+  RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
+  EXPECT_EQ(r.status, Outcome::kSolved);
+  EXPECT_EQ(r.stats.problems, 0u);
+  EXPECT_TRUE(r.steps.empty());
+}
+
+}  // namespace
+}  // namespace hpn::planner

@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# End-to-end checks of the `hpn` command line: exit codes of CLI.md, output
+# formats, determinism, and a run of every example problem.
+#   tests/e2e/run.sh BUILD/cli/hpn SOURCE_DIR
+set -u
+hpn=$(realpath "$1")
+src=$(realpath "$2")
+ex="$src/examples"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+
+expect_code() {  # name, wanted exit code, command...
+  local name=$1 want=$2
+  shift 2
+  "$@" > "$tmp/out" 2> "$tmp/err"
+  local got=$?
+  if [ "$got" -eq "$want" ]; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1))
+    echo "FAIL $name: exit $got, wanted $want"
+    head -5 "$tmp/err"
+  fi
+}
+
+expect_grep() {  # name, file, pattern
+  if grep -qE -- "$3" "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1: no '$3' in $2"; head -5 "$2"; fi
+}
+
+# Commands and usage.
+expect_code version 0 "$hpn" --version
+expect_grep version-text "$tmp/out" '^hpn [0-9]+\.[0-9]+\.[0-9]+'
+expect_code help 0 "$hpn" help
+expect_code help-solve 0 "$hpn" help solve
+expect_code solve-help 0 "$hpn" solve --help
+expect_code unknown-command 2 "$hpn" frobnicate
+expect_code solve-missing-args 2 "$hpn" solve
+expect_code bad-option 2 "$hpn" solve "$ex/blocks/domain.hpn" "$ex/blocks/problem.hpn" --fail-rate 2
+
+# Exit codes of solve.
+B="$ex/blocks"
+expect_code solved 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn"
+expect_grep solved-line "$tmp/out" '^solved: problems=1 longest=6 steps=6 replans=0 expansions=[0-9]+ seconds=[0-9.]+$'
+expect_code no-plan 3 "$hpn" solve "$B/domain.hpn" "$B/impossible.hpn"
+expect_grep no-plan-why "$tmp/err" 'no plan for the top goal \{On\(a, c\) = true, On\(b, c\) = true\}'
+expect_code limit 5 "$hpn" solve "$B/domain.hpn" "$B/tower4.hpn" --max-expansions 2
+expect_grep limit-why "$tmp/err" 'expansion limit of 2'
+expect_code failed 4 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --fail-rate 1 --max-replans 5
+expect_grep failed-why "$tmp/err" 'replanning budget of 5 is spent'
+expect_code input-error 1 "$hpn" solve "$B/domain.hpn" "$src/tests/golden/lint/fail_unknown_fluent.hpn"
+expect_code unreadable 1 "$hpn" solve "$B/domain.hpn" "$tmp/nonexistent.hpn"
+expect_code no-plan-swap 3 "$hpn" solve "$ex/swap_symbolic/domain.hpn" "$ex/swap_symbolic/no_room.hpn"
+
+# JSON output is valid and complete.
+expect_code json 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" --json --tree
+python3 - "$tmp/out" <<'PY' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL json-shape"; }
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["status"] == "solved" and j["domain"] == "blocks_hier" and j["problem"] == "sussman_hier"
+assert set(j["stats"]) == {"problems", "longest", "steps", "replans", "expansions", "seconds"}
+assert j["final"]["holds"] is True
+assert j["final"]["literals"] == ["On(a, b) = true", "On(b, c) = true"]
+assert all(set(s) == {"step", "prim", "args", "operator", "depth", "ok"} for s in j["plan"])
+assert any(s["depth"] > 0 for s in j["plan"])
+assert "children" in j["tree"] and "levels" in j["tree"]
+PY
+expect_code json-no-plan 3 "$hpn" solve "$B/domain.hpn" "$B/impossible.hpn" --json
+python3 -c "import json,sys; j=json.load(open('$tmp/out')); assert j['status']=='no-plan' and j['explanation']" \
+  && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL json-explanation"; }
+expect_code lint-json 1 "$hpn" lint --json "$src/tests/golden/lint/fail_unknown_fluent.hpn"
+python3 -c "import json; d=json.load(open('$tmp/out')); assert d[0]['code']=='E0302' and d[0]['line']==7 and d[0]['column']==10" \
+  && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL lint-json-shape"; }
+
+# Determinism: identical output apart from seconds, with faults too.
+for opts in "" "--fail-rate 0.3 --seed 7" "--tree"; do
+  "$hpn" solve "$B/blocks_hier.hpn" "$B/tower4_hier.hpn" $opts | sed 's/seconds=[0-9.]*//' > "$tmp/a"
+  "$hpn" solve "$B/blocks_hier.hpn" "$B/tower4_hier.hpn" $opts | sed 's/seconds=[0-9.]*//' > "$tmp/b"
+  if cmp -s "$tmp/a" "$tmp/b"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL determinism $opts"; fi
+done
+
+# Tree as DOT, plan in IPC format.
+expect_code tree-dot 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" --tree-dot "$tmp/t.dot" --plan-out "$tmp/plan.txt"
+expect_grep dot "$tmp/t.dot" '^digraph hpn \{'
+expect_grep ipc "$tmp/plan.txt" '^\(unstack c a\)$'
+
+# fmt: the examples are in canonical layout; fmt never changes a file twice.
+for f in "$ex"/*/*.hpn; do
+  expect_code "fmt-check ${f#$src/}" 0 "$hpn" fmt --check "$f"
+done
+cp "$src/tests/golden/fmt/messy.hpn" "$tmp/m.hpn"
+expect_code fmt-rewrites 0 "$hpn" fmt "$tmp/m.hpn"
+expect_code fmt-idempotent 0 "$hpn" fmt --check "$tmp/m.hpn"
+
+# Every example: it lints without errors and every problem solves.
+for dir in "$ex"/*/; do
+  for p in "$dir"*.hpn; do
+    [ "$(head -c 200 "$p" | grep -c '^problem')" -gt 0 ] || continue
+    case "$p" in *impossible.hpn|*no_room.hpn) continue ;; esac
+    d=$("$hpn" lint "$p" > /dev/null 2>&1; echo $?)
+    if [ "$d" != 0 ]; then fail=$((fail + 1)); echo "FAIL lint ${p#$src/}"; continue; fi
+    opts=$(grep -oE '#\s*hpn-test:.*' "$p" | sed 's/#\s*hpn-test://')
+    domain=$(dirname "$p")/domain.hpn
+    name=$(grep -oE '^problem [A-Za-z0-9_]+ for [A-Za-z0-9_]+' "$p" | awk '{print $4}')
+    [ -f "$(dirname "$p")/$name.hpn" ] && domain="$(dirname "$p")/$name.hpn"
+    expect_code "solve ${p#$src/}" 0 "$hpn" solve "$domain" "$p" $opts
+  done
+done
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
