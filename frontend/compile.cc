@@ -121,7 +121,7 @@ void Compilation::collect_imports(const ast::File& f, std::vector<const ast::Dom
     else if (!stdlib_dir_.empty() && is_file(lib)) chosen = lib.string();
     if (chosen.empty()) {
       diags_.report(DiagKind::ImportNotFound, imp.loc,
-                    {imp.path, "'" + dir.string() + "'" + (stdlib_dir_.empty() ? "" : " and '" + stdlib_dir_ + "'")});
+                    {imp.path, stdlib_dir_.empty() ? " (no stdlib folder is set)" : ""});
       continue;
     }
     std::string canon = canonical(chosen);
@@ -201,7 +201,7 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p,
   lower(in, diags_, module_.get());
   if (!diags_.has_errors()) {
     for (const auto& e : ir::verify_module(*module_)) {
-      diags_.report(DiagKind::BadNumber, module_->domain_loc, {"internal compiler error: " + e});
+      diags_.report(DiagKind::Internal, module_->domain_loc, {e});
     }
   }
   return !diags_.has_errors();

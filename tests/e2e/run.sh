@@ -108,5 +108,10 @@ for dir in "$ex"/*/; do
   done
 done
 
+# The language reference explains every diagnostic code.
+for code in $(grep -oE '"[EW][0-9]{4}"' "$src/frontend/diagnostics.def" | tr -d '"'); do
+  if grep -q "^| $code |" "$src/docs/language.md"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL docs: $code is not explained in docs/language.md"; fi
+done
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -57,7 +57,8 @@ for dir in "$here"/lint "$here"/ir "$here"/fmt; do
 done
 
 # Every diagnostic code has at least one case that produces it.
-codes=$(grep -oE '"[EW][0-9]{4}"' "$here/../../frontend/diagnostics.def" | tr -d '"' | sort -u)
+# (E0900 reports compiler bugs: no input should produce it.)
+codes=$(grep -oE '"[EW][0-9]{4}"' "$here/../../frontend/diagnostics.def" | tr -d '"' | grep -v E0900 | sort -u)
 all_json=""
 for file in "$here"/lint/*.hpn "$here"/lint/*.cmd; do
   [ -e "$file" ] || continue
