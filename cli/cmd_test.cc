@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 #include "cli/solve_run.h"
@@ -23,9 +23,27 @@ std::string read_file(const fs::path& p) {
   return ss.str();
 }
 
+// "seconds=0.031" becomes "seconds=*": timings never make a test fail.
 std::string strip_seconds(const std::string& s) {
-  static const std::regex re("seconds=[0-9.]+");
-  return std::regex_replace(s, re, "seconds=*");
+  std::string out;
+  size_t i = 0;
+  for (size_t at; (at = s.find("seconds=", i)) != std::string::npos;) {
+    out.append(s, i, at - i);
+    out += "seconds=*";
+    i = at + 8;
+    while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.')) ++i;
+  }
+  return out + s.substr(i);
+}
+
+// The options of a `# hpn-test: OPTIONS` line, or false when the line is not one.
+bool test_options_line(const std::string& line, std::string* options) {
+  size_t hash = line.find('#');
+  if (hash == std::string::npos) return false;
+  size_t i = line.find_first_not_of(" \t", hash + 1);
+  if (i == std::string::npos || line.compare(i, 9, "hpn-test:") != 0) return false;
+  *options = line.substr(i + 9);
+  return true;
 }
 
 std::vector<std::string> lines_of(const std::string& s) {
@@ -139,12 +157,9 @@ int run_test(const Context& ctx, const TestOptions& o) {
     so.problem = f.string();
     so.domain = frontend::Compilation::find_domain_for(so.problem, "", nullptr);
     std::string text = read_file(f), error;
-    static const std::regex opt_line("#\\s*hpn-test:(.*)");
-    std::smatch mt;
+    std::string options;
     for (const auto& line : lines_of(text)) {
-      if (std::regex_search(line, mt, opt_line)) {
-        if (!parse_test_options(mt[1].str(), &so, &error)) break;
-      }
+      if (test_options_line(line, &options) && !parse_test_options(options, &so, &error)) break;
     }
     if (!error.empty() || so.domain.empty()) {
       std::cout << "FAIL " << f.string() << ": " << (error.empty() ? "cannot find its domain" : error) << "\n";

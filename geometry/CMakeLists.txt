@@ -1,1 +1,12 @@
-# geometry: see DESIGN.md
+# geometry: the 2-D world model. Eigen for poses, CGAL for region algebra
+# (region.cc only), FCL for collision (collision.cc), OMPL for motion
+# planning (motion.cc). CGAL is compiled optimised even in test builds.
+add_library(hpn_geometry types.cc region.cc collision.cc motion.cc svg.cc)
+target_link_libraries(hpn_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL fcl hpn_ompl)
+set_source_files_properties(region.cc PROPERTIES COMPILE_OPTIONS "-O2")
+
+if(BUILD_TESTING)
+  add_executable(geometry_test geometry_test.cc)
+  target_link_libraries(geometry_test PRIVATE hpn_geometry GTest::gtest_main)
+  gtest_discover_tests(geometry_test DISCOVERY_TIMEOUT 60)
+endif()

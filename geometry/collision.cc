@@ -1,0 +1,150 @@
+// FCL-backed collision checking of 2-D polygons as thin convex prisms.
+#include "geometry/collision.h"
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace hpn::geometry {
+namespace {
+
+constexpr double kHalfHeight = 1.0;
+
+std::shared_ptr<fcl::CollisionGeometryd> prism(const Polygon2& convex) {
+  Polygon2 p = normalised(convex);
+  int n = static_cast<int>(p.pts.size());
+  auto verts = std::make_shared<std::vector<fcl::Vector3d>>();
+  for (const auto& v : p.pts) verts->emplace_back(v.x(), v.y(), -kHalfHeight);
+  for (const auto& v : p.pts) verts->emplace_back(v.x(), v.y(), kHalfHeight);
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->push_back(n);  // top, counter-clockwise seen from +z
+  for (int i = 0; i < n; ++i) faces->push_back(n + i);
+  faces->push_back(n);  // bottom, counter-clockwise seen from -z
+  for (int i = n - 1; i >= 0; --i) faces->push_back(i);
+  for (int i = 0; i < n; ++i) {  // sides
+    int j = (i + 1) % n;
+    faces->insert(faces->end(), {4, i, j, n + j, n + i});
+  }
+  return std::make_shared<fcl::Convexd>(verts, n + 2, faces);
+}
+
+fcl::Transform3d transform_of(const Pose2& pose) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.translate(fcl::Vector3d(pose.x, pose.y, 0));
+  t.rotate(Eigen::AngleAxisd(pose.theta, fcl::Vector3d::UnitZ()));
+  return t;
+}
+
+struct Piece {
+  int owner;
+  Box2 box;
+  std::shared_ptr<fcl::CollisionObjectd> object;
+};
+
+bool boxes_meet(const Box2& a, const Box2& b) {
+  return a.lo.x() < b.hi.x() && b.lo.x() < a.hi.x() && a.lo.y() < b.hi.y() && b.lo.y() < a.hi.y();
+}
+
+}  // namespace
+
+struct Footprint::Impl {
+  std::vector<Polygon2> pieces;
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> shapes;
+};
+
+Footprint::Footprint() : impl_(std::make_shared<Impl>()) {}
+Footprint::Footprint(const std::vector<Polygon2>& parts) {
+  auto impl = std::make_shared<Impl>();
+  for (const auto& p : parts) {
+    for (auto& c : convex_pieces(p)) {
+      impl->shapes.push_back(prism(c));
+      impl->pieces.push_back(std::move(c));
+    }
+  }
+  impl_ = impl;
+}
+Footprint::~Footprint() = default;
+Footprint::Footprint(const Footprint&) = default;
+Footprint& Footprint::operator=(const Footprint&) = default;
+const std::vector<Polygon2>& Footprint::pieces() const { return impl_->pieces; }
+
+std::vector<Polygon2> Footprint::at(const Pose2& pose) const {
+  std::vector<Polygon2> out;
+  for (const auto& p : impl_->pieces) out.push_back(transformed(p, pose));
+  return out;
+}
+
+struct CollisionScene::Impl {
+  std::vector<Piece> pieces;
+};
+
+CollisionScene::CollisionScene() : impl_(std::make_unique<Impl>()) {}
+CollisionScene::~CollisionScene() = default;
+
+void CollisionScene::add(int id, const Polygon2& polygon) {
+  for (const auto& c : convex_pieces(polygon)) {
+    auto obj = std::make_shared<fcl::CollisionObjectd>(prism(c), fcl::Transform3d::Identity());
+    obj->computeAABB();
+    impl_->pieces.push_back(Piece{id, bounds(c), obj});
+  }
+}
+
+void CollisionScene::remove(int id) {
+  auto& v = impl_->pieces;
+  v.erase(std::remove_if(v.begin(), v.end(), [&](const Piece& p) { return p.owner == id; }), v.end());
+}
+
+size_t CollisionScene::size() const { return impl_->pieces.size(); }
+
+int CollisionScene::first_collision(const Footprint& fp, const Pose2& pose,
+                                    const std::vector<int>& ignore) const {
+  // libccd: GST_INDEP detects the contact but reports wrong penetration
+  // depths for Convex shapes (measured -0.2 for a true 0.3).
+  fcl::CollisionRequestd req;
+  req.gjk_solver_type = fcl::GST_LIBCCD;
+  req.enable_contact = true;
+  req.num_max_contacts = 1;
+  fcl::Transform3d tf = transform_of(pose);
+  for (size_t k = 0; k < fp.impl_->shapes.size(); ++k) {
+    Box2 box = bounds(transformed(fp.impl_->pieces[k], pose));
+    fcl::CollisionObjectd moving(fp.impl_->shapes[k], tf);
+    moving.computeAABB();
+    for (const auto& p : impl_->pieces) {
+      if (!boxes_meet(box, p.box)) continue;
+      if (std::find(ignore.begin(), ignore.end(), p.owner) != ignore.end()) continue;
+      fcl::CollisionResultd res;
+      if (fcl::collide(&moving, p.object.get(), req, res) > 0) {
+        // Touching along an edge is not a collision: ask for real penetration.
+        double depth = res.getContact(0).penetration_depth;
+        if (depth > 1e-9 || depth != depth) return p.owner;
+      }
+    }
+  }
+  return -1;
+}
+
+bool CollisionScene::collides(const Footprint& fp, const Pose2& pose, const std::vector<int>& ignore) const {
+  return first_collision(fp, pose, ignore) >= 0;
+}
+
+double CollisionScene::distance(const Footprint& fp, const Pose2& pose, const std::vector<int>& ignore) const {
+  fcl::DistanceRequestd req;
+  req.gjk_solver_type = fcl::GST_INDEP;
+  double best = std::numeric_limits<double>::infinity();
+  fcl::Transform3d tf = transform_of(pose);
+  for (size_t k = 0; k < fp.impl_->shapes.size(); ++k) {
+    fcl::CollisionObjectd moving(fp.impl_->shapes[k], tf);
+    moving.computeAABB();
+    for (const auto& p : impl_->pieces) {
+      if (std::find(ignore.begin(), ignore.end(), p.owner) != ignore.end()) continue;
+      fcl::DistanceResultd res;
+      fcl::distance(&moving, p.object.get(), req, res);
+      best = std::min(best, std::max(0.0, res.min_distance));
+    }
+  }
+  return best;
+}
+
+}  // namespace hpn::geometry

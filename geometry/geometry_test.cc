@@ -1,0 +1,129 @@
+// Unit tests of the geometry layer against hand-computed answers: region
+// algebra, placements, collision, distance, motion planning, swept areas.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/collision.h"
+#include "geometry/motion.h"
+#include "geometry/region.h"
+#include "geometry/svg.h"
+
+namespace hpn::geometry {
+namespace {
+
+Polygon2 box(double x0, double y0, double x1, double y1) { return rectangle(Box2{Vec2(x0, y0), Vec2(x1, y1)}); }
+
+TEST(Types, PolygonBasics) {
+  Polygon2 cw{{Vec2(0, 0), Vec2(0, 1), Vec2(1, 1), Vec2(1, 0)}};
+  EXPECT_DOUBLE_EQ(signed_area(cw), -1);
+  EXPECT_DOUBLE_EQ(signed_area(normalised(cw)), 1);
+  EXPECT_TRUE(is_convex(cw));
+  Polygon2 ell{{Vec2(0, 0), Vec2(2, 0), Vec2(2, 1), Vec2(1, 1), Vec2(1, 2), Vec2(0, 2)}};
+  EXPECT_FALSE(is_convex(ell));
+  auto tris = triangulate(ell);
+  double a = 0;
+  for (const auto& t : tris) a += signed_area(t);
+  EXPECT_EQ(tris.size(), 4u);
+  EXPECT_NEAR(a, 3, 1e-12);
+  Pose2 p{1, 2, M_PI / 2};
+  Pose2 q = compose(p, Pose2{1, 0, 0});
+  EXPECT_NEAR(q.x, 1, 1e-12);
+  EXPECT_NEAR(q.y, 3, 1e-12);
+  Pose2 back = relative(p, q);
+  EXPECT_NEAR(back.x, 1, 1e-12);
+  EXPECT_NEAR(back.y, 0, 1e-12);
+  Path2 path{{Pose2{0, 0, 0}, Pose2{3, 4, 0}, Pose2{3, 4, 1}}};
+  EXPECT_DOUBLE_EQ(path_length(path), 6);
+  EXPECT_EQ(densify(path, 1, 0.5).poses.size(), 1u + 5 + 2);
+}
+
+TEST(Region, BooleansAndContainment) {
+  Region a = Region::from_polygon(box(0, 0, 2, 2));
+  Region b = Region::from_polygon(box(1, 1, 3, 3));
+  Region touching = Region::from_polygon(box(2, 0, 3, 2));
+  EXPECT_NEAR(a.unite(b).area(), 7, 1e-12);
+  EXPECT_NEAR(a.subtract(b).area(), 3, 1e-12);
+  EXPECT_NEAR(a.intersect(b).area(), 1, 1e-12);
+  EXPECT_TRUE(a.overlaps(b));
+  EXPECT_FALSE(a.overlaps(touching));  // a shared edge is no overlap
+  EXPECT_TRUE(a.contains(Region::from_polygon(box(0, 0, 1, 1))));  // boundary included
+  EXPECT_FALSE(a.contains(b));
+  EXPECT_TRUE(a.contains_point(Vec2(2, 1)));
+  EXPECT_FALSE(a.contains_point(Vec2(2.01, 1)));
+  Region ring = Region::from_polygon(box(0, 0, 4, 4)).subtract(Region::from_polygon(box(1, 1, 3, 3)));
+  ASSERT_EQ(ring.components().size(), 1u);
+  EXPECT_EQ(ring.components()[0].holes.size(), 1u);
+  double t = 0;
+  for (const auto& tri : ring.triangles()) t += signed_area(tri);
+  EXPECT_NEAR(t, 12, 1e-9);
+}
+
+TEST(Region, MinkowskiAndPlacements) {
+  Region a = Region::from_polygon(box(0, 0, 2, 2));
+  EXPECT_NEAR(a.minkowski(box(-0.5, -0.5, 0.5, 0.5)).area(), 9, 1e-9);
+  // A 1x1 square fits in a 4x2 room with its centre in [0.5, 3.5] x [0.5, 1.5].
+  Region room = Region::from_polygon(box(0, 0, 4, 2));
+  Region free = placements(room, Region(), box(-0.5, -0.5, 0.5, 0.5));
+  EXPECT_NEAR(free.area(), 3, 1e-9);
+  // A pillar at [1.5, 2.5] x [0, 2] leaves two strips, each 0 wide... choose a narrower pillar.
+  Region tall = Region::from_polygon(box(0, 0, 4, 3));
+  Region pillar = Region::from_polygon(box(1.9, 0, 2.1, 1));
+  Region free2 = placements(tall, pillar, box(-0.5, -0.5, 0.5, 0.5));
+  EXPECT_FALSE(free2.contains_point(Vec2(2, 0.5)));
+  EXPECT_FALSE(free2.contains_point(Vec2(2, 1.4)));
+  EXPECT_TRUE(free2.contains_point(Vec2(2, 1.6)));
+  EXPECT_TRUE(free2.contains_point(Vec2(0.5, 0.5)));  // in the corner, touching two walls
+}
+
+TEST(Collision, OverlapTouchAndDistance) {
+  CollisionScene scene;
+  scene.add(7, box(2, 0, 3, 1));
+  Footprint unit({box(-0.5, -0.5, 0.5, 0.5)});
+  EXPECT_TRUE(scene.collides(unit, Pose2{2.2, 0.5, 0}));
+  EXPECT_FALSE(scene.collides(unit, Pose2{1.5, 0.5, 0}));  // touching
+  EXPECT_FALSE(scene.collides(unit, Pose2{0.5, 0.5, 0}));
+  EXPECT_FALSE(scene.collides(unit, Pose2{2.2, 0.5, 0}, {7}));
+  EXPECT_EQ(scene.first_collision(unit, Pose2{2.5, 0.5, 0.3}), 7);
+  EXPECT_NEAR(scene.distance(unit, Pose2{0, 0.5, 0}), 1.5, 1e-6);
+  // A small body deep inside a big one collides (the pieces are solid).
+  CollisionScene big;
+  big.add(1, box(0, 0, 10, 10));
+  EXPECT_TRUE(big.collides(Footprint({box(-0.1, -0.1, 0.1, 0.1)}), Pose2{5, 5, 0}));
+  // Non-convex obstacles are triangulated.
+  CollisionScene ell;
+  ell.add(2, Polygon2{{Vec2(0, 0), Vec2(2, 0), Vec2(2, 1), Vec2(1, 1), Vec2(1, 2), Vec2(0, 2)}});
+  Footprint dot({box(-0.05, -0.05, 0.05, 0.05)});
+  EXPECT_FALSE(ell.collides(dot, Pose2{1.5, 1.5, 0}));
+  EXPECT_TRUE(ell.collides(dot, Pose2{0.5, 1.5, 0}));
+}
+
+TEST(Motion, PlansAroundAWallAndStaysClear) {
+  seed_motion_planning(1);
+  CollisionScene scene;
+  scene.add(1, box(2, 0, 2.2, 3));  // a wall with a gap above y = 3
+  MotionRequest r;
+  r.bounds = Box2{Vec2(0.3, 0.3), Vec2(4.7, 3.7)};
+  r.scene = &scene;
+  r.footprint = Footprint({box(-0.3, -0.3, 0.3, 0.3)});
+  r.from = Pose2{1, 1, 0};
+  r.to = Pose2{3.5, 1, 0};
+  auto path = plan_motion(r);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_GT(path_length(*path), 5.0);  // it goes round the wall, over y = 3
+  EXPECT_TRUE(path_clear(scene, r.footprint, *path, {}, 0.002, 0.005));
+  r.to = Pose2{2.1, 1.1, 0};  // inside the wall
+  EXPECT_FALSE(plan_motion(r).has_value());
+}
+
+TEST(Svg, WellFormed) {
+  Svg svg(Box2{Vec2(0, 0), Vec2(2, 2)});
+  svg.polygon(box(0, 0, 1, 1), Style{});
+  svg.label(Vec2(1, 1), "a <b> & \"c\"");
+  std::string s = svg.str();
+  EXPECT_NE(s.find("a &lt;b&gt; &amp; &quot;c&quot;"), std::string::npos);
+  EXPECT_EQ(s.rfind("</svg>\n"), s.size() - 7);
+}
+
+}  // namespace
+}  // namespace hpn::geometry

@@ -1,0 +1,92 @@
+// OMPL-backed motion planning in SE(2).
+#include "geometry/motion.h"
+
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+
+namespace hpn::geometry {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+void seed_motion_planning(uint32_t seed) {
+  static bool seeded = false;
+  if (seeded) return;
+  seeded = true;
+  ompl::msg::noOutputHandler();
+  ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+}
+
+bool path_clear(const CollisionScene& scene, const Footprint& fp, const Path2& path,
+                const std::vector<int>& ignore, double step, double turn, int* owner) {
+  Path2 dense = densify(path, step, turn);
+  for (const auto& pose : dense.poses) {
+    int who = scene.first_collision(fp, pose, ignore);
+    if (who >= 0) {
+      if (owner) *owner = who;
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<Path2> plan_motion(const MotionRequest& r) {
+  seed_motion_planning(1);
+  const Footprint& fp = r.footprint;
+  auto valid = [&](const Pose2& p) {
+    return p.x >= r.bounds.lo.x() && p.x <= r.bounds.hi.x() && p.y >= r.bounds.lo.y() &&
+           p.y <= r.bounds.hi.y() && !r.scene->collides(fp, p, r.ignore);
+  };
+  if (!valid(r.from) || !valid(r.to)) return std::nullopt;
+  // A straight segment is tried first: most short moves need no search.
+  Path2 direct{{r.from, r.to}};
+  if (path_clear(*r.scene, fp, direct, r.ignore, 0.01, 0.02)) return direct;
+
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds b(2);
+  b.setLow(0, r.bounds.lo.x());
+  b.setHigh(0, r.bounds.hi.x());
+  b.setLow(1, r.bounds.lo.y());
+  b.setHigh(1, r.bounds.hi.y());
+  space->setBounds(b);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([&](const ob::State* s) {
+    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+    return valid(Pose2{se2->getX(), se2->getY(), se2->getYaw()});
+  });
+  // About one centimetre between checked states.
+  double extent = space->getMaximumExtent();
+  ss.getSpaceInformation()->setStateValidityCheckingResolution(std::min(0.01, 0.01 / extent));
+  ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+  start->setXY(r.from.x, r.from.y);
+  start->setYaw(r.from.theta);
+  goal->setXY(r.to.x, r.to.y);
+  goal->setYaw(r.to.theta);
+  ss.setStartAndGoalStates(start, goal);
+  ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
+  ss.setup();
+  ob::PlannerStatus status = ss.solve(r.time_limit);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  og::PathGeometric path = ss.getSolutionPath();
+  og::PathSimplifier simplifier(ss.getSpaceInformation());
+  simplifier.reduceVertices(path, 0, 0, 0.33);
+  simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
+  simplifier.reduceVertices(path);
+  Path2 out;
+  for (size_t i = 0; i < path.getStateCount(); ++i) {
+    const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
+    out.poses.push_back(Pose2{se2->getX(), se2->getY(), se2->getYaw()});
+  }
+  out.poses.front() = r.from;
+  out.poses.back() = r.to;
+  if (!path_clear(*r.scene, fp, out, r.ignore, 0.01, 0.02)) return std::nullopt;
+  return out;
+}
+
+}  // namespace hpn::geometry

@@ -1,0 +1,50 @@
+// Regions: finite unions of polygons with holes, with exact boolean algebra,
+// containment, interior overlap, Minkowski sums and free placements. Backed
+// by CGAL's Polygon_set_2 over the exact-constructions kernel (pimpl: CGAL is
+// included by region.cc alone, so nothing else pays its compile time).
+// Values are immutable and cheap to copy (shared).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "geometry/types.h"
+
+namespace hpn::geometry {
+
+class Region {
+ public:
+  Region();  // empty
+  static Region from_polygon(const Polygon2& p);
+  static Region from_polygons(const std::vector<Polygon2>& ps);  // their union
+
+  Region unite(const Region& o) const;
+  Region subtract(const Region& o) const;
+  Region intersect(const Region& o) const;
+  // this ⊕ shape (the shape given around the origin).
+  Region minkowski(const Polygon2& shape) const;
+
+  bool empty() const;
+  double area() const;
+  bool overlaps(const Region& o) const;   // interiors meet
+  bool contains(const Region& o) const;   // o ⊆ this
+  bool contains_point(const Vec2& p) const;  // boundary included
+  Box2 bounds() const;
+
+  struct Component {
+    Polygon2 outer;
+    std::vector<Polygon2> holes;
+  };
+  std::vector<Component> components() const;  // in double coordinates
+  std::vector<Polygon2> triangles() const;     // a triangulation, for collision checking
+
+ private:
+  struct Impl;
+  explicit Region(std::shared_ptr<const Impl> impl);
+  std::shared_ptr<const Impl> impl_;
+};
+
+// Reference points p at which `shape + p` lies inside `inside` and its
+// interior meets no interior of `blocked`.
+Region placements(const Region& inside, const Region& blocked, const Polygon2& shape);
+
+}  // namespace hpn::geometry

@@ -1,0 +1,183 @@
+// Plain polygon and pose algorithms.
+#include "geometry/types.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hpn::geometry {
+
+Eigen::Isometry2d Pose2::transform() const {
+  Eigen::Isometry2d t = Eigen::Isometry2d::Identity();
+  t.translate(Vec2(x, y));
+  t.rotate(theta);
+  return t;
+}
+
+double wrap_angle(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+Pose2 compose(const Pose2& frame, const Pose2& local) {
+  Vec2 p = frame.transform() * Vec2(local.x, local.y);
+  return Pose2{p.x(), p.y(), wrap_angle(frame.theta + local.theta)};
+}
+
+Pose2 relative(const Pose2& frame, const Pose2& world) {
+  Vec2 p = frame.transform().inverse() * Vec2(world.x, world.y);
+  return Pose2{p.x(), p.y(), wrap_angle(world.theta - frame.theta)};
+}
+
+void Box2::extend(const Vec2& p) {
+  lo = lo.cwiseMin(p);
+  hi = hi.cwiseMax(p);
+}
+
+double signed_area(const Polygon2& p) {
+  double a = 0;
+  size_t n = p.pts.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& u = p.pts[i];
+    const Vec2& v = p.pts[(i + 1) % n];
+    a += u.x() * v.y() - v.x() * u.y();
+  }
+  return a / 2;
+}
+
+Polygon2 normalised(Polygon2 p) {
+  if (signed_area(p) < 0) std::reverse(p.pts.begin(), p.pts.end());
+  return p;
+}
+
+namespace {
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+}  // namespace
+
+bool is_convex(const Polygon2& p) {
+  size_t n = p.pts.size();
+  if (n < 3) return false;
+  int sign = 0;
+  for (size_t i = 0; i < n; ++i) {
+    double c = cross(p.pts[i], p.pts[(i + 1) % n], p.pts[(i + 2) % n]);
+    if (std::fabs(c) < 1e-12) continue;
+    int s = c > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return true;
+}
+
+Polygon2 transformed(const Polygon2& p, const Pose2& pose) {
+  Eigen::Isometry2d t = pose.transform();
+  Polygon2 out;
+  out.pts.reserve(p.pts.size());
+  for (const auto& v : p.pts) out.pts.push_back(t * v);
+  return out;
+}
+
+Polygon2 reflected(const Polygon2& p) {
+  Polygon2 out;
+  for (const auto& v : p.pts) out.pts.push_back(-v);
+  return out;  // a half-turn keeps the orientation
+}
+
+Box2 bounds(const Polygon2& p) {
+  Box2 b{p.pts.empty() ? Vec2(0, 0) : p.pts[0], p.pts.empty() ? Vec2(0, 0) : p.pts[0]};
+  for (const auto& v : p.pts) b.extend(v);
+  return b;
+}
+
+Vec2 centroid(const Polygon2& p) {
+  double a = signed_area(p);
+  if (std::fabs(a) < 1e-15) {
+    Vec2 s(0, 0);
+    for (const auto& v : p.pts) s += v;
+    return p.pts.empty() ? s : Vec2(s / static_cast<double>(p.pts.size()));
+  }
+  double cx = 0, cy = 0;
+  size_t n = p.pts.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& u = p.pts[i];
+    const Vec2& v = p.pts[(i + 1) % n];
+    double f = u.x() * v.y() - v.x() * u.y();
+    cx += (u.x() + v.x()) * f;
+    cy += (u.y() + v.y()) * f;
+  }
+  return Vec2(cx / (6 * a), cy / (6 * a));
+}
+
+Polygon2 rectangle(const Box2& b) {
+  return Polygon2{{b.lo, Vec2(b.hi.x(), b.lo.y()), b.hi, Vec2(b.lo.x(), b.hi.y())}};
+}
+
+std::vector<Polygon2> triangulate(const Polygon2& poly) {
+  Polygon2 p = normalised(poly);
+  std::vector<Vec2> v = p.pts;
+  std::vector<Polygon2> out;
+  auto inside = [](const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& q) {
+    return cross(a, b, q) >= 0 && cross(b, c, q) >= 0 && cross(c, a, q) >= 0;
+  };
+  size_t guard = 0;
+  while (v.size() > 3 && guard++ < 100000) {
+    bool clipped = false;
+    size_t n = v.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2& a = v[(i + n - 1) % n];
+      const Vec2& b = v[i];
+      const Vec2& c = v[(i + 1) % n];
+      if (cross(a, b, c) <= 1e-15) continue;  // reflex or flat
+      bool ear = true;
+      for (size_t j = 0; j < n && ear; ++j) {
+        if (j == i || j == (i + 1) % n || j == (i + n - 1) % n) continue;
+        if (inside(a, b, c, v[j])) ear = false;
+      }
+      if (!ear) continue;
+      out.push_back(Polygon2{{a, b, c}});
+      v.erase(v.begin() + static_cast<long>(i));
+      clipped = true;
+      break;
+    }
+    if (!clipped) break;  // degenerate input: give what we have
+  }
+  if (v.size() == 3) out.push_back(Polygon2{v});
+  return out;
+}
+
+std::vector<Polygon2> convex_pieces(const Polygon2& p) {
+  if (is_convex(p)) return {normalised(p)};
+  return triangulate(p);
+}
+
+double path_length(const Path2& p) {
+  double len = 0;
+  for (size_t i = 1; i < p.poses.size(); ++i) {
+    const Pose2& a = p.poses[i - 1];
+    const Pose2& b = p.poses[i];
+    len += std::hypot(b.x - a.x, b.y - a.y) + std::fabs(wrap_angle(b.theta - a.theta));
+  }
+  return len;
+}
+
+Path2 densify(const Path2& p, double step, double turn) {
+  Path2 out;
+  if (p.poses.empty()) return out;
+  out.poses.push_back(p.poses[0]);
+  for (size_t i = 1; i < p.poses.size(); ++i) {
+    const Pose2& a = p.poses[i - 1];
+    const Pose2& b = p.poses[i];
+    double dtheta = wrap_angle(b.theta - a.theta);
+    int n = static_cast<int>(std::ceil(std::max(std::hypot(b.x - a.x, b.y - a.y) / step,
+                                                std::fabs(dtheta) / turn)));
+    n = std::max(n, 1);
+    for (int k = 1; k <= n; ++k) {
+      double t = static_cast<double>(k) / n;
+      out.poses.push_back(Pose2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrap_angle(a.theta + t * dtheta)});
+    }
+  }
+  return out;
+}
+
+}  // namespace hpn::geometry
