@@ -25,9 +25,12 @@ int run_render(const Context& ctx, const RenderOptions& o) {
   std::string error;
   stdlib::WorldOptions wo;
   wo.seed = o.seed;
-  auto world = stdlib::make_geometric_world(m, task, wo, &error);
+  std::vector<stdlib::WorldIssue> issues;
+  auto world = stdlib::make_geometric_world(m, task, wo, &issues);
   if (!world) {
-    std::cerr << o.problem << ": error: " << error << "\n";
+    for (const auto& i : issues) c.diags().report(frontend::DiagKind::BadGeometry, i.loc, {i.message});
+    c.diags().sort();
+    std::cerr << c.diags().render_text(c.sources());
     return kExitInputError;
   }
   planner::RunResult run;

@@ -29,15 +29,17 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
     r.code = kExitInputError;
     return r;
   }
-  std::string world_error;
   std::unique_ptr<planner::World> world;
   if (m.problem.world.present) {
     stdlib::WorldOptions wo;
     wo.seed = o.seed;
     wo.slip = o.slip;
-    world = stdlib::make_geometric_world(m, task, wo, &world_error);
+    std::vector<stdlib::WorldIssue> issues;
+    world = stdlib::make_geometric_world(m, task, wo, &issues);
     if (!world) {
-      r.err = o.problem + ": error: " + world_error + "\n";
+      for (const auto& i : issues) c.diags().report(frontend::DiagKind::BadGeometry, i.loc, {i.message});
+      c.diags().sort();
+      r.err = c.diags().render_text(c.sources());
       r.code = kExitInputError;
       return r;
     }

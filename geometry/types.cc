@@ -146,6 +146,45 @@ std::vector<Polygon2> triangulate(const Polygon2& poly) {
   return out;
 }
 
+Polygon2 inflate_convex(const Polygon2& poly, double margin) {
+  Polygon2 p = normalised(poly);
+  size_t n = p.pts.size();
+  if (n < 3 || margin <= 0) return p;
+  Polygon2 out;
+  for (size_t i = 0; i < n; ++i) {
+    // Offset the two edges meeting at vertex i and intersect them.
+    const Vec2& a = p.pts[(i + n - 1) % n];
+    const Vec2& b = p.pts[i];
+    const Vec2& c = p.pts[(i + 1) % n];
+    Vec2 d1 = (b - a).normalized(), d2 = (c - b).normalized();
+    Vec2 n1(d1.y(), -d1.x()), n2(d2.y(), -d2.x());  // outward for counter-clockwise
+    Vec2 bis = n1 + n2;
+    double k = 1 + n1.dot(n2);
+    out.pts.push_back(k > 1e-9 ? Vec2(b + bis * (margin / k)) : Vec2(b + n1 * margin));
+  }
+  return out;
+}
+
+Polygon2 convex_hull(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return Polygon2{pts};
+  std::vector<Vec2> h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k - 1);
+  return Polygon2{h};
+}
+
 std::vector<Polygon2> convex_pieces(const Polygon2& p) {
   if (is_convex(p)) return {normalised(p)};
   return triangulate(p);

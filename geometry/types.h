@@ -44,6 +44,10 @@ Vec2 centroid(const Polygon2& p);
 Polygon2 rectangle(const Box2& b);
 // Triangles covering a simple polygon (ear clipping), counter-clockwise each.
 std::vector<Polygon2> triangulate(const Polygon2& p);
+// The convex polygon grown outwards by `margin` (each edge moved out).
+Polygon2 inflate_convex(const Polygon2& p, double margin);
+// The convex hull of a set of points (counter-clockwise).
+Polygon2 convex_hull(std::vector<Vec2> pts);
 // Convex pieces: the polygon itself when convex, else its triangles.
 std::vector<Polygon2> convex_pieces(const Polygon2& p);
 

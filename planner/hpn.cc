@@ -21,6 +21,11 @@ namespace {
 
 enum class Ret { kOk, kNoPlan, kBudget, kLimit };
 
+// A refinement (depth > 0) that keeps deviating replans locally this many
+// times, then fails to its caller, which replans at its more abstract level
+// from the state the world is really in (a slipped body, say).
+constexpr int kLocalReplans = 2;
+
 class Hpn {
  public:
   Hpn(Task& task, World& world, const HpnOptions& opt)
@@ -137,7 +142,7 @@ class Hpn {
       return Ret::kOk;
     }
     SearchLimits limits{opt_.max_expansions, deadline_, opt_.weight};
-    for (;;) {
+    for (int local = 0;; ++local) {
       PlanResult p = plan(task_, world_, goal, alpha, limits);
       result_.stats.expansions += p.expansions;
       ++node.plans;
@@ -196,6 +201,11 @@ class Hpn {
       if (deviation.empty()) {
         node.outcome = "achieved";
         return Ret::kOk;
+      }
+      if (depth > 0 && local >= kLocalReplans) {
+        *why = "the subgoal {" + join(node.goal) + "} kept failing: " + deviation;
+        node.outcome = "failed";
+        return Ret::kNoPlan;
       }
       if (result_.stats.replans >= opt_.max_replans) {
         *why = "the replanning budget of " + std::to_string(opt_.max_replans) +

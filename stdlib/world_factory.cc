@@ -1,18 +1,76 @@
-// Temporary: the geometric world is not built yet (TODO(#4)).
+// The factory of the geometric world and the SVG drawing of worlds and runs.
 #include "stdlib/world_factory.h"
+
+#include <fstream>
+
+#include "geometry/svg.h"
+#include "stdlib/geo_world.h"
 
 namespace hpn::stdlib {
 
-std::unique_ptr<planner::World> make_geometric_world(const ir::Module&, planner::Task&,
-                                                     const WorldOptions&, std::string* error) {
-  *error = "problems with a world are not supported yet";
-  return nullptr;
+std::unique_ptr<planner::World> make_geometric_world(const ir::Module& m, planner::Task& task,
+                                                     const WorldOptions& options,
+                                                     std::vector<WorldIssue>* issues) {
+  return GeometricWorld::create(m, task, options, issues);
 }
 
-bool draw_svg(const ir::Module&, planner::Task&, planner::World&, const planner::RunResult*,
-              const std::string&, std::string* error) {
-  *error = "SVG drawing is not supported yet";
-  return false;
+bool draw_svg(const ir::Module& m, planner::Task&, planner::World& world, const planner::RunResult* run,
+              const std::string& path, std::string* error) {
+  auto* g = dynamic_cast<GeometricWorld*>(&world);
+  if (!g) {
+    *error = "only a problem with a world can be drawn";
+    return false;
+  }
+  using geometry::Style;
+  geometry::Box2 view = g->workspace().bounds();
+  view.lo -= geometry::Vec2(0.5, 0.5);
+  view.hi += geometry::Vec2(0.5, 0.5);
+  geometry::Svg svg(view);
+  svg.title(m.name(m.problem.name) + " (" + m.name(m.domain_name) + ")");
+  svg.region(g->workspace(), Style{"#fafafa", "#222", 0.03, 1, false});
+  static const char* colours[] = {"#ffd166", "#06d6a0", "#118ab2", "#ef476f", "#8338ec", "#fb8500"};
+  const auto& regions = m.problem.world.regions;
+  for (size_t i = 0; i < regions.size(); ++i) {
+    geometry::Polygon2 p;
+    for (const auto& v : regions[i].area.pts) p.pts.emplace_back(v.x, v.y);
+    svg.polygon(p, Style{colours[i % 6], colours[i % 6], 0.02, 0.35, false});
+    svg.label(geometry::centroid(p), m.name(regions[i].name), 0.22, "#333");
+  }
+  svg.region(g->obstacles(), Style{"#555", "#333", 0.01, 1, false});
+  if (run) {
+    for (const auto& e : g->executed()) {
+      svg.region(g->swept(e.path, e.carried), Style{"#f4a261", "none", 0.0, 0.15, false});
+    }
+    for (const auto& e : g->executed()) {
+      svg.path(e.path, Style{"none", e.carried >= 0 ? "#e76f51" : "#264653", 0.025, 0.8, e.carried < 0});
+    }
+  }
+  const auto& start = g->initial_bodies();
+  const auto& now = g->bodies();
+  for (size_t o = 0; o < now.size(); ++o) {
+    if (!start[o].present) continue;
+    std::string name = m.name(m.problem.objects[o].name);
+    if (run) {
+      svg.polygon(geometry::transformed(start[o].shape, start[o].pose), Style{"none", "#888", 0.02, 1, true});
+    }
+    if (now[o].held) continue;
+    auto shape = geometry::transformed(now[o].shape, now[o].pose);
+    svg.polygon(shape, Style{"#8ecae6", "#023047", 0.02, 1, false});
+    svg.label(geometry::centroid(shape), name, 0.2, "#023047");
+  }
+  const auto& ws = m.problem.world;
+  geometry::Polygon2 robot;
+  for (const auto& v : ws.robot_shape.pts) robot.pts.emplace_back(v.x, v.y);
+  const ir::Pose& h = ws.has_home ? ws.home : ws.robot_pose;
+  svg.polygon(geometry::transformed(robot, geometry::Pose2{h.x, h.y, h.theta}), Style{"none", "#d62828", 0.03, 1, false});
+  svg.label(geometry::Vec2(h.x, h.y), "robot", 0.16, "#d62828");
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << svg.str();
+  if (!out) {
+    *error = "cannot write '" + path + "'";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace hpn::stdlib

@@ -5,6 +5,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ir/module.h"
 #include "planner/hpn.h"
@@ -18,10 +19,16 @@ struct WorldOptions {
   double slip = 0;
 };
 
-// Null (with `error` set) when the world's geometry is invalid.
+// A problem with the world's start state, located in the problem file.
+struct WorldIssue {
+  ir::SourceLoc loc;
+  std::string message;
+};
+
+// Null (with `issues` filled) when the world's geometry is unusable.
 std::unique_ptr<planner::World> make_geometric_world(const ir::Module& m, planner::Task& task,
                                                      const WorldOptions& options,
-                                                     std::string* error);
+                                                     std::vector<WorldIssue>* issues);
 
 // Draws the world (and, when `run` is given, its executed paths and final state).
 bool draw_svg(const ir::Module& m, planner::Task& task, planner::World& world,

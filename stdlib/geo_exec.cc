@@ -1,0 +1,171 @@
+// The primitives, simulated for real: each checks the gripper, where the body
+// is, and the whole motion against the obstacles and the current bodies with
+// FCL, and changes nothing when it cannot be done.
+#include <cmath>
+
+#include "geometry/motion.h"
+#include "stdlib/geo_world.h"
+
+namespace hpn::stdlib {
+
+using planner::ExecResult;
+
+namespace {
+Path2 reversed(const Path2& p) {
+  Path2 r = p;
+  std::reverse(r.poses.begin(), r.poses.end());
+  return r;
+}
+bool same_position(const Pose2& a, const Pose2& b) {
+  return std::hypot(a.x - b.x, a.y - b.y) < 1e-6;
+}
+}  // namespace
+
+bool GeometricWorld::motion_clear(const Path2& path, int carried, int ignore_body, std::string* why) const {
+  Footprint fp = robot_footprint(carried);
+  std::vector<int> ignore;
+  if (ignore_body >= 0) ignore.push_back(ignore_body);
+  int owner = -1;
+  if (!geometry::path_clear(fixed_, fp, path, {}, 0.005, 0.01, &owner)) {
+    *why = owner == kBoundaryOwner ? "the motion leaves the workspace" : "the motion hits an obstacle";
+    return false;
+  }
+  if (!geometry::path_clear(movable_, fp, path, ignore, 0.005, 0.01, &owner)) {
+    *why = "the motion hits body '" + m_.name(m_.problem.objects[static_cast<size_t>(owner)].name) + "'";
+    return false;
+  }
+  return true;
+}
+
+ExecResult GeometricWorld::pick(int o, uint32_t at, uint32_t path) {
+  const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+  Body& b = bodies_[static_cast<size_t>(o)];
+  if (held_ >= 0) return {false, "the robot already holds '" + m_.name(m_.problem.objects[static_cast<size_t>(held_)].name) + "'"};
+  if (!b.present) return {false, "'" + name + "' has no body"};
+  if (!in_region(o, at)) return {false, "'" + name + "' is not where the step expects it"};
+  const PathRec& p = paths_[path];
+  if (p.object != o || !same_position(p.path.poses.back(), grasp_pose(b.pose))) {
+    return {false, "the path does not lead to '" + name + "'"};
+  }
+  std::string why;
+  if (!motion_clear(p.path, -1, o, &why)) return {false, why + " on the way to '" + name + "'"};
+  if (!motion_clear(reversed(p.path), o, o, &why)) return {false, why + " carrying '" + name + "' back"};
+  b.held = true;
+  held_ = o;
+  movable_.remove(o);
+  executed_.push_back({p.path, -1, true});
+  executed_.push_back({reversed(p.path), o, true});
+  ++version_;
+  return {true, ""};
+}
+
+ExecResult GeometricWorld::place(int o, uint32_t at, uint32_t path) {
+  const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+  Body& b = bodies_[static_cast<size_t>(o)];
+  if (held_ != o) return {false, "the robot does not hold '" + name + "'"};
+  const RegionRec& r = regions_[at];
+  if (r.owner != o) return {false, "place needs a placement of '" + name + "' (from a suggester or location)"};
+  const PathRec& p = paths_[path];
+  if (p.object != o || !same_position(p.path.poses.back(), grasp_pose(r.pose))) {
+    return {false, "the path does not lead to the placement"};
+  }
+  std::string why;
+  if (!motion_clear(p.path, o, -1, &why)) return {false, why + " carrying '" + name + "'"};
+  Footprint body_fp({b.shape});
+  auto free_at = [&](const Pose2& pose) {
+    return !fixed_.collides(body_fp, pose) && !movable_.collides(body_fp, pose, {o});
+  };
+  if (!free_at(r.pose)) return {false, "the placement of '" + name + "' is not free"};
+  Pose2 final_pose = r.pose;
+  if (slip_ > 0) {
+    // The body slips by up to slip_ metres in a random direction; a slip into
+    // something is shortened until the body rests free.
+    double d = slip_ * task_.uniform(), a = 2 * M_PI * task_.uniform();
+    for (int k = 0; k < 8 && d > 1e-9; ++k, d /= 2) {
+      Pose2 slipped{r.pose.x + d * std::cos(a), r.pose.y + d * std::sin(a), r.pose.theta};
+      if (free_at(slipped)) {
+        final_pose = slipped;
+        break;
+      }
+    }
+  }
+  b.pose = final_pose;
+  b.held = false;
+  held_ = -1;
+  movable_.add(o, body_shape_at(static_cast<size_t>(o)));
+  executed_.push_back({p.path, o, true});
+  executed_.push_back({reversed(p.path), -1, true});
+  ++version_;
+  return {true, ""};
+}
+
+ExecResult GeometricWorld::wash(int o) {
+  const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+  if (washer_ < 0) return {false, "the world has no region named washer"};
+  if (!in_region(o, static_cast<uint32_t>(washer_))) return {false, "'" + name + "' is not in the washer"};
+  return {true, ""};
+}
+
+ExecResult GeometricWorld::clean_room(uint32_t room, const char* what) {
+  const RegionRec& r = regions_[room];
+  std::string rname = r.name.empty() ? "the region" : "'" + r.name + "'";
+  for (size_t o = 0; o < bodies_.size(); ++o) {
+    if (bodies_[o].present && !bodies_[o].held && overlaps(static_cast<int>(o), room)) {
+      return {false, std::string("cannot ") + what + " " + rname + ": '" +
+                         m_.name(m_.problem.objects[o].name) + "' is on the floor"};
+    }
+  }
+  // The robot drives into the room and back.
+  Region free = geometry::placements(r.area.intersect(workspace_), obstacle_region_, robot_shape_);
+  geometry::Box2 b = r.area.bounds();
+  Footprint robot = robot_footprint(held_);
+  std::vector<Vec2> pts = pick_points(free, (b.lo + b.hi) / 2, 0.1, 1, robot);
+  if (pts.empty()) return {false, std::string("the robot does not fit in ") + rname};
+  geometry::MotionRequest req;
+  req.bounds = bounds_;
+  req.scene = &fixed_;
+  req.footprint = robot_footprint(held_, 0.01);
+  req.from = home_;
+  req.to = Pose2{pts[0].x(), pts[0].y(), home_.theta};
+  auto path = geometry::plan_motion(req);
+  if (!path) return {false, std::string("no path into ") + rname};
+  std::string why;
+  if (!motion_clear(*path, held_, -1, &why)) return {false, why + " on the way into " + rname};
+  executed_.push_back({*path, held_, true});
+  executed_.push_back({reversed(*path), held_, true});
+  return {true, ""};
+}
+
+ExecResult GeometricWorld::execute(const planner::StepInstance& step, planner::Task&) {
+  if (!step.prim_builtin.valid()) return {false, "'" + m_.name(step.prim) + "' is not a registered primitive"};
+  const std::string& name = m_.builtins[step.prim_builtin.index()].name;
+  const auto& a = step.prim_args;
+  auto obj = [&](size_t i) { return i < a.size() ? object_of(a[i]) : -1; };
+  auto reg = [&](size_t i) { return i < a.size() ? region_of(a[i]) : UINT32_MAX; };
+  auto path = [&](size_t i) -> uint32_t {
+    if (i >= a.size()) return UINT32_MAX;
+    const planner::Value& v = task_.values.get(a[i]);
+    return v.kind == planner::VKind::kPath && v.handle < paths_.size() ? v.handle : UINT32_MAX;
+  };
+  if (name == "pick" || name == "place") {
+    int o = obj(0);
+    uint32_t at = reg(1), p = path(2);
+    if (o < 0 || at == UINT32_MAX || p == UINT32_MAX) return {false, name + " needs an object, a region and a path"};
+    return name == "pick" ? pick(o, at, p) : place(o, at, p);
+  }
+  if (name == "wash") {
+    int o = obj(0);
+    if (o < 0 || !bodies_[static_cast<size_t>(o)].present || bodies_[static_cast<size_t>(o)].held) {
+      return {false, "wash needs a body that is down"};
+    }
+    return wash(o);
+  }
+  if (name == "vacuum" || name == "mop") {
+    uint32_t r = reg(0);
+    if (r == UINT32_MAX) return {false, name + " needs a region"};
+    return clean_room(r, name.c_str());
+  }
+  return {false, "the geometric world cannot execute '" + name + "'"};
+}
+
+}  // namespace hpn::stdlib

@@ -1,0 +1,153 @@
+// The suggesters: a few deterministic candidates, best first. Placements come
+// from CGAL free-space regions (the target region eroded by the body's
+// footprint, minus obstacles and bodies grown by it); candidate points are
+// taken on a grid, nearest first, spread apart, and kept only where the robot
+// carrying the body fits; paths come from OMPL.
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/motion.h"
+#include "stdlib/geo_world.h"
+
+namespace hpn::stdlib {
+
+namespace {
+constexpr double kPlanningMargin = 0.01;  // metres of inflation while planning
+constexpr size_t kPlacements = 2;
+constexpr size_t kParkings = 3;
+}  // namespace
+
+Footprint GeometricWorld::robot_footprint(int carried, double margin) const {
+  std::vector<Polygon2> parts;
+  auto add = [&](const Polygon2& p) {
+    for (const auto& c : geometry::convex_pieces(p)) parts.push_back(geometry::inflate_convex(c, margin));
+  };
+  add(robot_shape_);
+  if (carried >= 0 && bodies_[static_cast<size_t>(carried)].present) {
+    const Body& b = bodies_[static_cast<size_t>(carried)];
+    add(geometry::transformed(b.shape, Pose2{0, 0, geometry::wrap_angle(b.pose.theta - home_.theta)}));
+  }
+  return Footprint(parts);
+}
+
+Pose2 GeometricWorld::grasp_pose(const Pose2& body_pose) const {
+  return Pose2{body_pose.x, body_pose.y, home_.theta};
+}
+
+bool GeometricWorld::reachable_pose(const Pose2& pose, const Footprint& fp) const {
+  return !fixed_.collides(fp, pose);
+}
+
+std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& near, double spacing,
+                                              size_t count, const Footprint& carrying) const {
+  std::vector<Vec2> out;
+  if (free.empty() || count == 0) return out;
+  geometry::Box2 b = free.bounds();
+  std::vector<Vec2> cands;
+  double x0 = std::ceil(b.lo.x() / spacing) * spacing, y0 = std::ceil(b.lo.y() / spacing) * spacing;
+  for (double y = y0; y <= b.hi.y() + 1e-12; y += spacing) {
+    for (double x = x0; x <= b.hi.x() + 1e-12; x += spacing) {
+      if (free.contains_point(Vec2(x, y))) cands.emplace_back(x, y);
+    }
+    if (cands.size() > 40000) break;
+  }
+  if (cands.empty()) {
+    // A free region thinner than the grid: its centroid-most vertex will do.
+    for (const auto& c : free.components()) cands.push_back(geometry::centroid(c.outer));
+    cands.erase(std::remove_if(cands.begin(), cands.end(), [&](const Vec2& p) { return !free.contains_point(p); }),
+                cands.end());
+  }
+  std::stable_sort(cands.begin(), cands.end(), [&](const Vec2& p, const Vec2& q) {
+    double dp = (p - near).squaredNorm(), dq = (q - near).squaredNorm();
+    if (dp != dq) return dp < dq;
+    return p.y() < q.y() || (p.y() == q.y() && p.x() < q.x());
+  });
+  double separation = std::max(spacing * 3, 0.3);
+  for (const Vec2& p : cands) {
+    bool apart = true;
+    for (const Vec2& q : out) apart = apart && (p - q).norm() >= separation;
+    if (!apart) continue;
+    if (!reachable_pose(grasp_pose(Pose2{p.x(), p.y(), 0}), carrying)) continue;
+    out.push_back(p);
+    if (out.size() >= count) break;
+  }
+  return out;
+}
+
+namespace {
+double grid_spacing(const geometry::Box2& b) {
+  double s = std::min(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y()) / 10;
+  return std::clamp(s, 0.02, 0.1);
+}
+}  // namespace
+
+std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region) {
+  if (regions_[region].owner == o) return {region};  // a footprint of o: that placement alone
+  const Body& body = bodies_[static_cast<size_t>(o)];
+  Polygon2 shape = oriented_shape(o);
+  Region inside = regions_[region].area.intersect(workspace_);
+  Region fixed_free = geometry::placements(inside, obstacle_region_, shape);
+  std::vector<Polygon2> others;
+  for (size_t p = 0; p < bodies_.size(); ++p) {
+    if (static_cast<int>(p) != o && bodies_[p].present && !bodies_[p].held) others.push_back(body_shape_at(p));
+  }
+  Region clear_free = others.empty() ? fixed_free
+                                     : fixed_free.subtract(Region::from_polygons(others).minkowski(geometry::reflected(shape)));
+  geometry::Box2 b = inside.bounds();
+  Vec2 centre = (b.lo + b.hi) / 2;
+  double spacing = grid_spacing(b);
+  Footprint carrying = robot_footprint(o);
+  std::vector<Vec2> pts = pick_points(clear_free, centre, spacing, kPlacements, carrying);
+  if (pts.size() < kPlacements) {
+    for (const Vec2& p : pick_points(fixed_free, centre, spacing, kPlacements, carrying)) {
+      bool dup = false;
+      for (const Vec2& q : pts) dup = dup || (p - q).norm() < 1e-9;
+      if (!dup && pts.size() < kPlacements + 1) pts.push_back(p);
+    }
+  }
+  std::vector<uint32_t> out;
+  for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), body.pose.theta}));
+  return out;
+}
+
+std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<uint32_t>& avoid) {
+  const Body& body = bodies_[static_cast<size_t>(o)];
+  Polygon2 shape = oriented_shape(o);
+  std::vector<Polygon2> blocked_polys;
+  for (size_t p = 0; p < bodies_.size(); ++p) {
+    if (static_cast<int>(p) != o && bodies_[p].present && !bodies_[p].held) blocked_polys.push_back(body_shape_at(p));
+  }
+  Region blocked = Region::from_polygons(blocked_polys).unite(obstacle_region_);
+  for (uint32_t a : avoid) blocked = blocked.unite(regions_[a].area);
+  Region free = geometry::placements(workspace_, blocked, shape);
+  double spacing = grid_spacing(workspace_.bounds());
+  std::vector<Vec2> pts = pick_points(free, body.pose.position(), spacing, kParkings, robot_footprint(o));
+  std::vector<uint32_t> out;
+  for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), body.pose.theta}));
+  return out;
+}
+
+std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
+  uint32_t target_region = to;
+  if (regions_[to].owner != o) {
+    std::vector<uint32_t> c = suggest_placements(o, to);
+    if (c.empty()) return {};
+    target_region = c.front();
+  }
+  geometry::MotionRequest req;
+  req.bounds = bounds_;
+  req.scene = &fixed_;
+  req.footprint = robot_footprint(o, kPlanningMargin);
+  req.from = home_;
+  req.to = grasp_pose(regions_[target_region].pose);
+  req.time_limit = 2.0;
+  auto path = geometry::plan_motion(req);
+  if (!path) return {};
+  PathRec rec;
+  rec.path = std::move(*path);
+  rec.object = o;
+  paths_.push_back(std::move(rec));
+  return {static_cast<uint32_t>(paths_.size() - 1)};
+}
+
+}  // namespace hpn::stdlib

@@ -1,0 +1,305 @@
+// The geometric world: building it from the IR's world block (with checks of
+// the start state), the arenas of regions and paths, the tests and functions.
+#include "stdlib/geo_world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/motion.h"
+
+namespace hpn::stdlib {
+
+using planner::Value;
+using planner::VKind;
+
+namespace {
+Polygon2 to_polygon(const ir::Polygon& p) {
+  Polygon2 out;
+  for (const auto& v : p.pts) out.pts.emplace_back(v.x, v.y);
+  return geometry::normalised(out);
+}
+Pose2 to_pose(const ir::Pose& p) { return Pose2{p.x, p.y, p.theta}; }
+Polygon2 tiny_square(double e) { return geometry::rectangle(geometry::Box2{Vec2(-e, -e), Vec2(e, e)}); }
+}  // namespace
+
+std::unique_ptr<GeometricWorld> GeometricWorld::create(const ir::Module& m, planner::Task& task,
+                                                       const WorldOptions& options,
+                                                       std::vector<WorldIssue>* issues) {
+  std::unique_ptr<GeometricWorld> w(new GeometricWorld(m, task));
+  if (!w->build(options, issues)) return nullptr;
+  return w;
+}
+
+bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>* issues) {
+  const ir::WorldSpec& ws = m_.problem.world;
+  size_t before = issues->size();
+  geometry::seed_motion_planning(static_cast<uint32_t>(options.seed + 1));
+  slip_ = options.slip;
+  if (!ws.has_robot) {
+    issues->push_back({ws.loc, "the world has no robot: add 'robot box(W, H) at (X, Y)'"});
+    return false;
+  }
+  robot_shape_ = to_polygon(ws.robot_shape);
+  home_ = to_pose(ws.has_home ? ws.home : ws.robot_pose);
+  // Obstacles, and the workspace (by default the bounds of everything, 1 m wider).
+  std::vector<Polygon2> obstacles;
+  for (const auto& o : ws.obstacles) obstacles.push_back(to_polygon(o));
+  obstacle_region_ = Region::from_polygons(obstacles);
+  Polygon2 space;
+  if (ws.has_workspace) {
+    space = to_polygon(ws.workspace);
+  } else {
+    geometry::Box2 b{home_.position(), home_.position()};
+    for (const auto& o : obstacles) for (const auto& v : o.pts) b.extend(v);
+    for (const auto& r : ws.regions) for (const auto& v : r.area.pts) b.extend(Vec2(v.x, v.y));
+    for (const auto& bd : ws.bodies) b.extend(Vec2(bd.pose.x, bd.pose.y));
+    space = geometry::rectangle(geometry::Box2{b.lo - Vec2(1, 1), b.hi + Vec2(1, 1)});
+  }
+  workspace_ = Region::from_polygon(space);
+  bounds_ = geometry::bounds(space);
+  for (size_t i = 0; i < obstacles.size(); ++i) fixed_.add(kObstacleOwner, obstacles[i]);
+  geometry::Box2 frame{bounds_.lo - Vec2(2, 2), bounds_.hi + Vec2(2, 2)};
+  for (const auto& t : Region::from_polygon(geometry::rectangle(frame)).subtract(workspace_).triangles()) {
+    fixed_.add(kBoundaryOwner, t);
+  }
+  // Named regions are the first entries of the region arena.
+  for (size_t i = 0; i < ws.regions.size(); ++i) {
+    RegionRec r;
+    r.area = Region::from_polygon(to_polygon(ws.regions[i].area));
+    r.name = m_.name(ws.regions[i].name);
+    if (r.name == "washer") washer_ = static_cast<int>(i);
+    regions_.push_back(std::move(r));
+  }
+  // Bodies.
+  bodies_.assign(m_.problem.objects.size(), Body{});
+  for (const auto& b : ws.bodies) {
+    Body& body = bodies_[b.object.index()];
+    body.present = true;
+    body.shape = to_polygon(b.shape);
+    body.pose = to_pose(b.pose);
+  }
+  auto name_of = [&](size_t o) { return m_.name(m_.problem.objects[o].name); };
+  for (const auto& b : ws.bodies) {
+    size_t o = b.object.index();
+    Region fp = footprint_region(static_cast<int>(o));
+    if (!workspace_.contains(fp)) {
+      issues->push_back({b.loc, "body '" + name_of(o) + "' is not inside the workspace"});
+    } else if (fp.overlaps(obstacle_region_)) {
+      issues->push_back({b.loc, "body '" + name_of(o) + "' overlaps an obstacle at the start"});
+    }
+    for (const auto& other : ws.bodies) {
+      size_t p = other.object.index();
+      if (p < o && fp.overlaps(footprint_region(static_cast<int>(p)))) {
+        issues->push_back({b.loc, "bodies '" + name_of(p) + "' and '" + name_of(o) + "' overlap at the start"});
+      }
+    }
+    movable_.add(static_cast<int>(o), body_shape_at(o));
+  }
+  Footprint robot({robot_shape_});
+  int hit = fixed_.first_collision(robot, home_);
+  if (hit == kBoundaryOwner) {
+    issues->push_back({ws.loc, "the robot's home pose is not inside the workspace"});
+  } else if (hit >= 0) {
+    issues->push_back({ws.loc, "the robot collides with an obstacle at its home pose"});
+  }
+  int body_hit = movable_.first_collision(robot, home_);
+  if (body_hit >= 0) {
+    issues->push_back({ws.loc, "the robot starts in collision with body '" + name_of(static_cast<size_t>(body_hit)) + "'"});
+  }
+  initial_ = bodies_;
+  Value hv = Value::of(VKind::kPose);
+  hv.s = "home";
+  home_value_ = task_.values.intern(hv);
+  return issues->size() == before;
+}
+
+Polygon2 GeometricWorld::body_shape_at(size_t o) const {
+  return geometry::transformed(bodies_[o].shape, bodies_[o].pose);
+}
+
+Polygon2 GeometricWorld::oriented_shape(int o) const {
+  return geometry::transformed(bodies_[static_cast<size_t>(o)].shape, Pose2{0, 0, bodies_[static_cast<size_t>(o)].pose.theta});
+}
+
+Region GeometricWorld::footprint_region(int o) const {
+  const Body& b = bodies_[static_cast<size_t>(o)];
+  if (!b.present || b.held) return Region();
+  return Region::from_polygon(geometry::transformed(b.shape, b.pose));
+}
+
+ValueId GeometricWorld::home(planner::Task&) { return home_value_; }
+
+// ---- arenas ----
+
+uint32_t GeometricWorld::region_handle(Region r) {
+  RegionRec rec;
+  rec.area = std::move(r);
+  regions_.push_back(std::move(rec));
+  return static_cast<uint32_t>(regions_.size() - 1);
+}
+
+uint32_t GeometricWorld::footprint_handle(int o, const Pose2& pose) {
+  auto key = std::make_tuple(o, pose.x, pose.y, pose.theta);
+  auto it = footprint_index_.find(key);
+  if (it != footprint_index_.end()) return it->second;
+  RegionRec rec;
+  rec.area = Region::from_polygon(geometry::transformed(bodies_[static_cast<size_t>(o)].shape, pose));
+  rec.owner = o;
+  rec.pose = pose;
+  regions_.push_back(std::move(rec));
+  uint32_t h = static_cast<uint32_t>(regions_.size() - 1);
+  footprint_index_.emplace(key, h);
+  return h;
+}
+
+ValueId GeometricWorld::region_value(uint32_t handle) {
+  if (handle < task_.region_values.size()) return task_.region_values[handle];
+  return task_.values.made(VKind::kRegion, handle);
+}
+
+ValueId GeometricWorld::path_value(uint32_t handle) { return task_.values.made(VKind::kPath, handle); }
+
+int GeometricWorld::object_of(ValueId v) const {
+  const Value& x = task_.values.get(v);
+  if (x.kind != VKind::kEntity) return -1;
+  return static_cast<int>(x.i);
+}
+
+uint32_t GeometricWorld::region_of(ValueId v) const {
+  const Value& x = task_.values.get(v);
+  if (x.kind != VKind::kRegion) return UINT32_MAX;
+  return x.handle < regions_.size() ? x.handle : UINT32_MAX;
+}
+
+const Region& GeometricWorld::grown(const RegionRec& r) const {
+  if (!r.grown) r.grown = std::make_unique<Region>(r.area.minkowski(tiny_square(1e-6)));
+  return *r.grown;
+}
+
+// ---- tests ----
+
+bool GeometricWorld::in_region(int o, uint32_t region) const {
+  const Body& b = bodies_[static_cast<size_t>(o)];
+  if (!b.present || b.held) return false;
+  const RegionRec& r = regions_[region];
+  if (r.owner == o && r.pose.x == b.pose.x && r.pose.y == b.pose.y && r.pose.theta == b.pose.theta) return true;
+  return grown(r).contains(footprint_region(o));
+}
+
+bool GeometricWorld::overlaps(int o, uint32_t region) const {
+  return footprint_region(o).overlaps(regions_[region].area);
+}
+
+bool GeometricWorld::clear_except(uint32_t region, const std::vector<int>& except) const {
+  for (size_t o = 0; o < bodies_.size(); ++o) {
+    if (!bodies_[o].present || bodies_[o].held) continue;
+    if (std::find(except.begin(), except.end(), static_cast<int>(o)) != except.end()) continue;
+    if (overlaps(static_cast<int>(o), region)) return false;
+  }
+  return true;
+}
+
+ValueId GeometricWorld::test(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task&) {
+  const std::string& name = m_.builtins[test.index()].name;
+  if (name == "in_region" || name == "overlaps") {
+    int o = object_of(args[0]);
+    uint32_t r = region_of(args[1]);
+    if (o < 0 || r == UINT32_MAX) return planner::kFalse;
+    return task_.values.boolean(name == "in_region" ? in_region(o, r) : overlaps(o, r));
+  }
+  if (name == "clear_except") {
+    uint32_t r = region_of(args[0]);
+    if (r == UINT32_MAX) return planner::kFalse;
+    std::vector<int> except;
+    for (ValueId e : task_.values.get(args[1]).elems) except.push_back(object_of(e));
+    return task_.values.boolean(clear_except(r, except));
+  }
+  return planner::kNoValue;
+}
+
+Region GeometricWorld::swept(const Path2& path, int carried) const {
+  // Convex hulls of consecutive footprints: exact for translations, close for turns.
+  Path2 dense = geometry::densify(path, 0.25, 0.1);
+  Footprint fp = robot_footprint(carried);
+  std::vector<Polygon2> hulls;
+  for (size_t i = 0; i + 1 < dense.poses.size() || (i == 0 && dense.poses.size() == 1); ++i) {
+    auto a = fp.at(dense.poses[i]);
+    auto b = fp.at(dense.poses[std::min(i + 1, dense.poses.size() - 1)]);
+    for (size_t k = 0; k < a.size(); ++k) {
+      std::vector<Vec2> pts = a[k].pts;
+      pts.insert(pts.end(), b[k].pts.begin(), b[k].pts.end());
+      hulls.push_back(geometry::convex_hull(std::move(pts)));
+    }
+  }
+  return Region::from_polygons(hulls);
+}
+
+planner::CallResult GeometricWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task&) {
+  const std::string& name = m_.builtins[fn.index()].name;
+  planner::CallResult r;
+  r.ok = true;
+  auto regions_of = [&](ValueId set) {
+    std::vector<uint32_t> out;
+    for (ValueId e : task_.values.get(set).elems) {
+      uint32_t h = region_of(e);
+      if (h != UINT32_MAX) out.push_back(h);
+    }
+    return out;
+  };
+  auto seq = [&](const std::vector<uint32_t>& handles, bool paths) {
+    std::vector<ValueId> vs;
+    for (uint32_t h : handles) vs.push_back(paths ? path_value(h) : region_value(h));
+    return task_.values.seq(std::move(vs));
+  };
+  auto need_body = [&](int o) {
+    if (o < 0 || !bodies_[static_cast<size_t>(o)].present) {
+      r.ok = false;
+      r.error = "the object has no body";
+      return false;
+    }
+    return true;
+  };
+  if (name == "location") {
+    int o = object_of(args[0]);
+    if (o < 0) return planner::CallResult{false, planner::kNothing, "not an object"};
+    const Body& b = bodies_[static_cast<size_t>(o)];
+    r.value = (!b.present || b.held) ? planner::kNothing : region_value(footprint_handle(o, b.pose));
+  } else if (name == "swept_vol") {
+    const Value& p = task_.values.get(args[0]);
+    if (p.kind != VKind::kPath || p.handle >= paths_.size()) return planner::CallResult{false, 0, "not a path"};
+    const PathRec& rec = paths_[p.handle];
+    if (!rec.swept) rec.swept = std::make_unique<Region>(swept(rec.path, rec.object));
+    r.value = region_value(region_handle(*rec.swept));
+  } else if (name == "disjoint" || name == "overlaps_region" || name == "contains") {
+    uint32_t a = region_of(args[0]), b = region_of(args[1]);
+    if (a == UINT32_MAX || b == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+    bool v = name == "contains" ? grown(regions_[a]).contains(regions_[b].area)
+                                : regions_[a].area.overlaps(regions_[b].area);
+    r.value = task_.values.boolean(name == "disjoint" ? !v : v);
+  } else if (name == "path_length") {
+    const Value& p = task_.values.get(args[0]);
+    if (p.kind != VKind::kPath || p.handle >= paths_.size()) return planner::CallResult{false, 0, "not a path"};
+    r.value = task_.values.real(geometry::path_length(paths_[p.handle].path) * 2);  // out and back
+  } else if (name == "suggest_placements") {
+    int o = object_of(args[0]);
+    uint32_t reg = region_of(args[1]);
+    if (!need_body(o)) return r;
+    if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+    r.value = seq(suggest_placements(o, reg), false);
+  } else if (name == "suggest_parking") {
+    int o = object_of(args[0]);
+    if (!need_body(o)) return r;
+    r.value = seq(suggest_parking(o, regions_of(args[1])), false);
+  } else if (name == "suggest_paths") {
+    int o = object_of(args[0]);
+    uint32_t to = region_of(args[1]);
+    if (!need_body(o)) return r;
+    if (to == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+    r.value = seq(suggest_paths(o, to), true);
+  } else {
+    return planner::CallResult{false, 0, "'" + name + "' is not implemented by the geometric world"};
+  }
+  return r;
+}
+
+}  // namespace hpn::stdlib

@@ -1,0 +1,144 @@
+// The geometric world of WORLD.md: a planner::World over geometry/. It owns
+// the simulated state (body poses, what the robot holds), the arenas of the
+// regions and paths it hands out as values, and the built-ins' implementations:
+// tests and functions in geo_world.cc, suggesters in geo_suggest.cc,
+// primitives in geo_exec.cc, drawing in geo_draw.cc.
+//
+// Modelling choices (docs/builtins.md): the robot grasps a body by bringing its
+// centre over the body's centre; it carries the body rigidly at that offset,
+// keeping the body's orientation; after every primitive it returns home.
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "geometry/collision.h"
+#include "geometry/region.h"
+#include "geometry/types.h"
+#include "ir/module.h"
+#include "planner/task.h"
+#include "planner/world.h"
+#include "stdlib/world_factory.h"
+
+namespace hpn::stdlib {
+
+using geometry::Footprint;
+using geometry::Path2;
+using geometry::Polygon2;
+using geometry::Pose2;
+using geometry::Region;
+using geometry::Vec2;
+using planner::ValueId;
+
+constexpr int kObstacleOwner = 1000000;
+constexpr int kBoundaryOwner = 1000001;
+
+class GeometricWorld : public planner::World {
+ public:
+  // Null when the geometry is unusable; `issues` says why, with locations.
+  static std::unique_ptr<GeometricWorld> create(const ir::Module& m, planner::Task& task,
+                                                const WorldOptions& options,
+                                                std::vector<WorldIssue>* issues);
+
+  bool geometric() const override { return true; }
+  uint64_t version() const override { return version_; }
+  ValueId test(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task& task) override;
+  planner::CallResult call(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task& task) override;
+  planner::ExecResult execute(const planner::StepInstance& step, planner::Task& task) override;
+  ValueId home(planner::Task& task) override;
+
+  // For drawing and tests.
+  struct Body {
+    bool present = false;  // the object has geometry
+    Polygon2 shape;        // around its own origin
+    Pose2 pose;
+    bool held = false;
+  };
+  struct Executed {
+    Path2 path;
+    int carried = -1;
+    bool ok = true;
+  };
+  const std::vector<Body>& bodies() const { return bodies_; }
+  const std::vector<Body>& initial_bodies() const { return initial_; }
+  const std::vector<Executed>& executed() const { return executed_; }
+  int held() const { return held_; }
+  const Region& workspace() const { return workspace_; }
+  const Region& obstacles() const { return obstacle_region_; }
+  const ir::Module& module() const { return m_; }
+  Region footprint_region(int object) const;   // current footprint (empty while held)
+  Region swept(const Path2& path, int carried) const;
+
+  // Built-in implementations, by name (geo_world.cc, geo_suggest.cc).
+  bool in_region(int o, uint32_t region) const;
+  bool overlaps(int o, uint32_t region) const;
+  bool clear_except(uint32_t region, const std::vector<int>& except) const;
+  std::vector<uint32_t> suggest_placements(int o, uint32_t region);
+  std::vector<uint32_t> suggest_parking(int o, const std::vector<uint32_t>& avoid);
+  std::vector<uint32_t> suggest_paths(int o, uint32_t to);
+
+ private:
+  struct RegionRec {
+    Region area;
+    int owner = -1;  // object whose footprint this is, or -1
+    Pose2 pose;      // the footprint's pose
+    std::string name;
+    mutable std::unique_ptr<Region> grown;  // area ⊕ 1e-6 square, for containment
+  };
+  struct PathRec {
+    Path2 path;  // home to the grasp pose
+    int object;  // the body carried along it
+    mutable std::unique_ptr<Region> swept;
+  };
+
+  GeometricWorld(const ir::Module& m, planner::Task& task) : m_(m), task_(task) {}
+  bool build(const WorldOptions& options, std::vector<WorldIssue>* issues);
+
+  // Arenas.
+  uint32_t footprint_handle(int o, const Pose2& pose);
+  uint32_t region_handle(Region r);
+  ValueId region_value(uint32_t handle);
+  ValueId path_value(uint32_t handle);
+  const Region& grown(const RegionRec& r) const;
+  int object_of(ValueId v) const;
+  uint32_t region_of(ValueId v) const;
+
+  Footprint robot_footprint(int carried, double margin = 0) const;
+  Pose2 grasp_pose(const Pose2& body_pose) const;
+  Polygon2 oriented_shape(int o) const;
+  Polygon2 body_shape_at(size_t o) const;  // the body's shape at its pose, in the world  // the body's shape at its orientation, around the origin
+  std::vector<Vec2> pick_points(const Region& free, const Vec2& near, double spacing, size_t count,
+                                const Footprint& carrying) const;
+  bool reachable_pose(const Pose2& pose, const Footprint& fp) const;
+
+  // Primitives (geo_exec.cc).
+  planner::ExecResult pick(int o, uint32_t at, uint32_t path);
+  planner::ExecResult place(int o, uint32_t at, uint32_t path);
+  planner::ExecResult wash(int o);
+  planner::ExecResult clean_room(uint32_t room, const char* what);
+  bool motion_clear(const Path2& path, int carried, int ignore_body, std::string* why) const;
+
+  const ir::Module& m_;
+  planner::Task& task_;
+  uint64_t version_ = 0;
+  Region workspace_;
+  Region obstacle_region_;
+  geometry::Box2 bounds_;
+  Polygon2 robot_shape_;
+  Pose2 home_;
+  double slip_ = 0;
+  std::vector<Body> bodies_, initial_;
+  int held_ = -1;
+  geometry::CollisionScene fixed_;   // obstacles and the workspace boundary
+  geometry::CollisionScene movable_; // the bodies that are down
+  std::vector<RegionRec> regions_;   // named regions first, by RegionId
+  std::vector<PathRec> paths_;
+  std::map<std::tuple<int, double, double, double>, uint32_t> footprint_index_;
+  std::vector<Executed> executed_;
+  ValueId home_value_ = 0;
+  int washer_ = -1;  // RegionId of the region named washer, if any
+};
+
+}  // namespace hpn::stdlib
