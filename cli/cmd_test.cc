@@ -168,13 +168,16 @@ int run_test(const Context& ctx, const TestOptions& o) {
     }
     SolveOutput r = solve_to_strings(ctx, so);
     std::string actual = r.out;
+    std::string want = read_file(expected);
     if (o.update) {
-      std::ofstream(expected, std::ios::binary | std::ios::trunc) << actual;
-      std::cout << "updated " << expected.string() << "\n";
+      // Only real changes are written: a new timing alone leaves the file as it is.
+      if (strip_seconds(want) != strip_seconds(actual)) {
+        std::ofstream(expected, std::ios::binary | std::ios::trunc) << actual;
+        std::cout << "updated " << expected.string() << "\n";
+      }
       ++passed;
       continue;
     }
-    std::string want = read_file(expected);
     if (strip_seconds(want) == strip_seconds(actual)) {
       ++passed;
     } else {

@@ -5,3 +5,9 @@ target_link_libraries(hpn_signatures PUBLIC hpn_ir)
 
 add_library(hpn_stdlib world_factory.cc geo_world.cc geo_suggest.cc geo_exec.cc)
 target_link_libraries(hpn_stdlib PUBLIC hpn_planner hpn_signatures PRIVATE hpn_geometry)
+
+if(BUILD_TESTING)
+  add_executable(stdlib_test geo_world_test.cc)
+  target_link_libraries(stdlib_test PRIVATE hpn_stdlib hpn_geometry hpn_frontend GTest::gtest_main)
+  gtest_discover_tests(stdlib_test DISCOVERY_TIMEOUT 60)
+endif()

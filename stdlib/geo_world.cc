@@ -171,6 +171,23 @@ uint32_t GeometricWorld::region_of(ValueId v) const {
   return x.handle < regions_.size() ? x.handle : UINT32_MAX;
 }
 
+const Region* GeometricWorld::region_area(ValueId v) const {
+  uint32_t h = region_of(v);
+  return h == UINT32_MAX ? nullptr : &regions_[h].area;
+}
+
+const Path2* GeometricWorld::path_of(ValueId v) const {
+  const Value& x = task_.values.get(v);
+  return x.kind == VKind::kPath && x.handle < paths_.size() ? &paths_[x.handle].path : nullptr;
+}
+
+bool GeometricWorld::path_clear_of_fixed(ValueId v, double step) const {
+  const Value& x = task_.values.get(v);
+  if (x.kind != VKind::kPath || x.handle >= paths_.size()) return false;
+  const PathRec& p = paths_[x.handle];
+  return geometry::path_clear(fixed_, robot_footprint(p.object), p.path, {}, step, step);
+}
+
 const Region& GeometricWorld::grown(const RegionRec& r) const {
   if (!r.grown) r.grown = std::make_unique<Region>(r.area.minkowski(tiny_square(1e-6)));
   return *r.grown;

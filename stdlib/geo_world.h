@@ -69,6 +69,12 @@ class GeometricWorld : public planner::World {
   const Region& obstacles() const { return obstacle_region_; }
   const ir::Module& module() const { return m_; }
   Region footprint_region(int object) const;   // current footprint (empty while held)
+  // The geometry behind region and path values (null for other values).
+  const Region* region_area(ValueId v) const;
+  const Path2* path_of(ValueId v) const;
+  // Is the path, re-checked every `step` metres, clear of the fixed obstacles
+  // and the workspace boundary for the robot carrying its body?
+  bool path_clear_of_fixed(ValueId path, double step) const;
   Region swept(const Path2& path, int carried) const;
 
   // Built-in implementations, by name (geo_world.cc, geo_suggest.cc).

@@ -1,0 +1,300 @@
+// Tests of the geometric world: every built-in against hand-computed
+// geometry, the primitives' refusals, start-state checks, and properties over
+// random worlds (parking never overlaps what it must avoid, suggested paths
+// stay clear at a finer resolution, placing at a suggested placement works).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "frontend/compile.h"
+#include "geometry/motion.h"
+#include "planner/task.h"
+#include "stdlib/geo_world.h"
+
+namespace hpn::stdlib {
+namespace {
+
+using planner::ValueId;
+
+const char* kDomain = R"(domain t
+type Object
+fluent Holding(): Object?
+fluent In(o: Object, r: region): bool = test in_region
+operator Noop achieves Holding() = nothing { prim none }
+)";
+
+struct World {
+  frontend::Compilation c{""};
+  std::unique_ptr<planner::Task> task;
+  std::unique_ptr<GeometricWorld> w;
+  std::vector<WorldIssue> issues;
+
+  explicit World(const std::string& world_block, const std::string& objects = "a, b, c") {
+    std::string problem = "problem p for t\nobject " + objects + ": Object\nworld {\n" + world_block +
+                          "\n}\ninit Holding() = nothing\n";
+    if (!c.compile_text(kDomain, problem)) {
+      c.diags().sort();
+      ADD_FAILURE() << c.diags().render_text(c.sources());
+      return;
+    }
+    task = std::make_unique<planner::Task>(c.module());
+    w = GeometricWorld::create(c.module(), *task, WorldOptions{}, &issues);
+  }
+  ir::BuiltinId builtin(const std::string& name) const {
+    const auto& b = c.module().builtins;
+    for (size_t i = 0; i < b.size(); ++i) {
+      if (b[i].name == name) return ir::BuiltinId(static_cast<uint32_t>(i));
+    }
+    return ir::BuiltinId();
+  }
+  ValueId obj(const std::string& name) const {
+    for (size_t i = 0; i < c.module().problem.objects.size(); ++i) {
+      if (c.module().name(c.module().problem.objects[i].name) == name) return task->object_values[i];
+    }
+    return planner::kNoValue;
+  }
+  ValueId region(const std::string& name) const {
+    for (size_t i = 0; i < c.module().problem.world.regions.size(); ++i) {
+      if (c.module().name(c.module().problem.world.regions[i].name) == name) return task->region_values[i];
+    }
+    return planner::kNoValue;
+  }
+  ValueId call(const std::string& name, std::vector<ValueId> args) {
+    auto r = w->call(builtin(name), args, *task);
+    EXPECT_TRUE(r.ok) << name << ": " << r.error;
+    return r.value;
+  }
+  bool test(const std::string& name, std::vector<ValueId> args) {
+    return w->test(builtin(name), args, *task) == planner::kTrue;
+  }
+  ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
+  std::vector<ValueId> seq(ValueId v) { return task->values.get(v).elems; }
+  uint32_t handle(ValueId v) { return task->values.get(v).handle; }
+};
+
+const std::string kRoom =
+    "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (1, 1)\n"
+    "  region left = rect(0, 0, 5, 6)\n  region shelf = rect(8, 4, 9.5, 5.5)\n"
+    "  region strip = rect(2.9, 0, 3.1, 6)\n  region dock = rect(6, 0.5, 7.5, 2)\n"
+    "  body a box(0.4, 0.4) at (2, 3)\n  body b box(0.4, 0.4) at (3, 3)\n  body c box(0.4, 0.4) at (8.5, 4.5)";
+
+TEST(GeoWorld, Tests) {
+  World t(kRoom);
+  ASSERT_TRUE(t.w) << (t.issues.empty() ? "" : t.issues[0].message);
+  EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("left")}));
+  EXPECT_FALSE(t.test("in_region", {t.obj("c"), t.region("left")}));
+  EXPECT_TRUE(t.test("in_region", {t.obj("c"), t.region("shelf")}));
+  EXPECT_TRUE(t.test("overlaps", {t.obj("b"), t.region("strip")}));
+  EXPECT_FALSE(t.test("overlaps", {t.obj("a"), t.region("strip")}));
+  EXPECT_FALSE(t.test("in_region", {t.obj("b"), t.region("strip")}));  // b is wider than the strip
+  ValueId except_b = t.task->values.set({t.obj("b")});
+  ValueId none = t.task->values.set({});
+  EXPECT_FALSE(t.test("clear_except", {t.region("strip"), none}));
+  EXPECT_TRUE(t.test("clear_except", {t.region("strip"), except_b}));
+  EXPECT_TRUE(t.test("clear_except", {t.region("shelf"), t.task->values.set({t.obj("c")})}));
+}
+
+TEST(GeoWorld, RegionFunctions) {
+  World t(kRoom);
+  ASSERT_TRUE(t.w);
+  EXPECT_EQ(t.call("disjoint", {t.region("left"), t.region("shelf")}), planner::kTrue);
+  EXPECT_EQ(t.call("overlaps_region", {t.region("left"), t.region("strip")}), planner::kTrue);
+  EXPECT_EQ(t.call("contains", {t.region("left"), t.region("strip")}), planner::kTrue);
+  EXPECT_EQ(t.call("contains", {t.region("strip"), t.region("left")}), planner::kFalse);
+  ValueId loc = t.call("location", {t.obj("a"), t.start()});
+  EXPECT_NEAR(t.w->footprint_region(0).area(), 0.16, 1e-9);
+  EXPECT_EQ(t.call("contains", {loc, loc}), planner::kTrue);
+  EXPECT_EQ(t.call("location", {t.obj("a"), t.start()}), loc);  // the same footprint, the same value
+}
+
+TEST(GeoWorld, SweptVolumeOfStraightAndTurningPaths) {
+  World t(kRoom);
+  ASSERT_TRUE(t.w);
+  // A 0.5 m square robot driving 4 m straight sweeps 4.5 x 0.5.
+  geometry::Path2 straight{{geometry::Pose2{1, 1, 0}, geometry::Pose2{5, 1, 0}}};
+  EXPECT_NEAR(t.w->swept(straight, -1).area(), 4.5 * 0.5, 1e-9);
+  // Turning in place by 90 degrees sweeps the disc of the half-diagonal, approximately.
+  geometry::Path2 turn{{geometry::Pose2{5, 3, 0}, geometry::Pose2{5, 3, M_PI / 2}}};
+  double r = std::sqrt(0.5) / 2;
+  double a = t.w->swept(turn, -1).area();
+  EXPECT_GT(a, 0.25);
+  EXPECT_LT(a, M_PI * r * r + 1e-6);
+  // Carrying a body adds its footprint.
+  EXPECT_GT(t.w->swept(straight, 0).area(), 4.5 * 0.5 - 1e-9);
+}
+
+planner::StepInstance step(World& t, const std::string& prim, std::vector<ValueId> args) {
+  planner::StepInstance s;
+  s.has_prim = true;
+  s.prim_builtin = t.builtin(prim);
+  s.prim_args = std::move(args);
+  return s;
+}
+
+TEST(GeoWorld, SuggestersAndPrimitives) {
+  World t(kRoom);
+  ASSERT_TRUE(t.w);
+  ValueId home = t.w->home(*t.task);
+  // Placements of a on the shelf: inside it, and clear of c.
+  auto shelf = t.seq(t.call("suggest_placements", {t.obj("a"), t.region("shelf"), t.start()}));
+  ASSERT_FALSE(shelf.empty());
+  for (ValueId p : shelf) {
+    EXPECT_TRUE(t.w->region_area(t.region("shelf"))->contains(*t.w->region_area(p)));
+    EXPECT_FALSE(t.w->region_area(p)->overlaps(t.w->footprint_region(2)));
+  }
+  auto places = t.seq(t.call("suggest_placements", {t.obj("a"), t.region("dock"), t.start()}));
+  ASSERT_FALSE(places.empty());
+  // A footprint of a is its own single placement.
+  ValueId loc = t.call("location", {t.obj("a"), t.start()});
+  EXPECT_EQ(t.seq(t.call("suggest_placements", {t.obj("a"), loc, t.start()})), std::vector<ValueId>{loc});
+  auto to_a = t.seq(t.call("suggest_paths", {t.obj("a"), loc, home, t.start()}));
+  ASSERT_EQ(to_a.size(), 1u);
+  EXPECT_GT(t.task->values.number(t.call("path_length", {to_a[0]})), 2 * std::hypot(1, 2) - 1e-6);
+  // place without holding: refused, nothing changes.
+  auto shelf_path = t.seq(t.call("suggest_paths", {t.obj("a"), places[0], home, t.start()}));
+  ASSERT_EQ(shelf_path.size(), 1u);
+  auto refused = t.w->execute(step(t, "place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_EQ(refused.reason, "the robot does not hold 'a'");
+  uint64_t v0 = t.w->version();
+  // pick then place.
+  auto picked = t.w->execute(step(t, "pick", {t.obj("a"), loc, to_a[0]}), *t.task);
+  ASSERT_TRUE(picked.ok) << picked.reason;
+  EXPECT_GT(t.w->version(), v0);
+  EXPECT_EQ(t.call("location", {t.obj("a"), t.start()}), planner::kNothing);  // held: nowhere
+  EXPECT_FALSE(t.test("in_region", {t.obj("a"), t.region("left")}));
+  auto again = t.w->execute(step(t, "pick", {t.obj("b"), t.call("location", {t.obj("b"), t.start()}), to_a[0]}), *t.task);
+  EXPECT_FALSE(again.ok);  // the hand is full
+  auto placed = t.w->execute(step(t, "place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
+  ASSERT_TRUE(placed.ok) << placed.reason;
+  const auto& pa = t.w->bodies()[0].pose;
+  EXPECT_TRUE(pa.x >= 6.2 && pa.x <= 7.3 && pa.y >= 0.7 && pa.y <= 1.8) << pa.x << ", " << pa.y;
+  EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("dock")}));
+  EXPECT_TRUE(t.test("in_region", {t.obj("a"), places[0]}));
+  // wash needs a washer, vacuum a clear floor.
+  EXPECT_EQ(t.w->execute(step(t, "wash", {t.obj("a")}), *t.task).reason, "the world has no region named washer");
+  auto vac = t.w->execute(step(t, "vacuum", {t.region("strip")}), *t.task);
+  EXPECT_FALSE(vac.ok);
+  EXPECT_EQ(vac.reason, "cannot vacuum 'strip': 'b' is on the floor");
+}
+
+TEST(GeoWorld, PickRefusesABlockedMotion) {
+  // b stands between home and a: the path planned against fixed obstacles runs through it.
+  World t("  workspace rect(0, 0, 10, 2)\n  robot box(0.5, 0.5) at (1, 1)\n"
+          "  body a box(0.4, 0.4) at (8, 1)\n  body b box(0.4, 1.8) at (5, 1)", "a, b");
+  ASSERT_TRUE(t.w);
+  ValueId home = t.w->home(*t.task);
+  ValueId loc = t.call("location", {t.obj("a"), t.start()});
+  auto p = t.seq(t.call("suggest_paths", {t.obj("a"), loc, home, t.start()}));
+  ASSERT_EQ(p.size(), 1u);
+  auto r = t.w->execute(step(t, "pick", {t.obj("a"), loc, p[0]}), *t.task);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.reason, "the motion hits body 'b' on the way to 'a'");
+  ValueId sv = t.call("swept_vol", {p[0]});
+  EXPECT_FALSE(t.test("clear_except", {sv, t.task->values.set({t.obj("a")})}));
+}
+
+// Random worlds: a few boxes scattered among a few obstacles.
+TEST(GeoWorld, RandomWorldProperties) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(0.8, 9.2), uy(0.8, 5.2);
+  int checked_parkings = 0, checked_paths = 0, placed = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::string block = "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n  region zone = rect(6, 0, 10, 6)\n";
+    std::vector<std::pair<double, double>> placed_at;
+    auto far = [&](double x, double y, double d) {
+      for (auto& [px, py] : placed_at) if (std::hypot(px - x, py - y) < d) return false;
+      return std::hypot(x - 0.5, y - 0.5) > 1.2;
+    };
+    for (int k = 0; k < 2; ++k) {
+      double x = ux(rng), y = uy(rng);
+      if (!far(x, y, 1.5)) continue;
+      placed_at.push_back({x, y});
+      block += "  obstacle rect(" + std::to_string(x - 0.3) + ", " + std::to_string(y - 0.3) + ", " +
+               std::to_string(x + 0.3) + ", " + std::to_string(y + 0.3) + ")\n";
+    }
+    std::string objs;
+    for (int k = 0; k < 4; ++k) {
+      double x = ux(rng), y = uy(rng);
+      if (!far(x, y, 1.0)) continue;
+      placed_at.push_back({x, y});
+      std::string n = "o" + std::to_string(k);
+      objs += (objs.empty() ? "" : ", ") + n;
+      block += "  body " + n + " box(0.4, 0.3) at (" + std::to_string(x) + ", " + std::to_string(y) + ")\n";
+    }
+    if (objs.empty()) continue;
+    World t(block, objs);
+    ASSERT_TRUE(t.w) << block;
+    ValueId home = t.w->home(*t.task);
+    const auto& bodies = t.w->bodies();
+    for (size_t o = 0; o < bodies.size(); ++o) {
+      ValueId ov = t.task->object_values[o];
+      ValueId avoid = t.task->values.set({t.region("zone")});
+      for (ValueId park : t.seq(t.call("suggest_parking", {ov, avoid, t.start()}))) {
+        ++checked_parkings;
+        // Never in the avoided zone, on an obstacle or on another body; inside the workspace.
+        const geometry::Region* area = t.w->region_area(park);
+        ASSERT_NE(area, nullptr);
+        EXPECT_NEAR(area->area(), 0.4 * 0.3, 1e-9);
+        EXPECT_EQ(t.call("overlaps_region", {park, t.region("zone")}), planner::kFalse);
+        EXPECT_FALSE(area->overlaps(t.w->obstacles()));
+        EXPECT_TRUE(t.w->workspace().contains(*area));
+        for (size_t q = 0; q < bodies.size(); ++q) {
+          if (q != o) {
+            EXPECT_FALSE(area->overlaps(t.w->footprint_region(static_cast<int>(q))));
+          }
+        }
+      }
+      ValueId loc = t.call("location", {ov, t.start()});
+      auto paths = t.seq(t.call("suggest_paths", {ov, loc, home, t.start()}));
+      for (ValueId p : paths) {
+        ++checked_paths;
+        // Clear of fixed obstacles when re-checked at 2 mm, and so is its swept area.
+        EXPECT_TRUE(t.w->path_clear_of_fixed(p, 0.002));
+        const geometry::Region* sv = t.w->region_area(t.call("swept_vol", {p}));
+        ASSERT_NE(sv, nullptr);
+        EXPECT_FALSE(sv->overlaps(t.w->obstacles()));
+        EXPECT_TRUE(t.w->workspace().contains(*sv));
+      }
+      // Pick it and put it in the zone, where a placement is suggested.
+      if (paths.empty()) continue;
+      auto picked = t.w->execute(step(t, "pick", {ov, loc, paths[0]}), *t.task);
+      if (!picked.ok) {
+        EXPECT_NE(picked.reason.find("hits body"), std::string::npos) << "pick: " << picked.reason;
+        continue;
+      }
+      auto spots = t.seq(t.call("suggest_placements", {ov, t.region("zone"), t.start()}));
+      ASSERT_FALSE(spots.empty());
+      auto to_spot = t.seq(t.call("suggest_paths", {ov, spots[0], home, t.start()}));
+      ASSERT_FALSE(to_spot.empty());
+      auto put = t.w->execute(step(t, "place", {ov, spots[0], to_spot[0]}), *t.task);
+      if (!put.ok) {
+        // Only another body in the way may stop it; the robot still holds ov, so this world ends.
+        EXPECT_NE(put.reason.find("hits body"), std::string::npos) << put.reason;
+        break;
+      }
+      ++placed;
+      EXPECT_TRUE(t.test("in_region", {ov, t.region("zone")}));
+    }
+  }
+  EXPECT_GT(checked_parkings, 10);
+  EXPECT_GT(checked_paths, 5);
+  EXPECT_GE(placed, 3);
+}
+
+TEST(GeoWorld, StartStateIsChecked) {
+  World overlap("  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n"
+                "  body a box(1, 1) at (2, 2)\n  body b box(1, 1) at (2.5, 2)", "a, b");
+  EXPECT_FALSE(overlap.w);
+  ASSERT_EQ(overlap.issues.size(), 1u);
+  EXPECT_EQ(overlap.issues[0].message, "bodies 'a' and 'b' overlap at the start");
+  World outside("  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n  body a box(1, 1) at (3.8, 2)", "a");
+  ASSERT_EQ(outside.issues.size(), 1u);
+  EXPECT_EQ(outside.issues[0].message, "body 'a' is not inside the workspace");
+  World robot("  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (2, 2)\n  obstacle rect(1.9, 1.9, 3, 3)", "a");
+  ASSERT_EQ(robot.issues.size(), 1u);
+  EXPECT_EQ(robot.issues[0].message, "the robot collides with an obstacle at its home pose");
+}
+
+}  // namespace
+}  // namespace hpn::stdlib
