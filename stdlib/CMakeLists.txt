@@ -9,5 +9,6 @@ target_link_libraries(hpn_stdlib PUBLIC hpn_planner hpn_signatures PRIVATE hpn_g
 if(BUILD_TESTING)
   add_executable(stdlib_test geo_world_test.cc)
   target_link_libraries(stdlib_test PRIVATE hpn_stdlib hpn_geometry hpn_frontend GTest::gtest_main)
+  target_compile_definitions(stdlib_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(stdlib_test DISCOVERY_TIMEOUT 60)
 endif()

@@ -40,6 +40,40 @@ bool GeometricWorld::reachable_pose(const Pose2& pose, const Footprint& fp) cons
 
 std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& near, double spacing,
                                               size_t count, const Footprint& carrying) const {
+  return pick_points(free, [&](const Vec2& p) { return (p - near).squaredNorm(); }, spacing, count, carrying);
+}
+
+namespace {
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  Vec2 d = b - a;
+  double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+double radius(const Polygon2& p) {
+  double r = 0;
+  for (const auto& v : p.pts) r = std::max(r, v.norm());
+  return r;
+}
+}  // namespace
+
+int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
+  double width = radius(robot_shape_) + 2 * radius(bodies_[static_cast<size_t>(o)].shape) + 0.05;
+  int n = 0;
+  Vec2 home = home_.position();
+  for (const auto& r : regions_) {
+    if (r.name.empty()) break;  // named regions come first
+    geometry::Box2 b = r.area.bounds();
+    n += segment_distance(p, home, (b.lo + b.hi) / 2) < width ? 1 : 0;
+  }
+  for (size_t q = 0; q < bodies_.size(); ++q) {
+    if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
+    n += segment_distance(p, home, bodies_[q].pose.position()) < width ? 1 : 0;
+  }
+  return n;
+}
+
+std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
+                                              double spacing, size_t count, const Footprint& carrying) const {
   std::vector<Vec2> out;
   if (free.empty() || count == 0) return out;
   geometry::Box2 b = free.bounds();
@@ -57,13 +91,17 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& ne
     cands.erase(std::remove_if(cands.begin(), cands.end(), [&](const Vec2& p) { return !free.contains_point(p); }),
                 cands.end());
   }
-  std::stable_sort(cands.begin(), cands.end(), [&](const Vec2& p, const Vec2& q) {
-    double dp = (p - near).squaredNorm(), dq = (q - near).squaredNorm();
-    if (dp != dq) return dp < dq;
+  std::vector<std::pair<double, size_t>> order;
+  for (size_t i = 0; i < cands.size(); ++i) order.emplace_back(cost(cands[i]), i);
+  std::stable_sort(order.begin(), order.end(), [&](const auto& x, const auto& y) {
+    if (x.first != y.first) return x.first < y.first;
+    const Vec2& p = cands[x.second];
+    const Vec2& q = cands[y.second];
     return p.y() < q.y() || (p.y() == q.y() && p.x() < q.x());
   });
   double separation = std::max(spacing * 3, 0.3);
-  for (const Vec2& p : cands) {
+  for (const auto& [c, i] : order) {
+    const Vec2& p = cands[i];
     bool apart = true;
     for (const Vec2& q : out) apart = apart && (p - q).norm() >= separation;
     if (!apart) continue;
@@ -121,7 +159,10 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
   for (uint32_t a : avoid) blocked = blocked.unite(regions_[a].area);
   Region free = geometry::placements(workspace_, blocked, shape);
   double spacing = grid_spacing(workspace_.bounds());
-  std::vector<Vec2> pts = pick_points(free, body.pose.position(), spacing, kParkings, robot_footprint(o));
+  // Out of the likely future routes first, then near where the body is.
+  Vec2 here = body.pose.position();
+  auto cost = [&](const Vec2& p) { return 1000.0 * corridors_blocked(o, p) + (p - here).norm(); };
+  std::vector<Vec2> pts = pick_points(free, cost, spacing, kParkings, robot_footprint(o));
   std::vector<uint32_t> out;
   for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), body.pose.theta}));
   return out;

@@ -8,6 +8,7 @@
 // centre over the body's centre; it carries the body rigidly at that offset,
 // keeping the body's orientation; after every primitive it returns home.
 #pragma once
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -115,8 +116,15 @@ class GeometricWorld : public planner::World {
   Pose2 grasp_pose(const Pose2& body_pose) const;
   Polygon2 oriented_shape(int o) const;
   Polygon2 body_shape_at(size_t o) const;  // the body's shape at its pose, in the world  // the body's shape at its orientation, around the origin
+  // Grid points of `free`, spread apart, where the robot carrying a body fits,
+  // best first by `cost` (then by position, for determinism).
+  std::vector<Vec2> pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
+                                double spacing, size_t count, const Footprint& carrying) const;
   std::vector<Vec2> pick_points(const Region& free, const Vec2& near, double spacing, size_t count,
                                 const Footprint& carrying) const;
+  // How many likely future routes (home to each named region and to each
+  // other body) a body parked at p would stand in.
+  int corridors_blocked(int o, const Vec2& p) const;
   bool reachable_pose(const Pose2& pose, const Footprint& fp) const;
 
   // Primitives (geo_exec.cc).

@@ -4,12 +4,15 @@
 // stay clear at a finer resolution, placing at a suggested placement works).
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "frontend/compile.h"
 #include "geometry/motion.h"
 #include "planner/task.h"
 #include "stdlib/geo_world.h"
+#include "stdlib/signatures.h"
 
 namespace hpn::stdlib {
 namespace {
@@ -294,6 +297,35 @@ TEST(GeoWorld, StartStateIsChecked) {
   World robot("  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (2, 2)\n  obstacle rect(1.9, 1.9, 3, 3)", "a");
   ASSERT_EQ(robot.issues.size(), 1u);
   EXPECT_EQ(robot.issues[0].message, "the robot collides with an obstacle at its home pose");
+}
+
+}  // namespace
+}  // namespace hpn::stdlib
+
+namespace hpn::stdlib {
+namespace {
+
+// docs/builtins.md lists every built-in with exactly the registry's signature.
+TEST(BuiltinsDoc, EveryBuiltinIsDocumented) {
+  std::ifstream in(HPN_SOURCE_DIR "/docs/builtins.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string doc = ss.str();
+  ASSERT_FALSE(doc.empty());
+  size_t rows = 0;
+  for (const auto& b : builtin_signatures()) {
+    std::string sig = "(";
+    for (size_t i = 0; i < b.params.size(); ++i) sig += (i ? ", " : "") + b.params[i].name + ": " + b.params[i].type;
+    sig += ")";
+    if (!b.result.empty()) sig += " -> " + b.result;
+    std::string row = "| `" + b.name + "` | " + ir::builtin_kind_name(b.kind) + " | `" + sig + "` | " + b.doc + " |";
+    EXPECT_NE(doc.find(row), std::string::npos) << "missing or different in docs/builtins.md:\n" << row;
+    ++rows;
+  }
+  // And nothing documented that the registry lacks.
+  size_t documented = 0;
+  for (size_t at = doc.find("\n| `"); at != std::string::npos; at = doc.find("\n| `", at + 1)) ++documented;
+  EXPECT_EQ(documented, rows);
 }
 
 }  // namespace

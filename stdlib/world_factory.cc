@@ -34,7 +34,8 @@ bool draw_svg(const ir::Module& m, planner::Task&, planner::World& world, const 
     geometry::Polygon2 p;
     for (const auto& v : regions[i].area.pts) p.pts.emplace_back(v.x, v.y);
     svg.polygon(p, Style{colours[i % 6], colours[i % 6], 0.02, 0.35, false});
-    svg.label(geometry::centroid(p), m.name(regions[i].name), 0.22, "#333");
+    geometry::Box2 rb = geometry::bounds(p);  // label along the top edge, clear of bodies
+    svg.label(geometry::Vec2((rb.lo.x() + rb.hi.x()) / 2, rb.hi.y() - 0.15), m.name(regions[i].name), 0.2, "#333");
   }
   svg.region(g->obstacles(), Style{"#555", "#333", 0.01, 1, false});
   if (run) {
