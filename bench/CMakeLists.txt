@@ -1,1 +1,11 @@
-# bench
+# bench: Google Benchmark binaries; bench/bench.py drives them and the CLI and
+# writes docs/results.md.
+find_package(benchmark REQUIRED)
+add_executable(builtins_bench builtins_bench.cc)
+target_link_libraries(builtins_bench PRIVATE hpn_stdlib hpn_geometry hpn_frontend benchmark::benchmark)
+target_compile_definitions(builtins_bench PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(BUILD_TESTING)
+  # The benchmark script in quick mode, so that it cannot rot.
+  add_test(NAME bench_quick COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench.py ${PROJECT_BINARY_DIR} --quick)
+  set_tests_properties(bench_quick PROPERTIES TIMEOUT 900)
+endif()

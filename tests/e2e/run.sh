@@ -85,6 +85,36 @@ expect_code tree-dot 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" -
 expect_grep dot "$tmp/t.dot" '^digraph hpn \{'
 expect_grep ipc "$tmp/plan.txt" '^\(unstack c a\)$'
 
+# hpn test fails on a changed expectation and shows a diff.
+mkdir -p "$tmp/t"
+cp "$B/domain.hpn" "$B/problem.hpn" "$tmp/t/"
+sed 's/^6\. stack(a, b)$/6. stack(b, a)/' "$B/problem.expected" > "$tmp/t/problem.expected"
+expect_code test-mismatch 1 "$hpn" test "$tmp/t"
+expect_grep test-diff "$tmp/out" '^-6\. stack\(b, a\)$'
+expect_grep test-summary "$tmp/out" '^0 passed, 1 failed$'
+cp "$B/problem.expected" "$tmp/t/problem.expected"
+expect_code test-pass 0 "$hpn" test "$tmp/t"
+
+# Geometry: SVG output is well-formed XML; impossible start states are diagnosed.
+D="$ex/doorway"
+expect_code render 0 "$hpn" render "$D/domain.hpn" "$D/problem.hpn" -o "$tmp/w.svg"
+expect_code render-plan 0 "$hpn" render "$D/domain.hpn" "$D/problem.hpn" -o "$tmp/p.svg" --plan
+expect_code solve-svg 0 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --svg "$tmp/s.svg"
+for f in w p s; do
+  python3 -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$tmp/$f.svg" \
+    && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL svg $f is not well-formed"; }
+done
+expect_code render-symbolic 1 "$hpn" render "$B/domain.hpn" "$B/problem.hpn" -o "$tmp/x.svg"
+expect_code overlap 1 "$hpn" solve "$D/domain.hpn" "$src/tests/e2e/inputs/overlap.hpn"
+expect_grep overlap-why "$tmp/err" "overlap.hpn:10:3: error: bodies 'a' and 'b' overlap at the start"
+# The doorway under faults, ten seeds: always solved, and the blocker moves before a.
+for seed in 0 1 2 3 4 5 6 7 8 9; do
+  expect_code "doorway-faults-$seed" 0 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --fail-rate 0.2 --seed $seed
+done
+"$hpn" solve "$D/domain.hpn" "$D/problem.hpn" > "$tmp/d.txt"
+if [ "$(grep -n 'place(blocker' "$tmp/d.txt" | head -1 | cut -d: -f1)" -lt "$(grep -n 'pick(a' "$tmp/d.txt" | head -1 | cut -d: -f1)" ]; then
+  pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL doorway: the blocker is not moved before a"; fi
+
 # fmt: the examples are in canonical layout; fmt never changes a file twice.
 for f in "$ex"/*/*.hpn; do
   expect_code "fmt-check ${f#$src/}" 0 "$hpn" fmt --check "$f"

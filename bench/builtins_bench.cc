@@ -1,0 +1,91 @@
+// Cost of one call of each geometric built-in, on the world of
+// examples/wash/problem.hpn, calling the world directly so that the planner's
+// memo tables do not hide the work. Run by bench/bench.py.
+#include <benchmark/benchmark.h>
+
+
+#include "frontend/compile.h"
+#include "planner/task.h"
+#include "stdlib/geo_world.h"
+
+namespace {
+
+using namespace hpn;
+
+struct Fixture {
+  frontend::Compilation c{HPN_SOURCE_DIR "/stdlib/prelude"};
+  std::unique_ptr<planner::Task> task;
+  std::unique_ptr<stdlib::GeometricWorld> w;
+  Fixture() {
+    if (!c.compile(HPN_SOURCE_DIR "/examples/wash/domain.hpn", HPN_SOURCE_DIR "/examples/wash/problem.hpn")) abort();
+    task = std::make_unique<planner::Task>(c.module());
+    std::vector<stdlib::WorldIssue> issues;
+    w = stdlib::GeometricWorld::create(c.module(), *task, stdlib::WorldOptions{}, &issues);
+  }
+  ir::BuiltinId id(const std::string& n) const {
+    for (size_t i = 0; i < c.module().builtins.size(); ++i) {
+      if (c.module().builtins[i].name == n) return ir::BuiltinId(static_cast<uint32_t>(i));
+    }
+    abort();
+  }
+  planner::ValueId call(const std::string& n, std::vector<planner::ValueId> args) {
+    return w->call(id(n), args, *task).value;
+  }
+  planner::ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
+};
+
+Fixture& fx() {
+  static Fixture f;
+  return f;
+}
+
+// Objects a, b, c, d are 0..3; named regions washer 0, storage 1.
+void BM_in_region(benchmark::State& s) {
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->in_region(0, 1));
+}
+void BM_overlaps(benchmark::State& s) {
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->overlaps(3, 1));
+}
+void BM_clear_except(benchmark::State& s) {
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->clear_except(1, {0}));
+}
+void BM_location(benchmark::State& s) {
+  auto& f = fx();
+  for (auto _ : s) benchmark::DoNotOptimize(f.call("location", {f.task->object_values[0], f.start()}));
+}
+void BM_disjoint(benchmark::State& s) {
+  auto& f = fx();
+  for (auto _ : s) benchmark::DoNotOptimize(f.call("disjoint", {f.task->region_values[0], f.task->region_values[1]}));
+}
+void BM_swept_vol(benchmark::State& s) {
+  auto& f = fx();
+  auto loc = f.call("location", {f.task->object_values[0], f.start()});
+  auto paths = f.task->values.get(f.call("suggest_paths", {f.task->object_values[0], loc, f.w->home(*f.task), f.start()})).elems;
+  const auto* p = f.w->path_of(paths.at(0));
+  for (auto _ : s) benchmark::DoNotOptimize(f.w->swept(*p, 0));
+}
+void BM_suggest_placements(benchmark::State& s) {
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->suggest_placements(0, 1));
+}
+void BM_suggest_parking(benchmark::State& s) {
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->suggest_parking(2, {}));
+}
+void BM_suggest_paths(benchmark::State& s) {
+  auto& f = fx();
+  auto places = f.w->suggest_placements(0, 1);
+  for (auto _ : s) benchmark::DoNotOptimize(f.w->suggest_paths(0, places.at(0)));
+}
+
+BENCHMARK(BM_in_region)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_overlaps)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_clear_except)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_location)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_disjoint)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_swept_vol)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_suggest_placements)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_suggest_parking)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_suggest_paths)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
