@@ -149,14 +149,7 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
       if (!r.ok) return fail(sig.name + ": " + r.error);
       return r.value;
     }
-    case ExprKind::kObjects: {
-      std::vector<ValueId> elems;
-      const auto& objs = task_.module.problem.objects;
-      for (size_t i = 0; i < objs.size(); ++i) {
-        if (task_.hierarchy.is_subtype(objs[i].type, ir::TypeId(e.ref))) elems.push_back(task_.object_values[i]);
-      }
-      return task_.values.set(std::move(elems));
-    }
+    case ExprKind::kObjects: return task_.objects_of(ir::TypeId(e.ref));
     case ExprKind::kSetLit: {
       std::vector<ValueId> elems;
       for (const auto& k : e.kids) {

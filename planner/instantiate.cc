@@ -10,15 +10,26 @@ using ir::ExprKind;
 
 void Rejections::add(ir::OperatorId op, const std::string& why) {
   auto& m = counts_[op.value];
-  if (m.size() < 8 || m.count(why)) ++m[why];
+  Key k{kOther, 0, why};
+  if (m.size() < 8 || m.count(k)) ++m[k];
 }
 
-std::vector<std::string> Rejections::describe(const ir::Module& m) const {
+void Rejections::add(ir::OperatorId op, Code code, Lit lit) {
+  auto& m = counts_[op.value];
+  Key k{code, lit.packed(), {}};
+  if (m.size() < 8 || m.count(k)) ++m[k];
+}
+
+std::vector<std::string> Rejections::describe(const Task& task) const {
+  const ir::Module& m = task.module;
   std::vector<std::string> out;
   for (const auto& [op, reasons] : counts_) {
     std::string line = "operator " + m.name(m.operators[op].name) + " rejected:";
     bool first = true;
-    for (const auto& [why, n] : reasons) {
+    for (const auto& [key, n] : reasons) {
+      std::string why = key.code == kClobbers       ? "clobbers " + task.print_lit(Lit::unpack(key.lit))
+                        : key.code == kInconsistent ? "its preimage is inconsistent"
+                                                    : key.text;
       line += (first ? " " : "; ") + why + " (" + std::to_string(n) + "x)";
       first = false;
     }
@@ -63,16 +74,16 @@ bool Instantiator::unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& e
 
 bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out) {
   Evaluator ev(task_, world_, &g);
-  std::vector<ValueId> args;
-  args.reserve(l.args.size());
-  for (const auto& a : l.args) {
-    ValueId v = ev.eval(a, env);
-    if (v == kNoValue) return false;
-    args.push_back(v);
+  ValueId args[16];
+  std::vector<ValueId> many;  // only for fluents of more than 16 arguments
+  ValueId* a = l.args.size() <= 16 ? args : (many.resize(l.args.size()), many.data());
+  for (size_t i = 0; i < l.args.size(); ++i) {
+    a[i] = ev.eval(l.args[i], env);
+    if (a[i] == kNoValue) return false;
   }
   ValueId v = ev.eval(l.value, env);
   if (v == kNoValue) return false;
-  *out = Lit{task_.atoms.intern(l.fluent, std::move(args)), v};
+  *out = Lit{task_.atoms.intern(l.fluent, a, l.args.size()), v};
   return true;
 }
 
@@ -248,7 +259,7 @@ std::string Instantiator::describe_effect(const EffectPattern& e) const {
 }
 
 bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels,
-                            Goal* out, std::string* why) {
+                            Goal* out, Lit* clobbered) {
   std::vector<uint64_t> lits;
   lits.reserve(g.size() + inst.pres.size());
   for (size_t i = 0; i < g.size(); ++i) {
@@ -260,7 +271,7 @@ bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, co
       if (task_.values.equal(e.value, x.value)) {
         achieved = true;
       } else {
-        *why = "clobbers " + task_.print_lit(x);
+        *clobbered = x;
         return false;
       }
     }

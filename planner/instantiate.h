@@ -21,16 +21,29 @@ struct Levels {
   bool active(ir::OperatorId op, uint32_t level) const { return flat || level <= of[op.index()]; }
 };
 
-// Why operator instances were rejected, counted, for explanations.
+// Why operator instances were rejected, counted, for explanations. Reasons
+// are recorded as codes and formatted only when an explanation is printed.
 class Rejections {
  public:
-  void add(ir::OperatorId op, const std::string& why);
-  // "Pick: 12x clobbers In(a, storage) = true; ..." lines, in operator order.
-  std::vector<std::string> describe(const ir::Module& m) const;
+  enum Code : uint8_t { kClobbers, kInconsistent, kOther };
+  void add(ir::OperatorId op, const std::string& why);  // kOther, with text
+  void add(ir::OperatorId op, Code code, Lit lit = {});
+  // "operator Pick rejected: clobbers In(a, storage) = true (12x); ..." lines, in operator order.
+  std::vector<std::string> describe(const Task& task) const;
   bool empty() const { return counts_.empty(); }
 
  private:
-  std::map<uint32_t, std::map<std::string, uint64_t>> counts_;
+  struct Key {
+    Code code;
+    uint64_t lit;
+    std::string text;
+    bool operator<(const Key& o) const {
+      if (code != o.code) return code < o.code;
+      if (lit != o.lit) return lit < o.lit;
+      return text < o.text;
+    }
+  };
+  std::map<uint32_t, std::map<Key, uint64_t>> counts_;
 };
 
 class Instantiator {
@@ -46,9 +59,9 @@ class Instantiator {
   bool rebuild(ir::OperatorId op, const std::vector<ValueId>& env, const Goal& g, StepInstance* out);
 
   // The preimage of `g` through `inst` regressing `lit` under `levels`; false
-  // (with the reason) when a side effect clobbers a literal of g.
+  // (with the literal) when a side effect clobbers a literal of g.
   bool preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels, Goal* out,
-                std::string* why);
+                Lit* clobbered);
 
   // Stored side effects and the target, applied after a successful execution.
   void apply_effects(const StepInstance& inst);

@@ -1,6 +1,7 @@
 // The A* regression search.
 #include "planner/search.h"
 
+#include <deque>
 #include <queue>
 #include <unordered_map>
 
@@ -58,7 +59,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
     return result;
   }
 
-  std::vector<Node> nodes;
+  std::deque<Node> nodes;  // stable references while it grows
   std::unordered_map<Goal, uint32_t, GoalHash> best;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
   nodes.push_back(Node{root, 0, false_count(task, world, root), UINT32_MAX, {}, {}, {}});
@@ -102,7 +103,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
       return result;
     }
     ++result.expansions;
-    Goal g = nodes[id].goal;  // copy: nodes may reallocate
+    const Goal& g = nodes[id].goal;
     double g_cost = nodes[id].g;
     for (size_t li = 0; li < g.size(); ++li) {
       Lit lit = g.at(li);
@@ -110,9 +111,9 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
       for (ir::OperatorId op : by_fluent[f.index()]) {
         bool unified = inst.instances(op, lit, g, [&](StepInstance& s) {
           Goal pre;
-          std::string reason;
-          if (!inst.preimage(s, lit, g, levels, &pre, &reason)) {
-            rejections.add(op, reason);
+          Lit clobbered;
+          if (!inst.preimage(s, lit, g, levels, &pre, &clobbered)) {
+            rejections.add(op, Rejections::kClobbers, clobbered);
             return;
           }
           std::vector<uint64_t> fresh;
@@ -120,9 +121,9 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
             if (levels.active(op, level)) fresh.push_back(p.packed());
           }
           std::sort(fresh.begin(), fresh.end());
-          if (conflicts.inconsistent(pre, &fresh, &reason)) {
+          if (conflicts.inconsistent(pre, &fresh, nullptr)) {
             ++conflicts_pruned;
-            rejections.add(op, "its preimage is inconsistent");
+            rejections.add(op, Rejections::kInconsistent);
             return;
           }
           double ng = g_cost + s.cost;
@@ -146,7 +147,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
       result.explanation.push_back("no operator achieves " + task.print_lit(root.at(i)));
     }
   }
-  for (auto& line : rejections.describe(m)) result.explanation.push_back(std::move(line));
+  for (auto& line : rejections.describe(task)) result.explanation.push_back(std::move(line));
   result.explanation.push_back("searched " + std::to_string(result.expansions) +
                                " goals; none of them holds in the current state");
   result.status = PlanStatus::kNoPlan;

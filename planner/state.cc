@@ -5,16 +5,22 @@
 
 namespace hpn::planner {
 
-size_t AtomHash::operator()(const Atom& a) const {
+size_t AtomHash::operator()(const AtomView& a) const {
   uint64_t h = a.fluent.value * 0x9E3779B97F4A7C15ull;
-  for (ValueId v : a.args) h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  for (size_t i = 0; i < a.n; ++i) h ^= a.args[i] + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
   return static_cast<size_t>(h);
 }
 
-AtomId AtomTable::intern(ir::FluentId f, std::vector<ValueId> args) {
-  Atom key{f, std::move(args)};
-  auto it = index_.find(key);
+AtomId AtomTable::intern(ir::FluentId f, const ValueId* args, size_t n) {
+  auto it = index_.find(AtomView{f, args, n});
   if (it != index_.end()) return it->second;
+  return intern(f, std::vector<ValueId>(args, args + n));
+}
+
+AtomId AtomTable::intern(ir::FluentId f, std::vector<ValueId> args) {
+  auto it = index_.find(AtomView{f, args.data(), args.size()});
+  if (it != index_.end()) return it->second;
+  Atom key{f, std::move(args)};
   AtomId id = static_cast<AtomId>(atoms_.size());
   index_.emplace(key, id);
   atoms_.push_back(std::move(key));

@@ -6,6 +6,7 @@
 // detection in search is one hash lookup. The store holds the value of every
 // stored atom in a dense array indexed by AtomId.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -23,13 +24,32 @@ struct Atom {
   bool operator==(const Atom& o) const { return fluent == o.fluent && args == o.args; }
 };
 
+// A borrowed view of an atom, for lookups that allocate nothing.
+struct AtomView {
+  ir::FluentId fluent;
+  const ValueId* args;
+  size_t n;
+};
+
 struct AtomHash {
-  size_t operator()(const Atom& a) const;
+  using is_transparent = void;
+  size_t operator()(const Atom& a) const { return (*this)(AtomView{a.fluent, a.args.data(), a.args.size()}); }
+  size_t operator()(const AtomView& a) const;
+};
+
+struct AtomEq {
+  using is_transparent = void;
+  bool operator()(const Atom& a, const Atom& b) const { return a == b; }
+  bool operator()(const AtomView& a, const Atom& b) const {
+    return a.fluent == b.fluent && a.n == b.args.size() && std::equal(a.args, a.args + a.n, b.args.begin());
+  }
+  bool operator()(const Atom& a, const AtomView& b) const { return (*this)(b, a); }
 };
 
 class AtomTable {
  public:
   AtomId intern(ir::FluentId f, std::vector<ValueId> args);
+  AtomId intern(ir::FluentId f, const ValueId* args, size_t n);
   const Atom& get(AtomId a) const { return atoms_[a]; }
   size_t size() const { return atoms_.size(); }
   // Atoms of one fluent, in interning order.
@@ -37,7 +57,7 @@ class AtomTable {
 
  private:
   std::vector<Atom> atoms_;
-  std::unordered_map<Atom, AtomId, AtomHash> index_;
+  std::unordered_map<Atom, AtomId, AtomHash, AtomEq> index_;
   std::vector<std::vector<AtomId>> by_fluent_;
 };
 

@@ -103,6 +103,19 @@ bool Task::has_type(ValueId v, ir::TypeRef t) const {
   return false;
 }
 
+ValueId Task::objects_of(ir::TypeId type) {
+  if (objects_memo_.empty()) objects_memo_.assign(module.entity_types.size(), kNoValue);
+  ValueId& v = objects_memo_[type.index()];
+  if (v != kNoValue) return v;
+  std::vector<ValueId> elems;
+  const auto& objs = module.problem.objects;
+  for (size_t i = 0; i < objs.size(); ++i) {
+    if (hierarchy.is_subtype(objs[i].type, type)) elems.push_back(object_values[i]);
+  }
+  v = values.set(std::move(elems));
+  return v;
+}
+
 size_t Task::CallKeyHash::operator()(const CallKey& k) const {
   uint64_t h = k.builtin * 0x9E3779B97F4A7C15ull ^ k.version;
   for (ValueId v : k.args) h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);

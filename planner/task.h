@@ -45,6 +45,9 @@ class Task {
   // Does value v belong to type t (entity subtyping, T? accepting nothing)?
   bool has_type(ValueId v, ir::TypeRef t) const;
 
+  // The set of all objects of a type (subtypes included), computed once.
+  ValueId objects_of(ir::TypeId type);
+
   // Memoised built-in call (functions and suggesters).
   CallResult call(ir::BuiltinId b, const std::vector<ValueId>& args, World& world);
 
@@ -67,6 +70,7 @@ class Task {
   };
   std::unordered_map<CallKey, CallResult, CallKeyHash> call_memo_;
   std::vector<std::pair<uint64_t, ValueId>> test_memo_;  // by atom: (version + 1, value)
+  std::vector<ValueId> objects_memo_;                     // by TypeId
 };
 
 }  // namespace hpn::planner
