@@ -32,7 +32,9 @@ if(HPN_WERROR)
   add_compile_options(-Werror)
 endif()
 if(HPN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC's flow analysis misreports uninitialised values under ASan (seen in CGAL and libstdc++).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

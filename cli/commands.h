@@ -56,6 +56,11 @@ struct TestOptions {
 };
 int run_test(const Context& ctx, const TestOptions& o);
 
+struct ValidateOptions {
+  std::string domain, problem, plan;
+};
+int run_validate(const Context& ctx, const ValidateOptions& o);
+
 struct RenderOptions {
   std::string domain, problem, out;
   bool plan = false;

@@ -70,6 +70,12 @@ int main(int argc, char** argv) {
   render->add_flag("--plan", ro.plan, "solve first and draw the executed paths and the final state");
   render->add_option("--seed", ro.seed, "seed for --plan");
 
+  ValidateOptions vo;
+  auto* validate = app.add_subcommand("validate", "check a plan in the IPC format against a PDDL or symbolic .hpn problem");
+  validate->add_option("domain", vo.domain, "the domain file")->required();
+  validate->add_option("problem", vo.problem, "the problem file")->required();
+  validate->add_option("plan", vo.plan, "the plan: one (action arg ...) per line, ; comments")->required();
+
   TestOptions to;
   auto* test = app.add_subcommand("test", "run golden-output tests (P.hpn beside P.expected)");
   test->add_option("paths", to.paths, "files and folders to search (default .)");
@@ -111,6 +117,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(fmt)) return run_fmt(ctx, fo);
   if (app.got_subcommand(render)) return run_render(ctx, ro);
   if (app.got_subcommand(test)) return run_test(ctx, to);
+  if (app.got_subcommand(validate)) return run_validate(ctx, vo);
   std::cout << app.help();
   return kExitUsage;
 }

@@ -191,6 +191,7 @@ struct Problem {
 struct File {
   enum Kind : uint8_t { kUnknown, kDomain, kProblem } kind = kUnknown;
   uint32_t file = 0;
+  int pddl = -1;  // index of the PDDL source this file is translated from, if any
   Domain domain;
   Problem problem;
 };

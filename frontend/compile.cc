@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <cctype>
 #include <fstream>
 
 #include "frontend/lexer.h"
@@ -46,6 +47,21 @@ std::string find_stdlib_dir(const std::string& argv0) {
 FileKind sniff_kind(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return FileKind::kUnknown;
+  {
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(in.gcount()));
+    in.clear();
+    in.seekg(0);
+    if (pddl::looks_like_pddl(head)) {
+      std::string low;
+      for (char c : head) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      size_t d = low.find("(domain"), p = low.find("(problem");
+      if (p != std::string::npos && (d == std::string::npos || p < d)) return FileKind::kProblem;
+      if (d != std::string::npos) return FileKind::kDomain;
+      return FileKind::kUnknown;
+    }
+  }
   std::string word, line;
   // Skip blank lines and comments; the first word decides.
   while (std::getline(in, line)) {
@@ -81,8 +97,29 @@ std::string Compilation::find_domain_for(const std::string& problem_path, const 
   }
   std::string name;
   if (words.size() == 4 && words[0] == "problem" && words[2] == "for") name = words[3];
-  if (domain_name) *domain_name = name;
   fs::path dir = fs::path(problem_path).parent_path();
+  {
+    std::ifstream raw(problem_path, std::ios::binary);
+    std::string head(4096, '\0');
+    raw.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(raw.gcount()));
+    if (pddl::looks_like_pddl(head)) {
+      std::string low;
+      for (char c : head) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      size_t at = low.find("(:domain");
+      std::string dname;
+      if (at != std::string::npos) {
+        size_t b = low.find_first_not_of(" \t\r\n", at + 8);
+        size_t e = low.find_first_of(" \t\r\n)", b);
+        if (b != std::string::npos && e != std::string::npos) dname = low.substr(b, e - b);
+      }
+      if (domain_name) *domain_name = dname;
+      if (!dname.empty() && is_file(dir / (dname + ".pddl"))) return (dir / (dname + ".pddl")).string();
+      if (is_file(dir / "domain.pddl")) return (dir / "domain.pddl").string();
+      return "";
+    }
+  }
+  if (domain_name) *domain_name = name;
   if (!name.empty() && name.find('/') == std::string::npos && is_file(dir / (name + ".hpn"))) {
     return (dir / (name + ".hpn")).string();
   }
@@ -102,9 +139,21 @@ const ast::File* Compilation::load(const std::string& path, ir::SourceLoc from) 
     diags_.report(DiagKind::CannotRead, from.valid ? from : ir::SourceLoc::make(f, 0, 0), {path, error});
     return nullptr;
   }
-  files_.push_back(parse_file(sources_, index, diags_));
+  files_.push_back(parse_any(index));
   loaded_paths_.push_back(canon);
   return &files_.back();
+}
+
+ast::File Compilation::parse_any(uint32_t index) {
+  if (!pddl::looks_like_pddl(sources_.file(index).text)) return parse_file(sources_, index, diags_);
+  pddl_files_.push_back(pddl::parse(sources_, index, diags_));
+  ast::File f;
+  f.file = index;
+  f.pddl = static_cast<int>(pddl_files_.size() - 1);
+  f.kind = pddl_files_.back().kind == pddl::File::kDomain    ? ast::File::kDomain
+           : pddl_files_.back().kind == pddl::File::kProblem ? ast::File::kProblem
+                                                              : ast::File::kUnknown;
+  return f;
 }
 
 void Compilation::collect_imports(const ast::File& f, std::vector<const ast::Domain*>* parts,
@@ -154,7 +203,7 @@ void Compilation::collect_imports(const ast::File& f, std::vector<const ast::Dom
 
 const ast::File* Compilation::add_text(const std::string& path, const std::string& text) {
   uint32_t index = sources_.add(path, text);
-  files_.push_back(parse_file(sources_, index, diags_));
+  files_.push_back(parse_any(index));
   loaded_paths_.push_back(path);
   return &files_.back();
 }
@@ -187,12 +236,26 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p,
   problem_ast_ = p;
   if (!d || d->kind != ast::File::kDomain) return false;
   if (!problem_path.empty() && (!p || p->kind != ast::File::kProblem)) return false;
+  if (d->pddl >= 0 || (p && p->pddl >= 0)) {
+    if (p && (d->pddl >= 0) != (p->pddl >= 0)) {
+      diags_.report(DiagKind::WrongFileKind, ir::SourceLoc::make(p->file, 0, 1),
+                    {d->pddl >= 0 ? "PDDL problem" : ".hpn problem", problem_path,
+                     d->pddl >= 0 ? ".hpn" : "PDDL"});
+      return false;
+    }
+    // Translate PDDL into the .hpn AST; from here on it is compiled like any domain.
+    auto& dm = const_cast<ast::File&>(*d);
+    const pddl::Problem* pp = p ? &pddl_files_[static_cast<size_t>(p->pddl)].problem : nullptr;
+    ast::Problem* out_p = p ? &const_cast<ast::File&>(*p).problem : nullptr;
+    pddl::translate(pddl_files_[static_cast<size_t>(d->pddl)].domain, pp, &dm.domain, out_p, diags_);
+  }
   LowerInput in;
   std::vector<std::string> stack;
   collect_imports(*d, &in.domain_parts, &stack);
   in.main_domain = &d->domain;
   in.problem = p ? &p->problem : nullptr;
   in.sources = &sources_;
+  in.builtins = d->pddl < 0;
   if (p && p->problem.domain != d->domain.name) {
     diags_.report(DiagKind::DomainMismatch, p->problem.domain_loc,
                   {p->problem.name, p->problem.domain, d->domain.name});

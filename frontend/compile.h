@@ -7,6 +7,7 @@
 #include <string>
 
 #include "frontend/ast.h"
+#include "frontend/pddl.h"
 #include "frontend/diagnostics.h"
 #include "frontend/source.h"
 #include "ir/module.h"
@@ -46,6 +47,13 @@ class Compilation {
   // The root AST files (for fmt and tools).
   const ast::File* domain_ast() const { return domain_ast_; }
   const ast::File* problem_ast() const { return problem_ast_; }
+  // The PDDL sources, when the domain (and problem) were PDDL.
+  const pddl::Domain* pddl_domain() const {
+    return domain_ast_ && domain_ast_->pddl >= 0 ? &pddl_files_[static_cast<size_t>(domain_ast_->pddl)].domain : nullptr;
+  }
+  const pddl::Problem* pddl_problem() const {
+    return problem_ast_ && problem_ast_->pddl >= 0 ? &pddl_files_[static_cast<size_t>(problem_ast_->pddl)].problem : nullptr;
+  }
 
  private:
   const ast::File* load(const std::string& path, ir::SourceLoc from);
@@ -58,7 +66,9 @@ class Compilation {
   std::string stdlib_dir_;
   SourceManager sources_;
   DiagEngine diags_;
+  ast::File parse_any(uint32_t index);
   std::deque<ast::File> files_;
+  std::deque<pddl::File> pddl_files_;
   std::vector<std::string> loaded_paths_;  // canonical, parallel to files_
   std::vector<std::string> spliced_;       // canonical paths already spliced
   const ast::File* domain_ast_ = nullptr;

@@ -48,7 +48,7 @@ bool Lowerer::run() {
   m_.builtins = stdlib::builtin_signatures();
   for (size_t i = 0; i < m_.builtins.size(); ++i) {
     const auto& b = m_.builtins[i];
-    globals_.emplace(b.name, GlobalName{GlobalName::kBuiltin, static_cast<uint32_t>(i), {}});
+    if (in_.builtins) globals_.emplace(b.name, GlobalName{GlobalName::kBuiltin, static_cast<uint32_t>(i), {}});
     std::vector<ir::TypeRef> ps;
     for (const auto& p : b.params) ps.push_back(parse_sig_type(p.type));
     builtin_params_.push_back(ps);

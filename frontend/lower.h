@@ -16,6 +16,7 @@ struct LowerInput {
   const ast::Domain* main_domain = nullptr;
   const ast::Problem* problem = nullptr;         // may be null: a domain alone
   const SourceManager* sources = nullptr;
+  bool builtins = true;  // false for PDDL input: no world, so its names may be anything
 };
 
 // Fills `out`. Returns false when errors were reported.

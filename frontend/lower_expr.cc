@@ -10,6 +10,13 @@ namespace hpn::frontend {
 using ir::ExprKind;
 using ir::TypeKind;
 
+namespace {
+// Variables are capitalised in .hpn and start with '?' in translated PDDL.
+bool looks_like_variable(const std::string& n) {
+  return !n.empty() && (std::isupper(static_cast<unsigned char>(n[0])) || n[0] == '?');
+}
+}  // namespace
+
 uint32_t Lowerer::line_of(ir::SourceLoc l) const {
   if (!sm_ || l.file >= sm_->size()) return 0;
   return sm_->file(l.file).line_col(l.offset).first;
@@ -137,7 +144,7 @@ ir::Expr Lowerer::lower_name(const ast::Expr& e, Scope& s) {
     diags_.report(DiagKind::UsedBeforeBound, e.loc, {e.name, std::to_string(later->second)});
     return out;
   }
-  bool looks_variable = !e.name.empty() && std::isupper(static_cast<unsigned char>(e.name[0]));
+  bool looks_variable = looks_like_variable(e.name);
   if (!has_problem_ && !looks_variable) {
     // A domain compiled alone: the problem will supply this object or region.
     out.kind = ExprKind::kUnresolved;
@@ -206,8 +213,7 @@ ir::Expr Lowerer::lower_pattern(const ast::Expr& e, Scope& s, ir::TypeRef type,
   if (e.kind == ast::ExprKind::kName && !s.visible.count(e.name)) {
     const GlobalName* g = global(e.name);
     bool constant = g && (g->kind == GlobalName::kObject || g->kind == GlobalName::kRegion);
-    bool deferred = !has_problem_ && !e.name.empty() &&
-                    !std::isupper(static_cast<unsigned char>(e.name[0])) && e.name != "_";
+    bool deferred = !has_problem_ && !looks_like_variable(e.name) && e.name != "_";
     if (!constant && !deferred) {
       ir::Expr b;
       b.kind = ExprKind::kBind;

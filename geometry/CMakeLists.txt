@@ -3,7 +3,8 @@
 # planning (motion.cc). CGAL is compiled optimised even in test builds.
 add_library(hpn_geometry types.cc region.cc collision.cc motion.cc svg.cc)
 target_link_libraries(hpn_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL fcl hpn_ompl)
-set_source_files_properties(region.cc PROPERTIES COMPILE_OPTIONS "-O2")
+# CGAL's headers trip GCC 12's -Wmaybe-uninitialized (a false positive in Epic_converter).
+set_source_files_properties(region.cc PROPERTIES COMPILE_OPTIONS "-O2;-Wno-maybe-uninitialized")
 
 if(BUILD_TESTING)
   add_executable(geometry_test geometry_test.cc)

@@ -11,3 +11,6 @@ add_test(NAME golden_examples
          COMMAND $<TARGET_FILE:hpn> test ${PROJECT_SOURCE_DIR}/examples)
 add_test(NAME end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.sh $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})
+add_test(NAME pddl_end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pddl/run.sh $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})
+set_tests_properties(pddl_end_to_end PROPERTIES TIMEOUT 900)

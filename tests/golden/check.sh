@@ -39,7 +39,7 @@ run_case() {  # folder, case file -> prints the actual output
 }
 
 for dir in "$here"/lint "$here"/ir "$here"/fmt; do
-  for file in "$dir"/*.hpn "$dir"/*.cmd; do
+  for file in "$dir"/*.hpn "$dir"/*.pddl "$dir"/*.cmd; do
     [ -e "$file" ] || continue
     expected="${file%.*}.expected"
     actual=$(run_case "$dir" "$file")
@@ -60,7 +60,7 @@ done
 # (E0900 reports compiler bugs: no input should produce it.)
 codes=$(grep -oE '"[EW][0-9]{4}"' "$here/../../frontend/diagnostics.def" | tr -d '"' | grep -v E0900 | sort -u)
 all_json=""
-for file in "$here"/lint/*.hpn "$here"/lint/*.cmd; do
+for file in "$here"/lint/*.hpn "$here"/lint/*.pddl "$here"/lint/*.cmd; do
   [ -e "$file" ] || continue
   name=$(basename "$file")
   if [ "${name##*.}" = cmd ]; then

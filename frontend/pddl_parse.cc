@@ -1,0 +1,332 @@
+// Reading PDDL: an s-expression reader (iterative, so no input can overflow
+// the stack; nesting deeper than 256 levels is a diagnostic) and the
+// interpretation of domains and problems.
+#include <algorithm>
+#include <cctype>
+#include <memory>
+
+#include "frontend/pddl.h"
+#include "frontend/parser.h"
+
+namespace hpn::frontend::pddl {
+namespace {
+
+struct Node {
+  bool list = false;
+  std::string text;  // atom, lower case
+  ir::SourceLoc loc;
+  std::vector<std::unique_ptr<Node>> kids;
+};
+
+struct Failed {};
+
+class Reader {
+ public:
+  Reader(const SourceManager& sm, uint32_t file, DiagEngine& d) : src_(sm.file(file).text), file_(file), d_(d) {}
+
+  std::unique_ptr<Node> read() {
+    auto root = std::make_unique<Node>();
+    root->list = true;
+    std::vector<Node*> stack{root.get()};
+    while (true) {
+      skip();
+      if (i_ >= src_.size()) break;
+      char c = src_[i_];
+      if (c == '(') {
+        if (stack.size() > static_cast<size_t>(kMaxNesting)) {
+          d_.report(DiagKind::NestingTooDeep, loc(i_, 1));
+          throw Failed{};
+        }
+        auto n = std::make_unique<Node>();
+        n->list = true;
+        n->loc = loc(i_, 1);
+        Node* raw = n.get();
+        stack.back()->kids.push_back(std::move(n));
+        stack.push_back(raw);
+        ++i_;
+      } else if (c == ')') {
+        if (stack.size() == 1) {
+          d_.report(DiagKind::Expected, loc(i_, 1), {"'(' or end of file", "')'"});
+          throw Failed{};
+        }
+        Node* n = stack.back();
+        n->loc.length = static_cast<uint32_t>(i_ + 1 - n->loc.offset);
+        stack.pop_back();
+        ++i_;
+      } else {
+        size_t start = i_;
+        while (i_ < src_.size() && !std::isspace(static_cast<unsigned char>(src_[i_])) && src_[i_] != '(' &&
+               src_[i_] != ')' && src_[i_] != ';') {
+          auto u = static_cast<unsigned char>(src_[i_]);
+          if (u < 0x21 || u >= 0x7f) {
+            d_.report(u == 0 ? DiagKind::NotText : DiagKind::UnexpectedChar, loc(i_, 1),
+                      {std::string(1, static_cast<char>(u))});
+            throw Failed{};
+          }
+          ++i_;
+        }
+        auto n = std::make_unique<Node>();
+        n->text = src_.substr(start, i_ - start);
+        std::transform(n->text.begin(), n->text.end(), n->text.begin(), [](unsigned char ch) { return std::tolower(ch); });
+        n->loc = loc(start, i_ - start);
+        stack.back()->kids.push_back(std::move(n));
+      }
+    }
+    if (stack.size() > 1) {
+      d_.report(DiagKind::Unclosed, stack.back()->loc, {"("});
+      throw Failed{};
+    }
+    return root;
+  }
+
+ private:
+  void skip() {
+    while (i_ < src_.size()) {
+      if (std::isspace(static_cast<unsigned char>(src_[i_]))) ++i_;
+      else if (src_[i_] == ';') while (i_ < src_.size() && src_[i_] != '\n') ++i_;
+      else break;
+    }
+  }
+  ir::SourceLoc loc(size_t off, size_t len) const {
+    return ir::SourceLoc::make(file_, static_cast<uint32_t>(off), static_cast<uint32_t>(std::max<size_t>(1, len)));
+  }
+  const std::string& src_;
+  uint32_t file_;
+  DiagEngine& d_;
+  size_t i_ = 0;
+};
+
+class Interpreter {
+ public:
+  explicit Interpreter(DiagEngine& d) : d_(d) {}
+
+  [[noreturn]] void expected(const Node& at, const std::string& what) {
+    d_.report(DiagKind::Expected, at.loc, {what, at.list ? "a list" : "'" + at.text + "'"});
+    throw Failed{};
+  }
+  const std::string& word(const Node& n, const std::string& what) {
+    if (n.list || n.text.empty()) expected(n, what);
+    return n.text;
+  }
+  const Node& list(const Node& n, const std::string& what) {
+    if (!n.list) expected(n, what);
+    return n;
+  }
+
+  // "a b - t c - u d" -> typed names (untyped ones are objects).
+  std::vector<TypedName> typed_list(const Node& n, size_t from, bool vars) {
+    std::vector<TypedName> out;
+    size_t pending = 0;
+    for (size_t i = from; i < n.kids.size(); ++i) {
+      const Node& k = *n.kids[i];
+      if (!k.list && k.text == "-") {
+        if (i + 1 >= n.kids.size()) expected(k, "a type after '-'");
+        const Node& t = *n.kids[++i];
+        if (t.list) {
+          d_.report(DiagKind::PddlUnsupported, t.loc, {"'either' types"});
+          throw Failed{};
+        }
+        for (size_t j = out.size() - pending; j < out.size(); ++j) out[j].type = t.text;
+        pending = 0;
+        continue;
+      }
+      const std::string& w = word(k, vars ? "a variable" : "a name");
+      if (vars && w[0] != '?') expected(k, "a variable (?name)");
+      out.push_back(TypedName{w, "object", k.loc});
+      ++pending;
+    }
+    return out;
+  }
+
+  Term term(const Node& n) {
+    const std::string& w = word(n, "a term");
+    return Term{w, w[0] == '?', n.loc};
+  }
+
+  Atom atom(const Node& n) {
+    const Node& l = list(n, "an atom");
+    if (l.kids.empty()) expected(l, "a predicate");
+    Atom a;
+    a.pred = word(*l.kids[0], "a predicate");
+    a.loc = l.loc;
+    for (size_t i = 1; i < l.kids.size(); ++i) a.args.push_back(term(*l.kids[i]));
+    return a;
+  }
+
+  // A conjunction of literals (and equalities when allowed).
+  void conjunction(const Node& n, std::vector<Literal>* out, bool effect, Action* act) {
+    const Node& l = list(n, "a condition");
+    if (l.kids.empty()) return;  // ()
+    const Node& head = *l.kids[0];
+    if (!head.list && head.text == "and") {
+      for (size_t i = 1; i < l.kids.size(); ++i) conjunction(*l.kids[i], out, effect, act);
+      return;
+    }
+    if (!head.list && (head.text == "or" || head.text == "imply" || head.text == "exists" ||
+                       head.text == "forall" || head.text == "when")) {
+      d_.report(DiagKind::PddlUnsupported, head.loc, {"'" + head.text + "'"});
+      throw Failed{};
+    }
+    if (!head.list && effect && (head.text == "increase")) {
+      if (l.kids.size() != 3 || !l.kids[2] || l.kids[2]->list) expected(l, "(increase (total-cost) NUMBER)");
+      char* end = nullptr;
+      double v = std::strtod(l.kids[2]->text.c_str(), &end);
+      if (!end || *end || !(v >= 0)) expected(*l.kids[2], "a non-negative number");
+      act->cost += v;
+      act->has_cost = true;
+      return;
+    }
+    Literal lit;
+    const Node* body = &l;
+    if (!head.list && head.text == "not") {
+      if (l.kids.size() != 2) expected(l, "(not ATOM)");
+      lit.negated = true;
+      body = &list(*l.kids[1], "an atom");
+    }
+    if (!body->kids.empty() && !body->kids[0]->list && body->kids[0]->text == "=") {
+      if (effect) {
+        d_.report(DiagKind::PddlUnsupported, body->loc, {"equality in an effect"});
+        throw Failed{};
+      }
+      if (body->kids.size() != 3) expected(*body, "(= TERM TERM)");
+      lit.equality = true;
+      lit.atom.pred = "=";
+      lit.atom.loc = body->loc;
+      lit.atom.args = {term(*body->kids[1]), term(*body->kids[2])};
+    } else {
+      lit.atom = atom(*body);
+    }
+    out->push_back(std::move(lit));
+  }
+
+  void domain(const Node& root, Domain* d) {
+    d->loc = root.loc;
+    d->name_loc = root.kids[1]->loc;
+    d->name = word(*list(*root.kids[1], "(domain NAME)").kids.back(), "the domain's name");
+    for (size_t i = 2; i < root.kids.size(); ++i) {
+      const Node& sec = list(*root.kids[i], "a domain section");
+      if (sec.kids.empty()) expected(sec, "a section keyword");
+      const std::string& key = word(*sec.kids[0], "a section keyword");
+      if (key == ":requirements") {
+        for (size_t j = 1; j < sec.kids.size(); ++j) {
+          const std::string& r = word(*sec.kids[j], "a requirement");
+          if (r == ":strips" || r == ":typing" || r == ":negative-preconditions" || r == ":equality") continue;
+          if (r == ":action-costs") {
+            d->action_costs = true;
+            continue;
+          }
+          d_.report(DiagKind::PddlRequirement, sec.kids[j]->loc, {r});
+        }
+      } else if (key == ":types") {
+        for (auto& t : typed_list(sec, 1, false)) d->types.push_back(t);
+      } else if (key == ":constants") {
+        for (auto& c : typed_list(sec, 1, false)) d->constants.push_back(c);
+      } else if (key == ":predicates") {
+        for (size_t j = 1; j < sec.kids.size(); ++j) {
+          const Node& p = list(*sec.kids[j], "(predicate ?args)");
+          if (p.kids.empty()) expected(p, "a predicate name");
+          d->predicates.push_back(Predicate{word(*p.kids[0], "a predicate name"), typed_list(p, 1, true), p.loc});
+        }
+      } else if (key == ":functions") {
+        continue;  // (total-cost) - number: only action costs are read
+      } else if (key == ":action") {
+        Action a;
+        a.loc = sec.loc;
+        if (sec.kids.size() < 2) expected(sec, "an action name");
+        a.name = word(*sec.kids[1], "an action name");
+        for (size_t j = 2; j + 1 < sec.kids.size(); j += 2) {
+          const std::string& k = word(*sec.kids[j], ":parameters, :precondition or :effect");
+          const Node& v = *sec.kids[j + 1];
+          if (k == ":parameters") a.params = typed_list(list(v, "a parameter list"), 0, true);
+          else if (k == ":precondition") conjunction(v, &a.pre, false, &a);
+          else if (k == ":effect") conjunction(v, &a.eff, true, &a);
+          else expected(*sec.kids[j], ":parameters, :precondition or :effect");
+        }
+        if ((sec.kids.size() - 2) % 2 != 0) expected(*sec.kids.back(), "a value after " + sec.kids.back()->text);
+        d->actions.push_back(std::move(a));
+      } else if (key == ":derived" || key == ":durative-action" || key == ":constraints") {
+        d_.report(DiagKind::PddlUnsupported, sec.kids[0]->loc, {"'" + key + "'"});
+      } else {
+        expected(*sec.kids[0], "a domain section (:requirements, :types, :constants, :predicates, :action)");
+      }
+    }
+  }
+
+  void problem(const Node& root, Problem* p) {
+    p->loc = root.loc;
+    p->name_loc = root.kids[1]->loc;
+    p->name = word(*list(*root.kids[1], "(problem NAME)").kids.back(), "the problem's name");
+    for (size_t i = 2; i < root.kids.size(); ++i) {
+      const Node& sec = list(*root.kids[i], "a problem section");
+      if (sec.kids.empty()) expected(sec, "a section keyword");
+      const std::string& key = word(*sec.kids[0], "a section keyword");
+      if (key == ":domain") {
+        if (sec.kids.size() != 2) expected(sec, "(:domain NAME)");
+        p->domain = word(*sec.kids[1], "the domain's name");
+        p->domain_loc = sec.kids[1]->loc;
+      } else if (key == ":objects") {
+        for (auto& o : typed_list(sec, 1, false)) p->objects.push_back(o);
+      } else if (key == ":init") {
+        for (size_t j = 1; j < sec.kids.size(); ++j) {
+          const Node& a = list(*sec.kids[j], "an atom");
+          if (!a.kids.empty() && !a.kids[0]->list && a.kids[0]->text == "=") continue;  // (= (total-cost) 0)
+          p->init.push_back(atom(a));
+        }
+      } else if (key == ":goal") {
+        if (sec.kids.size() != 2) expected(sec, "(:goal CONDITION)");
+        conjunction(*sec.kids[1], &p->goal, false, nullptr);
+      } else if (key == ":metric" || key == ":requirements") {
+        continue;
+      } else {
+        expected(*sec.kids[0], "a problem section (:domain, :objects, :init, :goal, :metric)");
+      }
+    }
+  }
+
+ private:
+  DiagEngine& d_;
+};
+
+}  // namespace
+
+bool looks_like_pddl(const std::string& text) {
+  size_t i = 0;
+  while (i < text.size()) {
+    if (std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    else if (text[i] == ';') while (i < text.size() && text[i] != '\n') ++i;
+    else return text[i] == '(';
+  }
+  return false;
+}
+
+File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags) {
+  File f;
+  try {
+    auto root = Reader(sm, file, diags).read();
+    if (root->kids.empty()) {
+      diags.report(DiagKind::EmptyFile, ir::SourceLoc::make(file, 0, 1));
+      return f;
+    }
+    const Node& def = *root->kids[0];
+    Interpreter in(diags);
+    if (!def.list || def.kids.size() < 2 || def.kids[0]->list || def.kids[0]->text != "define" ||
+        !def.kids[1]->list || def.kids[1]->kids.size() != 2) {
+      in.expected(def, "(define (domain NAME) ...) or (define (problem NAME) ...)");
+    }
+    const std::string& what = in.word(*def.kids[1]->kids[0], "domain or problem");
+    if (what == "domain") {
+      f.kind = File::kDomain;
+      in.domain(def, &f.domain);
+    } else if (what == "problem") {
+      f.kind = File::kProblem;
+      in.problem(def, &f.problem);
+    } else {
+      in.expected(*def.kids[1]->kids[0], "'domain' or 'problem'");
+    }
+    if (root->kids.size() > 1) in.expected(*root->kids[1], "end of file");
+  } catch (const Failed&) {
+  }
+  return f;
+}
+
+}  // namespace hpn::frontend::pddl

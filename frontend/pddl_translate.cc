@@ -1,0 +1,499 @@
+// PDDL to the .hpn AST: types, predicates as bool stored fluents, one
+// operator per effect literal, static-predicate filters for the parameters a
+// target does not bind, equality filters, and mutex invariants as conflicts.
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "frontend/pddl.h"
+
+namespace hpn::frontend::pddl {
+namespace {
+
+using ast::ExprPtr;
+
+ExprPtr name_expr(const std::string& n, ir::SourceLoc loc) {
+  auto e = std::make_unique<ast::Expr>();
+  e->kind = ast::ExprKind::kName;
+  e->name = n;
+  e->loc = e->name_loc = loc;
+  return e;
+}
+
+ExprPtr set_of(std::vector<ExprPtr> elems, ir::SourceLoc loc) {
+  auto e = std::make_unique<ast::Expr>();
+  e->kind = ast::ExprKind::kSetLit;
+  e->loc = loc;
+  e->kids = std::move(elems);
+  return e;
+}
+
+ExprPtr minus(ExprPtr a, ExprPtr b) {
+  auto e = std::make_unique<ast::Expr>();
+  e->kind = ast::ExprKind::kBinary;
+  e->bin = ast::BinOp::kSub;
+  e->loc = a->loc;
+  e->kids.push_back(std::move(a));
+  e->kids.push_back(std::move(b));
+  return e;
+}
+
+ExprPtr objects_of(const std::string& type, ir::SourceLoc loc) {
+  auto e = std::make_unique<ast::Expr>();
+  e->kind = ast::ExprKind::kObjects;
+  e->name = type;
+  e->loc = e->name_loc = loc;
+  return e;
+}
+
+ast::Literal to_literal(const Atom& a, bool negated) {
+  ast::Literal l;
+  l.loc = a.loc;
+  l.fluent = a.pred;
+  l.fluent_loc = a.loc;
+  l.negated = negated;
+  for (const auto& t : a.args) l.args.push_back(name_expr(t.name, t.loc));
+  return l;
+}
+
+ast::TypeExpr named_type(const std::string& t, ir::SourceLoc loc) {
+  ast::TypeExpr e;
+  e.kind = ast::TypeExpr::kNamed;
+  e.name = t;
+  e.loc = loc;
+  return e;
+}
+
+bool same_atom(const Atom& a, const Atom& b) {
+  if (a.pred != b.pred || a.args.size() != b.args.size()) return false;
+  for (size_t i = 0; i < a.args.size(); ++i) {
+    if (a.args[i].name != b.args[i].name) return false;
+  }
+  return true;
+}
+
+// One member of an invariant group: a predicate and the position of its key
+// argument (-1: the group has no key).
+struct Element {
+  size_t pred;
+  int key;
+  bool operator<(const Element& o) const { return pred < o.pred || (pred == o.pred && key < o.key); }
+  bool operator==(const Element& o) const { return pred == o.pred && key == o.key; }
+};
+using Group = std::vector<Element>;
+
+class Translator {
+ public:
+  Translator(const Domain& d, DiagEngine& diags) : d_(d), diags_(diags) {
+    for (size_t i = 0; i < d.predicates.size(); ++i) pred_index_[d.predicates[i].name] = i;
+    static_.assign(d.predicates.size(), true);
+    for (const auto& a : d.actions) {
+      for (const auto& e : a.eff) {
+        auto it = pred_index_.find(e.atom.pred);
+        if (it != pred_index_.end()) static_[it->second] = false;
+      }
+    }
+  }
+
+  bool check_atom(const Atom& a, const std::map<std::string, std::string>* vars) {
+    auto it = pred_index_.find(a.pred);
+    if (it == pred_index_.end()) {
+      std::vector<std::string> names;
+      for (const auto& p : d_.predicates) names.push_back(p.name);
+      diags_.report(DiagKind::PddlUndefined, a.loc, {"predicate", a.pred, did_you_mean(a.pred, names)});
+      return false;
+    }
+    const Predicate& p = d_.predicates[it->second];
+    if (p.params.size() != a.args.size()) {
+      diags_.report(DiagKind::PddlArity, a.loc,
+                    {a.pred, std::to_string(p.params.size()), p.params.size() == 1 ? "" : "s",
+                     std::to_string(a.args.size()), a.args.size() == 1 ? "was" : "were"});
+      return false;
+    }
+    bool ok = true;
+    for (const auto& t : a.args) {
+      if (t.var && vars && !vars->count(t.name)) {
+        diags_.report(DiagKind::PddlUndefined, t.loc, {"variable", t.name, ""});
+        ok = false;
+      }
+    }
+    return ok;
+  }
+
+  void domain(ast::Domain* out) {
+    out->name = d_.name;
+    out->name_loc = d_.name_loc;
+    out->loc = d_.loc;
+    out->types.push_back(ast::TypeDecl{d_.loc, "object", "", {}});
+    std::set<std::string> declared{"object"};
+    for (const auto& t : d_.types) declared.insert(t.name);
+    for (const auto& t : d_.types) {
+      if (t.name == "object") continue;
+      if (!declared.count(t.type)) diags_.report(DiagKind::PddlUndefined, t.loc, {"type", t.type, ""});
+      out->types.push_back(ast::TypeDecl{t.loc, t.name, t.type, t.loc});
+    }
+    for (const auto& p : d_.predicates) {
+      ast::FluentDecl f;
+      f.loc = p.loc;
+      f.name = p.name;
+      std::set<std::string> used;
+      for (const auto& a : p.params) {
+        std::string n = a.name;  // (in ?obj ?obj) is sloppy but common: number the repeats
+        for (int k = 2; !used.insert(n).second; ++k) n = a.name + "_" + std::to_string(k);
+        f.params.push_back(ast::ParamDecl{a.loc, n, named_type(a.type, a.loc)});
+      }
+      f.value = named_type("bool", p.loc);
+      out->fluents.push_back(std::move(f));
+    }
+    for (const auto& a : d_.actions) action(a, out);
+  }
+
+  void action(const Action& a, ast::Domain* out) {
+    std::map<std::string, std::string> vars;
+    for (const auto& p : a.params) vars[p.name] = p.type;
+    bool ok = true;
+    for (const auto& l : a.pre) {
+      if (l.equality) {
+        for (const auto& t : l.atom.args) {
+          if (t.var && !vars.count(t.name)) {
+            diags_.report(DiagKind::PddlUndefined, t.loc, {"variable", t.name, ""});
+            ok = false;
+          }
+        }
+      } else {
+        ok = check_atom(l.atom, &vars) && ok;
+      }
+    }
+    for (const auto& l : a.eff) ok = check_atom(l.atom, &vars) && ok;
+    if (!ok) return;
+    int k = 0;
+    for (size_t e = 0; e < a.eff.size(); ++e) {
+      ++k;
+      const Literal& target = a.eff[e];
+      ast::OperatorDecl o;
+      o.loc = a.loc;
+      o.name = a.eff.size() > 1 ? a.name + "/" + std::to_string(k) : a.name;
+      o.name_loc = a.loc;
+      std::set<std::string> bound;
+      for (const auto& t : target.atom.args) {
+        if (t.var && bound.insert(t.name).second) {
+          o.params.push_back(ast::ParamDecl{t.loc, t.name, named_type(vars[t.name], t.loc)});
+        }
+      }
+      o.target = to_literal(target.atom, target.negated);
+      bind_rest(a, &bound, &o);
+      for (const auto& l : a.pre) {
+        if (l.equality) continue;
+        ast::Clause c;
+        c.kind = ast::ClauseKind::kPre;
+        c.loc = l.atom.loc;
+        c.lit = to_literal(l.atom, l.negated);
+        o.clauses.push_back(std::move(c));
+      }
+      for (size_t j = 0; j < a.eff.size(); ++j) {
+        if (j == e) continue;
+        ast::Clause c;
+        c.kind = ast::ClauseKind::kEffect;
+        c.loc = a.eff[j].atom.loc;
+        c.lit = to_literal(a.eff[j].atom, a.eff[j].negated);
+        o.clauses.push_back(std::move(c));
+      }
+      ast::Clause prim;
+      prim.kind = ast::ClauseKind::kPrim;
+      prim.loc = a.loc;
+      prim.prim = a.name;
+      prim.prim_loc = a.loc;
+      for (const auto& p : a.params) prim.args.push_back(name_expr(p.name, p.loc));
+      o.clauses.push_back(std::move(prim));
+      if (d_.action_costs) {
+        ast::Clause cost;
+        cost.kind = ast::ClauseKind::kCost;
+        cost.loc = a.loc;
+        auto v = std::make_unique<ast::Expr>();
+        v->kind = ast::ExprKind::kReal;
+        v->rval = a.cost;
+        v->loc = a.loc;
+        cost.expr = std::move(v);
+        o.clauses.push_back(std::move(cost));
+      }
+      out->operators.push_back(std::move(o));
+    }
+  }
+
+  // Parameters the target leaves free: over a static predicate's atoms in the
+  // start state when a precondition allows, else over their type; then the
+  // equality filters.
+  void bind_rest(const Action& a, std::set<std::string>* bound, ast::OperatorDecl* o) {
+    std::vector<const TypedName*> rest;
+    for (const auto& p : a.params) {
+      if (!bound->count(p.name)) rest.push_back(&p);
+    }
+    while (!rest.empty()) {
+      size_t pick = 0;
+      const Atom* filter = nullptr;
+      for (size_t r = 0; r < rest.size() && !filter; ++r) {
+        for (const auto& l : a.pre) {
+          if (l.negated || l.equality || !static_[pred_index_.at(l.atom.pred)]) continue;
+          bool has = false, others_bound = true;
+          for (const auto& t : l.atom.args) {
+            if (t.name == rest[r]->name) has = true;
+            else if (t.var && !bound->count(t.name)) others_bound = false;
+          }
+          if (has && others_bound) {
+            pick = r;
+            filter = &l.atom;
+            break;
+          }
+        }
+      }
+      const TypedName& p = *rest[pick];
+      ast::Clause c;
+      c.kind = ast::ClauseKind::kExists;
+      c.loc = p.loc;
+      c.var = p.name;
+      c.var_loc = p.loc;
+      if (filter) {
+        auto compr = std::make_unique<ast::Expr>();
+        compr->kind = ast::ExprKind::kCompr;
+        compr->loc = filter->loc;
+        compr->name = filter->pred;
+        compr->name_loc = filter->loc;
+        compr->from_start = true;
+        compr->elem = name_expr(p.name, p.loc);
+        for (const auto& t : filter->args) compr->pattern_args.push_back(name_expr(t.name, t.loc));
+        // Keep the parameter's own type: atoms ∩ objects(type) = atoms - (atoms - objects(type)).
+        const Predicate& sp = d_.predicates[pred_index_.at(filter->pred)];
+        std::string ptype;
+        for (size_t i = 0; i < filter->args.size(); ++i) {
+          if (filter->args[i].name == p.name) ptype = sp.params[i].type;
+        }
+        if (ptype != p.type && p.type != "object") {
+          auto copy = std::make_unique<ast::Expr>();
+          *copy = ast::Expr();
+          copy->kind = ast::ExprKind::kCompr;
+          copy->loc = compr->loc;
+          copy->name = compr->name;
+          copy->name_loc = compr->name_loc;
+          copy->from_start = true;
+          copy->elem = name_expr(p.name, p.loc);
+          for (const auto& t : filter->args) copy->pattern_args.push_back(name_expr(t.name, t.loc));
+          c.expr = minus(std::move(compr), minus(std::move(copy), objects_of(p.type, p.loc)));
+        } else {
+          c.expr = std::move(compr);
+        }
+      } else {
+        c.expr = objects_of(p.type, p.loc);
+      }
+      o->clauses.push_back(std::move(c));
+      bound->insert(p.name);
+      rest.erase(rest.begin() + static_cast<long>(pick));
+    }
+    int n = 0;
+    for (const auto& l : a.pre) {
+      if (!l.equality) continue;
+      // (not (= x y)): {x} - {y} has one element exactly when they differ;
+      // (= x y): {x} - ({x} - {y}) has one exactly when they are equal.
+      auto one = [&](const Term& t) {
+        std::vector<ExprPtr> v;
+        v.push_back(name_expr(t.name, t.loc));
+        return set_of(std::move(v), t.loc);
+      };
+      const Term& x = l.atom.args[0];
+      const Term& y = l.atom.args[1];
+      ast::Clause c;
+      c.kind = ast::ClauseKind::kExists;
+      c.loc = l.atom.loc;
+      c.var = "_eq" + std::to_string(++n);
+      c.var_loc = l.atom.loc;
+      c.expr = l.negated ? minus(one(x), one(y)) : minus(one(x), minus(one(x), one(y)));
+      o->clauses.push_back(std::move(c));
+    }
+  }
+
+  // ---- invariants ----
+
+  std::string key_type(const Element& e) const {
+    return e.key < 0 ? "" : d_.predicates[e.pred].params[static_cast<size_t>(e.key)].type;
+  }
+
+  // Which element of g an atom belongs to (by predicate), or null.
+  const Element* member(const Group& g, const Atom& a) const {
+    auto it = pred_index_.find(a.pred);
+    if (it == pred_index_.end()) return nullptr;
+    for (const auto& e : g) {
+      if (e.pred == it->second) return &e;
+    }
+    return nullptr;
+  }
+
+  std::string key_of(const Element& e, const Atom& a) const {
+    return e.key < 0 ? "" : a.args[static_cast<size_t>(e.key)].name;
+  }
+
+  bool monotone(const Group& g) const {
+    for (const auto& a : d_.actions) {
+      std::set<std::string> added_keys;
+      for (const auto& add : a.eff) {
+        if (add.negated) continue;
+        const Element* e = member(g, add.atom);
+        if (!e) continue;
+        std::string k = key_of(*e, add.atom);
+        if (!added_keys.insert(k).second) return false;  // two atoms of one key added
+        bool balanced = false;
+        for (const auto& del : a.eff) {
+          if (!del.negated) continue;
+          const Element* f = member(g, del.atom);
+          if (!f || key_of(*f, del.atom) != k || same_atom(del.atom, add.atom)) continue;
+          for (const auto& pre : a.pre) {
+            if (!pre.negated && !pre.equality && same_atom(pre.atom, del.atom)) balanced = true;
+          }
+        }
+        if (!balanced) return false;
+      }
+    }
+    return true;
+  }
+
+  std::vector<Group> invariants() const {
+    std::vector<Element> elems;
+    for (size_t p = 0; p < d_.predicates.size(); ++p) {
+      if (static_[p]) continue;
+      int arity = static_cast<int>(d_.predicates[p].params.size());
+      elems.push_back(Element{p, -1});
+      for (int k = 0; k < arity; ++k) elems.push_back(Element{p, k});
+    }
+    if (elems.size() > 60) elems.resize(60);
+    std::vector<Group> valid;
+    auto consider = [&](Group g) {
+      std::sort(g.begin(), g.end());
+      for (size_t i = 1; i < g.size(); ++i) {
+        if (g[i].pred == g[i - 1].pred) return;  // one key per predicate
+      }
+      bool keyless = g[0].key < 0;
+      for (const auto& e : g) {
+        if ((e.key < 0) != keyless) return;
+        if (!keyless && key_type(e) != key_type(g[0])) return;
+      }
+      // A single element must be able to hold two distinct atoms with one key.
+      if (g.size() == 1) {
+        size_t arity = d_.predicates[g[0].pred].params.size();
+        if ((keyless && arity == 0) || (!keyless && arity < 2)) return;
+      }
+      if (monotone(g)) valid.push_back(std::move(g));
+    };
+    for (size_t i = 0; i < elems.size(); ++i) {
+      consider({elems[i]});
+      for (size_t j = i + 1; j < elems.size(); ++j) {
+        consider({elems[i], elems[j]});
+        for (size_t k = j + 1; k < elems.size(); ++k) consider({elems[i], elems[j], elems[k]});
+      }
+    }
+    // Keep the maximal groups.
+    std::vector<Group> out;
+    for (size_t i = 0; i < valid.size(); ++i) {
+      bool sub = false;
+      for (size_t j = 0; j < valid.size() && !sub; ++j) {
+        if (i == j || valid[j].size() <= valid[i].size()) continue;
+        sub = std::includes(valid[j].begin(), valid[j].end(), valid[i].begin(), valid[i].end());
+      }
+      if (!sub) out.push_back(valid[i]);
+    }
+    return out;
+  }
+
+  bool holds_in(const Group& g, const std::vector<Atom>& init) const {
+    std::set<std::string> keys;
+    for (const auto& a : init) {
+      const Element* e = member(g, a);
+      if (!e || a.args.size() != d_.predicates[e->pred].params.size()) continue;
+      if (!keys.insert(key_of(*e, a)).second) return false;
+    }
+    return true;
+  }
+
+  void conflicts(const std::vector<Group>& groups, ast::Domain* out) const {
+    std::set<std::string> seen;
+    for (const auto& g : groups) {
+      for (size_t i = 0; i < g.size(); ++i) {
+        for (size_t j = i; j < g.size(); ++j) {
+          if (i == j && d_.predicates[g[i].pred].params.size() < (g[i].key < 0 ? 1u : 2u)) continue;
+          ast::ConflictDecl c;
+          c.loc = d_.loc;
+          int fresh = 0;
+          std::string sig;
+          for (size_t m : {i, j}) {
+            const Predicate& p = d_.predicates[g[m].pred];
+            Atom a;
+            a.pred = p.name;
+            a.loc = p.loc;
+            for (size_t k = 0; k < p.params.size(); ++k) {
+              bool key = static_cast<int>(k) == g[m].key;
+              a.args.push_back(Term{key ? "K" : "V" + std::to_string(++fresh), true, p.loc});
+            }
+            sig += p.name + ":" + std::to_string(g[m].key) + ";";
+            c.lits.push_back(to_literal(a, false));
+          }
+          if (seen.insert(sig).second) out->conflicts.push_back(std::move(c));
+        }
+      }
+    }
+  }
+
+  void problem(const Problem& p, ast::Problem* out) {
+    out->loc = p.loc;
+    out->name = p.name;
+    out->name_loc = p.name_loc;
+    out->domain = p.domain;
+    out->domain_loc = p.domain_loc;
+    std::set<std::string> seen;
+    auto add_object = [&](const TypedName& o) {
+      if (!seen.insert(o.name).second) return;
+      ast::ObjectDecl d;
+      d.loc = o.loc;
+      d.names.emplace_back(o.name, o.loc);
+      d.type = named_type(o.type, o.loc);
+      out->objects.push_back(std::move(d));
+    };
+    for (const auto& c : d_.constants) add_object(c);
+    for (const auto& o : p.objects) add_object(o);
+    for (const auto& a : p.init) {
+      if (check_atom(a, nullptr)) out->init.push_back(to_literal(a, false));
+    }
+    for (const auto& l : p.goal) {
+      if (l.equality) {
+        diags_.report(DiagKind::PddlUnsupported, l.atom.loc, {"equality in a goal"});
+        continue;
+      }
+      if (check_atom(l.atom, nullptr)) out->goal.push_back(to_literal(l.atom, l.negated));
+    }
+  }
+
+ private:
+  const Domain& d_;
+  DiagEngine& diags_;
+  std::map<std::string, size_t> pred_index_;
+  std::vector<bool> static_;
+};
+
+}  // namespace
+
+void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::Problem* out_problem,
+               DiagEngine& diags) {
+  Translator t(d, diags);
+  t.domain(out_domain);
+  // An invariant is monotone by the actions and true at the start: without a
+  // problem the second half cannot be checked, so a domain alone gets none.
+  if (!p) return;
+  std::vector<Group> groups = t.invariants();
+  {
+    std::vector<Group> kept;
+    for (auto& g : groups) {
+      if (t.holds_in(g, p->init)) kept.push_back(std::move(g));
+    }
+    groups = std::move(kept);
+    t.problem(*p, out_problem);
+  }
+  t.conflicts(groups, out_domain);
+}
+
+}  // namespace hpn::frontend::pddl

@@ -1,0 +1,6 @@
+(define (domain d)
+  (:requirements :strips)
+  (:predicates (on ?x ?y))
+  (:action a :parameters (?x ?y)
+    :precondition (on ?x)
+    :effect (on ?x ?y ?y)))

@@ -1,0 +1,6 @@
+(define (domain d)
+  (:requirements :strips)
+  (:predicates (clear ?x) (on ?x ?y))
+  (:action a :parameters (?x)
+    :precondition (and (claer ?x) (on ?x ?z))
+    :effect (not (clear ?x))))

@@ -1,0 +1,6 @@
+(define (domain d)
+  (:requirements :strips)
+  (:predicates (p ?x) (q ?x))
+  (:action a :parameters (?x)
+    :precondition (or (p ?x) (q ?x))
+    :effect (not (p ?x))))

@@ -1,0 +1,1 @@
+(define (problem x) (:domain elsewhere) (:objects a - place) (:init) (:goal (and (at depot a))))

@@ -1,0 +1,1 @@
+lint ../../pddl/deliver-domain.pddl ../../pddl/deliver-p1.pddl

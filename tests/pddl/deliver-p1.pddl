@@ -1,0 +1,7 @@
+(define (problem deliver-1)
+  (:domain deliver)
+  (:objects a b - place t1 - truck p1 p2 - parcel)
+  (:init (at t1 depot) (at p1 a) (at p2 depot) (road depot a) (road a b) (road b depot) (road a depot)
+         (= (total-cost) 0))
+  (:goal (and (at p1 b) (at p2 b)))
+  (:metric minimize (total-cost)))

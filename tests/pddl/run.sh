@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# PDDL end to end: solve our own small domains and a quick subset of the IPC
+# instances in ../shared/pddl (read in place, never copied), and check every
+# plan with `hpn validate` and with the independent validate.py; a corrupted
+# plan must be rejected at the step at fault.
+#   tests/pddl/run.sh BUILD/cli/hpn SOURCE_DIR
+set -u
+hpn=$(realpath "$1")
+src=$(realpath "$2")
+here="$src/tests/pddl"
+ipc="$src/../shared/pddl"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+
+check() {  # domain problem [expected status]
+  local d=$1 p=$2 name
+  name=$(basename "$(dirname "$p")")/$(basename "$p")
+  if ! "$hpn" solve "$d" "$p" --timeout 60 --plan-out "$tmp/plan" > "$tmp/out" 2> "$tmp/err"; then
+    fail=$((fail + 1)); echo "FAIL solve $name: $(tail -1 "$tmp/out")"; return
+  fi
+  if "$hpn" validate "$d" "$p" "$tmp/plan" > /dev/null 2> "$tmp/verr"; then pass=$((pass + 1));
+  else fail=$((fail + 1)); echo "FAIL hpn validate $name: $(cat "$tmp/verr")"; fi
+  if python3 "$here/validate.py" "$d" "$p" "$tmp/plan" > "$tmp/vout"; then pass=$((pass + 1));
+  else fail=$((fail + 1)); echo "FAIL validate.py $name: $(cat "$tmp/vout")"; fi
+}
+
+check "$here/deliver-domain.pddl" "$here/deliver-p1.pddl"
+if [ -d "$ipc" ]; then
+  for p in blocks/probBLOCKS-4-0 blocks/probBLOCKS-6-0 blocks/probBLOCKS-8-0 gripper/prob01 gripper/prob02 miconic/s1-0; do
+    check "$ipc/$(dirname $p)/domain.pddl" "$ipc/$p.pddl"
+  done
+  # A corrupted plan: the fourth step removed.
+  "$hpn" solve "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" --plan-out "$tmp/good" > /dev/null
+  sed '4d' "$tmp/good" > "$tmp/bad"
+  if "$hpn" validate "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" "$tmp/bad" 2> "$tmp/why"; then
+    fail=$((fail + 1)); echo "FAIL: a corrupted plan was accepted"
+  elif grep -qE '^.*bad:4: step 4 .*: precondition .* does not hold$' "$tmp/why"; then pass=$((pass + 1));
+  else fail=$((fail + 1)); echo "FAIL: corrupted plan diagnosis: $(cat "$tmp/why")"; fi
+  python3 "$here/validate.py" "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" "$tmp/bad" > /dev/null \
+    && { fail=$((fail + 1)); echo "FAIL: validate.py accepted a corrupted plan"; } || pass=$((pass + 1))
+else
+  echo "note: $ipc not found; IPC instances skipped"
+fi
+# Plans of .hpn examples validate against their own domain.
+"$hpn" solve "$src/examples/blocks/domain.hpn" "$src/examples/blocks/tower4.hpn" --plan-out "$tmp/b" > /dev/null
+"$hpn" validate "$src/examples/blocks/domain.hpn" "$src/examples/blocks/tower4.hpn" "$tmp/b" > /dev/null \
+  && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: validate of an .hpn plan"; }
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

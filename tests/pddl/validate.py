@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""An independent PDDL plan validator for the tests (it shares no code with
+hpn): STRIPS with typing, negative preconditions, equality and action costs.
+
+  validate.py DOMAIN PROBLEM PLAN     exit 0 when the plan is valid
+"""
+import re, sys
+
+
+def sexpr(text):
+    text = re.sub(r";[^\n]*", "", text).lower()
+    tokens = re.findall(r"[()]|[^\s()]+", text)
+    stack = [[]]
+    for t in tokens:
+        if t == "(":
+            stack.append([])
+        elif t == ")":
+            top = stack.pop()
+            stack[-1].append(top)
+        else:
+            stack[-1].append(t)
+    return stack[0][0]
+
+
+def typed(items):
+    out, pending = [], []
+    i = 0
+    while i < len(items):
+        if items[i] == "-":
+            out += [(n, items[i + 1]) for n in pending]
+            pending = []
+            i += 2
+        else:
+            pending.append(items[i])
+            i += 1
+    return out + [(n, "object") for n in pending]
+
+
+def conj(f):
+    if not f:
+        return []
+    if f[0] == "and":
+        return [lit for g in f[1:] for lit in conj(g)]
+    return [f]
+
+
+def main():
+    dom, prob = sexpr(open(sys.argv[1]).read()), sexpr(open(sys.argv[2]).read())
+    parent, actions, costs = {"object": None}, {}, False
+    for sec in dom[2:]:
+        if sec[0] == ":types":
+            for n, t in typed(sec[1:]):
+                parent[n] = t
+        elif sec[0] == ":requirements":
+            costs = ":action-costs" in sec
+        elif sec[0] == ":action":
+            a = {"params": [], "pre": [], "eff": []}
+            for k in range(2, len(sec), 2):
+                key, val = sec[k], sec[k + 1]
+                if key == ":parameters":
+                    a["params"] = typed(val)
+                elif key == ":precondition":
+                    a["pre"] = conj(val)
+                elif key == ":effect":
+                    a["eff"] = conj(val)
+            actions[sec[1]] = a
+    types, state, goal = {}, set(), []
+    for sec in dom[2:]:
+        if sec[0] == ":constants":
+            types.update(dict(typed(sec[1:])))
+    for sec in prob[2:]:
+        if sec[0] == ":objects":
+            types.update(dict(typed(sec[1:])))
+        elif sec[0] == ":init":
+            state |= {tuple(a) for a in sec[1:] if a[0] != "="}
+        elif sec[0] == ":goal":
+            goal = conj(sec[1])
+
+    def isa(t, want):
+        while t is not None:
+            if t == want:
+                return True
+            t = parent.get(t)
+        return want == "object"
+
+    def ground(atom, b):
+        return tuple(b.get(x, x) for x in atom)
+
+    total = 0
+    steps = [l.split(";")[0].strip() for l in open(sys.argv[3])]
+    steps = [s for s in steps if s]
+    for n, s in enumerate(steps, 1):
+        words = s.strip("()").lower().split()
+        a = actions.get(words[0])
+        if a is None or len(a["params"]) != len(words) - 1:
+            print(f"step {n}: bad action {s}")
+            return 1
+        b = {}
+        for (v, t), o in zip(a["params"], words[1:]):
+            if o not in types or not isa(types[o], t):
+                print(f"step {n}: {o} is not a {t}")
+                return 1
+            b[v] = o
+        for lit in a["pre"]:
+            neg = lit[0] == "not"
+            atom = lit[1] if neg else lit
+            if atom[0] == "=":
+                holds = b.get(atom[1], atom[1]) == b.get(atom[2], atom[2])
+            else:
+                holds = ground(atom, b) in state
+            if holds == neg:
+                print(f"step {n}: precondition {lit} fails")
+                return 1
+        adds, dels = [], []
+        for lit in a["eff"]:
+            if lit[0] == "increase":
+                total += float(lit[2])
+            elif lit[0] == "not":
+                dels.append(ground(lit[1], b))
+            else:
+                adds.append(ground(lit, b))
+        state -= set(dels)
+        state |= set(adds)
+        if not costs:
+            total += 1
+    for lit in goal:
+        neg = lit[0] == "not"
+        atom = tuple(lit[1] if neg else lit)
+        if (atom in state) == neg:
+            print(f"goal {lit} fails")
+            return 1
+    print(f"valid: {len(steps)} steps, cost {total:g}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
