@@ -61,6 +61,11 @@ struct ValidateOptions {
 };
 int run_validate(const Context& ctx, const ValidateOptions& o);
 
+struct ExportOptions {
+  std::string domain, problem, dir = ".";
+};
+int run_export(const Context& ctx, const ExportOptions& o);
+
 struct RenderOptions {
   std::string domain, problem, out;
   bool plan = false;

@@ -76,6 +76,12 @@ int main(int argc, char** argv) {
   validate->add_option("problem", vo.problem, "the problem file")->required();
   validate->add_option("plan", vo.plan, "the plan: one (action arg ...) per line, ; comments")->required();
 
+  ExportOptions eo;
+  auto* exp = app.add_subcommand("export-pddl", "write the symbolic part of an .hpn domain and problem as PDDL");
+  exp->add_option("domain", eo.domain, "the domain file")->required();
+  exp->add_option("problem", eo.problem, "the problem file")->required();
+  exp->add_option("-o,--output", eo.dir, "the folder to write domain.pddl and PROBLEM.pddl into (default .)");
+
   TestOptions to;
   auto* test = app.add_subcommand("test", "run golden-output tests (P.hpn beside P.expected)");
   test->add_option("paths", to.paths, "files and folders to search (default .)");
@@ -118,6 +124,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(render)) return run_render(ctx, ro);
   if (app.got_subcommand(test)) return run_test(ctx, to);
   if (app.got_subcommand(validate)) return run_validate(ctx, vo);
+  if (app.got_subcommand(exp)) return run_export(ctx, eo);
   std::cout << app.help();
   return kExitUsage;
 }

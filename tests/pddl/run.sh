@@ -43,6 +43,28 @@ if [ -d "$ipc" ]; then
 else
   echo "note: $ipc not found; IPC instances skipped"
 fi
+# Round trip: export an .hpn example, solve the PDDL, validate in the original.
+for pair in blocks/domain.hpn:blocks/problem.hpn blocks/domain.hpn:blocks/tower4.hpn blocks/blocks_hier.hpn:blocks/undo_hier.hpn \
+            swap_symbolic/domain.hpn:swap_symbolic/problem.hpn swap_symbolic/domain.hpn:swap_symbolic/three.hpn; do
+  d="$src/examples/${pair%%:*}"; p="$src/examples/${pair##*:}"
+  rm -rf "$tmp/x"
+  if ! "$hpn" export-pddl "$d" "$p" -o "$tmp/x" > /dev/null 2> "$tmp/xerr"; then
+    fail=$((fail + 1)); echo "FAIL export-pddl $pair: $(cat "$tmp/xerr")"; continue
+  fi
+  xp=$(ls "$tmp/x"/*.pddl | grep -v domain.pddl)
+  if "$hpn" solve "$tmp/x/domain.pddl" "$xp" --plan-out "$tmp/xplan" > /dev/null \
+     && "$hpn" validate "$d" "$p" "$tmp/xplan" > /dev/null 2> "$tmp/xerr" \
+     && python3 "$here/validate.py" "$tmp/x/domain.pddl" "$xp" "$tmp/xplan" > /dev/null; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1)); echo "FAIL round trip $pair: $(cat "$tmp/xerr")"
+  fi
+done
+# What PDDL cannot say is refused, naming the operator.
+if "$hpn" export-pddl "$src/examples/doorway/domain.hpn" "$src/examples/doorway/problem.hpn" -o "$tmp/y" 2> "$tmp/yerr"; then
+  fail=$((fail + 1)); echo "FAIL: a geometric problem was exported"
+else pass=$((pass + 1)); fi
+
 # Plans of .hpn examples validate against their own domain.
 "$hpn" solve "$src/examples/blocks/domain.hpn" "$src/examples/blocks/tower4.hpn" --plan-out "$tmp/b" > /dev/null
 "$hpn" validate "$src/examples/blocks/domain.hpn" "$src/examples/blocks/tower4.hpn" "$tmp/b" > /dev/null \
