@@ -16,6 +16,8 @@ using ir::TypeKind;
 
 namespace {
 
+constexpr double kMaxCoordinate = 1e6;  // metres: beyond this geometry loses precision
+
 double cross(ir::Point o, ir::Point a, ir::Point b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
@@ -44,6 +46,12 @@ std::string atom_key(const ir::Module& m, const ir::Literal& l) {
 
 void Lowerer::check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what) {
   size_t n = p.pts.size();
+  for (const auto& v : p.pts) {
+    if (!(std::fabs(v.x) <= kMaxCoordinate) || !(std::fabs(v.y) <= kMaxCoordinate)) {
+      diags_.report(DiagKind::BadGeometry, loc, {what + " has a coordinate beyond 1e6 m"});
+      return;
+    }
+  }
   if (n < 3) {
     diags_.report(DiagKind::BadGeometry, loc, {what + " needs at least 3 points, found " + std::to_string(n)});
     return;
@@ -86,10 +94,20 @@ ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s, bool centred) {
     double w = s.nums[0].value, h = s.nums[1].value;
     if (!(w > 0) || !(h > 0)) {
       diags_.report(DiagKind::BadGeometry, s.loc, {"box needs a positive width and height"});
+    } else if (w > kMaxCoordinate || h > kMaxCoordinate) {
+      diags_.report(DiagKind::BadGeometry, s.loc, {"box is larger than 1e6 m"});
+      w = h = 1;
     }
     x0 = -w / 2, y0 = -h / 2, x1 = w / 2, y1 = h / 2;
   } else {
     x0 = s.nums[0].value, y0 = s.nums[1].value, x1 = s.nums[2].value, y1 = s.nums[3].value;
+    for (double v : {x0, y0, x1, y1}) {
+      if (!(std::fabs(v) <= kMaxCoordinate)) {
+        diags_.report(DiagKind::BadGeometry, s.loc, {"rect has a coordinate beyond 1e6 m"});
+        x0 = y0 = 0, x1 = y1 = 1;
+        break;
+      }
+    }
     if (!(x1 > x0) || !(y1 > y0)) {
       diags_.report(DiagKind::BadGeometry, s.loc,
                     {"rect(x0, y0, x1, y1) needs x0 < x1 and y0 < y1"});
@@ -106,7 +124,15 @@ void Lowerer::lower_world() {
   w.present = p.has_world;
   w.loc = p.world_loc;
   std::map<uint32_t, ir::SourceLoc> bodies;
-  auto pose = [](const ast::PoseExpr& e) { return ir::Pose{e.x.value, e.y.value, e.theta.value}; };
+  auto pose = [&](const ast::PoseExpr& e) {
+    for (double v : {e.x.value, e.y.value, e.theta.value}) {
+      if (!(std::fabs(v) <= kMaxCoordinate)) {
+        diags_.report(DiagKind::BadGeometry, e.loc, {"pose has a coordinate beyond 1e6"});
+        return ir::Pose{};
+      }
+    }
+    return ir::Pose{e.x.value, e.y.value, e.theta.value};
+  };
   auto once = [&](bool* flag, const ast::WorldItem& item, const char* what) {
     if (*flag) {
       diags_.report(DiagKind::DuplicateWorld, item.loc,

@@ -77,6 +77,9 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::fun
   std::vector<Vec2> out;
   if (free.empty() || count == 0) return out;
   geometry::Box2 b = free.bounds();
+  // At most about 40,000 grid points, whatever the region's size.
+  double cells = (b.hi.x() - b.lo.x()) * (b.hi.y() - b.lo.y()) / (spacing * spacing);
+  if (cells > 40000) spacing *= std::sqrt(cells / 40000);
   std::vector<Vec2> cands;
   double x0 = std::ceil(b.lo.x() / spacing) * spacing, y0 = std::ceil(b.lo.y() / spacing) * spacing;
   for (double y = y0; y <= b.hi.y() + 1e-12; y += spacing) {
