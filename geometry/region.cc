@@ -132,10 +132,26 @@ Region Region::minkowski(const Polygon2& shape) const {
   if (!usable(s)) return Region(impl);
   std::vector<PolygonWH> parts;
   impl_->set.polygons_with_holes(std::back_inserter(parts));
-  std::vector<PolygonWH> sums;
-  for (const auto& p : parts) sums.push_back(CGAL::minkowski_sum_2(p, s));
-  if (!sums.empty()) impl->set.join(sums.begin(), sums.end());
-  return Region(impl);
+  try {
+    std::vector<PolygonWH> sums;
+    for (const auto& p : parts) sums.push_back(CGAL::minkowski_sum_2(p, s));
+    if (!sums.empty()) impl->set.join(sums.begin(), sums.end());
+    return Region(impl);
+  } catch (const std::exception&) {
+    // CGAL's reduced convolution has thrown on some polygons with holes
+    // (std::bad_array_new_length). Fall back to a convex decomposition: the
+    // sum of two convex polygons is the hull of their pairwise vertex sums.
+  }
+  std::vector<Polygon2> pieces;
+  std::vector<Polygon2> shape_pieces = convex_pieces(shape);
+  for (const auto& t : triangles()) {
+    for (const auto& c : shape_pieces) {
+      std::vector<Vec2> sums;
+      for (const auto& a : t.pts) for (const auto& b : c.pts) sums.push_back(a + b);
+      pieces.push_back(convex_hull(std::move(sums)));
+    }
+  }
+  return Region::from_polygons(pieces);
 }
 
 bool Region::empty() const { return impl_->set.is_empty(); }

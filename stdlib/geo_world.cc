@@ -216,7 +216,23 @@ bool GeometricWorld::clear_except(uint32_t region, const std::vector<int>& excep
   return true;
 }
 
-ValueId GeometricWorld::test(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task&) {
+ValueId GeometricWorld::test(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task& task) {
+  try {
+    return test_unguarded(test, args, task);
+  } catch (const std::exception&) {
+    return planner::kNoValue;  // the evaluator reports that the test could not be evaluated
+  }
+}
+
+planner::CallResult GeometricWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task& task) {
+  try {
+    return call_unguarded(fn, args, task);
+  } catch (const std::exception& e) {
+    return planner::CallResult{false, planner::kNothing, std::string("geometry failed: ") + e.what()};
+  }
+}
+
+ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task&) {
   const std::string& name = m_.builtins[test.index()].name;
   if (name == "in_region" || name == "overlaps") {
     int o = object_of(args[0]);
@@ -251,7 +267,8 @@ Region GeometricWorld::swept(const Path2& path, int carried) const {
   return Region::from_polygons(hulls);
 }
 
-planner::CallResult GeometricWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task&) {
+planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::vector<ValueId>& args,
+                                                   planner::Task&) {
   const std::string& name = m_.builtins[fn.index()].name;
   planner::CallResult r;
   r.ok = true;

@@ -101,6 +101,11 @@ class GeometricWorld : public planner::World {
   };
 
   GeometricWorld(const ir::Module& m, planner::Task& task) : m_(m), task_(task) {}
+  // The interface methods without the guard that turns a geometry library's
+  // exception into a refusal (a failed call, an inapplicable instance).
+  ValueId test_unguarded(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task& task);
+  planner::CallResult call_unguarded(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task& task);
+  planner::ExecResult execute_unguarded(const planner::StepInstance& step, planner::Task& task);
   bool build(const WorldOptions& options, std::vector<WorldIssue>* issues);
 
   // Arenas.

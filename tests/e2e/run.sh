@@ -53,6 +53,18 @@ expect_code input-error 1 "$hpn" solve "$B/domain.hpn" "$src/tests/golden/lint/f
 expect_code unreadable 1 "$hpn" solve "$B/domain.hpn" "$tmp/nonexistent.hpn"
 expect_code no-plan-swap 3 "$hpn" solve "$ex/swap_symbolic/domain.hpn" "$ex/swap_symbolic/no_room.hpn"
 
+# Bad input at scale: a megabyte line, 200,000 nested parentheses, random bytes.
+python3 -c "print('domain big'); print('type ' + 'A' * 1048576 + ' \$')" > "$tmp/mega.hpn"
+expect_code megabyte-line 1 "$hpn" lint "$tmp/mega.hpn"
+expect_grep megabyte-diag "$tmp/err" "mega.hpn:2:1048583: error: unexpected character"
+[ "$(wc -c < "$tmp/err")" -lt 2000 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL megabyte line: the diagnostic echoes the whole line"; }
+python3 -c "print('domain d\noperator A achieves F() { define X = ' + '(' * 200000 + '1' + ')' * 200000 + ' }')" > "$tmp/deep.hpn"
+expect_code deep-nesting 1 "$hpn" lint "$tmp/deep.hpn"
+expect_grep deep-diag "$tmp/err" "nesting is deeper than 256 levels"
+python3 -c "import random,sys; r=random.Random(3); sys.stdout.buffer.write(bytes(r.randrange(256) for _ in range(100000)))" > "$tmp/noise.hpn"
+expect_code random-bytes 1 "$hpn" lint "$tmp/noise.hpn"
+expect_code random-bytes-solve 1 "$hpn" solve "$tmp/noise.hpn" "$tmp/noise.hpn"
+
 # JSON output is valid and complete.
 expect_code json 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" --json --tree
 python3 - "$tmp/out" <<'PY' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL json-shape"; }
