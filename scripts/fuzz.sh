@@ -13,14 +13,12 @@ for p in clang libclang-rt-14-dev nlohmann-json3-dev; do
 done
 out=build-fuzz
 mkdir -p "$out/corpus"
-sources="frontend/source.cc frontend/diagnostics.cc frontend/lexer.cc frontend/parser.cc
-  frontend/lower.cc frontend/lower_expr.cc frontend/lower_problem.cc frontend/conflict_match.cc
-  frontend/compile.cc frontend/lint.cc frontend/format.cc ir/types.cc ir/module.cc ir/dump.cc
-  ir/verify.cc stdlib/signatures.cc frontend/fuzz_frontend.cc"
+# The front end's sources (not its tests), the IR, and the signature registry.
+sources="$(ls frontend/*.cc ir/*.cc | grep -v '_test\.cc$') stdlib/signatures.cc"
 if [ ! -x "$out/fuzz_frontend" ] || [ -n "$(find $sources -newer "$out/fuzz_frontend" 2>/dev/null)" ]; then
   clang++ -std=c++20 -O1 -g -I. -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
     $sources -o "$out/fuzz_frontend"
 fi
-find examples tests/golden -name '*.hpn' -size -64k -exec cp {} "$out/corpus/" \;
+find examples tests/golden tests/pddl \( -name '*.hpn' -o -name '*.pddl' \) -size -64k -exec cp {} "$out/corpus/" \;
 "$out/fuzz_frontend" "$out/corpus" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
   -rss_limit_mb=2048 -print_final_stats=1 2>&1 | tail -15
