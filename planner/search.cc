@@ -97,7 +97,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
                                    " was reached");
       return result;
     }
-    if ((result.expansions & 127) == 0 && Clock::now() > limits.deadline) {
+    if (Clock::now() > limits.deadline) {  // cheap next to an expansion
       result.status = PlanStatus::kTimeout;
       result.explanation.push_back("the time limit was reached");
       return result;
@@ -109,6 +109,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
       Lit lit = g.at(li);
       ir::FluentId f = task.atoms.get(lit.atom).fluent;
       for (ir::OperatorId op : by_fluent[f.index()]) {
+        if (Clock::now() > limits.deadline) break;  // a large expansion stops early too
         bool unified = inst.instances(op, lit, g, [&](StepInstance& s) {
           Goal pre;
           Lit clobbered;
