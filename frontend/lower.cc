@@ -276,6 +276,17 @@ void Lowerer::lower_operator(const ast::OperatorDecl& od) {
   m_.operators.push_back(std::move(op));
 }
 
+// `forall X ...`: X is a new slot visible in the literal only (hiding, for
+// that literal, any variable of the same name).
+void Lowerer::lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s, ir::Clause* out) {
+  bool shadow = s.visible.count(c.var) > 0;
+  uint32_t prev = shadow ? s.visible[c.var] : 0;
+  out->slot = ir::SlotId(add_slot(s, c.var, type, ir::SlotKind::kQuantifier, c.var_loc));
+  out->lit = lower_literal(c.lit, s);
+  if (shadow) s.visible[c.var] = prev;
+  else s.visible.erase(c.var);
+}
+
 void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim,
                            bool* seen_cost) {
   ir::Clause out;
@@ -325,12 +336,7 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
       } else {
         t = elem_type(out.expr.type);
       }
-      bool shadow = s.visible.count(c.var) > 0;
-      uint32_t prev = shadow ? s.visible[c.var] : 0;
-      out.slot = ir::SlotId(add_slot(s, c.var, t, ir::SlotKind::kQuantifier, c.var_loc));
-      out.lit = lower_literal(c.lit, s);
-      if (shadow) s.visible[c.var] = prev;
-      else s.visible.erase(c.var);
+      lower_quantified(c, t, s, &out);
       break;
     }
     case ast::ClauseKind::kEffect: {
@@ -341,12 +347,7 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
       }
       out.kind = ir::ClauseKind::kEffectForall;
       ir::TypeRef t = lower_type(c.forall_type);
-      bool shadow = s.visible.count(c.var) > 0;
-      uint32_t prev = shadow ? s.visible[c.var] : 0;
-      out.slot = ir::SlotId(add_slot(s, c.var, t, ir::SlotKind::kQuantifier, c.var_loc));
-      out.lit = lower_literal(c.lit, s);
-      if (shadow) s.visible[c.var] = prev;
-      else s.visible.erase(c.var);
+      lower_quantified(c, t, s, &out);
       break;
     }
     case ast::ClauseKind::kPrim: {

@@ -49,6 +49,7 @@ class Lowerer {
   void lower_operator(const ast::OperatorDecl& od);
   void lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim,
                     bool* seen_cost);
+  void lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s, ir::Clause* out);
   void lower_problem();
   void lower_world();
   ir::Polygon lower_area(const ast::ShapeExpr& s, bool centred);

@@ -18,6 +18,15 @@ std::string format_number(double v) {
   return std::string(buf, r.ptr);
 }
 
+std::string quote_string(const std::string& text) {
+  std::string s = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') s += '\\';
+    s += c;
+  }
+  return s + "\"";
+}
+
 namespace {
 
 struct Printer {
@@ -49,14 +58,7 @@ struct Printer {
       case ExprKind::kBool: return e.i ? "true" : "false";
       case ExprKind::kInt: return std::to_string(e.i);
       case ExprKind::kReal: return format_number(e.r);
-      case ExprKind::kString: {
-        std::string s = "\"";
-        for (char c : e.s) {
-          if (c == '"' || c == '\\') s += '\\';
-          s += c;
-        }
-        return s + "\"";
-      }
+      case ExprKind::kString: return quote_string(e.s);
       case ExprKind::kNothing: return "nothing";
       case ExprKind::kObject:
         return e.ref < m.problem.objects.size() ? m.name(m.problem.objects[e.ref].name) : "?obj";

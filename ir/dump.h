@@ -10,6 +10,7 @@ namespace hpn::ir {
 
 std::string dump_module(const Module& m);
 std::string format_number(double v);
+std::string quote_string(const std::string& s);  // "a \"b\"" with \" and \\ escaped
 std::string expr_to_string(const Module& m, const Expr& e, const std::vector<Slot>* slots);
 std::string literal_to_string(const Module& m, const Literal& l, const std::vector<Slot>* slots);
 

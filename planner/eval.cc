@@ -7,6 +7,16 @@ namespace hpn::planner {
 
 using ir::ExprKind;
 
+namespace {
+// -v for a number; kNoValue otherwise (and for the one int without a negation).
+ValueId negate(ValueTable& vt, ValueId v) {
+  const Value& x = vt.get(v);
+  if (x.kind == VKind::kInt && x.i != INT64_MIN) return vt.integer(-x.i);
+  if (x.kind == VKind::kReal) return vt.real(-x.r);
+  return kNoValue;
+}
+}  // namespace
+
 ValueId constant_value(Task& task, const ir::Expr& e) {
   switch (e.kind) {
     case ExprKind::kBool: return task.values.boolean(e.i != 0);
@@ -18,11 +28,7 @@ ValueId constant_value(Task& task, const ir::Expr& e) {
     case ExprKind::kRegion: return task.region_values[e.ref];
     case ExprKind::kNeg: {
       ValueId v = constant_value(task, e.kids[0]);
-      if (v == kNoValue) return v;
-      const Value& x = task.values.get(v);
-      if (x.kind == VKind::kInt && x.i != INT64_MIN) return task.values.integer(-x.i);
-      if (x.kind == VKind::kReal) return task.values.real(-x.r);
-      return kNoValue;
+      return v == kNoValue ? v : negate(task.values, v);
     }
     case ExprKind::kSetLit: {
       std::vector<ValueId> elems;
@@ -191,10 +197,8 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
     case ExprKind::kNeg: {
       ValueId a = eval(e.kids[0], env);
       if (a == kNoValue) return a;
-      const Value& x = task_.values.get(a);
-      if (x.kind == VKind::kInt && x.i != INT64_MIN) return task_.values.integer(-x.i);
-      if (x.kind == VKind::kReal) return task_.values.real(-x.r);
-      return fail("negation of a non-number");
+      ValueId n = negate(task_.values, a);
+      return n == kNoValue ? fail("negation of a non-number") : n;
     }
     default: break;
   }

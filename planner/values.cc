@@ -1,6 +1,8 @@
 // Interning and printing of run-time values.
 #include "planner/values.h"
 
+#include "ir/dump.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -104,15 +106,6 @@ bool ValueTable::equal(ValueId a, ValueId b) const {
   return false;
 }
 
-namespace {
-std::string number_text(double v) {
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-}  // namespace
-
 std::string ValueTable::print(ValueId id, const std::vector<std::string>& names) const {
   if (id == kNoValue) return "?";
   const Value& v = values_[id];
@@ -120,15 +113,8 @@ std::string ValueTable::print(ValueId id, const std::vector<std::string>& names)
     case VKind::kNothing: return "nothing";
     case VKind::kBool: return v.i ? "true" : "false";
     case VKind::kInt: return std::to_string(v.i);
-    case VKind::kReal: return number_text(v.r);
-    case VKind::kString: {
-      std::string s = "\"";
-      for (char c : v.s) {
-        if (c == '"' || c == '\\') s += '\\';
-        s += c;
-      }
-      return s + "\"";
-    }
+    case VKind::kReal: return ir::format_number(v.r);
+    case VKind::kString: return ir::quote_string(v.s);
     case VKind::kEntity:
       return static_cast<size_t>(v.i) < names.size() ? names[static_cast<size_t>(v.i)] : "?";
     case VKind::kRegion: return v.label ? "region#" + std::to_string(v.label) : v.s;
