@@ -76,6 +76,21 @@ TEST(Region, MinkowskiAndPlacements) {
   EXPECT_TRUE(free2.contains_point(Vec2(0.5, 0.5)));  // in the corner, touching two walls
 }
 
+TEST(Region, MinkowskiFallbackAgreesWithCgal) {
+  // A square ring and an L-shaped region, grown by a box and by a triangle.
+  Region ring = Region::from_polygon(box(0, 0, 4, 4)).subtract(Region::from_polygon(box(1.5, 1.5, 2.5, 2.5)));
+  Region ell = Region::from_polygon(Polygon2{{Vec2(0, 0), Vec2(3, 0), Vec2(3, 1), Vec2(1, 1), Vec2(1, 3), Vec2(0, 3)}});
+  for (const Region* r : {&ring, &ell}) {
+    for (const Polygon2& s : {box(-0.2, -0.2, 0.2, 0.2), Polygon2{{Vec2(0, 0), Vec2(0.3, 0), Vec2(0, 0.3)}}}) {
+      Region exact = r->minkowski(s);
+      Region fallback = r->minkowski_by_decomposition(s);
+      EXPECT_NEAR(exact.area(), fallback.area(), 1e-9);
+      EXPECT_NEAR(exact.subtract(fallback).area(), 0, 1e-9);
+      EXPECT_NEAR(fallback.subtract(exact).area(), 0, 1e-9);
+    }
+  }
+}
+
 TEST(Collision, OverlapTouchAndDistance) {
   CollisionScene scene;
   scene.add(7, box(2, 0, 3, 1));

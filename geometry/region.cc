@@ -139,9 +139,12 @@ Region Region::minkowski(const Polygon2& shape) const {
     return Region(impl);
   } catch (const std::exception&) {
     // CGAL's reduced convolution has thrown on some polygons with holes
-    // (std::bad_array_new_length). Fall back to a convex decomposition: the
-    // sum of two convex polygons is the hull of their pairwise vertex sums.
+    // (std::bad_array_new_length).
+    return minkowski_by_decomposition(shape);
   }
+}
+
+Region Region::minkowski_by_decomposition(const Polygon2& shape) const {
   std::vector<Polygon2> pieces;
   std::vector<Polygon2> shape_pieces = convex_pieces(shape);
   for (const auto& t : triangles()) {

@@ -22,6 +22,9 @@ class Region {
   Region intersect(const Region& o) const;
   // this ⊕ shape (the shape given around the origin).
   Region minkowski(const Polygon2& shape) const;
+  // The same by convex decomposition (the sum of two convex polygons is the
+  // hull of their vertex sums): the fallback when CGAL's convolution throws.
+  Region minkowski_by_decomposition(const Polygon2& shape) const;
 
   bool empty() const;
   double area() const;
