@@ -31,6 +31,45 @@ struct OpenEntry {
   }
 };
 
+bool reads_goal(const ir::Expr& e) {
+  if (e.kind == ir::ExprKind::kGoal || (e.kind == ir::ExprKind::kCompr && e.i == 0)) return true;
+  for (const auto& k : e.kids) {
+    if (reads_goal(k)) return true;
+  }
+  return false;
+}
+
+// Does any clause of the operator look at the goal being regressed? If not,
+// its instances for a literal are the same in every node of one PLAN call.
+bool goal_independent(const ir::Operator& o) {
+  auto lit = [](const ir::Literal& l) {
+    for (const auto& a : l.args) {
+      if (reads_goal(a)) return true;
+    }
+    return reads_goal(l.value);
+  };
+  for (const auto& c : o.clauses) {
+    if (reads_goal(c.expr) || lit(c.lit)) return false;
+    for (const auto& a : c.args) {
+      if (reads_goal(a)) return false;
+    }
+  }
+  return !lit(o.target);
+}
+
+struct CacheKey {
+  uint32_t op;
+  uint64_t lit;
+  bool operator==(const CacheKey& o) const { return op == o.op && lit == o.lit; }
+};
+struct CacheKeyHash {
+  size_t operator()(const CacheKey& k) const { return std::hash<uint64_t>()(k.lit * 0x9E3779B97F4A7C15ull ^ k.op); }
+};
+struct CachedInstances {
+  bool unified = false;
+  std::vector<StepInstance> instances;
+};
+
 uint32_t false_count(Task& task, World& world, const Goal& g) {
   uint32_t n = 0;
   for (size_t i = 0; i < g.size(); ++i) n += task.holds(g.at(i), world) ? 0 : 1;
@@ -66,6 +105,9 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
   best.emplace(root, 0);
   open.push({limits.weight * nodes[0].h, nodes[0].h, 0});
   std::vector<bool> root_unified(root.size(), false);
+  std::vector<bool> cacheable;
+  for (const auto& o : m.operators) cacheable.push_back(goal_independent(o));
+  std::unordered_map<CacheKey, CachedInstances, CacheKeyHash> cache;
   uint64_t conflicts_pruned = 0;
 
   while (!open.empty()) {
@@ -110,7 +152,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
       ir::FluentId f = task.atoms.get(lit.atom).fluent;
       for (ir::OperatorId op : by_fluent[f.index()]) {
         if (Clock::now() > limits.deadline) break;  // a large expansion stops early too
-        bool unified = inst.instances(op, lit, g, [&](StepInstance& s) {
+        auto successor = [&](StepInstance& s) {
           Goal pre;
           Lit clobbered;
           if (!inst.preimage(s, lit, g, levels, &pre, &clobbered)) {
@@ -137,7 +179,18 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
           nodes.push_back(Node{std::move(pre), ng, h, id, op, lit, s.env});
           ++result.generated;
           open.push({ng + limits.weight * h, h, nid});
-        });
+        };
+        bool unified;
+        if (cacheable[op.index()]) {
+          auto [it, fresh] = cache.try_emplace(CacheKey{op.value, lit.packed()});
+          if (fresh) {
+            it->second.unified = inst.instances(op, lit, g, [&](StepInstance& s) { it->second.instances.push_back(s); });
+          }
+          unified = it->second.unified;
+          for (auto& s : it->second.instances) successor(s);
+        } else {
+          unified = inst.instances(op, lit, g, successor);
+        }
         if (unified && id == 0) root_unified[li] = true;
       }
     }
