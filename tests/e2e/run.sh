@@ -150,6 +150,22 @@ for dir in "$ex"/*/; do
   done
 done
 
+# The README's solve examples print what the README says (timings aside).
+python3 - "$hpn" "$src" <<'PY' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL README examples"; }
+import re, subprocess, sys
+hpn, src = sys.argv[1], sys.argv[2]
+readme = open(f"{src}/README.md").read()
+ok, blocks = True, re.findall(r"\$ build/cli/hpn (solve [^\n]*examples[^\n]*)\n(.*?)```", readme, re.S)
+assert blocks, "no examples found"
+for cmd, want in blocks:
+    got = subprocess.run([hpn] + cmd.split(), cwd=src, capture_output=True, text=True).stdout
+    strip = lambda t: re.sub(r"seconds=[0-9.]+", "", t).strip()
+    if strip(got) != strip(want):
+        ok = False
+        print("README example differs:", cmd, "\n", got)
+sys.exit(0 if ok else 1)
+PY
+
 # The language reference explains every diagnostic code.
 for code in $(grep -oE '"[EW][0-9]{4}"' "$src/frontend/diagnostics.def" | tr -d '"'); do
   if grep -q "^| $code |" "$src/docs/language.md"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL docs: $code is not explained in docs/language.md"; fi
