@@ -253,14 +253,18 @@ class Translator {
       c.var = p.name;
       c.var_loc = p.loc;
       if (filter) {
-        auto compr = std::make_unique<ast::Expr>();
-        compr->kind = ast::ExprKind::kCompr;
-        compr->loc = filter->loc;
-        compr->name = filter->pred;
-        compr->name_loc = filter->loc;
-        compr->from_start = true;
-        compr->elem = name_expr(p.name, p.loc);
-        for (const auto& t : filter->args) compr->pattern_args.push_back(name_expr(t.name, t.loc));
+        // { ?p for S(args) in start }: the parameter's values among the static atoms.
+        auto candidates = [&] {
+          auto e = std::make_unique<ast::Expr>();
+          e->kind = ast::ExprKind::kCompr;
+          e->loc = filter->loc;
+          e->name = filter->pred;
+          e->name_loc = filter->loc;
+          e->from_start = true;
+          e->elem = name_expr(p.name, p.loc);
+          for (const auto& t : filter->args) e->pattern_args.push_back(name_expr(t.name, t.loc));
+          return e;
+        };
         // Keep the parameter's own type: atoms ∩ objects(type) = atoms - (atoms - objects(type)).
         const Predicate& sp = d_.predicates[pred_index_.at(filter->pred)];
         std::string ptype;
@@ -268,18 +272,9 @@ class Translator {
           if (filter->args[i].name == p.name) ptype = sp.params[i].type;
         }
         if (ptype != p.type && p.type != "object") {
-          auto copy = std::make_unique<ast::Expr>();
-          *copy = ast::Expr();
-          copy->kind = ast::ExprKind::kCompr;
-          copy->loc = compr->loc;
-          copy->name = compr->name;
-          copy->name_loc = compr->name_loc;
-          copy->from_start = true;
-          copy->elem = name_expr(p.name, p.loc);
-          for (const auto& t : filter->args) copy->pattern_args.push_back(name_expr(t.name, t.loc));
-          c.expr = minus(std::move(compr), minus(std::move(copy), objects_of(p.type, p.loc)));
+          c.expr = minus(candidates(), minus(candidates(), objects_of(p.type, p.loc)));
         } else {
-          c.expr = std::move(compr);
+          c.expr = candidates();
         }
       } else {
         c.expr = objects_of(p.type, p.loc);
