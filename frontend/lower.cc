@@ -198,7 +198,7 @@ void Lowerer::collect_problem_names() {
       continue;
     }
     declare(w.name, g);
-    m_.problem.world.regions.push_back(ir::NamedRegion{m_.symbols.intern(w.name), lower_area(w.shape, false), w.loc});
+    m_.problem.world.regions.push_back(ir::NamedRegion{m_.symbols.intern(w.name), lower_area(w.shape), w.loc});
   }
 }
 

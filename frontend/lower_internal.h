@@ -52,7 +52,7 @@ class Lowerer {
   void lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s, ir::Clause* out);
   void lower_problem();
   void lower_world();
-  ir::Polygon lower_area(const ast::ShapeExpr& s, bool centred);
+  ir::Polygon lower_area(const ast::ShapeExpr& s);
   void check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what);
   void check_goal_consistency();
   void check_initialisation();
@@ -83,7 +83,6 @@ class Lowerer {
   ir::TypeHierarchy th_;
   std::unordered_map<std::string, GlobalName> globals_;
   std::unordered_map<std::string, uint32_t> operator_names_;  // -> line
-  std::vector<ir::TypeRef> builtin_params_flat_;
   std::vector<std::vector<ir::TypeRef>> builtin_params_;
   std::vector<ir::TypeRef> builtin_results_;
   bool has_problem_ = false;

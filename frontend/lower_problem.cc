@@ -81,7 +81,7 @@ void Lowerer::check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::
 }
 
 // rect/polygon areas in world coordinates; box/polygon shapes around the origin.
-ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s, bool centred) {
+ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s) {
   ir::Polygon p;
   p.loc = s.loc;
   if (s.kind == ast::ShapeExpr::kPolygon) {
@@ -113,7 +113,6 @@ ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s, bool centred) {
                     {"rect(x0, y0, x1, y1) needs x0 < x1 and y0 < y1"});
     }
   }
-  (void)centred;
   p.pts = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
   return p;
 }
@@ -145,11 +144,11 @@ void Lowerer::lower_world() {
   for (const auto& item : p.world) {
     switch (item.kind) {
       case ast::WorldItem::kWorkspace:
-        if (once(&w.has_workspace, item, "workspace")) w.workspace = lower_area(item.shape, false);
+        if (once(&w.has_workspace, item, "workspace")) w.workspace = lower_area(item.shape);
         break;
       case ast::WorldItem::kRobot:
         if (once(&w.has_robot, item, "robot")) {
-          w.robot_shape = lower_area(item.shape, true);
+          w.robot_shape = lower_area(item.shape);
           w.robot_pose = pose(item.pose);
         }
         break;
@@ -157,7 +156,7 @@ void Lowerer::lower_world() {
         if (once(&w.has_home, item, "home")) w.home = pose(item.pose);
         break;
       case ast::WorldItem::kRegion: break;  // collected with the problem's names
-      case ast::WorldItem::kObstacle: w.obstacles.push_back(lower_area(item.shape, false)); break;
+      case ast::WorldItem::kObstacle: w.obstacles.push_back(lower_area(item.shape)); break;
       case ast::WorldItem::kBody: {
         const GlobalName* g = global(item.name);
         if (!g || g->kind != GlobalName::kObject) {
@@ -171,7 +170,7 @@ void Lowerer::lower_world() {
           break;
         }
         bodies[g->index] = item.loc;
-        w.bodies.push_back(ir::Body{ir::ObjectId(g->index), lower_area(item.shape, true), pose(item.pose), item.loc});
+        w.bodies.push_back(ir::Body{ir::ObjectId(g->index), lower_area(item.shape), pose(item.pose), item.loc});
         break;
       }
     }

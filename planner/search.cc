@@ -108,7 +108,6 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
   std::vector<bool> cacheable;
   for (const auto& o : m.operators) cacheable.push_back(goal_independent(o));
   std::unordered_map<CacheKey, CachedInstances, CacheKeyHash> cache;
-  uint64_t conflicts_pruned = 0;
 
   while (!open.empty()) {
     OpenEntry top = open.top();
@@ -165,7 +164,6 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
           }
           std::sort(fresh.begin(), fresh.end());
           if (conflicts.inconsistent(pre, &fresh, nullptr)) {
-            ++conflicts_pruned;
             rejections.add(op, Rejections::kInconsistent);
             return;
           }
