@@ -1,6 +1,8 @@
 // Unification, clause evaluation, preimages and effect application.
 #include "planner/instantiate.h"
 
+#include <algorithm>
+
 #include "planner/eval.h"
 
 namespace hpn::planner {
@@ -8,22 +10,36 @@ namespace hpn::planner {
 using ir::ClauseKind;
 using ir::ExprKind;
 
-void Rejections::add(ir::OperatorId op, const std::string& why) {
-  auto& m = counts_[op.value];
-  Key k{kOther, 0, why};
-  if (m.size() < 8 || m.count(k)) ++m[k];
+void Rejections::count(ir::OperatorId op, Code code, uint64_t lit, const std::string* text) {
+  if (op.index() >= counts_.size()) counts_.resize(op.index() + 1);
+  auto& reasons = counts_[op.index()];
+  for (auto& [k, n] : reasons) {
+    if (k.code == code && k.lit == lit && (!text || k.text == *text)) {
+      ++n;
+      return;
+    }
+  }
+  if (reasons.size() < 8) reasons.push_back({Key{code, lit, text ? *text : std::string()}, 1});
 }
 
-void Rejections::add(ir::OperatorId op, Code code, Lit lit) {
-  auto& m = counts_[op.value];
-  Key k{code, lit.packed(), {}};
-  if (m.size() < 8 || m.count(k)) ++m[k];
+void Rejections::add(ir::OperatorId op, const std::string& why) { count(op, kOther, 0, &why); }
+
+void Rejections::add(ir::OperatorId op, Code code, Lit lit) { count(op, code, lit.packed(), nullptr); }
+
+bool Rejections::empty() const {
+  for (const auto& r : counts_) {
+    if (!r.empty()) return false;
+  }
+  return true;
 }
 
 std::vector<std::string> Rejections::describe(const Task& task) const {
   const ir::Module& m = task.module;
   std::vector<std::string> out;
-  for (const auto& [op, reasons] : counts_) {
+  for (size_t op = 0; op < counts_.size(); ++op) {
+    if (counts_[op].empty()) continue;
+    auto reasons = counts_[op];
+    std::sort(reasons.begin(), reasons.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::string line = "operator " + m.name(m.operators[op].name) + " rejected:";
     bool first = true;
     for (const auto& [key, n] : reasons) {
@@ -173,6 +189,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       }
       e.value = ev.eval(c.lit.value, env);
       if (e.value == kNoValue) return reject(o, "a side effect's value could not be evaluated");
+
       inst.effects.push_back(std::move(e));
       walk(o, ci + 1, inst, g, fixed, yield);
       inst.effects.pop_back();
@@ -238,8 +255,8 @@ bool Instantiator::rebuild(ir::OperatorId op, const std::vector<ValueId>& env, c
 }
 
 bool Instantiator::effect_matches(const EffectPattern& e, AtomId atom) const {
+  if (task_.atoms.fluent(atom) != e.fluent) return false;
   const Atom& a = task_.atoms.get(atom);
-  if (a.fluent != e.fluent) return false;
   for (size_t i = 0; i < e.args.size(); ++i) {
     if (e.args[i] == kNoValue) {
       if (!task_.has_type(a.args[i], e.wild_types[i])) return false;
@@ -260,14 +277,16 @@ std::string Instantiator::describe_effect(const EffectPattern& e) const {
 
 bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels,
                             Goal* out, Lit* clobbered) {
-  std::vector<uint64_t> lits;
-  lits.reserve(g.size() + inst.pres.size());
+  // The literals of g that stay (g is sorted, so they are too) ...
+  std::vector<uint64_t>& kept = scratch_;
+  kept.clear();
   for (size_t i = 0; i < g.size(); ++i) {
     Lit x = g.at(i);
     if (x == lit) continue;
+    ir::FluentId fx = task_.atoms.fluent(x.atom);
     bool achieved = false;
     for (const auto& e : inst.effects) {
-      if (!effect_matches(e, x.atom)) continue;
+      if (e.fluent != fx || !effect_matches(e, x.atom)) continue;
       if (task_.values.equal(e.value, x.value)) {
         achieved = true;
       } else {
@@ -275,12 +294,16 @@ bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, co
         return false;
       }
     }
-    if (!achieved) lits.push_back(x.packed());
+    if (!achieved) kept.push_back(x.packed());
   }
+  // ... merged with the active preconditions, sorted on their own.
+  std::vector<uint64_t>& pres = scratch_pres_;
+  pres.clear();
   for (const auto& [level, p] : inst.pres) {
-    if (levels.active(inst.op, level)) lits.push_back(p.packed());
+    if (levels.active(inst.op, level)) pres.push_back(p.packed());
   }
-  *out = Goal(std::move(lits));
+  std::sort(pres.begin(), pres.end());
+  out->assign_merged(kept, pres);
   return true;
 }
 

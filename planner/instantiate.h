@@ -30,7 +30,7 @@ class Rejections {
   void add(ir::OperatorId op, Code code, Lit lit = {});
   // "operator Pick rejected: clobbers In(a, storage) = true (12x); ..." lines, in operator order.
   std::vector<std::string> describe(const Task& task) const;
-  bool empty() const { return counts_.empty(); }
+  bool empty() const;
 
  private:
   struct Key {
@@ -42,8 +42,12 @@ class Rejections {
       if (lit != o.lit) return lit < o.lit;
       return text < o.text;
     }
+    bool operator==(const Key& o) const { return code == o.code && lit == o.lit && text == o.text; }
   };
-  std::map<uint32_t, std::map<Key, uint64_t>> counts_;
+  void count(ir::OperatorId op, Code code, uint64_t lit, const std::string* text);
+  // By OperatorId: at most 8 distinct reasons each, in first-seen order
+  // (sorted when described). A flat scan: the search adds millions.
+  std::vector<std::vector<std::pair<Key, uint64_t>>> counts_;
 };
 
 class Instantiator {
@@ -58,8 +62,9 @@ class Instantiator {
   // Rebuilds one instance from its complete slot binding (exists fixed).
   bool rebuild(ir::OperatorId op, const std::vector<ValueId>& env, const Goal& g, StepInstance* out);
 
-  // The preimage of `g` through `inst` regressing `lit` under `levels`; false
-  // (with the literal) when a side effect clobbers a literal of g.
+  // The preimage of `g` through `inst` regressing `lit` under `levels`, into
+  // `out` (its storage reused); false (with the literal) when a side effect
+  // clobbers a literal of g.
   bool preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels, Goal* out,
                 Lit* clobbered);
 
@@ -79,6 +84,7 @@ class Instantiator {
   Task& task_;
   World& world_;
   Rejections* rejections_;
+  std::vector<uint64_t> scratch_, scratch_pres_;  // preimage literals, reused
 };
 
 }  // namespace hpn::planner

@@ -24,6 +24,7 @@ AtomId AtomTable::intern(ir::FluentId f, std::vector<ValueId> args) {
   AtomId id = static_cast<AtomId>(atoms_.size());
   index_.emplace(key, id);
   atoms_.push_back(std::move(key));
+  fluents_.push_back(f);
   if (f.index() >= by_fluent_.size()) by_fluent_.resize(f.index() + 1);
   by_fluent_[f.index()].push_back(id);
   return id;
@@ -34,9 +35,31 @@ const std::vector<AtomId>& AtomTable::of_fluent(ir::FluentId f) const {
   return f.index() < by_fluent_.size() ? by_fluent_[f.index()] : kEmpty;
 }
 
-Goal::Goal(std::vector<uint64_t> lits) : lits_(std::move(lits)) {
+Goal::Goal(std::vector<uint64_t> lits) : lits_(std::move(lits)) { canonicalise(); }
+
+void Goal::assign(const std::vector<uint64_t>& lits) {
+  lits_.assign(lits.begin(), lits.end());
+  canonicalise();
+}
+
+void Goal::assign_merged(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
+  lits_.resize(a.size() + b.size());
+  size_t i = 0, j = 0, n = 0;
+  while (i < a.size() || j < b.size()) {
+    uint64_t x = j == b.size() || (i < a.size() && a[i] < b[j]) ? a[i++] : b[j++];
+    if (n == 0 || lits_[n - 1] != x) lits_[n++] = x;
+  }
+  lits_.resize(n);
+  rehash();
+}
+
+void Goal::canonicalise() {
   std::sort(lits_.begin(), lits_.end());
   lits_.erase(std::unique(lits_.begin(), lits_.end()), lits_.end());
+  rehash();
+}
+
+void Goal::rehash() {
   uint64_t h = 1469598103934665603ull;
   for (uint64_t l : lits_) {
     h ^= l;

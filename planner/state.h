@@ -51,12 +51,14 @@ class AtomTable {
   AtomId intern(ir::FluentId f, std::vector<ValueId> args);
   AtomId intern(ir::FluentId f, const ValueId* args, size_t n);
   const Atom& get(AtomId a) const { return atoms_[a]; }
+  ir::FluentId fluent(AtomId a) const { return fluents_[a]; }  // get(a).fluent, packed
   size_t size() const { return atoms_.size(); }
   // Atoms of one fluent, in interning order.
   const std::vector<AtomId>& of_fluent(ir::FluentId f) const;
 
  private:
   std::vector<Atom> atoms_;
+  std::vector<ir::FluentId> fluents_;
   std::unordered_map<Atom, AtomId, AtomHash, AtomEq> index_;
   std::vector<std::vector<AtomId>> by_fluent_;
 };
@@ -73,6 +75,16 @@ class Goal {
  public:
   Goal() = default;
   explicit Goal(std::vector<uint64_t> lits);  // sorts, deduplicates, hashes
+  // Replaces the literals by `lits` (sorted, deduplicated and hashed here),
+  // reusing this goal's storage: a scratch goal allocates once.
+  void assign(const std::vector<uint64_t>& lits);
+  // Literals already canonical, with their hash (a stored goal's copy).
+  void assign_canonical(const uint64_t* lits, size_t n, size_t hash) {
+    lits_.assign(lits, lits + n);
+    hash_ = hash;
+  }
+  // Replaces the literals by the union of two sorted vectors, merged (not sorted).
+  void assign_merged(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b);
   const std::vector<uint64_t>& lits() const { return lits_; }
   size_t size() const { return lits_.size(); }
   Lit at(size_t i) const { return Lit::unpack(lits_[i]); }
@@ -82,6 +94,9 @@ class Goal {
   bool has_builtin_conflict() const;
 
  private:
+  void canonicalise();  // sort, deduplicate, hash
+  void rehash();
+
   std::vector<uint64_t> lits_;
   size_t hash_ = 0;
 };

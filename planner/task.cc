@@ -12,6 +12,15 @@ Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
     object_values.push_back(values.intern(v));
     object_names.push_back(m.name(m.problem.objects[i].name));
   }
+  entity_type_.assign(values.size(), ir::TypeId());
+  for (size_t i = 0; i < object_values.size(); ++i) entity_type_[object_values[i]] = m.problem.objects[i].type;
+  size_t nt = m.entity_types.size();
+  subtype_.assign(nt * nt, false);
+  for (size_t a = 0; a < nt; ++a) {
+    for (size_t b = 0; b < nt; ++b) {
+      subtype_[a * nt + b] = hierarchy.is_subtype(ir::TypeId(static_cast<uint32_t>(a)), ir::TypeId(static_cast<uint32_t>(b)));
+    }
+  }
   for (size_t i = 0; i < m.problem.world.regions.size(); ++i) {
     region_values.push_back(
         values.named_region(static_cast<uint32_t>(i), m.name(m.problem.world.regions[i].name)));
@@ -60,6 +69,7 @@ ValueId Task::current(AtomId atom, World& world) {
   if (slot.first != key) {
     // The atom's args are copied: the world may intern atoms while testing.
     std::vector<ValueId> args = a.args;
+    ++world_calls_;
     ValueId v = world.test(f.test, args, *this);
     test_memo_[atom] = {key, v};
     return v;
@@ -74,28 +84,28 @@ bool Task::holds(Lit lit, World& world) {
 
 bool Task::has_type(ValueId v, ir::TypeRef t) const {
   const ir::TypeNode& n = module.types.node(t);
-  const Value& x = values.get(v);
+  VKind k = values.kind(v);
   switch (n.kind) {
     case ir::TypeKind::kUnknown: return true;
-    case ir::TypeKind::kOptional: return x.kind == VKind::kNothing || has_type(v, n.elem);
-    case ir::TypeKind::kBool: return x.kind == VKind::kBool;
-    case ir::TypeKind::kInt: return x.kind == VKind::kInt;
-    case ir::TypeKind::kReal: return x.kind == VKind::kInt || x.kind == VKind::kReal;
-    case ir::TypeKind::kString: return x.kind == VKind::kString;
-    case ir::TypeKind::kRegion: return x.kind == VKind::kRegion;
-    case ir::TypeKind::kPose: return x.kind == VKind::kPose;
-    case ir::TypeKind::kPath: return x.kind == VKind::kPath;
-    case ir::TypeKind::kState: return x.kind == VKind::kState;
-    case ir::TypeKind::kGoal: return x.kind == VKind::kGoal;
-    case ir::TypeKind::kNothing: return x.kind == VKind::kNothing;
-    case ir::TypeKind::kAnyEntity: return x.kind == VKind::kEntity;
+    case ir::TypeKind::kOptional: return k == VKind::kNothing || has_type(v, n.elem);
+    case ir::TypeKind::kBool: return k == VKind::kBool;
+    case ir::TypeKind::kInt: return k == VKind::kInt;
+    case ir::TypeKind::kReal: return k == VKind::kInt || k == VKind::kReal;
+    case ir::TypeKind::kString: return k == VKind::kString;
+    case ir::TypeKind::kRegion: return k == VKind::kRegion;
+    case ir::TypeKind::kPose: return k == VKind::kPose;
+    case ir::TypeKind::kPath: return k == VKind::kPath;
+    case ir::TypeKind::kState: return k == VKind::kState;
+    case ir::TypeKind::kGoal: return k == VKind::kGoal;
+    case ir::TypeKind::kNothing: return k == VKind::kNothing;
+    case ir::TypeKind::kAnyEntity: return k == VKind::kEntity;
     case ir::TypeKind::kEntity:
-      return x.kind == VKind::kEntity &&
-             hierarchy.is_subtype(module.problem.objects[static_cast<size_t>(x.i)].type, n.entity);
+      return k == VKind::kEntity && v < entity_type_.size() && entity_type_[v].valid() && n.entity.valid() &&
+             subtype_[entity_type_[v].index() * module.entity_types.size() + n.entity.index()];
     case ir::TypeKind::kSet:
     case ir::TypeKind::kSeq:
-      if (x.kind != VKind::kSet && x.kind != VKind::kSeq) return false;
-      for (ValueId e : x.elems) {
+      if (k != VKind::kSet && k != VKind::kSeq) return false;
+      for (ValueId e : values.get(v).elems) {
         if (!has_type(e, n.elem)) return false;
       }
       return true;
@@ -126,6 +136,7 @@ CallResult Task::call(ir::BuiltinId b, const std::vector<ValueId>& args, World& 
   CallKey key{b.value, world.version(), args};
   auto it = call_memo_.find(key);
   if (it != call_memo_.end()) return it->second;
+  ++world_calls_;
   CallResult r = world.call(b, args, *this);
   call_memo_.emplace(std::move(key), r);
   return r;

@@ -50,6 +50,9 @@ class Task {
 
   // Memoised built-in call (functions and suggesters).
   CallResult call(ir::BuiltinId b, const std::vector<ValueId>& args, World& world);
+  // How many times the world was asked (memo misses): the search reads the
+  // clock after any of them, and otherwise only now and then.
+  uint64_t world_calls() const { return world_calls_; }
 
   std::string print(ValueId v) const { return values.print(v, object_names); }
   std::string print_atom(AtomId a) const;
@@ -69,8 +72,13 @@ class Task {
     size_t operator()(const CallKey& k) const;
   };
   std::unordered_map<CallKey, CallResult, CallKeyHash> call_memo_;
+  uint64_t world_calls_ = 0;
   std::vector<std::pair<uint64_t, ValueId>> test_memo_;  // by atom: (version + 1, value)
   std::vector<ValueId> objects_memo_;                     // by TypeId
+  // For has_type without walking the hierarchy: each entity value's declared
+  // type (by ValueId; invalid for other values) and the subtype relation.
+  std::vector<ir::TypeId> entity_type_;
+  std::vector<bool> subtype_;  // [sub * entity types + super]
 };
 
 }  // namespace hpn::planner

@@ -38,6 +38,7 @@ ValueId ValueTable::intern(Value v) {
   if (it != index_.end()) return it->second;
   ValueId id = static_cast<ValueId>(values_.size());
   index_.emplace(v, id);
+  kinds_.push_back(v.kind);
   values_.push_back(std::move(v));
   return id;
 }
@@ -90,20 +91,9 @@ ValueId ValueTable::named_region(uint32_t region_id, const std::string& name) {
   return intern(std::move(v));
 }
 
-bool ValueTable::is_numeric(ValueId v) const {
-  VKind k = values_[v].kind;
-  return k == VKind::kInt || k == VKind::kReal;
-}
-
 double ValueTable::number(ValueId v) const {
   const Value& x = values_[v];
   return x.kind == VKind::kInt ? static_cast<double>(x.i) : x.r;
-}
-
-bool ValueTable::equal(ValueId a, ValueId b) const {
-  if (a == b) return true;
-  if (is_numeric(a) && is_numeric(b)) return number(a) == number(b);
-  return false;
 }
 
 std::string ValueTable::print(ValueId id, const std::vector<std::string>& names) const {

@@ -50,6 +50,7 @@ class ValueTable {
   ValueTable();
   ValueId intern(Value v);
   const Value& get(ValueId id) const { return values_[id]; }
+  VKind kind(ValueId id) const { return kinds_[id]; }  // without touching the value
   size_t size() const { return values_.size(); }
 
   ValueId boolean(bool b) const { return b ? kTrue : kFalse; }
@@ -62,14 +63,18 @@ class ValueTable {
   ValueId made(VKind kind, uint32_t handle);
   ValueId named_region(uint32_t region_id, const std::string& name);
 
-  bool is_numeric(ValueId v) const;
+  bool is_numeric(ValueId v) const { return kinds_[v] == VKind::kInt || kinds_[v] == VKind::kReal; }
   double number(ValueId v) const;
-  bool equal(ValueId a, ValueId b) const;  // numbers compare by value: 1 == 1.0
+  // Numbers compare by value (1 == 1.0); everything else by id.
+  bool equal(ValueId a, ValueId b) const { return a == b || (is_numeric(a) && is_numeric(b) && equal_numbers(a, b)); }
   // Printing: entity names come from `entity_names`.
   std::string print(ValueId v, const std::vector<std::string>& entity_names) const;
 
  private:
+  bool equal_numbers(ValueId a, ValueId b) const { return number(a) == number(b); }
+
   std::vector<Value> values_;
+  std::vector<VKind> kinds_;  // values_[i].kind, packed: the search asks it millions of times
   std::unordered_map<Value, ValueId, ValueHash> index_;
   uint32_t next_label_ = 1;
 };
