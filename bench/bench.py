@@ -90,8 +90,11 @@ def main():
     # 2. PLAN on random blocks problems.
     out.append("\n## Planner: random blocks problems\n")
     out.append("`examples/blocks/domain.hpn` (flat) and `blocks_hier.hpn` (levels); 5 random problems per size "
-               "(random start and goal towers); medians. Expansions per second are summed over all PLAN calls "
-               "of a run divided by its wall time, process start included.\n")
+               "(random start and goal towers); `--timeout 60`. Seconds, expansions, steps and PLAN calls are "
+               "medians over the solved runs; seconds is wall time, process start (about 12 ms) included. "
+               "Expansions per second is the search's own rate: the expansions of all its runs (solved or "
+               "stopped by the 200,000-expansion limit) over the sum of their `seconds` stat (planning and "
+               "execution, without process start and parsing).\n")
     out.append("| blocks | domain | solved | seconds | expansions | expansions/s | steps | PLAN calls |\n"
                "| --- | --- | --- | --- | --- | --- | --- | --- |")
     sizes = [6, 8] if quick else [8, 10, 12, 15]
@@ -102,14 +105,14 @@ def main():
                 path = os.path.join(tmp, f"b{n}_{seed}_{dname}.hpn")
                 with open(path, "w") as f:
                     f.write(blocks_problem(n, seed, dname))
-                extra = []
+                extra = ["--timeout", "60"]
                 j, wall = solve_json(hpn, os.path.join(ROOT, "examples", "blocks", dom), path, extra)
                 rows.append((j["status"], wall, j["stats"]))
             ok = [r for r in rows if r[0] == "solved"]
             med = lambda f: statistics.median([f(r) for r in ok]) if ok else float("nan")
+            rate = sum(r[2].get("expansions", 0) for r in rows) / max(sum(r[2].get("seconds", 0) for r in rows), 1e-9)
             out.append(f"| {n} | {dname} | {len(ok)}/{len(rows)} | {med(lambda r: r[1]):.3f} | "
-                       f"{med(lambda r: r[2]['expansions']):,.0f} | "
-                       f"{med(lambda r: r[2]['expansions'] / max(r[1], 1e-9)):,.0f} | "
+                       f"{med(lambda r: r[2]['expansions']):,.0f} | {rate:,.0f} | "
                        f"{med(lambda r: r[2]['steps']):.0f} | {med(lambda r: r[2]['problems']):.0f} |")
 
     # 3. Geometric problems end to end.

@@ -1,7 +1,7 @@
 # geometry: the 2-D world model. Eigen for poses, CGAL for region algebra
 # (region.cc only), FCL for collision (collision.cc), OMPL for motion
 # planning (motion.cc). CGAL is compiled optimised even in test builds.
-add_library(hpn_geometry types.cc region.cc collision.cc motion.cc svg.cc)
+add_library(hpn_geometry types.cc grid.cc region.cc collision.cc motion.cc svg.cc)
 target_link_libraries(hpn_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL fcl hpn_ompl)
 # CGAL's headers trip GCC 12's -Wmaybe-uninitialized (a false positive in Epic_converter).
 set_source_files_properties(region.cc PROPERTIES COMPILE_OPTIONS "-O2;-Wno-maybe-uninitialized")

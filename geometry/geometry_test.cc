@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geometry/collision.h"
+#include "geometry/grid.h"
 #include "geometry/motion.h"
 #include "geometry/region.h"
 #include "geometry/svg.h"
@@ -89,6 +90,58 @@ TEST(Region, MinkowskiFallbackAgreesWithCgal) {
       EXPECT_NEAR(fallback.subtract(exact).area(), 0, 1e-9);
     }
   }
+}
+
+// The scanline grid against the per-point test it replaces, on an L-shape
+// with a hole; and with an excluded region, against CGAL's difference.
+TEST(Grid, AgreesWithPointTests) {
+  Polygon2 ell{{Vec2(0, 0), Vec2(3, 0), Vec2(3, 1), Vec2(1.03, 1), Vec2(1.03, 2.5), Vec2(0, 2.5)}};
+  std::vector<Polygon2> holes{box(0.41, 0.33, 0.77, 0.71)};
+  const double s = 0.1, slack = 0.06;
+  std::vector<RingsView> parts{{&ell, &holes}};
+  auto hits = grid_inside(parts, {}, -0.2, -0.2, 3.2, 2.7, s, slack, 100000);
+  size_t n = 0;
+  for (int j = 0; j <= 29; ++j) {
+    for (int i = 0; i <= 34; ++i) {
+      Vec2 q(-0.2 + i * s, -0.2 + j * s);
+      double c = clearance_inside(ell, holes, q);
+      if (c < 0) continue;
+      ASSERT_LT(n, hits.size());
+      EXPECT_EQ(hits[n].p, q);
+      EXPECT_EQ(hits[n].snug, c < slack) << q.transpose();
+      ++n;
+    }
+  }
+  EXPECT_EQ(n, hits.size());
+  EXPECT_GT(n, 100u);
+
+  Region a = Region::from_polygon(ell).subtract(Region::from_polygon(holes[0]));
+  Region cut = Region::from_polygon(box(1.52, -1, 2.23, 0.64));
+  Region diff = a.subtract(cut);
+  std::vector<RingsView> excluded;
+  for (const auto& c : cut.components()) excluded.push_back({&c.outer, &c.holes});
+  auto with_cut = grid_inside(parts, excluded, -0.2, -0.2, 3.2, 2.7, s, slack, 100000);
+  std::vector<GridHit> want;
+  for (int j = 0; j <= 29; ++j) {
+    for (int i = 0; i <= 34; ++i) {
+      Vec2 q(-0.2 + i * s, -0.2 + j * s);
+      for (const auto& c : diff.components()) {
+        double d = clearance_inside(c.outer, c.holes, q);
+        if (d >= 0) {
+          want.push_back({q, d < slack});
+          break;
+        }
+      }
+    }
+  }
+  ASSERT_EQ(with_cut.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(with_cut[i].p, want[i].p);
+    EXPECT_EQ(with_cut[i].snug, want[i].snug) << want[i].p.transpose();
+  }
+  EXPECT_LT(with_cut.size(), hits.size());
+  // The row limit: stops after the row that passes it.
+  EXPECT_LT(grid_inside(parts, {}, -0.2, -0.2, 3.2, 2.7, s, slack, 10).size(), 40u);
 }
 
 TEST(Collision, OverlapTouchAndDistance) {

@@ -10,6 +10,7 @@
 #include <CGAL/minkowski_sum_2.h>
 
 #include <list>
+#include <optional>
 #include <queue>
 
 namespace hpn::geometry {
@@ -85,6 +86,13 @@ void mark_domains(CDT& cdt) {
 
 struct Region::Impl {
   PolySet set;
+  // Computed on first use (a region never changes once made) and not copied:
+  // a copy is made to be changed.
+  mutable std::optional<Box2> bounds;
+  mutable std::shared_ptr<const std::vector<Component>> components;
+  Impl() = default;
+  Impl(const Impl& o) : set(o.set) {}
+  Impl& operator=(const Impl&) = delete;
 };
 
 Region::Region() : impl_(std::make_shared<Impl>()) {}
@@ -199,6 +207,7 @@ bool Region::contains_point(const Vec2& p) const {
 }
 
 Box2 Region::bounds() const {
+  if (impl_->bounds) return *impl_->bounds;
   std::vector<PolygonWH> parts;
   impl_->set.polygons_with_holes(std::back_inserter(parts));
   Box2 b;
@@ -215,10 +224,12 @@ Box2 Region::bounds() const {
       b.extend(hi);
     }
   }
+  impl_->bounds = b;
   return b;
 }
 
-std::vector<Region::Component> Region::components() const {
+const std::vector<Region::Component>& Region::components() const {
+  if (impl_->components) return *impl_->components;
   std::vector<PolygonWH> parts;
   impl_->set.polygons_with_holes(std::back_inserter(parts));
   std::vector<Component> out;
@@ -228,7 +239,8 @@ std::vector<Region::Component> Region::components() const {
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) c.holes.push_back(to_double(*h));
     out.push_back(std::move(c));
   }
-  return out;
+  impl_->components = std::make_shared<const std::vector<Component>>(std::move(out));
+  return *impl_->components;
 }
 
 std::vector<Polygon2> Region::triangles() const {
@@ -256,7 +268,7 @@ std::vector<Polygon2> Region::triangles() const {
   return out;
 }
 
-Region placements(const Region& inside, const Region& blocked, const Polygon2& shape) {
+Region placements_within(const Region& inside, const Polygon2& shape) {
   if (inside.empty()) return Region();
   Polygon2 mirror = reflected(shape);
   Box2 in = inside.bounds();
@@ -265,8 +277,12 @@ Region placements(const Region& inside, const Region& blocked, const Polygon2& s
   Box2 frame{in.lo - margin, in.hi + margin};
   // Points whose shape leaves `inside`: the outside grown by the mirrored shape.
   Region outside = Region::from_polygon(rectangle(frame)).subtract(inside);
-  Region ok = Region::from_polygon(rectangle(in)).subtract(outside.minkowski(mirror));
-  if (!blocked.empty()) ok = ok.subtract(blocked.minkowski(mirror));
+  return Region::from_polygon(rectangle(in)).subtract(outside.minkowski(mirror));
+}
+
+Region placements(const Region& inside, const Region& blocked, const Polygon2& shape) {
+  Region ok = placements_within(inside, shape);
+  if (!ok.empty() && !blocked.empty()) ok = ok.subtract(blocked.minkowski(reflected(shape)));
   return ok;
 }
 

@@ -31,13 +31,13 @@ class Region {
   bool overlaps(const Region& o) const;   // interiors meet
   bool contains(const Region& o) const;   // o ⊆ this
   bool contains_point(const Vec2& p) const;  // boundary included
-  Box2 bounds() const;
+  Box2 bounds() const;  // kept
 
   struct Component {
     Polygon2 outer;
     std::vector<Polygon2> holes;
   };
-  std::vector<Component> components() const;  // in double coordinates
+  const std::vector<Component>& components() const;  // in double coordinates, kept
   std::vector<Polygon2> triangles() const;     // a triangulation, for collision checking
 
  private:
@@ -49,5 +49,9 @@ class Region {
 // Reference points p at which `shape + p` lies inside `inside` and its
 // interior meets no interior of `blocked`.
 Region placements(const Region& inside, const Region& blocked, const Polygon2& shape);
+// The same with nothing blocked: where `shape + p` lies inside `inside`.
+// placements(i, b, s) is placements_within(i, s) minus b ⊕ -s, so a caller
+// that meets the same pieces of b often can keep their sums.
+Region placements_within(const Region& inside, const Polygon2& shape);
 
 }  // namespace hpn::geometry

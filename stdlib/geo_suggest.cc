@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/grid.h"
 #include "geometry/motion.h"
 #include "stdlib/geo_world.h"
 
@@ -107,41 +108,43 @@ int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
 
 std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
                                               double spacing, size_t count, const Footprint& carrying) const {
+  return pick_points(free, {}, cost, spacing, count, carrying);
+}
+
+std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vector<const Region*>& exclude,
+                                              const std::function<double(const Vec2&)>& cost, double spacing,
+                                              size_t count, const Footprint& carrying) const {
   std::vector<Vec2> out;
   if (free.empty() || count == 0) return out;
   geometry::Box2 b = free.bounds();
   // At most about 40,000 grid points, whatever the region's size.
   double cells = (b.hi.x() - b.lo.x()) * (b.hi.y() - b.lo.y()) / (spacing * spacing);
   if (cells > 40000) spacing *= std::sqrt(cells / 40000);
-  // Grid points are tested against the region's polygons in doubles (CGAL's
-  // exact point location per point was most of a suggester's time). Points
-  // at least kSlack inside come first: a body put there stays in its region
-  // and clear of its neighbours when it slips a little (--slip).
+  // Grid points are tested against the polygons in doubles, a row at a time
+  // (CGAL's exact point location per point was most of a suggester's time,
+  // and so was computing `free` minus the excluded regions: points are
+  // tested against those instead). Points at least kSlack inside come
+  // first: a body put there stays in its region and clear of its
+  // neighbours when it slips a little (--slip).
   constexpr double kSlack = 0.06;
-  std::vector<geometry::Region::Component> parts = free.components();
-  auto clearance = [&](const Vec2& q) {
-    for (const auto& part : parts) {
-      double c = geometry::clearance_inside(part.outer, part.holes, q);
-      if (c >= 0) return c;
-    }
-    return -1.0;
-  };
+  std::vector<geometry::RingsView> views, excluded;
+  for (const auto& part : free.components()) views.push_back({&part.outer, &part.holes});
+  for (const Region* e : exclude) {
+    for (const auto& part : e->components()) excluded.push_back({&part.outer, &part.holes});
+  }
+  double x0 = std::ceil(b.lo.x() / spacing) * spacing, y0 = std::ceil(b.lo.y() / spacing) * spacing;
   std::vector<Vec2> cands;
   std::vector<bool> snug;  // closer than kSlack to the free region's edge
-  double x0 = std::ceil(b.lo.x() / spacing) * spacing, y0 = std::ceil(b.lo.y() / spacing) * spacing;
-  for (double y = y0; y <= b.hi.y() + 1e-12; y += spacing) {
-    for (double x = x0; x <= b.hi.x() + 1e-12; x += spacing) {
-      double c = clearance(Vec2(x, y));
-      if (c < 0) continue;
-      cands.emplace_back(x, y);
-      snug.push_back(c < kSlack);
-    }
-    if (cands.size() > 40000) break;
+  for (const auto& hit : geometry::grid_inside(views, excluded, x0, y0, b.hi.x(), b.hi.y(), spacing, kSlack, 40000)) {
+    cands.push_back(hit.p);
+    snug.push_back(hit.snug);
   }
   if (cands.empty()) {
     // A free region thinner than the grid: its centroid-most vertex will do.
-    for (const auto& c : parts) cands.push_back(geometry::centroid(c.outer));
-    cands.erase(std::remove_if(cands.begin(), cands.end(), [&](const Vec2& p) { return !free.contains_point(p); }),
+    Region rest = free;
+    for (const Region* e : exclude) rest = rest.subtract(*e);
+    for (const auto& c : rest.components()) cands.push_back(geometry::centroid(c.outer));
+    cands.erase(std::remove_if(cands.begin(), cands.end(), [&](const Vec2& p) { return !rest.contains_point(p); }),
                 cands.end());
     snug.assign(cands.size(), true);
   }
@@ -191,13 +194,9 @@ std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region)
   Polygon2 shape = oriented_shape(o);
   Region inside = regions_[region].area.intersect(workspace_);
   Region fixed_free = geometry::placements(inside, obstacle_region_, shape);
-  std::vector<Polygon2> others;
-  for (size_t p = 0; p < bodies_.size(); ++p) {
-    if (static_cast<int>(p) != o && bodies_[p].present && !bodies_[p].held) others.push_back(body_shape_at(p));
-  }
   // Clear placements leave room for the robot too: it stands over the body
   // to put it down, and to pick it up again.
-  Region clear_free = others.empty() ? fixed_free : fixed_free.subtract(robot_clearance(others, shape));
+  std::vector<const Region*> clear_of{&others_clearance(o)};
   geometry::Box2 b = inside.bounds();
   double spacing = grid_spacing(b);
   Footprint carrying = robot_footprint(o);
@@ -205,7 +204,7 @@ std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region)
   // the way to its free places clear of the bodies already in it.
   Vec2 home = home_.position();
   auto deep = [&](const Vec2& p) { return -(p - home).norm(); };
-  std::vector<Vec2> pts = pick_points(clear_free, deep, spacing, kPlacements, carrying);
+  std::vector<Vec2> pts = pick_points(fixed_free, clear_of, deep, spacing, kPlacements, carrying);
   if (pts.size() < kPlacements) {
     for (const Vec2& p : pick_points(fixed_free, deep, spacing, kPlacements, carrying)) {
       bool dup = false;
@@ -218,29 +217,104 @@ std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region)
   return out;
 }
 
-std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<uint32_t>& avoid,
-                                                      const std::vector<uint32_t>* within) {
-  const Body& body = bodies_[static_cast<size_t>(o)];
-  Polygon2 shape = oriented_shape(o);
-  std::vector<Polygon2> blocked_polys;
-  for (size_t p = 0; p < bodies_.size(); ++p) {
-    if (static_cast<int>(p) != o && bodies_[p].present && !bodies_[p].held) blocked_polys.push_back(body_shape_at(p));
-  }
-  Region blocked = Region::from_polygons(blocked_polys).unite(obstacle_region_);
-  for (uint32_t a : avoid) blocked = blocked.unite(regions_[a].area);
+const Region& GeometricWorld::grown_by(int o, uint32_t what) const {
+  auto key = std::make_tuple(o, theta_key(o), what);
+  auto it = grown_by_.find(key);
+  if (it != grown_by_.end()) return it->second;
+  const Region& r = what == kObstaclesKey ? obstacle_region_ : regions_[what].area;
+  return grown_by_.emplace(key, r.minkowski(geometry::reflected(oriented_shape(o)))).first->second;
+}
+
+const Region& GeometricWorld::free_within(int o, const std::vector<uint32_t>* within) const {
+  auto key = std::make_tuple(o, theta_key(o), within ? *within : std::vector<uint32_t>{});
+  auto it = within_free_.find(key);
+  if (it != within_free_.end()) return it->second;
   Region space = workspace_;
   if (within) {
     Region inside;
     for (uint32_t w : *within) inside = inside.unite(regions_[w].area);
     space = inside.intersect(workspace_);
   }
-  Region free = geometry::placements(space, blocked, shape);
-  if (!blocked_polys.empty()) free = free.subtract(robot_clearance(blocked_polys, shape));
+  return within_free_.emplace(key, geometry::placements_within(space, oriented_shape(o))).first->second;
+}
+
+const Region& GeometricWorld::others_clearance(int o) const {
+  if (clearance_version_ != version_) {
+    clearance_now_.clear();
+    clearance_version_ = version_;
+  }
+  auto key = std::make_pair(o, theta_key(o));
+  auto it = clearance_now_.find(key);
+  if (it != clearance_now_.end()) return it->second;
+  std::vector<Polygon2> others;
+  for (size_t p = 0; p < bodies_.size(); ++p) {
+    if (static_cast<int>(p) != o && bodies_[p].present && !bodies_[p].held) others.push_back(body_shape_at(p));
+  }
+  Region r = others.empty() ? Region() : robot_clearance(others, oriented_shape(o));
+  return clearance_now_.emplace(key, r).first->second;
+}
+
+bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int ignore) const {
+  if (!disc_) {
+    // The largest disc about the robot's reference point inside its shape,
+    // as an octagon inscribed in it (1 mm smaller, so never larger).
+    double r = geometry::clearance_inside(robot_shape_, {}, Vec2(0, 0)) - 1e-3;
+    Disc d;
+    if (r > 0.01) {
+      for (int k = 0; k < 8; ++k) d.shape.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
+      d.room = geometry::placements_within(workspace_, d.shape);
+      d.obstacles = obstacle_region_.minkowski(d.shape);
+    }
+    disc_ = std::make_unique<Disc>(std::move(d));
+  }
+  Disc& d = *disc_;
+  if (d.shape.pts.empty()) return true;
+  if (d.version != version_) {
+    d.free.clear();
+    d.version = version_;
+  }
+  auto key = std::make_pair(bodies, bodies ? ignore : -1);
+  auto it = d.free.find(key);
+  if (it == d.free.end()) {
+    Region blocked = d.obstacles;
+    for (size_t p = 0; bodies && p < bodies_.size(); ++p) {
+      if (static_cast<int>(p) == ignore || !bodies_[p].present || bodies_[p].held) continue;
+      blocked = blocked.unite(Region::from_polygon(body_shape_at(p)).minkowski(d.shape));
+    }
+    it = d.free.emplace(key, d.room.subtract(blocked)).first;
+  }
+  // Which component holds each end; an end on no component's inside (or on
+  // an edge) leaves it open.
+  auto component = [&](const Vec2& q) {
+    const auto& parts = it->second.components();
+    for (size_t i = 0; i < parts.size(); ++i) {
+      if (geometry::clearance_inside(parts[i].outer, parts[i].holes, q) >= 0) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  int a = component(from), b = component(to);
+  return a < 0 || b < 0 || a == b;
+}
+
+long long GeometricWorld::theta_key(int o) const {
+  return std::llround(bodies_[static_cast<size_t>(o)].pose.theta * 1e9);
+}
+
+std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<uint32_t>& avoid,
+                                                      const std::vector<uint32_t>* within) {
+  const Body& body = bodies_[static_cast<size_t>(o)];
+  // The placements inside the space, minus the obstacles, the avoided
+  // regions and the other bodies each grown by the body's mirrored shape
+  // (Minkowski sums distribute over unions, so each piece's sum is kept and
+  // reused across calls), the bodies' grown also by the robot standing over o.
+  Region free = free_within(o, within);
+  std::vector<const Region*> blocked{&grown_by(o, kObstaclesKey), &others_clearance(o)};
+  for (uint32_t a : avoid) blocked.push_back(&grown_by(o, a));
   double spacing = grid_spacing(workspace_.bounds());
   // Out of the likely future routes first, then near where the body is.
   Vec2 here = body.pose.position();
   auto cost = [&](const Vec2& p) { return 1000.0 * corridors_blocked(o, p) + (p - here).norm(); };
-  std::vector<Vec2> pts = pick_points(free, cost, spacing, kParkings, robot_footprint(o));
+  std::vector<Vec2> pts = pick_points(free, blocked, cost, spacing, kParkings, robot_footprint(o));
   std::vector<uint32_t> out;
   for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), body.pose.theta}));
   return out;
@@ -266,14 +340,17 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   req.to = grasp_pose(regions_[target_region].pose);
   // Around the bodies that are down if that can be done (a path that stands
   // clear of them needs nothing moved), else through them.
+  // A search that cannot succeed spends its whole budget: it is skipped when
+  // even the robot's inscribed disc cannot get there.
   req.also = &movable_;
   req.also_ignore = {o};
   req.time_limit = 0.2;
-  auto path = geometry::plan_motion(req);
+  std::optional<Path2> path;
+  if (disc_may_pass(req.from.position(), req.to.position(), true, o)) path = geometry::plan_motion(req);
   if (!path) {
     req.also = nullptr;
     req.time_limit = 2.0;
-    path = geometry::plan_motion(req);
+    if (disc_may_pass(req.from.position(), req.to.position(), false, o)) path = geometry::plan_motion(req);
   }
   if (!path) return {};
   PathRec rec;

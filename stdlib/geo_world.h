@@ -121,12 +121,16 @@ class GeometricWorld : public planner::World {
 
   Footprint robot_footprint(int carried, double margin = 0) const;
   Pose2 grasp_pose(const Pose2& body_pose) const;
-  Polygon2 oriented_shape(int o) const;
-  Polygon2 body_shape_at(size_t o) const;  // the body's shape at its pose, in the world  // the body's shape at its orientation, around the origin
+  Polygon2 oriented_shape(int o) const;  // the body's shape at its orientation, around the origin
+  Polygon2 body_shape_at(size_t o) const;  // the body's shape at its pose, in the world
   // Grid points of `free`, spread apart, where the robot carrying a body fits,
   // best first by `cost` (then by position, for determinism).
   std::vector<Vec2> pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
                                 double spacing, size_t count, const Footprint& carrying) const;
+  // The same over free minus the union of `exclude`, never computed.
+  std::vector<Vec2> pick_points(const Region& free, const std::vector<const Region*>& exclude,
+                                const std::function<double(const Vec2&)>& cost, double spacing, size_t count,
+                                const Footprint& carrying) const;
   std::vector<Vec2> pick_points(const Region& free, const Vec2& near, double spacing, size_t count,
                                 const Footprint& carrying) const;
   // How many likely future routes (home to each named region and to each
@@ -140,6 +144,20 @@ class GeometricWorld : public planner::World {
   // Centres where a body of `shape`, with the robot standing over it, would
   // meet one of `others` (in world coordinates).
   Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape) const;
+  // Kept Minkowski sums for parking, of body o's mirrored shape at its
+  // current orientation: with a region (or, for kObstaclesKey, with the
+  // obstacles); the placements inside the workspace or inside `within`; and
+  // robot_clearance of the other bodies where they are now.
+  static constexpr uint32_t kObstaclesKey = UINT32_MAX;
+  const Region& grown_by(int o, uint32_t what) const;
+  const Region& free_within(int o, const std::vector<uint32_t>* within) const;
+  const Region& others_clearance(int o) const;
+  long long theta_key(int o) const;
+  // Can the robot's inscribed disc get from `from` to `to` (reference
+  // points) past the fixed obstacles, and past the bodies that are down
+  // except `ignore` when `bodies`? False only when certainly not: whatever
+  // the robot carries and however it turns, it covers that disc.
+  bool disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int ignore) const;
 
   // Primitives (geo_exec.cc).
   planner::ExecResult pick(int o, uint32_t at, uint32_t path);
@@ -167,8 +185,20 @@ class GeometricWorld : public planner::World {
   std::map<std::tuple<int, double, double, double>, uint32_t> footprint_index_;
   std::vector<Executed> executed_;
   ValueId home_value_ = 0;
-  int washer_ = -1;
-  mutable std::map<std::pair<long long, long long>, std::vector<Vec2>> routes_;  // RegionId of the region named washer, if any
+  int washer_ = -1;  // RegionId of the region named washer, if any
+  mutable std::map<std::pair<long long, long long>, std::vector<Vec2>> routes_;
+  mutable std::map<std::tuple<int, long long, uint32_t>, Region> grown_by_;
+  mutable std::map<std::tuple<int, long long, std::vector<uint32_t>>, Region> within_free_;
+  mutable std::map<std::pair<int, long long>, Region> clearance_now_;  // for clearance_version_
+  mutable uint64_t clearance_version_ = UINT64_MAX;
+  struct Disc {
+    Polygon2 shape;      // empty: the robot has no inscribed disc worth testing
+    Region room;         // where it fits in the workspace
+    Region obstacles;    // the obstacles grown by it
+    uint64_t version = UINT64_MAX;
+    std::map<std::pair<bool, int>, Region> free;  // (bodies, ignore) -> free space, at `version`
+  };
+  mutable std::unique_ptr<Disc> disc_;
 };
 
 }  // namespace hpn::stdlib

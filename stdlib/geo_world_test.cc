@@ -197,6 +197,24 @@ TEST(GeoWorld, PickRefusesABlockedMotion) {
   EXPECT_FALSE(t.test("clear_except", {sv, t.task->values.set({t.obj("a")})}));
 }
 
+TEST(GeoWorld, SuggestPathsPassesBodiesWhereThereIsRoomAndNotWhereThereIsNone) {
+  // Room to pass b: the path goes around it, so nothing need be moved.
+  World open("  workspace rect(0, 0, 10, 4)\n  robot box(0.5, 0.5) at (1, 2)\n"
+             "  body a box(0.4, 0.4) at (8, 2)\n  body b box(0.4, 0.4) at (5, 2)", "a, b");
+  ASSERT_TRUE(open.w);
+  ValueId loc = open.call("location", {open.obj("a"), open.start()});
+  auto p = open.seq(open.call("suggest_paths", {open.obj("a"), loc, open.w->home(*open.task), open.start()}));
+  ASSERT_EQ(p.size(), 1u);
+  ValueId sv = open.call("swept_vol", {p[0]});
+  EXPECT_TRUE(open.test("clear_except", {sv, open.task->values.set({open.obj("a")})}));
+  // a walled in by fixed obstacles: no path at all, and none suggested.
+  World shut("  workspace rect(0, 0, 10, 4)\n  robot box(0.5, 0.5) at (1, 2)\n"
+             "  obstacle rect(6, 0, 6.2, 4)\n  body a box(0.4, 0.4) at (8, 2)", "a");
+  ASSERT_TRUE(shut.w);
+  loc = shut.call("location", {shut.obj("a"), shut.start()});
+  EXPECT_TRUE(shut.seq(shut.call("suggest_paths", {shut.obj("a"), loc, shut.w->home(*shut.task), shut.start()})).empty());
+}
+
 // Random worlds: a few boxes scattered among a few obstacles.
 TEST(GeoWorld, RandomWorldProperties) {
   std::mt19937 rng(7);
