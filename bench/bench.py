@@ -166,14 +166,16 @@ def main():
     bb = os.path.join(build, "bench", "builtins_bench")
     if os.path.exists(bb):
         out.append("\n## Geometric world: cost of one built-in call\n")
-        out.append("On `examples/wash/problem.hpn`'s world, memo tables bypassed (each call computes). "
-                   "Google Benchmark, median of repetitions.\n")
+        out.append("On `examples/wash/problem.hpn`'s world, the planner's memo tables bypassed (the world "
+                   "is called directly). The suggesters keep Minkowski sums, and `suggest_paths` one path per "
+                   "body and target, across calls: *cold* forgets them before each call (the first call in a "
+                   "state), *kept* is a later call. Google Benchmark, median of repetitions.\n")
         out.append("| built-in | microseconds |\n| --- | --- |")
         p, _ = run([bb, "--benchmark_format=json", "--benchmark_repetitions=3",
                     "--benchmark_report_aggregates_only=true"] + (["--benchmark_min_time=0.01"] if quick else []))
         for b in json.loads(p.stdout)["benchmarks"]:
             if b.get("aggregate_name") == "median":
-                out.append(f"| `{b['run_name'].replace('BM_', '')}` | {b['real_time'] / 1000 if b['time_unit'] == 'ns' else b['real_time']:.1f} |")
+                out.append(f"| `{b['run_name'].replace('BM_', '')}` | {b['real_time'] / 1000 if b['time_unit'] == 'ns' else b['real_time']:.2f} |")
 
     text = "\n".join(out) + "\n"
     if quick:

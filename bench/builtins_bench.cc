@@ -3,7 +3,6 @@
 // memo tables do not hide the work. Run by bench/bench.py.
 #include <benchmark/benchmark.h>
 
-
 #include "frontend/compile.h"
 #include "planner/task.h"
 #include "stdlib/geo_world.h"
@@ -64,16 +63,39 @@ void BM_swept_vol(benchmark::State& s) {
   const auto* p = f.w->path_of(paths.at(0));
   for (auto _ : s) benchmark::DoNotOptimize(f.w->swept(*p, 0));
 }
-void BM_suggest_placements(benchmark::State& s) {
+// The suggesters keep Minkowski sums (and suggest_paths one path per body
+// and target) across calls: "cold" forgets them before each call, as the
+// first call in a state pays; "kept" is every later call.
+void forget(benchmark::State& s) {
+  s.PauseTiming();
+  fx().w->forget_kept();
+  s.ResumeTiming();
+}
+void BM_suggest_placements_cold(benchmark::State& s) {
+  for (auto _ : s) {
+    forget(s);
+    benchmark::DoNotOptimize(fx().w->suggest_placements(0, 1));
+  }
+}
+void BM_suggest_placements_kept(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(fx().w->suggest_placements(0, 1));
 }
-void BM_suggest_parking(benchmark::State& s) {
+void BM_suggest_parking_cold(benchmark::State& s) {
+  for (auto _ : s) {
+    forget(s);
+    benchmark::DoNotOptimize(fx().w->suggest_parking(2, {}));
+  }
+}
+void BM_suggest_parking_kept(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(fx().w->suggest_parking(2, {}));
 }
-void BM_suggest_paths(benchmark::State& s) {
+void BM_suggest_paths_cold(benchmark::State& s) {
   auto& f = fx();
   auto places = f.w->suggest_placements(0, 1);
-  for (auto _ : s) benchmark::DoNotOptimize(f.w->suggest_paths(0, places.at(0)));
+  for (auto _ : s) {
+    forget(s);
+    benchmark::DoNotOptimize(f.w->suggest_paths(0, places.at(0)));
+  }
 }
 
 BENCHMARK(BM_in_region)->Unit(benchmark::kMicrosecond);
@@ -82,9 +104,11 @@ BENCHMARK(BM_clear_except)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_location)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_disjoint)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_swept_vol)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_suggest_placements)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_suggest_parking)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_suggest_paths)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_suggest_placements_cold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_suggest_placements_kept)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_suggest_parking_cold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_suggest_parking_kept)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_suggest_paths_cold)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -5,7 +5,9 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <optional>
 
 namespace hpn::geometry {
 namespace {
@@ -107,15 +109,22 @@ int CollisionScene::first_collision(const Footprint& fp, const Pose2& pose,
   req.enable_contact = true;
   req.num_max_contacts = 1;
   fcl::Transform3d tf = transform_of(pose);
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   for (size_t k = 0; k < fp.impl_->shapes.size(); ++k) {
-    Box2 box = bounds(transformed(fp.impl_->pieces[k], pose));
-    fcl::CollisionObjectd moving(fp.impl_->shapes[k], tf);
-    moving.computeAABB();
+    // The piece's box at the pose, without building the moved polygon; the
+    // FCL object only once some fixed piece's box meets it.
+    Box2 box{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
+    for (const Vec2& v : fp.impl_->pieces[k].pts) box.extend(Vec2(c * v.x() - s * v.y() + pose.x, s * v.x() + c * v.y() + pose.y));
+    std::optional<fcl::CollisionObjectd> moving;
     for (const auto& p : impl_->pieces) {
       if (!boxes_meet(box, p.box)) continue;
       if (std::find(ignore.begin(), ignore.end(), p.owner) != ignore.end()) continue;
+      if (!moving) {
+        moving.emplace(fp.impl_->shapes[k], tf);
+        moving->computeAABB();
+      }
       fcl::CollisionResultd res;
-      if (fcl::collide(&moving, p.object.get(), req, res) > 0) {
+      if (fcl::collide(&*moving, p.object.get(), req, res) > 0) {
         // Touching along an edge is not a collision: ask for real penetration.
         double depth = res.getContact(0).penetration_depth;
         if (depth > 1e-9 || depth != depth) return p.owner;

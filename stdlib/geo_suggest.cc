@@ -262,8 +262,7 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
     Disc d;
     if (r > 0.01) {
       for (int k = 0; k < 8; ++k) d.shape.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
-      d.room = geometry::placements_within(workspace_, d.shape);
-      d.obstacles = obstacle_region_.minkowski(d.shape);
+      d.room = geometry::placements_within(workspace_, d.shape).subtract(obstacle_region_.minkowski(d.shape));
     }
     disc_ = std::make_unique<Disc>(std::move(d));
   }
@@ -273,20 +272,31 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
     d.free.clear();
     d.version = version_;
   }
-  auto key = std::make_pair(bodies, bodies ? ignore : -1);
-  auto it = d.free.find(key);
-  if (it == d.free.end()) {
-    Region blocked = d.obstacles;
-    for (size_t p = 0; bodies && p < bodies_.size(); ++p) {
-      if (static_cast<int>(p) == ignore || !bodies_[p].present || bodies_[p].held) continue;
-      blocked = blocked.unite(Region::from_polygon(body_shape_at(p)).minkowski(d.shape));
+  const Region* free = &d.room;
+  if (bodies) {
+    auto it = d.free.find(ignore);
+    if (it == d.free.end()) {
+      // Each convex piece of a body grown by the disc is the hull of their
+      // vertex sums: one union and one difference for all the bodies.
+      std::vector<Polygon2> grown;
+      for (size_t p = 0; p < bodies_.size(); ++p) {
+        if (static_cast<int>(p) == ignore || !bodies_[p].present || bodies_[p].held) continue;
+        for (const auto& piece : geometry::convex_pieces(body_shape_at(p))) {
+          std::vector<Vec2> sums;
+          for (const Vec2& a : piece.pts) {
+            for (const Vec2& b : d.shape.pts) sums.push_back(a + b);
+          }
+          grown.push_back(geometry::convex_hull(std::move(sums)));
+        }
+      }
+      it = d.free.emplace(ignore, grown.empty() ? d.room : d.room.subtract(Region::from_polygons(grown))).first;
     }
-    it = d.free.emplace(key, d.room.subtract(blocked)).first;
+    free = &it->second;
   }
   // Which component holds each end; an end on no component's inside (or on
   // an edge) leaves it open.
   auto component = [&](const Vec2& q) {
-    const auto& parts = it->second.components();
+    const auto& parts = free->components();
     for (size_t i = 0; i < parts.size(); ++i) {
       if (geometry::clearance_inside(parts[i].outer, parts[i].holes, q) >= 0) return static_cast<int>(i);
     }
@@ -294,6 +304,15 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
   };
   int a = component(from), b = component(to);
   return a < 0 || b < 0 || a == b;
+}
+
+void GeometricWorld::forget_kept() {
+  path_index_.clear();
+  grown_by_.clear();
+  within_free_.clear();
+  clearance_now_.clear();
+  clearance_version_ = UINT64_MAX;
+  disc_.reset();
 }
 
 long long GeometricWorld::theta_key(int o) const {

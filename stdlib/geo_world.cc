@@ -251,8 +251,10 @@ ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<Val
 }
 
 Region GeometricWorld::swept(const Path2& path, int carried) const {
-  // Convex hulls of consecutive footprints: exact for translations, close for turns.
-  Path2 dense = geometry::densify(path, 0.25, 0.1);
+  // Convex hulls of consecutive footprints: exact for translations (so a
+  // straight segment is one hull, however long), close for turns (split
+  // every 0.1 rad: a vertex at radius r strays at most r/800 from the hull).
+  Path2 dense = geometry::densify(path, 1e9, 0.1);
   Footprint fp = robot_footprint(carried);
   std::vector<Polygon2> hulls;
   for (size_t i = 0; i + 1 < dense.poses.size() || (i == 0 && dense.poses.size() == 1); ++i) {

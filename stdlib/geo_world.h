@@ -77,6 +77,10 @@ class GeometricWorld : public planner::World {
   // and the workspace boundary for the robot carrying its body?
   bool path_clear_of_fixed(ValueId path, double step) const;
   Region swept(const Path2& path, int carried) const;
+  // Forgets the kept Minkowski sums, disc spaces and per-body paths, so that
+  // the next suggester call computes everything: for benchmarks only (a run
+  // relies on keeping one path per body and target).
+  void forget_kept();
 
   // Built-in implementations, by name (geo_world.cc, geo_suggest.cc).
   bool in_region(int o, uint32_t region) const;
@@ -193,10 +197,9 @@ class GeometricWorld : public planner::World {
   mutable uint64_t clearance_version_ = UINT64_MAX;
   struct Disc {
     Polygon2 shape;      // empty: the robot has no inscribed disc worth testing
-    Region room;         // where it fits in the workspace
-    Region obstacles;    // the obstacles grown by it
+    Region room;         // where it fits in the workspace, clear of the obstacles
     uint64_t version = UINT64_MAX;
-    std::map<std::pair<bool, int>, Region> free;  // (bodies, ignore) -> free space, at `version`
+    std::map<int, Region> free;  // ignored body -> room clear of the others too, at `version`
   };
   mutable std::unique_ptr<Disc> disc_;
 };
