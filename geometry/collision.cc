@@ -79,7 +79,53 @@ std::vector<Polygon2> Footprint::at(const Pose2& pose) const {
 }
 
 struct CollisionScene::Impl {
-  std::vector<Piece> pieces;
+  std::vector<Piece> pieces;  // in insertion order, which decides the owner reported
+  // An index over the pieces' boxes, rebuilt after a change: the narrow ones
+  // sorted by their left edge (a query looks only at those starting within
+  // the widest narrow box of it), the wide ones (the workspace's walls)
+  // always looked at.
+  bool dirty = true;
+  std::vector<uint32_t> by_left, wide;
+  std::vector<double> lefts;
+  double max_width = 0;
+  std::vector<uint32_t> hits;  // scratch
+
+  void index() {
+    if (!dirty) return;
+    dirty = false;
+    by_left.clear();
+    wide.clear();
+    lefts.clear();
+    max_width = 0;
+    for (uint32_t i = 0; i < pieces.size(); ++i) {
+      double w = pieces[i].box.hi.x() - pieces[i].box.lo.x();
+      if (w > 2.0) {
+        wide.push_back(i);
+      } else {
+        by_left.push_back(i);
+        max_width = std::max(max_width, w);
+      }
+    }
+    std::sort(by_left.begin(), by_left.end(), [&](uint32_t a, uint32_t b) {
+      return pieces[a].box.lo.x() < pieces[b].box.lo.x() || (pieces[a].box.lo.x() == pieces[b].box.lo.x() && a < b);
+    });
+    for (uint32_t i : by_left) lefts.push_back(pieces[i].box.lo.x());
+  }
+  // The pieces whose boxes meet `box`, in insertion order.
+  const std::vector<uint32_t>& meeting(const Box2& box) {
+    index();
+    hits.clear();
+    for (uint32_t i : wide) {
+      if (boxes_meet(box, pieces[i].box)) hits.push_back(i);
+    }
+    auto from = std::lower_bound(lefts.begin(), lefts.end(), box.lo.x() - max_width);
+    for (auto it = from; it != lefts.end() && *it < box.hi.x(); ++it) {
+      uint32_t i = by_left[static_cast<size_t>(it - lefts.begin())];
+      if (boxes_meet(box, pieces[i].box)) hits.push_back(i);
+    }
+    std::sort(hits.begin(), hits.end());
+    return hits;
+  }
 };
 
 CollisionScene::CollisionScene() : impl_(std::make_unique<Impl>()) {}
@@ -91,11 +137,13 @@ void CollisionScene::add(int id, const Polygon2& polygon) {
     obj->computeAABB();
     impl_->pieces.push_back(Piece{id, bounds(c), obj});
   }
+  impl_->dirty = true;
 }
 
 void CollisionScene::remove(int id) {
   auto& v = impl_->pieces;
   v.erase(std::remove_if(v.begin(), v.end(), [&](const Piece& p) { return p.owner == id; }), v.end());
+  impl_->dirty = true;
 }
 
 size_t CollisionScene::size() const { return impl_->pieces.size(); }
@@ -108,16 +156,18 @@ int CollisionScene::first_collision(const Footprint& fp, const Pose2& pose,
   req.gjk_solver_type = fcl::GST_LIBCCD;
   req.enable_contact = true;
   req.num_max_contacts = 1;
-  fcl::Transform3d tf = transform_of(pose);
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() << c, -s, 0, s, c, 0, 0, 0, 1;
+  tf.translation() = fcl::Vector3d(pose.x, pose.y, 0);
   for (size_t k = 0; k < fp.impl_->shapes.size(); ++k) {
     // The piece's box at the pose, without building the moved polygon; the
     // FCL object only once some fixed piece's box meets it.
     Box2 box{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
     for (const Vec2& v : fp.impl_->pieces[k].pts) box.extend(Vec2(c * v.x() - s * v.y() + pose.x, s * v.x() + c * v.y() + pose.y));
     std::optional<fcl::CollisionObjectd> moving;
-    for (const auto& p : impl_->pieces) {
-      if (!boxes_meet(box, p.box)) continue;
+    for (uint32_t i : impl_->meeting(box)) {
+      const Piece& p = impl_->pieces[i];
       if (std::find(ignore.begin(), ignore.end(), p.owner) != ignore.end()) continue;
       if (!moving) {
         moving.emplace(fp.impl_->shapes[k], tf);

@@ -196,7 +196,7 @@ std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region)
   Region fixed_free = geometry::placements(inside, obstacle_region_, shape);
   // Clear placements leave room for the robot too: it stands over the body
   // to put it down, and to pick it up again.
-  std::vector<const Region*> clear_of{&others_clearance(o)};
+  std::vector<const Region*> clear_of = others_clearance(o);
   geometry::Box2 b = inside.bounds();
   double spacing = grid_spacing(b);
   Footprint carrying = robot_footprint(o);
@@ -238,20 +238,20 @@ const Region& GeometricWorld::free_within(int o, const std::vector<uint32_t>* wi
   return within_free_.emplace(key, geometry::placements_within(space, oriented_shape(o))).first->second;
 }
 
-const Region& GeometricWorld::others_clearance(int o) const {
-  if (clearance_version_ != version_) {
-    clearance_now_.clear();
-    clearance_version_ = version_;
-  }
-  auto key = std::make_pair(o, theta_key(o));
-  auto it = clearance_now_.find(key);
-  if (it != clearance_now_.end()) return it->second;
-  std::vector<Polygon2> others;
+std::vector<const Region*> GeometricWorld::others_clearance(int o) const {
+  // Per other body where it stands, kept while it stands there: bodies that
+  // do not move are not grown again in the next state.
+  std::vector<const Region*> out;
   for (size_t p = 0; p < bodies_.size(); ++p) {
-    if (static_cast<int>(p) != o && bodies_[p].present && !bodies_[p].held) others.push_back(body_shape_at(p));
+    if (static_cast<int>(p) == o || !bodies_[p].present || bodies_[p].held) continue;
+    const Pose2& at = bodies_[p].pose;
+    auto key = std::make_tuple(o, theta_key(o), static_cast<int>(p), std::llround(at.x * 1e9), std::llround(at.y * 1e9),
+                               std::llround(at.theta * 1e9));
+    auto it = clearance_of_.find(key);
+    if (it == clearance_of_.end()) it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o))).first;
+    out.push_back(&it->second);
   }
-  Region r = others.empty() ? Region() : robot_clearance(others, oriented_shape(o));
-  return clearance_now_.emplace(key, r).first->second;
+  return out;
 }
 
 bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int ignore) const {
@@ -310,8 +310,7 @@ void GeometricWorld::forget_kept() {
   path_index_.clear();
   grown_by_.clear();
   within_free_.clear();
-  clearance_now_.clear();
-  clearance_version_ = UINT64_MAX;
+  clearance_of_.clear();
   disc_.reset();
 }
 
@@ -327,7 +326,8 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
   // (Minkowski sums distribute over unions, so each piece's sum is kept and
   // reused across calls), the bodies' grown also by the robot standing over o.
   Region free = free_within(o, within);
-  std::vector<const Region*> blocked{&grown_by(o, kObstaclesKey), &others_clearance(o)};
+  std::vector<const Region*> blocked = others_clearance(o);
+  blocked.insert(blocked.begin(), &grown_by(o, kObstaclesKey));
   for (uint32_t a : avoid) blocked.push_back(&grown_by(o, a));
   double spacing = grid_spacing(workspace_.bounds());
   // Out of the likely future routes first, then near where the body is.

@@ -151,11 +151,11 @@ class GeometricWorld : public planner::World {
   // Kept Minkowski sums for parking, of body o's mirrored shape at its
   // current orientation: with a region (or, for kObstaclesKey, with the
   // obstacles); the placements inside the workspace or inside `within`; and
-  // robot_clearance of the other bodies where they are now.
+  // robot_clearance of each other body where it is now.
   static constexpr uint32_t kObstaclesKey = UINT32_MAX;
   const Region& grown_by(int o, uint32_t what) const;
   const Region& free_within(int o, const std::vector<uint32_t>* within) const;
-  const Region& others_clearance(int o) const;
+  std::vector<const Region*> others_clearance(int o) const;
   long long theta_key(int o) const;
   // Can the robot's inscribed disc get from `from` to `to` (reference
   // points) past the fixed obstacles, and past the bodies that are down
@@ -193,8 +193,8 @@ class GeometricWorld : public planner::World {
   mutable std::map<std::pair<long long, long long>, std::vector<Vec2>> routes_;
   mutable std::map<std::tuple<int, long long, uint32_t>, Region> grown_by_;
   mutable std::map<std::tuple<int, long long, std::vector<uint32_t>>, Region> within_free_;
-  mutable std::map<std::pair<int, long long>, Region> clearance_now_;  // for clearance_version_
-  mutable uint64_t clearance_version_ = UINT64_MAX;
+  // (o, o's orientation, other body, its pose) -> robot_clearance of it
+  mutable std::map<std::tuple<int, long long, int, long long, long long, long long>, Region> clearance_of_;
   struct Disc {
     Polygon2 shape;      // empty: the robot has no inscribed disc worth testing
     Region room;         // where it fits in the workspace, clear of the obstacles
