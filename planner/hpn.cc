@@ -141,7 +141,7 @@ class Hpn {
       node.outcome = "holds";
       return Ret::kOk;
     }
-    SearchLimits limits{opt_.max_expansions, deadline_, opt_.weight};
+    SearchLimits limits{opt_.max_expansions, deadline_, opt_.weight, &penalties_};
     for (int local = 0;; ++local) {
       PlanResult p = plan(task_, world_, goal, alpha, limits);
       result_.stats.expansions += p.expansions;
@@ -176,9 +176,12 @@ class Hpn {
           node.outcome = "limit";
           return Ret::kLimit;
         }
+        bool ran = false;  // a primitive ran and the world accepted it
         if (concrete(alpha, st.inst.op)) {
           last_failure_.clear();
+          size_t before = result_.steps.size();
           execute(st.inst, depth);
+          ran = result_.steps.size() > before && result_.steps.back().ok;
         } else {
           Levels refined = alpha;
           refined.of[st.inst.op.index()] = next_level(alpha, st.inst.op);
@@ -195,6 +198,7 @@ class Hpn {
           if (r == Ret::kNoPlan) last_failure_ = sub_why;
         }
         if (!holds(st.goal)) {
+          if (ran) penalties_.add(st.inst);
           deviation = "after " + describe(st.inst) + ", {" + join(print_goal(st.goal)) +
                       "} does not hold" + (last_failure_.empty() ? "" : " (" + last_failure_ + ")");
           break;
@@ -248,6 +252,7 @@ class Hpn {
   Clock::time_point start_, deadline_;
   std::string last_failure_;
   std::vector<const Goal*> ancestors_;  // the goals of the steps being refined, outermost first
+  Penalties penalties_;                 // instances that ran but missed their step's goal
 };
 
 }  // namespace

@@ -222,6 +222,49 @@ TEST(Hpn, ReplanBudgetEndsTheRun) {
   EXPECT_FALSE(r.final_holds);
 }
 
+// A world in which primitive `a` works but breaks something the plan keeps:
+// it sets Broken(), which the goal wants false.
+class TrickWorld : public SymbolicWorld {
+ public:
+  ExecResult execute(const StepInstance& s, Task& t) override {
+    ExecResult r = SymbolicWorld::execute(s, t);
+    if (r.ok && t.module.name(s.prim) == "a") {
+      for (size_t f = 0; f < t.module.fluents.size(); ++f) {
+        if (t.module.name(t.module.fluents[f].name) == "Broken") {
+          t.store.set(t.atoms.intern(ir::FluentId(static_cast<uint32_t>(f)), std::vector<ValueId>{}), kTrue);
+        }
+      }
+    }
+    return r;
+  }
+};
+
+TEST(Hpn, AChoiceThatRanButMissedItsGoalIsNotRepeated) {
+  const std::string dom = R"(domain trick
+fluent G(): bool
+fluent Broken(): bool
+operator A achieves G() { prim a }
+operator B achieves G() {
+  prim b
+  cost 1.5
+}
+operator Fix achieves Broken() = false {
+  effect G() = false
+  prim fix
+}
+)";
+  Fixture f(dom, "problem p for trick\ninit Broken() = false\ngoal G(), Broken() = false\n");
+  ASSERT_TRUE(f.task);
+  TrickWorld world;
+  RunResult r = run_hpn(*f.task, world, HpnOptions{});
+  // A first (cheaper), which breaks things; then a fix and B, since A now
+  // costs 1 + 1: without the charge, fix and A would repeat until the
+  // replanning budget ran out.
+  ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+  EXPECT_EQ(f.prims(r), (std::vector<std::string>{"a()", "fix()", "b()"}));
+  EXPECT_EQ(r.stats.replans, 1u);
+}
+
 TEST(Hpn, InjectedFaultsAreSeededAndDeterministic) {
   auto once = [&](uint64_t seed) {
     Fixture f(kBlocks, kSussman);

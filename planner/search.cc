@@ -157,6 +157,19 @@ uint32_t false_count(Task& task, World& world, const Goal& g) {
 
 }  // namespace
 
+std::vector<ValueId> Penalties::key(const StepInstance& s) {
+  std::vector<ValueId> k{s.op.value};
+  k.insert(k.end(), s.env.begin(), s.env.end());
+  return k;
+}
+
+void Penalties::add(const StepInstance& s) { ++counts_[key(s)]; }
+
+double Penalties::of(const StepInstance& s) const {
+  auto it = counts_.find(key(s));
+  return it == counts_.end() ? 0.0 : per * it->second;
+}
+
 PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
                 const SearchLimits& limits) {
   PlanResult result;
@@ -196,6 +209,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
   for (const auto& o : m.operators) cacheable.push_back(goal_independent(o));
   std::unordered_map<CacheKey, CachedInstances, CacheKeyHash> cache;
   uint64_t clock_tick = 0, calls_seen = task.world_calls();
+  const bool penalised = limits.penalties && !limits.penalties->empty();
   Goal current;                // scratch: the goal being expanded
   Goal pre;                    // scratch: a candidate preimage
   std::vector<uint64_t> fresh;  // scratch: its literals new from the operator
@@ -256,6 +270,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
             return;
           }
           double ng = g_cost + s.cost;
+          if (penalised) ng += limits.penalties->of(s);
           GoalIndex::Slot& slot = best.slot(pre);
           uint32_t nid = static_cast<uint32_t>(nodes.size());
           uint32_t h;

@@ -6,6 +6,7 @@
 // Budgets (expansions, deadline) are passed in, never global.
 #pragma once
 #include <chrono>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,27 @@ namespace hpn::planner {
 
 using Clock = std::chrono::steady_clock;
 
+// Operator instances that ran without being refused yet left their step's
+// goal false: the world did something the operator did not say (a body
+// placed where it blocks what the plan keeps clear, a slip). Each use of
+// one costs `per` more for each time that happened, so a replan tries
+// another choice before repeating it.
+struct Penalties {
+  double per = 1.0;
+  void add(const StepInstance& s);
+  double of(const StepInstance& s) const;
+  bool empty() const { return counts_.empty(); }
+
+ private:
+  static std::vector<ValueId> key(const StepInstance& s);
+  std::map<std::vector<ValueId>, uint32_t> counts_;  // (op, binding...) -> times
+};
+
 struct SearchLimits {
   uint64_t max_expansions = 200000;
   Clock::time_point deadline = Clock::time_point::max();
   double weight = 1.0;
+  const Penalties* penalties = nullptr;
 };
 
 struct PlanStep {
