@@ -126,6 +126,15 @@ done
 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" > "$tmp/d.txt"
 if [ "$(grep -n 'place(blocker' "$tmp/d.txt" | head -1 | cut -d: -f1)" -lt "$(grep -n 'pick(a' "$tmp/d.txt" | head -1 | cut -d: -f1)" ]; then
   pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL doorway: the blocker is not moved before a"; fi
+# Five bodies, three in a row before the doorway: solved in the least steps
+# (each blocker moved once, nearest first, then a), under faults and slips too.
+F="$src/bench/inputs/doorway_five.hpn"
+"$hpn" solve "$D/domain.hpn" "$F" > "$tmp/f.txt"
+if [ "$(grep -cE '^[0-9]+\. ' "$tmp/f.txt")" -eq 8 ] && [ "$(grep -E '^[0-9]+\. pick' "$tmp/f.txt" | sed -E 's/.*pick\(([a-z]+),.*/\1/' | tr -d '\n')" = dbca ]; then
+  pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL doorway_five: not d, b, c, then a in 8 steps"; cat "$tmp/f.txt"; fi
+for opts in "--fail-rate 0.2 --seed 1" "--fail-rate 0.2 --seed 2" "--slip 0.05 --seed 1"; do
+  expect_code "doorway_five $opts" 0 "$hpn" solve "$D/domain.hpn" "$F" $opts
+done
 
 # fmt: the examples are in canonical layout; fmt never changes a file twice.
 for f in "$ex"/*/*.hpn; do
