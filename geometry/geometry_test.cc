@@ -39,6 +39,15 @@ TEST(Types, PolygonBasics) {
   EXPECT_EQ(densify(path, 1, 0.5).poses.size(), 1u + 5 + 2);
 }
 
+TEST(Types, ConvexSeparation) {
+  Polygon2 a = box(0, 0, 1, 1);
+  EXPECT_NEAR(convex_separation(a, box(2, 0, 3, 1)), 1, 1e-12);     // apart by 1 along x
+  EXPECT_NEAR(convex_separation(a, box(1, 0.5, 2, 2)), 0, 1e-12);   // touching along an edge
+  EXPECT_NEAR(convex_separation(a, box(0.5, 0.25, 2, 0.75)), -0.5, 1e-12);  // overlapping
+  Polygon2 tri{{Vec2(2, 2), Vec2(3, 2), Vec2(2, 3)}};
+  EXPECT_NEAR(convex_separation(a, tri), 1, 1e-12);  // the best axis is an edge normal of the square
+}
+
 TEST(Region, BooleansAndContainment) {
   Region a = Region::from_polygon(box(0, 0, 2, 2));
   Region b = Region::from_polygon(box(1, 1, 3, 3));

@@ -191,6 +191,24 @@ std::vector<Polygon2> convex_pieces(const Polygon2& p) {
   return triangulate(p);
 }
 
+double convex_separation(const Polygon2& a, const Polygon2& b) {
+  double best = -std::numeric_limits<double>::infinity();
+  auto along_edges = [&best](const Polygon2& p, const Polygon2& q) {
+    for (size_t i = 0, n = p.pts.size(); i < n; ++i) {
+      Vec2 e = p.pts[(i + 1) % n] - p.pts[i];
+      double len = e.norm();
+      if (len <= 0) continue;
+      Vec2 out(e.y() / len, -e.x() / len);  // outward for counter-clockwise p
+      double gap = std::numeric_limits<double>::infinity();
+      for (const Vec2& v : q.pts) gap = std::min(gap, out.dot(v - p.pts[i]));
+      best = std::max(best, gap);
+    }
+  };
+  along_edges(a, b);
+  along_edges(b, a);
+  return best;
+}
+
 double path_length(const Path2& p) {
   double len = 0;
   for (size_t i = 1; i < p.poses.size(); ++i) {

@@ -50,6 +50,10 @@ Polygon2 inflate_convex(const Polygon2& p, double margin);
 Polygon2 convex_hull(std::vector<Vec2> pts);
 // Convex pieces: the polygon itself when convex, else its triangles.
 std::vector<Polygon2> convex_pieces(const Polygon2& p);
+// Separation of two convex counter-clockwise polygons along the best of
+// their edge normals: positive, they lie at least that far apart; negative,
+// their interiors overlap (by at least its size along every such axis).
+double convex_separation(const Polygon2& a, const Polygon2& b);
 
 // How far q lies inside the polygon with holes: its distance to the nearest
 // edge when it is strictly inside (more than 1e-9 m from every edge), else -1.

@@ -204,7 +204,32 @@ bool GeometricWorld::in_region(int o, uint32_t region) const {
 }
 
 bool GeometricWorld::overlaps(int o, uint32_t region) const {
-  return footprint_region(o).overlaps(regions_[region].area);
+  const Body& b = bodies_[static_cast<size_t>(o)];
+  if (!b.present || b.held) return false;
+  // In doubles first, piece by piece against the region's triangles: a
+  // separation or a penetration beyond 1e-9 m decides; only contacts within
+  // it ask CGAL (the exact answer, where touching is not overlapping).
+  const RegionRec& r = regions_[region];
+  if (!r.triangles) {
+    r.triangles = std::make_unique<std::vector<Polygon2>>();
+    for (const auto& t : r.area.triangles()) r.triangles->push_back(geometry::normalised(t));
+  }
+  constexpr double kSure = 1e-9;
+  bool unsure = false;
+  for (const auto& piece : geometry::convex_pieces(body_shape_at(static_cast<size_t>(o)))) {
+    geometry::Box2 pb = geometry::bounds(piece);
+    for (const auto& t : *r.triangles) {
+      geometry::Box2 tb = geometry::bounds(t);
+      if (tb.lo.x() > pb.hi.x() + kSure || pb.lo.x() > tb.hi.x() + kSure || tb.lo.y() > pb.hi.y() + kSure ||
+          pb.lo.y() > tb.hi.y() + kSure) {
+        continue;
+      }
+      double s = geometry::convex_separation(piece, t);
+      if (s < -kSure) return true;
+      if (s <= kSure) unsure = true;
+    }
+  }
+  return unsure && footprint_region(o).overlaps(r.area);
 }
 
 bool GeometricWorld::clear_except(uint32_t region, const std::vector<int>& except) const {

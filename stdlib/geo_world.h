@@ -99,6 +99,7 @@ class GeometricWorld : public planner::World {
     Pose2 pose;      // the footprint's pose
     std::string name;
     mutable std::unique_ptr<Region> grown;  // area ⊕ 1e-6 square, for containment
+    mutable std::unique_ptr<std::vector<Polygon2>> triangles;  // of area, counter-clockwise, for overlaps
   };
   struct PathRec {
     Path2 path;  // home to the grasp pose

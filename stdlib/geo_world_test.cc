@@ -219,7 +219,7 @@ TEST(GeoWorld, SuggestPathsPassesBodiesWhereThereIsRoomAndNotWhereThereIsNone) {
 TEST(GeoWorld, RandomWorldProperties) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> ux(0.8, 9.2), uy(0.8, 5.2);
-  int checked_parkings = 0, checked_paths = 0, placed = 0;
+  int checked_parkings = 0, checked_paths = 0, placed = 0, checked_overlaps = 0;
   for (int trial = 0; trial < 6; ++trial) {
     std::string block = "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n  region zone = rect(6, 0, 10, 6)\n";
     std::vector<std::pair<double, double>> placed_at;
@@ -276,6 +276,12 @@ TEST(GeoWorld, RandomWorldProperties) {
         ASSERT_NE(sv, nullptr);
         EXPECT_FALSE(sv->overlaps(t.w->obstacles()));
         EXPECT_TRUE(t.w->workspace().contains(*sv));
+        // The overlaps test (doubles first, CGAL only at contact) agrees with CGAL's.
+        uint32_t svh = t.handle(t.call("swept_vol", {p}));
+        for (size_t q = 0; q < bodies.size(); ++q) {
+          ++checked_overlaps;
+          EXPECT_EQ(t.w->overlaps(static_cast<int>(q), svh), t.w->footprint_region(static_cast<int>(q)).overlaps(*sv));
+        }
       }
       // Pick it and put it in the zone, where a placement is suggested.
       if (paths.empty()) continue;
@@ -300,6 +306,7 @@ TEST(GeoWorld, RandomWorldProperties) {
   }
   EXPECT_GT(checked_parkings, 10);
   EXPECT_GT(checked_paths, 5);
+  EXPECT_GT(checked_overlaps, 10);
   EXPECT_GE(placed, 3);
 }
 
