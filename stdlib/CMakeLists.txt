@@ -3,7 +3,7 @@
 add_library(hpn_signatures signatures.cc)
 target_link_libraries(hpn_signatures PUBLIC hpn_ir)
 
-add_library(hpn_stdlib world_factory.cc geo_world.cc geo_suggest.cc geo_exec.cc)
+add_library(hpn_stdlib world_factory.cc geo_world.cc geo_suggest.cc geo_kept.cc geo_exec.cc)
 target_link_libraries(hpn_stdlib PUBLIC hpn_planner hpn_signatures PRIVATE hpn_geometry)
 
 if(BUILD_TESTING)

@@ -1,8 +1,9 @@
 // The suggesters: a few deterministic candidates, best first. Placements come
-// from CGAL free-space regions (the target region eroded by the body's
-// footprint, minus obstacles and bodies grown by it); candidate points are
-// taken on a grid, nearest first, spread apart, and kept only where the robot
-// carrying the body fits; paths come from OMPL.
+// from free space (the target region eroded by the body's footprint, minus
+// obstacles and bodies grown by it; the grown pieces are kept, geo_kept.cc);
+// candidate points are taken on a grid, tested against those pieces, spread
+// apart, and kept only where the robot carrying the body fits; paths come
+// from OMPL.
 #include <algorithm>
 #include <cmath>
 
@@ -177,17 +178,6 @@ double grid_spacing(const geometry::Box2& b) {
 }
 }  // namespace
 
-Region GeometricWorld::robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape) const {
-  constexpr double kClearance = 0.03;  // metres between the robot and a neighbour
-  Region bodies = Region::from_polygons(others);
-  Polygon2 robot = geometry::transformed(robot_shape_, Pose2{0, 0, home_.theta});
-  Region out = bodies.minkowski(geometry::reflected(shape));
-  for (const auto& piece : geometry::convex_pieces(robot)) {
-    out = out.unite(bodies.minkowski(geometry::reflected(geometry::inflate_convex(piece, kClearance))));
-  }
-  return out;
-}
-
 std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region) {
   if (regions_[region].owner == o) return {region};  // a footprint of o: that placement alone
   const Body& body = bodies_[static_cast<size_t>(o)];
@@ -215,107 +205,6 @@ std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region)
   std::vector<uint32_t> out;
   for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), body.pose.theta}));
   return out;
-}
-
-const Region& GeometricWorld::grown_by(int o, uint32_t what) const {
-  auto key = std::make_tuple(o, theta_key(o), what);
-  auto it = grown_by_.find(key);
-  if (it != grown_by_.end()) return it->second;
-  const Region& r = what == kObstaclesKey ? obstacle_region_ : regions_[what].area;
-  return grown_by_.emplace(key, r.minkowski(geometry::reflected(oriented_shape(o)))).first->second;
-}
-
-const Region& GeometricWorld::free_within(int o, const std::vector<uint32_t>* within) const {
-  auto key = std::make_tuple(o, theta_key(o), within ? *within : std::vector<uint32_t>{});
-  auto it = within_free_.find(key);
-  if (it != within_free_.end()) return it->second;
-  Region space = workspace_;
-  if (within) {
-    Region inside;
-    for (uint32_t w : *within) inside = inside.unite(regions_[w].area);
-    space = inside.intersect(workspace_);
-  }
-  return within_free_.emplace(key, geometry::placements_within(space, oriented_shape(o))).first->second;
-}
-
-std::vector<const Region*> GeometricWorld::others_clearance(int o) const {
-  // Per other body where it stands, kept while it stands there: bodies that
-  // do not move are not grown again in the next state.
-  std::vector<const Region*> out;
-  for (size_t p = 0; p < bodies_.size(); ++p) {
-    if (static_cast<int>(p) == o || !bodies_[p].present || bodies_[p].held) continue;
-    const Pose2& at = bodies_[p].pose;
-    auto key = std::make_tuple(o, theta_key(o), static_cast<int>(p), std::llround(at.x * 1e9), std::llround(at.y * 1e9),
-                               std::llround(at.theta * 1e9));
-    auto it = clearance_of_.find(key);
-    if (it == clearance_of_.end()) it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o))).first;
-    out.push_back(&it->second);
-  }
-  return out;
-}
-
-bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int ignore) const {
-  if (!disc_) {
-    // The largest disc about the robot's reference point inside its shape,
-    // as an octagon inscribed in it (1 mm smaller, so never larger).
-    double r = geometry::clearance_inside(robot_shape_, {}, Vec2(0, 0)) - 1e-3;
-    Disc d;
-    if (r > 0.01) {
-      for (int k = 0; k < 8; ++k) d.shape.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
-      d.room = geometry::placements_within(workspace_, d.shape).subtract(obstacle_region_.minkowski(d.shape));
-    }
-    disc_ = std::make_unique<Disc>(std::move(d));
-  }
-  Disc& d = *disc_;
-  if (d.shape.pts.empty()) return true;
-  if (d.version != version_) {
-    d.free.clear();
-    d.version = version_;
-  }
-  const Region* free = &d.room;
-  if (bodies) {
-    auto it = d.free.find(ignore);
-    if (it == d.free.end()) {
-      // Each convex piece of a body grown by the disc is the hull of their
-      // vertex sums: one union and one difference for all the bodies.
-      std::vector<Polygon2> grown;
-      for (size_t p = 0; p < bodies_.size(); ++p) {
-        if (static_cast<int>(p) == ignore || !bodies_[p].present || bodies_[p].held) continue;
-        for (const auto& piece : geometry::convex_pieces(body_shape_at(p))) {
-          std::vector<Vec2> sums;
-          for (const Vec2& a : piece.pts) {
-            for (const Vec2& b : d.shape.pts) sums.push_back(a + b);
-          }
-          grown.push_back(geometry::convex_hull(std::move(sums)));
-        }
-      }
-      it = d.free.emplace(ignore, grown.empty() ? d.room : d.room.subtract(Region::from_polygons(grown))).first;
-    }
-    free = &it->second;
-  }
-  // Which component holds each end; an end on no component's inside (or on
-  // an edge) leaves it open.
-  auto component = [&](const Vec2& q) {
-    const auto& parts = free->components();
-    for (size_t i = 0; i < parts.size(); ++i) {
-      if (geometry::clearance_inside(parts[i].outer, parts[i].holes, q) >= 0) return static_cast<int>(i);
-    }
-    return -1;
-  };
-  int a = component(from), b = component(to);
-  return a < 0 || b < 0 || a == b;
-}
-
-void GeometricWorld::forget_kept() {
-  path_index_.clear();
-  grown_by_.clear();
-  within_free_.clear();
-  clearance_of_.clear();
-  disc_.reset();
-}
-
-long long GeometricWorld::theta_key(int o) const {
-  return std::llround(bodies_[static_cast<size_t>(o)].pose.theta * 1e9);
 }
 
 std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<uint32_t>& avoid,
