@@ -181,7 +181,7 @@ TEST(Motion, PlansAroundAWallAndStaysClear) {
   scene.add(1, box(2, 0, 2.2, 3));  // a wall with a gap above y = 3
   MotionRequest r;
   r.bounds = Box2{Vec2(0.3, 0.3), Vec2(4.7, 3.7)};
-  r.scene = &scene;
+  r.avoid = {{&scene, {}}};
   r.footprint = Footprint({box(-0.3, -0.3, 0.3, 0.3)});
   r.from = Pose2{1, 1, 0};
   r.to = Pose2{3.5, 1, 0};

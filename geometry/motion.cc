@@ -41,12 +41,17 @@ std::optional<Path2> plan_motion(const MotionRequest& r) {
   seed_motion_planning(1);
   const Footprint& fp = r.footprint;
   auto valid = [&](const Pose2& p) {
-    return p.x >= r.bounds.lo.x() && p.x <= r.bounds.hi.x() && p.y >= r.bounds.lo.y() &&
-           p.y <= r.bounds.hi.y() && !r.scene->collides(fp, p, r.ignore) && !(r.also && r.also->collides(fp, p, r.also_ignore));
+    if (p.x < r.bounds.lo.x() || p.x > r.bounds.hi.x() || p.y < r.bounds.lo.y() || p.y > r.bounds.hi.y()) return false;
+    for (const Avoid& a : r.avoid) {
+      if (a.scene->collides(fp, p, a.ignore)) return false;
+    }
+    return true;
   };
   auto clear = [&](const Path2& path) {
-    return path_clear(*r.scene, fp, path, r.ignore, 0.01, 0.02) &&
-           (!r.also || path_clear(*r.also, fp, path, r.also_ignore, 0.01, 0.02));
+    for (const Avoid& a : r.avoid) {
+      if (!path_clear(*a.scene, fp, path, a.ignore, 0.01, 0.02)) return false;
+    }
+    return true;
   };
   if (!valid(r.from) || !valid(r.to)) return std::nullopt;
   // A straight segment is tried first: most short moves need no search.

@@ -13,13 +13,16 @@
 
 namespace hpn::geometry {
 
+// A scene the motion must not hit, but for the pieces of some owners.
+struct Avoid {
+  const CollisionScene* scene = nullptr;
+  std::vector<int> ignore;
+};
+
 struct MotionRequest {
   Box2 bounds;                    // of the robot's reference point
-  const CollisionScene* scene = nullptr;
+  std::vector<Avoid> avoid;       // checked in this order
   Footprint footprint;            // inflated by the caller if wanted
-  std::vector<int> ignore;        // scene owners not to collide with
-  const CollisionScene* also = nullptr;  // a second scene to avoid
-  std::vector<int> also_ignore;          // its owners not to collide with
   Pose2 from, to;
   double time_limit = 1.0;        // 20,000 planner iterations a second (10x as a clock limit)
 };
@@ -30,7 +33,7 @@ void seed_motion_planning(uint32_t seed);
 std::optional<Path2> plan_motion(const MotionRequest& request);
 
 // Is every pose of `path`, densified to `step` metres and `turn` radians,
-// free of collision? On a collision, `where` is the first bad pose's index.
+// free of collision? On a collision, `owner` is the owner of the piece hit.
 bool path_clear(const CollisionScene& scene, const Footprint& fp, const Path2& path,
                 const std::vector<int>& ignore, double step, double turn, int* owner = nullptr);
 

@@ -123,11 +123,10 @@ ExecResult GeometricWorld::clean_room(uint32_t room, const char* what) {
   if (pts.empty()) return {false, std::string("the robot does not fit in ") + rname};
   geometry::MotionRequest req;
   req.bounds = bounds_;
-  req.scene = &fixed_;
   req.footprint = robot_footprint(held_, 0.01);
   req.from = home_;
   req.to = Pose2{pts[0].x(), pts[0].y(), home_.theta};
-  req.also = &movable_;  // the robot drives around the bodies that are down
+  req.avoid = {{&fixed_, {}}, {&movable_, {}}};  // the robot drives around the bodies that are down
   req.time_limit = 2.0;
   auto path = geometry::plan_motion(req);
   if (!path) return {false, std::string("no path into ") + rname};

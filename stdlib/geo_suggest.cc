@@ -65,7 +65,7 @@ const std::vector<Vec2>& GeometricWorld::route_to(const Vec2& target) const {
   std::vector<Vec2> line{home_.position()};
   geometry::MotionRequest req;
   req.bounds = bounds_;
-  req.scene = &fixed_;
+  req.avoid = {{&fixed_, {}}};
   req.footprint = robot_footprint(-1, kPlanningMargin);
   req.from = home_;
   req.to = Pose2{target.x(), target.y(), home_.theta};
@@ -242,7 +242,6 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   if (known != path_index_.end()) return {known->second};
   geometry::MotionRequest req;
   req.bounds = bounds_;
-  req.scene = &fixed_;
   req.footprint = robot_footprint(o, kPlanningMargin);
   req.from = home_;
   req.to = grasp_pose(regions_[target_region].pose);
@@ -250,13 +249,12 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   // clear of them needs nothing moved), else through them.
   // A search that cannot succeed spends its whole budget: it is skipped when
   // even the robot's inscribed disc cannot get there.
-  req.also = &movable_;
-  req.also_ignore = {o};
+  req.avoid = {{&fixed_, {}}, {&movable_, {o}}};
   req.time_limit = 0.2;
   std::optional<Path2> path;
   if (disc_may_pass(req.from.position(), req.to.position(), true, o)) path = geometry::plan_motion(req);
   if (!path) {
-    req.also = nullptr;
+    req.avoid.pop_back();  // the fixed obstacles alone
     req.time_limit = 2.0;
     if (disc_may_pass(req.from.position(), req.to.position(), false, o)) path = geometry::plan_motion(req);
   }
