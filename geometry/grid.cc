@@ -29,13 +29,6 @@ bool odd_right(const std::vector<double>& xs, double x) {
   return ((xs.end() - std::upper_bound(xs.begin(), xs.end(), x)) & 1) != 0;
 }
 
-double segment_distance(const Edge& e, const Vec2& q) {
-  Vec2 d = e.c - e.a;
-  double len2 = d.squaredNorm();
-  double t = len2 > 0 ? std::clamp((q - e.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (q - (e.a + t * d)).norm();
-}
-
 struct Part {
   const Polygon2* outer;
   std::vector<const Polygon2*> holes;  // those of 3 or more points
@@ -87,7 +80,7 @@ struct RowState {
   double nearest(const Vec2& q, double reach, double sofar) const {
     for (const Edge* e : near) {
       if (q.x() < std::min(e->a.x(), e->c.x()) - reach || q.x() > std::max(e->a.x(), e->c.x()) + reach) continue;
-      sofar = std::min(sofar, segment_distance(*e, q));
+      sofar = std::min(sofar, segment_distance(q, e->a, e->c));
     }
     return sofar;
   }

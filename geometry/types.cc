@@ -238,16 +238,21 @@ Path2 densify(const Path2& p, double step, double turn) {
   return out;
 }
 
+double segment_distance(const Vec2& q, const Vec2& a, const Vec2& b) {
+  Vec2 d = b - a;
+  double len2 = d.squaredNorm();
+  double t = len2 > 0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (q - (a + t * d)).norm();
+}
+
 namespace {
 // Crossing parity of q against the ring, and q's distance to its nearest edge.
 bool ring_inside(const Polygon2& ring, const Vec2& q, double* nearest) {
   bool in = false;
   const auto& v = ring.pts;
   for (size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    Vec2 a = v[i], c = v[j], d = c - a;
-    double len2 = d.squaredNorm();
-    double t = len2 > 0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    *nearest = std::min(*nearest, (q - (a + t * d)).norm());
+    Vec2 a = v[i], c = v[j];
+    *nearest = std::min(*nearest, segment_distance(q, a, c));
     if ((a.y() > q.y()) != (c.y() > q.y()) && q.x() < (c.x() - a.x()) * (q.y() - a.y()) / (c.y() - a.y()) + a.x()) {
       in = !in;
     }

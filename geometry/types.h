@@ -55,6 +55,9 @@ std::vector<Polygon2> convex_pieces(const Polygon2& p);
 // their interiors overlap (by at least its size along every such axis).
 double convex_separation(const Polygon2& a, const Polygon2& b);
 
+// Distance from q to the segment from a to b.
+double segment_distance(const Vec2& q, const Vec2& a, const Vec2& b);
+
 // How far q lies inside the polygon with holes: its distance to the nearest
 // edge when it is strictly inside (more than 1e-9 m from every edge), else -1.
 double clearance_inside(const Polygon2& outer, const std::vector<Polygon2>& holes, const Vec2& q);

@@ -103,8 +103,9 @@ struct CachedInstances {
 
 // The best node of each goal seen: open addressing with linear probing over
 // (32 bits of hash, node id) pairs, 8 bytes a slot, so a probe touches one
-// array and a goal's literals are compared only when the hashes agree. A goal is stored once, in its
-// node; a cheaper path to it overwrites the slot's id. Never erased.
+// array and a goal's literals are compared only when the hashes agree. A
+// goal is stored once, in its node; a cheaper path to it overwrites the
+// slot's id. Never erased.
 class GoalIndex {
  public:
   static constexpr uint32_t kEmpty = UINT32_MAX;

@@ -37,11 +37,6 @@ const std::vector<AtomId>& AtomTable::of_fluent(ir::FluentId f) const {
 
 Goal::Goal(std::vector<uint64_t> lits) : lits_(std::move(lits)) { canonicalise(); }
 
-void Goal::assign(const std::vector<uint64_t>& lits) {
-  lits_.assign(lits.begin(), lits.end());
-  canonicalise();
-}
-
 void Goal::assign_merged(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
   lits_.resize(a.size() + b.size());
   size_t i = 0, j = 0, n = 0;

@@ -75,10 +75,8 @@ class Goal {
  public:
   Goal() = default;
   explicit Goal(std::vector<uint64_t> lits);  // sorts, deduplicates, hashes
-  // Replaces the literals by `lits` (sorted, deduplicated and hashed here),
-  // reusing this goal's storage: a scratch goal allocates once.
-  void assign(const std::vector<uint64_t>& lits);
-  // Literals already canonical, with their hash (a stored goal's copy).
+  // Literals already canonical, with their hash (a stored goal's copy); the
+  // assign_ calls reuse this goal's storage, so a scratch goal allocates once.
   void assign_canonical(const uint64_t* lits, size_t n, size_t hash) {
     lits_.assign(lits, lits + n);
     hash_ = hash;

@@ -46,11 +46,6 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& ne
 }
 
 namespace {
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  Vec2 d = b - a;
-  double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
 double radius(const Polygon2& p) {
   double r = 0;
   for (const auto& v : p.pts) r = std::max(r, v.norm());
@@ -84,7 +79,7 @@ int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
   double width = radius(robot_shape_) + 2 * radius(bodies_[static_cast<size_t>(o)].shape) + 0.05;
   auto near_route = [&](const std::vector<Vec2>& r) {
     for (size_t i = 0; i + 1 < r.size(); ++i) {
-      if (segment_distance(p, r[i], r[i + 1]) < width) return true;
+      if (geometry::segment_distance(p, r[i], r[i + 1]) < width) return true;
     }
     return false;
   };
