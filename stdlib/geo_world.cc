@@ -211,15 +211,14 @@ bool GeometricWorld::overlaps(int o, uint32_t region) const {
   // it ask CGAL (the exact answer, where touching is not overlapping).
   const RegionRec& r = regions_[region];
   if (!r.triangles) {
-    r.triangles = std::make_unique<std::vector<Polygon2>>();
-    for (const auto& t : r.area.triangles()) r.triangles->push_back(geometry::normalised(t));
+    r.triangles = std::make_unique<std::vector<std::pair<Polygon2, geometry::Box2>>>();
+    for (const auto& t : r.area.triangles()) r.triangles->emplace_back(geometry::normalised(t), geometry::bounds(t));
   }
   constexpr double kSure = 1e-9;
   bool unsure = false;
   for (const auto& piece : geometry::convex_pieces(body_shape_at(static_cast<size_t>(o)))) {
     geometry::Box2 pb = geometry::bounds(piece);
-    for (const auto& t : *r.triangles) {
-      geometry::Box2 tb = geometry::bounds(t);
+    for (const auto& [t, tb] : *r.triangles) {
       if (tb.lo.x() > pb.hi.x() + kSure || pb.lo.x() > tb.hi.x() + kSure || tb.lo.y() > pb.hi.y() + kSure ||
           pb.lo.y() > tb.hi.y() + kSure) {
         continue;

@@ -99,7 +99,8 @@ class GeometricWorld : public planner::World {
     Pose2 pose;      // the footprint's pose
     std::string name;
     mutable std::unique_ptr<Region> grown;  // area ⊕ 1e-6 square, for containment
-    mutable std::unique_ptr<std::vector<Polygon2>> triangles;  // of area, counter-clockwise, for overlaps
+    // area's triangles, counter-clockwise, with their boxes: for overlaps
+    mutable std::unique_ptr<std::vector<std::pair<Polygon2, geometry::Box2>>> triangles;
   };
   struct PathRec {
     Path2 path;  // home to the grasp pose
