@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/output.h"
+#include "cli/solve_options.h"
 #include "cli/solve_run.h"
 #include "frontend/compile.h"
 #include "planner/hpn.h"
@@ -46,15 +47,9 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
   } else {
     world = std::make_unique<planner::SymbolicWorld>();
   }
-  planner::HpnOptions ho;
-  ho.max_expansions = o.max_expansions;
-  ho.timeout_seconds = o.timeout;
-  ho.max_replans = o.max_replans;
-  ho.flat = o.flat;
-  ho.weight = o.weight;
-  ho.fail_rate = o.fail_rate;
-  ho.seed = o.seed;
+  planner::HpnOptions ho = hpn_options(o, !m.problem.world.present);
   planner::RunResult run = planner::run_hpn(task, *world, ho);
+  if (!o.peak_memory) run.stats.peak_memory_mb = -1;  // it varies from run to run: only when asked
 
   if (o.json) {
     r.out = json_output(run, m.name(m.domain_name), m.name(m.problem.name), o.tree).dump(2) + "\n";

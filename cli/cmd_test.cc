@@ -13,6 +13,7 @@
 #include <cctype>
 #include <sstream>
 
+#include "cli/solve_options.h"
 #include "cli/solve_run.h"
 #include "frontend/compile.h"
 
@@ -144,44 +145,6 @@ std::string unified_diff(const std::string& a, const std::string& b, const std::
   return out;
 }
 
-bool parse_test_options(const std::string& text, SolveOptions* o, std::string* error) {
-  std::istringstream in(text);
-  std::vector<std::string> words;
-  for (std::string w; in >> w;) words.push_back(w);
-  for (size_t i = 0; i < words.size(); ++i) {
-    const std::string& w = words[i];
-    auto value = [&](std::string* v) {
-      if (i + 1 >= words.size()) {
-        *error = "option " + w + " needs a value";
-        return false;
-      }
-      *v = words[++i];
-      return true;
-    };
-    std::string v;
-    try {
-      if (w == "--flat") o->flat = true;
-      else if (w == "--tree") o->tree = true;
-      else if (w == "--quiet") o->quiet = true;
-      else if (w == "--seed") { if (!value(&v)) return false; o->seed = std::stoull(v); }
-      else if (w == "--fail-rate") { if (!value(&v)) return false; o->fail_rate = std::stod(v); }
-      else if (w == "--slip") { if (!value(&v)) return false; o->slip = std::stod(v); }
-      else if (w == "--max-expansions") { if (!value(&v)) return false; o->max_expansions = std::stoull(v); }
-      else if (w == "--timeout") { if (!value(&v)) return false; o->timeout = std::stod(v); }
-      else if (w == "--max-replans") { if (!value(&v)) return false; o->max_replans = std::stoull(v); }
-      else if (w == "--weight") { if (!value(&v)) return false; o->weight = std::stod(v); }
-      else {
-        *error = "unknown option '" + w + "' in the hpn-test line";
-        return false;
-      }
-    } catch (const std::exception&) {
-      *error = "bad value '" + v + "' for " + w;
-      return false;
-    }
-  }
-  return true;
-}
-
 void collect(const fs::path& p, std::vector<fs::path>* out) {
   std::error_code ec;
   if (fs::is_directory(p, ec)) {
@@ -236,7 +199,7 @@ int run_test(const Context& ctx, const TestOptions& o) {
       so.problem = f.string();
       so.domain = frontend::Compilation::find_domain_for(so.problem, "", nullptr);
       std::string error;
-      parse_test_options(options, &so, &error);
+      parse_solve_words(options, &so, &error);
       if (!error.empty() || so.domain.empty()) {
         std::cout << "FAIL " << label << ": " << (error.empty() ? "cannot find its domain" : error) << "\n";
         ++failed;

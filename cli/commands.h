@@ -39,13 +39,16 @@ int run_fmt(const Context& ctx, const FmtOptions& o);
 
 struct SolveOptions {
   std::string domain, problem;
-  bool json = false, tree = false, flat = false, quiet = false;
+  bool json = false, tree = false, flat = false, quiet = false, peak_memory = false;
   uint64_t seed = 0;
   double fail_rate = 0, slip = 0;
   uint64_t max_expansions = 200000;
   double timeout = 300;
   uint64_t max_replans = 100;
-  double weight = 1.0;
+  double weight = -1;             // < 0: the search's default
+  std::string search, heuristic;  // empty: the default for the problem's kind
+  std::string preferred;          // "on", "off", empty: the default
+  uint64_t memory_limit_mb = 0;   // 0: half the machine's memory
   std::string svg, tree_dot, plan_out;
 };
 int run_solve(const Context& ctx, const SolveOptions& o);

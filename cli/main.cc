@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/solve_options.h"
 #include "frontend/compile.h"
 
 #ifndef HPN_VERSION
@@ -32,20 +33,7 @@ int main(int argc, char** argv) {
   auto* solve = app.add_subcommand("solve", "compile a domain and a problem, run HPN, print the executed primitives");
   solve->add_option("domain", so.domain, "the domain file")->required();
   solve->add_option("problem", so.problem, "the problem file")->required();
-  solve->add_flag("--json", so.json, "machine output on stdout");
-  solve->add_flag("--tree", so.tree, "print the planning-and-execution tree");
-  solve->add_option("--tree-dot", so.tree_dot, "write the planning-and-execution tree as Graphviz DOT");
-  solve->add_option("--seed", so.seed, "seed of every random choice (default 0)");
-  solve->add_option("--fail-rate", so.fail_rate, "probability that a primitive fails")->check(CLI::Range(0.0, 1.0));
-  solve->add_option("--slip", so.slip, "displace each placed body by up to D metres")->check(CLI::Range(0.0, 1e6));
-  solve->add_option("--max-expansions", so.max_expansions, "expansions per PLAN call (default 200000)");
-  solve->add_option("--timeout", so.timeout, "seconds for the whole run (default 300)")->check(CLI::Range(0.0, 1e9));
-  solve->add_option("--max-replans", so.max_replans, "replans over the whole run (default 100)");
-  solve->add_option("--weight", so.weight, "heuristic weight of the A* search (default 1)")->check(CLI::Range(0.0, 1e6));
-  solve->add_flag("--flat", so.flat, "every precondition at level 0: no hierarchy");
-  solve->add_flag("--quiet", so.quiet, "no progress output");
-  solve->add_option("--svg", so.svg, "draw the world and the executed plan to this SVG file");
-  solve->add_option("--plan-out", so.plan_out, "write the executed primitives in the IPC plan format");
+  add_solve_options(*solve, so);
 
   LintOptions lo;
   auto* lint = app.add_subcommand("lint", "parse, resolve and type-check files, plus authoring checks");

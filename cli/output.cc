@@ -1,6 +1,7 @@
 // Text, JSON, DOT and IPC renderings of a run.
 #include "cli/output.h"
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 
@@ -70,8 +71,9 @@ std::string text_output(const RunResult& r, bool tree) {
   out += std::string(planner::outcome_name(r.status)) + ": problems=" + std::to_string(st.problems) +
          " longest=" + std::to_string(st.longest) + " steps=" + std::to_string(st.steps) +
          " replans=" + std::to_string(st.replans) + " expansions=" + std::to_string(st.expansions) +
-         " seconds=" + format_seconds(st.seconds) + "\n";
-  return out;
+         " seconds=" + format_seconds(st.seconds);
+  if (st.peak_memory_mb >= 0) out += " peak_memory_mb=" + std::to_string(std::lround(st.peak_memory_mb));
+  return out + "\n";
 }
 
 nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain,
@@ -90,6 +92,7 @@ nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain
   const auto& st = r.stats;
   j["stats"] = {{"problems", st.problems}, {"longest", st.longest}, {"steps", st.steps},
                 {"replans", st.replans}, {"expansions", st.expansions}, {"seconds", st.seconds}};
+  if (st.peak_memory_mb >= 0) j["stats"]["peak_memory_mb"] = std::round(st.peak_memory_mb * 10) / 10;
   j["final"] = {{"holds", r.final_holds}, {"literals", r.final_literals}};
   if (r.status != planner::Outcome::kSolved) j["explanation"] = r.explanation;
   if (tree) j["tree"] = tree_json(r.tree);

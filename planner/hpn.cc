@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "planner/instantiate.h"
+#include "planner/memory.h"
 
 namespace hpn::planner {
 
@@ -59,6 +60,7 @@ class Hpn {
     }
     if (r != Ret::kOk) result_.explanation = why;
     result_.stats.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    result_.stats.peak_memory_mb = static_cast<double>(peak_resident_bytes()) / (1 << 20);
     return std::move(result_);
   }
 
@@ -141,13 +143,15 @@ class Hpn {
       node.outcome = "holds";
       return Ret::kOk;
     }
-    SearchLimits limits{opt_.max_expansions, deadline_, opt_.weight, &penalties_};
+    SearchLimits limits{opt_.max_expansions, deadline_, opt_.weight, &penalties_,
+                        opt_.search, opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
     for (int local = 0;; ++local) {
       PlanResult p = plan(task_, world_, goal, alpha, limits);
       result_.stats.expansions += p.expansions;
       ++node.plans;
       std::string where = (depth == 0 ? "the top goal {" : "the subgoal {") + join(node.goal) + "}";
-      if (p.status == PlanStatus::kExpansionLimit || p.status == PlanStatus::kTimeout) {
+      if (p.status == PlanStatus::kExpansionLimit || p.status == PlanStatus::kTimeout ||
+          p.status == PlanStatus::kMemoryLimit) {
         *why = "planning for " + where + ": " + join_lines(p.explanation);
         node.outcome = "limit";
         return Ret::kLimit;

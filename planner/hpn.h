@@ -20,6 +20,10 @@ struct HpnOptions {
   uint64_t max_replans = 100;
   bool flat = false;
   double weight = 1.0;
+  SearchKind search = SearchKind::kAstar;
+  HeuristicKind heuristic = HeuristicKind::kGoalCount;
+  bool preferred = false;
+  uint64_t memory_limit_mb = 0;  // 0: none
   double fail_rate = 0;
   uint64_t seed = 0;
 };
@@ -47,6 +51,7 @@ enum class Outcome { kSolved, kNoPlan, kFailed, kLimit };
 struct RunStats {
   uint64_t problems = 0, longest = 0, steps = 0, replans = 0, expansions = 0;
   double seconds = 0;
+  double peak_memory_mb = 0;  // the process's peak resident memory; < 0: not reported
 };
 
 struct RunResult {

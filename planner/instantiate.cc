@@ -45,6 +45,7 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
     for (const auto& [key, n] : reasons) {
       std::string why = key.code == kClobbers       ? "clobbers " + task.print_lit(Lit::unpack(key.lit))
                         : key.code == kInconsistent ? "its preimage is inconsistent"
+                        : key.code == kUnreachable  ? "its preimage is unreachable from the current state"
                                                     : key.text;
       line += (first ? " " : "; ") + why + " (" + std::to_string(n) + "x)";
       first = false;

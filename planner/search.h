@@ -1,15 +1,20 @@
-// PLAN(s, γ, α): A* regression search from a goal. A node is a goal; its
-// successors are the preimages through every operator instance whose target
-// unifies with one of its literals. f = g + w·h, with h the number of
-// literals false in the current state; ties go to the smaller h, then to the
-// earlier generated node, so the same input always gives the same plan.
-// Budgets (expansions, deadline) are passed in, never global.
+// PLAN(s, γ, α): best-first regression search from a goal. A node is a goal;
+// its successors are the preimages through every operator instance whose
+// target unifies with one of its literals. The order is A* (f = g + w·h),
+// weighted A* (the same with w > 1) or greedy best-first (f = h), with h from
+// heuristic.h; ties go to the smaller h, then to the earlier generated node,
+// so the same input always gives the same plan. With `preferred`, successors
+// through the heuristic's helpful operators also enter a second open list
+// that is served first after each improvement of h (as LAMA does).
+// Budgets (expansions, deadline, memory) are passed in, never global.
+// The search itself is eager_search.cc.
 #pragma once
 #include <chrono>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "planner/heuristic.h"
 #include "planner/instantiate.h"
 #include "planner/state.h"
 #include "planner/task.h"
@@ -38,8 +43,12 @@ struct Penalties {
 struct SearchLimits {
   uint64_t max_expansions = 200000;
   Clock::time_point deadline = Clock::time_point::max();
-  double weight = 1.0;
+  double weight = 1.0;  // of h in f = g + w·h (astar, wastar)
   const Penalties* penalties = nullptr;
+  SearchKind search = SearchKind::kAstar;
+  HeuristicKind heuristic = HeuristicKind::kGoalCount;
+  bool preferred = false;           // a second open list for helpful operators
+  uint64_t memory_limit_mb = 0;     // the process's resident memory; 0: none
 };
 
 struct PlanStep {
@@ -47,7 +56,7 @@ struct PlanStep {
   Goal goal;  // g_i: what must hold after this step
 };
 
-enum class PlanStatus { kFound, kNoPlan, kExpansionLimit, kTimeout };
+enum class PlanStatus { kFound, kNoPlan, kExpansionLimit, kTimeout, kMemoryLimit };
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPlan;

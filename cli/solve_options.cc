@@ -1,0 +1,77 @@
+// Option definitions of `solve` (CLI11), shared by main.cc and cmd_test.cc.
+#include "cli/solve_options.h"
+
+#include <CLI/CLI.hpp>
+#include <sstream>
+#include <vector>
+
+#include "planner/memory.h"
+
+namespace hpn::cli {
+
+void add_solve_options(CLI::App& app, SolveOptions& o) {
+  app.add_flag("--json", o.json, "machine output on stdout");
+  app.add_flag("--tree", o.tree, "print the planning-and-execution tree");
+  app.add_option("--tree-dot", o.tree_dot, "write the planning-and-execution tree as Graphviz DOT");
+  app.add_option("--seed", o.seed, "seed of every random choice (default 0)");
+  app.add_option("--fail-rate", o.fail_rate, "probability that a primitive fails")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--slip", o.slip, "displace each placed body by up to D metres")->check(CLI::Range(0.0, 1e6));
+  app.add_option("--max-expansions", o.max_expansions, "expansions per PLAN call (default 200000)");
+  app.add_option("--timeout", o.timeout, "seconds for the whole run (default 300)")->check(CLI::Range(0.0, 1e9));
+  app.add_option("--max-replans", o.max_replans, "replans over the whole run (default 100)");
+  app.add_option("--search", o.search,
+                 "astar, wastar or gbfs (default: gbfs for problems without a world, astar with one)")
+      ->check(CLI::IsMember({"astar", "wastar", "gbfs"}));
+  app.add_option("--heuristic", o.heuristic,
+                 "goal-count, hmax, hadd or hff (default: hff for problems without a world, goal-count with one)")
+      ->check(CLI::IsMember({"goal-count", "hmax", "hadd", "hff"}));
+  app.add_option("--weight", o.weight, "weight of h in f = g + w*h (default 1 for astar, 3 for wastar)")
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--preferred", o.preferred,
+                 "on or off: a second open list for the heuristic's helpful operators (default on with hff)")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--memory-limit", o.memory_limit_mb,
+                 "megabytes of resident memory before the run ends with 'limit' (default half the machine's)")
+      ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
+  app.add_flag("--peak-memory", o.peak_memory, "report the peak resident memory (peak_memory_mb) in the statistics");
+  app.add_flag("--flat", o.flat, "every precondition at level 0: no hierarchy");
+  app.add_flag("--quiet", o.quiet, "no progress output");
+  app.add_option("--svg", o.svg, "draw the world and the executed plan to this SVG file");
+  app.add_option("--plan-out", o.plan_out, "write the executed primitives in the IPC plan format");
+}
+
+bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* error) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  std::reverse(words.begin(), words.end());  // CLI11 takes them last first
+  CLI::App app{"hpn-test options", "hpn-test"};
+  add_solve_options(app, *o);
+  try {
+    app.parse(words);
+  } catch (const CLI::ParseError& e) {
+    *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded) {
+  planner::HpnOptions ho;
+  ho.max_expansions = o.max_expansions;
+  ho.timeout_seconds = o.timeout;
+  ho.max_replans = o.max_replans;
+  ho.flat = o.flat;
+  ho.fail_rate = o.fail_rate;
+  ho.seed = o.seed;
+  std::string search = o.search.empty() ? (grounded ? "astar" : "astar") : o.search;
+  std::string heuristic = o.heuristic.empty() ? (grounded ? "goal-count" : "goal-count") : o.heuristic;
+  planner::parse_search(search, &ho.search);
+  planner::parse_heuristic(heuristic, &ho.heuristic);
+  ho.weight = o.weight >= 0 ? o.weight : (ho.search == planner::SearchKind::kWastar ? 3.0 : 1.0);
+  ho.preferred = o.preferred.empty() ? ho.heuristic == planner::HeuristicKind::kHff : o.preferred == "on";
+  ho.memory_limit_mb = o.memory_limit_mb ? o.memory_limit_mb : (planner::physical_memory_bytes() >> 20) / 2;
+  return ho;
+}
+
+}  // namespace hpn::cli

@@ -1,0 +1,28 @@
+// The options of `hpn solve`, defined once: the command line and the
+// `# hpn-test: OPTIONS` lines of golden tests both parse them here, with the
+// same ranges and defaults. Defaults that depend on the problem (the search
+// and heuristic) are resolved by resolve_search_defaults().
+#pragma once
+#include <string>
+
+#include "cli/commands.h"
+#include "planner/hpn.h"
+
+namespace CLI {
+class App;
+}
+
+namespace hpn::cli {
+
+// Adds every option of `solve` except the two positional files.
+void add_solve_options(CLI::App& app, SolveOptions& o);
+
+// Parses the options written in an hpn-test line into `o`; false with the
+// parser's message when a word is unknown or a value out of range.
+bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* error);
+
+// The planner options of a solve, with the defaults for the problem's kind:
+// `grounded` when the problem has no world (symbolic or PDDL).
+planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded);
+
+}  // namespace hpn::cli

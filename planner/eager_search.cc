@@ -1,0 +1,373 @@
+// The eager best-first regression search behind plan(): one short method per
+// step (initialize, next_node, expand, generate, extract), after Fast
+// Downward's eager_search.cc. Nodes live in a deque with their goals and
+// bindings in arenas; the best node of each goal is found through an
+// open-addressed table; the open lists are binary heaps of (f, h, id).
+#include <algorithm>
+#include <deque>
+#include <queue>
+
+#include "planner/conflicts.h"
+#include "planner/memory.h"
+#include "planner/search.h"
+
+namespace hpn::planner {
+namespace {
+
+// Append-only storage in fixed chunks, so pointers into it stay valid: the
+// nodes' goals and bindings live here, not in a vector each.
+template <class T>
+class Arena {
+ public:
+  const T* copy(const T* src, size_t n) {
+    if (chunks_.empty() || used_ + n > chunks_.back().size()) {
+      chunks_.emplace_back(std::max(n, kChunk));
+      used_ = 0;
+    }
+    T* out = chunks_.back().data() + used_;
+    std::copy(src, src + n, out);
+    used_ += n;
+    return out;
+  }
+
+ private:
+  static constexpr size_t kChunk = size_t{1} << 16;
+  std::vector<std::vector<T>> chunks_;
+  size_t used_ = 0;
+};
+
+struct Node {
+  const uint64_t* lits;  // the goal: canonical literals, in the arena
+  size_t hash;
+  double g;
+  double h;
+  const ValueId* env;  // the instance's binding, rebuilt on extraction
+  uint32_t n_lits;
+  uint32_t parent;
+  ir::OperatorId op;
+  uint32_t n_env;
+  bool superseded;  // a cheaper node of the same goal replaced it
+  bool expanded;    // popped from some open list already
+  bool satisfied;   // the goal holds in the start state
+
+  bool same_goal(const Goal& x) const {
+    return x.hash() == hash && x.size() == n_lits && std::equal(lits, lits + n_lits, x.lits().begin());
+  }
+  void goal(Goal* out) const { out->assign_canonical(lits, n_lits, hash); }
+};
+
+struct OpenEntry {
+  double f;
+  double h;
+  uint32_t id;
+  bool operator>(const OpenEntry& o) const {
+    if (f != o.f) return f > o.f;
+    if (h != o.h) return h > o.h;
+    return id > o.id;
+  }
+};
+using OpenList = std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>>;
+
+// The best node of each goal seen: open addressing with linear probing over
+// (32 bits of hash, node id) pairs, 8 bytes a slot, so a probe touches one
+// array and a goal's literals are compared only when the hashes agree. A
+// goal is stored once, in its node; a cheaper path to it overwrites the
+// slot's id. Never erased.
+class GoalIndex {
+ public:
+  static constexpr uint32_t kEmpty = UINT32_MAX;
+  struct Slot {
+    uint32_t tag = 0;  // the hash's low 32 bits
+    uint32_t id = kEmpty;
+  };
+  explicit GoalIndex(const std::deque<Node>& nodes) : nodes_(nodes), slots_(size_t{1} << bits_) {}
+
+  // The slot holding g's node, or the empty slot where g would go.
+  Slot& slot(const Goal& g) {
+    size_t mask = slots_.size() - 1;
+    for (size_t i = start(g.hash());; i = (i + 1) & mask) {
+      Slot& s = slots_[i];
+      if (s.id == kEmpty || (s.tag == static_cast<uint32_t>(g.hash()) && nodes_[s.id].same_goal(g))) return s;
+    }
+  }
+  // Fills an empty slot returned by slot(); may grow, invalidating slots.
+  void fill(Slot& s, const Goal& g, uint32_t id) {
+    s.tag = static_cast<uint32_t>(g.hash());
+    s.id = id;
+    if (++count_ * 2 > slots_.size()) grow();
+  }
+
+ private:
+  size_t start(uint64_t h) const { return static_cast<size_t>((h * 0x9E3779B97F4A7C15ull) >> (64 - bits_)); }
+  void grow() {
+    std::vector<Slot> old(size_t{1} << ++bits_);
+    old.swap(slots_);
+    size_t mask = slots_.size() - 1;
+    for (const Slot& s : old) {
+      if (s.id == kEmpty) continue;
+      size_t i = start(nodes_[s.id].hash);
+      while (slots_[i].id != kEmpty) i = (i + 1) & mask;
+      slots_[i] = s;
+    }
+  }
+
+  const std::deque<Node>& nodes_;
+  unsigned bits_ = 10;
+  std::vector<Slot> slots_;
+  size_t count_ = 0;
+};
+
+constexpr uint32_t kNoParent = UINT32_MAX;
+
+class EagerSearch {
+ public:
+  EagerSearch(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits)
+      : task_(task),
+        world_(world),
+        root_(root),
+        levels_(levels),
+        limits_(limits),
+        inst_(task, world, &rejections_),
+        cache_(task, inst_),
+        conflicts_(task, world),
+        heuristic_(make_heuristic(limits.heuristic, task, world, levels, root, cache_)),
+        best_(nodes_),
+        root_unified_(root.size(), false),
+        calls_seen_(task.world_calls()),
+        penalised_(limits.penalties && !limits.penalties->empty()) {}
+
+  PlanResult run() {
+    if (!initialize()) return std::move(result_);
+    uint32_t id;
+    while (next_node(&id)) {
+      if (nodes_[id].satisfied) {
+        extract(id);
+        return std::move(result_);
+      }
+      if (out_of_budget()) return std::move(result_);
+      expand(id);
+    }
+    explain_no_plan();
+    return std::move(result_);
+  }
+
+ private:
+  double f_of(double g, double h) const { return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h; }
+
+  bool satisfied(const Goal& g, double h) {
+    if (h != 0) return false;  // every estimate is 0 on a goal that holds
+    for (size_t i = 0; i < g.size(); ++i) {
+      if (!task_.holds(g.at(i), world_)) return false;
+    }
+    return true;
+  }
+
+  uint32_t add_node(const Goal& goal, double g, double h, bool sat, uint32_t parent, ir::OperatorId op,
+                    const std::vector<ValueId>& env) {
+    uint32_t id = static_cast<uint32_t>(nodes_.size());
+    nodes_.push_back(Node{goal_arena_.copy(goal.lits().data(), goal.size()), goal.hash(), g, h,
+                          env_arena_.copy(env.data(), env.size()), static_cast<uint32_t>(goal.size()), parent, op,
+                          static_cast<uint32_t>(env.size()), false, false, sat});
+    return id;
+  }
+
+  void push(uint32_t id, bool preferred) {
+    const Node& n = nodes_[id];
+    OpenEntry e{f_of(n.g, n.h), n.h, id};
+    open_[0].push(e);
+    if (preferred) open_[1].push(e);
+    if (n.h < best_h_) {
+      best_h_ = n.h;
+      priority_[1] -= 1000;  // progress: serve the helpful successors first
+    }
+  }
+
+  // The root node; false (with the explanation) when the root is inconsistent.
+  bool initialize() {
+    std::string why;
+    if (conflicts_.inconsistent(root_, nullptr, &why)) {
+      result_.explanation.push_back("the goal is inconsistent: " + why);
+      return false;
+    }
+    double h = heuristic_->estimate(root_);
+    uint32_t id = add_node(root_, 0, h, satisfied(root_, h), kNoParent, {}, {});
+    best_.fill(best_.slot(root_), root_, id);
+    push(id, false);
+    return true;
+  }
+
+  // The best open node not yet expanded nor superseded, from the list whose
+  // turn it is; false when both are empty.
+  bool next_node(uint32_t* id) {
+    for (;;) {
+      int which = 0;
+      if (limits_.preferred && !open_[1].empty() && (open_[0].empty() || priority_[1] <= priority_[0])) which = 1;
+      if (open_[which].empty()) return false;
+      ++priority_[which];
+      *id = open_[which].top().id;
+      open_[which].pop();
+      Node& n = nodes_[*id];
+      if (n.superseded || n.expanded) continue;
+      n.expanded = true;
+      return true;
+    }
+  }
+
+  bool out_of_budget() {
+    if (result_.expansions >= limits_.max_expansions) {
+      result_.status = PlanStatus::kExpansionLimit;
+      result_.explanation.push_back("the expansion limit of " + std::to_string(limits_.max_expansions) +
+                                    " was reached");
+      return true;
+    }
+    if (Clock::now() > limits_.deadline) {  // cheap next to an expansion
+      result_.status = PlanStatus::kTimeout;
+      result_.explanation.push_back("the time limit was reached");
+      return true;
+    }
+    if (limits_.memory_limit_mb && (result_.expansions & 1023) == 0) {
+      uint64_t mb = resident_bytes() >> 20;
+      if (mb > limits_.memory_limit_mb) {
+        result_.status = PlanStatus::kMemoryLimit;
+        result_.explanation.push_back("the memory limit of " + std::to_string(limits_.memory_limit_mb) +
+                                      " MB was reached (" + std::to_string(mb) + " MB resident after " +
+                                      std::to_string(result_.expansions) + " expansions)");
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Every operator instance regressing every literal of the node's goal.
+  void expand(uint32_t id) {
+    ++result_.expansions;
+    nodes_[id].goal(&current_);
+    for (size_t li = 0; li < current_.size(); ++li) {
+      Lit lit = current_.at(li);
+      for (ir::OperatorId op : cache_.achievers(task_.atoms.fluent(lit.atom))) {
+        // A large expansion stops early too: the clock is read after the
+        // world was asked anything, else every 16 operators.
+        bool asked = task_.world_calls() != calls_seen_;
+        if ((asked || (++clock_tick_ & 15) == 0) && Clock::now() > limits_.deadline) return;
+        calls_seen_ = task_.world_calls();
+        bool unified = cache_.instances(op, lit, current_, [&](StepInstance& s) { generate(id, lit, op, s); });
+        if (unified && id == 0) root_unified_[li] = true;
+      }
+    }
+  }
+
+  // The preimage of the expanded goal through `s`, as a new node unless a
+  // node of the same goal is at least as cheap, or it is inconsistent.
+  void generate(uint32_t parent, Lit lit, ir::OperatorId op, StepInstance& s) {
+    const Goal& g = current_;
+    Lit clobbered;
+    if (!inst_.preimage(s, lit, g, levels_, &pre_, &clobbered)) {
+      rejections_.add(op, Rejections::kClobbers, clobbered);
+      return;
+    }
+    double ng = nodes_[parent].g + s.cost;
+    if (penalised_) ng += limits_.penalties->of(s);
+    GoalIndex::Slot& slot = best_.slot(pre_);
+    uint32_t nid;
+    if (slot.id != GoalIndex::kEmpty) {
+      // A goal seen before (so consistent): kept unless this path is cheaper.
+      Node& old = nodes_[slot.id];
+      if (old.g <= ng || limits_.search == SearchKind::kGbfs) return;
+      old.superseded = true;
+      double h = old.h;
+      bool sat = old.satisfied;
+      nid = add_node(pre_, ng, h, sat, parent, op, s.env);
+      slot.id = nid;
+    } else {
+      // Only conflicts with a literal new to the preimage can be violated:
+      // g itself is consistent.
+      fresh_.clear();
+      for (const auto& [level, p] : s.pres) {
+        if (levels_.active(op, level) && !std::binary_search(g.lits().begin(), g.lits().end(), p.packed())) {
+          fresh_.push_back(p.packed());
+        }
+      }
+      std::sort(fresh_.begin(), fresh_.end());
+      if ((!fresh_.empty() || pre_.has_builtin_conflict()) && conflicts_.inconsistent(pre_, &fresh_, nullptr)) {
+        rejections_.add(op, Rejections::kInconsistent);
+        return;
+      }
+      double h = heuristic_->estimate(pre_);
+      if (h == kInfiniteCost && heuristic_->dead_ends_are_sound()) {
+        rejections_.add(op, Rejections::kUnreachable);
+        return;
+      }
+      nid = add_node(pre_, ng, h, satisfied(pre_, h), parent, op, s.env);
+      best_.fill(slot, pre_, nid);
+    }
+    ++result_.generated;
+    push(nid, limits_.preferred && heuristic_->helpful(lit, s));
+  }
+
+  // The plan: from the found node up to the root, each step with g_i.
+  void extract(uint32_t id) {
+    for (uint32_t n = id; nodes_[n].parent != kNoParent; n = nodes_[n].parent) {
+      const Node& child = nodes_[n];
+      Goal parent_goal;
+      nodes_[child.parent].goal(&parent_goal);
+      PlanStep step;
+      std::vector<ValueId> env(child.env, child.env + child.n_env);
+      if (!inst_.rebuild(child.op, env, parent_goal, &step.inst)) {
+        result_.steps.clear();
+        result_.explanation.push_back("internal error: a plan step could not be rebuilt");
+        result_.status = PlanStatus::kNoPlan;
+        return;
+      }
+      step.goal = parent_goal;
+      result_.steps.push_back(std::move(step));
+    }
+    result_.cost = nodes_[id].g;
+    result_.status = PlanStatus::kFound;
+  }
+
+  // No plan: say why, starting with the root literals nothing can achieve.
+  void explain_no_plan() {
+    for (size_t i = 0; i < root_.size(); ++i) {
+      if (!root_unified_[i] && !task_.holds(root_.at(i), world_)) {
+        result_.explanation.push_back("no operator achieves " + task_.print_lit(root_.at(i)));
+      }
+    }
+    for (auto& line : rejections_.describe(task_)) result_.explanation.push_back(std::move(line));
+    result_.explanation.push_back("searched " + std::to_string(result_.expansions) +
+                                  " goals; none of them holds in the current state");
+    result_.status = PlanStatus::kNoPlan;
+  }
+
+  Task& task_;
+  World& world_;
+  const Goal& root_;
+  const Levels& levels_;
+  const SearchLimits& limits_;
+  PlanResult result_;
+  Rejections rejections_;
+  Instantiator inst_;
+  InstanceCache cache_;
+  ConflictChecker conflicts_;
+  std::unique_ptr<Heuristic> heuristic_;
+  std::deque<Node> nodes_;  // stable references while it grows
+  Arena<uint64_t> goal_arena_;
+  Arena<ValueId> env_arena_;
+  GoalIndex best_;
+  OpenList open_[2];       // every node; the successors through helpful operators
+  int64_t priority_[2] = {0, 0};
+  double best_h_ = kInfiniteCost;
+  std::vector<bool> root_unified_;
+  uint64_t clock_tick_ = 0, calls_seen_;
+  const bool penalised_;
+  Goal current_;                // the goal being expanded
+  Goal pre_;                    // scratch: a candidate preimage
+  std::vector<uint64_t> fresh_;  // scratch: its literals new from the operator
+};
+
+}  // namespace
+
+PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits) {
+  return EagerSearch(task, world, root, levels, limits).run();
+}
+
+}  // namespace hpn::planner

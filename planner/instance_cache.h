@@ -1,0 +1,48 @@
+// The operator instances of one PLAN call, shared by the search and the
+// heuristic. Instances of an operator whose clauses never read `goal` are
+// the same in every node of the call (the start state is fixed), so they are
+// computed once per (operator, literal) and kept; the others are computed
+// for the goal they are asked for, every time.
+#pragma once
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/instantiate.h"
+
+namespace hpn::planner {
+
+class InstanceCache {
+ public:
+  InstanceCache(Task& task, Instantiator& inst);
+
+  // Calls `yield` with each instance of `op` regressing `lit` in goal `g`;
+  // false when the target does not unify with `lit`.
+  bool instances(ir::OperatorId op, Lit lit, const Goal& g, const std::function<void(StepInstance&)>& yield);
+  // Whether op's instances are independent of the goal (and so are cached).
+  bool cacheable(ir::OperatorId op) const { return cacheable_[op.index()]; }
+  // Operators by target fluent, in declaration order.
+  const std::vector<ir::OperatorId>& achievers(ir::FluentId f) const { return by_fluent_[f.index()]; }
+  Instantiator& instantiator() { return inst_; }
+
+ private:
+  struct Key {
+    uint32_t op;
+    uint64_t lit;
+    bool operator==(const Key& o) const { return op == o.op && lit == o.lit; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const { return std::hash<uint64_t>()(k.lit * 0x9E3779B97F4A7C15ull ^ k.op); }
+  };
+  struct Entry {
+    bool unified = false;
+    std::vector<StepInstance> instances;
+  };
+
+  Instantiator& inst_;
+  std::vector<bool> cacheable_;
+  std::vector<std::vector<ir::OperatorId>> by_fluent_;
+  std::unordered_map<Key, Entry, KeyHash> cache_;
+};
+
+}  // namespace hpn::planner
