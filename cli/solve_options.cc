@@ -20,15 +20,15 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_option("--timeout", o.timeout, "seconds for the whole run (default 300)")->check(CLI::Range(0.0, 1e9));
   app.add_option("--max-replans", o.max_replans, "replans over the whole run (default 100)");
   app.add_option("--search", o.search,
-                 "astar, wastar or gbfs (default: gbfs for problems without a world, astar with one)")
+                 "astar, wastar or gbfs (default: gbfs for PDDL, astar for .hpn problems)")
       ->check(CLI::IsMember({"astar", "wastar", "gbfs"}));
   app.add_option("--heuristic", o.heuristic,
-                 "goal-count, hmax, hadd or hff (default: hff for problems without a world, goal-count with one)")
+                 "goal-count, hmax, hadd or hff (default: hff for PDDL, goal-count for .hpn problems)")
       ->check(CLI::IsMember({"goal-count", "hmax", "hadd", "hff"}));
   app.add_option("--weight", o.weight, "weight of h in f = g + w*h (default 1 for astar, 3 for wastar)")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--preferred", o.preferred,
-                 "on or off: a second open list for the heuristic's helpful operators (default on with hff)")
+                 "on or off: a second open list for the heuristic's helpful operators (default off)")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--memory-limit", o.memory_limit_mb,
                  "megabytes of resident memory before the run ends with 'limit' (default half the machine's)")
@@ -64,12 +64,12 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded) {
   ho.flat = o.flat;
   ho.fail_rate = o.fail_rate;
   ho.seed = o.seed;
-  std::string search = o.search.empty() ? (grounded ? "astar" : "astar") : o.search;
-  std::string heuristic = o.heuristic.empty() ? (grounded ? "goal-count" : "goal-count") : o.heuristic;
+  std::string search = o.search.empty() ? (grounded ? "gbfs" : "astar") : o.search;
+  std::string heuristic = o.heuristic.empty() ? (grounded ? "hff" : "goal-count") : o.heuristic;
   planner::parse_search(search, &ho.search);
   planner::parse_heuristic(heuristic, &ho.heuristic);
   ho.weight = o.weight >= 0 ? o.weight : (ho.search == planner::SearchKind::kWastar ? 3.0 : 1.0);
-  ho.preferred = o.preferred.empty() ? ho.heuristic == planner::HeuristicKind::kHff : o.preferred == "on";
+  ho.preferred = o.preferred == "on";  // measured: helpful-operator preference did not pay (docs/planner.md)
   ho.memory_limit_mb = o.memory_limit_mb ? o.memory_limit_mb : (planner::physical_memory_bytes() >> 20) / 2;
   return ho;
 }

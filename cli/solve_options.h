@@ -22,7 +22,8 @@ void add_solve_options(CLI::App& app, SolveOptions& o);
 bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* error);
 
 // The planner options of a solve, with the defaults for the problem's kind:
-// `grounded` when the problem has no world (symbolic or PDDL).
+// `grounded` for a PDDL problem (every literal reachable through operator
+// targets, no world), where greedy search on h_FF is the measured best.
 planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded);
 
 }  // namespace hpn::cli

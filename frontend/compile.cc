@@ -262,6 +262,9 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p,
   }
   // Lower even after syntax errors: the parts that parsed still get checked.
   lower(in, diags_, module_.get());
+  // The translation writes one operator per effect of each action, the other
+  // effects as its side effects: every side effect is some sibling's target.
+  module_->effects_mirrored = d->pddl >= 0;
   if (!diags_.has_errors()) {
     for (const auto& e : ir::verify_module(*module_)) {
       diags_.report(DiagKind::Internal, module_->domain_loc, {e});

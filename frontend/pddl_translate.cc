@@ -82,6 +82,9 @@ struct Element {
 };
 using Group = std::vector<Element>;
 
+// Candidate elements up to which groups of four are tried (C(30, 4) = 27,405).
+constexpr size_t kMaxElementsForFour = 30;
+
 class Translator {
  public:
   Translator(const Domain& d, DiagEngine& diags) : d_(d), diags_(diags) {
@@ -349,6 +352,7 @@ class Translator {
     return true;
   }
 
+  // Every monotone group (maximality is decided after the init check).
   std::vector<Group> invariants() const {
     std::vector<Element> elems;
     for (size_t p = 0; p < d_.predicates.size(); ++p) {
@@ -380,10 +384,22 @@ class Translator {
       consider({elems[i]});
       for (size_t j = i + 1; j < elems.size(); ++j) {
         consider({elems[i], elems[j]});
-        for (size_t k = j + 1; k < elems.size(); ++k) consider({elems[i], elems[j], elems[k]});
+        for (size_t k = j + 1; k < elems.size(); ++k) {
+          consider({elems[i], elems[j], elems[k]});
+          // Groups of four (a crate clear, under another, lifted or in a
+          // truck) while the candidates are few enough to try them all.
+          if (elems.size() > kMaxElementsForFour) continue;
+          for (size_t l = k + 1; l < elems.size(); ++l) consider({elems[i], elems[j], elems[k], elems[l]});
+        }
       }
     }
-    // Keep the maximal groups.
+    return valid;
+  }
+
+  // The groups that no other group includes (applied after the check against
+  // the initial state: a larger group that init refutes must not hide a
+  // smaller one that holds).
+  static std::vector<Group> maximal(const std::vector<Group>& valid) {
     std::vector<Group> out;
     for (size_t i = 0; i < valid.size(); ++i) {
       bool sub = false;
@@ -485,7 +501,7 @@ void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::
     for (auto& g : groups) {
       if (t.holds_in(g, p->init)) kept.push_back(std::move(g));
     }
-    groups = std::move(kept);
+    groups = Translator::maximal(kept);
     t.problem(*p, out_problem);
   }
   t.conflicts(groups, out_domain);

@@ -201,6 +201,11 @@ struct Module {
   std::vector<Operator> operators;       // indexed by OperatorId
   std::vector<BuiltinSig> builtins;      // the registry, indexed by BuiltinId
   Problem problem;
+  // Every side effect of an operator is also the target of an operator with
+  // the same preconditions (true of PDDL translations). Then regression
+  // through targets alone reaches every literal that side effects could, and
+  // relaxed reachability and mutexes computed over target achievers are sound.
+  bool effects_mirrored = false;
 
   const std::string& name(SymbolId s) const { return symbols.name(s); }
   TypeHierarchy hierarchy() const;

@@ -9,6 +9,7 @@
 
 #include "planner/conflicts.h"
 #include "planner/memory.h"
+#include "planner/mutex.h"
 #include "planner/search.h"
 
 namespace hpn::planner {
@@ -131,6 +132,7 @@ class EagerSearch {
         cache_(task, inst_),
         conflicts_(task, world),
         heuristic_(make_heuristic(limits.heuristic, task, world, levels, root, cache_)),
+        mutexes_(task, world, levels, root, cache_),
         best_(nodes_),
         root_unified_(root.size(), false),
         calls_seen_(task.world_calls()),
@@ -292,6 +294,10 @@ class EagerSearch {
         rejections_.add(op, Rejections::kInconsistent);
         return;
       }
+      if (mutexes_.violated(pre_, fresh_)) {
+        rejections_.add(op, Rejections::kMutex);
+        return;
+      }
       double h = heuristic_->estimate(pre_);
       if (h == kInfiniteCost && heuristic_->dead_ends_are_sound()) {
         rejections_.add(op, Rejections::kUnreachable);
@@ -349,6 +355,7 @@ class EagerSearch {
   InstanceCache cache_;
   ConflictChecker conflicts_;
   std::unique_ptr<Heuristic> heuristic_;
+  MutexPairs mutexes_;
   std::deque<Node> nodes_;  // stable references while it grows
   Arena<uint64_t> goal_arena_;
   Arena<ValueId> env_arena_;

@@ -46,6 +46,9 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
       std::string why = key.code == kClobbers       ? "clobbers " + task.print_lit(Lit::unpack(key.lit))
                         : key.code == kInconsistent ? "its preimage is inconsistent"
                         : key.code == kUnreachable  ? "its preimage is unreachable from the current state"
+                        : key.code == kMutex        ? "its preimage needs two literals no reachable state has together"
+                        : key.code == kNeverHolds   ? "needs " + task.print_lit(Lit::unpack(key.lit)) +
+                                                        ", which no operator changes"
                                                     : key.text;
       line += (first ? " " : "; ") + why + " (" + std::to_string(n) + "x)";
       first = false;
@@ -57,6 +60,13 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
 
 void Instantiator::reject(const ir::Operator& o, const std::string& why) {
   if (rejections_) rejections_->add(ir::OperatorId(static_cast<uint32_t>(&o - task_.module.operators.data())), why);
+}
+
+void Instantiator::reject_never(const ir::Operator& o, Lit l) {
+  if (rejections_) {
+    rejections_->add(ir::OperatorId(static_cast<uint32_t>(&o - task_.module.operators.data())),
+                     Rejections::kNeverHolds, l);
+  }
 }
 
 bool Instantiator::unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& env) {
@@ -145,6 +155,11 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
     case ClauseKind::kPre: {
       Lit l;
       if (!ground(c.lit, env, g, &l)) return reject(o, "a precondition could not be evaluated");
+      if (task_.is_static(l.atom)) {
+        // Constant for the whole run: it holds now and always, or never.
+        if (!task_.holds(l, world_)) return reject_never(o, l);
+        return walk(o, ci + 1, inst, g, fixed, yield);
+      }
       inst.pres.emplace_back(c.level, l);
       walk(o, ci + 1, inst, g, fixed, yield);
       inst.pres.pop_back();
@@ -163,6 +178,12 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
           env[c.slot.index()] = kNoValue;
           inst.pres.resize(mark);
           return reject(o, "a quantified precondition could not be evaluated");
+        }
+        if (task_.is_static(l.atom)) {
+          if (task_.holds(l, world_)) continue;
+          env[c.slot.index()] = kNoValue;
+          inst.pres.resize(mark);
+          return reject_never(o, l);
         }
         inst.pres.emplace_back(c.level, l);
       }

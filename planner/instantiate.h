@@ -25,7 +25,7 @@ struct Levels {
 // are recorded as codes and formatted only when an explanation is printed.
 class Rejections {
  public:
-  enum Code : uint8_t { kClobbers, kInconsistent, kUnreachable, kOther };
+  enum Code : uint8_t { kClobbers, kInconsistent, kUnreachable, kNeverHolds, kMutex, kOther };
   void add(ir::OperatorId op, const std::string& why);  // kOther, with text
   void add(ir::OperatorId op, Code code, Lit lit = {});
   // "operator Pick rejected: clobbers In(a, storage) = true (12x); ..." lines, in operator order.
@@ -80,6 +80,7 @@ class Instantiator {
             const std::function<void(StepInstance&)>& yield);
   bool ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out);
   void reject(const ir::Operator& o, const std::string& why);
+  void reject_never(const ir::Operator& o, Lit static_pre);  // a static precondition that does not hold
 
   Task& task_;
   World& world_;

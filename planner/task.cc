@@ -25,6 +25,19 @@ Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
     region_values.push_back(
         values.named_region(static_cast<uint32_t>(i), m.name(m.problem.world.regions[i].name)));
   }
+  static_.assign(m.fluents.size(), true);
+  writers_.resize(m.fluents.size());
+  for (size_t f = 0; f < m.fluents.size(); ++f) static_[f] = !m.fluents[f].computed;
+  for (const auto& o : m.operators) {
+    static_[o.target.fluent.index()] = false;
+    writers_[o.target.fluent.index()].emplace_back(&o, &o.target);
+    for (const auto& c : o.clauses) {
+      if (c.kind == ir::ClauseKind::kEffect || c.kind == ir::ClauseKind::kEffectForall) {
+        static_[c.lit.fluent.index()] = false;
+        writers_[c.lit.fluent.index()].emplace_back(&o, &c.lit);
+      }
+    }
+  }
   auto ground = [&](const ir::Literal& l, Lit* out) {
     std::vector<ValueId> args;
     for (const auto& a : l.args) {
@@ -80,6 +93,54 @@ ValueId Task::current(AtomId atom, World& world) {
 bool Task::holds(Lit lit, World& world) {
   ValueId v = current(lit.atom, world);
   return v != kNoValue && values.equal(v, lit.value);
+}
+
+bool Task::is_static(AtomId atom) {
+  ir::FluentId f = atoms.fluent(atom);
+  if (static_[f.index()]) return true;
+  if (module.fluent(f).computed) return false;
+  if (atom >= atom_static_.size()) atom_static_.resize(atoms.size(), -1);
+  int8_t& memo = atom_static_[atom];
+  if (memo >= 0) return memo == 1;
+  std::vector<ValueId> args = atoms.get(atom).args;  // a copy: interning below may move the table
+  bool any = false;
+  std::vector<ValueId> env;
+  for (const auto& [op, lit] : writers_[f.index()]) {
+    bool may = true;
+    env.assign(op->slots.size(), kNoValue);
+    for (size_t i = 0; i < lit->args.size() && may; ++i) {
+      const ir::Expr& e = lit->args[i];
+      if (e.kind == ir::ExprKind::kVar) {
+        may = has_type(args[i], op->slots[e.ref].type) && (env[e.ref] == kNoValue || env[e.ref] == args[i]);
+        env[e.ref] = args[i];
+      } else if (e.kind == ir::ExprKind::kObject) {
+        may = args[i] == object_values[e.ref];
+      }  // any other expression may evaluate to anything
+    }
+    // Preconditions on fluents no operator touches, over the slots bound so
+    // far (a type predicate such as truck(?x), say), hold now or never.
+    for (size_t ci = 0; ci < op->clauses.size() && may; ++ci) {
+      const ir::Clause& c = op->clauses[ci];
+      if (c.kind != ir::ClauseKind::kPre || !static_[c.lit.fluent.index()]) continue;
+      std::vector<ValueId> pargs;
+      for (const auto& e : c.lit.args) {
+        ValueId v = e.kind == ir::ExprKind::kVar ? env[e.ref] : constant_value(*this, e);
+        if (v == kNoValue) break;
+        pargs.push_back(v);
+      }
+      ValueId want = constant_value(*this, c.lit.value);
+      if (pargs.size() != c.lit.args.size() || want == kNoValue) continue;
+      ValueId now = store.get(atoms.intern(c.lit.fluent, std::move(pargs)));
+      if (now == kNoValue && is_bool(c.lit.fluent)) now = values.boolean(false);
+      may = now != kNoValue && values.equal(now, want);
+    }
+    if (may) {
+      any = true;
+      break;
+    }
+  }
+  memo = any ? 0 : 1;
+  return !any;
 }
 
 bool Task::has_type(ValueId v, ir::TypeRef t) const {

@@ -40,6 +40,10 @@ class Task {
   bool holds(Lit lit, World& world);
   ValueId current(AtomId atom, World& world);
   bool is_computed(AtomId atom) const;
+  // A stored atom that no operator's target or side effect can match (by
+  // fluent, constants and slot types): it keeps its initial value for the
+  // whole run. Decided once per atom.
+  bool is_static(AtomId atom);
   bool is_bool(ir::FluentId f) const;
 
   // Does value v belong to type t (entity subtyping, T? accepting nothing)?
@@ -79,6 +83,10 @@ class Task {
   // type (by ValueId; invalid for other values) and the subtype relation.
   std::vector<ir::TypeId> entity_type_;
   std::vector<bool> subtype_;  // [sub * entity types + super]
+  std::vector<bool> static_;   // by FluentId: no operator touches the fluent at all
+  std::vector<int8_t> atom_static_;  // by AtomId: -1 undecided, 0, 1
+  // The targets and side effects of every operator, by fluent, with the operator.
+  std::vector<std::vector<std::pair<const ir::Operator*, const ir::Literal*>>> writers_;
 };
 
 }  // namespace hpn::planner
