@@ -106,6 +106,24 @@ expect_grep test-diff "$tmp/out" '^-6\. stack\(b, a\)$'
 expect_grep test-summary "$tmp/out" '^0 passed, 1 failed$'
 cp "$B/problem.expected" "$tmp/t/problem.expected"
 expect_code test-pass 0 "$hpn" test "$tmp/t"
+# hpn-test lines are parsed as solve's options, with the same ranges.
+{ echo "# hpn-test: --fail-rate 2"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
+expect_code test-bad-option 1 "$hpn" test "$tmp/t"
+expect_grep test-bad-option-why "$tmp/out" 'FAIL .*problem.hpn: --fail-rate: Value 2 not in range'
+{ echo "# hpn-test: --search astar --heuristic goal-count --weight 1"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
+expect_code test-search-options 0 "$hpn" test "$tmp/t"
+
+# Search options: every heuristic solves the Sussman anomaly; A* on h_max finds the optimum.
+for h in goal-count hmax hadd hff; do
+  expect_code "heuristic-$h" 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --search gbfs --heuristic "$h"
+done
+expect_code astar-hmax 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --search astar --heuristic hmax
+expect_grep astar-hmax-optimal "$tmp/out" '^solved: problems=1 longest=6 steps=6 '
+expect_code bad-heuristic 2 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --heuristic lmcut
+expect_code memory-limit 5 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --memory-limit 1
+expect_grep memory-limit-why "$tmp/err" 'memory limit of 1 MB was reached'
+expect_code peak-memory 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --peak-memory --json
+expect_grep peak-memory-json "$tmp/out" '"peak_memory_mb": [0-9.]+'
 
 # Geometry: SVG output is well-formed XML; impossible start states are diagnosed.
 D="$ex/doorway"

@@ -1,0 +1,209 @@
+// Unit tests of the informed search: heuristic values, optimality of A* on
+// h_max, every search and heuristic finding valid plans, static literals,
+// h^2 mutexes and PDDL invariants, and the memory limit.
+#include <gtest/gtest.h>
+
+#include "planner/heuristic.h"
+#include "planner/mutex.h"
+#include "planner/search.h"
+#include "planner/testing.h"
+
+namespace hpn::planner {
+namespace {
+
+const std::string kBlocks = read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn");
+const std::string kSussman = read(HPN_SOURCE_DIR "/examples/blocks/problem.hpn");
+
+// A tower of four to be reversed: d on c on b on a, goal a on b on c on d.
+const std::string kReverse =
+    "problem rev for blocks\nobject a, b, c, d: Block\n"
+    "init Holding() = nothing, OnTable(a), On(b, a), On(c, b), On(d, c), Clear(d)\n"
+    "goal On(a, b) and On(b, c) and On(c, d)\n";
+
+const std::string kGripperDomain = R"((define (domain gripper-strips)
+   (:predicates (room ?r) (ball ?b) (gripper ?g) (at-robby ?r) (at ?b ?r) (free ?g) (carry ?o ?g))
+   (:action move :parameters (?from ?to)
+       :precondition (and (room ?from) (room ?to) (at-robby ?from))
+       :effect (and (at-robby ?to) (not (at-robby ?from))))
+   (:action pick :parameters (?obj ?room ?gripper)
+       :precondition (and (ball ?obj) (room ?room) (gripper ?gripper) (at ?obj ?room) (at-robby ?room) (free ?gripper))
+       :effect (and (carry ?obj ?gripper) (not (at ?obj ?room)) (not (free ?gripper))))
+   (:action drop :parameters (?obj ?room ?gripper)
+       :precondition (and (ball ?obj) (room ?room) (gripper ?gripper) (carry ?obj ?gripper) (at-robby ?room))
+       :effect (and (at ?obj ?room) (free ?gripper) (not (carry ?obj ?gripper)))))
+)";
+const std::string kGripperProblem = R"((define (problem g2) (:domain gripper-strips)
+   (:objects rooma roomb b1 b2 b3 left right)
+   (:init (room rooma) (room roomb) (ball b1) (ball b2) (ball b3) (gripper left) (gripper right)
+          (at-robby rooma) (free left) (free right) (at b1 rooma) (at b2 rooma) (at b3 rooma))
+   (:goal (and (at b1 roomb) (at b2 roomb) (at b3 roomb))))
+)";
+
+Lit lit(Fixture& f, const std::string& fluent, const std::vector<std::string>& args, bool value = true) {
+  const ir::Module& m = f.c.module();
+  ir::FluentId fid;
+  for (size_t i = 0; i < m.fluents.size(); ++i) {
+    if (m.name(m.fluents[i].name) == fluent) fid = ir::FluentId(static_cast<uint32_t>(i));
+  }
+  std::vector<ValueId> vals;
+  for (const auto& a : args) {
+    for (size_t i = 0; i < f.task->object_names.size(); ++i) {
+      if (f.task->object_names[i] == a) vals.push_back(f.task->object_values[i]);
+    }
+  }
+  return Lit{f.task->atoms.intern(fid, vals), f.task->values.boolean(value)};
+}
+
+double estimate(HeuristicKind kind, Fixture& f, const Goal& g) {
+  Levels levels = f.levels();
+  Instantiator inst(*f.task, f.world, nullptr);
+  InstanceCache cache(*f.task, inst);
+  return make_heuristic(kind, *f.task, f.world, levels, g, cache)->estimate(g);
+}
+
+TEST(Heuristic, ValuesOnSussman) {
+  Fixture f(kBlocks, kSussman);
+  Goal g = f.top();  // On(a, b), On(b, c): both false
+  double gc = estimate(HeuristicKind::kGoalCount, f, g);
+  double hmax = estimate(HeuristicKind::kHmax, f, g);
+  double hadd = estimate(HeuristicKind::kHadd, f, g);
+  double hff = estimate(HeuristicKind::kHff, f, g);
+  EXPECT_EQ(gc, 2);
+  // On(a, b) needs c off a first: unstack c, put it down, pick a up, stack it (h_max counts the longest chain).
+  EXPECT_GE(hmax, 2);
+  EXPECT_LE(hmax, 6);  // admissible: the optimum is 6
+  EXPECT_GE(hadd, hmax);
+  EXPECT_GE(hff, hmax);
+  EXPECT_LE(hff, hadd);  // shared instances are counted once
+  // A goal that holds now costs nothing under every heuristic.
+  Goal now({lit(f, "OnTable", {"a"}).packed(), lit(f, "Clear", {"b"}).packed()});
+  for (auto k : {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+    EXPECT_EQ(estimate(k, f, now), 0) << heuristic_name(k);
+  }
+}
+
+TEST(Heuristic, NamesRoundTrip) {
+  for (auto k : {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+    HeuristicKind back;
+    ASSERT_TRUE(parse_heuristic(heuristic_name(k), &back));
+    EXPECT_EQ(back, k);
+  }
+  for (auto k : {SearchKind::kAstar, SearchKind::kWastar, SearchKind::kGbfs}) {
+    SearchKind back;
+    ASSERT_TRUE(parse_search(search_name(k), &back));
+    EXPECT_EQ(back, k);
+  }
+  HeuristicKind h;
+  EXPECT_FALSE(parse_heuristic("lmcut", &h));
+}
+
+size_t plan_length(const std::string& domain, const std::string& problem, SearchKind s, HeuristicKind h) {
+  Fixture f(domain, problem);
+  SearchLimits lim;
+  lim.search = s;
+  lim.heuristic = h;
+  lim.weight = s == SearchKind::kWastar ? 3 : 1;
+  PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), lim);
+  EXPECT_EQ(p.status, PlanStatus::kFound) << search_name(s) << " " << heuristic_name(h);
+  return p.steps.size();
+}
+
+TEST(Search, AstarOnHmaxIsOptimal) {
+  // Goal count is admissible on unit costs too: both must find the optimum.
+  EXPECT_EQ(plan_length(kBlocks, kSussman, SearchKind::kAstar, HeuristicKind::kHmax), 6u);
+  EXPECT_EQ(plan_length(kBlocks, kReverse, SearchKind::kAstar, HeuristicKind::kHmax),
+            plan_length(kBlocks, kReverse, SearchKind::kAstar, HeuristicKind::kGoalCount));
+}
+
+TEST(Search, EveryAlgorithmAndHeuristicSolvesAndExecutes) {
+  for (auto s : {SearchKind::kAstar, SearchKind::kWastar, SearchKind::kGbfs}) {
+    for (auto h : {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+      for (bool preferred : {false, true}) {
+        Fixture f(kBlocks, kReverse);
+        HpnOptions o;
+        o.flat = true;
+        o.search = s;
+        o.heuristic = h;
+        o.preferred = preferred;
+        o.weight = s == SearchKind::kWastar ? 3 : 1;
+        RunResult r = run_hpn(*f.task, f.world, o);
+        // The symbolic world checks every precondition of every step: a solved run is a valid plan.
+        EXPECT_EQ(r.status, Outcome::kSolved) << search_name(s) << " " << heuristic_name(h) << " " << preferred;
+        EXPECT_TRUE(r.final_holds);
+        EXPECT_GE(r.stats.steps, 6u);
+      }
+    }
+  }
+}
+
+TEST(Search, MemoryLimitEndsTheCall) {
+  Fixture f(kBlocks, kSussman);
+  SearchLimits lim;
+  lim.memory_limit_mb = 1;  // any process is larger
+  PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), lim);
+  EXPECT_EQ(p.status, PlanStatus::kMemoryLimit);
+  ASSERT_FALSE(p.explanation.empty());
+  EXPECT_NE(p.explanation[0].find("the memory limit of 1 MB was reached"), std::string::npos);
+  HpnOptions o;
+  o.memory_limit_mb = 1;
+  Fixture g(kBlocks, kSussman);
+  EXPECT_EQ(run_hpn(*g.task, g.world, o).status, Outcome::kLimit);
+}
+
+TEST(Statics, TypePredicatesAndUntouchedFluents) {
+  Fixture f(kGripperDomain, kGripperProblem);
+  EXPECT_TRUE(f.task->is_static(lit(f, "ball", {"b1"}).atom));     // no operator touches `ball`
+  EXPECT_FALSE(f.task->is_static(lit(f, "at", {"b1", "rooma"}).atom));
+  // at(left, rooma): only balls are picked and dropped (ball(?obj) is a static precondition).
+  EXPECT_TRUE(f.task->is_static(lit(f, "at", {"left", "rooma"}).atom));
+  EXPECT_FALSE(f.task->is_static(lit(f, "at-robby", {"roomb"}).atom));
+}
+
+TEST(Mutex, PddlInvariantsAndH2) {
+  Fixture f(kGripperDomain, kGripperProblem);
+  ASSERT_TRUE(f.c.module().effects_mirrored);
+  // The robot is in one room: an invariant the translation must keep although
+  // a larger candidate group (with `at` and `carry`) fails in the initial state.
+  bool robby = false;
+  for (const auto& c : f.c.module().conflicts) {
+    robby = robby || (c.lits.size() == 2 && f.c.module().name(f.c.module().fluent(c.lits[0].fluent).name) == "at-robby" &&
+                      c.lits[0].fluent == c.lits[1].fluent);
+  }
+  EXPECT_TRUE(robby);
+  Levels levels = f.levels();
+  Instantiator inst(*f.task, f.world, nullptr);
+  InstanceCache cache(*f.task, inst);
+  Goal root = f.top();
+  MutexPairs m(*f.task, f.world, levels, root, cache);
+  ASSERT_TRUE(m.enabled());
+  EXPECT_GT(m.count(), 0u);
+  auto mutex = [&](Lit a, Lit b) {
+    Goal g({a.packed(), b.packed()});
+    return m.violated(g, {std::min(a.packed(), b.packed()), std::max(a.packed(), b.packed())});
+  };
+  EXPECT_TRUE(mutex(lit(f, "at-robby", {"rooma"}), lit(f, "at-robby", {"roomb"})));
+  EXPECT_TRUE(mutex(lit(f, "carry", {"b1", "left"}), lit(f, "free", {"left"})));
+  EXPECT_TRUE(mutex(lit(f, "carry", {"b1", "left"}), lit(f, "carry", {"b2", "left"})));
+  EXPECT_TRUE(mutex(lit(f, "at", {"b1", "roomb"}), lit(f, "carry", {"b1", "right"})));
+  EXPECT_FALSE(mutex(lit(f, "at", {"b1", "roomb"}), lit(f, "at-robby", {"rooma"})));
+  EXPECT_FALSE(mutex(lit(f, "carry", {"b1", "left"}), lit(f, "carry", {"b2", "right"})));
+  // The default PDDL search (greedy on h_FF, with these mutexes) solves it.
+  HpnOptions o;
+  o.flat = true;
+  o.search = SearchKind::kGbfs;
+  o.heuristic = HeuristicKind::kHff;
+  RunResult r = run_hpn(*f.task, f.world, o);
+  EXPECT_EQ(r.status, Outcome::kSolved);
+}
+
+TEST(Mutex, OffForHpnDomains) {
+  Fixture f(kBlocks, kSussman);
+  Levels levels = f.levels();
+  Instantiator inst(*f.task, f.world, nullptr);
+  InstanceCache cache(*f.task, inst);
+  Goal root = f.top();
+  EXPECT_FALSE(MutexPairs(*f.task, f.world, levels, root, cache).enabled());
+}
+
+}  // namespace
+}  // namespace hpn::planner
