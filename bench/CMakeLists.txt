@@ -8,6 +8,8 @@ if(BUILD_TESTING)
   # The benchmark script in quick mode, so that it cannot rot.
   add_test(NAME bench_quick COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench.py ${PROJECT_BINARY_DIR} --quick)
   set_tests_properties(bench_quick PROPERTIES TIMEOUT 900)
+  add_test(NAME ipc_search_quick COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/ipc_search.py ${PROJECT_BINARY_DIR} --quick)
+  set_tests_properties(ipc_search_quick PROPERTIES TIMEOUT 300)
   add_test(NAME paper_table_quick COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/paper_table ${PROJECT_BINARY_DIR} --quick)
   set_tests_properties(paper_table_quick PROPERTIES TIMEOUT 900)
 endif()

@@ -130,37 +130,7 @@ def main():
         out.append(f"| `{p}` {' '.join(extra)} | {j['status']} | {wall:.2f} | {s.get('expansions', '-')} | "
                    f"{s.get('steps', '-')} | {s.get('replans', '-')} |")
 
-    # 4. IPC instances (read in place from ../shared/pddl).
-    ipc = os.path.join(ROOT, "..", "shared", "pddl")
-    if os.path.isdir(ipc):
-        out.append("\n## PDDL: IPC instances\n")
-        out.append("Flat regression (every precondition at level 0), `--timeout 60` per instance. "
-                   "Plan length is of the plan found; every plan found was accepted by `hpn validate` and by "
-                   "`tests/pddl/validate.py`. Reference lengths are LAMA's (shared/pddl/SOURCES.md), not optimal.\n")
-        out.append("| instance | status | seconds | expansions | plan length | valid |\n| --- | --- | --- | --- | --- | --- |")
-        for dom in sorted(os.listdir(ipc)):
-            ddir = os.path.join(ipc, dom)
-            if not os.path.isdir(ddir):
-                continue
-            probs = sorted((f for f in os.listdir(ddir) if f.endswith(".pddl") and f != "domain.pddl"),
-                           key=lambda f: [int(x) if x.isdigit() else x for x in __import__("re").split(r"(\d+)", f)])
-            if quick:
-                if dom in ("depot", "logistics00"):
-                    continue  # their smallest instances take seconds
-                probs = probs[:1]
-            for prob in probs:
-                plan = os.path.join(tmp, dom + prob + ".plan")
-                j, wall = solve_json(hpn, os.path.join(ddir, "domain.pddl"), os.path.join(ddir, prob),
-                                     ["--timeout", "10" if quick else "60", "--plan-out", plan])
-                s = j.get("stats", {})
-                valid = "-"
-                if j["status"] == "solved":
-                    v1, _ = run([hpn, "validate", os.path.join(ddir, "domain.pddl"), os.path.join(ddir, prob), plan])
-                    v2, _ = run([sys.executable, os.path.join(ROOT, "tests", "pddl", "validate.py"),
-                                 os.path.join(ddir, "domain.pddl"), os.path.join(ddir, prob), plan])
-                    valid = "yes" if v1.returncode == 0 and v2.returncode == 0 else "NO"
-                out.append(f"| {dom}/{prob} | {j['status']} | {wall:.2f} | {s.get('expansions', '-')} | "
-                           f"{s.get('steps', '-') if j['status'] == 'solved' else '-'} | {valid} |")
+    # 4. IPC instances: bench/ipc_search.py writes their section.
 
     # 5. Built-in costs.
     bb = os.path.join(build, "bench", "builtins_bench")
@@ -190,6 +160,9 @@ def main():
     old = open(results).read() if os.path.exists(results) else ""
     begin, end = "<!-- paper_table: begin -->", "<!-- paper_table: end -->"
     paper = old[old.index(begin):old.index(end) + len(end)] + "\n\n" if begin in old and end in old else ""
+    # And bench/ipc_search.py's.
+    begin, end = "<!-- ipc_search: begin -->", "<!-- ipc_search: end -->"
+    paper += old[old.index(begin):old.index(end) + len(end)] + "\n\n" if begin in old and end in old else ""
     with open(results, "w") as f:
         f.write(header + paper + text + "\n" + notes)
     print(text)
