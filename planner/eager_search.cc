@@ -299,10 +299,6 @@ class EagerSearch {
         return;
       }
       double h = heuristic_->estimate(pre_);
-      if (h == kInfiniteCost && heuristic_->dead_ends_are_sound()) {
-        rejections_.add(op, Rejections::kUnreachable);
-        return;
-      }
       nid = add_node(pre_, ng, h, satisfied(pre_, h), parent, op, s.env);
       best_.fill(slot, pre_, nid);
     }

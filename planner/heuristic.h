@@ -34,10 +34,9 @@ class Heuristic {
  public:
   virtual ~Heuristic() = default;
   // The estimate for `g`; kInfiniteCost when no relaxed plan reaches it
-  // (the search then drops the goal only if dead_ends_are_sound()).
+  // (such goals stay in the open list, last: with side effects that are
+  // not some operator's target, relaxed unreachability proves nothing).
   virtual double estimate(const Goal& g) = 0;
-  // Whether an infinite estimate proves that no plan exists for the goal.
-  virtual bool dead_ends_are_sound() const { return false; }
   // After estimate(g): is `s`, regressing g's literal `lit`, the instance the
   // relaxed plan chose to achieve it (a helpful operator)?
   virtual bool helpful(Lit /*lit*/, const StepInstance& /*s*/) const { return false; }

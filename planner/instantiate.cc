@@ -45,7 +45,6 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
     for (const auto& [key, n] : reasons) {
       std::string why = key.code == kClobbers       ? "clobbers " + task.print_lit(Lit::unpack(key.lit))
                         : key.code == kInconsistent ? "its preimage is inconsistent"
-                        : key.code == kUnreachable  ? "its preimage is unreachable from the current state"
                         : key.code == kMutex        ? "its preimage needs two literals no reachable state has together"
                         : key.code == kNeverHolds   ? "needs " + task.print_lit(Lit::unpack(key.lit)) +
                                                         ", which no operator changes"

@@ -25,7 +25,7 @@ struct Levels {
 // are recorded as codes and formatted only when an explanation is printed.
 class Rejections {
  public:
-  enum Code : uint8_t { kClobbers, kInconsistent, kUnreachable, kNeverHolds, kMutex, kOther };
+  enum Code : uint8_t { kClobbers, kInconsistent, kNeverHolds, kMutex, kOther };
   void add(ir::OperatorId op, const std::string& why);  // kOther, with text
   void add(ir::OperatorId op, Code code, Lit lit = {});
   // "operator Pick rejected: clobbers In(a, storage) = true (12x); ..." lines, in operator order.

@@ -19,7 +19,6 @@ class RelaxedHeuristic : public Heuristic {
     scratch_.clear();
     for (size_t i = 0; i < g.size(); ++i) scratch_.push_back(fact(g.lits()[i]));
     if (!pending_.empty()) extend();
-    last_goal_ = scratch_;
     if (kind_ == RelaxedKind::kFF) return relaxed_plan(scratch_);
     double h = 0;
     for (uint32_t f : scratch_) {
@@ -199,7 +198,7 @@ class RelaxedHeuristic : public Heuristic {
   std::vector<Fact> facts_;
   std::vector<RInst> insts_;
   std::vector<uint32_t> pending_;  // new facts not holding now, to expand
-  std::vector<uint32_t> scratch_, last_goal_, stack_;
+  std::vector<uint32_t> scratch_, stack_;
   std::vector<uint32_t> fact_mark_, inst_mark_;
   uint32_t mark_ = 0;
   uint32_t settled_ = 0;  // facts before this have their final cost
