@@ -13,7 +13,15 @@ class RelaxedHeuristic : public Heuristic {
  public:
   RelaxedHeuristic(RelaxedKind kind, Task& task, World& world, const Levels& levels, const Goal& root,
                    InstanceCache& instances)
-      : kind_(kind), task_(task), world_(world), levels_(levels), root_(root), cache_(instances) {}
+      : kind_(kind),
+        task_(task),
+        world_(world),
+        levels_(levels),
+        root_(root),
+        cache_(instances),
+        use_sides_(!task.module.effects_mirrored),
+        side_index_(task.module.fluents.size()),
+        facts_of_fluent_(task.module.fluents.size()) {}
 
   double estimate(const Goal& g) override {
     scratch_.clear();
@@ -43,115 +51,128 @@ class RelaxedHeuristic : public Heuristic {
     double cost = kInfiniteCost;
     int32_t best = -1;   // the instance that gives `cost`, if any
     bool holds = false;  // in the start state
-    bool cut = false;    // not expanded: the instance budget was spent
-    std::vector<uint32_t> watchers;  // new instances with this precondition (while settling)
+    std::vector<uint32_t> watchers;  // instances with this precondition
   };
   struct RInst {
     ir::OperatorId op;
     std::vector<ValueId> env;
     double cost = 1;
-    uint32_t target = 0;
-    std::vector<uint32_t> pres;  // distinct facts
-    uint32_t unsat = 0;
-    double acc = 0;
+    double value = kInfiniteCost;  // cost plus its preconditions' (sum or max)
+    std::vector<uint32_t> pres;    // distinct facts
+    std::vector<uint32_t> adds;    // the target's fact, then those its side effects set
+    std::vector<EffectPattern> effects;
   };
 
+  // The fact of a literal, made on first sight: priced 0 if it holds now,
+  // else queued for expansion; the side effects of instances made so far
+  // that set it become its achievers.
   uint32_t fact(uint64_t lit) {
     auto [it, fresh] = index_.try_emplace(lit, static_cast<uint32_t>(facts_.size()));
-    if (fresh) {
-      Fact f;
-      f.lit = lit;
-      f.holds = task_.holds(Lit::unpack(lit), world_);
-      if (f.holds) f.cost = 0;
-      facts_.push_back(std::move(f));
-      if (!facts_.back().holds) pending_.push_back(it->second);
+    if (!fresh) return it->second;
+    uint32_t f = it->second;
+    Fact x;
+    x.lit = lit;
+    x.holds = task_.holds(Lit::unpack(lit), world_);
+    facts_.push_back(std::move(x));
+    Lit l = Lit::unpack(lit);
+    uint32_t fl = task_.atoms.fluent(l.atom).index();
+    facts_of_fluent_[fl].push_back(f);
+    if (facts_[f].holds) {
+      relax(f, 0, -1);
+    } else {
+      pending_.push_back(f);
     }
-    return it->second;
+    for (const auto& [i, e] : side_index_[fl]) {
+      if (sets(insts_[i].effects[e], l)) link_side(i, f);
+    }
+    return f;
+  }
+
+  bool sets(const EffectPattern& e, Lit l) const {
+    return task_.values.equal(e.value, l.value) && cache_.instantiator().effect_matches(e, l.atom);
+  }
+
+  void link_side(uint32_t inst, uint32_t f) {
+    insts_[inst].adds.push_back(f);
+    if (insts_[inst].value < kInfiniteCost) relax(f, insts_[inst].value, static_cast<int32_t>(inst));
+  }
+
+  void relax(uint32_t f, double c, int32_t inst) {
+    if (c < facts_[f].cost) {
+      facts_[f].cost = c;
+      facts_[f].best = inst;
+      queue_.push({c, f});
+    }
   }
 
   // Expands every pending literal (and what its achievers need), then
-  // settles the costs of the new facts with a generalized Dijkstra.
+  // settles the prices.
   void extend() {
-    // Facts before settled_ have their final cost: their achievers were all
-    // expanded, and so (transitively) were the achievers of what they need.
-    const uint32_t first_fact = settled_;
-    const size_t first_inst = insts_.size();
     for (size_t next = 0; next < pending_.size(); ++next) {
       uint32_t f = pending_[next];
       if (insts_.size() >= kRelaxedInstanceBudget) {
-        facts_[f].cut = true;
+        relax(f, 1, -1);  // not expanded: priced as goal count does
         continue;
       }
       Lit lit = Lit::unpack(facts_[f].lit);
       for (ir::OperatorId op : cache_.achievers(task_.atoms.fluent(lit.atom))) {
-        cache_.instances(op, lit, root_, [&](StepInstance& s) {
-          RInst r;
-          r.op = s.op;
-          r.env = s.env;
-          r.cost = s.cost;
-          r.target = f;
-          for (const auto& [level, p] : s.pres) {
-            if (!levels_.active(op, level)) continue;
-            uint32_t pf = fact(p.packed());
-            if (std::find(r.pres.begin(), r.pres.end(), pf) == r.pres.end()) r.pres.push_back(pf);
-          }
-          insts_.push_back(std::move(r));
-        });
+        cache_.instances(op, lit, root_, [&](StepInstance& s) { add_instance(s, op, f); });
       }
     }
     pending_.clear();
-    settle(first_fact, first_inst);
-    settled_ = static_cast<uint32_t>(facts_.size());
+    settle();
   }
 
-  void settle(uint32_t first_fact, size_t first_inst) {
-    using Entry = std::pair<double, uint32_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    auto relax = [&](uint32_t target, double c, size_t inst) {
-      if (c < facts_[target].cost) {
-        facts_[target].cost = c;
-        facts_[target].best = static_cast<int32_t>(inst);
-        queue.push({c, target});
-      }
-    };
-    for (uint32_t f = first_fact; f < facts_.size(); ++f) {
-      if (facts_[f].holds) {
-        facts_[f].cost = 0;
-        queue.push({0.0, f});
-      } else if (facts_[f].cut) {
-        facts_[f].cost = 1;
-        queue.push({1.0, f});
+  void add_instance(const StepInstance& s, ir::OperatorId op, uint32_t target) {
+    uint32_t i = static_cast<uint32_t>(insts_.size());
+    insts_.emplace_back();
+    insts_[i].op = s.op;
+    insts_[i].env = s.env;
+    insts_[i].cost = s.cost;
+    insts_[i].adds.push_back(target);
+    for (const auto& [level, p] : s.pres) {
+      if (!levels_.active(op, level)) continue;
+      uint32_t pf = fact(p.packed());  // may grow facts_ and insts_'s links, not insts_
+      auto& pres = insts_[i].pres;
+      if (std::find(pres.begin(), pres.end(), pf) == pres.end()) {
+        pres.push_back(pf);
+        facts_[pf].watchers.push_back(i);
       }
     }
-    for (size_t i = first_inst; i < insts_.size(); ++i) {
-      RInst& r = insts_[i];
-      bool dead = false;
-      for (uint32_t p : r.pres) {
-        if (p < first_fact) {
-          if (facts_[p].cost == kInfiniteCost) dead = true;
-          r.acc = combine(r.acc, facts_[p].cost);
-        } else {
-          ++r.unsat;
-          facts_[p].watchers.push_back(static_cast<uint32_t>(i));
+    if (use_sides_) {
+      insts_[i].effects = s.effects;
+      for (uint32_t e = 0; e < insts_[i].effects.size(); ++e) {
+        const EffectPattern& ep = insts_[i].effects[e];
+        side_index_[ep.fluent.index()].emplace_back(i, e);
+        for (uint32_t f : facts_of_fluent_[ep.fluent.index()]) {
+          if (f != target && sets(ep, Lit::unpack(facts_[f].lit))) insts_[i].adds.push_back(f);
         }
       }
-      if (dead) r.unsat = UINT32_MAX;  // never fires
-      if (r.unsat == 0) relax(r.target, r.cost + r.acc, i);
     }
-    while (!queue.empty()) {
-      auto [c, f] = queue.top();
-      queue.pop();
+    update(i);
+  }
+
+  // Recomputes an instance's value from its preconditions' prices and
+  // offers it to every fact it sets.
+  void update(uint32_t i) {
+    RInst& r = insts_[i];
+    double acc = 0;
+    for (uint32_t p : r.pres) acc = combine(acc, facts_[p].cost);
+    double v = r.cost + acc;
+    if (!(v < r.value)) return;
+    r.value = v;
+    for (uint32_t f : r.adds) relax(f, v, static_cast<int32_t>(i));
+  }
+
+  // Label correcting in order of price (a generalized Dijkstra that also
+  // takes the decreases a later expansion brings to earlier facts).
+  void settle() {
+    while (!queue_.empty()) {
+      auto [c, f] = queue_.top();
+      queue_.pop();
       if (c > facts_[f].cost) continue;
-      std::vector<uint32_t> watchers;
-      watchers.swap(facts_[f].watchers);  // each fact is settled once
-      for (uint32_t i : watchers) {
-        RInst& r = insts_[i];
-        if (r.unsat == UINT32_MAX) continue;
-        r.acc = combine(r.acc, c);
-        if (--r.unsat == 0) relax(r.target, r.cost + r.acc, i);
-      }
+      for (size_t k = 0; k < facts_[f].watchers.size(); ++k) update(facts_[f].watchers[k]);
     }
-    for (uint32_t f = first_fact; f < facts_.size(); ++f) std::vector<uint32_t>().swap(facts_[f].watchers);
   }
 
   double combine(double acc, double c) const { return kind_ == RelaxedKind::kMax ? std::max(acc, c) : acc + c; }
@@ -173,7 +194,7 @@ class RelaxedHeuristic : public Heuristic {
       if (fact_mark_[f] == mark_) continue;
       fact_mark_[f] = mark_;
       int32_t b = facts_[f].best;
-      if (b < 0) {  // cut by the budget: its fallback price
+      if (b < 0) {  // not expanded (the budget): its fallback price
         h += facts_[f].cost;
         continue;
       }
@@ -194,14 +215,20 @@ class RelaxedHeuristic : public Heuristic {
   const Levels& levels_;
   const Goal& root_;
   InstanceCache& cache_;
+  // With mirrored side effects (PDDL) every side effect is some sibling's
+  // target with the same preconditions: targets alone give the same prices.
+  const bool use_sides_;
   std::unordered_map<uint64_t, uint32_t> index_;  // literal -> fact
   std::vector<Fact> facts_;
   std::vector<RInst> insts_;
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> side_index_;  // by fluent: (instance, effect)
+  std::vector<std::vector<uint32_t>> facts_of_fluent_;
   std::vector<uint32_t> pending_;  // new facts not holding now, to expand
+  using Entry = std::pair<double, uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue_;
   std::vector<uint32_t> scratch_, stack_;
   std::vector<uint32_t> fact_mark_, inst_mark_;
   uint32_t mark_ = 0;
-  uint32_t settled_ = 0;  // facts before this have their final cost
 };
 
 }  // namespace
