@@ -160,9 +160,10 @@ def main():
     old = open(results).read() if os.path.exists(results) else ""
     begin, end = "<!-- paper_table: begin -->", "<!-- paper_table: end -->"
     paper = old[old.index(begin):old.index(end) + len(end)] + "\n\n" if begin in old and end in old else ""
-    # And bench/ipc_search.py's.
-    begin, end = "<!-- ipc_search: begin -->", "<!-- ipc_search: end -->"
-    paper += old[old.index(begin):old.index(end) + len(end)] + "\n\n" if begin in old and end in old else ""
+    # And those of bench/ipc_search.py and bench/clutter_bench.py.
+    for begin, end in (("<!-- ipc_search: begin -->", "<!-- ipc_search: end -->"),
+                       ("<!-- clutter: begin -->", "<!-- clutter: end -->")):
+        paper += old[old.index(begin):old.index(end) + len(end)] + "\n\n" if begin in old and end in old else ""
     with open(results, "w") as f:
         f.write(header + paper + text + "\n" + notes)
     print(text)

@@ -2,6 +2,7 @@
 # and the symbolic world. Depends on ir only (worlds plug in through world.h).
 add_library(hpn_planner values.cc state.cc task.cc eval.cc instantiate.cc conflicts.cc
   instance_cache.cc goal_count_heuristic.cc relaxed_heuristic.cc memory.cc mutex.cc
+  action_elimination.cc
   search.cc eager_search.cc hpn.cc symbolic_world.cc)
 target_link_libraries(hpn_planner PUBLIC hpn_ir)
 

@@ -3,6 +3,7 @@
 // h^2 mutexes and PDDL invariants, and the memory limit.
 #include <gtest/gtest.h>
 
+#include "planner/action_elimination.h"
 #include "planner/heuristic.h"
 #include "planner/mutex.h"
 #include "planner/search.h"
@@ -54,6 +55,16 @@ Lit lit(Fixture& f, const std::string& fluent, const std::vector<std::string>& a
   return Lit{f.task->atoms.intern(fid, vals), f.task->values.boolean(value)};
 }
 
+size_t plan_length_of(const std::string& domain, const std::string& problem) {
+  Fixture f(domain, problem);
+  SearchLimits lim;
+  lim.search = SearchKind::kGbfs;
+  lim.heuristic = HeuristicKind::kHff;
+  PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), lim);
+  EXPECT_EQ(p.status, PlanStatus::kFound);
+  return p.steps.size();
+}
+
 double estimate(HeuristicKind kind, Fixture& f, const Goal& g) {
   Levels levels = f.levels();
   Instantiator inst(*f.task, f.world, nullptr);
@@ -80,6 +91,28 @@ TEST(Heuristic, ValuesOnSussman) {
   for (auto k : {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
     EXPECT_EQ(estimate(k, f, now), 0) << heuristic_name(k);
   }
+}
+
+TEST(Heuristic, SideEffectsAchieve) {
+  // Sealed is set only as a side effect of Pack: the relaxed plan must find it.
+  const std::string dom = R"(domain d
+type Object
+fluent Packed(o: Object): bool
+fluent Sealed(o: Object): bool
+fluent Taped(o: Object): bool
+operator Pack(O: Object) achieves Packed(O) {
+  pre 0: Taped(O)
+  effect Sealed(O)
+  prim pack(O)
+}
+operator Tape(O: Object) achieves Taped(O) { prim tape(O) }
+)";
+  Fixture f(dom, "problem p for d\nobject box: Object\ngoal Packed(box) and Sealed(box)\n");
+  Goal g = f.top();
+  EXPECT_EQ(estimate(HeuristicKind::kHadd, f, g), 4);  // Packed: tape + pack; Sealed: the same two
+  EXPECT_EQ(estimate(HeuristicKind::kHmax, f, g), 2);
+  EXPECT_EQ(estimate(HeuristicKind::kHff, f, g), 2);   // one relaxed plan serves both
+  EXPECT_EQ(plan_length_of(dom, "problem p for d\nobject box: Object\ngoal Packed(box) and Sealed(box)\n"), 2u);
 }
 
 TEST(Heuristic, NamesRoundTrip) {
@@ -148,6 +181,43 @@ TEST(Search, MemoryLimitEndsTheCall) {
   o.memory_limit_mb = 1;
   Fixture g(kBlocks, kSussman);
   EXPECT_EQ(run_hpn(*g.task, g.world, o).status, Outcome::kLimit);
+}
+
+TEST(ActionElimination, DropsADetourAndRegressesTheGoals) {
+  const std::string dom = R"(domain d
+type Object
+fluent Light(): bool
+fluent Painted(): bool
+operator SwitchOn achieves Light() { prim on() }
+operator SwitchOff achieves Light() = false { prim off() }
+operator Paint achieves Painted() {
+  pre 0: Light()
+  prim paint()
+}
+)";
+  Fixture f(dom, "problem p for d\ngoal Painted()\n");
+  Instantiator inst(*f.task, f.world, nullptr);
+  Goal g = f.top();
+  auto step = [&](uint32_t op, Lit l) {
+    PlanStep st;
+    inst.instances(ir::OperatorId(op), l, g, [&](StepInstance& s) { st.inst = s; });
+    return st;
+  };
+  Lit on = lit(f, "Light", {}), off = lit(f, "Light", {}, false), painted = lit(f, "Painted", {});
+  std::vector<PlanStep> plan{step(0, on), step(1, off), step(0, on), step(2, painted)};
+  std::vector<bool> concrete(3, true);
+  EXPECT_EQ(eliminate_redundant_steps(*f.task, f.world, g, f.levels(), concrete, &plan), 2u);
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_EQ(plan[0].inst.op, ir::OperatorId(0));
+  EXPECT_EQ(plan[1].inst.op, ir::OperatorId(2));
+  EXPECT_EQ(plan[1].goal, g);
+  EXPECT_EQ(plan[0].goal, Goal({on.packed()}));
+  // A plan with nothing to drop is left alone; so is one with an abstract step.
+  EXPECT_EQ(eliminate_redundant_steps(*f.task, f.world, g, f.levels(), concrete, &plan), 0u);
+  std::vector<PlanStep> detour{step(0, on), step(1, off), step(0, on), step(2, painted)};
+  concrete[1] = false;
+  EXPECT_EQ(eliminate_redundant_steps(*f.task, f.world, g, f.levels(), concrete, &detour), 0u);
+  EXPECT_EQ(detour.size(), 4u);
 }
 
 TEST(Statics, TypePredicatesAndUntouchedFluents) {

@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""Cluttered retrieval (bench/clutter_gen.py) solved with examples/swap's
+domain, for each number of obstructions and seed, with the default search and
+with greedy search on h_FF:
+
+  python3 bench/clutter_bench.py BUILD_DIR [--timeout S]
+
+Writes the section between the clutter markers of docs/results.md."""
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def main():
+    hpn = os.path.join(sys.argv[1], "cli", "hpn")
+    timeout = float(sys.argv[sys.argv.index("--timeout") + 1]) if "--timeout" in sys.argv else 20
+    tmp = tempfile.mkdtemp()
+    configs = [("default (astar, goal-count)", []), ("gbfs, hff", ["--search", "gbfs", "--heuristic", "hff"])]
+    rows = []
+    for n in (5, 10, 25):
+        for seed in (1, 2, 3):
+            path = os.path.join(tmp, f"c{n}_{seed}.hpn")
+            with open(path, "w") as f:
+                subprocess.run([sys.executable, os.path.join(ROOT, "bench", "clutter_gen.py"), str(n), str(seed)],
+                               stdout=f, check=True)
+            for name, extra in configs:
+                t0 = time.monotonic()
+                p = subprocess.run([hpn, "solve", os.path.join(ROOT, "examples", "swap", "domain.hpn"), path,
+                                    "--timeout", str(timeout), "--peak-memory"] + extra,
+                                   capture_output=True, text=True)
+                wall = time.monotonic() - t0
+                last = p.stdout.strip().splitlines()[-1]
+                f = dict(kv.split("=") for kv in last.split(": ", 1)[1].split())
+                rows.append(f"| {n} | {seed} | {name} | {last.split(':')[0]} | {wall:.2f} | {f['expansions']} | "
+                            f"{f['steps']} | {f['peak_memory_mb']} |")
+    out = ["<!-- clutter: begin -->", "## Cluttered retrieval\n",
+           f"Measured by `python3 bench/clutter_bench.py build` (`--timeout {timeout:g}`): problems of "
+           "`bench/clutter_gen.py N SEED` (after PRBench's ClutteredRetrieval2D) with "
+           "`examples/swap/domain.hpn`. Seconds are whole-process wall time; memory the peak resident set.\n",
+           "| obstructions | seed | search | status | seconds | expansions | steps | peak MB |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- |"] + rows + ["<!-- clutter: end -->"]
+    text = "\n".join(out) + "\n"
+    print(text)
+    results = os.path.join(ROOT, "docs", "results.md")
+    old = open(results).read()
+    begin, end = "<!-- clutter: begin -->", "<!-- clutter: end -->"
+    if begin in old:
+        new = old[:old.index(begin)] + text.rstrip("\n") + old[old.index(end) + len(end):]
+    else:
+        marker = "<!-- ipc_search: end -->"
+        i = old.index(marker) + len(marker)
+        new = old[:i] + "\n\n" + text.rstrip("\n") + old[i:]
+    open(results, "w").write(new)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,102 @@
+// Plan simulation over a copy of the symbolic store, and the elimination loop.
+#include "planner/action_elimination.h"
+
+namespace hpn::planner {
+namespace {
+
+class Simulator {
+ public:
+  Simulator(Task& task) : task_(task), start_(task.store.raw()) {}
+
+  // Runs the steps not in `removed` from the current state; a step whose
+  // preconditions fail is removed too when `cascade_from` <= its index
+  // (else the run fails). True when every step ran and the goal holds.
+  bool run(const std::vector<PlanStep>& steps, std::vector<bool>& removed, size_t cascade_from, const Goal& goal) {
+    state_ = start_;
+    for (size_t i = 0; i < steps.size(); ++i) {
+      if (removed[i]) continue;
+      const StepInstance& s = steps[i].inst;
+      bool ok = true;
+      for (const auto& [level, p] : s.pres) ok = ok && holds(p);
+      if (!ok) {
+        if (i < cascade_from) return false;
+        removed[i] = true;
+        continue;
+      }
+      set(s.target);
+      for (const auto& e : s.effects) set(Lit{task_.atoms.intern(e.fluent, e.args), e.value});
+    }
+    for (size_t i = 0; i < goal.size(); ++i) {
+      if (!holds(goal.at(i))) return false;
+    }
+    return true;
+  }
+
+ private:
+  bool holds(Lit l) const {
+    ValueId v = l.atom < state_.size() ? state_[l.atom] : kNoValue;
+    if (v == kNoValue && task_.is_bool(task_.atoms.fluent(l.atom))) v = task_.values.boolean(false);
+    return v != kNoValue && task_.values.equal(v, l.value);
+  }
+  void set(Lit l) {
+    if (l.atom >= state_.size()) state_.resize(l.atom + 1, kNoValue);
+    state_[l.atom] = l.value;
+  }
+
+  Task& task_;
+  std::vector<ValueId> start_, state_;
+};
+
+}  // namespace
+
+size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, const Levels& levels,
+                                 const std::vector<bool>& concrete, std::vector<PlanStep>* steps) {
+  if (world.geometric() || steps->size() < 2) return 0;
+  for (const auto& st : *steps) {
+    if (!concrete[st.inst.op.index()] || task.module.fluent(task.atoms.fluent(st.inst.target.atom)).computed) {
+      return 0;
+    }
+    for (const auto& e : st.inst.effects) {
+      if (task.module.fluent(e.fluent).computed) return 0;
+      for (ValueId a : e.args) {
+        if (a == kNoValue) return 0;  // a quantified side effect
+      }
+    }
+  }
+  Simulator sim(task);
+  std::vector<bool> removed(steps->size(), false);
+  if (!sim.run(*steps, removed, steps->size(), goal)) return 0;  // not a plan from here as simulated
+  std::vector<PlanStep> original = *steps;
+  size_t dropped = 0;
+  for (size_t i = 0; i < steps->size();) {
+    std::vector<bool> trial(steps->size(), false);
+    trial[i] = true;
+    if (!sim.run(*steps, trial, i + 1, goal)) {
+      ++i;
+      continue;
+    }
+    std::vector<PlanStep> kept;
+    for (size_t j = 0; j < steps->size(); ++j) {
+      if (!trial[j]) kept.push_back(std::move((*steps)[j]));
+    }
+    dropped += steps->size() - kept.size();
+    *steps = std::move(kept);  // try the same position again, in the shorter plan
+  }
+  if (dropped == 0) return 0;
+  // g_i anew: the top goal regressed through the steps from the last.
+  Instantiator inst(task, world, nullptr);
+  Goal g = goal;
+  for (size_t k = steps->size(); k-- > 0;) {
+    (*steps)[k].goal = g;
+    Goal pre;
+    Lit clobbered;
+    if (!inst.preimage((*steps)[k].inst, (*steps)[k].inst.target, g, levels, &pre, &clobbered)) {
+      *steps = std::move(original);  // cannot happen for a plan that simulates; keep what PLAN found
+      return 0;
+    }
+    g = pre;
+  }
+  return dropped;
+}
+
+}  // namespace hpn::planner
