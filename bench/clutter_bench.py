@@ -12,6 +12,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from results_md import write_section  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -45,17 +48,7 @@ def main():
            "| --- | --- | --- | --- | --- | --- | --- | --- |"] + rows + ["<!-- clutter: end -->"]
     text = "\n".join(out) + "\n"
     print(text)
-    results = os.path.join(ROOT, "docs", "results.md")
-    old = open(results).read()
-    begin, end = "<!-- clutter: begin -->", "<!-- clutter: end -->"
-    if begin in old:
-        new = old[:old.index(begin)] + text.rstrip("\n") + old[old.index(end) + len(end):]
-    else:
-        marker = "<!-- ipc_search: end -->"
-        i = old.index(marker) + len(marker)
-        new = old[:i] + "\n\n" + text.rstrip("\n") + old[i:]
-    open(results, "w").write(new)
-
+    write_section("clutter", text, after="ipc_search")
 
 if __name__ == "__main__":
     main()

@@ -16,6 +16,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from results_md import write_section  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PDDL = os.path.join(ROOT, "..", "shared", "pddl")
 
@@ -101,17 +104,7 @@ def main():
     print(text)
     if quick:
         return
-    results = os.path.join(ROOT, "docs", "results.md")
-    old = open(results).read()
-    begin, end = "<!-- ipc_search: begin -->", "<!-- ipc_search: end -->"
-    if begin in old:
-        new = old[:old.index(begin)] + text.rstrip("\n") + old[old.index(end) + len(end):]
-    else:
-        marker = "<!-- paper_table: end -->"
-        i = old.index(marker) + len(marker) if marker in old else len(old)
-        new = old[:i] + "\n\n" + text + old[i:]
-    open(results, "w").write(new)
-
+    write_section("ipc_search", text, after="paper_table")
 
 if __name__ == "__main__":
     main()
