@@ -253,12 +253,12 @@ void Lowerer::check_goal_consistency() {
     for (const auto& g : goal) lits.push_back(&g);
     std::vector<size_t> used;
     if (conflict_matches(m_, c, lits, nullptr, &used)) {
-      std::string lits;
+      std::string matched;
       for (size_t k = 0; k < used.size(); ++k) {
-        lits += (k ? " and " : "") + ir::literal_to_string(m_, goal[used[k]], nullptr);
+        matched += (k ? " and " : "") + ir::literal_to_string(m_, goal[used[k]], nullptr);
       }
       diags_.report(DiagKind::InconsistentGoal, goal[used.back()].loc,
-                    {lits + " match the conflict declared at line " + std::to_string(line_of(c.loc))});
+                    {matched + " match the conflict declared at line " + std::to_string(line_of(c.loc))});
     }
   }
 }

@@ -101,7 +101,7 @@ class Parser {
 
   struct DepthGuard {
     Parser& p;
-    explicit DepthGuard(Parser& p) : p(p) {
+    explicit DepthGuard(Parser& parser) : p(parser) {
       if (++p.depth_ > kMaxNesting) {
         p.diags_.report(DiagKind::NestingTooDeep, p.loc_of(p.cur()));
         throw Abort{};

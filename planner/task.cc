@@ -148,7 +148,7 @@ bool Task::has_type(ValueId v, ir::TypeRef t) const {
   VKind k = values.kind(v);
   switch (n.kind) {
     case ir::TypeKind::kUnknown: return true;
-    case ir::TypeKind::kOptional: return k == VKind::kNothing || has_type(v, n.elem);
+    case ir::TypeKind::kOptional: return k == VKind::kNone || has_type(v, n.elem);
     case ir::TypeKind::kBool: return k == VKind::kBool;
     case ir::TypeKind::kInt: return k == VKind::kInt;
     case ir::TypeKind::kReal: return k == VKind::kInt || k == VKind::kReal;
@@ -158,7 +158,7 @@ bool Task::has_type(ValueId v, ir::TypeRef t) const {
     case ir::TypeKind::kPath: return k == VKind::kPath;
     case ir::TypeKind::kState: return k == VKind::kState;
     case ir::TypeKind::kGoal: return k == VKind::kGoal;
-    case ir::TypeKind::kNothing: return k == VKind::kNothing;
+    case ir::TypeKind::kNothing: return k == VKind::kNone;
     case ir::TypeKind::kAnyEntity: return k == VKind::kEntity;
     case ir::TypeKind::kEntity:
       return k == VKind::kEntity && v < entity_type_.size() && entity_type_[v].valid() && n.entity.valid() &&

@@ -24,7 +24,7 @@ size_t ValueHash::operator()(const Value& v) const {
 }
 
 ValueTable::ValueTable() {
-  intern(Value::of(VKind::kNothing));
+  intern(Value::of(VKind::kNone));
   Value f = Value::of(VKind::kBool);
   f.i = 0;
   intern(f);
@@ -100,7 +100,7 @@ std::string ValueTable::print(ValueId id, const std::vector<std::string>& names)
   if (id == kNoValue) return "?";
   const Value& v = values_[id];
   switch (v.kind) {
-    case VKind::kNothing: return "nothing";
+    case VKind::kNone: return "nothing";
     case VKind::kBool: return v.i ? "true" : "false";
     case VKind::kInt: return std::to_string(v.i);
     case VKind::kReal: return ir::format_number(v.r);

@@ -18,11 +18,12 @@ constexpr ValueId kTrue = 2;
 constexpr ValueId kNoValue = 0xffffffffu;  // "unset" / "unbound"
 
 enum class VKind : uint8_t {
-  kNothing, kBool, kInt, kReal, kString, kEntity, kRegion, kPose, kPath, kSet, kSeq, kState, kGoal,
+  kNone,  // the value `nothing`
+  kBool, kInt, kReal, kString, kEntity, kRegion, kPose, kPath, kSet, kSeq, kState, kGoal,
 };
 
 struct Value {
-  VKind kind = VKind::kNothing;
+  VKind kind = VKind::kNone;
   int64_t i = 0;                // bool, int, entity (ObjectId)
   double r = 0;                 // real
   uint32_t handle = 0;          // region/pose/path: the world's handle
