@@ -6,7 +6,7 @@ namespace {
 
 class Simulator {
  public:
-  Simulator(Task& task) : task_(task), start_(task.store.raw()) {}
+  explicit Simulator(Task& task) : task_(task), start_(task.store) {}
 
   // Runs the steps not in `removed` from the current state; a step whose
   // preconditions fail is removed too when `cascade_from` <= its index
@@ -23,8 +23,8 @@ class Simulator {
         removed[i] = true;
         continue;
       }
-      set(s.target);
-      for (const auto& e : s.effects) set(Lit{task_.atoms.intern(e.fluent, e.args), e.value});
+      state_.set(s.target.atom, s.target.value);
+      for (const auto& e : s.effects) state_.set(task_.atoms.intern(e.fluent, e.args), e.value);
     }
     for (size_t i = 0; i < goal.size(); ++i) {
       if (!holds(goal.at(i))) return false;
@@ -34,17 +34,12 @@ class Simulator {
 
  private:
   bool holds(Lit l) const {
-    ValueId v = l.atom < state_.size() ? state_[l.atom] : kNoValue;
-    if (v == kNoValue && task_.is_bool(task_.atoms.fluent(l.atom))) v = task_.values.boolean(false);
+    ValueId v = task_.stored_value(state_, l.atom);
     return v != kNoValue && task_.values.equal(v, l.value);
-  }
-  void set(Lit l) {
-    if (l.atom >= state_.size()) state_.resize(l.atom + 1, kNoValue);
-    state_[l.atom] = l.value;
   }
 
   Task& task_;
-  std::vector<ValueId> start_, state_;
+  Store start_, state_;
 };
 
 }  // namespace

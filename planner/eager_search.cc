@@ -156,13 +156,8 @@ class EagerSearch {
  private:
   double f_of(double g, double h) const { return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h; }
 
-  bool satisfied(const Goal& g, double h) {
-    if (h != 0) return false;  // every estimate is 0 on a goal that holds
-    for (size_t i = 0; i < g.size(); ++i) {
-      if (!task_.holds(g.at(i), world_)) return false;
-    }
-    return true;
-  }
+  // Every estimate is 0 on a goal that holds, so only those are checked.
+  bool satisfied(const Goal& g, double h) { return h == 0 && task_.holds_all(g, world_); }
 
   uint32_t add_node(const Goal& goal, double g, double h, bool sat, uint32_t parent, ir::OperatorId op,
                     const std::vector<ValueId>& env) {

@@ -72,12 +72,7 @@ class Hpn {
     return Goal(std::move(p));
   }
 
-  bool holds(const Goal& g) {
-    for (size_t i = 0; i < g.size(); ++i) {
-      if (!task_.holds(g.at(i), world_)) return false;
-    }
-    return true;
-  }
+  bool holds(const Goal& g) { return task_.holds_all(g, world_); }
 
   std::vector<std::string> print_goal(const Goal& g) {
     std::vector<std::string> out;

@@ -71,11 +71,7 @@ bool Task::is_computed(AtomId atom) const { return module.fluent(atoms.get(atom)
 ValueId Task::current(AtomId atom, World& world) {
   const Atom& a = atoms.get(atom);
   const ir::Fluent& f = module.fluent(a.fluent);
-  if (!f.computed) {
-    ValueId v = store.get(atom);
-    if (v == kNoValue && is_bool(a.fluent)) return kFalse;
-    return v;
-  }
+  if (!f.computed) return stored_value(store, atom);
   if (atom >= test_memo_.size()) test_memo_.resize(atom + 1, {0, kNoValue});
   auto& slot = test_memo_[atom];
   uint64_t key = world.version() + 1;
@@ -93,6 +89,18 @@ ValueId Task::current(AtomId atom, World& world) {
 bool Task::holds(Lit lit, World& world) {
   ValueId v = current(lit.atom, world);
   return v != kNoValue && values.equal(v, lit.value);
+}
+
+bool Task::holds_all(const Goal& g, World& world) {
+  for (size_t i = 0; i < g.size(); ++i) {
+    if (!holds(g.at(i), world)) return false;
+  }
+  return true;
+}
+
+ValueId Task::stored_value(const Store& s, AtomId atom) const {
+  ValueId v = s.get(atom);
+  return v == kNoValue && is_bool(atoms.fluent(atom)) ? kFalse : v;
 }
 
 bool Task::is_static(AtomId atom) {
@@ -130,8 +138,7 @@ bool Task::is_static(AtomId atom) {
       }
       ValueId want = constant_value(*this, c.lit.value);
       if (pargs.size() != c.lit.args.size() || want == kNoValue) continue;
-      ValueId now = store.get(atoms.intern(c.lit.fluent, std::move(pargs)));
-      if (now == kNoValue && is_bool(c.lit.fluent)) now = values.boolean(false);
+      ValueId now = stored_value(store, atoms.intern(c.lit.fluent, std::move(pargs)));
       may = now != kNoValue && values.equal(now, want);
     }
     if (may) {

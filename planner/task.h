@@ -38,6 +38,10 @@ class Task {
   // Does `lit` hold now? Stored atoms from the store (unset bools are false),
   // computed ones from the world's test (memoised per world version).
   bool holds(Lit lit, World& world);
+  // Does every literal of g hold now?
+  bool holds_all(const Goal& g, World& world);
+  // The value of a stored atom in `s`: unset bool atoms read as false.
+  ValueId stored_value(const Store& s, AtomId atom) const;
   ValueId current(AtomId atom, World& world);
   bool is_computed(AtomId atom) const;
   // A stored atom that no operator's target or side effect can match (by
