@@ -159,7 +159,7 @@ class Hpn {
       }
       std::vector<bool> concrete_ops(task_.module.operators.size());
       for (size_t o = 0; o < concrete_ops.size(); ++o) concrete_ops[o] = concrete(alpha, ir::OperatorId(static_cast<uint32_t>(o)));
-      result_.stats.eliminated += eliminate_redundant_steps(task_, world_, goal, alpha, concrete_ops, &p.steps);
+      eliminate_redundant_steps(task_, world_, goal, alpha, concrete_ops, &p.steps);
       ++result_.stats.problems;
       result_.stats.longest = std::max<uint64_t>(result_.stats.longest, p.steps.size());
       node.plan.clear();

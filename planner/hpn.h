@@ -51,7 +51,6 @@ enum class Outcome { kSolved, kNoPlan, kFailed, kLimit };
 struct RunStats {
   uint64_t problems = 0, longest = 0, steps = 0, replans = 0, expansions = 0;
   double seconds = 0;
-  uint64_t eliminated = 0;     // plan steps dropped by action elimination
   double peak_memory_mb = 0;  // the process's peak resident memory; < 0: not reported
 };
 
