@@ -131,13 +131,17 @@ void MutexPairs::fixpoint() {
 
 bool MutexPairs::violated(const Goal& g, const std::vector<uint64_t>& fresh) const {
   if (!enabled_) return false;
+  ids_.clear();
+  for (uint64_t y : g.lits()) {
+    int32_t b = id(y);
+    if (b >= 0) ids_.push_back(static_cast<uint32_t>(b));
+  }
   for (uint64_t x : fresh) {
     int32_t a = id(x);
     if (a < 0) continue;
     if (!reach1_[static_cast<size_t>(a)]) return true;
-    for (uint64_t y : g.lits()) {
-      int32_t b = id(y);
-      if (b >= 0 && b != a && !reach2(static_cast<uint32_t>(a), static_cast<uint32_t>(b))) return true;
+    for (uint32_t b : ids_) {
+      if (b != static_cast<uint32_t>(a) && !reach2(static_cast<uint32_t>(a), b)) return true;
     }
   }
   return false;

@@ -53,6 +53,7 @@ class MutexPairs {
   size_t words_ = 0;            // per row
   std::vector<uint64_t> rows_;  // [fact * words_ + word]: reachable together
   std::vector<bool> reach1_;
+  mutable std::vector<uint32_t> ids_;  // scratch of violated(): the goal's facts
 };
 
 }  // namespace hpn::planner
