@@ -153,6 +153,11 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
       }
       CallResult r = task_.call(ir::BuiltinId(e.ref), args, world_);
       if (!r.ok) return fail(sig.name + ": " + r.error);
+      if (!r.note.empty() && task_.values.get(r.value).elems.empty()) {
+        std::string call = sig.name + "(";
+        for (size_t i = 0; i < args.size(); ++i) call += (i ? ", " : "") + task_.print(args[i]);
+        empty_note_ = call + ") returned nothing: " + r.note;
+      }
       return r.value;
     }
     case ExprKind::kObjects: return task_.objects_of(ir::TypeId(e.ref));

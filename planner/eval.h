@@ -20,6 +20,9 @@ class Evaluator {
 
   ValueId eval(const ir::Expr& e, std::vector<ValueId>& env);
   const std::string& error() const { return error_; }
+  // The last built-in call that answered an empty sequence with a reason:
+  // "suggest_placements(a, bin, start) returned nothing: ...", else "".
+  const std::string& empty_note() const { return empty_note_; }
 
  private:
   ValueId fail(std::string why);
@@ -31,6 +34,7 @@ class Evaluator {
   World& world_;
   const Goal* goal_;
   std::string error_;
+  std::string empty_note_;
 };
 
 // The value of a constant expression of init or goal (objects, regions,

@@ -148,7 +148,10 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
         walk(o, ci + 1, inst, g, fixed, yield);
       }
       env[c.slot.index()] = kNoValue;
-      if (!any) reject(o, "no candidates for " + var(c.slot));
+      if (!any) {
+        const std::string& note = ev.empty_note();
+        reject(o, "no candidates for " + var(c.slot) + (note.empty() ? "" : " (" + note + ")"));
+      }
       return;
     }
     case ClauseKind::kPre: {

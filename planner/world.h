@@ -5,6 +5,7 @@
 // Shaped after OMPL's narrow interfaces: outcomes are values, not exceptions.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ir/ids.h"
@@ -38,9 +39,12 @@ struct StepInstance {
 };
 
 struct CallResult {
+  CallResult() = default;
+  CallResult(bool answered, ValueId v, std::string why) : ok(answered), value(v), error(std::move(why)) {}
   bool ok = false;
   ValueId value = kNothing;
   std::string error;  // why it could not be answered
+  std::string note;   // for a suggester that answered nothing: why (may be empty)
 };
 
 struct ExecResult {

@@ -16,8 +16,8 @@ Path2 reversed(const Path2& p) {
   std::reverse(r.poses.begin(), r.poses.end());
   return r;
 }
-bool same_position(const Pose2& a, const Pose2& b) {
-  return std::hypot(a.x - b.x, a.y - b.y) < 1e-6;
+bool same_pose(const Pose2& a, const Pose2& b) {
+  return std::hypot(a.x - b.x, a.y - b.y) < 1e-6 && std::fabs(geometry::wrap_angle(a.theta - b.theta)) < 1e-6;
 }
 }  // namespace
 
@@ -44,7 +44,7 @@ ExecResult GeometricWorld::pick(int o, uint32_t at, uint32_t path) {
   if (!b.present) return {false, "'" + name + "' has no body"};
   if (!in_region(o, at)) return {false, "'" + name + "' is not where the step expects it"};
   const PathRec& p = paths_[path];
-  if (p.object != o || !same_position(p.path.poses.back(), grasp_pose(b.pose))) {
+  if (p.object != o || !same_pose(p.path.poses.back(), grasp_pose(o, b.pose))) {
     return {false, "the path does not lead to '" + name + "'"};
   }
   std::string why;
@@ -66,7 +66,7 @@ ExecResult GeometricWorld::place(int o, uint32_t at, uint32_t path) {
   const RegionRec& r = regions_[at];
   if (r.owner != o) return {false, "place needs a placement of '" + name + "' (from a suggester or location)"};
   const PathRec& p = paths_[path];
-  if (p.object != o || !same_position(p.path.poses.back(), grasp_pose(r.pose))) {
+  if (p.object != o || !same_pose(p.path.poses.back(), grasp_pose(o, r.pose))) {
     return {false, "the path does not lead to the placement"};
   }
   std::string why;

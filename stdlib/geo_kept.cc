@@ -10,10 +10,11 @@
 
 namespace hpn::stdlib {
 
-Region GeometricWorld::robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape) const {
+Region GeometricWorld::robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape,
+                                       double robot_theta) const {
   constexpr double kClearance = 0.03;  // metres between the robot and a neighbour
   Region bodies = Region::from_polygons(others);
-  Polygon2 robot = geometry::transformed(robot_shape_, Pose2{0, 0, home_.theta});
+  Polygon2 robot = geometry::transformed(robot_shape_, Pose2{0, 0, robot_theta});
   Region out = bodies.minkowski(geometry::reflected(shape));
   for (const auto& piece : geometry::convex_pieces(robot)) {
     out = out.unite(bodies.minkowski(geometry::reflected(geometry::inflate_convex(piece, kClearance))));
@@ -22,15 +23,23 @@ Region GeometricWorld::robot_clearance(const std::vector<Polygon2>& others, cons
 }
 
 const Region& GeometricWorld::grown_by(int o, uint32_t what) const {
-  auto key = std::make_tuple(o, theta_key(o), what);
+  return grown_by(o, bodies_[static_cast<size_t>(o)].pose.theta, what);
+}
+
+const Region& GeometricWorld::grown_by(int o, double theta, uint32_t what) const {
+  auto key = std::make_tuple(o, theta_key(theta), what);
   auto it = grown_by_.find(key);
   if (it != grown_by_.end()) return it->second;
   const Region& r = what == kObstaclesKey ? obstacle_region_ : regions_[what].area;
-  return grown_by_.emplace(key, r.minkowski(geometry::reflected(oriented_shape(o)))).first->second;
+  return grown_by_.emplace(key, r.minkowski(geometry::reflected(oriented_shape(o, theta)))).first->second;
 }
 
 const Region& GeometricWorld::free_within(int o, const std::vector<uint32_t>* within) const {
-  auto key = std::make_tuple(o, theta_key(o), within ? *within : std::vector<uint32_t>{});
+  return free_within(o, bodies_[static_cast<size_t>(o)].pose.theta, within);
+}
+
+const Region& GeometricWorld::free_within(int o, double theta, const std::vector<uint32_t>* within) const {
+  auto key = std::make_tuple(o, theta_key(theta), within ? *within : std::vector<uint32_t>{});
   auto it = within_free_.find(key);
   if (it != within_free_.end()) return it->second;
   Region space = workspace_;
@@ -39,20 +48,27 @@ const Region& GeometricWorld::free_within(int o, const std::vector<uint32_t>* wi
     for (uint32_t w : *within) inside = inside.unite(regions_[w].area);
     space = inside.intersect(workspace_);
   }
-  return within_free_.emplace(key, geometry::placements_within(space, oriented_shape(o))).first->second;
+  return within_free_.emplace(key, geometry::placements_within(space, oriented_shape(o, theta))).first->second;
 }
 
 std::vector<const Region*> GeometricWorld::others_clearance(int o) const {
+  return others_clearance(o, bodies_[static_cast<size_t>(o)].pose.theta);
+}
+
+std::vector<const Region*> GeometricWorld::others_clearance(int o, double theta) const {
   // Per other body where it stands, kept while it stands there: bodies that
   // do not move are not grown again in the next state.
   std::vector<const Region*> out;
   for (size_t p = 0; p < bodies_.size(); ++p) {
     if (static_cast<int>(p) == o || !bodies_[p].present || bodies_[p].held) continue;
     const Pose2& at = bodies_[p].pose;
-    auto key = std::make_tuple(o, theta_key(o), static_cast<int>(p), std::llround(at.x * 1e9), std::llround(at.y * 1e9),
-                               std::llround(at.theta * 1e9));
+    auto key = std::make_tuple(o, theta_key(theta), static_cast<int>(p), std::llround(at.x * 1e9),
+                               std::llround(at.y * 1e9), std::llround(at.theta * 1e9));
     auto it = clearance_of_.find(key);
-    if (it == clearance_of_.end()) it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o))).first;
+    if (it == clearance_of_.end()) {
+      double robot_theta = grasp_pose(o, Pose2{0, 0, theta}).theta;
+      it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o, theta), robot_theta)).first;
+    }
     out.push_back(&it->second);
   }
   return out;
@@ -118,8 +134,6 @@ void GeometricWorld::forget_kept() {
   disc_.reset();
 }
 
-long long GeometricWorld::theta_key(int o) const {
-  return std::llround(bodies_[static_cast<size_t>(o)].pose.theta * 1e9);
-}
+long long GeometricWorld::theta_key(double theta) { return std::llround(geometry::wrap_angle(theta) * 1e9); }
 
 }  // namespace hpn::stdlib

@@ -14,7 +14,10 @@
 namespace hpn::stdlib {
 
 namespace {
-constexpr double kPlanningMargin = 0.01;  // metres of inflation while planning
+// Metres a region is grown by to keep a fit that is exact in some direction:
+// less than in_region's 1e-6, so whatever fits the grown region passes it.
+constexpr double kFitTolerance = 0.9e-6;
+Polygon2 tiny_square(double e) { return geometry::rectangle(geometry::Box2{Vec2(-e, -e), Vec2(e, e)}); }
 constexpr size_t kPlacements = 2;
 constexpr size_t kParkings = 3;
 }  // namespace
@@ -27,22 +30,18 @@ Footprint GeometricWorld::robot_footprint(int carried, double margin) const {
   add(robot_shape_);
   if (carried >= 0 && bodies_[static_cast<size_t>(carried)].present) {
     const Body& b = bodies_[static_cast<size_t>(carried)];
-    add(geometry::transformed(b.shape, Pose2{0, 0, geometry::wrap_angle(b.pose.theta - home_.theta)}));
+    add(geometry::transformed(b.shape, Pose2{0, 0, b.grip_turn}));
   }
   return Footprint(parts);
 }
 
-Pose2 GeometricWorld::grasp_pose(const Pose2& body_pose) const {
-  return Pose2{body_pose.x, body_pose.y, home_.theta};
+Pose2 GeometricWorld::grasp_pose(int o, const Pose2& body_pose) const {
+  double turn = o >= 0 ? bodies_[static_cast<size_t>(o)].grip_turn : body_pose.theta - home_.theta;
+  return Pose2{body_pose.x, body_pose.y, geometry::wrap_angle(body_pose.theta - turn)};
 }
 
 bool GeometricWorld::reachable_pose(const Pose2& pose, const Footprint& fp) const {
   return !fixed_.collides(fp, pose);
-}
-
-std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& near, double spacing,
-                                              size_t count, const Footprint& carrying) const {
-  return pick_points(free, [&](const Vec2& p) { return (p - near).squaredNorm(); }, spacing, count, carrying);
 }
 
 namespace {
@@ -102,70 +101,6 @@ int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
   return n;
 }
 
-std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
-                                              double spacing, size_t count, const Footprint& carrying) const {
-  return pick_points(free, {}, cost, spacing, count, carrying);
-}
-
-std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vector<const Region*>& exclude,
-                                              const std::function<double(const Vec2&)>& cost, double spacing,
-                                              size_t count, const Footprint& carrying) const {
-  std::vector<Vec2> out;
-  if (free.empty() || count == 0) return out;
-  geometry::Box2 b = free.bounds();
-  // At most about 40,000 grid points, whatever the region's size.
-  double cells = (b.hi.x() - b.lo.x()) * (b.hi.y() - b.lo.y()) / (spacing * spacing);
-  if (cells > 40000) spacing *= std::sqrt(cells / 40000);
-  // Grid points are tested against the polygons in doubles, a row at a time
-  // (CGAL's exact point location per point was most of a suggester's time,
-  // and so was computing `free` minus the excluded regions: points are
-  // tested against those instead). Points at least kSlack inside come
-  // first: a body put there stays in its region and clear of its
-  // neighbours when it slips a little (--slip).
-  constexpr double kSlack = 0.06;
-  std::vector<geometry::RingsView> views, excluded;
-  for (const auto& part : free.components()) views.push_back({&part.outer, &part.holes});
-  for (const Region* e : exclude) {
-    for (const auto& part : e->components()) excluded.push_back({&part.outer, &part.holes});
-  }
-  double x0 = std::ceil(b.lo.x() / spacing) * spacing, y0 = std::ceil(b.lo.y() / spacing) * spacing;
-  std::vector<Vec2> cands;
-  std::vector<bool> snug;  // closer than kSlack to the free region's edge
-  for (const auto& hit : geometry::grid_inside(views, excluded, x0, y0, b.hi.x(), b.hi.y(), spacing, kSlack, 40000)) {
-    cands.push_back(hit.p);
-    snug.push_back(hit.snug);
-  }
-  if (cands.empty()) {
-    // A free region thinner than the grid: its centroid-most vertex will do.
-    Region rest = free;
-    for (const Region* e : exclude) rest = rest.subtract(*e);
-    for (const auto& c : rest.components()) cands.push_back(geometry::centroid(c.outer));
-    cands.erase(std::remove_if(cands.begin(), cands.end(), [&](const Vec2& p) { return !rest.contains_point(p); }),
-                cands.end());
-    snug.assign(cands.size(), true);
-  }
-  std::vector<std::pair<double, size_t>> order;
-  for (size_t i = 0; i < cands.size(); ++i) order.emplace_back(cost(cands[i]), i);
-  std::stable_sort(order.begin(), order.end(), [&](const auto& x, const auto& y) {
-    if (snug[x.second] != snug[y.second]) return !snug[x.second];
-    if (x.first != y.first) return x.first < y.first;
-    const Vec2& p = cands[x.second];
-    const Vec2& q = cands[y.second];
-    return p.y() < q.y() || (p.y() == q.y() && p.x() < q.x());
-  });
-  double separation = std::max(spacing * 3, 0.3);
-  for (const auto& [c, i] : order) {
-    const Vec2& p = cands[i];
-    bool apart = true;
-    for (const Vec2& q : out) apart = apart && (p - q).norm() >= separation;
-    if (!apart) continue;
-    if (!reachable_pose(grasp_pose(Pose2{p.x(), p.y(), 0}), carrying)) continue;
-    out.push_back(p);
-    if (out.size() >= count) break;
-  }
-  return out;
-}
-
 namespace {
 double grid_spacing(const geometry::Box2& b) {
   double s = std::min(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y()) / 10;
@@ -173,53 +108,105 @@ double grid_spacing(const geometry::Box2& b) {
 }
 }  // namespace
 
+std::string GeometricWorld::region_label(uint32_t region) {
+  return regions_[region].name.empty() ? task_.print(region_value(region)) : regions_[region].name;
+}
+
 std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region) {
+  empty_reason_.clear();
   if (regions_[region].owner == o) return {region};  // a footprint of o: that placement alone
   const Body& body = bodies_[static_cast<size_t>(o)];
-  Polygon2 shape = oriented_shape(o);
   Region inside = regions_[region].area.intersect(workspace_);
-  Region fixed_free = geometry::placements(inside, obstacle_region_, shape);
-  // Clear placements leave room for the robot too: it stands over the body
-  // to put it down, and to pick it up again.
-  std::vector<const Region*> clear_of = others_clearance(o);
-  geometry::Box2 b = inside.bounds();
-  double spacing = grid_spacing(b);
-  Footprint carrying = robot_footprint(o);
+  if (inside.empty()) {
+    empty_reason_ = region_label(region) + " lies outside the workspace";
+    return {};
+  }
+  double spacing = grid_spacing(inside.bounds());
   // Deepest first (farthest from home): a region filled from the back keeps
   // the way to its free places clear of the bodies already in it.
   Vec2 home = home_.position();
   auto deep = [&](const Vec2& p) { return -(p - home).norm(); };
-  std::vector<Vec2> pts = pick_points(fixed_free, clear_of, deep, spacing, kPlacements, carrying);
-  if (pts.size() < kPlacements) {
-    for (const Vec2& p : pick_points(fixed_free, deep, spacing, kPlacements, carrying)) {
-      bool dup = false;
-      for (const Vec2& q : pts) dup = dup || (p - q).norm() < 1e-9;
-      if (!dup && pts.size() < kPlacements + 1) pts.push_back(p);
-    }
-  }
   std::vector<uint32_t> out;
-  for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), body.pose.theta}));
-  return out;
+  auto handles = [&](const std::vector<Pose2>& poses) {
+    for (const Pose2& q : poses) out.push_back(footprint_handle(o, q));
+    return out;
+  };
+  // As the body stands, the region as it is.
+  Found now = placements_at(o, body.pose.theta, inside, {}, false, kPlacements, deep, spacing);
+  if (!now.poses.empty()) return handles(now.poses);
+  // Else a fit that is exact in some direction (its centres a point or a
+  // segment, which a regularised region drops): the region grown by less
+  // than in_region's tolerance keeps it as a thin polygon. And turned: every
+  // orientation tried, the clear placements first over all of them.
+  Region tolerant = regions_[region].area.minkowski(tiny_square(kFitTolerance)).intersect(workspace_);
+  std::vector<double> turns = orientations(o, inside);
+  std::vector<Pose2> clear, other;
+  int stage = now.stage;
+  for (double theta : turns) {
+    Found f = placements_at(o, theta, tolerant, {}, false, kPlacements, deep, spacing);
+    stage = std::max(stage, f.stage);
+    for (size_t i = 0; i < f.poses.size(); ++i) {
+      // The exact containment test the goal will ask, so nothing returned fails it.
+      Region fp = Region::from_polygon(geometry::transformed(body.shape, f.poses[i]));
+      if (!grown(regions_[region]).contains(fp)) continue;
+      (i < f.clear ? clear : other).push_back(f.poses[i]);
+    }
+    if (clear.size() >= kPlacements) break;
+  }
+  if (clear.size() > kPlacements) clear.resize(kPlacements);
+  for (const Pose2& q : other) {
+    if (clear.size() >= kPlacements + 1) break;
+    clear.push_back(q);
+  }
+  if (clear.empty()) empty_reason_ = no_fit_reason(o, region_label(region), stage, turns.size());
+  return handles(clear);
 }
 
 std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<uint32_t>& avoid,
                                                       const std::vector<uint32_t>* within) {
+  empty_reason_.clear();
   const Body& body = bodies_[static_cast<size_t>(o)];
   // The placements inside the space, minus the obstacles, the avoided
   // regions and the other bodies each grown by the body's mirrored shape
   // (Minkowski sums distribute over unions, so each piece's sum is kept and
   // reused across calls), the bodies' grown also by the robot standing over o.
-  Region free = free_within(o, within);
-  std::vector<const Region*> blocked = others_clearance(o);
-  blocked.insert(blocked.begin(), &grown_by(o, kObstaclesKey));
-  for (uint32_t a : avoid) blocked.push_back(&grown_by(o, a));
   double spacing = grid_spacing(workspace_.bounds());
   // Out of the likely future routes first, then near where the body is.
   Vec2 here = body.pose.position();
   auto cost = [&](const Vec2& p) { return 1000.0 * corridors_blocked(o, p) + (p - here).norm(); };
-  std::vector<Vec2> pts = pick_points(free, blocked, cost, spacing, kParkings, robot_footprint(o));
+  auto park = [&](double theta) {
+    Region free = free_within(o, theta, within);
+    std::vector<const Region*> blocked = others_clearance(o, theta);
+    blocked.insert(blocked.begin(), &grown_by(o, theta, kObstaclesKey));
+    for (uint32_t a : avoid) blocked.push_back(&grown_by(o, theta, a));
+    double robot_theta = grasp_pose(o, Pose2{0, 0, theta}).theta;
+    return pick_points(free, blocked, cost, spacing, kParkings, robot_footprint(o, kReachMargin), robot_theta);
+  };
+  std::vector<Vec2> pts = park(body.pose.theta);
+  double theta = body.pose.theta;
+  std::vector<double> turns{theta};
+  if (pts.empty()) {
+    // Turned, in the orientations of the space's edges.
+    Region space = workspace_;
+    if (within) {
+      space = Region();
+      for (uint32_t w : *within) space = space.unite(regions_[w].area);
+    }
+    turns = orientations(o, space);
+    for (size_t i = 1; i < turns.size() && pts.empty(); ++i) {
+      theta = turns[i];
+      pts = park(theta);
+    }
+  }
   std::vector<uint32_t> out;
-  for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), body.pose.theta}));
+  for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), theta}));
+  if (out.empty()) {
+    std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+    std::string where = within ? "inside the regions given" : "in the workspace";
+    empty_reason_ = "no place " + where + " where " + name + " stands clear of the fixed obstacles, the other bodies" +
+                    (avoid.empty() ? "" : " and the regions to avoid") + " with room for the robot (" +
+                    std::to_string(turns.size()) + (turns.size() == 1 ? " orientation" : " orientations") + " tried)";
+  }
   return out;
 }
 
@@ -227,9 +214,10 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   uint32_t target_region = to;
   if (regions_[to].owner != o) {
     std::vector<uint32_t> c = suggest_placements(o, to);
-    if (c.empty()) return {};
+    if (c.empty()) return {};  // with suggest_placements' reason
     target_region = c.front();
   }
+  empty_reason_.clear();
   // Paths avoid the fixed obstacles alone, which never move: one path per
   // body and target serves every state, so the path a step was planned with
   // at one level is the path it is refined with at the next.
@@ -239,7 +227,7 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   req.bounds = bounds_;
   req.footprint = robot_footprint(o, kPlanningMargin);
   req.from = home_;
-  req.to = grasp_pose(regions_[target_region].pose);
+  req.to = grasp_pose(o, regions_[target_region].pose);
   // Around the bodies that are down if that can be done (a path that stands
   // clear of them needs nothing moved), else through them.
   // A search that cannot succeed spends its whole budget: it is skipped when
@@ -253,7 +241,25 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
     req.time_limit = 2.0;
     if (disc_may_pass(req.from.position(), req.to.position(), false, o)) path = geometry::plan_motion(req);
   }
-  if (!path) return {};
+  if (!path) {
+    std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+    Footprint carrying = robot_footprint(o, kPlanningMargin);
+    auto what_at = [&](const Pose2& q) {
+      return fixed_.first_collision(carrying, q) == kBoundaryOwner ? "leaves the workspace" : "meets a fixed obstacle";
+    };
+    if (fixed_.collides(carrying, req.from)) {
+      empty_reason_ = std::string("the robot carrying ") + name + " " + what_at(req.from) + " at home (paths keep 1 cm clear)";
+    } else if (fixed_.collides(carrying, req.to)) {
+      empty_reason_ = "the robot carrying " + name + " " + what_at(req.to) + " (paths keep 1 cm clear) where it would stand to reach " +
+                      region_label(target_region);
+    } else if (!disc_may_pass(req.from.position(), req.to.position(), false, o)) {
+      empty_reason_ = "no way from home to " + region_label(target_region) + " past the fixed obstacles";
+    } else {
+      empty_reason_ = "the motion planner found no path from home to " + region_label(target_region) +
+                      " for the robot carrying " + name;
+    }
+    return {};
+  }
   PathRec rec;
   rec.path = std::move(*path);
   rec.object = o;

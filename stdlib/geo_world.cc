@@ -77,6 +77,7 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     body.present = true;
     body.shape = to_polygon(b.shape);
     body.pose = to_pose(b.pose);
+    body.grip_turn = geometry::wrap_angle(body.pose.theta - home_.theta);
   }
   auto name_of = [&](size_t o) { return m_.name(m_.problem.objects[o].name); };
   for (const auto& b : ws.bodies) {
@@ -118,7 +119,11 @@ Polygon2 GeometricWorld::body_shape_at(size_t o) const {
 }
 
 Polygon2 GeometricWorld::oriented_shape(int o) const {
-  return geometry::transformed(bodies_[static_cast<size_t>(o)].shape, Pose2{0, 0, bodies_[static_cast<size_t>(o)].pose.theta});
+  return oriented_shape(o, bodies_[static_cast<size_t>(o)].pose.theta);
+}
+
+Polygon2 GeometricWorld::oriented_shape(int o, double theta) const {
+  return geometry::transformed(bodies_[static_cast<size_t>(o)].shape, Pose2{0, 0, theta});
 }
 
 Region GeometricWorld::footprint_region(int o) const {
@@ -298,6 +303,7 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
   const std::string& name = m_.builtins[fn.index()].name;
   planner::CallResult r;
   r.ok = true;
+  empty_reason_.clear();  // set by a suggester that finds nothing
   auto regions_of = [&](ValueId set) {
     std::vector<uint32_t> out;
     for (ValueId e : task_.values.get(set).elems) {
@@ -354,6 +360,7 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
     int o = object_of(args[0]);
     if (!need_body(o)) return r;
     std::vector<uint32_t> within = regions_of(args[1]);
+    if (within.empty()) empty_reason_ = "no region to park in";
     r.value = seq(within.empty() ? std::vector<uint32_t>{} : suggest_parking(o, regions_of(args[2]), &within), false);
   } else if (name == "suggest_paths") {
     int o = object_of(args[0]);
@@ -364,6 +371,7 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
   } else {
     return planner::CallResult{false, 0, "'" + name + "' is not implemented by the geometric world"};
   }
+  if (r.ok) r.note = empty_reason_;
   return r;
 }
 

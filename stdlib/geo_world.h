@@ -5,8 +5,9 @@
 // primitives in geo_exec.cc, drawing in geo_draw.cc.
 //
 // Modelling choices (docs/builtins.md): the robot grasps a body by bringing its
-// centre over the body's centre; it carries the body rigidly at that offset,
-// keeping the body's orientation; after every primitive it returns home.
+// centre over the body's centre, turned so that the body sits in its grip as
+// it did at the start (a fixed grasp per body); it carries the body rigidly,
+// turning with it, and after every primitive it returns home.
 #pragma once
 #include <functional>
 #include <map>
@@ -34,6 +35,11 @@ using geometry::Vec2;
 using planner::ValueId;
 
 constexpr int kObstacleOwner = 1000000;
+// Paths are planned for the robot's footprint inflated by kPlanningMargin, so
+// a placement or parking place is offered only where the robot carrying the
+// body, inflated by a little more, stands clear of the fixed obstacles.
+constexpr double kPlanningMargin = 0.01;
+constexpr double kReachMargin = 0.0101;
 constexpr int kBoundaryOwner = 1000001;
 
 class GeometricWorld : public planner::World {
@@ -56,6 +62,9 @@ class GeometricWorld : public planner::World {
     Polygon2 shape;        // around its own origin
     Pose2 pose;
     bool held = false;
+    // The body's orientation in the robot's grip: its start orientation
+    // minus the robot's home orientation, the same at every grasp.
+    double grip_turn = 0;
   };
   struct Executed {
     Path2 path;
@@ -82,7 +91,7 @@ class GeometricWorld : public planner::World {
   // relies on keeping one path per body and target).
   void forget_kept();
 
-  // Built-in implementations, by name (geo_world.cc, geo_suggest.cc).
+  // Built-in implementations, by name (geo_world.cc, geo_suggest.cc, geo_place.cc).
   bool in_region(int o, uint32_t region) const;
   bool overlaps(int o, uint32_t region) const;
   bool clear_except(uint32_t region, const std::vector<int>& except) const;
@@ -91,6 +100,9 @@ class GeometricWorld : public planner::World {
   std::vector<uint32_t> suggest_parking(int o, const std::vector<uint32_t>& avoid,
                                         const std::vector<uint32_t>* within = nullptr);
   std::vector<uint32_t> suggest_paths(int o, uint32_t to);
+  // Why the last suggester call returned nothing ("" when it returned
+  // something): the reason an explanation quotes.
+  const std::string& empty_reason() const { return empty_reason_; }
 
  private:
   struct RegionRec {
@@ -126,17 +138,40 @@ class GeometricWorld : public planner::World {
   uint32_t region_of(ValueId v) const;
 
   Footprint robot_footprint(int carried, double margin = 0) const;
-  Pose2 grasp_pose(const Pose2& body_pose) const;
+  // Where the robot stands to grasp body o at `body_pose` (or to put it there).
+  Pose2 grasp_pose(int o, const Pose2& body_pose) const;
   Polygon2 oriented_shape(int o) const;  // the body's shape at its orientation, around the origin
+  Polygon2 oriented_shape(int o, double theta) const;  // the same at orientation theta
   Polygon2 body_shape_at(size_t o) const;  // the body's shape at its pose, in the world
-  // Grid points of `free`, spread apart, where the robot carrying a body fits,
-  // best first by `cost` (then by position, for determinism).
+  // Grid points of `free`, spread apart, where the robot carrying a body fits
+  // (standing at `robot_theta`), best first by `cost` (then by position, for
+  // determinism). A free region too thin for the grid (a degenerate fit grown
+  // by the boundary tolerance) gives points from its own geometry instead.
   std::vector<Vec2> pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
                                 double spacing, size_t count, const Footprint& carrying) const;
   // The same over free minus the union of `exclude`, never computed.
   std::vector<Vec2> pick_points(const Region& free, const std::vector<const Region*>& exclude,
                                 const std::function<double(const Vec2&)>& cost, double spacing, size_t count,
-                                const Footprint& carrying) const;
+                                const Footprint& carrying, double robot_theta) const;
+  // Orientations to try for body o in `area`: its current one first, then
+  // those that lay one of its edges along one of the area's edges, then its
+  // quarter turns (docs/builtins.md, "Orientations").
+  std::vector<double> orientations(int o, const Region& area) const;
+  // Placements of o at orientation theta inside `inside` (geo_place.cc),
+  // best first by `cost`. For a placement: clear of the obstacles, those
+  // clear of the other bodies first (`clear` of them), then up to one more
+  // that is not. For parking: clear of the obstacles, the other bodies and
+  // the regions in `avoid`. `stage` says how far the search got.
+  struct Found {
+    std::vector<Pose2> poses;
+    size_t clear = 0;
+    int stage = 0;  // 0 nothing inside, 1 none clear of obstacles, 2 none reachable or free, 3 found
+  };
+  Found placements_at(int o, double theta, const Region& inside, const std::vector<uint32_t>& avoid, bool parking,
+                      size_t count, const std::function<double(const Vec2&)>& cost, double spacing);
+  // "a (0.5 x 0.5 m) fits no placement inside bin ..." for the furthest stage reached.
+  std::string no_fit_reason(int o, const std::string& where, int stage, size_t tried) const;
+  std::string region_label(uint32_t region);  // its name, or its printed value (region#3)
   std::vector<Vec2> pick_points(const Region& free, const Vec2& near, double spacing, size_t count,
                                 const Footprint& carrying) const;
   // How many likely future routes (home to each named region and to each
@@ -147,18 +182,22 @@ class GeometricWorld : public planner::World {
   // obstacles never move.
   const std::vector<Vec2>& route_to(const Vec2& target) const;
   bool reachable_pose(const Pose2& pose, const Footprint& fp) const;
-  // Centres where a body of `shape`, with the robot standing over it, would
-  // meet one of `others` (in world coordinates).
-  Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape) const;
+  // Centres where a body of `shape`, with the robot standing over it (turned
+  // to `robot_theta`), would meet one of `others` (in world coordinates).
+  Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape, double robot_theta) const;
   // Kept Minkowski sums for parking, of body o's mirrored shape at its
   // current orientation: with a region (or, for kObstaclesKey, with the
   // obstacles); the placements inside the workspace or inside `within`; and
   // robot_clearance of each other body where it is now.
   static constexpr uint32_t kObstaclesKey = UINT32_MAX;
+  // Each at o's current orientation, or at `theta`.
   const Region& grown_by(int o, uint32_t what) const;
+  const Region& grown_by(int o, double theta, uint32_t what) const;
   const Region& free_within(int o, const std::vector<uint32_t>* within) const;
+  const Region& free_within(int o, double theta, const std::vector<uint32_t>* within) const;
   std::vector<const Region*> others_clearance(int o) const;
-  long long theta_key(int o) const;
+  std::vector<const Region*> others_clearance(int o, double theta) const;
+  static long long theta_key(double theta);
   // Can the robot's inscribed disc get from `from` to `to` (reference
   // points) past the fixed obstacles, and past the bodies that are down
   // except `ignore` when `bodies`? False only when certainly not: whatever
@@ -192,6 +231,7 @@ class GeometricWorld : public planner::World {
   std::vector<Executed> executed_;
   ValueId home_value_ = 0;
   int washer_ = -1;  // RegionId of the region named washer, if any
+  std::string empty_reason_;
   mutable std::map<std::pair<long long, long long>, std::vector<Vec2>> routes_;
   mutable std::map<std::tuple<int, long long, uint32_t>, Region> grown_by_;
   mutable std::map<std::tuple<int, long long, std::vector<uint32_t>>, Region> within_free_;

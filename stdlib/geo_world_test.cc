@@ -8,72 +8,17 @@
 #include <random>
 #include <sstream>
 
-#include "frontend/compile.h"
 #include "geometry/motion.h"
 #include "planner/task.h"
 #include "stdlib/geo_world.h"
+#include "stdlib/testing.h"
 #include "stdlib/signatures.h"
 
 namespace hpn::stdlib {
 namespace {
 
 using planner::ValueId;
-
-const char* kDomain = R"(domain t
-type Object
-fluent Holding(): Object?
-fluent In(o: Object, r: region): bool = test in_region
-operator Noop achieves Holding() = nothing { prim none }
-)";
-
-struct World {
-  frontend::Compilation c{""};
-  std::unique_ptr<planner::Task> task;
-  std::unique_ptr<GeometricWorld> w;
-  std::vector<WorldIssue> issues;
-
-  explicit World(const std::string& world_block, const std::string& objects = "a, b, c") {
-    std::string problem = "problem p for t\nobject " + objects + ": Object\nworld {\n" + world_block +
-                          "\n}\ninit Holding() = nothing\n";
-    if (!c.compile_text(kDomain, problem)) {
-      c.diags().sort();
-      ADD_FAILURE() << c.diags().render_text(c.sources());
-      return;
-    }
-    task = std::make_unique<planner::Task>(c.module());
-    w = GeometricWorld::create(c.module(), *task, WorldOptions{}, &issues);
-  }
-  ir::BuiltinId builtin(const std::string& name) const {
-    const auto& b = c.module().builtins;
-    for (size_t i = 0; i < b.size(); ++i) {
-      if (b[i].name == name) return ir::BuiltinId(static_cast<uint32_t>(i));
-    }
-    return ir::BuiltinId();
-  }
-  ValueId obj(const std::string& name) const {
-    for (size_t i = 0; i < c.module().problem.objects.size(); ++i) {
-      if (c.module().name(c.module().problem.objects[i].name) == name) return task->object_values[i];
-    }
-    return planner::kNoValue;
-  }
-  ValueId region(const std::string& name) const {
-    for (size_t i = 0; i < c.module().problem.world.regions.size(); ++i) {
-      if (c.module().name(c.module().problem.world.regions[i].name) == name) return task->region_values[i];
-    }
-    return planner::kNoValue;
-  }
-  ValueId call(const std::string& name, std::vector<ValueId> args) {
-    auto r = w->call(builtin(name), args, *task);
-    EXPECT_TRUE(r.ok) << name << ": " << r.error;
-    return r.value;
-  }
-  bool test(const std::string& name, std::vector<ValueId> args) {
-    return w->test(builtin(name), args, *task) == planner::kTrue;
-  }
-  ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
-  std::vector<ValueId> seq(ValueId v) { return task->values.get(v).elems; }
-  uint32_t handle(ValueId v) { return task->values.get(v).handle; }
-};
+using World = TestWorld;
 
 const std::string kRoom =
     "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (1, 1)\n"

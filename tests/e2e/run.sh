@@ -52,6 +52,11 @@ expect_grep failed-why "$tmp/err" 'replanning budget of 5 is spent'
 expect_code input-error 1 "$hpn" solve "$B/domain.hpn" "$src/tests/golden/lint/fail_unknown_fluent.hpn"
 expect_code unreadable 1 "$hpn" solve "$B/domain.hpn" "$tmp/nonexistent.hpn"
 expect_code no-plan-swap 3 "$hpn" solve "$ex/swap_symbolic/domain.hpn" "$ex/swap_symbolic/no_room.hpn"
+# A body that fits nowhere: the explanation names the suggester call and why, in text and JSON.
+expect_code no-fit 3 "$hpn" solve "$ex/fits/domain.hpn" "$ex/fits/no_fit.hpn"
+expect_grep no-fit-why "$tmp/err" 'no candidates for L \(suggest_placements\(a, bin, start\) returned nothing: a \(0\.5 x 0\.5 m\) fits no placement inside bin \(4 orientations tried\)\)'
+expect_code no-fit-json 3 "$hpn" solve "$ex/fits/domain.hpn" "$ex/fits/no_fit.hpn" --json
+expect_grep no-fit-json-why "$tmp/out" '"explanation": ".*suggest_placements\(a, bin, start\) returned nothing: a \(0\.5 x 0\.5 m\) fits no placement inside bin'
 
 # Bad input at scale: a megabyte line, 200,000 nested parentheses, random bytes.
 python3 -c "print('domain big'); print('type ' + 'A' * 1048576 + ' \$')" > "$tmp/mega.hpn"
@@ -166,7 +171,7 @@ expect_code fmt-idempotent 0 "$hpn" fmt --check "$tmp/m.hpn"
 for dir in "$ex"/*/; do
   for p in "$dir"*.hpn; do
     [ "$(head -c 200 "$p" | grep -c '^problem')" -gt 0 ] || continue
-    case "$p" in *impossible.hpn|*no_room.hpn) continue ;; esac
+    case "$p" in *impossible.hpn|*no_room.hpn|*no_fit.hpn) continue ;; esac
     d=$("$hpn" lint "$p" > /dev/null 2>&1; echo $?)
     if [ "$d" != 0 ]; then fail=$((fail + 1)); echo "FAIL lint ${p#$src/}"; continue; fi
     opts=$(grep -oE '#\s*hpn-test:.*' "$p" | sed 's/#\s*hpn-test://')
