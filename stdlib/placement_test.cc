@@ -166,6 +166,23 @@ std::vector<Case> cases() {
     c.name = "box " + std::to_string(p) + "x" + std::to_string(q) + " in " + std::to_string(a) + "x" + std::to_string(b);
     out.push_back(c);
   }
+  // Boxes in a concave region, an L of two arms: a box fits when it fits
+  // an arm lengthwise (other fits, tilted across the corner, are not judged).
+  std::uniform_real_distribution<double> arm(0.3, 0.7), reach(0.8, 1.6);
+  for (int i = 0; i < 12; ++i) {
+    Case c;
+    double p = side(rng), q = side(rng) * 0.6, w = arm(rng), l = reach(rng);
+    c.shape = box(p, q);
+    c.start = Pose2{2.2, 2.2, 0};
+    Polygon2 ell{{Vec2(0, 0), Vec2(l, 0), Vec2(l, w), Vec2(w, w), Vec2(w, l), Vec2(0, l)}};
+    c.region = geometry::transformed(ell, Pose2{ux(rng) - 0.6, uy(rng) - 0.6, i % 2 ? 0.0 : turn(rng)});
+    double lo = std::min(p, q), hi = std::max(p, q);
+    c.fits = lo <= w && hi <= l;
+    c.no_fit = lo > l;  // wider than the L's whole extent
+    c.name = "box " + std::to_string(p) + "x" + std::to_string(q) + " in an L of arms " + std::to_string(w) + "x" +
+             std::to_string(l);
+    out.push_back(c);
+  }
   return out;
 }
 

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Placements that fit: examples/fits solved (status, steps against the
+least possible, seconds), and, given a second build (say, of the commit
+before a change to the suggesters), every geometric example timed with both
+and their outputs compared:
+
+  python3 bench/fits_bench.py BUILD_DIR [BASELINE_BUILD_DIR]
+
+Seconds are the best of 5 whole-process runs. Writes the section between the
+fits markers of docs/results.md."""
+import glob
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from results_md import write_section  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The least number of steps each problem can be solved in (no-plan: none).
+LEAST = {"exact_bin": 2, "slot": 4, "diamond": 2, "lengthwise": 2, "blocked": 4, "walled_bin": 2, "no_fit": None}
+
+
+def best_of(hpn, dom, prob, n=5):
+    times, out = [], None
+    for _ in range(n):
+        t = time.perf_counter()
+        out = subprocess.run([hpn, "solve", dom, prob], capture_output=True, text=True)
+        times.append(time.perf_counter() - t)
+    return min(times), out
+
+
+def main():
+    hpn = os.path.join(sys.argv[1], "cli", "hpn")
+    base = os.path.join(sys.argv[2], "cli", "hpn") if len(sys.argv) > 2 else None
+    out = ["<!-- fits: begin -->", "## Placements that fit", "",
+           f"Measured by `python3 bench/fits_bench.py build{' OLD_BUILD' if base else ''}`: the problems of "
+           "`examples/fits` (exact fits, a turned slot, a plank turned onto a shallow shelf, PDDLStream's "
+           "continuous_tamp *blocked* in 2-D, a walled bin, a bin nothing fits). Seconds: best of 5 runs.", "",
+           "| problem | status | steps | least steps | seconds |", "| --- | --- | --- | --- | --- |"]
+    dom = os.path.join(ROOT, "examples", "fits", "domain.hpn")
+    for prob in sorted(glob.glob(os.path.join(ROOT, "examples", "fits", "*.hpn"))):
+        name = os.path.basename(prob)[:-4]
+        if name == "domain":
+            continue
+        secs, p = best_of(hpn, dom, prob)
+        last = p.stdout.strip().splitlines()[-1]
+        status = last.split(":")[0]
+        steps = last.split("steps=")[1].split()[0]
+        least = LEAST.get(name)
+        out.append(f"| `{name}` | {status} | {steps} | {least if least is not None else '-'} | {secs:.3f} |")
+    if base:
+        out += ["", "Every geometric example with this build and the baseline; *same* means the output is "
+                "identical apart from `seconds`.", "",
+                "| problem | baseline s | this build s | ratio | output |", "| --- | --- | --- | --- | --- |"]
+        probs = []
+        for d in ("swap", "wash", "wash_all", "clean_house", "clean_and_tidy", "doorway"):
+            for prob in sorted(glob.glob(os.path.join(ROOT, "examples", d, "*.hpn"))):
+                if not prob.endswith("domain.hpn"):
+                    probs.append((os.path.join(ROOT, "examples", d, "domain.hpn"), prob))
+        probs.append((os.path.join(ROOT, "examples", "doorway", "domain.hpn"),
+                      os.path.join(ROOT, "bench", "inputs", "doorway_five.hpn")))
+        for d, prob in probs:
+            t0, a = best_of(base, d, prob)
+            t1, b = best_of(hpn, d, prob)
+            same = a.stdout.split("seconds=")[0] == b.stdout.split("seconds=")[0]
+            out.append(f"| `{os.path.relpath(prob, ROOT)}` | {t0:.3f} | {t1:.3f} | {t1 / t0:.2f} | "
+                       f"{'same' if same else 'different'} |")
+    out.append("<!-- fits: end -->")
+    write_section("fits", "\n".join(out) + "\n", after="clutter")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
