@@ -36,6 +36,10 @@ void tree_text(const TreeNode& n, int depth, std::string* out) {
   }
   *out += " -> " + n.outcome;
   if (n.plans > 1) *out += " after " + std::to_string(n.plans) + " plans";
+  if (!n.peephole.empty()) {
+    *out += " [peephole: " + std::string(n.peephole == "adopted" ? "flat plan adopted" : "no flat plan") + ", " +
+            std::to_string(n.peephole_expansions) + " expansions]";
+  }
   *out += "\n";
   for (size_t i = 0; i < n.plan.size(); ++i) {
     *out += pad + "  " + std::to_string(i + 1) + ") " + n.plan[i] + "\n";
@@ -52,6 +56,7 @@ nlohmann::ordered_json tree_json(const TreeNode& n) {
   j["plan"] = n.plan;
   j["plans"] = n.plans;
   j["outcome"] = n.outcome;
+  if (!n.peephole.empty()) j["peephole"] = {{"result", n.peephole}, {"expansions", n.peephole_expansions}};
   nlohmann::ordered_json kids = nlohmann::ordered_json::array();
   for (const auto& c : n.children) kids.push_back(tree_json(c));
   j["children"] = kids;
@@ -62,7 +67,14 @@ nlohmann::ordered_json tree_json(const TreeNode& n) {
 
 std::string text_output(const RunResult& r, bool tree) {
   std::string out;
-  if (tree) tree_text(r.tree, 0, &out);
+  if (tree) {
+    tree_text(r.tree, 0, &out);
+    if (r.peephole_enabled) {
+      const auto& ps = r.stats.peephole;
+      out += "peephole: plans=" + std::to_string(ps.plans) + " adopted=" + std::to_string(ps.adopted) +
+             " expansions=" + std::to_string(ps.expansions) + "\n";
+    }
+  }
   int n = 1;
   for (const auto& s : r.steps) {
     out += std::to_string(n++) + ". " + s.prim + "(" + join(s.args) + ")" + (s.ok ? "" : " [failed]") + "\n";
@@ -94,6 +106,11 @@ nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain
                 {"replans", st.replans}, {"expansions", st.expansions}, {"seconds", st.seconds}};
   if (st.peak_memory_mb >= 0) j["stats"]["peak_memory_mb"] = std::round(st.peak_memory_mb * 10) / 10;
   j["final"] = {{"holds", r.final_holds}, {"literals", r.final_literals}};
+  if (r.peephole_enabled) {
+    // Beside "stats", whose keys CLI.md fixes: the peephole's share of them.
+    j["peephole"] = {{"plans", st.peephole.plans}, {"adopted", st.peephole.adopted},
+                     {"expansions", st.peephole.expansions}, {"seconds", st.peephole.seconds}};
+  }
   if (r.status != planner::Outcome::kSolved) j["explanation"] = r.explanation;
   if (tree) j["tree"] = tree_json(r.tree);
   return j;

@@ -139,6 +139,7 @@ class EagerSearch {
         penalised_(limits.penalties && !limits.penalties->empty()) {}
 
   PlanResult run() {
+    world_calls0_ = task_.world_calls();
     if (!initialize()) return std::move(result_);
     uint32_t id;
     while (next_node(&id)) {
@@ -215,6 +216,12 @@ class EagerSearch {
       result_.status = PlanStatus::kExpansionLimit;
       result_.explanation.push_back("the expansion limit of " + std::to_string(limits_.max_expansions) +
                                     " was reached");
+      return true;
+    }
+    if (limits_.max_world_calls != UINT64_MAX && task_.world_calls() - world_calls0_ > limits_.max_world_calls) {
+      result_.status = PlanStatus::kExpansionLimit;
+      result_.explanation.push_back("the limit of " + std::to_string(limits_.max_world_calls) +
+                                    " built-in calls was reached");
       return true;
     }
     if (Clock::now() > limits_.deadline) {  // cheap next to an expansion
@@ -356,6 +363,7 @@ class EagerSearch {
   double best_h_ = kInfiniteCost;
   std::vector<bool> root_unified_;
   uint64_t clock_tick_ = 0, calls_seen_;
+  uint64_t world_calls0_ = 0;  // Task::world_calls when run() began
   const bool penalised_;
   Goal current_;                // the goal being expanded
   Goal pre_;                    // scratch: a candidate preimage

@@ -2,6 +2,7 @@
 #include "planner/hpn.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include "planner/action_elimination.h"
 #include "planner/instantiate.h"
@@ -28,6 +29,20 @@ enum class Ret { kOk, kNoPlan, kBudget, kLimit };
 // from the state the world is really in (a slipped body, say).
 constexpr int kLocalReplans = 2;
 
+// The peephole's budget: as many expansions and world calls (new built-in
+// calls: suggesters and motion planning, the cost of a geometric search) as
+// the abstract plan took, and at least these many (docs/planner.md).
+constexpr uint64_t kPeepholeExpansions = 1000;
+// A run that comes back to a state it has left has gone round a cycle. Once
+// is ordinary in HPN (a block picked up, stacked, and taken off again when a
+// later subgoal needs it); a state reached a third time is a cycle that
+// repeats: its steps are charged and the frame that owns it replans, flat.
+// Reached a fifth time, there is no progress: that frame fails to its
+// caller, and at the top the run ends, naming the cycle.
+constexpr size_t kRepeatVisits = 3;
+constexpr size_t kMaxVisits = 5;
+constexpr uint64_t kPeepholeWorldCalls = 20;
+
 class Hpn {
  public:
   Hpn(Task& task, World& world, const HpnOptions& opt)
@@ -44,6 +59,8 @@ class Hpn {
     alpha.of.assign(task_.module.operators.size(), 0);
     alpha.flat = opt_.flat;
     std::string why;
+    seen_[state_fingerprint()].push_back(0);
+    result_.peephole_enabled = opt_.peephole;
     Ret r = hpn(top, alpha, 0, result_.tree, &why);
     result_.final_holds = true;
     for (Lit l : task_.goal) {
@@ -130,7 +147,44 @@ class Hpn {
       if (!r.ok) last_failure_ = rec.prim + " was refused by the world: " + r.reason;
     }
     if (rec.ok) inst_.apply_effects(s);
+    std::string printed = rec.prim + "(" + join(rec.args) + ")";
+    bool ok = rec.ok;
     result_.steps.push_back(std::move(rec));
+    if (!ok) return;
+    history_.push_back({s, printed});
+    std::vector<size_t>& visits = seen_[state_fingerprint()];
+    if (visits.size() + 1 >= kRepeatVisits && !cycle_.pending) {
+      cycle_ = Cycle{true, visits.back(), history_.size(), visits.size() + 1};
+    }
+    visits.push_back(history_.size());
+  }
+
+  // The store (unset and false alike) and the world's own state, hashed.
+  uint64_t state_fingerprint() const {
+    uint64_t h = world_.fingerprint() ^ 0x9e3779b97f4a7c15ull;
+    const auto& raw = task_.store.raw();
+    for (size_t a = 0; a < raw.size(); ++a) {
+      if (raw[a] == kNoValue || raw[a] == kFalse) continue;
+      h = (h ^ (a * 0x100000001b3ull + raw[a])) * 0x100000001b3ull;
+    }
+    return h;
+  }
+
+  // Handles a cycle found while this frame (whose steps began at history
+  // position `start`) executed: true when it is this frame's to handle, with
+  // `deviation` set to replan, or `stuck` when the state came back too often.
+  bool own_cycle(size_t start, std::string* deviation, bool* stuck) {
+    if (!cycle_.pending || cycle_.from < start) return false;
+    std::string steps;
+    for (size_t i = cycle_.from; i < cycle_.to; ++i) {
+      penalties_.add(history_[i].inst);
+      steps += (i > cycle_.from ? ", " : "") + history_[i].printed;
+    }
+    *stuck = cycle_.visits >= kMaxVisits;
+    *deviation = "the run came back to a state it had left (visit " + std::to_string(cycle_.visits) +
+                 "), after " + steps;
+    cycle_.pending = false;
+    return true;
   }
 
   Ret hpn(const Goal& goal, const Levels& alpha, int depth, TreeNode& node, std::string* why) {
@@ -141,8 +195,16 @@ class Hpn {
     }
     SearchLimits limits{opt_.max_expansions, deadline_, opt_.weight, &penalties_,
                         opt_.search, opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
+    const size_t start = history_.size();
+    // After a repeating cycle, this frame plans flat: every precondition at
+    // once, so no commitment to an abstract order can send it round again.
+    bool go_flat = false;
     for (int local = 0;; ++local) {
-      PlanResult p = plan(task_, world_, goal, alpha, limits);
+      Levels planned = alpha;
+      planned.flat = alpha.flat || go_flat;
+      uint64_t calls0 = task_.world_calls();
+      PlanResult p = plan(task_, world_, goal, planned, limits);
+      uint64_t calls = task_.world_calls() - calls0;
       result_.stats.expansions += p.expansions;
       ++node.plans;
       std::string where = (depth == 0 ? "the top goal {" : "the subgoal {") + join(node.goal) + "}";
@@ -157,17 +219,20 @@ class Hpn {
         node.outcome = "no-plan";
         return Ret::kNoPlan;
       }
+      Levels used = planned;
+      if (peephole(goal, planned, limits, calls, p, node)) used.flat = true;
+      const Levels& alpha_used = used;
       std::vector<bool> concrete_ops(task_.module.operators.size());
-      for (size_t o = 0; o < concrete_ops.size(); ++o) concrete_ops[o] = concrete(alpha, ir::OperatorId(static_cast<uint32_t>(o)));
-      eliminate_redundant_steps(task_, world_, goal, alpha, concrete_ops, &p.steps);
+      for (size_t o = 0; o < concrete_ops.size(); ++o) concrete_ops[o] = concrete(alpha_used, ir::OperatorId(static_cast<uint32_t>(o)));
+      eliminate_redundant_steps(task_, world_, goal, alpha_used, concrete_ops, &p.steps);
       ++result_.stats.problems;
       result_.stats.longest = std::max<uint64_t>(result_.stats.longest, p.steps.size());
       node.plan.clear();
       node.levels.clear();
       for (const auto& st : p.steps) {
-        node.plan.push_back(describe(st.inst) + (concrete(alpha, st.inst.op) ? "" : " [abstract]"));
+        node.plan.push_back(describe(st.inst) + (concrete(alpha_used, st.inst.op) ? "" : " [abstract]"));
         std::string name = task_.module.name(task_.module.op(st.inst.op).name);
-        uint32_t level = alpha.flat ? task_.module.op(st.inst.op).max_level() : alpha.of[st.inst.op.index()];
+        uint32_t level = alpha_used.flat ? task_.module.op(st.inst.op).max_level() : alpha.of[st.inst.op.index()];
         bool seen = false;
         for (const auto& [n, l] : node.levels) seen = seen || n == name;
         if (!seen) node.levels.emplace_back(name, level);
@@ -180,7 +245,7 @@ class Hpn {
           return Ret::kLimit;
         }
         bool ran = false;  // a primitive ran and the world accepted it
-        if (concrete(alpha, st.inst.op)) {
+        if (concrete(alpha_used, st.inst.op)) {
           last_failure_.clear();
           size_t before = result_.steps.size();
           execute(st.inst, depth);
@@ -199,6 +264,22 @@ class Hpn {
             return r;
           }
           if (r == Ret::kNoPlan) last_failure_ = sub_why;
+        }
+        bool stuck = false;
+        if (own_cycle(start, &deviation, &stuck)) {
+          if (stuck) {
+            *why = "no progress on {" + join(node.goal) + "}: " + deviation;
+            node.outcome = "no progress";
+            return depth == 0 ? Ret::kBudget : Ret::kNoPlan;
+          }
+          go_flat = true;
+          break;
+        }
+        if (cycle_.pending) {
+          // A cycle that began before this frame: its owner, a caller, handles it.
+          *why = "a cycle began before {" + join(node.goal) + "}";
+          node.outcome = "failed";
+          return Ret::kNoPlan;
         }
         if (!holds(st.goal)) {
           if (ran) penalties_.add(st.inst);
@@ -236,6 +317,39 @@ class Hpn {
     }
   }
 
+  // A flat plan for `goal` from the state as it is, sought when the plan `p`
+  // found at `alpha` has abstract steps: HPN's commitments to an abstract
+  // order can cost steps (the Sussman anomaly), which a flat plan does not
+  // pay. Found within the budget, it replaces `p` and true is returned.
+  bool peephole(const Goal& goal, const Levels& alpha, const SearchLimits& limits, uint64_t world_calls,
+                PlanResult& p, TreeNode& node) {
+    if (!opt_.peephole || alpha.flat || p.steps.size() < 2) return false;
+    bool abstract = false;
+    for (const auto& st : p.steps) abstract = abstract || !concrete(alpha, st.inst.op);
+    if (!abstract) return false;
+    Levels flat = alpha;
+    flat.flat = true;
+    SearchLimits budget = limits;
+    budget.max_expansions = std::min(limits.max_expansions, std::max(kPeepholeExpansions, p.expansions));
+    budget.max_world_calls = std::max(kPeepholeWorldCalls, world_calls);
+    auto t0 = Clock::now();
+    PlanResult q = plan(task_, world_, goal, flat, budget);
+    PeepholeStats& ps = result_.stats.peephole;
+    ++ps.plans;
+    ps.expansions += q.expansions;
+    ps.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    result_.stats.expansions += q.expansions;
+    node.peephole_expansions += q.expansions;
+    if (q.status != PlanStatus::kFound) {
+      node.peephole = "none";
+      return false;
+    }
+    node.peephole = "adopted";
+    ++ps.adopted;
+    p = std::move(q);
+    return true;
+  }
+
   static std::string join(const std::vector<std::string>& xs) {
     std::string s;
     for (size_t i = 0; i < xs.size(); ++i) s += (i ? ", " : "") + xs[i];
@@ -255,6 +369,19 @@ class Hpn {
   Clock::time_point start_, deadline_;
   std::string last_failure_;
   std::vector<const Goal*> ancestors_;  // the goals of the steps being refined, outermost first
+  struct Done {
+    StepInstance inst;
+    std::string printed;
+  };
+  std::vector<Done> history_;  // the primitives the world accepted, in order
+  // State fingerprint -> the history positions at which the run was in it.
+  std::unordered_map<uint64_t, std::vector<size_t>> seen_;
+  struct Cycle {
+    bool pending = false;
+    size_t from = 0, to = 0;  // history_[from, to) led back to the state at `from`
+    size_t visits = 0;        // how many times that state has now been reached
+  };
+  Cycle cycle_;
   Penalties penalties_;                 // instances that ran but missed their step's goal
 };
 

@@ -24,6 +24,10 @@ struct HpnOptions {
   HeuristicKind heuristic = HeuristicKind::kGoalCount;
   bool preferred = false;
   uint64_t memory_limit_mb = 0;  // 0: none
+  // The peephole: before a plan with abstract steps is refined, a flat plan
+  // for the same goal from the same state is sought with a small budget
+  // (docs/planner.md); found, it is executed instead.
+  bool peephole = true;
   double fail_rate = 0;
   uint64_t seed = 0;
 };
@@ -44,13 +48,23 @@ struct TreeNode {
   std::vector<TreeNode> children;
   uint32_t plans = 0;                                      // PLAN calls made here
   std::string outcome;
+  // The peephole's flat PLAN call here, if one was made: "adopted" (its plan
+  // replaced the abstract one) or "none" (no flat plan within its budget).
+  std::string peephole;
+  uint64_t peephole_expansions = 0;
 };
 
 enum class Outcome { kSolved, kNoPlan, kFailed, kLimit };
 
+struct PeepholeStats {
+  uint64_t plans = 0, adopted = 0, expansions = 0;  // flat PLAN calls, their plans executed, their expansions
+  double seconds = 0;
+};
+
 struct RunStats {
   uint64_t problems = 0, longest = 0, steps = 0, replans = 0, expansions = 0;
   double seconds = 0;
+  PeepholeStats peephole;  // included in expansions and seconds
   double peak_memory_mb = 0;  // the process's peak resident memory; < 0: not reported
 };
 
@@ -62,6 +76,7 @@ struct RunResult {
   TreeNode tree;
   bool final_holds = false;
   std::vector<std::string> final_literals;
+  bool peephole_enabled = false;  // HpnOptions::peephole, for the output
 };
 
 RunResult run_hpn(Task& task, World& world, const HpnOptions& options);

@@ -125,7 +125,9 @@ TEST(Hpn, LevelsRefineRecursively) {
   std::string prob = kSussman;
   prob.replace(prob.find("for blocks"), 10, "for blocks_hier");
   Fixture f(kBlocksHier, prob);
-  RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
+  HpnOptions hier;
+  hier.peephole = false;  // the recursion itself, not the flat plan that replaces it
+  RunResult r = run_hpn(*f.task, f.world, hier);
   ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
   EXPECT_GT(r.stats.problems, 1u);
   EXPECT_FALSE(r.tree.children.empty());
@@ -139,6 +141,28 @@ TEST(Hpn, LevelsRefineRecursively) {
   RunResult q = run_hpn(*g.task, g.world, flat);
   EXPECT_EQ(q.stats.problems, 1u);
   EXPECT_EQ(q.steps.size(), 6u);
+}
+
+TEST(Hpn, PeepholeReplacesAnAbstractPlanByAShorterFlatOne) {
+  std::string prob = kSussman;
+  prob.replace(prob.find("for blocks"), 10, "for blocks_hier");
+  // Without it: the abstract order Stack(b, c), Stack(a, b) costs 10 steps.
+  Fixture f(kBlocksHier, prob);
+  HpnOptions off;
+  off.peephole = false;
+  RunResult r = run_hpn(*f.task, f.world, off);
+  ASSERT_EQ(r.status, Outcome::kSolved);
+  EXPECT_EQ(r.steps.size(), 10u);
+  EXPECT_EQ(r.stats.peephole.plans, 0u);
+  // With it (the default): the flat plan of 6 is found within its budget and adopted.
+  Fixture g(kBlocksHier, prob);
+  RunResult q = run_hpn(*g.task, g.world, HpnOptions{});
+  ASSERT_EQ(q.status, Outcome::kSolved);
+  EXPECT_EQ(q.steps.size(), 6u);
+  EXPECT_EQ(q.stats.peephole.plans, 1u);
+  EXPECT_EQ(q.stats.peephole.adopted, 1u);
+  EXPECT_GT(q.stats.peephole.expansions, 0u);
+  EXPECT_EQ(q.tree.peephole, "adopted");
 }
 
 // A world that refuses the first `refusals` executions, then behaves.

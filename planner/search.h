@@ -49,6 +49,11 @@ struct SearchLimits {
   HeuristicKind heuristic = HeuristicKind::kGoalCount;
   bool preferred = false;           // a second open list for helpful operators
   uint64_t memory_limit_mb = 0;     // the process's resident memory; 0: none
+  // Calls of the world's functions and suggesters that missed the memo
+  // (Task::world_calls), counted from the start of this search: a
+  // deterministic measure of geometric work, where expansions are cheap
+  // beside the motion planning behind them.
+  uint64_t max_world_calls = UINT64_MAX;
 };
 
 struct PlanStep {

@@ -66,6 +66,10 @@ class World {
   virtual ExecResult execute(const StepInstance& step, Task& task) = 0;
   // The robot's home pose, as a value.
   virtual ValueId home(Task& task) = 0;
+  // A hash of the world's own state beyond the task's store (the bodies'
+  // poses, what the robot holds), equal for equal states: HPN notices by it
+  // when a run returns to a state it has left (planner/hpn.cc). 0: none.
+  virtual uint64_t fingerprint() const { return 0; }
 };
 
 }  // namespace hpn::planner

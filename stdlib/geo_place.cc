@@ -223,11 +223,16 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
     if (fixed_free.empty()) return f;
     f.stage = 2;
     // Clear placements leave room for the robot too: it stands over the body
-    // to put it down, and to pick it up again.
-    pts = pick_points(fixed_free, others_clearance(o, theta), cost, spacing, count, carrying, robot_theta);
+    // to put it down, and to pick it up again. The regions to avoid are
+    // avoided by both kinds.
+    std::vector<const Region*> avoided;
+    for (uint32_t a : avoid) avoided.push_back(&grown_by(o, theta, a));
+    std::vector<const Region*> clear_of = others_clearance(o, theta);
+    clear_of.insert(clear_of.end(), avoided.begin(), avoided.end());
+    pts = pick_points(fixed_free, clear_of, cost, spacing, count, carrying, robot_theta);
     f.clear = pts.size();
     if (pts.size() < count) {
-      for (const Vec2& p : pick_points(fixed_free, {}, cost, spacing, count, carrying, robot_theta)) {
+      for (const Vec2& p : pick_points(fixed_free, avoided, cost, spacing, count, carrying, robot_theta)) {
         bool dup = false;
         for (const Vec2& q : pts) dup = dup || (p - q).norm() < 1e-9;
         if (!dup && pts.size() < count + 1) pts.push_back(p);

@@ -113,6 +113,11 @@ std::string GeometricWorld::region_label(uint32_t region) {
 }
 
 std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region) {
+  return suggest_placements_avoiding(o, region, {});
+}
+
+std::vector<uint32_t> GeometricWorld::suggest_placements_avoiding(int o, uint32_t region,
+                                                                  const std::vector<uint32_t>& avoid) {
   empty_reason_.clear();
   if (regions_[region].owner == o) return {region};  // a footprint of o: that placement alone
   const Body& body = bodies_[static_cast<size_t>(o)];
@@ -132,7 +137,7 @@ std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region)
     return out;
   };
   // As the body stands, the region as it is.
-  Found now = placements_at(o, body.pose.theta, inside, {}, false, kPlacements, deep, spacing);
+  Found now = placements_at(o, body.pose.theta, inside, avoid, false, kPlacements, deep, spacing);
   if (!now.poses.empty()) return handles(now.poses);
   // Else a fit that is exact in some direction (its centres a point or a
   // segment, which a regularised region drops): the region grown by less
@@ -143,7 +148,7 @@ std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region)
   std::vector<Pose2> clear, other;
   int stage = now.stage;
   for (double theta : turns) {
-    Found f = placements_at(o, theta, tolerant, {}, false, kPlacements, deep, spacing);
+    Found f = placements_at(o, theta, tolerant, avoid, false, kPlacements, deep, spacing);
     stage = std::max(stage, f.stage);
     for (size_t i = 0; i < f.poses.size(); ++i) {
       // The exact containment test the goal will ask, so nothing returned fails it.
@@ -158,7 +163,12 @@ std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region)
     if (clear.size() >= kPlacements + 1) break;
     clear.push_back(q);
   }
-  if (clear.empty()) empty_reason_ = no_fit_reason(o, region_label(region), stage, turns.size());
+  if (clear.empty()) {
+    empty_reason_ = !avoid.empty() && stage >= 2
+                        ? "no placement inside " + region_label(region) + " stays clear of the regions to avoid (" +
+                              std::to_string(turns.size()) + " orientations tried)"
+                        : no_fit_reason(o, region_label(region), stage, turns.size());
+  }
   return handles(clear);
 }
 

@@ -134,6 +134,20 @@ Region GeometricWorld::footprint_region(int o) const {
 
 ValueId GeometricWorld::home(planner::Task&) { return home_value_; }
 
+uint64_t GeometricWorld::fingerprint() const {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](int64_t v) { h = (h ^ static_cast<uint64_t>(v)) * 1099511628211ull; };
+  for (const Body& b : bodies_) {
+    if (!b.present) continue;
+    mix(b.held);
+    mix(std::llround(b.pose.x * 1e6));
+    mix(std::llround(b.pose.y * 1e6));
+    mix(std::llround(geometry::wrap_angle(b.pose.theta) * 1e6));
+  }
+  mix(held_);
+  return h;
+}
+
 // ---- arenas ----
 
 uint32_t GeometricWorld::region_handle(Region r) {
@@ -352,6 +366,14 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
     if (!need_body(o)) return r;
     if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
     r.value = seq(suggest_placements(o, reg), false);
+  } else if (name == "suggest_placements_avoiding") {
+    int o = object_of(args[0]);
+    uint32_t reg = region_of(args[1]);
+    if (!need_body(o)) return r;
+    if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+    std::vector<uint32_t> avoid = regions_of(args[2]);
+    if (avoid.empty()) empty_reason_ = "nothing to avoid";
+    r.value = seq(avoid.empty() ? std::vector<uint32_t>{} : suggest_placements_avoiding(o, reg, avoid), false);
   } else if (name == "suggest_parking") {
     int o = object_of(args[0]);
     if (!need_body(o)) return r;

@@ -55,6 +55,7 @@ class GeometricWorld : public planner::World {
   planner::CallResult call(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task& task) override;
   planner::ExecResult execute(const planner::StepInstance& step, planner::Task& task) override;
   ValueId home(planner::Task& task) override;
+  uint64_t fingerprint() const override;  // the bodies' poses to the micrometre, what is held
 
   // For drawing and tests.
   struct Body {
@@ -96,6 +97,9 @@ class GeometricWorld : public planner::World {
   bool overlaps(int o, uint32_t region) const;
   bool clear_except(uint32_t region, const std::vector<int>& except) const;
   std::vector<uint32_t> suggest_placements(int o, uint32_t region);
+  // The same, overlapping none of `avoid`: places in a region that leave
+  // room for what the goal still needs (nothing when avoid is empty).
+  std::vector<uint32_t> suggest_placements_avoiding(int o, uint32_t region, const std::vector<uint32_t>& avoid);
   // Inside the union of `within` when it is given.
   std::vector<uint32_t> suggest_parking(int o, const std::vector<uint32_t>& avoid,
                                         const std::vector<uint32_t>* within = nullptr);

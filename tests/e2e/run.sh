@@ -52,6 +52,11 @@ expect_grep failed-why "$tmp/err" 'replanning budget of 5 is spent'
 expect_code input-error 1 "$hpn" solve "$B/domain.hpn" "$src/tests/golden/lint/fail_unknown_fluent.hpn"
 expect_code unreadable 1 "$hpn" solve "$B/domain.hpn" "$tmp/nonexistent.hpn"
 expect_code no-plan-swap 3 "$hpn" solve "$ex/swap_symbolic/domain.hpn" "$ex/swap_symbolic/no_room.hpn"
+# A run that keeps coming back to the same state ends naming the cycle, not
+# by exhausting a budget (a domain whose placements ignore the goal's needs).
+I="$src/tests/e2e/inputs"
+expect_code no-progress 4 "$hpn" solve "$I/wash_blind.hpn" "$I/wash_two.hpn" --fail-rate 0.3 --seed 1
+expect_grep no-progress-why "$tmp/err" '^no progress on \{.*\}: the run came back to a state it had left \(visit [0-9]+\), after (pick|place)\(a, '
 # A body that fits nowhere: the explanation names the suggester call and why, in text and JSON.
 expect_code no-fit 3 "$hpn" solve "$ex/fits/domain.hpn" "$ex/fits/no_fit.hpn"
 expect_grep no-fit-why "$tmp/err" 'no candidates for L \(suggest_placements\(a, bin, start\) returned nothing: a \(0\.5 x 0\.5 m\) fits no placement inside bin \(4 orientations tried\)\)'
@@ -71,7 +76,7 @@ expect_code random-bytes 1 "$hpn" lint "$tmp/noise.hpn"
 expect_code random-bytes-solve 1 "$hpn" solve "$tmp/noise.hpn" "$tmp/noise.hpn"
 
 # JSON output is valid and complete.
-expect_code json 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" --json --tree
+expect_code json 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" --json --tree --peephole off
 python3 - "$tmp/out" <<'PY' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL json-shape"; }
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -82,6 +87,17 @@ assert j["final"]["literals"] == ["On(a, b) = true", "On(b, c) = true"]
 assert all(set(s) == {"step", "prim", "args", "operator", "depth", "ok"} for s in j["plan"])
 assert any(s["depth"] > 0 for s in j["plan"])
 assert "children" in j["tree"] and "levels" in j["tree"]
+assert "peephole" not in j
+PY
+# The peephole (on by default): Sussman's anomaly in 6 steps, its cost beside the statistics.
+expect_code json-peephole 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" --json --tree
+python3 - "$tmp/out" <<'PY' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL json-peephole-shape"; }
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["stats"]["steps"] == 6, j["stats"]
+assert set(j["stats"]) == {"problems", "longest", "steps", "replans", "expansions", "seconds"}
+assert set(j["peephole"]) == {"plans", "adopted", "expansions", "seconds"} and j["peephole"]["adopted"] == 1
+assert j["tree"]["peephole"] == {"result": "adopted", "expansions": j["peephole"]["expansions"]}
 PY
 expect_code json-no-plan 3 "$hpn" solve "$B/domain.hpn" "$B/impossible.hpn" --json
 python3 -c "import json,sys; j=json.load(open('$tmp/out')); assert j['status']=='no-plan' and j['explanation']" \
