@@ -4,9 +4,11 @@ least possible, seconds), and, given a second build (say, of the commit
 before a change to the suggesters), every geometric example timed with both
 and their outputs compared:
 
-  python3 bench/fits_bench.py BUILD_DIR [BASELINE_BUILD_DIR]
+  python3 bench/fits_bench.py BUILD_DIR [BASELINE_BUILD_DIR] [--flags "OPTIONS"]
 
-Seconds are the best of 5 whole-process runs. Writes the section between the
+Seconds are the best of 5 whole-process runs. --flags are given to this
+build only in the comparison (`--peephole off` against a build that
+predates the peephole, so that the suggesters alone are compared). Writes the section between the
 fits markers of docs/results.md."""
 import glob
 import os
@@ -22,20 +24,23 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LEAST = {"exact_bin": 2, "slot": 4, "diamond": 2, "lengthwise": 2, "blocked": 4, "walled_bin": 2, "no_fit": None}
 
 
-def best_of(hpn, dom, prob, n=5):
+def best_of(hpn, dom, prob, n=5, flags=()):
     times, out = [], None
     for _ in range(n):
         t = time.perf_counter()
-        out = subprocess.run([hpn, "solve", dom, prob], capture_output=True, text=True)
+        out = subprocess.run([hpn, "solve", dom, prob, *flags], capture_output=True, text=True)
         times.append(time.perf_counter() - t)
     return min(times), out
 
 
 def main():
-    hpn = os.path.join(sys.argv[1], "cli", "hpn")
-    base = os.path.join(sys.argv[2], "cli", "hpn") if len(sys.argv) > 2 else None
+    flags = sys.argv[sys.argv.index("--flags") + 1].split() if "--flags" in sys.argv else []
+    args = [a for i, a in enumerate(sys.argv) if a != "--flags" and (i == 0 or sys.argv[i - 1] != "--flags")]
+    hpn = os.path.join(args[1], "cli", "hpn")
+    base = os.path.join(args[2], "cli", "hpn") if len(args) > 2 else None
     out = ["<!-- fits: begin -->", "## Placements that fit", "",
-           f"Measured by `python3 bench/fits_bench.py build{' OLD_BUILD' if base else ''}`: the problems of "
+           f"Measured by `python3 bench/fits_bench.py build{' OLD_BUILD' if base else ''}"
+           f"{' --flags ' + repr(' '.join(flags)) if flags else ''}`: the problems of "
            "`examples/fits` (exact fits, a turned slot, a plank turned onto a shallow shelf, PDDLStream's "
            "continuous_tamp *blocked* in 2-D, a walled bin, a bin nothing fits). Seconds: best of 5 runs.", "",
            "| problem | status | steps | least steps | seconds |", "| --- | --- | --- | --- | --- |"]
@@ -51,8 +56,8 @@ def main():
         least = LEAST.get(name)
         out.append(f"| `{name}` | {status} | {steps} | {least if least is not None else '-'} | {secs:.3f} |")
     if base:
-        out += ["", "Every geometric example with this build and the baseline; *same* means the output is "
-                "identical apart from `seconds`.", "",
+        out += ["", "Every geometric example with this build" + (f" (`{' '.join(flags)}`)" if flags else "") +
+                " and the baseline; *same* means the output is identical apart from `seconds`.", "",
                 "| problem | baseline s | this build s | ratio | output |", "| --- | --- | --- | --- | --- |"]
         probs = []
         for d in ("swap", "wash", "wash_all", "clean_house", "clean_and_tidy", "doorway"):
@@ -63,7 +68,7 @@ def main():
                       os.path.join(ROOT, "bench", "inputs", "doorway_five.hpn")))
         for d, prob in probs:
             t0, a = best_of(base, d, prob)
-            t1, b = best_of(hpn, d, prob)
+            t1, b = best_of(hpn, d, prob, flags=flags)
             same = a.stdout.split("seconds=")[0] == b.stdout.split("seconds=")[0]
             out.append(f"| `{os.path.relpath(prob, ROOT)}` | {t0:.3f} | {t1:.3f} | {t1 / t0:.2f} | "
                        f"{'same' if same else 'different'} |")

@@ -47,7 +47,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
   } else {
     world = std::make_unique<planner::SymbolicWorld>();
   }
-  planner::HpnOptions ho = hpn_options(o, m.effects_mirrored && !m.problem.world.present);
+  planner::HpnOptions ho = hpn_options(o, m.effects_mirrored && !m.problem.world.present, m.problem.world.present);
   planner::RunResult run = planner::run_hpn(task, *world, ho);
   if (!o.peak_memory) run.stats.peak_memory_mb = -1;  // it varies from run to run: only when asked
 

@@ -36,7 +36,7 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_flag("--peak-memory", o.peak_memory, "report the peak resident memory (peak_memory_mb) in the statistics");
   app.add_flag("--flat", o.flat, "every precondition at level 0: no hierarchy");
   app.add_option("--peephole", o.peephole,
-                 "on or off: try a flat plan, on a small budget, before refining an abstract one (default on)")
+                 "on or off: try a flat plan, on a small budget, before refining an abstract one (default: on without a world, off with one)")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--svg", o.svg, "draw the world and the executed plan to this SVG file");
@@ -59,7 +59,7 @@ bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* er
   return true;
 }
 
-planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded) {
+planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geometric) {
   planner::HpnOptions ho;
   ho.max_expansions = o.max_expansions;
   ho.timeout_seconds = o.timeout;
@@ -73,7 +73,7 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded) {
   planner::parse_heuristic(heuristic, &ho.heuristic);
   ho.weight = o.weight >= 0 ? o.weight : (ho.search == planner::SearchKind::kWastar ? 3.0 : 1.0);
   ho.preferred = o.preferred == "on";  // measured: helpful-operator preference did not pay (docs/planner.md)
-  ho.peephole = o.peephole == "on";
+  ho.peephole = o.peephole.empty() ? !geometric : o.peephole == "on";
   ho.memory_limit_mb = o.memory_limit_mb ? o.memory_limit_mb : (planner::physical_memory_bytes() >> 20) / 2;
   return ho;
 }

@@ -199,6 +199,10 @@ class Hpn {
     // After a repeating cycle, this frame plans flat: every precondition at
     // once, so no commitment to an abstract order can send it round again.
     bool go_flat = false;
+    // A flat plan from the peephole that deviated is not tried again here:
+    // the abstract plan's subgoals, refined in the state as it then is, are
+    // what copes with a world that did something else (a slip).
+    bool try_peephole = true;
     for (int local = 0;; ++local) {
       Levels planned = alpha;
       planned.flat = alpha.flat || go_flat;
@@ -220,7 +224,8 @@ class Hpn {
         return Ret::kNoPlan;
       }
       Levels used = planned;
-      if (peephole(goal, planned, limits, calls, p, node)) used.flat = true;
+      bool adopted = try_peephole && peephole(goal, planned, limits, calls, p, node);
+      if (adopted) used.flat = true;
       const Levels& alpha_used = used;
       std::vector<bool> concrete_ops(task_.module.operators.size());
       for (size_t o = 0; o < concrete_ops.size(); ++o) concrete_ops[o] = concrete(alpha_used, ir::OperatorId(static_cast<uint32_t>(o)));
@@ -292,6 +297,7 @@ class Hpn {
         node.outcome = "achieved";
         return Ret::kOk;
       }
+      if (adopted) try_peephole = false;
       // What an enclosing plan needs of its current step may hold although
       // this plan's own step did not work out (a body that slipped off its
       // parking place is still out of the way): then that plan goes on, and
