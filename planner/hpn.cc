@@ -40,6 +40,8 @@ constexpr uint64_t kPeepholeExpansions = 1000;
 // Reached a fifth time, there is no progress: that frame fails to its
 // caller, and at the top the run ends, naming the cycle.
 constexpr size_t kRepeatVisits = 3;
+constexpr uint64_t kCycleFlatExpansions = 20000;
+constexpr uint64_t kCycleFlatWorldCalls = 200;
 constexpr size_t kMaxVisits = 5;
 constexpr uint64_t kPeepholeWorldCalls = 20;
 
@@ -207,7 +209,23 @@ class Hpn {
       Levels planned = alpha;
       planned.flat = alpha.flat || go_flat;
       uint64_t calls0 = task_.world_calls();
-      PlanResult p = plan(task_, world_, goal, planned, limits);
+      PlanResult p;
+      if (go_flat && !alpha.flat) {
+        // On a bounded budget: where flat planning is out of reach (a large
+        // geometric problem), the frame plans at its own level as before.
+        SearchLimits bounded = limits;
+        bounded.max_expansions = std::min(limits.max_expansions, kCycleFlatExpansions);
+        bounded.max_world_calls = kCycleFlatWorldCalls;
+        p = plan(task_, world_, goal, planned, bounded);
+        if (p.status == PlanStatus::kExpansionLimit) {
+          result_.stats.expansions += p.expansions;
+          planned.flat = false;
+          go_flat = false;
+          p = plan(task_, world_, goal, planned, limits);
+        }
+      } else {
+        p = plan(task_, world_, goal, planned, limits);
+      }
       uint64_t calls = task_.world_calls() - calls0;
       result_.stats.expansions += p.expansions;
       ++node.plans;
