@@ -32,7 +32,7 @@ constexpr int kLocalReplans = 2;
 // The peephole's budget: as many expansions and world calls (new built-in
 // calls: suggesters and motion planning, the cost of a geometric search) as
 // the abstract plan took, and at least these many (docs/planner.md).
-constexpr uint64_t kPeepholeExpansions = 1000;
+constexpr uint64_t kPeepholeExpansions = 10000;
 // A run that comes back to a state it has left has gone round a cycle. Once
 // is ordinary in HPN (a block picked up, stacked, and taken off again when a
 // later subgoal needs it); a state reached a third time is a cycle that
