@@ -5,6 +5,7 @@
 
 #include "geometry/motion.h"
 #include "stdlib/geo_world.h"
+#include "stdlib/signatures.h"
 
 namespace hpn::stdlib {
 
@@ -156,23 +157,35 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step, 
     const planner::Value& v = task_.values.get(a[i]);
     return v.kind == planner::VKind::kPath && v.handle < paths_.size() ? v.handle : UINT32_MAX;
   };
-  if (name == "pick" || name == "place") {
-    int o = obj(0);
-    uint32_t at = reg(1), p = path(2);
-    if (o < 0 || at == UINT32_MAX || p == UINT32_MAX) return {false, name + " needs an object, a region and a path"};
-    return name == "pick" ? pick(o, at, p) : place(o, at, p);
-  }
-  if (name == "wash") {
-    int o = obj(0);
-    if (o < 0 || !bodies_[static_cast<size_t>(o)].present || bodies_[static_cast<size_t>(o)].held) {
-      return {false, "wash needs a body that is down"};
+  const Builtin which = builtin_of(step.prim_builtin);
+  switch (which) {
+    case Builtin::kPick:
+    case Builtin::kPlace: {
+      int o = obj(0);
+      uint32_t at = reg(1), p = path(2);
+      if (o < 0 || at == UINT32_MAX || p == UINT32_MAX) return {false, name + " needs an object, a region and a path"};
+      return which == Builtin::kPick ? pick(o, at, p) : place(o, at, p);
     }
-    return wash(o);
-  }
-  if (name == "vacuum" || name == "mop") {
-    uint32_t r = reg(0);
-    if (r == UINT32_MAX) return {false, name + " needs a region"};
-    return clean_room(r, name.c_str());
+    case Builtin::kWash: {
+      int o = obj(0);
+      if (o < 0 || !bodies_[static_cast<size_t>(o)].present || bodies_[static_cast<size_t>(o)].held) {
+        return {false, "wash needs a body that is down"};
+      }
+      return wash(o);
+    }
+    case Builtin::kVacuum:
+    case Builtin::kMop: {
+      uint32_t r = reg(0);
+      if (r == UINT32_MAX) return {false, name + " needs a region"};
+      return clean_room(r, name.c_str());
+    }
+    // Not primitives: the linter rejects them after prim.
+    case Builtin::kInRegion: case Builtin::kOverlaps: case Builtin::kClearExcept: case Builtin::kLocation:
+    case Builtin::kSweptVol: case Builtin::kDisjoint: case Builtin::kOverlapsRegion: case Builtin::kContains:
+    case Builtin::kPathLength: case Builtin::kSuggestParking: case Builtin::kSuggestParkingIn:
+    case Builtin::kSuggestPlacements: case Builtin::kSuggestPlacementsAvoiding: case Builtin::kSuggestPaths:
+    case Builtin::kCount:
+      break;
   }
   return {false, "the geometric world cannot execute '" + name + "'"};
 }

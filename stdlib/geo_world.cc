@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "geometry/motion.h"
+#include "stdlib/signatures.h"
 
 namespace hpn::stdlib {
 
@@ -276,19 +277,28 @@ planner::CallResult GeometricWorld::call(ir::BuiltinId fn, const std::vector<Val
 }
 
 ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task&) {
-  const std::string& name = m_.builtins[test.index()].name;
-  if (name == "in_region" || name == "overlaps") {
-    int o = object_of(args[0]);
-    uint32_t r = region_of(args[1]);
-    if (o < 0 || r == UINT32_MAX) return planner::kFalse;
-    return task_.values.boolean(name == "in_region" ? in_region(o, r) : overlaps(o, r));
-  }
-  if (name == "clear_except") {
-    uint32_t r = region_of(args[0]);
-    if (r == UINT32_MAX) return planner::kFalse;
-    std::vector<int> except;
-    for (ValueId e : task_.values.get(args[1]).elems) except.push_back(object_of(e));
-    return task_.values.boolean(clear_except(r, except));
+  switch (builtin_of(test)) {
+    case Builtin::kInRegion:
+    case Builtin::kOverlaps: {
+      int o = object_of(args[0]);
+      uint32_t r = region_of(args[1]);
+      if (o < 0 || r == UINT32_MAX) return planner::kFalse;
+      return task_.values.boolean(builtin_of(test) == Builtin::kInRegion ? in_region(o, r) : overlaps(o, r));
+    }
+    case Builtin::kClearExcept: {
+      uint32_t r = region_of(args[0]);
+      if (r == UINT32_MAX) return planner::kFalse;
+      std::vector<int> except;
+      for (ValueId e : task_.values.get(args[1]).elems) except.push_back(object_of(e));
+      return task_.values.boolean(clear_except(r, except));
+    }
+    // Not tests: the type checker never lets them stand here.
+    case Builtin::kLocation: case Builtin::kSweptVol: case Builtin::kDisjoint: case Builtin::kOverlapsRegion:
+    case Builtin::kContains: case Builtin::kPathLength: case Builtin::kSuggestParking:
+    case Builtin::kSuggestParkingIn: case Builtin::kSuggestPlacements: case Builtin::kSuggestPlacementsAvoiding:
+    case Builtin::kSuggestPaths: case Builtin::kPick: case Builtin::kPlace: case Builtin::kWash:
+    case Builtin::kVacuum: case Builtin::kMop: case Builtin::kCount:
+      break;
   }
   return planner::kNoValue;
 }
@@ -314,7 +324,6 @@ Region GeometricWorld::swept(const Path2& path, int carried) const {
 
 planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::vector<ValueId>& args,
                                                    planner::Task&) {
-  const std::string& name = m_.builtins[fn.index()].name;
   planner::CallResult r;
   r.ok = true;
   empty_reason_.clear();  // set by a suggester that finds nothing
@@ -339,59 +348,80 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
     }
     return true;
   };
-  if (name == "location") {
-    int o = object_of(args[0]);
-    if (o < 0) return planner::CallResult{false, planner::kNothing, "not an object"};
-    const Body& b = bodies_[static_cast<size_t>(o)];
-    r.value = (!b.present || b.held) ? planner::kNothing : region_value(footprint_handle(o, b.pose));
-  } else if (name == "swept_vol") {
-    const Value& p = task_.values.get(args[0]);
-    if (p.kind != VKind::kPath || p.handle >= paths_.size()) return planner::CallResult{false, 0, "not a path"};
-    const PathRec& rec = paths_[p.handle];
-    if (!rec.swept) rec.swept = std::make_unique<Region>(swept(rec.path, rec.object));
-    r.value = region_value(region_handle(*rec.swept));
-  } else if (name == "disjoint" || name == "overlaps_region" || name == "contains") {
-    uint32_t a = region_of(args[0]), b = region_of(args[1]);
-    if (a == UINT32_MAX || b == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
-    bool v = name == "contains" ? grown(regions_[a]).contains(regions_[b].area)
-                                : regions_[a].area.overlaps(regions_[b].area);
-    r.value = task_.values.boolean(name == "disjoint" ? !v : v);
-  } else if (name == "path_length") {
-    const Value& p = task_.values.get(args[0]);
-    if (p.kind != VKind::kPath || p.handle >= paths_.size()) return planner::CallResult{false, 0, "not a path"};
-    r.value = task_.values.real(geometry::path_length(paths_[p.handle].path) * 2);  // out and back
-  } else if (name == "suggest_placements") {
-    int o = object_of(args[0]);
-    uint32_t reg = region_of(args[1]);
-    if (!need_body(o)) return r;
-    if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
-    r.value = seq(suggest_placements(o, reg), false);
-  } else if (name == "suggest_placements_avoiding") {
-    int o = object_of(args[0]);
-    uint32_t reg = region_of(args[1]);
-    if (!need_body(o)) return r;
-    if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
-    std::vector<uint32_t> avoid = regions_of(args[2]);
-    if (avoid.empty()) empty_reason_ = "nothing to avoid";
-    r.value = seq(avoid.empty() ? std::vector<uint32_t>{} : suggest_placements_avoiding(o, reg, avoid), false);
-  } else if (name == "suggest_parking") {
-    int o = object_of(args[0]);
-    if (!need_body(o)) return r;
-    r.value = seq(suggest_parking(o, regions_of(args[1])), false);
-  } else if (name == "suggest_parking_in") {
-    int o = object_of(args[0]);
-    if (!need_body(o)) return r;
-    std::vector<uint32_t> within = regions_of(args[1]);
-    if (within.empty()) empty_reason_ = "no region to park in";
-    r.value = seq(within.empty() ? std::vector<uint32_t>{} : suggest_parking(o, regions_of(args[2]), &within), false);
-  } else if (name == "suggest_paths") {
-    int o = object_of(args[0]);
-    uint32_t to = region_of(args[1]);
-    if (!need_body(o)) return r;
-    if (to == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
-    r.value = seq(suggest_paths(o, to), true);
-  } else {
-    return planner::CallResult{false, 0, "'" + name + "' is not implemented by the geometric world"};
+  switch (builtin_of(fn)) {
+    case Builtin::kLocation: {
+      int o = object_of(args[0]);
+      if (o < 0) return planner::CallResult{false, planner::kNothing, "not an object"};
+      const Body& b = bodies_[static_cast<size_t>(o)];
+      r.value = (!b.present || b.held) ? planner::kNothing : region_value(footprint_handle(o, b.pose));
+      break;
+    }
+    case Builtin::kSweptVol: {
+      const Value& p = task_.values.get(args[0]);
+      if (p.kind != VKind::kPath || p.handle >= paths_.size()) return planner::CallResult{false, 0, "not a path"};
+      const PathRec& rec = paths_[p.handle];
+      if (!rec.swept) rec.swept = std::make_unique<Region>(swept(rec.path, rec.object));
+      r.value = region_value(region_handle(*rec.swept));
+      break;
+    }
+    case Builtin::kDisjoint:
+    case Builtin::kOverlapsRegion:
+    case Builtin::kContains: {
+      uint32_t a = region_of(args[0]), b = region_of(args[1]);
+      if (a == UINT32_MAX || b == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+      Builtin which = builtin_of(fn);
+      bool v = which == Builtin::kContains ? grown(regions_[a]).contains(regions_[b].area)
+                                           : regions_[a].area.overlaps(regions_[b].area);
+      r.value = task_.values.boolean(which == Builtin::kDisjoint ? !v : v);
+      break;
+    }
+    case Builtin::kPathLength: {
+      const Value& p = task_.values.get(args[0]);
+      if (p.kind != VKind::kPath || p.handle >= paths_.size()) return planner::CallResult{false, 0, "not a path"};
+      r.value = task_.values.real(geometry::path_length(paths_[p.handle].path) * 2);  // out and back
+      break;
+    }
+    case Builtin::kSuggestPlacements:
+    case Builtin::kSuggestPlacementsAvoiding: {
+      int o = object_of(args[0]);
+      uint32_t reg = region_of(args[1]);
+      if (!need_body(o)) return r;
+      if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+      if (builtin_of(fn) == Builtin::kSuggestPlacements) {
+        r.value = seq(suggest_placements(o, reg), false);
+      } else {
+        std::vector<uint32_t> avoid = regions_of(args[2]);
+        if (avoid.empty()) empty_reason_ = "nothing to avoid";
+        r.value = seq(avoid.empty() ? std::vector<uint32_t>{} : suggest_placements_avoiding(o, reg, avoid), false);
+      }
+      break;
+    }
+    case Builtin::kSuggestParking: {
+      int o = object_of(args[0]);
+      if (!need_body(o)) return r;
+      r.value = seq(suggest_parking(o, regions_of(args[1])), false);
+      break;
+    }
+    case Builtin::kSuggestParkingIn: {
+      int o = object_of(args[0]);
+      if (!need_body(o)) return r;
+      std::vector<uint32_t> within = regions_of(args[1]);
+      if (within.empty()) empty_reason_ = "no region to park in";
+      r.value = seq(within.empty() ? std::vector<uint32_t>{} : suggest_parking(o, regions_of(args[2]), &within), false);
+      break;
+    }
+    case Builtin::kSuggestPaths: {
+      int o = object_of(args[0]);
+      uint32_t to = region_of(args[1]);
+      if (!need_body(o)) return r;
+      if (to == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+      r.value = seq(suggest_paths(o, to), true);
+      break;
+    }
+    // Tests and primitives are not called (test() and execute() take them).
+    case Builtin::kInRegion: case Builtin::kOverlaps: case Builtin::kClearExcept: case Builtin::kPick:
+    case Builtin::kPlace: case Builtin::kWash: case Builtin::kVacuum: case Builtin::kMop: case Builtin::kCount:
+      return planner::CallResult{false, 0, "'" + m_.builtins[fn.index()].name + "' is not a function or suggester"};
   }
   if (r.ok) r.note = empty_reason_;
   return r;
