@@ -1,4 +1,8 @@
 // `hpn solve`: compile, build the world, run HPN, print the result.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -48,7 +52,27 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
     world = std::make_unique<planner::SymbolicWorld>();
   }
   planner::HpnOptions ho = hpn_options(o, m.effects_mirrored && !m.problem.world.present, m.problem.world.present);
+  // Progress for long searches, on stderr only when it is a terminal (CLI.md),
+  // at most five times a second, erased when the run ends.
+  bool shown = false;
+  if (!o.quiet && isatty(STDERR_FILENO)) {
+    auto began = planner::Clock::now();
+    auto last = began;
+    ho.progress = [&shown, began, last](uint64_t expansions) mutable {
+      auto now = planner::Clock::now();
+      if (now - last < std::chrono::milliseconds(200)) return;
+      last = now;
+      std::fprintf(stderr, "\rhpn: planning, %llu expansions in this search, %.1f s\033[K",
+                   static_cast<unsigned long long>(expansions), std::chrono::duration<double>(now - began).count());
+      std::fflush(stderr);
+      shown = true;
+    };
+  }
   planner::RunResult run = planner::run_hpn(task, *world, ho);
+  if (shown) {
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+  }
   if (!o.peak_memory) run.stats.peak_memory_mb = -1;  // it varies from run to run: only when asked
 
   if (o.json) {

@@ -5,6 +5,7 @@
 // of CLI.md and the planning-and-execution tree.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct HpnOptions {
   bool peephole = true;
   double fail_rate = 0;
   uint64_t seed = 0;
+  // Told the expansions of the PLAN call under way, every 4,096 (empty:
+  // nothing is told). It must not print to stdout: output stays the same.
+  std::function<void(uint64_t)> progress;
 };
 
 struct ExecutedStep {

@@ -10,6 +10,7 @@
 // The search itself is eager_search.cc.
 #pragma once
 #include <chrono>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -54,6 +55,9 @@ struct SearchLimits {
   // deterministic measure of geometric work, where expansions are cheap
   // beside the motion planning behind them.
   uint64_t max_world_calls = UINT64_MAX;
+  // Called with the expansions so far, every 4,096 of them (null: never):
+  // the command line's progress line on a terminal.
+  const std::function<void(uint64_t)>* progress = nullptr;
 };
 
 struct PlanStep {

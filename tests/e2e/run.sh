@@ -57,6 +57,17 @@ expect_code no-plan-swap 3 "$hpn" solve "$ex/swap_symbolic/domain.hpn" "$ex/swap
 I="$src/tests/e2e/inputs"
 expect_code no-progress 4 "$hpn" solve "$I/wash_blind.hpn" "$I/wash_two.hpn" --fail-rate 0.3 --seed 1
 expect_grep no-progress-why "$tmp/err" '^no progress on \{.*\}: the run came back to a state it had left \(visit [0-9]+\), after (pick|place)\(a, '
+# Progress: on stderr when it is a terminal (through script(1), when there is
+# one), never otherwise, never with --quiet.
+W="$ex/wash"
+"$hpn" solve "$W/domain.hpn" "$W/problem.hpn" --flat --timeout 1.5 > "$tmp/out" 2> "$tmp/err"
+if grep -q "hpn: planning" "$tmp/out" "$tmp/err"; then fail=$((fail + 1)); echo "FAIL progress without a terminal"; else pass=$((pass + 1)); fi
+if command -v script > /dev/null; then
+  script -qc "'$hpn' solve '$W/domain.hpn' '$W/problem.hpn' --flat --timeout 1.5" /dev/null > "$tmp/tty" 2>&1
+  expect_grep progress-on-tty "$tmp/tty" 'hpn: planning, [0-9]+ expansions in this search'
+  script -qc "'$hpn' solve '$W/domain.hpn' '$W/problem.hpn' --flat --timeout 1.5 --quiet" /dev/null > "$tmp/tty" 2>&1
+  if grep -q "hpn: planning" "$tmp/tty"; then fail=$((fail + 1)); echo "FAIL progress with --quiet"; else pass=$((pass + 1)); fi
+fi
 # A body that fits nowhere: the explanation names the suggester call and why, in text and JSON.
 expect_code no-fit 3 "$hpn" solve "$ex/fits/domain.hpn" "$ex/fits/no_fit.hpn"
 expect_grep no-fit-why "$tmp/err" 'no candidates for L \(suggest_placements\(a, bin, start\) returned nothing: a \(0\.5 x 0\.5 m\) fits no placement inside bin \(4 orientations tried\)\)'
