@@ -130,6 +130,9 @@ std::string tree_dot(const TreeNode& root) {
   std::function<int(const TreeNode&)> visit = [&](const TreeNode& n) {
     int id = next++;
     out += "  n" + std::to_string(id) + " [label=\"" + esc("{" + join(n.goal) + "}") + "\\n" + n.outcome;
+    if (!n.peephole.empty()) {
+      out += n.peephole == "adopted" ? " (peephole: flat plan adopted)" : " (peephole: no flat plan)";
+    }
     for (size_t i = 0; i < n.plan.size(); ++i) out += "\\l" + std::to_string(i + 1) + ") " + esc(n.plan[i]);
     out += "\\l\"];\n";
     for (const auto& c : n.children) {

@@ -127,6 +127,7 @@ done
 # Tree as DOT, plan in IPC format.
 expect_code tree-dot 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" --tree-dot "$tmp/t.dot" --plan-out "$tmp/plan.txt"
 expect_grep dot "$tmp/t.dot" '^digraph hpn \{'
+expect_grep dot-peephole "$tmp/t.dot" 'achieved \(peephole: flat plan adopted\)'
 expect_grep ipc "$tmp/plan.txt" '^\(unstack c a\)$'
 
 # hpn test fails on a changed expectation and shows a diff.
