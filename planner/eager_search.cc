@@ -212,9 +212,7 @@ class EagerSearch {
   }
 
   bool out_of_budget() {
-    if (limits_.progress && result_.expansions > 0 && (result_.expansions & 4095) == 0) {
-      (*limits_.progress)(result_.expansions);
-    }
+    if (limits_.progress) (*limits_.progress)(result_.expansions);
     if (result_.expansions >= limits_.max_expansions) {
       result_.status = PlanStatus::kExpansionLimit;
       result_.explanation.push_back("the expansion limit of " + std::to_string(limits_.max_expansions) +

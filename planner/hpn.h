@@ -31,8 +31,9 @@ struct HpnOptions {
   bool peephole = true;
   double fail_rate = 0;
   uint64_t seed = 0;
-  // Told the expansions of the PLAN call under way, every 4,096 (empty:
-  // nothing is told). It must not print to stdout: output stays the same.
+  // Told the expansions of the PLAN call under way, before each expansion
+  // (empty: nothing is told); cheap, or it throttles itself. It must not
+  // print to stdout: output stays the same.
   std::function<void(uint64_t)> progress;
 };
 

@@ -55,8 +55,8 @@ struct SearchLimits {
   // deterministic measure of geometric work, where expansions are cheap
   // beside the motion planning behind them.
   uint64_t max_world_calls = UINT64_MAX;
-  // Called with the expansions so far, every 4,096 of them (null: never):
-  // the command line's progress line on a terminal.
+  // Called with the expansions so far before each expansion (null: never):
+  // the command line's progress line on a terminal, which throttles itself.
   const std::function<void(uint64_t)>* progress = nullptr;
 };
 
