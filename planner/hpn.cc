@@ -33,17 +33,19 @@ constexpr int kLocalReplans = 2;
 // calls: suggesters and motion planning, the cost of a geometric search) as
 // the abstract plan took, and at least these many (docs/planner.md).
 constexpr uint64_t kPeepholeExpansions = 10000;
+constexpr uint64_t kPeepholeWorldCalls = 20;
+
 // A run that comes back to a state it has left has gone round a cycle. Once
 // is ordinary in HPN (a block picked up, stacked, and taken off again when a
 // later subgoal needs it); a state reached a third time is a cycle that
-// repeats: its steps are charged and the frame that owns it replans, flat.
-// Reached a fifth time, there is no progress: that frame fails to its
-// caller, and at the top the run ends, naming the cycle.
+// repeats: its steps are charged and the frame that owns it replans, flat,
+// within a bound (else at its own level). Reached a fifth time, there is no
+// progress: that frame fails to its caller, and at the top the run ends,
+// naming the cycle.
 constexpr size_t kRepeatVisits = 3;
+constexpr size_t kMaxVisits = 5;
 constexpr uint64_t kCycleFlatExpansions = 20000;
 constexpr uint64_t kCycleFlatWorldCalls = 200;
-constexpr size_t kMaxVisits = 5;
-constexpr uint64_t kPeepholeWorldCalls = 20;
 
 class Hpn {
  public:

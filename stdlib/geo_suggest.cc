@@ -17,7 +17,6 @@ namespace {
 // Metres a region is grown by to keep a fit that is exact in some direction:
 // less than in_region's 1e-6, so whatever fits the grown region passes it.
 constexpr double kFitTolerance = 0.9e-6;
-Polygon2 tiny_square(double e) { return geometry::rectangle(geometry::Box2{Vec2(-e, -e), Vec2(e, e)}); }
 constexpr size_t kPlacements = 2;
 constexpr size_t kParkings = 3;
 }  // namespace

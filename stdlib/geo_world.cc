@@ -20,7 +20,6 @@ Polygon2 to_polygon(const ir::Polygon& p) {
   return geometry::normalised(out);
 }
 Pose2 to_pose(const ir::Pose& p) { return Pose2{p.x, p.y, p.theta}; }
-Polygon2 tiny_square(double e) { return geometry::rectangle(geometry::Box2{Vec2(-e, -e), Vec2(e, e)}); }
 }  // namespace
 
 std::unique_ptr<GeometricWorld> GeometricWorld::create(const ir::Module& m, planner::Task& task,

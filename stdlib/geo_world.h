@@ -42,6 +42,10 @@ constexpr double kPlanningMargin = 0.01;
 constexpr double kReachMargin = 0.0101;
 constexpr int kBoundaryOwner = 1000001;
 
+// The square of half-side e about the origin: a region grown by it gains
+// every point within e in x and y (in_region's tolerance, exact fits).
+inline Polygon2 tiny_square(double e) { return geometry::rectangle(geometry::Box2{Vec2(-e, -e), Vec2(e, e)}); }
+
 class GeometricWorld : public planner::World {
  public:
   // Null when the geometry is unusable; `issues` says why, with locations.
