@@ -20,7 +20,7 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_option("--timeout", o.timeout, "seconds for the whole run (default 300)")->check(CLI::Range(0.0, 1e9));
   app.add_option("--max-replans", o.max_replans, "replans over the whole run (default 100)");
   app.add_option("--search", o.search,
-                 "astar, wastar or gbfs (default: gbfs for PDDL, astar for .hpn problems)")
+                 "astar, wastar or gbfs (default: gbfs for PDDL; for .hpn problems astar, then wastar on hadd for a PLAN call astar has not solved in 200 expansions)")
       ->check(CLI::IsMember({"astar", "wastar", "gbfs"}));
   app.add_option("--heuristic", o.heuristic,
                  "goal-count, hmax, hadd or hff (default: hff for PDDL, goal-count for .hpn problems)")
@@ -59,6 +59,8 @@ bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* er
   return true;
 }
 
+constexpr uint64_t kFallbackAfter = 200;
+
 planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geometric) {
   planner::HpnOptions ho;
   ho.max_expansions = o.max_expansions;
@@ -72,6 +74,14 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   planner::parse_search(search, &ho.search);
   planner::parse_heuristic(heuristic, &ho.heuristic);
   ho.weight = o.weight >= 0 ? o.weight : (ho.search == planner::SearchKind::kWastar ? 3.0 : 1.0);
+  // Neither search nor heuristic chosen on a .hpn problem: A* on goal count,
+  // then weighted A* on h_add for a PLAN call it has not solved within
+  // kFallbackAfter expansions (measured in docs/results.md, "Cluttered
+  // retrieval": goal count is fastest on the paper's domains, where no
+  // call needs that many, and lost on the plateaus of clutter).
+  if (!grounded && o.search.empty() && o.heuristic.empty() && o.weight < 0) {
+    ho.fallback.after = kFallbackAfter;
+  }
   ho.preferred = o.preferred == "on";  // measured: helpful-operator preference did not pay (docs/planner.md)
   ho.peephole = o.peephole.empty() ? !geometric : o.peephole == "on";
   ho.memory_limit_mb = o.memory_limit_mb ? o.memory_limit_mb : (planner::physical_memory_bytes() >> 20) / 2;

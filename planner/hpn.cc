@@ -119,6 +119,26 @@ class Hpn {
     return task_.module.op(op).max_level();
   }
 
+  // PLAN with the run's search; with a fallback, the first search stops
+  // after `after` expansions and the fallback's gets the rest of the budget.
+  PlanResult search(const Goal& goal, const Levels& levels, const SearchLimits& limits) {
+    const HpnOptions::Fallback& fb = opt_.fallback;
+    if (fb.after == 0 || fb.after >= limits.max_expansions) return plan(task_, world_, goal, levels, limits);
+    SearchLimits first = limits;
+    first.max_expansions = fb.after;
+    PlanResult p = plan(task_, world_, goal, levels, first);
+    if (p.status != PlanStatus::kExpansionLimit) return p;
+    SearchLimits second = limits;
+    second.max_expansions = limits.max_expansions - p.expansions;
+    second.search = fb.search;
+    second.heuristic = fb.heuristic;
+    second.weight = fb.weight;
+    PlanResult q = plan(task_, world_, goal, levels, second);
+    q.expansions += p.expansions;
+    q.generated += p.generated;
+    return q;
+  }
+
   bool all_pres_hold(const StepInstance& s) {
     for (const auto& [level, p] : s.pres) {
       if (!task_.holds(p, world_)) return false;
@@ -219,15 +239,15 @@ class Hpn {
         SearchLimits bounded = limits;
         bounded.max_expansions = std::min(limits.max_expansions, kCycleFlatExpansions);
         bounded.max_world_calls = kCycleFlatWorldCalls;
-        p = plan(task_, world_, goal, planned, bounded);
+        p = search(goal, planned, bounded);
         if (p.status == PlanStatus::kExpansionLimit) {
           result_.stats.expansions += p.expansions;
           planned.flat = false;
           go_flat = false;
-          p = plan(task_, world_, goal, planned, limits);
+          p = search(goal, planned, limits);
         }
       } else {
-        p = plan(task_, world_, goal, planned, limits);
+        p = search(goal, planned, limits);
       }
       uint64_t calls = task_.world_calls() - calls0;
       result_.stats.expansions += p.expansions;

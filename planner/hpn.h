@@ -24,6 +24,18 @@ struct HpnOptions {
   SearchKind search = SearchKind::kAstar;
   HeuristicKind heuristic = HeuristicKind::kGoalCount;
   bool preferred = false;
+  // A second search for a PLAN call that the first spends `after`
+  // expansions on without a plan (after = 0: none): the rest of the call's
+  // budget goes to this search, heuristic and weight instead. The default
+  // for .hpn problems: A* on goal count, which is fastest on the paper's
+  // domains, then weighted A* on h_add, which sees the bodies behind each
+  // literal (clutter).
+  struct Fallback {
+    uint64_t after = 0;
+    SearchKind search = SearchKind::kWastar;
+    HeuristicKind heuristic = HeuristicKind::kHadd;
+    double weight = 3.0;
+  } fallback;
   uint64_t memory_limit_mb = 0;  // 0: none
   // The peephole: before a plan with abstract steps is refined, a flat plan
   // for the same goal from the same state is sought with a small budget

@@ -1,7 +1,7 @@
 // What the world keeps between suggester calls, and why it may: Minkowski
 // sums of a body's mirrored shape with the obstacles or a region (neither
 // ever changes), the placements inside a space, each other body's clearance
-// (the body grown by the shape and by the robot standing over it) while that
+// (the body grown by the shape and by the robot standing at its grip) while that
 // body stands still, and the free space of the robot's inscribed disc per
 // state, which tells when a motion search cannot succeed.
 #include <cmath>
@@ -11,10 +11,10 @@
 namespace hpn::stdlib {
 
 Region GeometricWorld::robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape,
-                                       double robot_theta) const {
+                                       const Pose2& robot_at) const {
   constexpr double kClearance = 0.03;  // metres between the robot and a neighbour
   Region bodies = Region::from_polygons(others);
-  Polygon2 robot = geometry::transformed(robot_shape_, Pose2{0, 0, robot_theta});
+  Polygon2 robot = geometry::transformed(robot_shape_, robot_at);
   Region out = bodies.minkowski(geometry::reflected(shape));
   for (const auto& piece : geometry::convex_pieces(robot)) {
     out = out.unite(bodies.minkowski(geometry::reflected(geometry::inflate_convex(piece, kClearance))));
@@ -66,8 +66,8 @@ std::vector<const Region*> GeometricWorld::others_clearance(int o, double theta)
                                std::llround(at.y * 1e9), std::llround(at.theta * 1e9));
     auto it = clearance_of_.find(key);
     if (it == clearance_of_.end()) {
-      double robot_theta = grasp_pose(o, Pose2{0, 0, theta}).theta;
-      it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o, theta), robot_theta)).first;
+      Pose2 robot_at = grasp_pose(o, Pose2{0, 0, theta});
+      it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o, theta), robot_at)).first;
     }
     out.push_back(&it->second);
   }
@@ -128,6 +128,7 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
 
 void GeometricWorld::forget_kept() {
   path_index_.clear();
+  corridors_.clear();
   grown_by_.clear();
   within_free_.clear();
   clearance_of_.clear();

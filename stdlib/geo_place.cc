@@ -72,12 +72,12 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& ne
 
 std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
                                               double spacing, size_t count, const Footprint& carrying) const {
-  return pick_points(free, {}, cost, spacing, count, carrying, home_.theta);
+  return pick_points(free, {}, cost, spacing, count, carrying, Pose2{0, 0, home_.theta});
 }
 
 std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vector<const Region*>& exclude,
                                               const std::function<double(const Vec2&)>& cost, double spacing,
-                                              size_t count, const Footprint& carrying, double robot_theta) const {
+                                              size_t count, const Footprint& carrying, const Pose2& robot_at) const {
   std::vector<Vec2> out;
   if (free.empty() || count == 0) return out;
   geometry::Box2 b = free.bounds();
@@ -119,7 +119,7 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vec
       bool apart = true;
       for (const Vec2& q : out) apart = apart && (p - q).norm() >= separation;
       if (!apart) continue;
-      if (!reachable_pose(Pose2{p.x(), p.y(), robot_theta}, carrying)) continue;
+      if (!reachable_pose(Pose2{p.x() + robot_at.x, p.y() + robot_at.y, robot_at.theta}, carrying)) continue;
       out.push_back(p);
       if (out.size() >= count) break;
     }
@@ -203,16 +203,16 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
   if (within.empty()) return f;
   f.stage = 1;
   Footprint carrying = robot_footprint(o, kReachMargin);
-  double robot_theta = grasp_pose(o, Pose2{0, 0, theta}).theta;
+  Pose2 robot_at = grasp_pose(o, Pose2{0, 0, theta});
   std::vector<Vec2> pts;
   if (parking) {
     // Everything blocked is tested point by point, never subtracted.
     std::vector<const Region*> blocked = others_clearance(o, theta);
     blocked.insert(blocked.begin(), &grown_by(o, theta, kObstaclesKey));
     for (uint32_t a : avoid) blocked.push_back(&grown_by(o, theta, a));
-    pts = pick_points(within, blocked, cost, spacing, count, carrying, robot_theta);
+    pts = pick_points(within, blocked, cost, spacing, count, carrying, robot_at);
     if (pts.empty() && pick_points(within, {&grown_by(o, theta, kObstaclesKey)}, cost, spacing, 1, carrying,
-                                   robot_theta).empty()) {
+                                   robot_at).empty()) {
       f.stage = within.subtract(grown_by(o, theta, kObstaclesKey)).empty() ? 1 : 2;
     } else {
       f.stage = 3;
@@ -222,17 +222,17 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
     if (!obstacle_region_.empty()) fixed_free = within.subtract(grown_by(o, theta, kObstaclesKey));
     if (fixed_free.empty()) return f;
     f.stage = 2;
-    // Clear placements leave room for the robot too: it stands over the body
+    // Clear placements leave room for the robot too: it stands at its grip
     // to put it down, and to pick it up again. The regions to avoid are
     // avoided by both kinds.
     std::vector<const Region*> avoided;
     for (uint32_t a : avoid) avoided.push_back(&grown_by(o, theta, a));
     std::vector<const Region*> clear_of = others_clearance(o, theta);
     clear_of.insert(clear_of.end(), avoided.begin(), avoided.end());
-    pts = pick_points(fixed_free, clear_of, cost, spacing, count, carrying, robot_theta);
+    pts = pick_points(fixed_free, clear_of, cost, spacing, count, carrying, robot_at);
     f.clear = pts.size();
     if (pts.size() < count) {
-      for (const Vec2& p : pick_points(fixed_free, avoided, cost, spacing, count, carrying, robot_theta)) {
+      for (const Vec2& p : pick_points(fixed_free, avoided, cost, spacing, count, carrying, robot_at)) {
         bool dup = false;
         for (const Vec2& q : pts) dup = dup || (p - q).norm() < 1e-9;
         if (!dup && pts.size() < count + 1) pts.push_back(p);

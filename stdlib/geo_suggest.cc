@@ -22,21 +22,28 @@ constexpr size_t kParkings = 3;
 }  // namespace
 
 Footprint GeometricWorld::robot_footprint(int carried, double margin) const {
+  if (carried >= 0 && bodies_[static_cast<size_t>(carried)].present) {
+    const Body& b = bodies_[static_cast<size_t>(carried)];
+    return carrying_footprint(&b.shape, b.grip, margin);
+  }
+  return carrying_footprint(nullptr, Pose2{}, margin);
+}
+
+Footprint GeometricWorld::carrying_footprint(const Polygon2* shape, const Pose2& grip, double margin) const {
   std::vector<Polygon2> parts;
   auto add = [&](const Polygon2& p) {
     for (const auto& c : geometry::convex_pieces(p)) parts.push_back(geometry::inflate_convex(c, margin));
   };
   add(robot_shape_);
-  if (carried >= 0 && bodies_[static_cast<size_t>(carried)].present) {
-    const Body& b = bodies_[static_cast<size_t>(carried)];
-    add(geometry::transformed(b.shape, Pose2{0, 0, b.grip_turn}));
-  }
+  if (shape) add(geometry::transformed(*shape, geometry::relative(grip, Pose2{})));
   return Footprint(parts);
 }
 
 Pose2 GeometricWorld::grasp_pose(int o, const Pose2& body_pose) const {
-  double turn = o >= 0 ? bodies_[static_cast<size_t>(o)].grip_turn : body_pose.theta - home_.theta;
-  return Pose2{body_pose.x, body_pose.y, geometry::wrap_angle(body_pose.theta - turn)};
+  if (o < 0) return Pose2{body_pose.x, body_pose.y, home_.theta};
+  Pose2 at = geometry::compose(body_pose, bodies_[static_cast<size_t>(o)].grip);
+  at.theta = geometry::wrap_angle(at.theta);
+  return at;
 }
 
 bool GeometricWorld::reachable_pose(const Pose2& pose, const Footprint& fp) const {
@@ -74,6 +81,13 @@ const std::vector<Vec2>& GeometricWorld::route_to(const Vec2& target) const {
 }
 
 int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
+  if (corridors_version_ != version_) {
+    corridors_.clear();
+    corridors_version_ = version_;
+  }
+  PointKey key{o, std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)};
+  auto known = corridors_.find(key);
+  if (known != corridors_.end()) return known->second;
   double width = radius(robot_shape_) + 2 * radius(bodies_[static_cast<size_t>(o)].shape) + 0.05;
   auto near_route = [&](const std::vector<Vec2>& r) {
     for (size_t i = 0; i + 1 < r.size(); ++i) {
@@ -97,6 +111,7 @@ int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
     if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
     n += near_route(route_to(bodies_[q].pose.position())) ? 1 : 0;
   }
+  corridors_.emplace(key, n);
   return n;
 }
 
@@ -178,7 +193,7 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
   // The placements inside the space, minus the obstacles, the avoided
   // regions and the other bodies each grown by the body's mirrored shape
   // (Minkowski sums distribute over unions, so each piece's sum is kept and
-  // reused across calls), the bodies' grown also by the robot standing over o.
+  // reused across calls), the bodies' grown also by the robot at o's grip.
   double spacing = grid_spacing(workspace_.bounds());
   // Out of the likely future routes first, then near where the body is.
   Vec2 here = body.pose.position();
@@ -188,8 +203,8 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
     std::vector<const Region*> blocked = others_clearance(o, theta);
     blocked.insert(blocked.begin(), &grown_by(o, theta, kObstaclesKey));
     for (uint32_t a : avoid) blocked.push_back(&grown_by(o, theta, a));
-    double robot_theta = grasp_pose(o, Pose2{0, 0, theta}).theta;
-    return pick_points(free, blocked, cost, spacing, kParkings, robot_footprint(o, kReachMargin), robot_theta);
+    Pose2 robot_at = grasp_pose(o, Pose2{0, 0, theta});
+    return pick_points(free, blocked, cost, spacing, kParkings, robot_footprint(o, kReachMargin), robot_at);
   };
   std::vector<Vec2> pts = park(body.pose.theta);
   double theta = body.pose.theta;
@@ -238,13 +253,39 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   req.from = home_;
   req.to = grasp_pose(o, regions_[target_region].pose);
   // Around the bodies that are down if that can be done (a path that stands
-  // clear of them needs nothing moved), else through them.
+  // clear of them needs nothing moved); else around those after o in the
+  // order of moving them (Body::rank), through those before it; else
+  // through them all. The middle try keeps clutter solvable: when every
+  // path crosses only bodies before its own, no two bodies each stand in
+  // the other's way, so some order of moving them exists.
   // A search that cannot succeed spends its whole budget: it is skipped when
   // even the robot's inscribed disc cannot get there.
   req.avoid = {{&fixed_, {}}, {&movable_, {o}}};
   req.time_limit = 0.2;
   std::optional<Path2> path;
   if (disc_may_pass(req.from.position(), req.to.position(), true, o)) path = geometry::plan_motion(req);
+  if (!path) {
+    std::vector<int> nearer{o};
+    size_t farther = 0;
+    for (size_t q = 0; q < bodies_.size(); ++q) {
+      if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
+      if (bodies_[q].rank < bodies_[static_cast<size_t>(o)].rank) {
+        nearer.push_back(static_cast<int>(q));
+      } else {
+        ++farther;
+      }
+    }
+    // Bodies the robot touches where it stands at the end are in the way
+    // whatever the path.
+    for (int hit; farther > 0 && (hit = movable_.first_collision(req.footprint, req.to, nearer)) >= 0;) {
+      nearer.push_back(hit);
+      --farther;
+    }
+    if (nearer.size() > 1 && farther > 0) {
+      req.avoid.back().ignore = nearer;
+      path = geometry::plan_motion(req);
+    }
+  }
   if (!path) {
     req.avoid.pop_back();  // the fixed obstacles alone
     req.time_limit = 2.0;

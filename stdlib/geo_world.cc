@@ -77,7 +77,6 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     body.present = true;
     body.shape = to_polygon(b.shape);
     body.pose = to_pose(b.pose);
-    body.grip_turn = geometry::wrap_angle(body.pose.theta - home_.theta);
   }
   auto name_of = [&](size_t o) { return m_.name(m_.problem.objects[o].name); };
   for (const auto& b : ws.bodies) {
@@ -96,6 +95,8 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     }
     movable_.add(static_cast<int>(o), body_shape_at(o));
   }
+  for (const auto& b : ws.bodies) bodies_[b.object.index()].grip = choose_grip(b.object.index());
+  rank_bodies();
   Footprint robot({robot_shape_});
   int hit = fixed_.first_collision(robot, home_);
   if (hit == kBoundaryOwner) {

@@ -11,6 +11,7 @@
 #pragma once
 #include <functional>
 #include <map>
+#include <unordered_map>
 #include <memory>
 #include <string>
 #include <tuple>
@@ -67,9 +68,13 @@ class GeometricWorld : public planner::World {
     Polygon2 shape;        // around its own origin
     Pose2 pose;
     bool held = false;
-    // The body's orientation in the robot's grip: its start orientation
-    // minus the robot's home orientation, the same at every grasp.
-    double grip_turn = 0;
+    // Where the robot stands, in the body's own frame, at every grasp of it
+    // (choose_grip in geo_grip.cc): turned by the robot's home orientation
+    // minus the body's start orientation, over the body or beside it.
+    Pose2 grip;
+    // The body's place in an order of moving them (rank_bodies): a path to
+    // or from it may cross bodies of smaller rank, never larger, where it can.
+    int rank = 0;
   };
   struct Executed {
     Path2 path;
@@ -152,7 +157,7 @@ class GeometricWorld : public planner::World {
   Polygon2 oriented_shape(int o, double theta) const;  // the same at orientation theta
   Polygon2 body_shape_at(size_t o) const;  // the body's shape at its pose, in the world
   // Grid points of `free`, spread apart, where the robot carrying a body fits
-  // (standing at `robot_theta`), best first by `cost` (then by position, for
+  // (standing at `robot_at` from the point), best first by `cost` (then by position, for
   // determinism). A free region too thin for the grid (a degenerate fit grown
   // by the boundary tolerance) gives points from its own geometry instead.
   std::vector<Vec2> pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
@@ -160,7 +165,7 @@ class GeometricWorld : public planner::World {
   // The same over free minus the union of `exclude`, never computed.
   std::vector<Vec2> pick_points(const Region& free, const std::vector<const Region*>& exclude,
                                 const std::function<double(const Vec2&)>& cost, double spacing, size_t count,
-                                const Footprint& carrying, double robot_theta) const;
+                                const Footprint& carrying, const Pose2& robot_at) const;
   // Orientations to try for body o in `area`: its current one first, then
   // those that lay one of its edges along one of the area's edges, then its
   // quarter turns (docs/builtins.md, "Orientations").
@@ -190,9 +195,19 @@ class GeometricWorld : public planner::World {
   // obstacles never move.
   const std::vector<Vec2>& route_to(const Vec2& target) const;
   bool reachable_pose(const Pose2& pose, const Footprint& fp) const;
-  // Centres where a body of `shape`, with the robot standing over it (turned
-  // to `robot_theta`), would meet one of `others` (in world coordinates).
-  Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape, double robot_theta) const;
+  // Centres where a body of `shape`, with the robot standing at `robot_at`
+  // from its centre to grasp it, would meet one of `others` (in world
+  // coordinates).
+  Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape, const Pose2& robot_at) const;
+  // The grip of body o (Body::grip), chosen once from the start state.
+  Pose2 choose_grip(size_t o) const;
+  // Sets Body::rank from the start state: bodies the robot touches where it
+  // stands to grasp a body come before it; otherwise (and to break cycles)
+  // bodies nearer home come first.
+  void rank_bodies();
+  // The robot's footprint carrying a body of `shape` (null: nothing) held
+  // with `grip`, each convex piece inflated by `margin`.
+  Footprint carrying_footprint(const Polygon2* shape, const Pose2& grip, double margin) const;
   // Kept Minkowski sums for parking, of body o's mirrored shape at its
   // current orientation: with a region (or, for kObstaclesKey, with the
   // obstacles); the placements inside the workspace or inside `within`; and
@@ -241,6 +256,21 @@ class GeometricWorld : public planner::World {
   int washer_ = -1;  // RegionId of the region named washer, if any
   std::string empty_reason_;
   mutable std::map<std::pair<long long, long long>, std::vector<Vec2>> routes_;
+  // corridors_blocked per (body, point to the micrometre) in the state of
+  // version corridors_version_: parking one body with different regions to
+  // avoid prices the same grid points again.
+  struct PointKey {
+    int o;
+    long long x, y;
+    bool operator==(const PointKey& k) const { return o == k.o && x == k.x && y == k.y; }
+  };
+  struct PointKeyHash {
+    size_t operator()(const PointKey& k) const {
+      return std::hash<long long>()(k.x * 1000003 + k.y) ^ (static_cast<size_t>(k.o) * 0x9E3779B97F4A7C15ull);
+    }
+  };
+  mutable std::unordered_map<PointKey, int, PointKeyHash> corridors_;
+  mutable uint64_t corridors_version_ = UINT64_MAX;
   mutable std::map<std::tuple<int, long long, uint32_t>, Region> grown_by_;
   mutable std::map<std::tuple<int, long long, std::vector<uint32_t>>, Region> within_free_;
   // (o, o's orientation, other body, its pose) -> robot_clearance of it

@@ -71,14 +71,6 @@ TEST(GeoWorld, SweptVolumeOfStraightAndTurningPaths) {
   EXPECT_GT(t.w->swept(straight, 0).area(), 4.5 * 0.5 - 1e-9);
 }
 
-planner::StepInstance step(World& t, const std::string& prim, std::vector<ValueId> args) {
-  planner::StepInstance s;
-  s.has_prim = true;
-  s.prim_builtin = t.builtin(prim);
-  s.prim_args = std::move(args);
-  return s;
-}
-
 TEST(GeoWorld, SuggestersAndPrimitives) {
   World t(kRoom);
   ASSERT_TRUE(t.w);
@@ -101,27 +93,27 @@ TEST(GeoWorld, SuggestersAndPrimitives) {
   // place without holding: refused, nothing changes.
   auto shelf_path = t.seq(t.call("suggest_paths", {t.obj("a"), places[0], home, t.start()}));
   ASSERT_EQ(shelf_path.size(), 1u);
-  auto refused = t.w->execute(step(t, "place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
+  auto refused = t.w->execute(t.primitive("place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
   EXPECT_FALSE(refused.ok);
   EXPECT_EQ(refused.reason, "the robot does not hold 'a'");
   uint64_t v0 = t.w->version();
   // pick then place.
-  auto picked = t.w->execute(step(t, "pick", {t.obj("a"), loc, to_a[0]}), *t.task);
+  auto picked = t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]}), *t.task);
   ASSERT_TRUE(picked.ok) << picked.reason;
   EXPECT_GT(t.w->version(), v0);
   EXPECT_EQ(t.call("location", {t.obj("a"), t.start()}), planner::kNothing);  // held: nowhere
   EXPECT_FALSE(t.test("in_region", {t.obj("a"), t.region("left")}));
-  auto again = t.w->execute(step(t, "pick", {t.obj("b"), t.call("location", {t.obj("b"), t.start()}), to_a[0]}), *t.task);
+  auto again = t.w->execute(t.primitive("pick", {t.obj("b"), t.call("location", {t.obj("b"), t.start()}), to_a[0]}), *t.task);
   EXPECT_FALSE(again.ok);  // the hand is full
-  auto placed = t.w->execute(step(t, "place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
+  auto placed = t.w->execute(t.primitive("place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
   ASSERT_TRUE(placed.ok) << placed.reason;
   const auto& pa = t.w->bodies()[0].pose;
   EXPECT_TRUE(pa.x >= 6.2 && pa.x <= 7.3 && pa.y >= 0.7 && pa.y <= 1.8) << pa.x << ", " << pa.y;
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("dock")}));
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), places[0]}));
   // wash needs a washer, vacuum a clear floor.
-  EXPECT_EQ(t.w->execute(step(t, "wash", {t.obj("a")}), *t.task).reason, "the world has no region named washer");
-  auto vac = t.w->execute(step(t, "vacuum", {t.region("strip")}), *t.task);
+  EXPECT_EQ(t.w->execute(t.primitive("wash", {t.obj("a")}), *t.task).reason, "the world has no region named washer");
+  auto vac = t.w->execute(t.primitive("vacuum", {t.region("strip")}), *t.task);
   EXPECT_FALSE(vac.ok);
   EXPECT_EQ(vac.reason, "cannot vacuum 'strip': 'b' is on the floor");
 }
@@ -135,7 +127,7 @@ TEST(GeoWorld, PickRefusesABlockedMotion) {
   ValueId loc = t.call("location", {t.obj("a"), t.start()});
   auto p = t.seq(t.call("suggest_paths", {t.obj("a"), loc, home, t.start()}));
   ASSERT_EQ(p.size(), 1u);
-  auto r = t.w->execute(step(t, "pick", {t.obj("a"), loc, p[0]}), *t.task);
+  auto r = t.w->execute(t.primitive("pick", {t.obj("a"), loc, p[0]}), *t.task);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.reason, "the motion hits body 'b' on the way to 'a'");
   ValueId sv = t.call("swept_vol", {p[0]});
@@ -230,7 +222,7 @@ TEST(GeoWorld, RandomWorldProperties) {
       }
       // Pick it and put it in the zone, where a placement is suggested.
       if (paths.empty()) continue;
-      auto picked = t.w->execute(step(t, "pick", {ov, loc, paths[0]}), *t.task);
+      auto picked = t.w->execute(t.primitive("pick", {ov, loc, paths[0]}), *t.task);
       if (!picked.ok) {
         EXPECT_NE(picked.reason.find("hits body"), std::string::npos) << "pick: " << picked.reason;
         continue;
@@ -239,7 +231,7 @@ TEST(GeoWorld, RandomWorldProperties) {
       ASSERT_FALSE(spots.empty());
       auto to_spot = t.seq(t.call("suggest_paths", {ov, spots[0], home, t.start()}));
       ASSERT_FALSE(to_spot.empty());
-      auto put = t.w->execute(step(t, "place", {ov, spots[0], to_spot[0]}), *t.task);
+      auto put = t.w->execute(t.primitive("place", {ov, spots[0], to_spot[0]}), *t.task);
       if (!put.ok) {
         // Only another body in the way may stop it; the robot still holds ov, so this world ends.
         EXPECT_NE(put.reason.find("hits body"), std::string::npos) << put.reason;

@@ -91,14 +91,6 @@ class Placing {
   std::unique_ptr<TestWorld> t;
 };
 
-planner::StepInstance step(TestWorld& t, const std::string& prim, std::vector<planner::ValueId> args) {
-  planner::StepInstance s;
-  s.has_prim = true;
-  s.prim_builtin = t.builtin(prim);
-  s.prim_args = std::move(args);
-  return s;
-}
-
 // A p x q rectangle fits an a x b one (p >= q, a >= b) at some orientation
 // and position iff p <= a and q <= b, or p > a and
 // b >= (2pqa + (p^2 - q^2) sqrt(p^2 + q^2 - a^2)) / (p^2 + q^2) (Carver).
@@ -221,9 +213,9 @@ TEST(Placements, RandomBodiesAndRegions) {
     auto to_p = t.seq(t.call("suggest_paths", {t.obj("a"), r.placements[0], home, t.start()}));
     ASSERT_EQ(to_a.size(), 1u);
     ASSERT_EQ(to_p.size(), 1u);
-    auto picked = t.w->execute(step(t, "pick", {t.obj("a"), loc, to_a[0]}), *t.task);
+    auto picked = t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]}), *t.task);
     ASSERT_TRUE(picked.ok) << picked.reason;
-    auto placed = t.w->execute(step(t, "place", {t.obj("a"), r.placements[0], to_p[0]}), *t.task);
+    auto placed = t.w->execute(t.primitive("place", {t.obj("a"), r.placements[0], to_p[0]}), *t.task);
     ASSERT_TRUE(placed.ok) << placed.reason;
     EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("target")}));
     ++executed;
@@ -257,8 +249,8 @@ TEST(Placements, TurnedPlacementKeepsItsOrientation) {
   planner::ValueId loc = t.call("location", {t.obj("a"), t.start()});
   auto to_a = t.seq(t.call("suggest_paths", {t.obj("a"), loc, home, t.start()}));
   auto to_p = t.seq(t.call("suggest_paths", {t.obj("a"), r.placements[0], home, t.start()}));
-  ASSERT_TRUE(t.w->execute(step(t, "pick", {t.obj("a"), loc, to_a[0]}), *t.task).ok);
-  auto placed = t.w->execute(step(t, "place", {t.obj("a"), r.placements[0], to_p[0]}), *t.task);
+  ASSERT_TRUE(t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]}), *t.task).ok);
+  auto placed = t.w->execute(t.primitive("place", {t.obj("a"), r.placements[0], to_p[0]}), *t.task);
   ASSERT_TRUE(placed.ok) << placed.reason;
   double turned = std::fmod(std::fabs(t.w->bodies()[0].pose.theta), M_PI / 2);
   EXPECT_NEAR(turned, M_PI / 4, 1e-9);

@@ -69,6 +69,14 @@ struct TestWorld {
   ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
   std::vector<ValueId> seq(ValueId v) { return task->values.get(v).elems; }
   uint32_t handle(ValueId v) { return task->values.get(v).handle; }
+  // A step that runs primitive `prim` with `args`, for execute().
+  planner::StepInstance primitive(const std::string& prim, std::vector<ValueId> args) const {
+    planner::StepInstance s;
+    s.has_prim = true;
+    s.prim_builtin = builtin(prim);
+    s.prim_args = std::move(args);
+    return s;
+  }
 };
 
 
