@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Cluttered retrieval (bench/clutter_gen.py) solved with examples/swap's
-domain, for each number of obstructions and seed, with the default search and
-with greedy search on h_FF:
+domain, for each number of obstructions and seed (10 seeds with 10
+obstructions, 3 otherwise), with the default search (A* on goal count, then
+weighted A* on h_add) and with weighted A* on h_add alone:
 
   python3 bench/clutter_bench.py BUILD_DIR [--timeout S]
 
@@ -22,10 +23,10 @@ def main():
     hpn = os.path.join(sys.argv[1], "cli", "hpn")
     timeout = float(sys.argv[sys.argv.index("--timeout") + 1]) if "--timeout" in sys.argv else 20
     tmp = tempfile.mkdtemp()
-    configs = [("default (astar, goal-count)", []), ("gbfs, hff", ["--search", "gbfs", "--heuristic", "hff"])]
+    configs = [("default", []), ("wastar, hadd", ["--search", "wastar", "--heuristic", "hadd"])]
     rows = []
     for n in (5, 10, 25):
-        for seed in (1, 2, 3):
+        for seed in range(1, 11 if n == 10 else 4):
             path = os.path.join(tmp, f"c{n}_{seed}.hpn")
             with open(path, "w") as f:
                 subprocess.run([sys.executable, os.path.join(ROOT, "bench", "clutter_gen.py"), str(n), str(seed)],
@@ -43,7 +44,9 @@ def main():
     out = ["<!-- clutter: begin -->", "## Cluttered retrieval\n",
            f"Measured by `python3 bench/clutter_bench.py build` (`--timeout {timeout:g}`): problems of "
            "`bench/clutter_gen.py N SEED` (after PRBench's ClutteredRetrieval2D) with "
-           "`examples/swap/domain.hpn`. Seconds are whole-process wall time; memory the peak resident set.\n",
+           "`examples/swap/domain.hpn`. Seconds are whole-process wall time; memory the peak resident set. "
+           "*default* is A* on goal count, then weighted A* on h_add for a PLAN call not solved in 200 "
+           "expansions.\n",
            "| obstructions | seed | search | status | seconds | expansions | steps | peak MB |",
            "| --- | --- | --- | --- | --- | --- | --- | --- |"] + rows + ["<!-- clutter: end -->"]
     text = "\n".join(out) + "\n"

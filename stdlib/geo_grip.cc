@@ -85,7 +85,7 @@ void GeometricWorld::rank_bodies() {
     if (!bodies_[a].present) continue;
     present.push_back(a);
     dist[a] = (bodies_[a].pose.position() - home_.position()).norm();
-    Footprint fp = robot_footprint(static_cast<int>(a), kPlanningMargin);
+    Footprint fp = robot_footprint(-1, kPlanningMargin);  // the robot, not its load
     Pose2 at = grasp_pose(static_cast<int>(a), bodies_[a].pose);
     std::vector<int> met{static_cast<int>(a)};
     for (int hit; (hit = movable_.first_collision(fp, at, met)) >= 0;) {

@@ -253,11 +253,11 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   req.from = home_;
   req.to = grasp_pose(o, regions_[target_region].pose);
   // Around the bodies that are down if that can be done (a path that stands
-  // clear of them needs nothing moved); else around those after o in the
-  // order of moving them (Body::rank), through those before it; else
-  // through them all. The middle try keeps clutter solvable: when every
-  // path crosses only bodies before its own, no two bodies each stand in
-  // the other's way, so some order of moving them exists.
+  // clear of them needs nothing moved), else through them; and when that
+  // path crosses a body after o in the order of moving them (Body::rank),
+  // around those if it can be done. The last try keeps clutter solvable:
+  // when every path crosses only bodies before its own, no two bodies each
+  // stand in the other's way, so some order of moving them exists.
   // A search that cannot succeed spends its whole budget: it is skipped when
   // even the robot's inscribed disc cannot get there.
   req.avoid = {{&fixed_, {}}, {&movable_, {o}}};
@@ -265,31 +265,31 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   std::optional<Path2> path;
   if (disc_may_pass(req.from.position(), req.to.position(), true, o)) path = geometry::plan_motion(req);
   if (!path) {
-    std::vector<int> nearer{o};
-    size_t farther = 0;
-    for (size_t q = 0; q < bodies_.size(); ++q) {
-      if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
-      if (bodies_[q].rank < bodies_[static_cast<size_t>(o)].rank) {
-        nearer.push_back(static_cast<int>(q));
-      } else {
-        ++farther;
-      }
-    }
-    // Bodies the robot touches where it stands at the end are in the way
-    // whatever the path.
-    for (int hit; farther > 0 && (hit = movable_.first_collision(req.footprint, req.to, nearer)) >= 0;) {
-      nearer.push_back(hit);
-      --farther;
-    }
-    if (nearer.size() > 1 && farther > 0) {
-      req.avoid.back().ignore = nearer;
-      path = geometry::plan_motion(req);
-    }
-  }
-  if (!path) {
     req.avoid.pop_back();  // the fixed obstacles alone
     req.time_limit = 2.0;
     if (disc_may_pass(req.from.position(), req.to.position(), false, o)) path = geometry::plan_motion(req);
+  }
+  if (path) {
+    // Bodies ranked before o, and those the robot touches where it stands
+    // at the end (in the way whatever the path), may be crossed.
+    std::vector<int> crossable{o};
+    for (size_t q = 0; q < bodies_.size(); ++q) {
+      if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
+      if (bodies_[q].rank < bodies_[static_cast<size_t>(o)].rank) crossable.push_back(static_cast<int>(q));
+    }
+    for (int hit; (hit = movable_.first_collision(req.footprint, req.to, crossable)) >= 0;) crossable.push_back(hit);
+    for (int hit; (hit = movable_.first_collision(req.footprint, req.from, crossable)) >= 0;) crossable.push_back(hit);
+    // The carried footprint along the path, every 2 cm and 0.05 rad.
+    Footprint carried = robot_footprint(o);
+    bool crosses_later = false;
+    for (const Pose2& q : geometry::densify(*path, 0.02, 0.05).poses) {
+      if ((crosses_later = movable_.collides(carried, q, crossable))) break;
+    }
+    if (crosses_later) {
+      req.avoid.push_back({&movable_, crossable});
+      req.time_limit = 0.05;  // a quarter of the first try's: it is made often, and mostly fails
+      if (auto around = geometry::plan_motion(req)) path = std::move(around);
+    }
   }
   if (!path) {
     std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
