@@ -4,7 +4,7 @@ Fast Downward's results on this machine kind (../shared/pddl/fd_reference.tsv).
 
   python3 bench/ipc_search.py BUILD_DIR [--timeout S] [--optimal-timeout S] [--quick]
 
-For each instance: the default search (greedy best-first on h_FF with h^2
+For each instance: the default search (weighted A*, w = 1.5, on h_FF with h^2
 mutexes), whole-process wall time, plan length checked by `hpn validate` and
 by tests/pddl/validate.py; then A* on h_max (optimal) with its own timeout,
 compared with A*+LM-cut's optimal lengths. Writes the section between the
@@ -88,7 +88,7 @@ def main():
                     f"{lama['wall_s']} | {lama['plan_length']} | {ostatus} | {owall:.2f} | "
                     f"{osteps if ook else '-'} | {lmcut.get('plan_length', '-')} |")
     out = ["<!-- ipc_search: begin -->", "## PDDL: IPC instances, informed search\n",
-           f"Measured by `python3 bench/ipc_search.py build` (default search: `--search gbfs --heuristic hff`, "
+           f"Measured by `python3 bench/ipc_search.py build` (default search: `--search wastar --weight 1.5 --heuristic hff`, "
            f"`--timeout {timeout:g}`; optimal: `--search astar --heuristic hmax`, `--timeout {opt_timeout:g}`). "
            "Seconds are whole-process wall time, as Fast Downward's in `shared/pddl/fd_reference.tsv` "
            "(lama-first, and A*+LM-cut for optimal lengths). Every plan was accepted by `hpn validate` and by "

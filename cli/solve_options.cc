@@ -20,12 +20,12 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_option("--timeout", o.timeout, "seconds for the whole run (default 300)")->check(CLI::Range(0.0, 1e9));
   app.add_option("--max-replans", o.max_replans, "replans over the whole run (default 100)");
   app.add_option("--search", o.search,
-                 "astar, wastar or gbfs (default: gbfs for PDDL; for .hpn problems astar, then wastar on hadd for a PLAN call astar has not solved in 200 expansions)")
+                 "astar, wastar or gbfs (default: wastar with weight 1.5 for PDDL; for .hpn problems astar, then wastar on hadd for a PLAN call astar has not solved in 200 expansions)")
       ->check(CLI::IsMember({"astar", "wastar", "gbfs"}));
   app.add_option("--heuristic", o.heuristic,
                  "goal-count, hmax, hadd or hff (default: hff for PDDL, goal-count for .hpn problems)")
       ->check(CLI::IsMember({"goal-count", "hmax", "hadd", "hff"}));
-  app.add_option("--weight", o.weight, "weight of h in f = g + w*h (default 1 for astar, 3 for wastar)")
+  app.add_option("--weight", o.weight, "weight of h in f = g + w*h (default 1 for astar, 3 for wastar, 1.5 for PDDL's default wastar)")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--preferred", o.preferred,
                  "on or off: a second open list for the heuristic's helpful operators (default off)")
@@ -69,11 +69,15 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   ho.flat = o.flat;
   ho.fail_rate = o.fail_rate;
   ho.seed = o.seed;
-  std::string search = o.search.empty() ? (grounded ? "gbfs" : "astar") : o.search;
+  // PDDL: weighted A* (w = 1.5) on h_FF, measured on the shared IPC
+  // instances (docs/results.md): all 37 solved with plans within 1.1x
+  // lama-first's, where greedy search solved 36, 33 of them that short.
+  std::string search = o.search.empty() ? (grounded ? "wastar" : "astar") : o.search;
   std::string heuristic = o.heuristic.empty() ? (grounded ? "hff" : "goal-count") : o.heuristic;
   planner::parse_search(search, &ho.search);
   planner::parse_heuristic(heuristic, &ho.heuristic);
-  ho.weight = o.weight >= 0 ? o.weight : (ho.search == planner::SearchKind::kWastar ? 3.0 : 1.0);
+  ho.weight = o.weight >= 0 ? o.weight
+                            : (ho.search != planner::SearchKind::kWastar ? 1.0 : (grounded && o.search.empty()) ? 1.5 : 3.0);
   // Neither search nor heuristic chosen on a .hpn problem: A* on goal count,
   // then weighted A* on h_add for a PLAN call it has not solved within
   // kFallbackAfter expansions (measured in docs/results.md, "Cluttered
