@@ -19,6 +19,7 @@ namespace {
 constexpr double kFitTolerance = 0.9e-6;
 constexpr size_t kPlacements = 2;
 constexpr size_t kParkings = 3;
+constexpr int kAroundRounds = 4;  // suggest_paths' tries around later bodies
 }  // namespace
 
 Footprint GeometricWorld::robot_footprint(int carried, double margin) const {
@@ -254,8 +255,8 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   req.to = grasp_pose(o, regions_[target_region].pose);
   // Around the bodies that are down if that can be done (a path that stands
   // clear of them needs nothing moved), else through them; and when that
-  // path crosses a body after o in the order of moving them (Body::rank),
-  // around those if it can be done. The last try keeps clutter solvable:
+  // path crosses bodies after o in the order of moving them (Body::rank),
+  // around those where it can be done. The last try keeps clutter solvable:
   // when every path crosses only bodies before its own, no two bodies each
   // stand in the other's way, so some order of moving them exists.
   // A search that cannot succeed spends its whole budget: it is skipped when
@@ -279,16 +280,37 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
     }
     for (int hit; (hit = movable_.first_collision(req.footprint, req.to, crossable)) >= 0;) crossable.push_back(hit);
     for (int hit; (hit = movable_.first_collision(req.footprint, req.from, crossable)) >= 0;) crossable.push_back(hit);
-    // The carried footprint along the path, every 2 cm and 0.05 rad.
+    // Later bodies the path crosses are then avoided a few at a time: those
+    // this path crosses, then also those the new path crosses, and so on
+    // (fewer obstacles than all the later bodies at once, so a way around
+    // is found more often; each try has a quarter of the first one's budget).
     Footprint carried = robot_footprint(o);
-    bool crosses_later = false;
-    for (const Pose2& q : geometry::densify(*path, 0.02, 0.05).poses) {
-      if ((crosses_later = movable_.collides(carried, q, crossable))) break;
-    }
-    if (crosses_later) {
-      req.avoid.push_back({&movable_, crossable});
-      req.time_limit = 0.05;  // a quarter of the first try's: it is made often, and mostly fails
-      if (auto around = geometry::plan_motion(req)) path = std::move(around);
+    auto crossed_later = [&](const Path2& p) {
+      std::vector<int> out, skip = crossable;
+      for (const Pose2& q : geometry::densify(p, 0.02, 0.05).poses) {
+        for (int hit; (hit = movable_.first_collision(carried, q, skip)) >= 0;) {
+          out.push_back(hit);
+          skip.push_back(hit);
+        }
+      }
+      return out;
+    };
+    std::vector<int> avoided;
+    for (int round = 0; round < kAroundRounds; ++round) {
+      std::vector<int> more = crossed_later(*path);
+      if (more.empty()) break;
+      avoided.insert(avoided.end(), more.begin(), more.end());
+      std::vector<int> others;  // every body but the avoided
+      for (size_t q = 0; q < bodies_.size(); ++q) {
+        if (std::find(avoided.begin(), avoided.end(), static_cast<int>(q)) == avoided.end()) {
+          others.push_back(static_cast<int>(q));
+        }
+      }
+      req.avoid = {{&fixed_, {}}, {&movable_, others}};
+      req.time_limit = 0.05;
+      auto around = geometry::plan_motion(req);
+      if (!around) break;
+      path = std::move(around);
     }
   }
   if (!path) {
