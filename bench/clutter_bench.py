@@ -14,7 +14,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from results_md import write_section  # noqa: E402
+from results_md import table_section  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -41,17 +41,15 @@ def main():
                 f = dict(kv.split("=") for kv in last.split(": ", 1)[1].split())
                 rows.append(f"| {n} | {seed} | {name} | {last.split(':')[0]} | {wall:.2f} | {f['expansions']} | "
                             f"{f['steps']} | {f['peak_memory_mb']} |")
-    out = ["<!-- clutter: begin -->", "## Cluttered retrieval\n",
-           f"Measured by `python3 bench/clutter_bench.py build` (`--timeout {timeout:g}`): problems of "
-           "`bench/clutter_gen.py N SEED` (after PRBench's ClutteredRetrieval2D) with "
-           "`examples/swap/domain.hpn`. Seconds are whole-process wall time; memory the peak resident set. "
-           "*default* is A* on goal count, then weighted A* on h_add for a PLAN call not solved in 200 "
-           "expansions.\n",
-           "| obstructions | seed | search | status | seconds | expansions | steps | peak MB |",
-           "| --- | --- | --- | --- | --- | --- | --- | --- |"] + rows + ["<!-- clutter: end -->"]
-    text = "\n".join(out) + "\n"
-    print(text)
-    write_section("clutter", text, after="ipc_search")
+    table_section("clutter", "## Cluttered retrieval",
+                  f"Measured by `python3 bench/clutter_bench.py build` (`--timeout {timeout:g}`): problems of "
+                  "`bench/clutter_gen.py N SEED` (after PRBench's ClutteredRetrieval2D) with "
+                  "`examples/swap/domain.hpn`. Seconds are whole-process wall time; memory the peak resident "
+                  "set. *default* is A* on goal count, then weighted A* on h_add for a PLAN call not solved in "
+                  "200 expansions.",
+                  ["obstructions", "seed", "search", "status", "seconds", "expansions", "steps", "peak MB"], rows,
+                  after="ipc_search")
+
 
 if __name__ == "__main__":
     main()

@@ -19,3 +19,13 @@ def write_section(name, text, after=None):
         new = old[:i] + "\n\n" + text + "\n" + old[i:]
     with open(RESULTS, "w") as f:
         f.write(new)
+
+
+def table_section(name, title, intro, columns, rows, after=None):
+    """A section of one titled table (`columns`: the header cells, `rows`:
+    the markdown row lines): printed, and written with write_section."""
+    out = [f"<!-- {name}: begin -->", f"{title}\n", intro + "\n",
+           "| " + " | ".join(columns) + " |", "|" + " --- |" * len(columns)] + rows + [f"<!-- {name}: end -->"]
+    text = "\n".join(out) + "\n"
+    print(text)
+    write_section(name, text, after=after)

@@ -7,6 +7,7 @@
 // two bodies standing close could never be picked: the robot over either
 // would stand on the other.
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include "stdlib/geo_world.h"
@@ -27,31 +28,49 @@ double support(const Polygon2& p, const Vec2& u) {
 
 }  // namespace
 
-Pose2 GeometricWorld::choose_grip(size_t o) const {
+Pose2 GeometricWorld::choose_grip(size_t o, const std::vector<std::vector<int>>& touches,
+                                  std::vector<int>* touched) const {
   const Body& b = bodies_[o];
   Footprint robot = robot_footprint(-1, kReachMargin);
-  // Bodies the robot meets standing at `at`, or -1 where a fixed obstacle
-  // or the workspace boundary is in its way.
-  auto crowd = [&](const Pose2& at) {
-    if (fixed_.collides(robot, at)) return -1;
-    std::vector<int> met{static_cast<int>(o)};
-    for (;;) {
-      int hit = movable_.first_collision(robot, at, met);
-      if (hit < 0) return static_cast<int>(met.size()) - 1;
-      met.push_back(hit);
+  // The bodies the robot meets standing at `at` (false where a fixed
+  // obstacle or the workspace boundary is in its way).
+  auto crowd = [&](const Pose2& at, std::vector<int>* met) {
+    met->clear();
+    if (fixed_.collides(robot, at)) return false;
+    std::vector<int> skip{static_cast<int>(o)};
+    for (int hit; (hit = movable_.first_collision(robot, at, skip)) >= 0;) {
+      skip.push_back(hit);
+      met->push_back(hit);
     }
+    return true;
+  };
+  // Of those, the bodies whose own grip (chosen already) touches o: each
+  // would have to move before the other.
+  auto mutual = [&](const std::vector<int>& met) {
+    int n = 0;
+    for (int q : met) {
+      const auto& t = touches[static_cast<size_t>(q)];
+      n += std::find(t.begin(), t.end(), static_cast<int>(o)) != t.end() ? 1 : 0;
+    }
+    return n;
   };
   Pose2 over{b.pose.x, b.pose.y, home_.theta};
-  int over_crowd = crowd(over);
-  if (over_crowd == 0) return geometry::relative(b.pose, over);
-
+  std::vector<int> met;
+  bool over_ok = crowd(over, &met);
+  if (over_ok && met.empty()) {
+    touched->clear();
+    return geometry::relative(b.pose, over);
+  }
+  // Candidates by (bodies in a mutual block, bodies met); over the body
+  // first on a tie, then the sides from home's.
+  Pose2 best = over;
+  std::pair<int, int> best_score{over_ok ? mutual(met) : INT_MAX, over_ok ? static_cast<int>(met.size()) : INT_MAX};
+  *touched = met;
   Polygon2 body = geometry::transformed(b.shape, Pose2{0, 0, b.pose.theta});
   Polygon2 bare = geometry::transformed(robot_shape_, Pose2{0, 0, home_.theta});
   Vec2 centre = b.pose.position();
   Vec2 to_body = centre - home_.position();
   double facing = to_body.norm() > 1e-9 ? std::atan2(to_body.y(), to_body.x()) : 0.0;
-  Pose2 best = over;
-  int best_crowd = over_crowd;
   for (int k = 0; k < kSides; ++k) {
     // k = 0 faces the body from home's side, then alternately either way.
     int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
@@ -59,17 +78,33 @@ Pose2 GeometricWorld::choose_grip(size_t o) const {
     Vec2 u(std::cos(phi), std::sin(phi));
     double d = support(bare, u) + support(body, -u) + kGripGap;
     Pose2 at{centre.x() - d * u.x(), centre.y() - d * u.y(), home_.theta};
-    int c = crowd(at);
-    // The robot must also get home with the body held so.
-    if (c < 0 || fixed_.collides(carrying_footprint(&b.shape, geometry::relative(b.pose, at), kReachMargin), home_)) {
+    // The robot must stand clear of the fixed obstacles, and get home with
+    // the body held so.
+    if (!crowd(at, &met) ||
+        fixed_.collides(carrying_footprint(&b.shape, geometry::relative(b.pose, at), kReachMargin), home_)) {
       continue;
     }
-    if (best_crowd < 0 || c < best_crowd) {
+    std::pair<int, int> score{mutual(met), static_cast<int>(met.size())};
+    if (score < best_score) {
       best = at;
-      best_crowd = c;
+      best_score = score;
+      *touched = met;
     }
   }
   return geometry::relative(b.pose, best);
+}
+
+void GeometricWorld::choose_grips() {
+  // Nearest home first: a body farther in avoids standing on a nearer one
+  // that would have to stand on it.
+  std::vector<size_t> order;
+  for (size_t o = 0; o < bodies_.size(); ++o) {
+    if (bodies_[o].present) order.push_back(o);
+  }
+  auto dist = [&](size_t o) { return (bodies_[o].pose.position() - home_.position()).norm(); };
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return dist(a) < dist(b); });
+  std::vector<std::vector<int>> touches(bodies_.size());
+  for (size_t o : order) bodies_[o].grip = choose_grip(o, touches, &touches[o]);
 }
 
 }  // namespace hpn::stdlib

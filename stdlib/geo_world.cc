@@ -95,7 +95,7 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     }
     movable_.add(static_cast<int>(o), body_shape_at(o));
   }
-  for (const auto& b : ws.bodies) bodies_[b.object.index()].grip = choose_grip(b.object.index());
+  choose_grips();
   rank_bodies();
   Footprint robot({robot_shape_});
   int hit = fixed_.first_collision(robot, home_);

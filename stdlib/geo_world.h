@@ -199,8 +199,11 @@ class GeometricWorld : public planner::World {
   // from its centre to grasp it, would meet one of `others` (in world
   // coordinates).
   Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape, const Pose2& robot_at) const;
-  // The grip of body o (Body::grip), chosen once from the start state.
-  Pose2 choose_grip(size_t o) const;
+  // Body::grip of every body, chosen once from the start state, nearest
+  // home first (geo_grip.cc); choose_grip is one body's, given the bodies
+  // the robot touches at the grips chosen so far, and says whom it touches.
+  void choose_grips();
+  Pose2 choose_grip(size_t o, const std::vector<std::vector<int>>& touches, std::vector<int>* touched) const;
   // Sets Body::rank from the start state: bodies the robot touches where it
   // stands to grasp a body come before it; otherwise (and to break cycles)
   // bodies nearer home come first.
