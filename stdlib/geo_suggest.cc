@@ -269,49 +269,7 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
     req.avoid.pop_back();  // the fixed obstacles alone
     req.time_limit = 2.0;
     if (disc_may_pass(req.from.position(), req.to.position(), false, o)) path = geometry::plan_motion(req);
-  }
-  if (path) {
-    // Bodies ranked before o, and those the robot touches where it stands
-    // at the end (in the way whatever the path), may be crossed.
-    std::vector<int> crossable{o};
-    for (size_t q = 0; q < bodies_.size(); ++q) {
-      if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
-      if (bodies_[q].rank < bodies_[static_cast<size_t>(o)].rank) crossable.push_back(static_cast<int>(q));
-    }
-    for (int hit; (hit = movable_.first_collision(req.footprint, req.to, crossable)) >= 0;) crossable.push_back(hit);
-    for (int hit; (hit = movable_.first_collision(req.footprint, req.from, crossable)) >= 0;) crossable.push_back(hit);
-    // Later bodies the path crosses are then avoided a few at a time: those
-    // this path crosses, then also those the new path crosses, and so on
-    // (fewer obstacles than all the later bodies at once, so a way around
-    // is found more often; each try has a quarter of the first one's budget).
-    Footprint carried = robot_footprint(o);
-    auto crossed_later = [&](const Path2& p) {
-      std::vector<int> out, skip = crossable;
-      for (const Pose2& q : geometry::densify(p, 0.02, 0.05).poses) {
-        for (int hit; (hit = movable_.first_collision(carried, q, skip)) >= 0;) {
-          out.push_back(hit);
-          skip.push_back(hit);
-        }
-      }
-      return out;
-    };
-    std::vector<int> avoided;
-    for (int round = 0; round < kAroundRounds; ++round) {
-      std::vector<int> more = crossed_later(*path);
-      if (more.empty()) break;
-      avoided.insert(avoided.end(), more.begin(), more.end());
-      std::vector<int> others;  // every body but the avoided
-      for (size_t q = 0; q < bodies_.size(); ++q) {
-        if (std::find(avoided.begin(), avoided.end(), static_cast<int>(q)) == avoided.end()) {
-          others.push_back(static_cast<int>(q));
-        }
-      }
-      req.avoid = {{&fixed_, {}}, {&movable_, others}};
-      req.time_limit = 0.05;
-      auto around = geometry::plan_motion(req);
-      if (!around) break;
-      path = std::move(around);
-    }
+    if (path) around_later_bodies(o, req, &*path);
   }
   if (!path) {
     std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
@@ -339,6 +297,50 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   uint32_t handle = static_cast<uint32_t>(paths_.size() - 1);
   path_index_.emplace(std::make_pair(o, target_region), handle);
   return {handle};
+}
+
+void GeometricWorld::around_later_bodies(int o, geometry::MotionRequest req, Path2* path) const {
+  // Bodies ranked before o, and those the robot touches where it stands
+  // at the end (in the way whatever the path), may be crossed.
+  std::vector<int> crossable{o};
+  for (size_t q = 0; q < bodies_.size(); ++q) {
+    if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
+    if (bodies_[q].rank < bodies_[static_cast<size_t>(o)].rank) crossable.push_back(static_cast<int>(q));
+  }
+  for (int hit; (hit = movable_.first_collision(req.footprint, req.to, crossable)) >= 0;) crossable.push_back(hit);
+  for (int hit; (hit = movable_.first_collision(req.footprint, req.from, crossable)) >= 0;) crossable.push_back(hit);
+  // Later bodies the path crosses are then avoided a few at a time: those
+  // this path crosses, then also those the new path crosses, and so on
+  // (fewer obstacles than all the later bodies at once, so a way around
+  // is found more often; each try has a quarter of the first one's budget).
+  Footprint carried = robot_footprint(o);
+  auto crossed_later = [&](const Path2& p) {
+    std::vector<int> out, skip = crossable;
+    for (const Pose2& q : geometry::densify(p, 0.02, 0.05).poses) {
+      for (int hit; (hit = movable_.first_collision(carried, q, skip)) >= 0;) {
+        out.push_back(hit);
+        skip.push_back(hit);
+      }
+    }
+    return out;
+  };
+  std::vector<int> avoided;
+  for (int round = 0; round < kAroundRounds; ++round) {
+    std::vector<int> more = crossed_later(*path);
+    if (more.empty()) break;
+    avoided.insert(avoided.end(), more.begin(), more.end());
+    std::vector<int> others;  // every body but the avoided
+    for (size_t q = 0; q < bodies_.size(); ++q) {
+      if (std::find(avoided.begin(), avoided.end(), static_cast<int>(q)) == avoided.end()) {
+        others.push_back(static_cast<int>(q));
+      }
+    }
+    req.avoid = {{&fixed_, {}}, {&movable_, others}};
+    req.time_limit = 0.05;
+    auto around = geometry::plan_motion(req);
+    if (!around) break;
+    *path = std::move(*around);
+  }
 }
 
 }  // namespace hpn::stdlib

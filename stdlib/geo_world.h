@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "geometry/collision.h"
+#include "geometry/motion.h"
 #include "geometry/region.h"
 #include "geometry/types.h"
 #include "ir/module.h"
@@ -208,6 +209,10 @@ class GeometricWorld : public planner::World {
   // stands to grasp a body come before it; otherwise (and to break cycles)
   // bodies nearer home come first.
   void rank_bodies();
+  // A path for o through bodies (`req` planned past the fixed obstacles
+  // alone) replaced, where the motion planner finds one, by a path around
+  // the bodies ranked after o that it crosses (suggest_paths).
+  void around_later_bodies(int o, geometry::MotionRequest req, Path2* path) const;
   // The robot's footprint carrying a body of `shape` (null: nothing) held
   // with `grip`, each convex piece inflated by `margin`.
   Footprint carrying_footprint(const Polygon2* shape, const Pose2& grip, double margin) const;
