@@ -188,6 +188,15 @@ bool CollisionScene::collides(const Footprint& fp, const Pose2& pose, const std:
   return first_collision(fp, pose, ignore) >= 0;
 }
 
+std::vector<int> CollisionScene::collisions(const Footprint& fp, const Pose2& pose, std::vector<int> ignore) const {
+  std::vector<int> out;
+  for (int hit; (hit = first_collision(fp, pose, ignore)) >= 0;) {
+    out.push_back(hit);
+    ignore.push_back(hit);
+  }
+  return out;
+}
+
 double CollisionScene::distance(const Footprint& fp, const Pose2& pose, const std::vector<int>& ignore) const {
   fcl::DistanceRequestd req;
   req.gjk_solver_type = fcl::GST_INDEP;

@@ -45,6 +45,9 @@ class CollisionScene {
   bool collides(const Footprint& fp, const Pose2& pose, const std::vector<int>& ignore = {}) const;
   // The owner of one piece the footprint overlaps, or -1.
   int first_collision(const Footprint& fp, const Pose2& pose, const std::vector<int>& ignore = {}) const;
+  // Every owner the footprint overlaps (outside `ignore`), each once, in the
+  // order first_collision meets them.
+  std::vector<int> collisions(const Footprint& fp, const Pose2& pose, std::vector<int> ignore = {}) const;
   // Smallest distance from the footprint at `pose` to a piece not in `ignore` (0 on contact).
   double distance(const Footprint& fp, const Pose2& pose, const std::vector<int>& ignore = {}) const;
   size_t size() const;

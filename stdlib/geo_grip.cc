@@ -1,11 +1,12 @@
-// How the robot holds each body: one grip per body, chosen from the start
-// state and kept for the whole run (so one path per body and target serves
-// every state). The robot stands over the body's centre when it can do so
+// How the robot holds each body, and in what order bodies are moved. One
+// grip per body, chosen from the start state and kept for the whole run (so
+// one path per body and target serves every state). The robot stands over the body's centre when it can do so
 // clear of the fixed obstacles and of every other body; where neighbours
 // crowd it, it stands beside the body instead, on the side with the fewest
 // bodies in its way (nearest the side facing home on a tie). Without this,
 // two bodies standing close could never be picked: the robot over either
-// would stand on the other.
+// would stand on the other. The order (rank_bodies) is what suggest_paths
+// keeps a path through clutter to: crossing only bodies ranked earlier.
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -37,11 +38,7 @@ Pose2 GeometricWorld::choose_grip(size_t o, const std::vector<std::vector<int>>&
   auto crowd = [&](const Pose2& at, std::vector<int>* met) {
     met->clear();
     if (fixed_.collides(robot, at)) return false;
-    std::vector<int> skip{static_cast<int>(o)};
-    for (int hit; (hit = movable_.first_collision(robot, at, skip)) >= 0;) {
-      skip.push_back(hit);
-      met->push_back(hit);
-    }
+    *met = movable_.collisions(robot, at, {static_cast<int>(o)});
     return true;
   };
   // Of those, the bodies whose own grip (chosen already) touches o: each
@@ -107,10 +104,6 @@ void GeometricWorld::choose_grips() {
   for (size_t o : order) bodies_[o].grip = choose_grip(o, touches, &touches[o]);
 }
 
-}  // namespace hpn::stdlib
-
-namespace hpn::stdlib {
-
 void GeometricWorld::rank_bodies() {
   // before[a]: the bodies the robot touches standing to grasp a.
   std::vector<std::vector<size_t>> before(bodies_.size());
@@ -122,11 +115,7 @@ void GeometricWorld::rank_bodies() {
     dist[a] = (bodies_[a].pose.position() - home_.position()).norm();
     Footprint fp = robot_footprint(-1, kPlanningMargin);  // the robot, not its load
     Pose2 at = grasp_pose(static_cast<int>(a), bodies_[a].pose);
-    std::vector<int> met{static_cast<int>(a)};
-    for (int hit; (hit = movable_.first_collision(fp, at, met)) >= 0;) {
-      met.push_back(hit);
-      before[a].push_back(static_cast<size_t>(hit));
-    }
+    for (int hit : movable_.collisions(fp, at, {static_cast<int>(a)})) before[a].push_back(static_cast<size_t>(hit));
   }
   // Repeatedly the nearest body whose predecessors are all ranked; when
   // a cycle leaves none, the nearest body left.

@@ -307,8 +307,9 @@ void GeometricWorld::around_later_bodies(int o, geometry::MotionRequest req, Pat
     if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
     if (bodies_[q].rank < bodies_[static_cast<size_t>(o)].rank) crossable.push_back(static_cast<int>(q));
   }
-  for (int hit; (hit = movable_.first_collision(req.footprint, req.to, crossable)) >= 0;) crossable.push_back(hit);
-  for (int hit; (hit = movable_.first_collision(req.footprint, req.from, crossable)) >= 0;) crossable.push_back(hit);
+  for (const Pose2& end : {req.to, req.from}) {
+    for (int hit : movable_.collisions(req.footprint, end, crossable)) crossable.push_back(hit);
+  }
   // Later bodies the path crosses are then avoided a few at a time: those
   // this path crosses, then also those the new path crosses, and so on
   // (fewer obstacles than all the later bodies at once, so a way around
@@ -317,7 +318,7 @@ void GeometricWorld::around_later_bodies(int o, geometry::MotionRequest req, Pat
   auto crossed_later = [&](const Path2& p) {
     std::vector<int> out, skip = crossable;
     for (const Pose2& q : geometry::densify(p, 0.02, 0.05).poses) {
-      for (int hit; (hit = movable_.first_collision(carried, q, skip)) >= 0;) {
+      for (int hit : movable_.collisions(carried, q, skip)) {
         out.push_back(hit);
         skip.push_back(hit);
       }
