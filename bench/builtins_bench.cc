@@ -16,7 +16,8 @@ struct Fixture {
   std::unique_ptr<planner::Task> task;
   std::unique_ptr<stdlib::GeometricWorld> w;
   Fixture() {
-    if (!c.compile(HPN_SOURCE_DIR "/examples/wash/domain.hpn", HPN_SOURCE_DIR "/examples/wash/problem.hpn")) abort();
+    if (!c.compile(HPN_SOURCE_DIR "/examples/wash/domain.hpn", HPN_SOURCE_DIR "/examples/wash/problem.hpn"))
+      abort();
     task = std::make_unique<planner::Task>(c.module());
     std::vector<stdlib::WorldIssue> issues;
     w = stdlib::GeometricWorld::create(c.module(), *task, stdlib::WorldOptions{}, &issues);
@@ -27,7 +28,7 @@ struct Fixture {
     }
     abort();
   }
-  planner::ValueId call(const std::string& n, std::vector<planner::ValueId> args) {
+  planner::ValueId call(const std::string& n, const std::vector<planner::ValueId>& args) {
     return w->call(id(n), args, *task).value;
   }
   planner::ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
@@ -54,12 +55,16 @@ void BM_location(benchmark::State& s) {
 }
 void BM_disjoint(benchmark::State& s) {
   auto& f = fx();
-  for (auto _ : s) benchmark::DoNotOptimize(f.call("disjoint", {f.task->region_values[0], f.task->region_values[1]}));
+  for (auto _ : s)
+    benchmark::DoNotOptimize(f.call("disjoint", {f.task->region_values[0], f.task->region_values[1]}));
 }
 void BM_swept_vol(benchmark::State& s) {
   auto& f = fx();
   auto loc = f.call("location", {f.task->object_values[0], f.start()});
-  auto paths = f.task->values.get(f.call("suggest_paths", {f.task->object_values[0], loc, f.w->home(*f.task), f.start()})).elems;
+  auto paths =
+      f.task->values
+          .get(f.call("suggest_paths", {f.task->object_values[0], loc, f.w->home(*f.task), f.start()}))
+          .elems;
   const auto* p = f.w->path_of(paths.at(0));
   for (auto _ : s) benchmark::DoNotOptimize(f.w->swept(*p, 0));
 }

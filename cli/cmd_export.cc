@@ -41,7 +41,8 @@ struct Exporter {
     if (e.kind == ir::ExprKind::kVar && vars.count(e.ref)) return vars.at(e.ref);
     if (e.kind == ir::ExprKind::kObject) return pname(m.name(m.problem.objects[e.ref].name));
     if (e.kind == ir::ExprKind::kNothing) return "nothing";
-    if (error.empty()) error = what + ": '" + ir::expr_to_string(m, e, nullptr) + "' cannot be written in PDDL";
+    if (error.empty())
+      error = what + ": '" + ir::expr_to_string(m, e, nullptr) + "' cannot be written in PDDL";
     return "?";
   }
 
@@ -96,7 +97,8 @@ struct Exporter {
       out->params.emplace_back(vars[a.ref], type_name(o.slots[a.ref].type));
     }
     for (uint32_t s = 0; s < o.slots.size(); ++s) {
-      if (o.slots[s].kind != ir::SlotKind::kPattern && o.slots[s].kind != ir::SlotKind::kQuantifier && !vars.count(s)) {
+      if (o.slots[s].kind != ir::SlotKind::kPattern && o.slots[s].kind != ir::SlotKind::kQuantifier &&
+          !vars.count(s)) {
         error = what + ": variable '" + m.name(o.slots[s].name) + "' is not an argument of its primitive";
         return false;
       }
@@ -123,11 +125,13 @@ struct Exporter {
             e = &e->kids[0];
           }
           if (e->kind != ir::ExprKind::kObjects) {
-            error = what + ": 'exists " + m.name(o.slots[c.slot.index()].name) + "' ranges over more than objects(TYPE)";
+            error = what + ": 'exists " + m.name(o.slots[c.slot.index()].name) +
+                    "' ranges over more than objects(TYPE)";
             return false;
           }
           for (const auto* k : minus) {
-            out->inequalities.push_back("(not (= " + vars[c.slot.index()] + " " + term(*k, vars, what) + "))");
+            out->inequalities.push_back("(not (= " + vars[c.slot.index()] + " " + term(*k, vars, what) +
+                                        "))");
           }
           break;
         }
@@ -156,12 +160,14 @@ struct Exporter {
       auto same_atom_set = [&](const ir::Literal& l) {
         if (l.fluent != c.lit.fluent) return false;
         for (size_t i = 0; i < l.args.size(); ++i) {
-          if (ir::expr_to_string(m, l.args[i], &o.slots) != ir::expr_to_string(m, c.lit.args[i], &o.slots)) return false;
+          if (ir::expr_to_string(m, l.args[i], &o.slots) != ir::expr_to_string(m, c.lit.args[i], &o.slots))
+            return false;
         }
         return true;
       };
       bool changed = same_atom_set(o.target);
-      for (const auto& e : o.clauses) changed = changed || (e.kind == ir::ClauseKind::kEffect && same_atom_set(e.lit));
+      for (const auto& e : o.clauses)
+        changed = changed || (e.kind == ir::ClauseKind::kEffect && same_atom_set(e.lit));
       bool n2 = false;
       if (changed) out->del.insert(atom(c.lit, vars, &n2, what));
     }
@@ -170,20 +176,24 @@ struct Exporter {
   }
 
   std::string domain_text() {
-    std::string s = "(define (domain " + pname(m.name(m.domain_name)) + ")\n  (:requirements :strips :typing :negative-preconditions :equality)\n  (:types";
+    std::string s = "(define (domain " + pname(m.name(m.domain_name)) +
+                    ")\n  (:requirements :strips :typing :negative-preconditions :equality)\n  (:types";
     for (const auto& t : m.entity_types) {
-      s += " " + pname(m.name(t.name)) + (t.parent.valid() ? " - " + pname(m.name(m.entity_types[t.parent.index()].name)) : "");
+      s += " " + pname(m.name(t.name)) +
+           (t.parent.valid() ? " - " + pname(m.name(m.entity_types[t.parent.index()].name)) : "");
     }
     s += ")\n  (:predicates";
     for (const auto& f : m.fluents) {
       if (f.computed) continue;
       std::string params;
-      for (size_t i = 0; i < f.params.size(); ++i) params += " ?p" + std::to_string(i) + " - " + type_name(f.params[i].type);
+      for (size_t i = 0; i < f.params.size(); ++i)
+        params += " ?p" + std::to_string(i) + " - " + type_name(f.params[i].type);
       if (is_bool(f)) {
         s += "\n    (" + pname(m.name(f.name)) + params + ")";
       } else {
         s += "\n    (" + pname(m.name(f.name)) + params + " ?v - " + type_name(f.value) + ")";
-        if (m.types.kind(f.value) == ir::TypeKind::kOptional) s += "\n    (" + pname(m.name(f.name)) + "-nothing" + params + ")";
+        if (m.types.kind(f.value) == ir::TypeKind::kOptional)
+          s += "\n    (" + pname(m.name(f.name)) + "-nothing" + params + ")";
       }
     }
     s += ")\n";
@@ -207,7 +217,8 @@ struct Exporter {
     for (const auto& name : order) {
       const Action& a = actions[name];
       s += "  (:action " + a.name + "\n    :parameters (";
-      for (size_t i = 0; i < a.params.size(); ++i) s += (i ? " " : "") + a.params[i].first + " - " + a.params[i].second;
+      for (size_t i = 0; i < a.params.size(); ++i)
+        s += (i ? " " : "") + a.params[i].first + " - " + a.params[i].second;
       s += ")\n    :precondition (and";
       for (const auto& p : a.pre) s += " " + p;
       for (const auto& q : a.inequalities) s += " " + q;
@@ -220,8 +231,10 @@ struct Exporter {
   }
 
   std::string problem_text() {
-    std::string s = "(define (problem " + pname(m.name(m.problem.name)) + ")\n  (:domain " + pname(m.name(m.domain_name)) + ")\n  (:objects";
-    for (const auto& o : m.problem.objects) s += " " + pname(m.name(o.name)) + " - " + pname(m.name(m.entity_types[o.type.index()].name));
+    std::string s = "(define (problem " + pname(m.name(m.problem.name)) + ")\n  (:domain " +
+                    pname(m.name(m.domain_name)) + ")\n  (:objects";
+    for (const auto& o : m.problem.objects)
+      s += " " + pname(m.name(o.name)) + " - " + pname(m.name(m.entity_types[o.type.index()].name));
     s += ")\n  (:init";
     std::map<uint32_t, std::string> none;
     for (const auto& l : m.problem.init) {
@@ -262,9 +275,12 @@ int run_export(const Context& ctx, const ExportOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(o.dir, ec);
   std::ofstream(std::filesystem::path(o.dir) / "domain.pddl") << d;
-  std::ofstream(std::filesystem::path(o.dir) / (pname(c.module().name(c.module().problem.name)) + ".pddl")) << p;
-  std::cout << "wrote " << (std::filesystem::path(o.dir) / "domain.pddl").string() << " and "
-            << (std::filesystem::path(o.dir) / (pname(c.module().name(c.module().problem.name)) + ".pddl")).string() << "\n";
+  std::ofstream(std::filesystem::path(o.dir) / (pname(c.module().name(c.module().problem.name)) + ".pddl"))
+      << p;
+  std::cout
+      << "wrote " << (std::filesystem::path(o.dir) / "domain.pddl").string() << " and "
+      << (std::filesystem::path(o.dir) / (pname(c.module().name(c.module().problem.name)) + ".pddl")).string()
+      << "\n";
   return kExitOk;
 }
 

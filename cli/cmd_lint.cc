@@ -1,6 +1,7 @@
 // `hpn lint`, `hpn ir` and `hpn fmt`: the authoring tools over the front end.
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "cli/commands.h"
@@ -8,7 +9,6 @@
 #include "frontend/format.h"
 #include "frontend/lint.h"
 #include "ir/dump.h"
-#include <nlohmann/json.hpp>
 
 namespace hpn::cli {
 namespace {
@@ -67,18 +67,26 @@ int run_lint(const Context& ctx, const LintOptions& o) {
     // Print each diagnostic once, even when a domain is checked alone and with its problem.
     for (const auto& d : c.diags().diagnostics()) {
       frontend::DiagView v = frontend::view_of(c.sources(), d);
-      std::string key = v.file + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) +
-                        ":" + v.code + ":" + v.message;
+      std::string key = v.file + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) + ":" +
+                        v.code + ":" + v.message;
       if (!seen.insert(key).second) continue;
       text += frontend::DiagEngine::render_one(c.sources(), d);
-      all.push_back({{"file", v.file}, {"line", v.line}, {"column", v.column},
-                     {"severity", v.severity}, {"code", v.code}, {"message", v.message}});
-      if (d.severity == frontend::Severity::Error) ++errors;
-      else ++warnings;
+      all.push_back({{"file", v.file},
+                     {"line", v.line},
+                     {"column", v.column},
+                     {"severity", v.severity},
+                     {"code", v.code},
+                     {"message", v.message}});
+      if (d.severity == frontend::Severity::Error)
+        ++errors;
+      else
+        ++warnings;
     }
   }
-  if (o.json) std::cout << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-  else std::cerr << text;
+  if (o.json)
+    std::cout << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  else
+    std::cerr << text;
   if (errors > 0) return kExitInputError;
   if (o.werror && warnings > 0) return kExitInputError;
   return kExitOk;

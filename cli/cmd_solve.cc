@@ -51,7 +51,8 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
   } else {
     world = std::make_unique<planner::SymbolicWorld>();
   }
-  planner::HpnOptions ho = hpn_options(o, m.effects_mirrored && !m.problem.world.present, m.problem.world.present);
+  planner::HpnOptions ho =
+      hpn_options(o, m.effects_mirrored && !m.problem.world.present, m.problem.world.present);
   // Progress for long searches, on stderr only when it is a terminal (CLI.md),
   // at most five times a second, erased when the run ends.
   bool shown = false;
@@ -63,7 +64,8 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
       if (now - last < std::chrono::milliseconds(200)) return;
       last = now;
       std::fprintf(stderr, "\rhpn: planning, %llu expansions in this search, %.1f s\033[K",
-                   static_cast<unsigned long long>(expansions), std::chrono::duration<double>(now - began).count());
+                   static_cast<unsigned long long>(expansions),
+                   std::chrono::duration<double>(now - began).count());
       std::fflush(stderr);
       shown = true;
     };

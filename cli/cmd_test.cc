@@ -7,10 +7,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <cctype>
 #include <sstream>
 
 #include "cli/solve_options.h"
@@ -101,7 +101,8 @@ SolveOutput solve_isolated(const Context& ctx, const SolveOptions& so) {
   size_t a = msg.find('\n'), b = a == std::string::npos ? a : msg.find('\n', a + 1);
   if (b == std::string::npos) {
     r.code = 70;
-    r.err = "the test's child process died" + (WIFSIGNALED(status) ? " on signal " + std::to_string(WTERMSIG(status)) : std::string());
+    r.err = "the test's child process died" +
+            (WIFSIGNALED(status) ? " on signal " + std::to_string(WTERMSIG(status)) : std::string());
     return r;
   }
   r.code = std::stoi(msg.substr(0, a));
@@ -187,8 +188,10 @@ int run_test(const Context& ctx, const TestOptions& o) {
     for (const auto& line : lines_of(text)) {
       std::string name, options;
       if (!test_options_line(line, &name, &options)) continue;
-      if (name.empty()) plain_options = options;
-      else variants.emplace_back(name, options);
+      if (name.empty())
+        plain_options = options;
+      else
+        variants.emplace_back(name, options);
     }
     if (has_plain) variants.insert(variants.begin(), {"", plain_options});
     for (const auto& [name, options] : variants) {
@@ -222,7 +225,8 @@ int run_test(const Context& ctx, const TestOptions& o) {
         ++passed;
       } else {
         ++failed;
-        std::cout << "FAIL " << label << (exists ? "" : ": no " + expected.string() + " (run with --update)") << "\n"
+        std::cout << "FAIL " << label << (exists ? "" : ": no " + expected.string() + " (run with --update)")
+                  << "\n"
                   << unified_diff(strip_seconds(want), strip_seconds(actual), expected.string());
         if (!r.err.empty()) std::cout << "stderr:\n" << r.err;
       }

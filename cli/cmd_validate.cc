@@ -91,7 +91,8 @@ int validate_pddl(const frontend::pddl::Domain& d, const frontend::pddl::Problem
   double cost = 0;
   for (size_t i = 0; i < plan.size(); ++i) {
     const Step& s = plan[i];
-    std::string where = plan_path + ":" + std::to_string(s.line) + ": step " + std::to_string(i + 1) + " " + s.text;
+    std::string where =
+        plan_path + ":" + std::to_string(s.line) + ": step " + std::to_string(i + 1) + " " + s.text;
     const Action* act = nullptr;
     for (const auto& a : d.actions) {
       if (a.name == s.name) act = &a;
@@ -122,8 +123,8 @@ int validate_pddl(const frontend::pddl::Domain& d, const frontend::pddl::Problem
         auto val = [&](const Term& t) { return t.var ? b.at(t.name) : t.name; };
         bool eq = val(l.atom.args[0]) == val(l.atom.args[1]);
         if (eq == l.negated) {
-          std::cerr << where << ": precondition " << (l.negated ? "(not (= " : "(= ") << val(l.atom.args[0]) << " "
-                    << val(l.atom.args[1]) << (l.negated ? "))" : ")") << " does not hold\n";
+          std::cerr << where << ": precondition " << (l.negated ? "(not (= " : "(= ") << val(l.atom.args[0])
+                    << " " << val(l.atom.args[1]) << (l.negated ? "))" : ")") << " does not hold\n";
           return kExitInputError;
         }
         continue;
@@ -145,8 +146,8 @@ int validate_pddl(const frontend::pddl::Domain& d, const frontend::pddl::Problem
   for (const auto& l : p.goal) {
     std::string t = atom_text(l.atom, none);
     if (state.count(t) == l.negated) {
-      std::cerr << plan_path << ": the goal " << (l.negated ? "(not " + t + ")" : t) << " does not hold after "
-                << plan.size() << " steps\n";
+      std::cerr << plan_path << ": the goal " << (l.negated ? "(not " + t + ")" : t)
+                << " does not hold after " << plan.size() << " steps\n";
       return kExitInputError;
     }
   }
@@ -159,11 +160,13 @@ int validate_hpn(const ir::Module& m, const std::vector<Step>& plan, const std::
   planner::SymbolicWorld world;
   planner::Instantiator inst(task, world, nullptr);
   std::map<std::string, planner::ValueId> objects;
-  for (size_t i = 0; i < m.problem.objects.size(); ++i) objects[lower(m.name(m.problem.objects[i].name))] = task.object_values[i];
+  for (size_t i = 0; i < m.problem.objects.size(); ++i)
+    objects[lower(m.name(m.problem.objects[i].name))] = task.object_values[i];
   planner::Goal empty;
   for (size_t i = 0; i < plan.size(); ++i) {
     const Step& s = plan[i];
-    std::string where = plan_path + ":" + std::to_string(s.line) + ": step " + std::to_string(i + 1) + " " + s.text;
+    std::string where =
+        plan_path + ":" + std::to_string(s.line) + ": step " + std::to_string(i + 1) + " " + s.text;
     std::vector<planner::ValueId> args;
     for (const auto& a : s.args) {
       if (!objects.count(a)) {
@@ -178,11 +181,14 @@ int validate_hpn(const ir::Module& m, const std::vector<Step>& plan, const std::
     for (size_t o = 0; o < m.operators.size() && !done; ++o) {
       const ir::Operator& op = m.operators[o];
       for (const auto& c : op.clauses) {
-        if (c.kind != ir::ClauseKind::kPrim || lower(m.name(c.prim)) != s.name || c.args.size() != args.size()) continue;
+        if (c.kind != ir::ClauseKind::kPrim || lower(m.name(c.prim)) != s.name ||
+            c.args.size() != args.size())
+          continue;
         std::vector<planner::ValueId> env(op.slots.size(), planner::kNoValue);
         bool direct = true;
         for (size_t k = 0; k < c.args.size() && direct; ++k) {
-          direct = c.args[k].kind == ir::ExprKind::kVar && task.has_type(args[k], op.slots[c.args[k].ref].type);
+          direct =
+              c.args[k].kind == ir::ExprKind::kVar && task.has_type(args[k], op.slots[c.args[k].ref].type);
           if (direct) env[c.args[k].ref] = args[k];
         }
         planner::StepInstance si;
@@ -204,7 +210,8 @@ int validate_hpn(const ir::Module& m, const std::vector<Step>& plan, const std::
   }
   for (planner::Lit l : task.goal) {
     if (!task.holds(l, world)) {
-      std::cerr << plan_path << ": the goal " << task.print_lit(l) << " does not hold after " << plan.size() << " steps\n";
+      std::cerr << plan_path << ": the goal " << task.print_lit(l) << " does not hold after " << plan.size()
+                << " steps\n";
       return kExitInputError;
     }
   }
@@ -227,7 +234,8 @@ int run_validate(const Context& ctx, const ValidateOptions& o) {
     std::cerr << c.diags().render_text(c.sources());
     return kExitInputError;
   }
-  if (c.pddl_domain() && c.pddl_problem()) return validate_pddl(*c.pddl_domain(), *c.pddl_problem(), plan, o.plan);
+  if (c.pddl_domain() && c.pddl_problem())
+    return validate_pddl(*c.pddl_domain(), *c.pddl_problem(), plan, o.plan);
   if (c.module().problem.world.present) {
     std::cerr << o.problem << ": error: validate checks symbolic problems; this one has a world\n";
     return kExitInputError;

@@ -19,7 +19,9 @@ const char* kOverview =
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace hpn::cli;
   Context ctx;
   ctx.argv0 = argc > 0 ? argv[0] : "hpn";
@@ -30,7 +32,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   SolveOptions so;
-  auto* solve = app.add_subcommand("solve", "compile a domain and a problem, run HPN, print the executed primitives");
+  auto* solve =
+      app.add_subcommand("solve", "compile a domain and a problem, run HPN, print the executed primitives");
   solve->add_option("domain", so.domain, "the domain file")->required();
   solve->add_option("problem", so.problem, "the problem file")->required();
   add_solve_options(*solve, so);
@@ -59,13 +62,15 @@ int main(int argc, char** argv) {
   render->add_option("--seed", ro.seed, "seed for --plan");
 
   ValidateOptions vo;
-  auto* validate = app.add_subcommand("validate", "check a plan in the IPC format against a PDDL or symbolic .hpn problem");
+  auto* validate = app.add_subcommand(
+      "validate", "check a plan in the IPC format against a PDDL or symbolic .hpn problem");
   validate->add_option("domain", vo.domain, "the domain file")->required();
   validate->add_option("problem", vo.problem, "the problem file")->required();
   validate->add_option("plan", vo.plan, "the plan: one (action arg ...) per line, ; comments")->required();
 
   ExportOptions eo;
-  auto* exp = app.add_subcommand("export-pddl", "write the symbolic part of an .hpn domain and problem as PDDL");
+  auto* exp =
+      app.add_subcommand("export-pddl", "write the symbolic part of an .hpn domain and problem as PDDL");
   exp->add_option("domain", eo.domain, "the domain file")->required();
   exp->add_option("problem", eo.problem, "the problem file")->required();
   exp->add_option("-o,--output", eo.dir, "the folder to write domain.pddl and PROBLEM.pddl into (default .)");
@@ -115,4 +120,21 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(exp)) return run_export(ctx, eo);
   std::cout << app.help();
   return kExitUsage;
+}
+
+}  // namespace
+
+// Anything thrown past the commands (out of memory, a library's exception)
+// is reported as an internal error, never an abort.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "hpn: error: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "hpn: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "hpn: internal error: unknown exception\n";
+  }
+  return hpn::cli::kExitInputError;
 }

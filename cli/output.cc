@@ -37,8 +37,8 @@ void tree_text(const TreeNode& n, int depth, std::string* out) {
   *out += " -> " + n.outcome;
   if (n.plans > 1) *out += " after " + std::to_string(n.plans) + " plans";
   if (!n.peephole.empty()) {
-    *out += " [peephole: " + std::string(n.peephole == "adopted" ? "flat plan adopted" : "no flat plan") + ", " +
-            std::to_string(n.peephole_expansions) + " expansions]";
+    *out += " [peephole: " + std::string(n.peephole == "adopted" ? "flat plan adopted" : "no flat plan") +
+            ", " + std::to_string(n.peephole_expansions) + " expansions]";
   }
   *out += "\n";
   for (size_t i = 0; i < n.plan.size(); ++i) {
@@ -88,8 +88,8 @@ std::string text_output(const RunResult& r, bool tree) {
   return out + "\n";
 }
 
-nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain,
-                                   const std::string& problem, bool tree) {
+nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain, const std::string& problem,
+                                   bool tree) {
   nlohmann::ordered_json j;
   j["status"] = planner::outcome_name(r.status);
   j["domain"] = domain;
@@ -97,19 +97,25 @@ nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain
   nlohmann::ordered_json plan = nlohmann::ordered_json::array();
   int n = 1;
   for (const auto& s : r.steps) {
-    plan.push_back({{"step", n++}, {"prim", s.prim}, {"args", s.args}, {"operator", s.op},
-                    {"depth", s.depth}, {"ok", s.ok}});
+    plan.push_back({{"step", n++},
+                    {"prim", s.prim},
+                    {"args", s.args},
+                    {"operator", s.op},
+                    {"depth", s.depth},
+                    {"ok", s.ok}});
   }
   j["plan"] = plan;
   const auto& st = r.stats;
-  j["stats"] = {{"problems", st.problems}, {"longest", st.longest}, {"steps", st.steps},
-                {"replans", st.replans}, {"expansions", st.expansions}, {"seconds", st.seconds}};
+  j["stats"] = {{"problems", st.problems}, {"longest", st.longest},       {"steps", st.steps},
+                {"replans", st.replans},   {"expansions", st.expansions}, {"seconds", st.seconds}};
   if (st.peak_memory_mb >= 0) j["stats"]["peak_memory_mb"] = std::round(st.peak_memory_mb * 10) / 10;
   j["final"] = {{"holds", r.final_holds}, {"literals", r.final_literals}};
   if (r.peephole_enabled) {
     // Beside "stats", whose keys CLI.md fixes: the peephole's share of them.
-    j["peephole"] = {{"plans", st.peephole.plans}, {"adopted", st.peephole.adopted},
-                     {"expansions", st.peephole.expansions}, {"seconds", st.peephole.seconds}};
+    j["peephole"] = {{"plans", st.peephole.plans},
+                     {"adopted", st.peephole.adopted},
+                     {"expansions", st.peephole.expansions},
+                     {"seconds", st.peephole.seconds}};
   }
   if (r.status != planner::Outcome::kSolved) j["explanation"] = r.explanation;
   if (tree) j["tree"] = tree_json(r.tree);

@@ -2,9 +2,8 @@
 // the planning-and-execution tree as indented text, JSON and Graphviz DOT,
 // and the IPC plan format.
 #pragma once
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "planner/hpn.h"
 

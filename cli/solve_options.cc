@@ -14,18 +14,24 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_flag("--tree", o.tree, "print the planning-and-execution tree");
   app.add_option("--tree-dot", o.tree_dot, "write the planning-and-execution tree as Graphviz DOT");
   app.add_option("--seed", o.seed, "seed of every random choice (default 0)");
-  app.add_option("--fail-rate", o.fail_rate, "probability that a primitive fails")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--slip", o.slip, "displace each placed body by up to D metres")->check(CLI::Range(0.0, 1e6));
+  app.add_option("--fail-rate", o.fail_rate, "probability that a primitive fails")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--slip", o.slip, "displace each placed body by up to D metres")
+      ->check(CLI::Range(0.0, 1e6));
   app.add_option("--max-expansions", o.max_expansions, "expansions per PLAN call (default 200000)");
-  app.add_option("--timeout", o.timeout, "seconds for the whole run (default 300)")->check(CLI::Range(0.0, 1e9));
+  app.add_option("--timeout", o.timeout, "seconds for the whole run (default 300)")
+      ->check(CLI::Range(0.0, 1e9));
   app.add_option("--max-replans", o.max_replans, "replans over the whole run (default 100)");
   app.add_option("--search", o.search,
-                 "astar, wastar or gbfs (default: wastar with weight 1.5 for PDDL; for .hpn problems astar, then wastar on hadd for a PLAN call astar has not solved in 200 expansions)")
+                 "astar, wastar or gbfs (default: wastar with weight 1.5 for PDDL; for .hpn problems astar, "
+                 "then wastar on hadd for a PLAN call astar has not solved in 200 expansions)")
       ->check(CLI::IsMember({"astar", "wastar", "gbfs"}));
   app.add_option("--heuristic", o.heuristic,
                  "goal-count, hmax, hadd or hff (default: hff for PDDL, goal-count for .hpn problems)")
       ->check(CLI::IsMember({"goal-count", "hmax", "hadd", "hff"}));
-  app.add_option("--weight", o.weight, "weight of h in f = g + w*h (default 1 for astar, 3 for wastar, 1.5 for PDDL's default wastar)")
+  app.add_option(
+         "--weight", o.weight,
+         "weight of h in f = g + w*h (default 1 for astar, 3 for wastar, 1.5 for PDDL's default wastar)")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--preferred", o.preferred,
                  "on or off: a second open list for the heuristic's helpful operators (default off)")
@@ -33,10 +39,12 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_option("--memory-limit", o.memory_limit_mb,
                  "megabytes of resident memory before the run ends with 'limit' (default half the machine's)")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
-  app.add_flag("--peak-memory", o.peak_memory, "report the peak resident memory (peak_memory_mb) in the statistics");
+  app.add_flag("--peak-memory", o.peak_memory,
+               "report the peak resident memory (peak_memory_mb) in the statistics");
   app.add_flag("--flat", o.flat, "every precondition at level 0: no hierarchy");
   app.add_option("--peephole", o.peephole,
-                 "on or off: try a flat plan, on a small budget, before refining an abstract one (default: on without a world, off with one)")
+                 "on or off: try a flat plan, on a small budget, before refining an abstract one (default: "
+                 "on without a world, off with one)")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--svg", o.svg, "draw the world and the executed plan to this SVG file");
@@ -77,7 +85,9 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   planner::parse_search(search, &ho.search);
   planner::parse_heuristic(heuristic, &ho.heuristic);
   ho.weight = o.weight >= 0 ? o.weight
-                            : (ho.search != planner::SearchKind::kWastar ? 1.0 : (grounded && o.search.empty()) ? 1.5 : 3.0);
+                            : (ho.search != planner::SearchKind::kWastar ? 1.0
+                               : (grounded && o.search.empty())          ? 1.5
+                                                                         : 3.0);
   // Neither search nor heuristic chosen on a .hpn problem: A* on goal count,
   // then weighted A* on h_add for a PLAN call it has not solved within
   // kFallbackAfter expansions (measured in docs/results.md, "Cluttered

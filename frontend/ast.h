@@ -14,13 +14,22 @@ namespace hpn::frontend::ast {
 using Loc = ir::SourceLoc;
 
 enum class ExprKind : uint8_t {
-  kName, kBool, kInt, kReal, kString, kNothing, kStart, kGoal, kHome,
+  kName,
+  kBool,
+  kInt,
+  kReal,
+  kString,
+  kNothing,
+  kStart,
+  kGoal,
+  kHome,
   kCall,        // name(args)
   kObjects,     // objects(Type): name = type
   kSetLit,      // { a, b }
   kCandidates,  // the braced list that is the whole expression of an `exists`
   kCompr,       // { elem for F(args) = V in goal|start if cond }
-  kBinary, kUnary,
+  kBinary,
+  kUnary,
 };
 
 enum class BinOp : uint8_t { kOr, kAnd, kEq, kNe, kLt, kLe, kGt, kGe, kIn, kNotIn, kAdd, kSub, kMul, kDiv };
@@ -45,7 +54,7 @@ struct Expr {
   std::vector<ExprPtr> pattern_args;
   ExprPtr pattern_value;  // null: `= true`
   bool from_start = false;
-  ExprPtr cond;           // null: no `if`
+  ExprPtr cond;  // null: no `if`
 };
 
 struct Literal {
@@ -53,8 +62,8 @@ struct Literal {
   std::string fluent;
   Loc fluent_loc;
   std::vector<ExprPtr> args;
-  ExprPtr value;          // null: written without `= VALUE`
-  bool negated = false;   // `not F(args)`
+  ExprPtr value;         // null: written without `= VALUE`
+  bool negated = false;  // `not F(args)`
 };
 
 struct TypeExpr {
@@ -99,13 +108,13 @@ struct Clause {
   Loc loc;
   std::string var;  // define/exists variable, or the forall variable
   Loc var_loc;
-  ExprPtr expr;     // define/exists/cost expression, or the forall set
+  ExprPtr expr;  // define/exists/cost expression, or the forall set
   int64_t level = 0;
   Loc level_loc;
   bool forall = false;
   TypeExpr forall_type;  // effect forall X: TYPE
   Literal lit;
-  std::string prim;      // empty: prim none
+  std::string prim;  // empty: prim none
   Loc prim_loc;
   std::vector<ExprPtr> args;
 };
@@ -155,7 +164,7 @@ struct PoseExpr {
 struct ShapeExpr {
   enum Kind : uint8_t { kRect, kBox, kPolygon } kind = kRect;
   Loc loc;
-  std::vector<Number> nums;     // rect: 4, box: 2
+  std::vector<Number> nums;  // rect: 4, box: 2
   std::vector<PointExpr> points;
 };
 

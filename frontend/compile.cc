@@ -2,9 +2,9 @@
 #include "frontend/compile.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
-#include <cctype>
 #include <fstream>
 
 #include "frontend/lexer.h"
@@ -152,7 +152,7 @@ ast::File Compilation::parse_any(uint32_t index) {
   f.pddl = static_cast<int>(pddl_files_.size() - 1);
   f.kind = pddl_files_.back().kind == pddl::File::kDomain    ? ast::File::kDomain
            : pddl_files_.back().kind == pddl::File::kProblem ? ast::File::kProblem
-                                                              : ast::File::kUnknown;
+                                                             : ast::File::kUnknown;
   return f;
 }
 
@@ -166,8 +166,10 @@ void Compilation::collect_imports(const ast::File& f, std::vector<const ast::Dom
     fs::path local = dir / imp.path;
     fs::path lib = fs::path(stdlib_dir_) / imp.path;
     std::string chosen;
-    if (is_file(local)) chosen = local.string();
-    else if (!stdlib_dir_.empty() && is_file(lib)) chosen = lib.string();
+    if (is_file(local))
+      chosen = local.string();
+    else if (!stdlib_dir_.empty() && is_file(lib))
+      chosen = lib.string();
     if (chosen.empty()) {
       diags_.report(DiagKind::ImportNotFound, imp.loc,
                     {imp.path, stdlib_dir_.empty() ? " (no stdlib folder is set)" : ""});
@@ -220,8 +222,8 @@ bool Compilation::compile(const std::string& domain_path, const std::string& pro
   return compile_files(d, p, domain_path, problem_path);
 }
 
-bool Compilation::compile_files(const ast::File* d, const ast::File* p,
-                                const std::string& domain_path, const std::string& problem_path) {
+bool Compilation::compile_files(const ast::File* d, const ast::File* p, const std::string& domain_path,
+                                const std::string& problem_path) {
   if (d && d->kind == ast::File::kProblem) {
     diags_.report(DiagKind::WrongFileKind, ir::SourceLoc::make(d->file, 0, 7),
                   {"domain", domain_path, "problem"});
@@ -238,9 +240,9 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p,
   if (!problem_path.empty() && (!p || p->kind != ast::File::kProblem)) return false;
   if (d->pddl >= 0 || (p && p->pddl >= 0)) {
     if (p && (d->pddl >= 0) != (p->pddl >= 0)) {
-      diags_.report(DiagKind::WrongFileKind, ir::SourceLoc::make(p->file, 0, 1),
-                    {d->pddl >= 0 ? "PDDL problem" : ".hpn problem", problem_path,
-                     d->pddl >= 0 ? ".hpn" : "PDDL"});
+      diags_.report(
+          DiagKind::WrongFileKind, ir::SourceLoc::make(p->file, 0, 1),
+          {d->pddl >= 0 ? "PDDL problem" : ".hpn problem", problem_path, d->pddl >= 0 ? ".hpn" : "PDDL"});
       return false;
     }
     // Translate PDDL into the .hpn AST; from here on it is compiled like any domain.

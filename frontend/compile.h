@@ -7,8 +7,8 @@
 #include <string>
 
 #include "frontend/ast.h"
-#include "frontend/pddl.h"
 #include "frontend/diagnostics.h"
+#include "frontend/pddl.h"
 #include "frontend/source.h"
 #include "ir/module.h"
 
@@ -49,10 +49,13 @@ class Compilation {
   const ast::File* problem_ast() const { return problem_ast_; }
   // The PDDL sources, when the domain (and problem) were PDDL.
   const pddl::Domain* pddl_domain() const {
-    return domain_ast_ && domain_ast_->pddl >= 0 ? &pddl_files_[static_cast<size_t>(domain_ast_->pddl)].domain : nullptr;
+    return domain_ast_ && domain_ast_->pddl >= 0 ? &pddl_files_[static_cast<size_t>(domain_ast_->pddl)].domain
+                                                 : nullptr;
   }
   const pddl::Problem* pddl_problem() const {
-    return problem_ast_ && problem_ast_->pddl >= 0 ? &pddl_files_[static_cast<size_t>(problem_ast_->pddl)].problem : nullptr;
+    return problem_ast_ && problem_ast_->pddl >= 0
+               ? &pddl_files_[static_cast<size_t>(problem_ast_->pddl)].problem
+               : nullptr;
   }
 
  private:

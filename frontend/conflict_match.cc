@@ -53,8 +53,7 @@ struct Matcher {
 
 }  // namespace
 
-bool conflict_matches(const ir::Module& m, const ir::Conflict& c,
-                      const std::vector<const ir::Literal*>& lits,
+bool conflict_matches(const ir::Module& m, const ir::Conflict& c, const std::vector<const ir::Literal*>& lits,
                       const std::vector<ir::Slot>* slots, std::vector<size_t>* used) {
   for (const auto& l : c.lits) {
     if (!l.fluent.valid()) return false;

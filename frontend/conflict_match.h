@@ -13,8 +13,7 @@ namespace hpn::frontend {
 // its `when`, if any, ignored: callers only pass conflicts they can decide).
 // `slots` names the variables of `lits` (null for ground literals). On a
 // match, `used` holds the indices of the matched literals.
-bool conflict_matches(const ir::Module& m, const ir::Conflict& c,
-                      const std::vector<const ir::Literal*>& lits,
+bool conflict_matches(const ir::Module& m, const ir::Conflict& c, const std::vector<const ir::Literal*>& lits,
                       const std::vector<ir::Slot>* slots, std::vector<size_t>* used);
 
 }  // namespace hpn::frontend

@@ -74,15 +74,15 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
   return s.empty() ? "" : "; did you mean '" + s + "'?";
 }
 
-void DiagEngine::report(DiagKind kind, ir::SourceLoc loc, std::vector<std::string> args) {
+void DiagEngine::report(DiagKind kind, ir::SourceLoc loc, const std::vector<std::string>& args) {
   const DiagInfo& info = diag_info(kind);
   if (loc.file >= per_file_.size()) per_file_.resize(loc.file + 1, 0);
   if (info.severity == Severity::Error) {
     if (per_file_[loc.file] > kMaxErrorsPerFile) return;
     if (per_file_[loc.file] == kMaxErrorsPerFile) {
       ++per_file_[loc.file];
-      diags_.push_back({DiagKind::TooManyErrors, Severity::Error, loc,
-                        diag_info(DiagKind::TooManyErrors).message});
+      diags_.push_back(
+          {DiagKind::TooManyErrors, Severity::Error, loc, diag_info(DiagKind::TooManyErrors).message});
       ++errors_;
       return;
     }
@@ -114,8 +114,9 @@ void DiagEngine::sort() {
 DiagView view_of(const SourceManager& sm, const Diagnostic& d) {
   const SourceFile& f = sm.file(d.loc.file);
   auto [line, col] = f.line_col(std::min<uint32_t>(d.loc.offset, f.text.size()));
-  return DiagView{f.path, line, col, d.severity == Severity::Error ? "error" : "warning",
-                  diag_info(d.kind).code, d.message};
+  return DiagView{
+      f.path,   line, col, d.severity == Severity::Error ? "error" : "warning", diag_info(d.kind).code,
+      d.message};
 }
 
 std::string DiagEngine::render_text(const SourceManager& sm) const {

@@ -43,7 +43,7 @@ class DiagEngine {
   // Per-file cap, so binary garbage gives a screenful, not a flood.
   static constexpr int kMaxErrorsPerFile = 40;
 
-  void report(DiagKind kind, ir::SourceLoc loc, std::vector<std::string> args = {});
+  void report(DiagKind kind, ir::SourceLoc loc, const std::vector<std::string>& args = {});
   const std::vector<Diagnostic>& diagnostics() const { return diags_; }
   int error_count() const { return errors_; }
   int warning_count() const { return warnings_; }

@@ -10,38 +10,58 @@ namespace {
 
 bool is_top_starter(const Token& t) {
   switch (t.kind) {
-    case Tok::kDomain: case Tok::kProblem: case Tok::kImport: case Tok::kType: case Tok::kFluent:
-    case Tok::kConflict: case Tok::kOperator: case Tok::kInit: case Tok::kGoal: case Tok::kWorld:
-      return true;
-    default:
-      return t.kind == Tok::kIdent && t.text == "object" && t.newlines_before > 0;
+    case Tok::kDomain:
+    case Tok::kProblem:
+    case Tok::kImport:
+    case Tok::kType:
+    case Tok::kFluent:
+    case Tok::kConflict:
+    case Tok::kOperator:
+    case Tok::kInit:
+    case Tok::kGoal:
+    case Tok::kWorld: return true;
+    default: return t.kind == Tok::kIdent && t.text == "object" && t.newlines_before > 0;
   }
 }
 
 bool is_clause_start(Tok k) {
-  return k == Tok::kDefine || k == Tok::kExists || k == Tok::kPre || k == Tok::kEffect ||
-         k == Tok::kPrim || k == Tok::kCost;
+  return k == Tok::kDefine || k == Tok::kExists || k == Tok::kPre || k == Tok::kEffect || k == Tok::kPrim ||
+         k == Tok::kCost;
 }
 
 bool is_world_starter(const Token& t) {
   if (t.kind == Tok::kHome) return true;
   if (t.kind != Tok::kIdent) return false;
-  return t.text == "workspace" || t.text == "robot" || t.text == "region" ||
-         t.text == "obstacle" || t.text == "body";
+  return t.text == "workspace" || t.text == "robot" || t.text == "region" || t.text == "obstacle" ||
+         t.text == "body";
 }
 
 // Tokens after which a '-' is unary.
 bool expects_operand(Tok k) {
   switch (k) {
-    case Tok::kLParen: case Tok::kLBrace: case Tok::kComma: case Tok::kColon: case Tok::kAssign:
-    case Tok::kEqEq: case Tok::kNe: case Tok::kLt: case Tok::kLe: case Tok::kGt: case Tok::kGe:
-    case Tok::kPlus: case Tok::kMinus: case Tok::kStar: case Tok::kSlash: case Tok::kDot:
-      return true;
-    case Tok::kTrue: case Tok::kFalse: case Tok::kNothing: case Tok::kStart: case Tok::kGoal:
-    case Tok::kHome:
-      return false;  // values
-    default:
-      return is_reserved(k);
+    case Tok::kLParen:
+    case Tok::kLBrace:
+    case Tok::kComma:
+    case Tok::kColon:
+    case Tok::kAssign:
+    case Tok::kEqEq:
+    case Tok::kNe:
+    case Tok::kLt:
+    case Tok::kLe:
+    case Tok::kGt:
+    case Tok::kGe:
+    case Tok::kPlus:
+    case Tok::kMinus:
+    case Tok::kStar:
+    case Tok::kSlash:
+    case Tok::kDot: return true;
+    case Tok::kTrue:
+    case Tok::kFalse:
+    case Tok::kNothing:
+    case Tok::kStart:
+    case Tok::kGoal:
+    case Tok::kHome: return false;  // values
+    default: return is_reserved(k);
   }
 }
 
@@ -51,8 +71,10 @@ bool spaced_braces(const std::vector<Token>& toks, size_t open) {
   int depth = 0;
   for (size_t i = open + 1; i < toks.size(); ++i) {
     Tok k = toks[i].kind;
-    if (k == Tok::kLBrace || k == Tok::kLParen) ++depth;
-    else if (k == Tok::kRParen) --depth;
+    if (k == Tok::kLBrace || k == Tok::kLParen)
+      ++depth;
+    else if (k == Tok::kRParen)
+      --depth;
     else if (k == Tok::kRBrace) {
       if (depth == 0) return false;
       --depth;
@@ -100,8 +122,10 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
     if (!prev) {
       // first token: nothing before it
     } else if (t.kind == Tok::kComment) {
-      if (t.newlines_before > 0 || prev_comment) newline(block_depth + (paren > 0 ? 2 : 0), blank);
-      else o += " ";
+      if (t.newlines_before > 0 || prev_comment)
+        newline(block_depth + (paren > 0 ? 2 : 0), blank);
+      else
+        o += " ";
     } else if (prev_comment) {
       newline(closes_block ? block_depth - 1 : block_depth + (paren > 0 || inline_open ? 2 : 0), blank);
     } else if (closes_block) {
@@ -125,8 +149,8 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
       // Same line: decide the space.
       bool space = true;
       Tok p = prev->kind;
-      if (p == Tok::kLParen || t.kind == Tok::kRParen || t.kind == Tok::kComma ||
-          t.kind == Tok::kColon || t.kind == Tok::kQuestion || t.kind == Tok::kDot || prev_unary) {
+      if (p == Tok::kLParen || t.kind == Tok::kRParen || t.kind == Tok::kComma || t.kind == Tok::kColon ||
+          t.kind == Tok::kQuestion || t.kind == Tok::kDot || prev_unary) {
         space = false;
       } else if (t.kind == Tok::kLParen) {
         space = !((p == Tok::kIdent && prev->text != "at") || p == Tok::kObjects || p == Tok::kLParen);
@@ -147,7 +171,8 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
     }
 
     o += t.kind == Tok::kComment ? t.text : spelling(t);
-    while (t.kind == Tok::kComment && !o.empty() && (o.back() == ' ' || o.back() == '\t' || o.back() == '\r')) {
+    while (t.kind == Tok::kComment && !o.empty() &&
+           (o.back() == ' ' || o.back() == '\t' || o.back() == '\r')) {
       o.pop_back();
     }
 
@@ -155,12 +180,22 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
     prev_unary = t.kind == Tok::kMinus && (!prev || expects_operand(prev->kind));
     prev_comment = t.kind == Tok::kComment;
     switch (t.kind) {
-      case Tok::kOperator: if (block_depth == 0) block_pending = true; break;
-      case Tok::kWorld: if (block_depth == 0) world_pending = true; break;
+      case Tok::kOperator:
+        if (block_depth == 0) block_pending = true;
+        break;
+      case Tok::kWorld:
+        if (block_depth == 0) world_pending = true;
+        break;
       case Tok::kLParen: ++paren; break;
-      case Tok::kRParen: if (paren > 0) --paren; break;
-      case Tok::kLt: if (prev && prev->kind == Tok::kIdent && prev->text == "set") ++angle; break;
-      case Tok::kGt: if (angle > 0) --angle; break;
+      case Tok::kRParen:
+        if (paren > 0) --paren;
+        break;
+      case Tok::kLt:
+        if (prev && prev->kind == Tok::kIdent && prev->text == "set") ++angle;
+        break;
+      case Tok::kGt:
+        if (angle > 0) --angle;
+        break;
       case Tok::kLBrace:
         if (opens_block) {
           braces.push_back(kBlock);
@@ -182,8 +217,10 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
         break;
       default: break;
     }
-    if (t.kind != Tok::kComment) prev = &t;
-    else if (!prev) prev = &t;
+    if (t.kind != Tok::kComment)
+      prev = &t;
+    else if (!prev)
+      prev = &t;
   }
   while (!o.empty() && (o.back() == ' ' || o.back() == '\n')) o.pop_back();
   if (!o.empty()) o += "\n";

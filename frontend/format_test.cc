@@ -28,13 +28,16 @@ std::vector<std::string> tokens(const std::string& text) {
 }
 
 TEST(Format, CanonicalLayout) {
-  EXPECT_EQ(fmt("domain   d type A<B fluent F( o:A ):set<A>? operator X(O:A) achieves F(O)={O} { pre 1 :F(O)={} prim none }"),
+  EXPECT_EQ(fmt("domain   d type A<B fluent F( o:A ):set<A>? operator X(O:A) achieves F(O)={O} { pre 1 "
+                ":F(O)={} prim none }"),
             "domain d\ntype A < B\nfluent F(o: A): set<A>?\n\noperator X(O: A)\n  achieves F(O) = {O}\n{\n"
             "  pre 1: F(O) = {}\n  prim none\n}\n");
 }
 
 TEST(Format, KeepsCommentsAndIsIdempotent) {
-  std::string src = "# head\ndomain d # trailing\n\n\n# before type\ntype A\noperator X achieves F() {\n  # inside\n  cost -1 * 2 # neg\n}\n";
+  std::string src =
+      "# head\ndomain d # trailing\n\n\n# before type\ntype A\noperator X achieves F() {\n  # inside\n  cost "
+      "-1 * 2 # neg\n}\n";
   std::string once = fmt(src);
   EXPECT_EQ(fmt(once), once);
   EXPECT_NE(once.find("# inside"), std::string::npos);

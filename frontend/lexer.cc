@@ -11,16 +11,21 @@ namespace {
 
 const std::unordered_map<std::string, Tok>& keywords() {
   static const std::unordered_map<std::string, Tok> k = {
-      {"domain", Tok::kDomain},     {"problem", Tok::kProblem}, {"for", Tok::kFor},
-      {"import", Tok::kImport},     {"type", Tok::kType},       {"fluent", Tok::kFluent},
-      {"test", Tok::kTest},         {"operator", Tok::kOperator}, {"achieves", Tok::kAchieves},
-      {"define", Tok::kDefine},     {"exists", Tok::kExists},   {"in", Tok::kIn},
-      {"pre", Tok::kPre},           {"effect", Tok::kEffect},   {"forall", Tok::kForall},
-      {"prim", Tok::kPrim},         {"none", Tok::kNone},       {"cost", Tok::kCost},
-      {"conflict", Tok::kConflict}, {"when", Tok::kWhen},       {"and", Tok::kAnd},
-      {"or", Tok::kOr},             {"not", Tok::kNot},         {"true", Tok::kTrue},
-      {"false", Tok::kFalse},       {"nothing", Tok::kNothing}, {"goal", Tok::kGoal},
-      {"start", Tok::kStart},       {"home", Tok::kHome},       {"init", Tok::kInit},
+      {"domain", Tok::kDomain},     {"problem", Tok::kProblem},
+      {"for", Tok::kFor},           {"import", Tok::kImport},
+      {"type", Tok::kType},         {"fluent", Tok::kFluent},
+      {"test", Tok::kTest},         {"operator", Tok::kOperator},
+      {"achieves", Tok::kAchieves}, {"define", Tok::kDefine},
+      {"exists", Tok::kExists},     {"in", Tok::kIn},
+      {"pre", Tok::kPre},           {"effect", Tok::kEffect},
+      {"forall", Tok::kForall},     {"prim", Tok::kPrim},
+      {"none", Tok::kNone},         {"cost", Tok::kCost},
+      {"conflict", Tok::kConflict}, {"when", Tok::kWhen},
+      {"and", Tok::kAnd},           {"or", Tok::kOr},
+      {"not", Tok::kNot},           {"true", Tok::kTrue},
+      {"false", Tok::kFalse},       {"nothing", Tok::kNothing},
+      {"goal", Tok::kGoal},         {"start", Tok::kStart},
+      {"home", Tok::kHome},         {"init", Tok::kInit},
       {"world", Tok::kWorld},       {"objects", Tok::kObjects},
   };
   return k;
@@ -32,17 +37,24 @@ size_t utf8_length(const unsigned char* p, const unsigned char* end) {
   size_t n;
   uint32_t cp;
   if (c < 0x80) return 1;
-  if ((c & 0xE0) == 0xC0) { n = 2; cp = c & 0x1F; }
-  else if ((c & 0xF0) == 0xE0) { n = 3; cp = c & 0x0F; }
-  else if ((c & 0xF8) == 0xF0) { n = 4; cp = c & 0x07; }
-  else return 0;
+  if ((c & 0xE0) == 0xC0) {
+    n = 2;
+    cp = c & 0x1F;
+  } else if ((c & 0xF0) == 0xE0) {
+    n = 3;
+    cp = c & 0x0F;
+  } else if ((c & 0xF8) == 0xF0) {
+    n = 4;
+    cp = c & 0x07;
+  } else
+    return 0;
   if (static_cast<size_t>(end - p) < n) return 0;
   for (size_t i = 1; i < n; ++i) {
     if ((p[i] & 0xC0) != 0x80) return 0;
     cp = (cp << 6) | (p[i] & 0x3F);
   }
-  if ((n == 2 && cp < 0x80) || (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000) ||
-      cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) {
+  if ((n == 2 && cp < 0x80) || (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000) || cp > 0x10FFFF ||
+      (cp >= 0xD800 && cp <= 0xDFFF)) {
     return 0;
   }
   return n;
@@ -104,8 +116,7 @@ const char* tok_spelling(Tok t) {
   return "token";
 }
 
-std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags,
-                       bool keep_comments) {
+std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments) {
   const std::string& src = sm.file(file).text;
   const auto* bytes = reinterpret_cast<const unsigned char*>(src.data());
   const auto* end = bytes + src.size();
@@ -138,8 +149,17 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags
 
   while (i < src.size() && !diags.file_saturated(file)) {
     char c = src[i];
-    if (c == '\n') { ++newlines; ++i; in_garbage = false; continue; }
-    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') { ++i; in_garbage = false; continue; }
+    if (c == '\n') {
+      ++newlines;
+      ++i;
+      in_garbage = false;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+      ++i;
+      in_garbage = false;
+      continue;
+    }
     size_t start = i;
     if (c == '#') {
       while (i < src.size() && src[i] != '\n') {
@@ -190,7 +210,10 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags
         bool overflow = false;
         for (char d : text) {
           uint64_t digit = static_cast<uint64_t>(d - '0');
-          if (v > (static_cast<uint64_t>(INT64_MAX) - digit) / 10) { overflow = true; break; }
+          if (v > (static_cast<uint64_t>(INT64_MAX) - digit) / 10) {
+            overflow = true;
+            break;
+          }
           v = v * 10 + digit;
         }
         if (overflow) diags.report(DiagKind::IntTooLarge, loc(start, i - start), {clip(text)});
@@ -205,7 +228,11 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags
       std::string value;
       bool closed = false;
       while (i < src.size() && src[i] != '\n') {
-        if (src[i] == '"') { closed = true; ++i; break; }
+        if (src[i] == '"') {
+          closed = true;
+          ++i;
+          break;
+        }
         if (src[i] == '\\') {
           if (i + 1 < src.size() && (src[i + 1] == '"' || src[i + 1] == '\\')) {
             value += src[i + 1];
@@ -245,10 +272,33 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags
       case '-': k = Tok::kMinus; break;
       case '*': k = Tok::kStar; break;
       case '/': k = Tok::kSlash; break;
-      case '=': if (n == '=') { k = Tok::kEqEq; len = 2; } else k = Tok::kAssign; break;
-      case '!': if (n == '=') { k = Tok::kNe; len = 2; } break;
-      case '<': if (n == '=') { k = Tok::kLe; len = 2; } else k = Tok::kLt; break;
-      case '>': if (n == '=') { k = Tok::kGe; len = 2; } else k = Tok::kGt; break;
+      case '=':
+        if (n == '=') {
+          k = Tok::kEqEq;
+          len = 2;
+        } else
+          k = Tok::kAssign;
+        break;
+      case '!':
+        if (n == '=') {
+          k = Tok::kNe;
+          len = 2;
+        }
+        break;
+      case '<':
+        if (n == '=') {
+          k = Tok::kLe;
+          len = 2;
+        } else
+          k = Tok::kLt;
+        break;
+      case '>':
+        if (n == '=') {
+          k = Tok::kGe;
+          len = 2;
+        } else
+          k = Tok::kGt;
+        break;
       default: break;
     }
     if (k != Tok::kEof) {
@@ -259,8 +309,10 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags
     // Not a token: report once per run of garbage.
     size_t ulen = utf8_length(bytes + i, end);
     if (!in_garbage) {
-      if (ulen == 0) diags.report(DiagKind::InvalidUtf8, loc(i, 1), {hex(bytes[i])});
-      else diags.report(DiagKind::UnexpectedChar, loc(i, ulen), {src.substr(i, ulen)});
+      if (ulen == 0)
+        diags.report(DiagKind::InvalidUtf8, loc(i, 1), {hex(bytes[i])});
+      else
+        diags.report(DiagKind::UnexpectedChar, loc(i, ulen), {src.substr(i, ulen)});
     }
     in_garbage = true;
     i += ulen == 0 ? 1 : ulen;

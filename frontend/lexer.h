@@ -19,13 +19,58 @@ enum class Tok : uint8_t {
   kString,
   kComment,
   // punctuation
-  kLParen, kRParen, kLBrace, kRBrace, kComma, kColon, kDot, kQuestion,
-  kAssign, kEqEq, kNe, kLt, kLe, kGt, kGe, kPlus, kMinus, kStar, kSlash,
+  kLParen,
+  kRParen,
+  kLBrace,
+  kRBrace,
+  kComma,
+  kColon,
+  kDot,
+  kQuestion,
+  kAssign,
+  kEqEq,
+  kNe,
+  kLt,
+  kLe,
+  kGt,
+  kGe,
+  kPlus,
+  kMinus,
+  kStar,
+  kSlash,
   // reserved words
-  kDomain, kProblem, kFor, kImport, kType, kFluent, kTest, kOperator, kAchieves,
-  kDefine, kExists, kIn, kPre, kEffect, kForall, kPrim, kNone, kCost, kConflict,
-  kWhen, kAnd, kOr, kNot, kTrue, kFalse, kNothing, kGoal, kStart, kHome, kInit,
-  kWorld, kObjects,
+  kDomain,
+  kProblem,
+  kFor,
+  kImport,
+  kType,
+  kFluent,
+  kTest,
+  kOperator,
+  kAchieves,
+  kDefine,
+  kExists,
+  kIn,
+  kPre,
+  kEffect,
+  kForall,
+  kPrim,
+  kNone,
+  kCost,
+  kConflict,
+  kWhen,
+  kAnd,
+  kOr,
+  kNot,
+  kTrue,
+  kFalse,
+  kNothing,
+  kGoal,
+  kStart,
+  kHome,
+  kInit,
+  kWorld,
+  kObjects,
 };
 
 const char* tok_spelling(Tok t);  // "'('", "identifier", "'operator'", ...
@@ -42,7 +87,6 @@ struct Token {
 };
 
 // Lexes `file` (an index into `sm`). Comments are kept only if `keep_comments`.
-std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags,
-                       bool keep_comments = false);
+std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments = false);
 
 }  // namespace hpn::frontend

@@ -28,11 +28,11 @@ TEST(Lexer, KeywordsIdentifiersAndPunctuation) {
   auto l = run("operator Pick(O: Object) achieves Holding() = O { pre 0: x <= 1 != 2 == 3 }");
   std::vector<Tok> kinds;
   for (const auto& t : l.toks) kinds.push_back(t.kind);
-  std::vector<Tok> want = {Tok::kOperator, Tok::kIdent, Tok::kLParen, Tok::kIdent, Tok::kColon,
-                           Tok::kIdent, Tok::kRParen, Tok::kAchieves, Tok::kIdent, Tok::kLParen,
-                           Tok::kRParen, Tok::kAssign, Tok::kIdent, Tok::kLBrace, Tok::kPre,
-                           Tok::kInt, Tok::kColon, Tok::kIdent, Tok::kLe, Tok::kInt, Tok::kNe,
-                           Tok::kInt, Tok::kEqEq, Tok::kInt, Tok::kRBrace, Tok::kEof};
+  std::vector<Tok> want = {
+      Tok::kOperator, Tok::kIdent, Tok::kLParen, Tok::kIdent,  Tok::kColon,  Tok::kIdent, Tok::kRParen,
+      Tok::kAchieves, Tok::kIdent, Tok::kLParen, Tok::kRParen, Tok::kAssign, Tok::kIdent, Tok::kLBrace,
+      Tok::kPre,      Tok::kInt,   Tok::kColon,  Tok::kIdent,  Tok::kLe,     Tok::kInt,   Tok::kNe,
+      Tok::kInt,      Tok::kEqEq,  Tok::kInt,    Tok::kRBrace, Tok::kEof};
   EXPECT_EQ(kinds, want);
   EXPECT_FALSE(l.diags.has_errors());
 }

@@ -25,11 +25,14 @@ void count_uses(const ir::Literal& l, std::vector<int>* uses) {
 
 bool is_constant(const ir::Expr& e) {
   switch (e.kind) {
-    case ExprKind::kBool: case ExprKind::kInt: case ExprKind::kReal: case ExprKind::kString:
-    case ExprKind::kNothing: case ExprKind::kObject: case ExprKind::kRegion:
-      return true;
-    default:
-      return false;
+    case ExprKind::kBool:
+    case ExprKind::kInt:
+    case ExprKind::kReal:
+    case ExprKind::kString:
+    case ExprKind::kNothing:
+    case ExprKind::kObject:
+    case ExprKind::kRegion: return true;
+    default: return false;
   }
 }
 
@@ -157,7 +160,8 @@ struct Linter {
         for (size_t k = 0; k < used.size(); ++k) {
           what += (k ? " and " : "") + ir::literal_to_string(m, *pres[used[k]], slots);
         }
-        d.report(DiagKind::Contradictory, pres[used.back()]->loc, {m.name(o.name), what + " (a declared conflict)"});
+        d.report(DiagKind::Contradictory, pres[used.back()]->loc,
+                 {m.name(o.name), what + " (a declared conflict)"});
       }
     }
     // Variables that hide an object or region of the problem.

@@ -38,7 +38,8 @@ void Lowerer::declare(const std::string& name, GlobalName g) {
   if (it->second.kind == GlobalName::kBuiltin) {
     diags_.report(DiagKind::Duplicate, g.loc, {name, "a built-in of the stdlib"});
   } else {
-    diags_.report(DiagKind::Duplicate, g.loc, {name, std::string(kinds[it->second.kind]) + " at line " + line});
+    diags_.report(DiagKind::Duplicate, g.loc,
+                  {name, std::string(kinds[it->second.kind]) + " at line " + line});
   }
 }
 
@@ -48,7 +49,8 @@ bool Lowerer::run() {
   m_.builtins = stdlib::builtin_signatures();
   for (size_t i = 0; i < m_.builtins.size(); ++i) {
     const auto& b = m_.builtins[i];
-    if (in_.builtins) globals_.emplace(b.name, GlobalName{GlobalName::kBuiltin, static_cast<uint32_t>(i), {}});
+    if (in_.builtins)
+      globals_.emplace(b.name, GlobalName{GlobalName::kBuiltin, static_cast<uint32_t>(i), {}});
     std::vector<ir::TypeRef> ps;
     for (const auto& p : b.params) ps.push_back(parse_sig_type(p.type));
     builtin_params_.push_back(ps);
@@ -138,9 +140,9 @@ void Lowerer::collect_fluents() {
           }
           diags_.report(DiagKind::UnknownBuiltin, f.test_loc, {f.test, did_you_mean(f.test, tests)});
         } else if (m_.builtins[t->index].kind != ir::BuiltinKind::kTest) {
-          diags_.report(DiagKind::WrongBuiltinKind, f.test_loc,
-                        {f.test, ir::builtin_kind_name(m_.builtins[t->index].kind),
-                         "a computed fluent needs a test"});
+          diags_.report(
+              DiagKind::WrongBuiltinKind, f.test_loc,
+              {f.test, ir::builtin_kind_name(m_.builtins[t->index].kind), "a computed fluent needs a test"});
         } else {
           out.test = ir::BuiltinId(t->index);
           const auto& ps = builtin_params_[t->index];
@@ -183,7 +185,8 @@ void Lowerer::collect_problem_names() {
         continue;
       }
       declare(name, g);
-      m_.problem.objects.push_back(ir::Object{m_.symbols.intern(name), tid.valid() ? tid : ir::TypeId(0), loc});
+      m_.problem.objects.push_back(
+          ir::Object{m_.symbols.intern(name), tid.valid() ? tid : ir::TypeId(0), loc});
       if (!tid.valid() && m_.entity_types.empty()) {
         m_.entity_types.push_back(ir::EntityType{m_.symbols.intern("?"), {}, {}});
         th_ = m_.hierarchy();
@@ -198,7 +201,8 @@ void Lowerer::collect_problem_names() {
       continue;
     }
     declare(w.name, g);
-    m_.problem.world.regions.push_back(ir::NamedRegion{m_.symbols.intern(w.name), lower_area(w.shape), w.loc});
+    m_.problem.world.regions.push_back(
+        ir::NamedRegion{m_.symbols.intern(w.name), lower_area(w.shape), w.loc});
   }
 }
 
@@ -283,8 +287,10 @@ void Lowerer::lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s,
   uint32_t prev = shadow ? s.visible[c.var] : 0;
   out->slot = ir::SlotId(add_slot(s, c.var, type, ir::SlotKind::kQuantifier, c.var_loc));
   out->lit = lower_literal(c.lit, s);
-  if (shadow) s.visible[c.var] = prev;
-  else s.visible.erase(c.var);
+  if (shadow)
+    s.visible[c.var] = prev;
+  else
+    s.visible.erase(c.var);
 }
 
 void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim,
@@ -374,8 +380,8 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
           } else {
             for (size_t i = 0; i < ps.size(); ++i) {
               check_assignable(out.args[i].type, ps[i], out.args[i].loc,
-                               "argument " + std::to_string(i + 1) + " ('" + sig.params[i].name +
-                                   "') of '" + c.prim + "'");
+                               "argument " + std::to_string(i + 1) + " ('" + sig.params[i].name + "') of '" +
+                                   c.prim + "'");
             }
           }
         }

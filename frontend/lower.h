@@ -14,7 +14,7 @@ namespace hpn::frontend {
 struct LowerInput {
   std::vector<const ast::Domain*> domain_parts;  // imports first, the main domain last
   const ast::Domain* main_domain = nullptr;
-  const ast::Problem* problem = nullptr;         // may be null: a domain alone
+  const ast::Problem* problem = nullptr;  // may be null: a domain alone
   const SourceManager* sources = nullptr;
   bool builtins = true;  // false for PDDL input: no world, so its names may be anything
 };

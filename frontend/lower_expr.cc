@@ -46,8 +46,7 @@ std::vector<std::string> Lowerer::value_names(const Scope& s) const {
   return out;
 }
 
-void Lowerer::check_assignable(ir::TypeRef from, ir::TypeRef to, ir::SourceLoc loc,
-                               const std::string& what) {
+void Lowerer::check_assignable(ir::TypeRef from, ir::TypeRef to, ir::SourceLoc loc, const std::string& what) {
   if (!ir::assignable(m_.types, th_, from, to)) {
     diags_.report(DiagKind::TypeMismatch, loc, {what, tname(to), tname(from)});
   }
@@ -75,9 +74,9 @@ ir::TypeRef Lowerer::parse_sig_type(const std::string& text) {
   if (text.rfind("set<", 0) == 0) return m_.types.set_of(inner(4));
   if (text.rfind("seq<", 0) == 0) return m_.types.seq_of(inner(4));
   static const std::map<std::string, TypeKind> scalars = {
-      {"bool", TypeKind::kBool},   {"int", TypeKind::kInt},     {"real", TypeKind::kReal},
+      {"bool", TypeKind::kBool},     {"int", TypeKind::kInt},       {"real", TypeKind::kReal},
       {"string", TypeKind::kString}, {"region", TypeKind::kRegion}, {"pose", TypeKind::kPose},
-      {"path", TypeKind::kPath},   {"state", TypeKind::kState}, {"entity", TypeKind::kAnyEntity}};
+      {"path", TypeKind::kPath},     {"state", TypeKind::kState},   {"entity", TypeKind::kAnyEntity}};
   auto it = scalars.find(text);
   return it == scalars.end() ? t_unknown_ : m_.types.get(it->second);
 }
@@ -152,8 +151,10 @@ ir::Expr Lowerer::lower_name(const ast::Expr& e, Scope& s) {
     return out;
   }
   std::string hint = did_you_mean(e.name, value_names(s));
-  if (looks_variable) diags_.report(DiagKind::UnboundVariable, e.loc, {e.name, hint});
-  else diags_.report(DiagKind::UnknownName, e.loc, {e.name, hint});
+  if (looks_variable)
+    diags_.report(DiagKind::UnboundVariable, e.loc, {e.name, hint});
+  else
+    diags_.report(DiagKind::UnknownName, e.loc, {e.name, hint});
   return out;
 }
 
@@ -198,9 +199,9 @@ ir::Expr Lowerer::lower_call(const ast::Expr& e, Scope& s) {
                    std::to_string(args.size()), args.size() == 1 ? "was" : "were"});
   } else {
     for (size_t i = 0; i < args.size(); ++i) {
-      check_assignable(args[i].type, params[i], args[i].loc,
-                       "argument " + std::to_string(i + 1) + " ('" + sig.params[i].name + "') of '" +
-                           e.name + "'");
+      check_assignable(
+          args[i].type, params[i], args[i].loc,
+          "argument " + std::to_string(i + 1) + " ('" + sig.params[i].name + "') of '" + e.name + "'");
     }
   }
   out.kids = std::move(args);
@@ -253,8 +254,7 @@ ir::Expr Lowerer::lower_compr(const ast::Expr& e, Scope& s) {
   if (e.pattern_args.size() != f.params.size()) {
     diags_.report(DiagKind::Arity, e.name_loc,
                   {"fluent", e.name, std::to_string(f.params.size()), f.params.size() == 1 ? "" : "s",
-                   std::to_string(e.pattern_args.size()),
-                   e.pattern_args.size() == 1 ? "was" : "were"});
+                   std::to_string(e.pattern_args.size()), e.pattern_args.size() == 1 ? "was" : "were"});
     out.kind = ExprKind::kNothing;
     return out;
   }
@@ -330,12 +330,14 @@ ir::Expr Lowerer::lower_binary(const ast::Expr& e, Scope& s) {
     case ast::BinOp::kNe:
       out.kind = e.bin == ast::BinOp::kEq ? ExprKind::kEq : ExprKind::kNe;
       if (!ir::comparable(m_.types, th_, a.type, b.type)) {
-        diags_.report(DiagKind::TypeMismatch, e.loc,
-                      {"comparison", tname(a.type), tname(b.type)});
+        diags_.report(DiagKind::TypeMismatch, e.loc, {"comparison", tname(a.type), tname(b.type)});
       }
       out.type = t_bool_;
       break;
-    case ast::BinOp::kLt: case ast::BinOp::kLe: case ast::BinOp::kGt: case ast::BinOp::kGe: {
+    case ast::BinOp::kLt:
+    case ast::BinOp::kLe:
+    case ast::BinOp::kGt:
+    case ast::BinOp::kGe: {
       static const ExprKind kinds[] = {ExprKind::kLt, ExprKind::kLe, ExprKind::kGt, ExprKind::kGe};
       out.kind = kinds[static_cast<int>(e.bin) - static_cast<int>(ast::BinOp::kLt)];
       need(a, t_real_, "comparison");
@@ -358,8 +360,8 @@ ir::Expr Lowerer::lower_binary(const ast::Expr& e, Scope& s) {
     case ast::BinOp::kSub: {
       bool add = e.bin == ast::BinOp::kAdd;
       auto ka = m_.types.kind(a.type), kb = m_.types.kind(b.type);
-      bool sets = (ka == TypeKind::kSet || ka == TypeKind::kSeq) ||
-                  (kb == TypeKind::kSet || kb == TypeKind::kSeq);
+      bool sets =
+          (ka == TypeKind::kSet || ka == TypeKind::kSeq) || (kb == TypeKind::kSet || kb == TypeKind::kSeq);
       if (sets) {
         out.kind = add ? ExprKind::kUnion : ExprKind::kDiff;
         if (!ir::is_collection(m_.types, a.type) || !ir::is_collection(m_.types, b.type)) {
@@ -398,11 +400,31 @@ ir::Expr Lowerer::lower_expr(const ast::Expr& e, Scope& s) {
   out.loc = e.loc;
   switch (e.kind) {
     case ast::ExprKind::kName: return lower_name(e, s);
-    case ast::ExprKind::kBool: out.kind = ExprKind::kBool; out.i = e.bval; out.type = t_bool_; return out;
-    case ast::ExprKind::kInt: out.kind = ExprKind::kInt; out.i = e.ival; out.r = e.rval; out.type = t_int_; return out;
-    case ast::ExprKind::kReal: out.kind = ExprKind::kReal; out.r = e.rval; out.type = t_real_; return out;
-    case ast::ExprKind::kString: out.kind = ExprKind::kString; out.s = e.name; out.type = t_string_; return out;
-    case ast::ExprKind::kNothing: out.kind = ExprKind::kNothing; out.type = t_nothing_; return out;
+    case ast::ExprKind::kBool:
+      out.kind = ExprKind::kBool;
+      out.i = e.bval;
+      out.type = t_bool_;
+      return out;
+    case ast::ExprKind::kInt:
+      out.kind = ExprKind::kInt;
+      out.i = e.ival;
+      out.r = e.rval;
+      out.type = t_int_;
+      return out;
+    case ast::ExprKind::kReal:
+      out.kind = ExprKind::kReal;
+      out.r = e.rval;
+      out.type = t_real_;
+      return out;
+    case ast::ExprKind::kString:
+      out.kind = ExprKind::kString;
+      out.s = e.name;
+      out.type = t_string_;
+      return out;
+    case ast::ExprKind::kNothing:
+      out.kind = ExprKind::kNothing;
+      out.type = t_nothing_;
+      return out;
     case ast::ExprKind::kStart:
     case ast::ExprKind::kGoal:
     case ast::ExprKind::kHome:
@@ -410,7 +432,7 @@ ir::Expr Lowerer::lower_expr(const ast::Expr& e, Scope& s) {
         diags_.report(DiagKind::NotConstant, e.loc,
                       {"init and goal", e.kind == ast::ExprKind::kStart  ? "start"
                                         : e.kind == ast::ExprKind::kGoal ? "goal"
-                                                                          : "home"});
+                                                                         : "home"});
         out.kind = ExprKind::kNothing;
         out.type = t_unknown_;
         return out;
@@ -442,7 +464,8 @@ ir::Expr Lowerer::lower_expr(const ast::Expr& e, Scope& s) {
       ir::TypeRef elem = t_unknown_;
       for (const auto& k : e.kids) {
         ir::Expr x = lower_expr(*k, s);
-        if (m_.types.kind(elem) == TypeKind::kUnknown) elem = x.type;
+        if (m_.types.kind(elem) == TypeKind::kUnknown)
+          elem = x.type;
         else if (!ir::comparable(m_.types, th_, x.type, elem)) {
           diags_.report(DiagKind::TypeMismatch, x.loc, {"set element", tname(elem), tname(x.type)});
         }
@@ -477,9 +500,11 @@ ir::Literal Lowerer::lower_literal(const ast::Literal& l, Scope& s) {
   out.loc = l.loc;
   const GlobalName* g = global(l.fluent);
   if (!g || g->kind != GlobalName::kFluent) {
-    if (g) diags_.report(DiagKind::NotAValue, l.fluent_loc, {l.fluent, "not a fluent"});
-    else diags_.report(DiagKind::UnknownFluent, l.fluent_loc,
-                       {l.fluent, did_you_mean(l.fluent, names_of(GlobalName::kFluent))});
+    if (g)
+      diags_.report(DiagKind::NotAValue, l.fluent_loc, {l.fluent, "not a fluent"});
+    else
+      diags_.report(DiagKind::UnknownFluent, l.fluent_loc,
+                    {l.fluent, did_you_mean(l.fluent, names_of(GlobalName::kFluent))});
     // Lower the parts anyway, for their own errors.
     for (const auto& a : l.args) lower_expr(*a, s);
     if (l.value) lower_expr(*l.value, s);
@@ -506,8 +531,8 @@ ir::Literal Lowerer::lower_literal(const ast::Literal& l, Scope& s) {
     a = lower_expr(*l.args[i], s);
     if (arity_ok) {
       check_assignable(a.type, f.params[i].type, a.loc,
-                       "argument " + std::to_string(i + 1) + " ('" + m_.name(f.params[i].name) +
-                           "') of '" + l.fluent + "'");
+                       "argument " + std::to_string(i + 1) + " ('" + m_.name(f.params[i].name) + "') of '" +
+                           l.fluent + "'");
     }
     out.args.push_back(std::move(a));
   }

@@ -47,8 +47,7 @@ class Lowerer {
   void lower_conflicts();
   void lower_operators();
   void lower_operator(const ast::OperatorDecl& od);
-  void lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim,
-                    bool* seen_cost);
+  void lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim, bool* seen_cost);
   void lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s, ir::Clause* out);
   void lower_problem();
   void lower_world();
@@ -63,10 +62,8 @@ class Lowerer {
   ir::Expr lower_compr(const ast::Expr& e, Scope& s);
   ir::Expr lower_binary(const ast::Expr& e, Scope& s);
   ir::Expr lower_candidates(const ast::Expr& e, Scope& s);
-  ir::Expr lower_pattern(const ast::Expr& e, Scope& s, ir::TypeRef type,
-                         std::vector<std::string>* fresh);
-  void check_assignable(ir::TypeRef from, ir::TypeRef to, ir::SourceLoc loc,
-                        const std::string& what);
+  ir::Expr lower_pattern(const ast::Expr& e, Scope& s, ir::TypeRef type, std::vector<std::string>* fresh);
+  void check_assignable(ir::TypeRef from, ir::TypeRef to, ir::SourceLoc loc, const std::string& what);
   uint32_t add_slot(Scope& s, const std::string& name, ir::TypeRef type, ir::SlotKind kind,
                     ir::SourceLoc loc);
   ir::TypeRef parse_sig_type(const std::string& text);
@@ -88,8 +85,8 @@ class Lowerer {
   bool has_problem_ = false;
   bool symbolic_problem_ = false;
   // Shared scalar types.
-  ir::TypeRef t_bool_, t_int_, t_real_, t_string_, t_region_, t_pose_, t_path_, t_state_,
-      t_goal_, t_nothing_, t_unknown_;
+  ir::TypeRef t_bool_, t_int_, t_real_, t_string_, t_region_, t_pose_, t_path_, t_state_, t_goal_, t_nothing_,
+      t_unknown_;
   const SourceManager* sm_ = nullptr;
 };
 

@@ -11,7 +11,6 @@
 
 namespace hpn::frontend {
 
-using ir::ExprKind;
 using ir::TypeKind;
 
 namespace {
@@ -53,7 +52,8 @@ void Lowerer::check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::
     }
   }
   if (n < 3) {
-    diags_.report(DiagKind::BadGeometry, loc, {what + " needs at least 3 points, found " + std::to_string(n)});
+    diags_.report(DiagKind::BadGeometry, loc,
+                  {what + " needs at least 3 points, found " + std::to_string(n)});
     return;
   }
   double area = 0;
@@ -109,8 +109,7 @@ ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s) {
       }
     }
     if (!(x1 > x0) || !(y1 > y0)) {
-      diags_.report(DiagKind::BadGeometry, s.loc,
-                    {"rect(x0, y0, x1, y1) needs x0 < x1 and y0 < y1"});
+      diags_.report(DiagKind::BadGeometry, s.loc, {"rect(x0, y0, x1, y1) needs x0 < x1 and y0 < y1"});
     }
   }
   p.pts = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -170,7 +169,8 @@ void Lowerer::lower_world() {
           break;
         }
         bodies[g->index] = item.loc;
-        w.bodies.push_back(ir::Body{ir::ObjectId(g->index), lower_area(item.shape), pose(item.pose), item.loc});
+        w.bodies.push_back(
+            ir::Body{ir::ObjectId(g->index), lower_area(item.shape), pose(item.pose), item.loc});
         break;
       }
     }
@@ -240,7 +240,8 @@ void Lowerer::check_goal_consistency() {
     std::string b = ir::literal_to_string(m_, goal[i], nullptr);
     if (ir::expr_to_string(m_, goal[it->second].value, nullptr) !=
         ir::expr_to_string(m_, goal[i].value, nullptr)) {
-      diags_.report(DiagKind::InconsistentGoal, goal[i].loc, {a + " and " + b + " cannot both hold"});
+      diags_.report(DiagKind::InconsistentGoal, goal[i].loc,
+                    {a.append(" and ").append(b).append(" cannot both hold")});
     }
   }
   // Domain conflicts without a `when` are decided here; conditional ones by the planner.
@@ -250,6 +251,7 @@ void Lowerer::check_goal_consistency() {
     for (const auto& l : c.lits) valid = valid && l.fluent.valid();
     if (!valid) continue;
     std::vector<const ir::Literal*> lits;
+    lits.reserve(goal.size());
     for (const auto& g : goal) lits.push_back(&g);
     std::vector<size_t> used;
     if (conflict_matches(m_, c, lits, nullptr, &used)) {

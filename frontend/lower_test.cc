@@ -29,8 +29,9 @@ Result compile(const std::string& domain, const std::string& problem = "", bool 
   return r;
 }
 
-const std::string kHeader = "domain d\ntype Object\ntype Dish < Object\nfluent Holding(): Object?\n"
-                            "fluent Clean(o: Object): bool\nfluent In(o: Object, r: region): bool = test in_region\n";
+const std::string kHeader =
+    "domain d\ntype Object\ntype Dish < Object\nfluent Holding(): Object?\n"
+    "fluent Clean(o: Object): bool\nfluent In(o: Object, r: region): bool = test in_region\n";
 
 TEST(Lower, WellFormedDomainVerifies) {
   auto r = compile(kHeader + R"(
@@ -41,7 +42,9 @@ operator Pick(O: Object) achieves Holding() = O {
   effect forall R: region. In(O, R) = false
   prim pick(O, L, nothing)
 }
-)", "problem p for d\nobject a: Object\nworld {\n workspace rect(0, 0, 2, 2)\n robot box(0.2, 0.2) at (1, 1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
+)",
+                   "problem p for d\nobject a: Object\nworld {\n workspace rect(0, 0, 2, 2)\n robot box(0.2, "
+                   "0.2) at (1, 1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
   // `nothing` is not a path: that is the one error (a world executes registered primitives).
   EXPECT_EQ(r.messages(), "argument 3 ('p') of 'pick': expected path, found nothing\n");
 }
@@ -68,26 +71,38 @@ operator Wash(O: Dish) achieves Clean(O) {
 }
 
 TEST(Lower, NamesAndSuggestions) {
-  auto r = compile(kHeader + "operator A(O: Object) achieves Clean(O) {\n pre: Holdng() = nothing\n pre: Clean(Q)\n}\n");
+  auto r = compile(
+      kHeader + "operator A(O: Object) achieves Clean(O) {\n pre: Holdng() = nothing\n pre: Clean(Q)\n}\n");
   EXPECT_EQ(r.messages(),
             "unknown fluent 'Holdng'; did you mean 'Holding'?\n"
             "unbound variable 'Q'\n");
 }
 
 TEST(Lower, DeferredNamesNeedTheProblem) {
-  std::string dom = kHeader + "operator W(O: Object) achieves Clean(O) {\n pre: In(O, washer)\n prim wash(O)\n}\n";
+  std::string dom =
+      kHeader + "operator W(O: Object) achieves Clean(O) {\n pre: In(O, washer)\n prim wash(O)\n}\n";
   EXPECT_TRUE(compile(dom).ok);  // `washer` will come from a problem
-  auto bad = compile(dom, "problem p for d\nobject a: Object\nworld {\n workspace rect(0,0,1,1)\n region washers = rect(0,0,1,1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
-  EXPECT_EQ(bad.messages(), "unknown name 'washer': not a variable, object or region; did you mean 'washers'?\n");
-  auto clash = compile(dom, "problem p for d\nobject a: Object\nworld {\n workspace rect(0,0,1,1)\n region wash = rect(0,0,1,1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
-  EXPECT_NE(clash.messages().find("'wash' is already declared as a built-in of the stdlib\n"), std::string::npos);
-  auto good = compile(dom, "problem p for d\nobject a: Object\nworld {\n workspace rect(0,0,1,1)\n region washer = rect(0,0,1,1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
+  auto bad = compile(dom,
+                     "problem p for d\nobject a: Object\nworld {\n workspace rect(0,0,1,1)\n region washers "
+                     "= rect(0,0,1,1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
+  EXPECT_EQ(bad.messages(),
+            "unknown name 'washer': not a variable, object or region; did you mean 'washers'?\n");
+  auto clash = compile(dom,
+                       "problem p for d\nobject a: Object\nworld {\n workspace rect(0,0,1,1)\n region wash = "
+                       "rect(0,0,1,1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
+  EXPECT_NE(clash.messages().find("'wash' is already declared as a built-in of the stdlib\n"),
+            std::string::npos);
+  auto good = compile(dom,
+                      "problem p for d\nobject a: Object\nworld {\n workspace rect(0,0,1,1)\n region washer "
+                      "= rect(0,0,1,1)\n}\ninit Holding() = nothing\ngoal Clean(a)\n");
   EXPECT_TRUE(good.ok) << good.messages();
 }
 
 TEST(Lower, Subtypes) {
-  auto r = compile(kHeader + "fluent DishClean(d: Dish): bool\noperator A(O: Object) achieves Clean(O) {\n pre: DishClean(O)\n}\n"
-                   "operator B(D: Dish) achieves DishClean(D) {\n pre: Clean(D)\n}\n");
+  auto r = compile(
+      kHeader +
+      "fluent DishClean(d: Dish): bool\noperator A(O: Object) achieves Clean(O) {\n pre: DishClean(O)\n}\n"
+      "operator B(D: Dish) achieves DishClean(D) {\n pre: Clean(D)\n}\n");
   EXPECT_EQ(r.messages(), "argument 1 ('d') of 'DishClean': expected Dish, found Object\n");
 }
 
@@ -97,12 +112,16 @@ TEST(Lower, TargetMustHoldEveryParameter) {
 }
 
 TEST(Lower, ProblemChecks) {
-  std::string dom = "domain d\ntype Object\nfluent Holding(): Object?\nfluent Clean(o: Object): bool\n"
-                    "conflict Holding() = O, Clean(O)\n";
+  std::string dom =
+      "domain d\ntype Object\nfluent Holding(): Object?\nfluent Clean(o: Object): bool\n"
+      "conflict Holding() = O, Clean(O)\n";
   auto un = compile(dom, "problem p for d\nobject a: Object\ngoal Clean(a)\n");
   EXPECT_EQ(un.messages(), "stored fluent 'Holding' of type Object? is never set in init\n");
-  auto inc = compile(dom, "problem p for d\nobject a: Object\ninit Holding() = nothing\ngoal Clean(a) and Holding() = a\n");
-  EXPECT_EQ(inc.messages(), "the goal is inconsistent: Holding() = a and Clean(a) = true match the conflict declared at line 5\n");
+  auto inc = compile(
+      dom, "problem p for d\nobject a: Object\ninit Holding() = nothing\ngoal Clean(a) and Holding() = a\n");
+  EXPECT_EQ(
+      inc.messages(),
+      "the goal is inconsistent: Holding() = a and Clean(a) = true match the conflict declared at line 5\n");
   auto mismatch = compile(dom, "problem p for e\ninit Holding() = nothing\n");
   EXPECT_EQ(mismatch.messages(), "problem 'p' is for domain 'e', but the domain file declares 'd'\n");
   auto twice = compile(dom, "problem p for d\nobject a: Object\ninit Holding() = nothing, Holding() = a\n");
@@ -119,21 +138,27 @@ operator A(O: Object) achieves Clean(O) {
   pre 3: Holding() = O
   prim a(O)
 }
-)", "", true);
+)",
+                   "", true);
   EXPECT_EQ(r.messages(),
             "variable 'Unused' is never used\n"
-            "fluent 'Ready' is needed by a precondition of operator 'A', but no operator achieves it; it must hold in init\n"
+            "fluent 'Ready' is needed by a precondition of operator 'A', but no operator achieves it; it "
+            "must hold in init\n"
             "precondition level 3 follows level 0 with no level between\n"
-            "fluent 'Holding' is needed by a precondition of operator 'A', but no operator achieves it; it must hold in init\n"
+            "fluent 'Holding' is needed by a precondition of operator 'A', but no operator achieves it; it "
+            "must hold in init\n"
             "preconditions of operator 'A' contradict each other: Holding() = nothing and Holding() = O\n");
 }
 
 TEST(Lower, DumpIsStable) {
-  std::string dom = kHeader + "operator A(O: Object) achieves Clean(O) {\n define S = { X for Clean(X) in start }\n pre: Clean(O) = false\n prim a(O, S)\n}\n";
+  std::string dom = kHeader +
+                    "operator A(O: Object) achieves Clean(O) {\n define S = { X for Clean(X) in start }\n "
+                    "pre: Clean(O) = false\n prim a(O, S)\n}\n";
   auto a = compile(dom), b = compile(dom);
   ASSERT_TRUE(a.ok);
   EXPECT_EQ(ir::dump_module(a.c->module()), ir::dump_module(b.c->module()));
-  EXPECT_NE(ir::dump_module(a.c->module()).find("define $2 = {X for Clean(?X) = true in start}"), std::string::npos);
+  EXPECT_NE(ir::dump_module(a.c->module()).find("define $2 = {X for Clean(?X) = true in start}"),
+            std::string::npos);
 }
 
 }  // namespace

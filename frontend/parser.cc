@@ -115,11 +115,16 @@ class Parser {
   // ---- recovery ----
   bool at_top_starter() const {
     switch (cur().kind) {
-      case Tok::kType: case Tok::kFluent: case Tok::kConflict: case Tok::kOperator:
-      case Tok::kImport: case Tok::kInit: case Tok::kGoal: case Tok::kWorld: case Tok::kEof:
-        return true;
-      default:
-        return at_ident("object") && cur().newlines_before > 0;
+      case Tok::kType:
+      case Tok::kFluent:
+      case Tok::kConflict:
+      case Tok::kOperator:
+      case Tok::kImport:
+      case Tok::kInit:
+      case Tok::kGoal:
+      case Tok::kWorld:
+      case Tok::kEof: return true;
+      default: return at_ident("object") && cur().newlines_before > 0;
     }
   }
   void sync_top() {
@@ -133,15 +138,16 @@ class Parser {
     }
   }
   static bool is_clause_start(Tok k) {
-    return k == Tok::kDefine || k == Tok::kExists || k == Tok::kPre || k == Tok::kEffect ||
-           k == Tok::kPrim || k == Tok::kCost;
+    return k == Tok::kDefine || k == Tok::kExists || k == Tok::kPre || k == Tok::kEffect || k == Tok::kPrim ||
+           k == Tok::kCost;
   }
   // Inside an operator body: skip to the next clause or the body's closing brace.
   void sync_clause() {
     int depth = 0;
     while (!at(Tok::kEof)) {
       if (depth == 0 && (is_clause_start(cur().kind) || at(Tok::kRBrace))) return;
-      if (depth == 0 && (at(Tok::kOperator) || at(Tok::kFluent) || at(Tok::kType) || at(Tok::kConflict))) return;
+      if (depth == 0 && (at(Tok::kOperator) || at(Tok::kFluent) || at(Tok::kType) || at(Tok::kConflict)))
+        return;
       if (at(Tok::kLBrace) || at(Tok::kLParen)) ++depth;
       if ((at(Tok::kRBrace) || at(Tok::kRParen)) && depth > 0) --depth;
       advance();
@@ -169,19 +175,32 @@ class Parser {
             }
             break;
           }
-          case Tok::kType: seen_decl = true; parse_type_decl(d); break;
-          case Tok::kFluent: seen_decl = true; parse_fluent(d); break;
-          case Tok::kConflict: seen_decl = true; parse_conflict(d); break;
-          case Tok::kOperator: seen_decl = true; parse_operator(d); break;
-          case Tok::kInit: case Tok::kGoal: case Tok::kWorld:
+          case Tok::kType:
+            seen_decl = true;
+            parse_type_decl(d);
+            break;
+          case Tok::kFluent:
+            seen_decl = true;
+            parse_fluent(d);
+            break;
+          case Tok::kConflict:
+            seen_decl = true;
+            parse_conflict(d);
+            break;
+          case Tok::kOperator:
+            seen_decl = true;
+            parse_operator(d);
+            break;
+          case Tok::kInit:
+          case Tok::kGoal:
+          case Tok::kWorld:
             diags_.report(DiagKind::Expected, loc_of(cur()),
                           {"a domain declaration (type, fluent, conflict, operator)",
                            describe(cur()) + ", which belongs in a problem file"});
             advance();
             sync_top();
             break;
-          default:
-            error_expected("a declaration (import, type, fluent, conflict or operator)");
+          default: error_expected("a declaration (import, type, fluent, conflict or operator)");
         }
       } catch (const SyntaxError&) {
         if (!at_top_starter()) advance();
@@ -395,8 +414,7 @@ class Parser {
         c.kind = ast::ClauseKind::kCost;
         c.expr = parse_additive();
         break;
-      default:
-        error_expected("a clause (define, exists, pre, effect, prim or cost) or '}'");
+      default: error_expected("a clause (define, exists, pre, effect, prim or cost) or '}'");
     }
     c.loc = span(c.loc);
     return c;
@@ -535,10 +553,32 @@ class Parser {
     const Token& t = cur();
     ir::SourceLoc l = loc_of(t);
     switch (t.kind) {
-      case Tok::kInt: { auto e = make(ast::ExprKind::kInt, l); e->ival = t.ival; e->rval = t.rval; advance(); return e; }
-      case Tok::kReal: { auto e = make(ast::ExprKind::kReal, l); e->rval = t.rval; advance(); return e; }
-      case Tok::kString: { auto e = make(ast::ExprKind::kString, l); e->name = t.text; advance(); return e; }
-      case Tok::kTrue: case Tok::kFalse: { auto e = make(ast::ExprKind::kBool, l); e->bval = t.kind == Tok::kTrue; advance(); return e; }
+      case Tok::kInt: {
+        auto e = make(ast::ExprKind::kInt, l);
+        e->ival = t.ival;
+        e->rval = t.rval;
+        advance();
+        return e;
+      }
+      case Tok::kReal: {
+        auto e = make(ast::ExprKind::kReal, l);
+        e->rval = t.rval;
+        advance();
+        return e;
+      }
+      case Tok::kString: {
+        auto e = make(ast::ExprKind::kString, l);
+        e->name = t.text;
+        advance();
+        return e;
+      }
+      case Tok::kTrue:
+      case Tok::kFalse: {
+        auto e = make(ast::ExprKind::kBool, l);
+        e->bval = t.kind == Tok::kTrue;
+        advance();
+        return e;
+      }
       case Tok::kNothing: advance(); return make(ast::ExprKind::kNothing, l);
       case Tok::kStart: advance(); return make(ast::ExprKind::kStart, l);
       case Tok::kGoal: advance(); return make(ast::ExprKind::kGoal, l);
@@ -604,8 +644,10 @@ class Parser {
       e->pattern_args = parse_args();
       if (accept(Tok::kAssign)) e->pattern_value = parse_additive();
       expect(Tok::kIn);
-      if (accept(Tok::kStart)) e->from_start = true;
-      else expect(Tok::kGoal);
+      if (accept(Tok::kStart))
+        e->from_start = true;
+      else
+        expect(Tok::kGoal);
       if (at_ident("if")) {
         advance();
         e->cond = parse_expr();

@@ -118,8 +118,8 @@ goal In(a, storage) and Clean(a)
 }
 
 TEST(Parser, NestingLimitIsADiagnostic) {
-  std::string deep = "domain t\noperator A achieves F() { define X = " + std::string(200000, '(') +
-                     "1" + std::string(200000, ')') + " }";
+  std::string deep = "domain t\noperator A achieves F() { define X = " + std::string(200000, '(') + "1" +
+                     std::string(200000, ')') + " }";
   auto p = run(deep);
   EXPECT_EQ(p->messages(), "nesting is deeper than 256 levels\n");
   auto ok = run("domain t\noperator A achieves F() { define X = " + std::string(200, '(') + "1" +
@@ -147,10 +147,8 @@ operator B achieves F() { pre: F() }
 
 TEST(Parser, UnclosedAndEmpty) {
   EXPECT_EQ(run("domain t\noperator A achieves F() {\n pre: F()\n")->messages(), "'{' is never closed\n");
-  EXPECT_EQ(run("")->messages(),
-            "empty file: expected 'domain NAME' or 'problem NAME for DOMAIN'\n");
-  EXPECT_EQ(run("domain goal")->messages(),
-            "'goal' is a reserved word and cannot be used as a name\n");
+  EXPECT_EQ(run("")->messages(), "empty file: expected 'domain NAME' or 'problem NAME for DOMAIN'\n");
+  EXPECT_EQ(run("domain goal")->messages(), "'goal' is a reserved word and cannot be used as a name\n");
 }
 
 }  // namespace

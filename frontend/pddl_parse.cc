@@ -5,8 +5,8 @@
 #include <cctype>
 #include <memory>
 
-#include "frontend/pddl.h"
 #include "frontend/parser.h"
+#include "frontend/pddl.h"
 
 namespace hpn::frontend::pddl {
 namespace {
@@ -22,7 +22,8 @@ struct Failed {};
 
 class Reader {
  public:
-  Reader(const SourceManager& sm, uint32_t file, DiagEngine& d) : src_(sm.file(file).text), file_(file), d_(d) {}
+  Reader(const SourceManager& sm, uint32_t file, DiagEngine& d)
+      : src_(sm.file(file).text), file_(file), d_(d) {}
 
   std::unique_ptr<Node> read() {
     auto root = std::make_unique<Node>();
@@ -67,7 +68,8 @@ class Reader {
         }
         auto n = std::make_unique<Node>();
         n->text = src_.substr(start, i_ - start);
-        std::transform(n->text.begin(), n->text.end(), n->text.begin(), [](unsigned char ch) { return std::tolower(ch); });
+        std::transform(n->text.begin(), n->text.end(), n->text.begin(),
+                       [](unsigned char ch) { return std::tolower(ch); });
         n->loc = loc(start, i_ - start);
         stack.back()->kids.push_back(std::move(n));
       }
@@ -82,13 +84,17 @@ class Reader {
  private:
   void skip() {
     while (i_ < src_.size()) {
-      if (std::isspace(static_cast<unsigned char>(src_[i_]))) ++i_;
-      else if (src_[i_] == ';') while (i_ < src_.size() && src_[i_] != '\n') ++i_;
-      else break;
+      if (std::isspace(static_cast<unsigned char>(src_[i_])))
+        ++i_;
+      else if (src_[i_] == ';')
+        while (i_ < src_.size() && src_[i_] != '\n') ++i_;
+      else
+        break;
     }
   }
   ir::SourceLoc loc(size_t off, size_t len) const {
-    return ir::SourceLoc::make(file_, static_cast<uint32_t>(off), static_cast<uint32_t>(std::max<size_t>(1, len)));
+    return ir::SourceLoc::make(file_, static_cast<uint32_t>(off),
+                               static_cast<uint32_t>(std::max<size_t>(1, len)));
   }
   const std::string& src_;
   uint32_t file_;
@@ -210,7 +216,8 @@ class Interpreter {
       if (key == ":requirements") {
         for (size_t j = 1; j < sec.kids.size(); ++j) {
           const std::string& r = word(*sec.kids[j], "a requirement");
-          if (r == ":strips" || r == ":typing" || r == ":negative-preconditions" || r == ":equality") continue;
+          if (r == ":strips" || r == ":typing" || r == ":negative-preconditions" || r == ":equality")
+            continue;
           if (r == ":action-costs") {
             d->action_costs = true;
             continue;
@@ -225,7 +232,8 @@ class Interpreter {
         for (size_t j = 1; j < sec.kids.size(); ++j) {
           const Node& p = list(*sec.kids[j], "(predicate ?args)");
           if (p.kids.empty()) expected(p, "a predicate name");
-          d->predicates.push_back(Predicate{word(*p.kids[0], "a predicate name"), typed_list(p, 1, true), p.loc});
+          d->predicates.push_back(
+              Predicate{word(*p.kids[0], "a predicate name"), typed_list(p, 1, true), p.loc});
         }
       } else if (key == ":functions") {
         continue;  // (total-cost) - number: only action costs are read
@@ -237,12 +245,17 @@ class Interpreter {
         for (size_t j = 2; j + 1 < sec.kids.size(); j += 2) {
           const std::string& k = word(*sec.kids[j], ":parameters, :precondition or :effect");
           const Node& v = *sec.kids[j + 1];
-          if (k == ":parameters") a.params = typed_list(list(v, "a parameter list"), 0, true);
-          else if (k == ":precondition") conjunction(v, &a.pre, false, &a);
-          else if (k == ":effect") conjunction(v, &a.eff, true, &a);
-          else expected(*sec.kids[j], ":parameters, :precondition or :effect");
+          if (k == ":parameters")
+            a.params = typed_list(list(v, "a parameter list"), 0, true);
+          else if (k == ":precondition")
+            conjunction(v, &a.pre, false, &a);
+          else if (k == ":effect")
+            conjunction(v, &a.eff, true, &a);
+          else
+            expected(*sec.kids[j], ":parameters, :precondition or :effect");
         }
-        if ((sec.kids.size() - 2) % 2 != 0) expected(*sec.kids.back(), "a value after " + sec.kids.back()->text);
+        if ((sec.kids.size() - 2) % 2 != 0)
+          expected(*sec.kids.back(), "a value after " + sec.kids.back()->text);
         d->actions.push_back(std::move(a));
       } else if (key == ":derived" || key == ":durative-action" || key == ":constraints") {
         d_.report(DiagKind::PddlUnsupported, sec.kids[0]->loc, {"'" + key + "'"});
@@ -292,9 +305,12 @@ class Interpreter {
 bool looks_like_pddl(const std::string& text) {
   size_t i = 0;
   while (i < text.size()) {
-    if (std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-    else if (text[i] == ';') while (i < text.size() && text[i] != '\n') ++i;
-    else return text[i] == '(';
+    if (std::isspace(static_cast<unsigned char>(text[i])))
+      ++i;
+    else if (text[i] == ';')
+      while (i < text.size() && text[i] != '\n') ++i;
+    else
+      return text[i] == '(';
   }
   return false;
 }

@@ -239,8 +239,10 @@ class Translator {
           if (l.negated || l.equality || !static_[pred_index_.at(l.atom.pred)]) continue;
           bool has = false, others_bound = true;
           for (const auto& t : l.atom.args) {
-            if (t.name == rest[r]->name) has = true;
-            else if (t.var && !bound->count(t.name)) others_bound = false;
+            if (t.name == rest[r]->name)
+              has = true;
+            else if (t.var && !bound->count(t.name))
+              others_bound = false;
           }
           if (has && others_bound) {
             pick = r;

@@ -1,10 +1,11 @@
 // Reading and indexing source files.
 #include "frontend/source.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 
 namespace hpn::frontend {
 

@@ -107,7 +107,8 @@ struct CollisionScene::Impl {
       }
     }
     std::sort(by_left.begin(), by_left.end(), [&](uint32_t a, uint32_t b) {
-      return pieces[a].box.lo.x() < pieces[b].box.lo.x() || (pieces[a].box.lo.x() == pieces[b].box.lo.x() && a < b);
+      return pieces[a].box.lo.x() < pieces[b].box.lo.x() ||
+             (pieces[a].box.lo.x() == pieces[b].box.lo.x() && a < b);
     });
     for (uint32_t i : by_left) lefts.push_back(pieces[i].box.lo.x());
   }
@@ -164,7 +165,8 @@ int CollisionScene::first_collision(const Footprint& fp, const Pose2& pose,
     // The piece's box at the pose, without building the moved polygon; the
     // FCL object only once some fixed piece's box meets it.
     Box2 box{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
-    for (const Vec2& v : fp.impl_->pieces[k].pts) box.extend(Vec2(c * v.x() - s * v.y() + pose.x, s * v.x() + c * v.y() + pose.y));
+    for (const Vec2& v : fp.impl_->pieces[k].pts)
+      box.extend(Vec2(c * v.x() - s * v.y() + pose.x, s * v.x() + c * v.y() + pose.y));
     std::optional<fcl::CollisionObjectd> moving;
     for (uint32_t i : impl_->meeting(box)) {
       const Piece& p = impl_->pieces[i];
@@ -188,7 +190,8 @@ bool CollisionScene::collides(const Footprint& fp, const Pose2& pose, const std:
   return first_collision(fp, pose, ignore) >= 0;
 }
 
-std::vector<int> CollisionScene::collisions(const Footprint& fp, const Pose2& pose, std::vector<int> ignore) const {
+std::vector<int> CollisionScene::collisions(const Footprint& fp, const Pose2& pose,
+                                            std::vector<int> ignore) const {
   std::vector<int> out;
   for (int hit; (hit = first_collision(fp, pose, ignore)) >= 0;) {
     out.push_back(hit);
@@ -197,7 +200,8 @@ std::vector<int> CollisionScene::collisions(const Footprint& fp, const Pose2& po
   return out;
 }
 
-double CollisionScene::distance(const Footprint& fp, const Pose2& pose, const std::vector<int>& ignore) const {
+double CollisionScene::distance(const Footprint& fp, const Pose2& pose,
+                                const std::vector<int>& ignore) const {
   fcl::DistanceRequestd req;
   req.gjk_solver_type = fcl::GST_INDEP;
   double best = std::numeric_limits<double>::infinity();

@@ -13,7 +13,9 @@
 namespace hpn::geometry {
 namespace {
 
-Polygon2 box(double x0, double y0, double x1, double y1) { return rectangle(Box2{Vec2(x0, y0), Vec2(x1, y1)}); }
+Polygon2 box(double x0, double y0, double x1, double y1) {
+  return rectangle(Box2{Vec2(x0, y0), Vec2(x1, y1)});
+}
 
 TEST(Types, PolygonBasics) {
   Polygon2 cw{{Vec2(0, 0), Vec2(0, 1), Vec2(1, 1), Vec2(1, 0)}};
@@ -41,8 +43,8 @@ TEST(Types, PolygonBasics) {
 
 TEST(Types, ConvexSeparation) {
   Polygon2 a = box(0, 0, 1, 1);
-  EXPECT_NEAR(convex_separation(a, box(2, 0, 3, 1)), 1, 1e-12);     // apart by 1 along x
-  EXPECT_NEAR(convex_separation(a, box(1, 0.5, 2, 2)), 0, 1e-12);   // touching along an edge
+  EXPECT_NEAR(convex_separation(a, box(2, 0, 3, 1)), 1, 1e-12);             // apart by 1 along x
+  EXPECT_NEAR(convex_separation(a, box(1, 0.5, 2, 2)), 0, 1e-12);           // touching along an edge
   EXPECT_NEAR(convex_separation(a, box(0.5, 0.25, 2, 0.75)), -0.5, 1e-12);  // overlapping
   Polygon2 tri{{Vec2(2, 2), Vec2(3, 2), Vec2(2, 3)}};
   EXPECT_NEAR(convex_separation(a, tri), 1, 1e-12);  // the best axis is an edge normal of the square
@@ -56,7 +58,7 @@ TEST(Region, BooleansAndContainment) {
   EXPECT_NEAR(a.subtract(b).area(), 3, 1e-12);
   EXPECT_NEAR(a.intersect(b).area(), 1, 1e-12);
   EXPECT_TRUE(a.overlaps(b));
-  EXPECT_FALSE(a.overlaps(touching));  // a shared edge is no overlap
+  EXPECT_FALSE(a.overlaps(touching));                              // a shared edge is no overlap
   EXPECT_TRUE(a.contains(Region::from_polygon(box(0, 0, 1, 1))));  // boundary included
   EXPECT_FALSE(a.contains(b));
   EXPECT_TRUE(a.contains_point(Vec2(2, 1)));
@@ -89,9 +91,11 @@ TEST(Region, MinkowskiAndPlacements) {
 TEST(Region, MinkowskiFallbackAgreesWithCgal) {
   // A square ring and an L-shaped region, grown by a box and by a triangle.
   Region ring = Region::from_polygon(box(0, 0, 4, 4)).subtract(Region::from_polygon(box(1.5, 1.5, 2.5, 2.5)));
-  Region ell = Region::from_polygon(Polygon2{{Vec2(0, 0), Vec2(3, 0), Vec2(3, 1), Vec2(1, 1), Vec2(1, 3), Vec2(0, 3)}});
+  Region ell = Region::from_polygon(
+      Polygon2{{Vec2(0, 0), Vec2(3, 0), Vec2(3, 1), Vec2(1, 1), Vec2(1, 3), Vec2(0, 3)}});
   for (const Region* r : {&ring, &ell}) {
-    for (const Polygon2& s : {box(-0.2, -0.2, 0.2, 0.2), Polygon2{{Vec2(0, 0), Vec2(0.3, 0), Vec2(0, 0.3)}}}) {
+    for (const Polygon2& s :
+         {box(-0.2, -0.2, 0.2, 0.2), Polygon2{{Vec2(0, 0), Vec2(0.3, 0), Vec2(0, 0.3)}}}) {
       Region exact = r->minkowski(s);
       Region fallback = r->minkowski_by_decomposition(s);
       EXPECT_NEAR(exact.area(), fallback.area(), 1e-9);

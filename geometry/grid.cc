@@ -41,7 +41,8 @@ std::vector<Part> parts_of(const std::vector<RingsView>& views) {
     if (v.outer->pts.size() < 3) continue;
     Part p{v.outer, {}, {}};
     auto add = [&](const Polygon2& ring) {
-      for (size_t i = 0, j = ring.pts.size() - 1; i < ring.pts.size(); j = i++) p.edges.push_back({ring.pts[i], ring.pts[j]});
+      for (size_t i = 0, j = ring.pts.size() - 1; i < ring.pts.size(); j = i++)
+        p.edges.push_back({ring.pts[i], ring.pts[j]});
     };
     add(*v.outer);
     for (const auto& h : *v.holes) {
@@ -66,7 +67,8 @@ struct RowState {
     for (size_t h = 0; h < p.holes.size(); ++h) crossings(*p.holes[h], y, &hole_xs[h]);
     near.clear();
     for (const Edge& e : p.edges) {
-      if (y >= std::min(e.a.y(), e.c.y()) - reach && y <= std::max(e.a.y(), e.c.y()) + reach) near.push_back(&e);
+      if (y >= std::min(e.a.y(), e.c.y()) - reach && y <= std::max(e.a.y(), e.c.y()) + reach)
+        near.push_back(&e);
     }
   }
   bool inside(double x) const {
@@ -79,7 +81,8 @@ struct RowState {
   // Distance from q to the nearest edge within reach of it (infinity if none).
   double nearest(const Vec2& q, double reach, double sofar) const {
     for (const Edge* e : near) {
-      if (q.x() < std::min(e->a.x(), e->c.x()) - reach || q.x() > std::max(e->a.x(), e->c.x()) + reach) continue;
+      if (q.x() < std::min(e->a.x(), e->c.x()) - reach || q.x() > std::max(e->a.x(), e->c.x()) + reach)
+        continue;
       sofar = std::min(sofar, segment_distance(q, e->a, e->c));
     }
     return sofar;
@@ -88,9 +91,9 @@ struct RowState {
 
 }  // namespace
 
-std::vector<GridHit> grid_inside(const std::vector<RingsView>& views, const std::vector<RingsView>& exclude_views,
-                                 double x0, double y0, double x_hi, double y_hi, double spacing, double slack,
-                                 size_t max_points) {
+std::vector<GridHit> grid_inside(const std::vector<RingsView>& views,
+                                 const std::vector<RingsView>& exclude_views, double x0, double y0,
+                                 double x_hi, double y_hi, double spacing, double slack, size_t max_points) {
   std::vector<Part> parts = parts_of(views), exclude = parts_of(exclude_views);
   // An edge farther than `reach` (in x or y) cannot bring a point within
   // slack, nor within 1e-9: only nearer edges are measured.

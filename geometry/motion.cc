@@ -41,7 +41,8 @@ std::optional<Path2> plan_motion(const MotionRequest& r) {
   seed_motion_planning(1);
   const Footprint& fp = r.footprint;
   auto valid = [&](const Pose2& p) {
-    if (p.x < r.bounds.lo.x() || p.x > r.bounds.hi.x() || p.y < r.bounds.lo.y() || p.y > r.bounds.hi.y()) return false;
+    if (p.x < r.bounds.lo.x() || p.x > r.bounds.hi.x() || p.y < r.bounds.lo.y() || p.y > r.bounds.hi.y())
+      return false;
     for (const Avoid& a : r.avoid) {
       if (a.scene->collides(fp, p, a.ignore)) return false;
     }

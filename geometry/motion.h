@@ -20,11 +20,11 @@ struct Avoid {
 };
 
 struct MotionRequest {
-  Box2 bounds;                    // of the robot's reference point
-  std::vector<Avoid> avoid;       // checked in this order
-  Footprint footprint;            // inflated by the caller if wanted
+  Box2 bounds;               // of the robot's reference point
+  std::vector<Avoid> avoid;  // checked in this order
+  Footprint footprint;       // inflated by the caller if wanted
   Pose2 from, to;
-  double time_limit = 1.0;        // 20,000 planner iterations a second (10x as a clock limit)
+  double time_limit = 1.0;  // 20,000 planner iterations a second (10x as a clock limit)
 };
 
 // Seeds OMPL's generator; effective only on the first call in a process.

@@ -42,9 +42,7 @@ Polygon2 to_double(const Polygon& p) {
   return out;
 }
 
-bool usable(const Polygon& p) {
-  return p.size() >= 3 && p.is_simple() && p.orientation() != CGAL::COLLINEAR;
-}
+bool usable(const Polygon& p) { return p.size() >= 3 && p.is_simple() && p.orientation() != CGAL::COLLINEAR; }
 
 // Triangulation of the rings of a polygon set: faces inside an odd number of rings.
 struct FaceInfo {
@@ -75,8 +73,10 @@ void mark_domains(CDT& cdt) {
       for (int i = 0; i < 3; ++i) {
         CDT::Face_handle n = f->neighbor(i);
         if (n->info().nesting != -1) continue;
-        if (cdt.is_constrained(CDT::Edge(f, i))) border.push({n, level + 1});
-        else q.push(n);
+        if (cdt.is_constrained(CDT::Edge(f, i)))
+          border.push({n, level + 1});
+        else
+          q.push(n);
       }
     }
   }
@@ -164,7 +164,8 @@ Region Region::minkowski_by_decomposition(const Polygon2& shape) const {
   for (const auto& t : triangles()) {
     for (const auto& c : shape_pieces) {
       std::vector<Vec2> sums;
-      for (const auto& a : t.pts) for (const auto& b : c.pts) sums.push_back(a + b);
+      for (const auto& a : t.pts)
+        for (const auto& b : c.pts) sums.push_back(a + b);
       pieces.push_back(convex_hull(std::move(sums)));
     }
   }

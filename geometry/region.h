@@ -28,17 +28,17 @@ class Region {
 
   bool empty() const;
   double area() const;
-  bool overlaps(const Region& o) const;   // interiors meet
-  bool contains(const Region& o) const;   // o ⊆ this
+  bool overlaps(const Region& o) const;      // interiors meet
+  bool contains(const Region& o) const;      // o ⊆ this
   bool contains_point(const Vec2& p) const;  // boundary included
-  Box2 bounds() const;  // kept
+  Box2 bounds() const;                       // kept
 
   struct Component {
     Polygon2 outer;
     std::vector<Polygon2> holes;
   };
   const std::vector<Component>& components() const;  // in double coordinates, kept
-  std::vector<Polygon2> triangles() const;     // a triangulation, for collision checking
+  std::vector<Polygon2> triangles() const;           // a triangulation, for collision checking
 
  private:
   struct Impl;

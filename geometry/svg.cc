@@ -28,7 +28,7 @@ std::string xml_escape(const std::string& s) {
   return out;
 }
 
-Svg::Svg(Box2 view, double pixels_per_metre) : view_(view), scale_(pixels_per_metre) {}
+Svg::Svg(const Box2& view, double pixels_per_metre) : view_(view), scale_(pixels_per_metre) {}
 
 std::string Svg::xy(const Vec2& p) const {
   return num((p.x() - view_.lo.x()) * scale_) + "," + num((view_.hi.y() - p.y()) * scale_);
@@ -78,8 +78,9 @@ void Svg::title(const std::string& text) { title_ = text; }
 
 std::string Svg::str() const {
   double w = (view_.hi.x() - view_.lo.x()) * scale_, h = (view_.hi.y() - view_.lo.y()) * scale_;
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                    num(w) + "\" height=\"" + num(h) + "\" viewBox=\"0 0 " + num(w) + " " + num(h) + "\">\n";
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+      num(w) + "\" height=\"" + num(h) + "\" viewBox=\"0 0 " + num(w) + " " + num(h) + "\">\n";
   if (!title_.empty()) out += "<title>" + xml_escape(title_) + "</title>\n";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (const auto& i : items_) out += i + "\n";

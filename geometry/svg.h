@@ -20,7 +20,7 @@ struct Style {
 
 class Svg {
  public:
-  explicit Svg(Box2 view, double pixels_per_metre = 80);
+  explicit Svg(const Box2& view, double pixels_per_metre = 80);
   void polygon(const Polygon2& p, const Style& s);
   void region(const Region& r, const Style& s);
   void path(const Path2& p, const Style& s);

@@ -167,9 +167,8 @@ Polygon2 inflate_convex(const Polygon2& poly, double margin) {
 }
 
 Polygon2 convex_hull(std::vector<Vec2> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+  std::sort(pts.begin(), pts.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() < 3) return Polygon2{pts};
   std::vector<Vec2> h(2 * pts.size());
@@ -227,12 +226,13 @@ Path2 densify(const Path2& p, double step, double turn) {
     const Pose2& a = p.poses[i - 1];
     const Pose2& b = p.poses[i];
     double dtheta = wrap_angle(b.theta - a.theta);
-    int n = static_cast<int>(std::ceil(std::max(std::hypot(b.x - a.x, b.y - a.y) / step,
-                                                std::fabs(dtheta) / turn)));
+    int n = static_cast<int>(
+        std::ceil(std::max(std::hypot(b.x - a.x, b.y - a.y) / step, std::fabs(dtheta) / turn)));
     n = std::max(n, 1);
     for (int k = 1; k <= n; ++k) {
       double t = static_cast<double>(k) / n;
-      out.poses.push_back(Pose2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrap_angle(a.theta + t * dtheta)});
+      out.poses.push_back(
+          Pose2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrap_angle(a.theta + t * dtheta)});
     }
   }
   return out;
@@ -253,7 +253,8 @@ bool ring_inside(const Polygon2& ring, const Vec2& q, double* nearest) {
   for (size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
     Vec2 a = v[i], c = v[j];
     *nearest = std::min(*nearest, segment_distance(q, a, c));
-    if ((a.y() > q.y()) != (c.y() > q.y()) && q.x() < (c.x() - a.x()) * (q.y() - a.y()) / (c.y() - a.y()) + a.x()) {
+    if ((a.y() > q.y()) != (c.y() > q.y()) &&
+        q.x() < (c.x() - a.x()) * (q.y() - a.y()) / (c.y() - a.y()) + a.x()) {
       in = !in;
     }
   }

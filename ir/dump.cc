@@ -73,16 +73,14 @@ struct Printer {
         return (e.ref < m.builtins.size() ? m.builtins[e.ref].name : "?builtin") + "(" +
                list(e.kids, 0, e.kids.size()) + ")";
       case ExprKind::kObjects:
-        return "objects(" +
-               (e.ref < m.entity_types.size() ? m.name(m.entity_types[e.ref].name) : "?") + ")";
+        return "objects(" + (e.ref < m.entity_types.size() ? m.name(m.entity_types[e.ref].name) : "?") + ")";
       case ExprKind::kSetLit: return "{" + list(e.kids, 0, e.kids.size()) + "}";
       case ExprKind::kCandidates: return "candidates{" + list(e.kids, 0, e.kids.size()) + "}";
       case ExprKind::kCompr: {
         const Fluent& f = m.fluents[e.ref];
         size_t n = f.params.size();
-        std::string out = "{" + expr(e.kids[0]) + " for " + m.name(f.name) + "(" +
-                          list(e.kids, 1, 1 + n) + ") = " + expr(e.kids[1 + n]) + " in " +
-                          (e.i ? "start" : "goal");
+        std::string out = "{" + expr(e.kids[0]) + " for " + m.name(f.name) + "(" + list(e.kids, 1, 1 + n) +
+                          ") = " + expr(e.kids[1 + n]) + " in " + (e.i ? "start" : "goal");
         if (e.compr_has_cond(n)) out += " if " + expr(e.kids[2 + n]);
         return out + "}";
       }
@@ -135,14 +133,13 @@ std::string polygon(const Polygon& p) {
 }
 
 std::string pose(const Pose& p) {
-  return "(" + format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.theta) +
-         ")";
+  return "(" + format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.theta) + ")";
 }
 
 void dump_slots(std::ostringstream& os, const Module& m, const std::vector<Slot>& slots) {
   for (size_t i = 0; i < slots.size(); ++i) {
-    os << "  slot $" << i << " " << m.name(slots[i].name) << ": " << m.type_name(slots[i].type)
-       << " " << slot_kind_name(slots[i].kind) << "\n";
+    os << "  slot $" << i << " " << m.name(slots[i].name) << ": " << m.type_name(slots[i].type) << " "
+       << slot_kind_name(slots[i].kind) << "\n";
   }
 }
 
@@ -203,8 +200,8 @@ std::string dump_module(const Module& m) {
           break;
         case ClauseKind::kPre: os << "  pre " << c.level << ": " << p.literal(c.lit) << "\n"; break;
         case ClauseKind::kPreForall:
-          os << "  pre " << c.level << ": forall $" << c.slot.index() << " in " << p.expr(c.expr)
-             << ". " << p.literal(c.lit) << "\n";
+          os << "  pre " << c.level << ": forall $" << c.slot.index() << " in " << p.expr(c.expr) << ". "
+             << p.literal(c.lit) << "\n";
           break;
         case ClauseKind::kEffect: os << "  effect " << p.literal(c.lit) << "\n"; break;
         case ClauseKind::kEffectForall:
@@ -223,8 +220,7 @@ std::string dump_module(const Module& m) {
   Printer p{m, nullptr};
   os << "problem " << m.name(pr.name) << " for " << m.name(pr.domain) << "\n";
   for (const auto& o : pr.objects) {
-    os << "object " << m.name(o.name) << ": " << m.name(m.entity_types[o.type.index()].name)
-       << "\n";
+    os << "object " << m.name(o.name) << ": " << m.name(m.entity_types[o.type.index()].name) << "\n";
   }
   const WorldSpec& w = pr.world;
   if (w.present) {
@@ -235,8 +231,8 @@ std::string dump_module(const Module& m) {
     for (const auto& r : w.regions) os << "  region " << m.name(r.name) << " = " << polygon(r.area) << "\n";
     for (const auto& o : w.obstacles) os << "  obstacle " << polygon(o) << "\n";
     for (const auto& b : w.bodies) {
-      os << "  body " << m.name(pr.objects[b.object.index()].name) << " " << polygon(b.shape)
-         << " at " << pose(b.pose) << "\n";
+      os << "  body " << m.name(pr.objects[b.object.index()].name) << " " << polygon(b.shape) << " at "
+         << pose(b.pose) << "\n";
     }
   }
   for (const auto& l : pr.init) os << "init " << p.literal(l) << "\n";

@@ -22,15 +22,15 @@ struct Id {
   friend constexpr bool operator<(Id a, Id b) { return a.value < b.value; }
 };
 
-using SymbolId = Id<struct SymbolTag>;      // an interned name
-using TypeId = Id<struct TypeTag>;          // an entity type (Object, Dish, ...)
-using TypeRef = Id<struct TypeRefTag>;      // an interned value type (bool, set<Dish>, ...)
+using SymbolId = Id<struct SymbolTag>;  // an interned name
+using TypeId = Id<struct TypeTag>;      // an entity type (Object, Dish, ...)
+using TypeRef = Id<struct TypeRefTag>;  // an interned value type (bool, set<Dish>, ...)
 using FluentId = Id<struct FluentTag>;
 using OperatorId = Id<struct OperatorTag>;
-using ObjectId = Id<struct ObjectTag>;      // an entity declared by `object`
-using RegionId = Id<struct RegionTag>;      // a named region of the problem's world
-using BuiltinId = Id<struct BuiltinTag>;    // an entry of the stdlib registry
-using SlotId = Id<struct SlotTag>;          // a variable of one operator or conflict
+using ObjectId = Id<struct ObjectTag>;    // an entity declared by `object`
+using RegionId = Id<struct RegionTag>;    // a named region of the problem's world
+using BuiltinId = Id<struct BuiltinTag>;  // an entry of the stdlib registry
+using SlotId = Id<struct SlotTag>;        // a variable of one operator or conflict
 
 }  // namespace hpn::ir
 

@@ -18,11 +18,11 @@
 namespace hpn::ir {
 
 enum class ExprKind : uint8_t {
-  kVar,         // ref = slot
-  kBool,        // i = 0/1
-  kInt,         // i
-  kReal,        // r
-  kString,      // s
+  kVar,     // ref = slot
+  kBool,    // i = 0/1
+  kInt,     // i
+  kReal,    // r
+  kString,  // s
   kNothing,
   kObject,      // ref = ObjectId
   kRegion,      // ref = RegionId (a named region of the problem's world)
@@ -36,9 +36,24 @@ enum class ExprKind : uint8_t {
   kCandidates,  // kids = candidates of an `exists` (flattened, nothing skipped)
   kCompr,       // ref = FluentId, i = 0 goal / 1 start; kids = [elem, args..., value, cond?]
   kBind,        // a fresh pattern variable of a comprehension: ref = slot
-  kUnion, kDiff, kIn, kNotIn, kAnd, kOr, kNot,
-  kEq, kNe, kLt, kLe, kGt, kGe,
-  kAdd, kSub, kMul, kDiv, kNeg,
+  kUnion,
+  kDiff,
+  kIn,
+  kNotIn,
+  kAnd,
+  kOr,
+  kNot,
+  kEq,
+  kNe,
+  kLt,
+  kLe,
+  kGt,
+  kGe,
+  kAdd,
+  kSub,
+  kMul,
+  kDiv,
+  kNeg,
 };
 
 const char* expr_kind_name(ExprKind k);
@@ -198,8 +213,8 @@ struct Module {
   std::vector<EntityType> entity_types;  // indexed by TypeId
   std::vector<Fluent> fluents;           // indexed by FluentId
   std::vector<Conflict> conflicts;
-  std::vector<Operator> operators;       // indexed by OperatorId
-  std::vector<BuiltinSig> builtins;      // the registry, indexed by BuiltinId
+  std::vector<Operator> operators;   // indexed by OperatorId
+  std::vector<BuiltinSig> builtins;  // the registry, indexed by BuiltinId
   Problem problem;
   // Every side effect of an operator is also the target of an operator with
   // the same preconditions (true of PDDL translations). Then regression

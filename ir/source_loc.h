@@ -6,9 +6,9 @@
 namespace hpn::ir {
 
 struct SourceLoc {
-  uint32_t file = 0;     // index into the SourceManager's files
-  uint32_t offset = 0;   // byte offset of the first character
-  uint32_t length = 0;   // bytes covered (at least 1 when printed)
+  uint32_t file = 0;    // index into the SourceManager's files
+  uint32_t offset = 0;  // byte offset of the first character
+  uint32_t length = 0;  // bytes covered (at least 1 when printed)
   bool valid = false;
 
   static SourceLoc make(uint32_t file, uint32_t offset, uint32_t length) {

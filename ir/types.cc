@@ -57,19 +57,15 @@ bool assignable(const TypeTable& tt, const TypeHierarchy& th, TypeRef from, Type
     return f.kind == TypeKind::kNothing || assignable(tt, th, from, t.elem);
   }
   switch (t.kind) {
-    case TypeKind::kReal:
-      return f.kind == TypeKind::kInt;
+    case TypeKind::kReal: return f.kind == TypeKind::kInt;
     case TypeKind::kEntity:
       if (f.kind == TypeKind::kEntity) return th.is_subtype(f.entity, t.entity);
       return f.kind == TypeKind::kAnyEntity;
-    case TypeKind::kAnyEntity:
-      return f.kind == TypeKind::kEntity;
+    case TypeKind::kAnyEntity: return f.kind == TypeKind::kEntity;
     case TypeKind::kSet:
     case TypeKind::kSeq:
-      return (f.kind == TypeKind::kSet || f.kind == TypeKind::kSeq) &&
-             assignable(tt, th, f.elem, t.elem);
-    default:
-      return false;
+      return (f.kind == TypeKind::kSet || f.kind == TypeKind::kSeq) && assignable(tt, th, f.elem, t.elem);
+    default: return false;
   }
 }
 
@@ -83,8 +79,7 @@ bool comparable(const TypeTable& tt, const TypeHierarchy& th, TypeRef a, TypeRef
   return false;
 }
 
-std::string type_to_string(const TypeTable& tt, TypeRef t,
-                           const std::vector<std::string>& entity_names) {
+std::string type_to_string(const TypeTable& tt, TypeRef t, const std::vector<std::string>& entity_names) {
   const TypeNode& n = tt.node(t);
   switch (n.kind) {
     case TypeKind::kUnknown: return "unknown";

@@ -80,7 +80,6 @@ bool is_collection(const TypeTable& tt, TypeRef t);
 TypeRef strip_optional(const TypeTable& tt, TypeRef t);
 
 // `set<Dish>`, `Object?`, ... ; entity names come from `entity_name`.
-std::string type_to_string(const TypeTable& tt, TypeRef t,
-                           const std::vector<std::string>& entity_names);
+std::string type_to_string(const TypeTable& tt, TypeRef t, const std::vector<std::string>& entity_names);
 
 }  // namespace hpn::ir

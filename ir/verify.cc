@@ -15,8 +15,10 @@ struct Verifier {
     if (e.type.index() >= m.types.size()) fail("expression type out of range");
     switch (e.kind) {
       case ExprKind::kVar:
-        if (e.ref >= nslots) fail("variable slot out of range");
-        else if (!bound[e.ref]) fail("slot $" + std::to_string(e.ref) + " used before bound");
+        if (e.ref >= nslots)
+          fail("variable slot out of range");
+        else if (!bound[e.ref])
+          fail("slot $" + std::to_string(e.ref) + " used before bound");
         break;
       case ExprKind::kBind:
         if (e.ref >= nslots) fail("pattern slot out of range");
@@ -46,8 +48,10 @@ struct Verifier {
         // Pattern variables are bound for the element and the condition.
         std::vector<bool> inner = bound;
         for (size_t i = 1; i < n + 2; ++i) {
-          if (e.kids[i].kind == ExprKind::kBind && e.kids[i].ref < nslots) inner[e.kids[i].ref] = true;
-          else expr(e.kids[i], bound, nslots);
+          if (e.kids[i].kind == ExprKind::kBind && e.kids[i].ref < nslots)
+            inner[e.kids[i].ref] = true;
+          else
+            expr(e.kids[i], bound, nslots);
         }
         expr(e.kids[0], inner, nslots);
         if (e.kids.size() == n + 3) expr(e.kids[n + 2], inner, nslots);
@@ -82,8 +86,10 @@ struct Verifier {
         case ClauseKind::kDefine:
         case ClauseKind::kExists:
           expr(c.expr, bound, n);
-          if (c.slot.index() >= n) fail("clause slot out of range");
-          else bound[c.slot.index()] = true;
+          if (c.slot.index() >= n)
+            fail("clause slot out of range");
+          else
+            bound[c.slot.index()] = true;
           break;
         case ClauseKind::kPre: literal(c.lit, bound, n); break;
         case ClauseKind::kPreForall:

@@ -11,7 +11,8 @@ class Simulator {
   // Runs the steps not in `removed` from the current state; a step whose
   // preconditions fail is removed too when `cascade_from` <= its index
   // (else the run fails). True when every step ran and the goal holds.
-  bool run(const std::vector<PlanStep>& steps, std::vector<bool>& removed, size_t cascade_from, const Goal& goal) {
+  bool run(const std::vector<PlanStep>& steps, std::vector<bool>& removed, size_t cascade_from,
+           const Goal& goal) {
     state_ = start_;
     for (size_t i = 0; i < steps.size(); ++i) {
       if (removed[i]) continue;
@@ -48,7 +49,8 @@ size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, con
                                  const std::vector<bool>& concrete, std::vector<PlanStep>* steps) {
   if (world.geometric() || steps->size() < 2) return 0;
   for (const auto& st : *steps) {
-    if (!concrete[st.inst.op.index()] || task.module.fluent(task.atoms.fluent(st.inst.target.atom)).computed) {
+    if (!concrete[st.inst.op.index()] ||
+        task.module.fluent(task.atoms.fluent(st.inst.target.atom)).computed) {
       return 0;
     }
     for (const auto& e : st.inst.effects) {

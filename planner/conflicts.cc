@@ -106,7 +106,8 @@ bool ConflictChecker::when_holds(size_t conflict) {
   const ir::Conflict& c = task_.module.conflicts[conflict];
   if (!c.has_when) return true;
   auto [a, b] = when_ne_[conflict];
-  if (a != UINT32_MAX && env_[a] != kNoValue && env_[b] != kNoValue) return !task_.values.equal(env_[a], env_[b]);
+  if (a != UINT32_MAX && env_[a] != kNoValue && env_[b] != kNoValue)
+    return !task_.values.equal(env_[a], env_[b]);
   Evaluator ev(task_, world_, nullptr);
   return ev.eval(c.when, env_) == kTrue;
 }
@@ -133,7 +134,8 @@ bool ConflictChecker::pair_conflicts_memo(Lit a, Lit b) {
   if (pair_memo_.empty()) pair_memo_.resize(size_t{1} << 16);
   uint64_t x = std::min(a.packed(), b.packed()), y = std::max(a.packed(), b.packed());
   PairMemo& m = pair_memo_[memo_slot(x, y)];
-  if (m.state == 0 || m.a != x || m.b != y) m = PairMemo{x, y, static_cast<uint8_t>(pair_conflicts(a, b) ? 2 : 1)};
+  if (m.state == 0 || m.a != x || m.b != y)
+    m = PairMemo{x, y, static_cast<uint8_t>(pair_conflicts(a, b) ? 2 : 1)};
   return m.state == 2;
 }
 
@@ -208,8 +210,7 @@ bool ConflictChecker::match_from(size_t conflict, size_t k, size_t anchor_pos, s
   return false;
 }
 
-bool ConflictChecker::inconsistent(const Goal& g, const std::vector<uint64_t>* fresh,
-                                   std::string* why) {
+bool ConflictChecker::inconsistent(const Goal& g, const std::vector<uint64_t>* fresh, std::string* why) {
   if (g.has_builtin_conflict()) {
     for (size_t i = 1; why && i < g.size(); ++i) {
       if (g.at(i).atom == g.at(i - 1).atom) {

@@ -38,8 +38,8 @@ class ConflictChecker {
   };
   PatArg compile(const ir::Expr& e, ir::TypeRef declared);
   bool when_holds(size_t conflict);
-  bool pair_conflicts(Lit a, Lit b);         // some two-literal conflict, either order
-  bool pair_conflicts_memo(Lit a, Lit b);    // the same, remembered
+  bool pair_conflicts(Lit a, Lit b);                            // some two-literal conflict, either order
+  bool pair_conflicts_memo(Lit a, Lit b);                       // the same, remembered
   bool pairs_inconsistent(const std::vector<uint64_t>& fresh);  // over lits_
   bool match_from(size_t conflict, size_t k, size_t anchor_pos, size_t anchor_lit);
   const std::vector<size_t>& bucket(ir::FluentId f) const { return buckets_[f.index()]; }
@@ -52,10 +52,10 @@ class ConflictChecker {
   std::vector<std::vector<Pattern>> patterns_;  // by conflict, by literal
   // `when A != B` on two variables, by conflict: the slots, checked without the evaluator.
   std::vector<std::pair<uint32_t, uint32_t>> when_ne_;
-  std::vector<bool> is_pair_;             // by conflict: exactly two literals
-  std::vector<size_t> pair_list_;         // those conflicts
-  bool has_general_ = false;              // some conflict is not a pair
-  std::vector<bool> pair_fluents_;        // [fa * fluents + fb]: a pair conflict joins them
+  std::vector<bool> is_pair_;       // by conflict: exactly two literals
+  std::vector<size_t> pair_list_;   // those conflicts
+  bool has_general_ = false;        // some conflict is not a pair
+  std::vector<bool> pair_fluents_;  // [fa * fluents + fb]: a pair conflict joins them
   // Pairs already decided. Literals get dense ids (per atom, a chain of
   // values), and a matrix over them holds each pair's answer; past
   // kMaxDense literals, a direct-mapped table keyed by the pair takes over.
@@ -63,10 +63,10 @@ class ConflictChecker {
   static constexpr size_t kMaxDense = 2048;
   uint32_t dense_id(Lit l);
   bool pair_conflicts_dense(uint32_t i, uint32_t j);
-  std::vector<uint32_t> atom_first_;               // by atom: its first dense id
+  std::vector<uint32_t> atom_first_;                 // by atom: its first dense id
   std::vector<std::pair<ValueId, uint32_t>> dense_;  // by dense id: (value, next of the atom)
   std::vector<Lit> dense_lit_;
-  std::vector<uint8_t> matrix_;                    // [i * cap_ + j]: 0 unknown, 1 no, 2 conflict
+  std::vector<uint8_t> matrix_;  // [i * cap_ + j]: 0 unknown, 1 no, 2 conflict
   size_t cap_ = 0;
   struct PairMemo {
     uint64_t a = 0, b = 0;
@@ -74,8 +74,8 @@ class ConflictChecker {
   };
   std::vector<PairMemo> pair_memo_;
   size_t memo_slot(uint64_t x, uint64_t y) const;
-  std::vector<uint32_t> lit_dense_;       // scratch: dense id of each of lits_
-  std::vector<uint32_t> lit_fluent_;      // scratch: fluent of each of lits_
+  std::vector<uint32_t> lit_dense_;             // scratch: dense id of each of lits_
+  std::vector<uint32_t> lit_fluent_;            // scratch: fluent of each of lits_
   std::vector<std::vector<size_t>> by_fluent_;  // fluent -> conflicts mentioning it
   // Per call: the goal's literal indices by fluent (only touched fluents are cleared).
   std::vector<std::vector<size_t>> buckets_;

@@ -155,7 +155,9 @@ class EagerSearch {
   }
 
  private:
-  double f_of(double g, double h) const { return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h; }
+  double f_of(double g, double h) const {
+    return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h;
+  }
 
   // Every estimate is 0 on a goal that holds, so only those are checked.
   bool satisfied(const Goal& g, double h) { return h == 0 && task_.holds_all(g, world_); }
@@ -164,8 +166,8 @@ class EagerSearch {
                     const std::vector<ValueId>& env) {
     uint32_t id = static_cast<uint32_t>(nodes_.size());
     nodes_.push_back(Node{goal_arena_.copy(goal.lits().data(), goal.size()), goal.hash(), g, h,
-                          env_arena_.copy(env.data(), env.size()), static_cast<uint32_t>(goal.size()), parent, op,
-                          static_cast<uint32_t>(env.size()), false, false, sat});
+                          env_arena_.copy(env.data(), env.size()), static_cast<uint32_t>(goal.size()), parent,
+                          op, static_cast<uint32_t>(env.size()), false, false, sat});
     return id;
   }
 
@@ -199,7 +201,8 @@ class EagerSearch {
   bool next_node(uint32_t* id) {
     for (;;) {
       int which = 0;
-      if (limits_.preferred && !open_[1].empty() && (open_[0].empty() || priority_[1] <= priority_[0])) which = 1;
+      if (limits_.preferred && !open_[1].empty() && (open_[0].empty() || priority_[1] <= priority_[0]))
+        which = 1;
       if (open_[which].empty()) return false;
       ++priority_[which];
       *id = open_[which].top().id;
@@ -219,7 +222,8 @@ class EagerSearch {
                                     " was reached");
       return true;
     }
-    if (limits_.max_world_calls != UINT64_MAX && task_.world_calls() - world_calls0_ > limits_.max_world_calls) {
+    if (limits_.max_world_calls != UINT64_MAX &&
+        task_.world_calls() - world_calls0_ > limits_.max_world_calls) {
       result_.status = PlanStatus::kExpansionLimit;
       result_.explanation.push_back("the limit of " + std::to_string(limits_.max_world_calls) +
                                     " built-in calls was reached");
@@ -255,7 +259,8 @@ class EagerSearch {
         bool asked = task_.world_calls() != calls_seen_;
         if ((asked || (++clock_tick_ & 15) == 0) && Clock::now() > limits_.deadline) return;
         calls_seen_ = task_.world_calls();
-        bool unified = cache_.instances(op, lit, current_, [&](StepInstance& s) { generate(id, lit, op, s); });
+        bool unified =
+            cache_.instances(op, lit, current_, [&](StepInstance& s) { generate(id, lit, op, s); });
         if (unified && id == 0) root_unified_[li] = true;
       }
     }
@@ -293,7 +298,8 @@ class EagerSearch {
         }
       }
       std::sort(fresh_.begin(), fresh_.end());
-      if ((!fresh_.empty() || pre_.has_builtin_conflict()) && conflicts_.inconsistent(pre_, &fresh_, nullptr)) {
+      if ((!fresh_.empty() || pre_.has_builtin_conflict()) &&
+          conflicts_.inconsistent(pre_, &fresh_, nullptr)) {
         rejections_.add(op, Rejections::kInconsistent);
         return;
       }
@@ -359,21 +365,22 @@ class EagerSearch {
   Arena<uint64_t> goal_arena_;
   Arena<ValueId> env_arena_;
   GoalIndex best_;
-  OpenList open_[2];       // every node; the successors through helpful operators
+  OpenList open_[2];  // every node; the successors through helpful operators
   int64_t priority_[2] = {0, 0};
   double best_h_ = kInfiniteCost;
   std::vector<bool> root_unified_;
   uint64_t clock_tick_ = 0, calls_seen_;
   uint64_t world_calls0_ = 0;  // Task::world_calls when run() began
   const bool penalised_;
-  Goal current_;                // the goal being expanded
-  Goal pre_;                    // scratch: a candidate preimage
+  Goal current_;                 // the goal being expanded
+  Goal pre_;                     // scratch: a candidate preimage
   std::vector<uint64_t> fresh_;  // scratch: its literals new from the operator
 };
 
 }  // namespace
 
-PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits) {
+PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
+                const SearchLimits& limits) {
   return EagerSearch(task, world, root, levels, limits).run();
 }
 

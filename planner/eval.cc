@@ -132,8 +132,7 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
     case ExprKind::kVar:
       if (e.ref >= env.size() || env[e.ref] == kNoValue) return fail("unbound variable");
       return env[e.ref];
-    case ExprKind::kBind:
-      return fail("pattern variable outside a pattern");
+    case ExprKind::kBind: return fail("pattern variable outside a pattern");
     case ExprKind::kUnresolved:
       return fail("name '" + task_.module.name(ir::SymbolId(e.ref)) + "' is not in the problem");
     case ExprKind::kStart: return task_.values.intern(Value::of(VKind::kState));
@@ -216,11 +215,16 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
     switch (e.kind) {
       case ExprKind::kEq: return vt.boolean(vt.equal(a, b));
       case ExprKind::kNe: return vt.boolean(!vt.equal(a, b));
-      case ExprKind::kLt: case ExprKind::kLe: case ExprKind::kGt: case ExprKind::kGe: {
+      case ExprKind::kLt:
+      case ExprKind::kLe:
+      case ExprKind::kGt:
+      case ExprKind::kGe: {
         if (!vt.is_numeric(a) || !vt.is_numeric(b)) return fail("comparison of non-numbers");
         double p = vt.number(a), q = vt.number(b);
-        bool r = e.kind == ExprKind::kLt ? p < q : e.kind == ExprKind::kLe ? p <= q
-                 : e.kind == ExprKind::kGt ? p > q : p >= q;
+        bool r = e.kind == ExprKind::kLt   ? p < q
+                 : e.kind == ExprKind::kLe ? p <= q
+                 : e.kind == ExprKind::kGt ? p > q
+                                           : p >= q;
         return vt.boolean(r);
       }
       case ExprKind::kIn:
@@ -243,8 +247,10 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
         if (e.kind == ExprKind::kUnion) out.insert(out.end(), ys.begin(), ys.end());
         return task_.values.set(std::move(out));
       }
-      case ExprKind::kAdd: case ExprKind::kSub: case ExprKind::kMul: case ExprKind::kDiv:
-        return arith(e, a, b);
+      case ExprKind::kAdd:
+      case ExprKind::kSub:
+      case ExprKind::kMul:
+      case ExprKind::kDiv: return arith(e, a, b);
       default: break;
     }
   }

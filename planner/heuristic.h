@@ -45,9 +45,8 @@ class Heuristic {
 // The heuristic of `kind` for one PLAN call from the current state, with the
 // operators at `levels`; `root` is the goal the call regresses from (the goal
 // seen by operators whose clauses read `goal`).
-std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, Task& task, World& world,
-                                          const Levels& levels, const Goal& root,
-                                          InstanceCache& instances);
+std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, Task& task, World& world, const Levels& levels,
+                                          const Goal& root, InstanceCache& instances);
 
 // The goal-count heuristic alone (also used where only "how many are false" is wanted).
 std::unique_ptr<Heuristic> make_goal_count_heuristic(Task& task, World& world);

@@ -89,6 +89,7 @@ class Hpn {
  private:
   Goal goal_of(const std::vector<Lit>& lits) {
     std::vector<uint64_t> p;
+    p.reserve(lits.size());
     for (Lit l : lits) p.push_back(l.packed());
     return Goal(std::move(p));
   }
@@ -217,8 +218,8 @@ class Hpn {
       node.outcome = "holds";
       return Ret::kOk;
     }
-    SearchLimits limits{opt_.max_expansions, deadline_, opt_.weight, &penalties_,
-                        opt_.search, opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
+    SearchLimits limits{opt_.max_expansions, deadline_,      opt_.weight,    &penalties_,
+                        opt_.search,         opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
     if (opt_.progress) limits.progress = &opt_.progress;
     const size_t start = history_.size();
     // After a repeating cycle, this frame plans flat: every precondition at
@@ -269,7 +270,8 @@ class Hpn {
       if (adopted) used.flat = true;
       const Levels& alpha_used = used;
       std::vector<bool> concrete_ops(task_.module.operators.size());
-      for (size_t o = 0; o < concrete_ops.size(); ++o) concrete_ops[o] = concrete(alpha_used, ir::OperatorId(static_cast<uint32_t>(o)));
+      for (size_t o = 0; o < concrete_ops.size(); ++o)
+        concrete_ops[o] = concrete(alpha_used, ir::OperatorId(static_cast<uint32_t>(o)));
       eliminate_redundant_steps(task_, world_, goal, alpha_used, concrete_ops, &p.steps);
       ++result_.stats.problems;
       result_.stats.longest = std::max<uint64_t>(result_.stats.longest, p.steps.size());
@@ -278,7 +280,8 @@ class Hpn {
       for (const auto& st : p.steps) {
         node.plan.push_back(describe(st.inst) + (concrete(alpha_used, st.inst.op) ? "" : " [abstract]"));
         std::string name = task_.module.name(task_.module.op(st.inst.op).name);
-        uint32_t level = alpha_used.flat ? task_.module.op(st.inst.op).max_level() : alpha.of[st.inst.op.index()];
+        uint32_t level =
+            alpha_used.flat ? task_.module.op(st.inst.op).max_level() : alpha.of[st.inst.op.index()];
         bool seen = false;
         for (const auto& [n, l] : node.levels) seen = seen || n == name;
         if (!seen) node.levels.emplace_back(name, level);
@@ -329,8 +332,8 @@ class Hpn {
         }
         if (!holds(st.goal)) {
           if (ran) penalties_.add(st.inst);
-          deviation = "after " + describe(st.inst) + ", {" + join(print_goal(st.goal)) +
-                      "} does not hold" + (last_failure_.empty() ? "" : " (" + last_failure_ + ")");
+          deviation = "after " + describe(st.inst) + ", {" + join(print_goal(st.goal)) + "} does not hold" +
+                      (last_failure_.empty() ? "" : " (" + last_failure_ + ")");
           break;
         }
       }
@@ -429,7 +432,7 @@ class Hpn {
     size_t visits = 0;        // how many times that state has now been reached
   };
   Cycle cycle_;
-  Penalties penalties_;                 // instances that ran but missed their step's goal
+  Penalties penalties_;  // instances that ran but missed their step's goal
 };
 
 }  // namespace

@@ -61,9 +61,9 @@ struct ExecutedStep {
 struct TreeNode {
   std::vector<std::string> goal;
   std::vector<std::pair<std::string, uint32_t>> levels;  // operators of the plan, with their level
-  std::vector<std::string> plan;                           // the last plan of this call
+  std::vector<std::string> plan;                         // the last plan of this call
   std::vector<TreeNode> children;
-  uint32_t plans = 0;                                      // PLAN calls made here
+  uint32_t plans = 0;  // PLAN calls made here
   std::string outcome;
   // The peephole's flat PLAN call here, if one was made: "adopted" (its plan
   // replaced the abstract one) or "none" (no flat plan within its budget).
@@ -81,7 +81,7 @@ struct PeepholeStats {
 struct RunStats {
   uint64_t problems = 0, longest = 0, steps = 0, replans = 0, expansions = 0;
   double seconds = 0;
-  PeepholeStats peephole;  // included in expansions and seconds
+  PeepholeStats peephole;     // included in expansions and seconds
   double peak_memory_mb = 0;  // the process's peak resident memory; < 0: not reported
 };
 

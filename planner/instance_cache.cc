@@ -46,11 +46,12 @@ bool InstanceCache::instances(ir::OperatorId op, Lit lit, const Goal& g,
                               const std::function<void(StepInstance&)>& yield) {
   if (!cacheable_[op.index()]) return inst_.instances(op, lit, g, yield);
   auto [it, fresh] = cache_.try_emplace(Key{op.value, lit.packed()});
+  Entry& entry = it->second;
   if (fresh) {
-    it->second.unified = inst_.instances(op, lit, g, [&](StepInstance& s) { it->second.instances.push_back(s); });
+    entry.unified = inst_.instances(op, lit, g, [&](StepInstance& s) { entry.instances.push_back(s); });
   }
-  for (auto& s : it->second.instances) yield(s);
-  return it->second.unified;
+  for (auto& s : entry.instances) yield(s);
+  return entry.unified;
 }
 
 }  // namespace hpn::planner

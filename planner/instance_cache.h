@@ -32,7 +32,9 @@ class InstanceCache {
     bool operator==(const Key& o) const { return op == o.op && lit == o.lit; }
   };
   struct KeyHash {
-    size_t operator()(const Key& k) const { return std::hash<uint64_t>()(k.lit * 0x9E3779B97F4A7C15ull ^ k.op); }
+    size_t operator()(const Key& k) const {
+      return std::hash<uint64_t>()(k.lit * 0x9E3779B97F4A7C15ull ^ k.op);
+    }
   };
   struct Entry {
     bool unified = false;

@@ -45,10 +45,11 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
     for (const auto& [key, n] : reasons) {
       std::string why = key.code == kClobbers       ? "clobbers " + task.print_lit(Lit::unpack(key.lit))
                         : key.code == kInconsistent ? "its preimage is inconsistent"
-                        : key.code == kMutex        ? "its preimage needs two literals no reachable state has together"
-                        : key.code == kNeverHolds   ? "needs " + task.print_lit(Lit::unpack(key.lit)) +
-                                                        ", which no operator changes"
-                                                    : key.text;
+                        : key.code == kMutex
+                            ? "its preimage needs two literals no reachable state has together"
+                        : key.code == kNeverHolds
+                            ? "needs " + task.print_lit(Lit::unpack(key.lit)) + ", which no operator changes"
+                            : key.text;
       line += (first ? " " : "; ") + why + " (" + std::to_string(n) + "x)";
       first = false;
     }
@@ -58,7 +59,8 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
 }
 
 void Instantiator::reject(const ir::Operator& o, const std::string& why) {
-  if (rejections_) rejections_->add(ir::OperatorId(static_cast<uint32_t>(&o - task_.module.operators.data())), why);
+  if (rejections_)
+    rejections_->add(ir::OperatorId(static_cast<uint32_t>(&o - task_.module.operators.data())), why);
 }
 
 void Instantiator::reject_never(const ir::Operator& o, Lit l) {
@@ -113,8 +115,8 @@ bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const
   return true;
 }
 
-void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g,
-                        bool fixed, const std::function<void(StepInstance&)>& yield) {
+void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
+                        const std::function<void(StepInstance&)>& yield) {
   if (ci == o.clauses.size()) {
     yield(inst);
     return;
@@ -299,8 +301,8 @@ std::string Instantiator::describe_effect(const EffectPattern& e) const {
   return s + ") = " + task_.print(e.value);
 }
 
-bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels,
-                            Goal* out, Lit* clobbered) {
+bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels, Goal* out,
+                            Lit* clobbered) {
   // The literals of g that stay (g is sorted, so they are too) ...
   std::vector<uint64_t>& kept = scratch_;
   kept.clear();

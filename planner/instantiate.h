@@ -57,8 +57,7 @@ class Instantiator {
 
   // Calls `yield` with each instance of `op` whose target unifies with `lit`,
   // evaluated against goal `g`. Returns false when the target does not unify.
-  bool instances(ir::OperatorId op, Lit lit, const Goal& g,
-                 const std::function<void(StepInstance&)>& yield);
+  bool instances(ir::OperatorId op, Lit lit, const Goal& g, const std::function<void(StepInstance&)>& yield);
   // Rebuilds one instance from its complete slot binding (exists fixed).
   bool rebuild(ir::OperatorId op, const std::vector<ValueId>& env, const Goal& g, StepInstance* out);
 

@@ -19,7 +19,7 @@ uint64_t resident_bytes() {
 }
 
 uint64_t peak_resident_bytes() {
-  struct rusage u{};
+  struct rusage u {};
   if (getrusage(RUSAGE_SELF, &u) != 0) return 0;
   return static_cast<uint64_t>(u.ru_maxrss) * 1024;  // kilobytes on Linux
 }

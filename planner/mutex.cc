@@ -6,14 +6,16 @@
 
 namespace hpn::planner {
 
-MutexPairs::MutexPairs(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances) {
+MutexPairs::MutexPairs(Task& task, World& world, const Levels& levels, const Goal& root,
+                       InstanceCache& instances) {
   if (!task.module.effects_mirrored || world.geometric()) return;
   if (!build(task, world, levels, root, instances)) return;
   fixpoint();
   enabled_ = true;
 }
 
-bool MutexPairs::build(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances) {
+bool MutexPairs::build(Task& task, World& world, const Levels& levels, const Goal& root,
+                       InstanceCache& instances) {
   auto fact = [&](uint64_t lit) {
     auto [it, fresh] = index_.try_emplace(lit, static_cast<uint32_t>(facts_.size()));
     if (fresh) {
@@ -95,7 +97,8 @@ void MutexPairs::fixpoint() {
       bool applicable = true;
       for (size_t i = 0; i < act.pre.size() && applicable; ++i) {
         applicable = reach1_[act.pre[i]];
-        for (size_t j = i + 1; j < act.pre.size() && applicable; ++j) applicable = reach2(act.pre[i], act.pre[j]);
+        for (size_t j = i + 1; j < act.pre.size() && applicable; ++j)
+          applicable = reach2(act.pre[i], act.pre[j]);
       }
       if (!applicable) continue;
       for (uint32_t e : act.add) {

@@ -6,12 +6,12 @@
 #include <sstream>
 
 #include "frontend/compile.h"
-#include "planner/testing.h"
 #include "planner/hpn.h"
 #include "planner/instantiate.h"
 #include "planner/search.h"
 #include "planner/symbolic_world.h"
 #include "planner/task.h"
+#include "planner/testing.h"
 
 namespace hpn::planner {
 namespace {
@@ -87,12 +87,16 @@ operator Mark(O: Object) achieves Marked(O) { prim mark(O) }
 }
 
 TEST(Search, ConflictsPruneAndInconsistentGoalsFail) {
-  Fixture f(kBlocks, "problem p for blocks\nobject a, b: Block\ninit Holding() = nothing, OnTable(a), OnTable(b), Clear(a), Clear(b)\ngoal On(a, b) and OnTable(b)\n");
+  Fixture f(kBlocks,
+            "problem p for blocks\nobject a, b: Block\ninit Holding() = nothing, OnTable(a), OnTable(b), "
+            "Clear(a), Clear(b)\ngoal On(a, b) and OnTable(b)\n");
   PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), SearchLimits{});
   ASSERT_EQ(p.status, PlanStatus::kFound);
   EXPECT_EQ(p.steps.size(), 2u);
   // On(a, b) and On(b, a): no operator order can make both true; conflicts prune every preimage.
-  Fixture g(kBlocks, "problem p for blocks\nobject a, b, c: Block\ninit Holding() = nothing, OnTable(a), OnTable(b), OnTable(c), Clear(a), Clear(b), Clear(c)\ngoal On(a, c) and On(b, c)\n");
+  Fixture g(kBlocks,
+            "problem p for blocks\nobject a, b, c: Block\ninit Holding() = nothing, OnTable(a), OnTable(b), "
+            "OnTable(c), Clear(a), Clear(b), Clear(c)\ngoal On(a, c) and On(b, c)\n");
   PlanResult q = plan(*g.task, g.world, g.top(), g.levels(), SearchLimits{});
   EXPECT_EQ(q.status, PlanStatus::kNoPlan);
   ASSERT_FALSE(q.explanation.empty());
@@ -116,8 +120,8 @@ TEST(Search, SussmanOptimalFlat) {
   Fixture f(kBlocks, kSussman);
   RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
   ASSERT_EQ(r.status, Outcome::kSolved);
-  EXPECT_EQ(f.prims(r), (std::vector<std::string>{"unstack(c, a)", "putdown(c)", "pickup(b)",
-                                                  "stack(b, c)", "pickup(a)", "stack(a, b)"}));
+  EXPECT_EQ(f.prims(r), (std::vector<std::string>{"unstack(c, a)", "putdown(c)", "pickup(b)", "stack(b, c)",
+                                                  "pickup(a)", "stack(a, b)"}));
   EXPECT_EQ(r.stats.problems, 1u);
 }
 
@@ -285,7 +289,9 @@ operator Prepare(O: Object) achieves Ready(O) { prim prepare(O) }
 }
 
 TEST(Hpn, AlreadyTrueGoalNeedsNoPlan) {
-  Fixture f(kBlocks, "problem p for blocks\nobject a: Block\ninit Holding() = nothing, OnTable(a), Clear(a)\ngoal OnTable(a)\n");
+  Fixture f(kBlocks,
+            "problem p for blocks\nobject a: Block\ninit Holding() = nothing, OnTable(a), Clear(a)\ngoal "
+            "OnTable(a)\n");
   RunResult r = run_hpn(*f.task, f.world, HpnOptions{});
   EXPECT_EQ(r.status, Outcome::kSolved);
   EXPECT_EQ(r.stats.problems, 0u);

@@ -49,8 +49,8 @@ class RelaxedHeuristic : public Heuristic {
   struct Fact {
     uint64_t lit;
     double cost = kInfiniteCost;
-    int32_t best = -1;   // the instance that gives `cost`, if any
-    bool holds = false;  // in the start state
+    int32_t best = -1;               // the instance that gives `cost`, if any
+    bool holds = false;              // in the start state
     std::vector<uint32_t> watchers;  // instances with this precondition
   };
   struct RInst {
@@ -175,7 +175,9 @@ class RelaxedHeuristic : public Heuristic {
     }
   }
 
-  double combine(double acc, double c) const { return kind_ == RelaxedKind::kMax ? std::max(acc, c) : acc + c; }
+  double combine(double acc, double c) const {
+    return kind_ == RelaxedKind::kMax ? std::max(acc, c) : acc + c;
+  }
 
   // The distinct instances of the relaxed plan, by their cost.
   double relaxed_plan(const std::vector<uint32_t>& goal) {
@@ -240,11 +242,16 @@ std::unique_ptr<Heuristic> make_relaxed_heuristic(RelaxedKind kind, Task& task, 
 }
 
 bool parse_heuristic(const std::string& name, HeuristicKind* out) {
-  if (name == "goal-count") *out = HeuristicKind::kGoalCount;
-  else if (name == "hmax") *out = HeuristicKind::kHmax;
-  else if (name == "hadd") *out = HeuristicKind::kHadd;
-  else if (name == "hff") *out = HeuristicKind::kHff;
-  else return false;
+  if (name == "goal-count")
+    *out = HeuristicKind::kGoalCount;
+  else if (name == "hmax")
+    *out = HeuristicKind::kHmax;
+  else if (name == "hadd")
+    *out = HeuristicKind::kHadd;
+  else if (name == "hff")
+    *out = HeuristicKind::kHff;
+  else
+    return false;
   return true;
 }
 
@@ -259,10 +266,14 @@ const char* heuristic_name(HeuristicKind k) {
 }
 
 bool parse_search(const std::string& name, SearchKind* out) {
-  if (name == "astar") *out = SearchKind::kAstar;
-  else if (name == "wastar") *out = SearchKind::kWastar;
-  else if (name == "gbfs") *out = SearchKind::kGbfs;
-  else return false;
+  if (name == "astar")
+    *out = SearchKind::kAstar;
+  else if (name == "wastar")
+    *out = SearchKind::kWastar;
+  else if (name == "gbfs")
+    *out = SearchKind::kGbfs;
+  else
+    return false;
   return true;
 }
 
@@ -279,9 +290,12 @@ std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, Task& task, World&
                                           const Goal& root, InstanceCache& instances) {
   switch (kind) {
     case HeuristicKind::kGoalCount: return make_goal_count_heuristic(task, world);
-    case HeuristicKind::kHmax: return make_relaxed_heuristic(RelaxedKind::kMax, task, world, levels, root, instances);
-    case HeuristicKind::kHadd: return make_relaxed_heuristic(RelaxedKind::kAdd, task, world, levels, root, instances);
-    case HeuristicKind::kHff: return make_relaxed_heuristic(RelaxedKind::kFF, task, world, levels, root, instances);
+    case HeuristicKind::kHmax:
+      return make_relaxed_heuristic(RelaxedKind::kMax, task, world, levels, root, instances);
+    case HeuristicKind::kHadd:
+      return make_relaxed_heuristic(RelaxedKind::kAdd, task, world, levels, root, instances);
+    case HeuristicKind::kHff:
+      return make_relaxed_heuristic(RelaxedKind::kFF, task, world, levels, root, instances);
   }
   return make_goal_count_heuristic(task, world);
 }

@@ -1,7 +1,6 @@
 // Penalties of instances that missed their goal; the search is eager_search.cc.
 #include "planner/search.h"
 
-
 namespace hpn::planner {
 
 std::vector<ValueId> Penalties::key(const StepInstance& s) {

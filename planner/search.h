@@ -48,8 +48,8 @@ struct SearchLimits {
   const Penalties* penalties = nullptr;
   SearchKind search = SearchKind::kAstar;
   HeuristicKind heuristic = HeuristicKind::kGoalCount;
-  bool preferred = false;           // a second open list for helpful operators
-  uint64_t memory_limit_mb = 0;     // the process's resident memory; 0: none
+  bool preferred = false;        // a second open list for helpful operators
+  uint64_t memory_limit_mb = 0;  // the process's resident memory; 0: none
   // Calls of the world's functions and suggesters that missed the memo
   // (Task::world_calls), counted from the start of this search: a
   // deterministic measure of geometric work, where expansions are cheap
@@ -76,7 +76,6 @@ struct PlanResult {
   std::vector<std::string> explanation;  // why no plan (one reason per line)
 };
 
-PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
-                const SearchLimits& limits);
+PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits);
 
 }  // namespace hpn::planner

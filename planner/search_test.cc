@@ -1,12 +1,13 @@
 // Unit tests of the informed search: heuristic values, optimality of A* on
 // h_max, every search and heuristic finding valid plans, static literals,
 // h^2 mutexes and PDDL invariants, and the memory limit.
+#include "planner/search.h"
+
 #include <gtest/gtest.h>
 
 #include "planner/action_elimination.h"
 #include "planner/heuristic.h"
 #include "planner/mutex.h"
-#include "planner/search.h"
 #include "planner/testing.h"
 
 namespace hpn::planner {
@@ -80,7 +81,8 @@ TEST(Heuristic, ValuesOnSussman) {
   double hadd = estimate(HeuristicKind::kHadd, f, g);
   double hff = estimate(HeuristicKind::kHff, f, g);
   EXPECT_EQ(gc, 2);
-  // On(a, b) needs c off a first: unstack c, put it down, pick a up, stack it (h_max counts the longest chain).
+  // On(a, b) needs c off a first: unstack c, put it down, pick a up, stack it (h_max counts the longest
+  // chain).
   EXPECT_GE(hmax, 2);
   EXPECT_LE(hmax, 6);  // admissible: the optimum is 6
   EXPECT_GE(hadd, hmax);
@@ -88,7 +90,8 @@ TEST(Heuristic, ValuesOnSussman) {
   EXPECT_LE(hff, hadd);  // shared instances are counted once
   // A goal that holds now costs nothing under every heuristic.
   Goal now({lit(f, "OnTable", {"a"}).packed(), lit(f, "Clear", {"b"}).packed()});
-  for (auto k : {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+  for (auto k :
+       {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
     EXPECT_EQ(estimate(k, f, now), 0) << heuristic_name(k);
   }
 }
@@ -111,12 +114,14 @@ operator Tape(O: Object) achieves Taped(O) { prim tape(O) }
   Goal g = f.top();
   EXPECT_EQ(estimate(HeuristicKind::kHadd, f, g), 4);  // Packed: tape + pack; Sealed: the same two
   EXPECT_EQ(estimate(HeuristicKind::kHmax, f, g), 2);
-  EXPECT_EQ(estimate(HeuristicKind::kHff, f, g), 2);   // one relaxed plan serves both
-  EXPECT_EQ(plan_length_of(dom, "problem p for d\nobject box: Object\ngoal Packed(box) and Sealed(box)\n"), 2u);
+  EXPECT_EQ(estimate(HeuristicKind::kHff, f, g), 2);  // one relaxed plan serves both
+  EXPECT_EQ(plan_length_of(dom, "problem p for d\nobject box: Object\ngoal Packed(box) and Sealed(box)\n"),
+            2u);
 }
 
 TEST(Heuristic, NamesRoundTrip) {
-  for (auto k : {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+  for (auto k :
+       {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
     HeuristicKind back;
     ASSERT_TRUE(parse_heuristic(heuristic_name(k), &back));
     EXPECT_EQ(back, k);
@@ -150,7 +155,8 @@ TEST(Search, AstarOnHmaxIsOptimal) {
 
 TEST(Search, EveryAlgorithmAndHeuristicSolvesAndExecutes) {
   for (auto s : {SearchKind::kAstar, SearchKind::kWastar, SearchKind::kGbfs}) {
-    for (auto h : {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+    for (auto h :
+         {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
       for (bool preferred : {false, true}) {
         Fixture f(kBlocks, kReverse);
         HpnOptions o;
@@ -161,7 +167,8 @@ TEST(Search, EveryAlgorithmAndHeuristicSolvesAndExecutes) {
         o.weight = s == SearchKind::kWastar ? 3 : 1;
         RunResult r = run_hpn(*f.task, f.world, o);
         // The symbolic world checks every precondition of every step: a solved run is a valid plan.
-        EXPECT_EQ(r.status, Outcome::kSolved) << search_name(s) << " " << heuristic_name(h) << " " << preferred;
+        EXPECT_EQ(r.status, Outcome::kSolved)
+            << search_name(s) << " " << heuristic_name(h) << " " << preferred;
         EXPECT_TRUE(r.final_holds);
         EXPECT_GE(r.stats.steps, 6u);
       }
@@ -222,7 +229,7 @@ operator Paint achieves Painted() {
 
 TEST(Statics, TypePredicatesAndUntouchedFluents) {
   Fixture f(kGripperDomain, kGripperProblem);
-  EXPECT_TRUE(f.task->is_static(lit(f, "ball", {"b1"}).atom));     // no operator touches `ball`
+  EXPECT_TRUE(f.task->is_static(lit(f, "ball", {"b1"}).atom));  // no operator touches `ball`
   EXPECT_FALSE(f.task->is_static(lit(f, "at", {"b1", "rooma"}).atom));
   // at(left, rooma): only balls are picked and dropped (ball(?obj) is a static precondition).
   EXPECT_TRUE(f.task->is_static(lit(f, "at", {"left", "rooma"}).atom));
@@ -236,7 +243,8 @@ TEST(Mutex, PddlInvariantsAndH2) {
   // a larger candidate group (with `at` and `carry`) fails in the initial state.
   bool robby = false;
   for (const auto& c : f.c.module().conflicts) {
-    robby = robby || (c.lits.size() == 2 && f.c.module().name(f.c.module().fluent(c.lits[0].fluent).name) == "at-robby" &&
+    robby = robby || (c.lits.size() == 2 &&
+                      f.c.module().name(f.c.module().fluent(c.lits[0].fluent).name) == "at-robby" &&
                       c.lits[0].fluent == c.lits[1].fluent);
   }
   EXPECT_TRUE(robby);

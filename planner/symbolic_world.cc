@@ -8,8 +8,8 @@ namespace hpn::planner {
 ExecResult SymbolicWorld::execute(const StepInstance& step, Task& task) {
   for (const auto& [level, p] : step.pres) {
     if (!task.holds(p, *this)) {
-      return ExecResult{false, "precondition " + task.print_lit(p) + " (level " +
-                                   std::to_string(level) + ") does not hold"};
+      return ExecResult{false, "precondition " + task.print_lit(p) + " (level " + std::to_string(level) +
+                                   ") does not hold"};
     }
   }
   ++version_;

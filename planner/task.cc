@@ -13,12 +13,14 @@ Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
     object_names.push_back(m.name(m.problem.objects[i].name));
   }
   entity_type_.assign(values.size(), ir::TypeId());
-  for (size_t i = 0; i < object_values.size(); ++i) entity_type_[object_values[i]] = m.problem.objects[i].type;
+  for (size_t i = 0; i < object_values.size(); ++i)
+    entity_type_[object_values[i]] = m.problem.objects[i].type;
   size_t nt = m.entity_types.size();
   subtype_.assign(nt * nt, false);
   for (size_t a = 0; a < nt; ++a) {
     for (size_t b = 0; b < nt; ++b) {
-      subtype_[a * nt + b] = hierarchy.is_subtype(ir::TypeId(static_cast<uint32_t>(a)), ir::TypeId(static_cast<uint32_t>(b)));
+      subtype_[a * nt + b] =
+          hierarchy.is_subtype(ir::TypeId(static_cast<uint32_t>(a)), ir::TypeId(static_cast<uint32_t>(b)));
     }
   }
   for (size_t i = 0; i < m.problem.world.regions.size(); ++i) {
@@ -52,13 +54,17 @@ Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
   };
   for (const auto& l : m.problem.init) {
     Lit lit;
-    if (ground(l, &lit)) store.set(lit.atom, lit.value);
-    else init_errors.push_back("cannot evaluate an init literal");
+    if (ground(l, &lit))
+      store.set(lit.atom, lit.value);
+    else
+      init_errors.push_back("cannot evaluate an init literal");
   }
   for (const auto& l : m.problem.goal) {
     Lit lit;
-    if (ground(l, &lit)) goal.push_back(lit);
-    else init_errors.push_back("cannot evaluate a goal literal");
+    if (ground(l, &lit))
+      goal.push_back(lit);
+    else
+      init_errors.push_back("cannot evaluate a goal literal");
   }
 }
 

@@ -28,9 +28,9 @@ class Task {
   std::vector<ValueId> object_values;  // by ObjectId, interned in declaration order
   std::vector<ValueId> region_values;  // by RegionId
   std::vector<std::string> object_names;
-  std::vector<Lit> goal;               // the top goal, in the order written
+  std::vector<Lit> goal;                 // the top goal, in the order written
   std::vector<std::string> init_errors;  // literals init could not evaluate
-  std::mt19937_64 rng{0};              // the run's one generator: faults, slips, sampling
+  std::mt19937_64 rng{0};                // the run's one generator: faults, slips, sampling
 
   // A uniform draw in [0, 1) from `rng`, the same on every platform.
   double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
@@ -82,12 +82,12 @@ class Task {
   std::unordered_map<CallKey, CallResult, CallKeyHash> call_memo_;
   uint64_t world_calls_ = 0;
   std::vector<std::pair<uint64_t, ValueId>> test_memo_;  // by atom: (version + 1, value)
-  std::vector<ValueId> objects_memo_;                     // by TypeId
+  std::vector<ValueId> objects_memo_;                    // by TypeId
   // For has_type without walking the hierarchy: each entity value's declared
   // type (by ValueId; invalid for other values) and the subtype relation.
   std::vector<ir::TypeId> entity_type_;
-  std::vector<bool> subtype_;  // [sub * entity types + super]
-  std::vector<bool> static_;   // by FluentId: no operator touches the fluent at all
+  std::vector<bool> subtype_;        // [sub * entity types + super]
+  std::vector<bool> static_;         // by FluentId: no operator touches the fluent at all
   std::vector<int8_t> atom_static_;  // by AtomId: -1 undecided, 0, 1
   // The targets and side effects of every operator, by fluent, with the operator.
   std::vector<std::vector<std::pair<const ir::Operator*, const ir::Literal*>>> writers_;

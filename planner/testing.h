@@ -61,5 +61,4 @@ struct Fixture {
   }
 };
 
-
 }  // namespace hpn::planner

@@ -1,12 +1,12 @@
 // Interning and printing of run-time values.
 #include "planner/values.h"
 
-#include "ir/dump.h"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+
+#include "ir/dump.h"
 
 namespace hpn::planner {
 

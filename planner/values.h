@@ -19,17 +19,28 @@ constexpr ValueId kNoValue = 0xffffffffu;  // "unset" / "unbound"
 
 enum class VKind : uint8_t {
   kNone,  // the value `nothing`
-  kBool, kInt, kReal, kString, kEntity, kRegion, kPose, kPath, kSet, kSeq, kState, kGoal,
+  kBool,
+  kInt,
+  kReal,
+  kString,
+  kEntity,
+  kRegion,
+  kPose,
+  kPath,
+  kSet,
+  kSeq,
+  kState,
+  kGoal,
 };
 
 struct Value {
   VKind kind = VKind::kNone;
-  int64_t i = 0;                // bool, int, entity (ObjectId)
-  double r = 0;                 // real
-  uint32_t handle = 0;          // region/pose/path: the world's handle
-  uint32_t label = 0;           // made region/path/pose: its number in region#N (0: named)
-  std::string s;                // string; name of a named region
-  std::vector<ValueId> elems;   // set (sorted, unique) or seq (ordered)
+  int64_t i = 0;               // bool, int, entity (ObjectId)
+  double r = 0;                // real
+  uint32_t handle = 0;         // region/pose/path: the world's handle
+  uint32_t label = 0;          // made region/path/pose: its number in region#N (0: named)
+  std::string s;               // string; name of a named region
+  std::vector<ValueId> elems;  // set (sorted, unique) or seq (ordered)
 
   static Value of(VKind k) {
     Value v;
@@ -37,8 +48,7 @@ struct Value {
     return v;
   }
   bool operator==(const Value& o) const {
-    return kind == o.kind && i == o.i && r == o.r && handle == o.handle && s == o.s &&
-           elems == o.elems;
+    return kind == o.kind && i == o.i && r == o.r && handle == o.handle && s == o.s && elems == o.elems;
   }
 };
 
@@ -58,7 +68,7 @@ class ValueTable {
   ValueId integer(int64_t i);
   ValueId real(double r);
   ValueId string(const std::string& s);
-  ValueId set(std::vector<ValueId> elems);   // sorts and deduplicates
+  ValueId set(std::vector<ValueId> elems);  // sorts and deduplicates
   ValueId seq(std::vector<ValueId> elems);
   // A value made by the world (a region, pose or path) gets the next label.
   ValueId made(VKind kind, uint32_t handle);
@@ -67,7 +77,9 @@ class ValueTable {
   bool is_numeric(ValueId v) const { return kinds_[v] == VKind::kInt || kinds_[v] == VKind::kReal; }
   double number(ValueId v) const;
   // Numbers compare by value (1 == 1.0); everything else by id.
-  bool equal(ValueId a, ValueId b) const { return a == b || (is_numeric(a) && is_numeric(b) && equal_numbers(a, b)); }
+  bool equal(ValueId a, ValueId b) const {
+    return a == b || (is_numeric(a) && is_numeric(b) && equal_numbers(a, b));
+  }
   // Printing: entity names come from `entity_names`.
   std::string print(ValueId v, const std::vector<std::string>& entity_names) const;
 

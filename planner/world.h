@@ -27,13 +27,13 @@ struct EffectPattern {
 // One ground operator instance: what regression chose and execution runs.
 struct StepInstance {
   ir::OperatorId op;
-  std::vector<ValueId> env;                      // every slot's value (kNoValue: unbound)
+  std::vector<ValueId> env;  // every slot's value (kNoValue: unbound)
   Lit target;
-  std::vector<std::pair<uint32_t, Lit>> pres;    // (level, literal), every level
+  std::vector<std::pair<uint32_t, Lit>> pres;  // (level, literal), every level
   std::vector<EffectPattern> effects;
   bool has_prim = false;
   ir::SymbolId prim;
-  ir::BuiltinId prim_builtin;                    // valid for registered primitives
+  ir::BuiltinId prim_builtin;  // valid for registered primitives
   std::vector<ValueId> prim_args;
   double cost = 1;
 };

@@ -41,7 +41,9 @@ bool GeometricWorld::motion_clear(const Path2& path, int carried, int ignore_bod
 ExecResult GeometricWorld::pick(int o, uint32_t at, uint32_t path) {
   const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
   Body& b = bodies_[static_cast<size_t>(o)];
-  if (held_ >= 0) return {false, "the robot already holds '" + m_.name(m_.problem.objects[static_cast<size_t>(held_)].name) + "'"};
+  if (held_ >= 0)
+    return {false,
+            "the robot already holds '" + m_.name(m_.problem.objects[static_cast<size_t>(held_)].name) + "'"};
   if (!b.present) return {false, "'" + name + "' has no body"};
   if (!in_region(o, at)) return {false, "'" + name + "' is not where the step expects it"};
   const PathRec& p = paths_[path];
@@ -65,7 +67,8 @@ ExecResult GeometricWorld::place(int o, uint32_t at, uint32_t path) {
   Body& b = bodies_[static_cast<size_t>(o)];
   if (held_ != o) return {false, "the robot does not hold '" + name + "'"};
   const RegionRec& r = regions_[at];
-  if (r.owner != o) return {false, "place needs a placement of '" + name + "' (from a suggester or location)"};
+  if (r.owner != o)
+    return {false, "place needs a placement of '" + name + "' (from a suggester or location)"};
   const PathRec& p = paths_[path];
   if (p.object != o || !same_pose(p.path.poses.back(), grasp_pose(o, r.pose))) {
     return {false, "the path does not lead to the placement"};
@@ -147,7 +150,8 @@ ExecResult GeometricWorld::execute(const planner::StepInstance& step, planner::T
 }
 
 ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step, planner::Task&) {
-  if (!step.prim_builtin.valid()) return {false, "'" + m_.name(step.prim) + "' is not a registered primitive"};
+  if (!step.prim_builtin.valid())
+    return {false, "'" + m_.name(step.prim) + "' is not a registered primitive"};
   const std::string& name = m_.builtins[step.prim_builtin.index()].name;
   const auto& a = step.prim_args;
   auto obj = [&](size_t i) { return i < a.size() ? object_of(a[i]) : -1; };
@@ -163,7 +167,8 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step, 
     case Builtin::kPlace: {
       int o = obj(0);
       uint32_t at = reg(1), p = path(2);
-      if (o < 0 || at == UINT32_MAX || p == UINT32_MAX) return {false, name + " needs an object, a region and a path"};
+      if (o < 0 || at == UINT32_MAX || p == UINT32_MAX)
+        return {false, name + " needs an object, a region and a path"};
       return which == Builtin::kPick ? pick(o, at, p) : place(o, at, p);
     }
     case Builtin::kWash: {
@@ -180,12 +185,21 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step, 
       return clean_room(r, name.c_str());
     }
     // Not primitives: the linter rejects them after prim.
-    case Builtin::kInRegion: case Builtin::kOverlaps: case Builtin::kClearExcept: case Builtin::kLocation:
-    case Builtin::kSweptVol: case Builtin::kDisjoint: case Builtin::kOverlapsRegion: case Builtin::kContains:
-    case Builtin::kPathLength: case Builtin::kSuggestParking: case Builtin::kSuggestParkingIn:
-    case Builtin::kSuggestPlacements: case Builtin::kSuggestPlacementsAvoiding: case Builtin::kSuggestPaths:
-    case Builtin::kCount:
-      break;
+    case Builtin::kInRegion:
+    case Builtin::kOverlaps:
+    case Builtin::kClearExcept:
+    case Builtin::kLocation:
+    case Builtin::kSweptVol:
+    case Builtin::kDisjoint:
+    case Builtin::kOverlapsRegion:
+    case Builtin::kContains:
+    case Builtin::kPathLength:
+    case Builtin::kSuggestParking:
+    case Builtin::kSuggestParkingIn:
+    case Builtin::kSuggestPlacements:
+    case Builtin::kSuggestPlacementsAvoiding:
+    case Builtin::kSuggestPaths:
+    case Builtin::kCount: break;
   }
   return {false, "the geometric world cannot execute '" + name + "'"};
 }

@@ -61,7 +61,8 @@ Pose2 GeometricWorld::choose_grip(size_t o, const std::vector<std::vector<int>>&
   // Candidates by (bodies in a mutual block, bodies met); over the body
   // first on a tie, then the sides from home's.
   Pose2 best = over;
-  std::pair<int, int> best_score{over_ok ? mutual(met) : INT_MAX, over_ok ? static_cast<int>(met.size()) : INT_MAX};
+  std::pair<int, int> best_score{over_ok ? mutual(met) : INT_MAX,
+                                 over_ok ? static_cast<int>(met.size()) : INT_MAX};
   *touched = met;
   Polygon2 body = geometry::transformed(b.shape, Pose2{0, 0, b.pose.theta});
   Polygon2 bare = geometry::transformed(robot_shape_, Pose2{0, 0, home_.theta});
@@ -115,7 +116,8 @@ void GeometricWorld::rank_bodies() {
     dist[a] = (bodies_[a].pose.position() - home_.position()).norm();
     Footprint fp = robot_footprint(-1, kPlanningMargin);  // the robot, not its load
     Pose2 at = grasp_pose(static_cast<int>(a), bodies_[a].pose);
-    for (int hit : movable_.collisions(fp, at, {static_cast<int>(a)})) before[a].push_back(static_cast<size_t>(hit));
+    for (int hit : movable_.collisions(fp, at, {static_cast<int>(a)}))
+      before[a].push_back(static_cast<size_t>(hit));
   }
   // Repeatedly the nearest body whose predecessors are all ranked; when
   // a cycle leaves none, the nearest body left.

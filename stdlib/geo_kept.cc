@@ -48,7 +48,8 @@ const Region& GeometricWorld::free_within(int o, double theta, const std::vector
     for (uint32_t w : *within) inside = inside.unite(regions_[w].area);
     space = inside.intersect(workspace_);
   }
-  return within_free_.emplace(key, geometry::placements_within(space, oriented_shape(o, theta))).first->second;
+  return within_free_.emplace(key, geometry::placements_within(space, oriented_shape(o, theta)))
+      .first->second;
 }
 
 std::vector<const Region*> GeometricWorld::others_clearance(int o) const {
@@ -67,7 +68,8 @@ std::vector<const Region*> GeometricWorld::others_clearance(int o, double theta)
     auto it = clearance_of_.find(key);
     if (it == clearance_of_.end()) {
       Pose2 robot_at = grasp_pose(o, Pose2{0, 0, theta});
-      it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o, theta), robot_at)).first;
+      it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o, theta), robot_at))
+               .first;
     }
     out.push_back(&it->second);
   }
@@ -81,7 +83,8 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
     double r = geometry::clearance_inside(robot_shape_, {}, Vec2(0, 0)) - 1e-3;
     Disc d;
     if (r > 0.01) {
-      for (int k = 0; k < 8; ++k) d.shape.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
+      for (int k = 0; k < 8; ++k)
+        d.shape.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
       d.room = geometry::placements_within(workspace_, d.shape).subtract(obstacle_region_.minkowski(d.shape));
     }
     disc_ = std::make_unique<Disc>(std::move(d));
@@ -109,7 +112,8 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
           grown.push_back(geometry::convex_hull(std::move(sums)));
         }
       }
-      it = d.free.emplace(ignore, grown.empty() ? d.room : d.room.subtract(Region::from_polygons(grown))).first;
+      it = d.free.emplace(ignore, grown.empty() ? d.room : d.room.subtract(Region::from_polygons(grown)))
+               .first;
     }
     free = &it->second;
   }

@@ -67,17 +67,20 @@ double angle_gap(double a, double b) { return std::fabs(geometry::wrap_angle(a -
 
 std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& near, double spacing,
                                               size_t count, const Footprint& carrying) const {
-  return pick_points(free, [&](const Vec2& p) { return (p - near).squaredNorm(); }, spacing, count, carrying);
+  return pick_points(
+      free, [&](const Vec2& p) { return (p - near).squaredNorm(); }, spacing, count, carrying);
 }
 
-std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
-                                              double spacing, size_t count, const Footprint& carrying) const {
+std::vector<Vec2> GeometricWorld::pick_points(const Region& free,
+                                              const std::function<double(const Vec2&)>& cost, double spacing,
+                                              size_t count, const Footprint& carrying) const {
   return pick_points(free, {}, cost, spacing, count, carrying, Pose2{0, 0, home_.theta});
 }
 
 std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vector<const Region*>& exclude,
                                               const std::function<double(const Vec2&)>& cost, double spacing,
-                                              size_t count, const Footprint& carrying, const Pose2& robot_at) const {
+                                              size_t count, const Footprint& carrying,
+                                              const Pose2& robot_at) const {
   std::vector<Vec2> out;
   if (free.empty() || count == 0) return out;
   geometry::Box2 b = free.bounds();
@@ -99,7 +102,8 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vec
   double x0 = std::ceil(b.lo.x() / spacing) * spacing, y0 = std::ceil(b.lo.y() / spacing) * spacing;
   std::vector<Vec2> cands;
   std::vector<bool> snug;  // closer than kSlack to the free region's edge
-  for (const auto& hit : geometry::grid_inside(views, excluded, x0, y0, b.hi.x(), b.hi.y(), spacing, kSlack, 40000)) {
+  for (const auto& hit :
+       geometry::grid_inside(views, excluded, x0, y0, b.hi.x(), b.hi.y(), spacing, kSlack, 40000)) {
     cands.push_back(hit.p);
     snug.push_back(hit.snug);
   }
@@ -135,8 +139,9 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vec
     for (const auto& c : rest.components()) {
       for (const Vec2& p : thin_points(c.outer, spacing)) cands.push_back(p);
     }
-    cands.erase(std::remove_if(cands.begin(), cands.end(), [&](const Vec2& p) { return !rest.contains_point(p); }),
-                cands.end());
+    cands.erase(
+        std::remove_if(cands.begin(), cands.end(), [&](const Vec2& p) { return !rest.contains_point(p); }),
+        cands.end());
     snug.assign(cands.size(), true);
     choose();
   }
@@ -182,6 +187,7 @@ std::vector<double> GeometricWorld::orientations(int o, const Region& area) cons
   });
   for (const auto& [t, w] : bases) {
     std::vector<double> turns;
+    turns.reserve(turns.size() + 4);
     for (int k = 0; k < 4; ++k) turns.push_back(geometry::wrap_angle(t + k * M_PI / 2));
     std::stable_sort(turns.begin(), turns.end(), [&](double x, double y) {
       double gx = angle_gap(x, now), gy = angle_gap(y, now);
@@ -195,7 +201,8 @@ std::vector<double> GeometricWorld::orientations(int o, const Region& area) cons
 
 GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const Region& inside,
                                                     const std::vector<uint32_t>& avoid, bool parking,
-                                                    size_t count, const std::function<double(const Vec2&)>& cost,
+                                                    size_t count,
+                                                    const std::function<double(const Vec2&)>& cost,
                                                     double spacing) {
   Found f;
   Polygon2 shape = oriented_shape(o, theta);
@@ -211,8 +218,9 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
     blocked.insert(blocked.begin(), &grown_by(o, theta, kObstaclesKey));
     for (uint32_t a : avoid) blocked.push_back(&grown_by(o, theta, a));
     pts = pick_points(within, blocked, cost, spacing, count, carrying, robot_at);
-    if (pts.empty() && pick_points(within, {&grown_by(o, theta, kObstaclesKey)}, cost, spacing, 1, carrying,
-                                   robot_at).empty()) {
+    if (pts.empty() &&
+        pick_points(within, {&grown_by(o, theta, kObstaclesKey)}, cost, spacing, 1, carrying, robot_at)
+            .empty()) {
       f.stage = within.subtract(grown_by(o, theta, kObstaclesKey)).empty() ? 1 : 2;
     } else {
       f.stage = 3;
@@ -226,6 +234,7 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
     // to put it down, and to pick it up again. The regions to avoid are
     // avoided by both kinds.
     std::vector<const Region*> avoided;
+    avoided.reserve(avoid.size());
     for (uint32_t a : avoid) avoided.push_back(&grown_by(o, theta, a));
     std::vector<const Region*> clear_of = others_clearance(o, theta);
     clear_of.insert(clear_of.end(), avoided.begin(), avoided.end());
@@ -250,10 +259,12 @@ std::string GeometricWorld::no_fit_reason(int o, const std::string& where, int s
   char size[64];
   std::snprintf(size, sizeof size, "%.3g x %.3g m", box.size().x(), box.size().y());
   std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
-  std::string turns = " (" + std::to_string(tried) + (tried == 1 ? " orientation tried)" : " orientations tried)");
+  std::string turns =
+      " (" + std::to_string(tried) + (tried == 1 ? " orientation tried)" : " orientations tried)");
   switch (stage) {
     case 0: return name + " (" + size + ") fits no placement inside " + where + turns;
-    case 1: return name + " (" + size + ") fits no placement inside " + where + " clear of fixed obstacles" + turns;
+    case 1:
+      return name + " (" + size + ") fits no placement inside " + where + " clear of fixed obstacles" + turns;
     default:
       return "the robot carrying " + name + " cannot stand at any placement inside " + where +
              " 1 cm clear of the fixed obstacles, as paths need" + turns;

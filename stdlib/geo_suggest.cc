@@ -180,8 +180,9 @@ std::vector<uint32_t> GeometricWorld::suggest_placements_avoiding(int o, uint32_
   }
   if (clear.empty()) {
     empty_reason_ = !avoid.empty() && stage >= 2
-                        ? "no placement inside " + region_label(region) + " stays clear of the regions to avoid (" +
-                              std::to_string(turns.size()) + " orientations tried)"
+                        ? "no placement inside " + region_label(region) +
+                              " stays clear of the regions to avoid (" + std::to_string(turns.size()) +
+                              " orientations tried)"
                         : no_fit_reason(o, region_label(region), stage, turns.size());
   }
   return handles(clear);
@@ -224,13 +225,15 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
     }
   }
   std::vector<uint32_t> out;
+  out.reserve(out.size() + pts.size());
   for (const Vec2& p : pts) out.push_back(footprint_handle(o, Pose2{p.x(), p.y(), theta}));
   if (out.empty()) {
     std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
     std::string where = within ? "inside the regions given" : "in the workspace";
-    empty_reason_ = "no place " + where + " where " + name + " stands clear of the fixed obstacles, the other bodies" +
-                    (avoid.empty() ? "" : " and the regions to avoid") + " with room for the robot (" +
-                    std::to_string(turns.size()) + (turns.size() == 1 ? " orientation" : " orientations") + " tried)";
+    empty_reason_ =
+        "no place " + where + " where " + name + " stands clear of the fixed obstacles, the other bodies" +
+        (avoid.empty() ? "" : " and the regions to avoid") + " with room for the robot (" +
+        std::to_string(turns.size()) + (turns.size() == 1 ? " orientation" : " orientations") + " tried)";
   }
   return out;
 }
@@ -275,13 +278,15 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
     std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
     Footprint carrying = robot_footprint(o, kPlanningMargin);
     auto what_at = [&](const Pose2& q) {
-      return fixed_.first_collision(carrying, q) == kBoundaryOwner ? "leaves the workspace" : "meets a fixed obstacle";
+      return fixed_.first_collision(carrying, q) == kBoundaryOwner ? "leaves the workspace"
+                                                                   : "meets a fixed obstacle";
     };
     if (fixed_.collides(carrying, req.from)) {
-      empty_reason_ = std::string("the robot carrying ") + name + " " + what_at(req.from) + " at home (paths keep 1 cm clear)";
+      empty_reason_ = std::string("the robot carrying ") + name + " " + what_at(req.from) +
+                      " at home (paths keep 1 cm clear)";
     } else if (fixed_.collides(carrying, req.to)) {
-      empty_reason_ = "the robot carrying " + name + " " + what_at(req.to) + " (paths keep 1 cm clear) where it would stand to reach " +
-                      region_label(target_region);
+      empty_reason_ = "the robot carrying " + name + " " + what_at(req.to) +
+                      " (paths keep 1 cm clear) where it would stand to reach " + region_label(target_region);
     } else if (!disc_may_pass(req.from.position(), req.to.position(), false, o)) {
       empty_reason_ = "no way from home to " + region_label(target_region) + " past the fixed obstacles";
     } else {

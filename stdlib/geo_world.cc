@@ -50,8 +50,10 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     space = to_polygon(ws.workspace);
   } else {
     geometry::Box2 b{home_.position(), home_.position()};
-    for (const auto& o : obstacles) for (const auto& v : o.pts) b.extend(v);
-    for (const auto& r : ws.regions) for (const auto& v : r.area.pts) b.extend(Vec2(v.x, v.y));
+    for (const auto& o : obstacles)
+      for (const auto& v : o.pts) b.extend(v);
+    for (const auto& r : ws.regions)
+      for (const auto& v : r.area.pts) b.extend(Vec2(v.x, v.y));
     for (const auto& bd : ws.bodies) b.extend(Vec2(bd.pose.x, bd.pose.y));
     space = geometry::rectangle(geometry::Box2{b.lo - Vec2(1, 1), b.hi + Vec2(1, 1)});
   }
@@ -90,7 +92,8 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     for (const auto& other : ws.bodies) {
       size_t p = other.object.index();
       if (p < o && fp.overlaps(footprint_region(static_cast<int>(p)))) {
-        issues->push_back({b.loc, "bodies '" + name_of(p) + "' and '" + name_of(o) + "' overlap at the start"});
+        issues->push_back(
+            {b.loc, "bodies '" + name_of(p) + "' and '" + name_of(o) + "' overlap at the start"});
       }
     }
     movable_.add(static_cast<int>(o), body_shape_at(o));
@@ -106,7 +109,8 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
   }
   int body_hit = movable_.first_collision(robot, home_);
   if (body_hit >= 0) {
-    issues->push_back({ws.loc, "the robot starts in collision with body '" + name_of(static_cast<size_t>(body_hit)) + "'"});
+    issues->push_back(
+        {ws.loc, "the robot starts in collision with body '" + name_of(static_cast<size_t>(body_hit)) + "'"});
   }
   initial_ = bodies_;
   Value hv = Value::of(VKind::kPose);
@@ -219,7 +223,8 @@ bool GeometricWorld::in_region(int o, uint32_t region) const {
   const Body& b = bodies_[static_cast<size_t>(o)];
   if (!b.present || b.held) return false;
   const RegionRec& r = regions_[region];
-  if (r.owner == o && r.pose.x == b.pose.x && r.pose.y == b.pose.y && r.pose.theta == b.pose.theta) return true;
+  if (r.owner == o && r.pose.x == b.pose.x && r.pose.y == b.pose.y && r.pose.theta == b.pose.theta)
+    return true;
   return grown(r).contains(footprint_region(o));
 }
 
@@ -232,7 +237,8 @@ bool GeometricWorld::overlaps(int o, uint32_t region) const {
   const RegionRec& r = regions_[region];
   if (!r.triangles) {
     r.triangles = std::make_unique<std::vector<std::pair<Polygon2, geometry::Box2>>>();
-    for (const auto& t : r.area.triangles()) r.triangles->emplace_back(geometry::normalised(t), geometry::bounds(t));
+    for (const auto& t : r.area.triangles())
+      r.triangles->emplace_back(geometry::normalised(t), geometry::bounds(t));
   }
   constexpr double kSure = 1e-9;
   bool unsure = false;
@@ -268,7 +274,8 @@ ValueId GeometricWorld::test(ir::BuiltinId test, const std::vector<ValueId>& arg
   }
 }
 
-planner::CallResult GeometricWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task& task) {
+planner::CallResult GeometricWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& args,
+                                         planner::Task& task) {
   try {
     return call_unguarded(fn, args, task);
   } catch (const std::exception& e) {
@@ -293,12 +300,23 @@ ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<Val
       return task_.values.boolean(clear_except(r, except));
     }
     // Not tests: the type checker never lets them stand here.
-    case Builtin::kLocation: case Builtin::kSweptVol: case Builtin::kDisjoint: case Builtin::kOverlapsRegion:
-    case Builtin::kContains: case Builtin::kPathLength: case Builtin::kSuggestParking:
-    case Builtin::kSuggestParkingIn: case Builtin::kSuggestPlacements: case Builtin::kSuggestPlacementsAvoiding:
-    case Builtin::kSuggestPaths: case Builtin::kPick: case Builtin::kPlace: case Builtin::kWash:
-    case Builtin::kVacuum: case Builtin::kMop: case Builtin::kCount:
-      break;
+    case Builtin::kLocation:
+    case Builtin::kSweptVol:
+    case Builtin::kDisjoint:
+    case Builtin::kOverlapsRegion:
+    case Builtin::kContains:
+    case Builtin::kPathLength:
+    case Builtin::kSuggestParking:
+    case Builtin::kSuggestParkingIn:
+    case Builtin::kSuggestPlacements:
+    case Builtin::kSuggestPlacementsAvoiding:
+    case Builtin::kSuggestPaths:
+    case Builtin::kPick:
+    case Builtin::kPlace:
+    case Builtin::kWash:
+    case Builtin::kVacuum:
+    case Builtin::kMop:
+    case Builtin::kCount: break;
   }
   return planner::kNoValue;
 }
@@ -337,6 +355,7 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
   };
   auto seq = [&](const std::vector<uint32_t>& handles, bool paths) {
     std::vector<ValueId> vs;
+    vs.reserve(handles.size());
     for (uint32_t h : handles) vs.push_back(paths ? path_value(h) : region_value(h));
     return task_.values.seq(std::move(vs));
   };
@@ -358,7 +377,8 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
     }
     case Builtin::kSweptVol: {
       const Value& p = task_.values.get(args[0]);
-      if (p.kind != VKind::kPath || p.handle >= paths_.size()) return planner::CallResult{false, 0, "not a path"};
+      if (p.kind != VKind::kPath || p.handle >= paths_.size())
+        return planner::CallResult{false, 0, "not a path"};
       const PathRec& rec = paths_[p.handle];
       if (!rec.swept) rec.swept = std::make_unique<Region>(swept(rec.path, rec.object));
       r.value = region_value(region_handle(*rec.swept));
@@ -377,7 +397,8 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
     }
     case Builtin::kPathLength: {
       const Value& p = task_.values.get(args[0]);
-      if (p.kind != VKind::kPath || p.handle >= paths_.size()) return planner::CallResult{false, 0, "not a path"};
+      if (p.kind != VKind::kPath || p.handle >= paths_.size())
+        return planner::CallResult{false, 0, "not a path"};
       r.value = task_.values.real(geometry::path_length(paths_[p.handle].path) * 2);  // out and back
       break;
     }
@@ -392,7 +413,8 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       } else {
         std::vector<uint32_t> avoid = regions_of(args[2]);
         if (avoid.empty()) empty_reason_ = "nothing to avoid";
-        r.value = seq(avoid.empty() ? std::vector<uint32_t>{} : suggest_placements_avoiding(o, reg, avoid), false);
+        r.value =
+            seq(avoid.empty() ? std::vector<uint32_t>{} : suggest_placements_avoiding(o, reg, avoid), false);
       }
       break;
     }
@@ -407,7 +429,8 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       if (!need_body(o)) return r;
       std::vector<uint32_t> within = regions_of(args[1]);
       if (within.empty()) empty_reason_ = "no region to park in";
-      r.value = seq(within.empty() ? std::vector<uint32_t>{} : suggest_parking(o, regions_of(args[2]), &within), false);
+      r.value = seq(
+          within.empty() ? std::vector<uint32_t>{} : suggest_parking(o, regions_of(args[2]), &within), false);
       break;
     }
     case Builtin::kSuggestPaths: {
@@ -419,9 +442,17 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       break;
     }
     // Tests and primitives are not called (test() and execute() take them).
-    case Builtin::kInRegion: case Builtin::kOverlaps: case Builtin::kClearExcept: case Builtin::kPick:
-    case Builtin::kPlace: case Builtin::kWash: case Builtin::kVacuum: case Builtin::kMop: case Builtin::kCount:
-      return planner::CallResult{false, 0, "'" + m_.builtins[fn.index()].name + "' is not a function or suggester"};
+    case Builtin::kInRegion:
+    case Builtin::kOverlaps:
+    case Builtin::kClearExcept:
+    case Builtin::kPick:
+    case Builtin::kPlace:
+    case Builtin::kWash:
+    case Builtin::kVacuum:
+    case Builtin::kMop:
+    case Builtin::kCount:
+      return planner::CallResult{false, 0,
+                                 "'" + m_.builtins[fn.index()].name + "' is not a function or suggester"};
   }
   if (r.ok) r.note = empty_reason_;
   return r;

@@ -11,10 +11,10 @@
 #pragma once
 #include <functional>
 #include <map>
-#include <unordered_map>
 #include <memory>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "geometry/collision.h"
@@ -46,14 +46,15 @@ constexpr int kBoundaryOwner = 1000001;
 
 // The square of half-side e about the origin: a region grown by it gains
 // every point within e in x and y (in_region's tolerance, exact fits).
-inline Polygon2 tiny_square(double e) { return geometry::rectangle(geometry::Box2{Vec2(-e, -e), Vec2(e, e)}); }
+inline Polygon2 tiny_square(double e) {
+  return geometry::rectangle(geometry::Box2{Vec2(-e, -e), Vec2(e, e)});
+}
 
 class GeometricWorld : public planner::World {
  public:
   // Null when the geometry is unusable; `issues` says why, with locations.
   static std::unique_ptr<GeometricWorld> create(const ir::Module& m, planner::Task& task,
-                                                const WorldOptions& options,
-                                                std::vector<WorldIssue>* issues);
+                                                const WorldOptions& options, std::vector<WorldIssue>* issues);
 
   bool geometric() const override { return true; }
   uint64_t version() const override { return version_; }
@@ -89,7 +90,7 @@ class GeometricWorld : public planner::World {
   const Region& workspace() const { return workspace_; }
   const Region& obstacles() const { return obstacle_region_; }
   const ir::Module& module() const { return m_; }
-  Region footprint_region(int object) const;   // current footprint (empty while held)
+  Region footprint_region(int object) const;  // current footprint (empty while held)
   // The geometry behind region and path values (null for other values).
   const Region* region_area(ValueId v) const;
   const Path2* path_of(ValueId v) const;
@@ -109,7 +110,8 @@ class GeometricWorld : public planner::World {
   std::vector<uint32_t> suggest_placements(int o, uint32_t region);
   // The same, overlapping none of `avoid`: places in a region that leave
   // room for what the goal still needs (nothing when avoid is empty).
-  std::vector<uint32_t> suggest_placements_avoiding(int o, uint32_t region, const std::vector<uint32_t>& avoid);
+  std::vector<uint32_t> suggest_placements_avoiding(int o, uint32_t region,
+                                                    const std::vector<uint32_t>& avoid);
   // Inside the union of `within` when it is given.
   std::vector<uint32_t> suggest_parking(int o, const std::vector<uint32_t>& avoid,
                                         const std::vector<uint32_t>* within = nullptr);
@@ -156,7 +158,7 @@ class GeometricWorld : public planner::World {
   Pose2 grasp_pose(int o, const Pose2& body_pose) const;
   Polygon2 oriented_shape(int o) const;  // the body's shape at its orientation, around the origin
   Polygon2 oriented_shape(int o, double theta) const;  // the same at orientation theta
-  Polygon2 body_shape_at(size_t o) const;  // the body's shape at its pose, in the world
+  Polygon2 body_shape_at(size_t o) const;              // the body's shape at its pose, in the world
   // Grid points of `free`, spread apart, where the robot carrying a body fits
   // (standing at `robot_at` from the point), best first by `cost` (then by position, for
   // determinism). A free region too thin for the grid (a degenerate fit grown
@@ -181,8 +183,9 @@ class GeometricWorld : public planner::World {
     size_t clear = 0;
     int stage = 0;  // 0 nothing inside, 1 none clear of obstacles, 2 none reachable or free, 3 found
   };
-  Found placements_at(int o, double theta, const Region& inside, const std::vector<uint32_t>& avoid, bool parking,
-                      size_t count, const std::function<double(const Vec2&)>& cost, double spacing);
+  Found placements_at(int o, double theta, const Region& inside, const std::vector<uint32_t>& avoid,
+                      bool parking, size_t count, const std::function<double(const Vec2&)>& cost,
+                      double spacing);
   // "a (0.5 x 0.5 m) fits no placement inside bin ..." for the furthest stage reached.
   std::string no_fit_reason(int o, const std::string& where, int stage, size_t tried) const;
   std::string region_label(uint32_t region);  // its name, or its printed value (region#3)
@@ -199,7 +202,8 @@ class GeometricWorld : public planner::World {
   // Centres where a body of `shape`, with the robot standing at `robot_at`
   // from its centre to grasp it, would meet one of `others` (in world
   // coordinates).
-  Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape, const Pose2& robot_at) const;
+  Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape,
+                         const Pose2& robot_at) const;
   // Body::grip of every body, chosen once from the start state, nearest
   // home first (geo_grip.cc); choose_grip is one body's, given the bodies
   // the robot touches at the grips chosen so far, and says whom it touches.
@@ -253,9 +257,9 @@ class GeometricWorld : public planner::World {
   double slip_ = 0;
   std::vector<Body> bodies_, initial_;
   int held_ = -1;
-  geometry::CollisionScene fixed_;   // obstacles and the workspace boundary
-  geometry::CollisionScene movable_; // the bodies that are down
-  std::vector<RegionRec> regions_;   // named regions first, by RegionId
+  geometry::CollisionScene fixed_;    // obstacles and the workspace boundary
+  geometry::CollisionScene movable_;  // the bodies that are down
+  std::vector<RegionRec> regions_;    // named regions first, by RegionId
   std::vector<PathRec> paths_;
   std::map<std::pair<int, uint32_t>, uint32_t> path_index_;  // (body, target footprint) -> path
   std::map<std::tuple<int, double, double, double>, uint32_t> footprint_index_;
@@ -284,8 +288,8 @@ class GeometricWorld : public planner::World {
   // (o, o's orientation, other body, its pose) -> robot_clearance of it
   mutable std::map<std::tuple<int, long long, int, long long, long long, long long>, Region> clearance_of_;
   struct Disc {
-    Polygon2 shape;      // empty: the robot has no inscribed disc worth testing
-    Region room;         // where it fits in the workspace, clear of the obstacles
+    Polygon2 shape;  // empty: the robot has no inscribed disc worth testing
+    Region room;     // where it fits in the workspace, clear of the obstacles
     uint64_t version = UINT64_MAX;
     std::map<int, Region> free;  // ignored body -> room clear of the others too, at `version`
   };

@@ -2,6 +2,8 @@
 // geometry, the primitives' refusals, start-state checks, and properties over
 // random worlds (parking never overlaps what it must avoid, suggested paths
 // stay clear at a finer resolution, placing at a suggested placement works).
+#include "stdlib/geo_world.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,9 +12,8 @@
 
 #include "geometry/motion.h"
 #include "planner/task.h"
-#include "stdlib/geo_world.h"
-#include "stdlib/testing.h"
 #include "stdlib/signatures.h"
+#include "stdlib/testing.h"
 
 namespace hpn::stdlib {
 namespace {
@@ -24,7 +25,8 @@ const std::string kRoom =
     "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (1, 1)\n"
     "  region left = rect(0, 0, 5, 6)\n  region shelf = rect(8, 4, 9.5, 5.5)\n"
     "  region strip = rect(2.9, 0, 3.1, 6)\n  region dock = rect(6, 0.5, 7.5, 2)\n"
-    "  body a box(0.4, 0.4) at (2, 3)\n  body b box(0.4, 0.4) at (3, 3)\n  body c box(0.4, 0.4) at (8.5, 4.5)";
+    "  body a box(0.4, 0.4) at (2, 3)\n  body b box(0.4, 0.4) at (3, 3)\n  body c box(0.4, 0.4) at (8.5, "
+    "4.5)";
 
 TEST(GeoWorld, Tests) {
   World t(kRoom);
@@ -103,7 +105,8 @@ TEST(GeoWorld, SuggestersAndPrimitives) {
   EXPECT_GT(t.w->version(), v0);
   EXPECT_EQ(t.call("location", {t.obj("a"), t.start()}), planner::kNothing);  // held: nowhere
   EXPECT_FALSE(t.test("in_region", {t.obj("a"), t.region("left")}));
-  auto again = t.w->execute(t.primitive("pick", {t.obj("b"), t.call("location", {t.obj("b"), t.start()}), to_a[0]}), *t.task);
+  auto again = t.w->execute(
+      t.primitive("pick", {t.obj("b"), t.call("location", {t.obj("b"), t.start()}), to_a[0]}), *t.task);
   EXPECT_FALSE(again.ok);  // the hand is full
   auto placed = t.w->execute(t.primitive("place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
   ASSERT_TRUE(placed.ok) << placed.reason;
@@ -112,7 +115,8 @@ TEST(GeoWorld, SuggestersAndPrimitives) {
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("dock")}));
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), places[0]}));
   // wash needs a washer, vacuum a clear floor.
-  EXPECT_EQ(t.w->execute(t.primitive("wash", {t.obj("a")}), *t.task).reason, "the world has no region named washer");
+  EXPECT_EQ(t.w->execute(t.primitive("wash", {t.obj("a")}), *t.task).reason,
+            "the world has no region named washer");
   auto vac = t.w->execute(t.primitive("vacuum", {t.region("strip")}), *t.task);
   EXPECT_FALSE(vac.ok);
   EXPECT_EQ(vac.reason, "cannot vacuum 'strip': 'b' is on the floor");
@@ -120,8 +124,10 @@ TEST(GeoWorld, SuggestersAndPrimitives) {
 
 TEST(GeoWorld, PickRefusesABlockedMotion) {
   // b stands between home and a: the path planned against fixed obstacles runs through it.
-  World t("  workspace rect(0, 0, 10, 2)\n  robot box(0.5, 0.5) at (1, 1)\n"
-          "  body a box(0.4, 0.4) at (8, 1)\n  body b box(0.4, 1.8) at (5, 1)", "a, b");
+  World t(
+      "  workspace rect(0, 0, 10, 2)\n  robot box(0.5, 0.5) at (1, 1)\n"
+      "  body a box(0.4, 0.4) at (8, 1)\n  body b box(0.4, 1.8) at (5, 1)",
+      "a, b");
   ASSERT_TRUE(t.w);
   ValueId home = t.w->home(*t.task);
   ValueId loc = t.call("location", {t.obj("a"), t.start()});
@@ -136,8 +142,10 @@ TEST(GeoWorld, PickRefusesABlockedMotion) {
 
 TEST(GeoWorld, SuggestPathsPassesBodiesWhereThereIsRoomAndNotWhereThereIsNone) {
   // Room to pass b: the path goes around it, so nothing need be moved.
-  World open("  workspace rect(0, 0, 10, 4)\n  robot box(0.5, 0.5) at (1, 2)\n"
-             "  body a box(0.4, 0.4) at (8, 2)\n  body b box(0.4, 0.4) at (5, 2)", "a, b");
+  World open(
+      "  workspace rect(0, 0, 10, 4)\n  robot box(0.5, 0.5) at (1, 2)\n"
+      "  body a box(0.4, 0.4) at (8, 2)\n  body b box(0.4, 0.4) at (5, 2)",
+      "a, b");
   ASSERT_TRUE(open.w);
   ValueId loc = open.call("location", {open.obj("a"), open.start()});
   auto p = open.seq(open.call("suggest_paths", {open.obj("a"), loc, open.w->home(*open.task), open.start()}));
@@ -145,11 +153,15 @@ TEST(GeoWorld, SuggestPathsPassesBodiesWhereThereIsRoomAndNotWhereThereIsNone) {
   ValueId sv = open.call("swept_vol", {p[0]});
   EXPECT_TRUE(open.test("clear_except", {sv, open.task->values.set({open.obj("a")})}));
   // a walled in by fixed obstacles: no path at all, and none suggested.
-  World shut("  workspace rect(0, 0, 10, 4)\n  robot box(0.5, 0.5) at (1, 2)\n"
-             "  obstacle rect(6, 0, 6.2, 4)\n  body a box(0.4, 0.4) at (8, 2)", "a");
+  World shut(
+      "  workspace rect(0, 0, 10, 4)\n  robot box(0.5, 0.5) at (1, 2)\n"
+      "  obstacle rect(6, 0, 6.2, 4)\n  body a box(0.4, 0.4) at (8, 2)",
+      "a");
   ASSERT_TRUE(shut.w);
   loc = shut.call("location", {shut.obj("a"), shut.start()});
-  EXPECT_TRUE(shut.seq(shut.call("suggest_paths", {shut.obj("a"), loc, shut.w->home(*shut.task), shut.start()})).empty());
+  EXPECT_TRUE(
+      shut.seq(shut.call("suggest_paths", {shut.obj("a"), loc, shut.w->home(*shut.task), shut.start()}))
+          .empty());
 }
 
 // Random worlds: a few boxes scattered among a few obstacles.
@@ -158,10 +170,13 @@ TEST(GeoWorld, RandomWorldProperties) {
   std::uniform_real_distribution<double> ux(0.8, 9.2), uy(0.8, 5.2);
   int checked_parkings = 0, checked_paths = 0, placed = 0, checked_overlaps = 0;
   for (int trial = 0; trial < 6; ++trial) {
-    std::string block = "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n  region zone = rect(6, 0, 10, 6)\n";
+    std::string block =
+        "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n  region zone = rect(6, 0, 10, "
+        "6)\n";
     std::vector<std::pair<double, double>> placed_at;
     auto far = [&](double x, double y, double d) {
-      for (auto& [px, py] : placed_at) if (std::hypot(px - x, py - y) < d) return false;
+      for (auto& [px, py] : placed_at)
+        if (std::hypot(px - x, py - y) < d) return false;
       return std::hypot(x - 0.5, y - 0.5) > 1.2;
     };
     for (int k = 0; k < 2; ++k) {
@@ -217,7 +232,8 @@ TEST(GeoWorld, RandomWorldProperties) {
         uint32_t svh = t.handle(t.call("swept_vol", {p}));
         for (size_t q = 0; q < bodies.size(); ++q) {
           ++checked_overlaps;
-          EXPECT_EQ(t.w->overlaps(static_cast<int>(q), svh), t.w->footprint_region(static_cast<int>(q)).overlaps(*sv));
+          EXPECT_EQ(t.w->overlaps(static_cast<int>(q), svh),
+                    t.w->footprint_region(static_cast<int>(q)).overlaps(*sv));
         }
       }
       // Pick it and put it in the zone, where a placement is suggested.
@@ -248,15 +264,20 @@ TEST(GeoWorld, RandomWorldProperties) {
 }
 
 TEST(GeoWorld, StartStateIsChecked) {
-  World overlap("  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n"
-                "  body a box(1, 1) at (2, 2)\n  body b box(1, 1) at (2.5, 2)", "a, b");
+  World overlap(
+      "  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n"
+      "  body a box(1, 1) at (2, 2)\n  body b box(1, 1) at (2.5, 2)",
+      "a, b");
   EXPECT_FALSE(overlap.w);
   ASSERT_EQ(overlap.issues.size(), 1u);
   EXPECT_EQ(overlap.issues[0].message, "bodies 'a' and 'b' overlap at the start");
-  World outside("  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n  body a box(1, 1) at (3.8, 2)", "a");
+  World outside(
+      "  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (0.5, 0.5)\n  body a box(1, 1) at (3.8, 2)",
+      "a");
   ASSERT_EQ(outside.issues.size(), 1u);
   EXPECT_EQ(outside.issues[0].message, "body 'a' is not inside the workspace");
-  World robot("  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (2, 2)\n  obstacle rect(1.9, 1.9, 3, 3)", "a");
+  World robot(
+      "  workspace rect(0, 0, 4, 4)\n  robot box(0.5, 0.5) at (2, 2)\n  obstacle rect(1.9, 1.9, 3, 3)", "a");
   ASSERT_EQ(robot.issues.size(), 1u);
   EXPECT_EQ(robot.issues[0].message, "the robot collides with an obstacle at its home pose");
 }
@@ -277,10 +298,12 @@ TEST(BuiltinsDoc, EveryBuiltinIsDocumented) {
   size_t rows = 0;
   for (const auto& b : builtin_signatures()) {
     std::string sig = "(";
-    for (size_t i = 0; i < b.params.size(); ++i) sig += (i ? ", " : "") + b.params[i].name + ": " + b.params[i].type;
+    for (size_t i = 0; i < b.params.size(); ++i)
+      sig += (i ? ", " : "") + b.params[i].name + ": " + b.params[i].type;
     sig += ")";
     if (!b.result.empty()) sig += " -> " + b.result;
-    std::string row = "| `" + b.name + "` | " + ir::builtin_kind_name(b.kind) + " | `" + sig + "` | " + b.doc + " |";
+    std::string row =
+        "| `" + b.name + "` | " + ir::builtin_kind_name(b.kind) + " | `" + sig + "` | " + b.doc + " |";
     EXPECT_NE(doc.find(row), std::string::npos) << "missing or different in docs/builtins.md:\n" << row;
     ++rows;
   }

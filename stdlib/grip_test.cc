@@ -113,8 +113,10 @@ TEST(Grip, NoTwoBodiesInClutterBlockEachOther) {
     ASSERT_TRUE(t.w) << block;
     std::vector<std::string> names;
     std::stringstream in(objects);
-    for (std::string name; std::getline(in, name, ',');) names.push_back(name.substr(name.find_first_not_of(' ')));
+    for (std::string name; std::getline(in, name, ',');)
+      names.push_back(name.substr(name.find_first_not_of(' ')));
     std::vector<planner::ValueId> swept;
+    swept.reserve(names.size());
     for (const auto& n : names) swept.push_back(path_to(t, n, nullptr));
     for (size_t i = 0; i < names.size(); ++i) {
       for (size_t j = i + 1; j < names.size(); ++j) {

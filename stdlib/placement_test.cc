@@ -26,7 +26,8 @@ std::string area(const Polygon2& p) {
   std::ostringstream s;
   s.precision(17);
   s << "polygon(";
-  for (size_t i = 0; i < p.pts.size(); ++i) s << (i ? ", " : "") << "(" << p.pts[i].x() << ", " << p.pts[i].y() << ")";
+  for (size_t i = 0; i < p.pts.size(); ++i)
+    s << (i ? ", " : "") << "(" << p.pts[i].x() << ", " << p.pts[i].y() << ")";
   s << ")";
   return s.str();
 }
@@ -77,12 +78,14 @@ class Placing {
     w.precision(17);
     w << "  workspace rect(0, 0, 10, 10)\n  robot box(0.2, 0.2) at (5, 8.6)\n"
       << "  region target = " << area(c.region) << "\n"
-      << "  body a " << area(c.shape) << " at (" << c.start.x << ", " << c.start.y << ", " << c.start.theta << ")\n";
+      << "  body a " << area(c.shape) << " at (" << c.start.x << ", " << c.start.y << ", " << c.start.theta
+      << ")\n";
     t = std::make_unique<TestWorld>(w.str(), "a");
   }
   Result suggest() {
     Result r;
-    auto call = t->w->call(t->builtin("suggest_placements"), {t->obj("a"), t->region("target"), t->start()}, *t->task);
+    auto call = t->w->call(t->builtin("suggest_placements"), {t->obj("a"), t->region("target"), t->start()},
+                           *t->task);
     EXPECT_TRUE(call.ok) << call.error;
     r.placements = t->seq(call.value);
     r.reason = call.note;
@@ -127,7 +130,8 @@ std::vector<Case> cases() {
     c.region = geometry::transformed(grown, at);
     c.fits = true;
     c.no_fit = false;
-    c.name = "fit kind=" + std::to_string(k) + " margin=" + std::to_string(margin) + " turn=" + std::to_string(theta);
+    c.name = "fit kind=" + std::to_string(k) + " margin=" + std::to_string(margin) +
+             " turn=" + std::to_string(theta);
     out.push_back(c);
     // The body's own shape shrunk by 3% about its centroid, at the same
     // pose: smaller in area than the body, so nothing fits.
@@ -155,7 +159,8 @@ std::vector<Case> cases() {
     // Fits at a tilt alone are not sought (docs/builtins.md): neither required nor excluded.
     c.fits = fits && !only_tilted;
     c.no_fit = !fits;
-    c.name = "box " + std::to_string(p) + "x" + std::to_string(q) + " in " + std::to_string(a) + "x" + std::to_string(b);
+    c.name = "box " + std::to_string(p) + "x" + std::to_string(q) + " in " + std::to_string(a) + "x" +
+             std::to_string(b);
     out.push_back(c);
   }
   // Boxes in a concave region, an L of two arms: a box fits when it fits
@@ -171,8 +176,8 @@ std::vector<Case> cases() {
     double lo = std::min(p, q), hi = std::max(p, q);
     c.fits = lo <= w && hi <= l;
     c.no_fit = lo > l;  // wider than the L's whole extent
-    c.name = "box " + std::to_string(p) + "x" + std::to_string(q) + " in an L of arms " + std::to_string(w) + "x" +
-             std::to_string(l);
+    c.name = "box " + std::to_string(p) + "x" + std::to_string(q) + " in an L of arms " + std::to_string(w) +
+             "x" + std::to_string(l);
     out.push_back(c);
   }
   return out;
@@ -226,7 +231,8 @@ TEST(Placements, RandomBodiesAndRegions) {
 }
 
 TEST(Placements, ExplainsARegionOutsideTheWorkspace) {
-  Case c{"outside", box(0.5, 0.5), Pose2{2, 2, 0}, geometry::rectangle({Vec2(12, 12), Vec2(13, 13)}), false, true};
+  Case c{"outside", box(0.5, 0.5), Pose2{2, 2, 0}, geometry::rectangle({Vec2(12, 12), Vec2(13, 13)}),
+         false,     true};
   // The workspace is given, so the region may lie beyond it.
   Placing w(c);
   ASSERT_TRUE(w.t->w);

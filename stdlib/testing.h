@@ -58,12 +58,12 @@ struct TestWorld {
     }
     return planner::kNoValue;
   }
-  ValueId call(const std::string& name, std::vector<ValueId> args) {
+  ValueId call(const std::string& name, const std::vector<ValueId>& args) {
     auto r = w->call(builtin(name), args, *task);
     EXPECT_TRUE(r.ok) << name << ": " << r.error;
     return r.value;
   }
-  bool test(const std::string& name, std::vector<ValueId> args) {
+  bool test(const std::string& name, const std::vector<ValueId>& args) {
     return w->test(builtin(name), args, *task) == planner::kTrue;
   }
   ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
@@ -78,6 +78,5 @@ struct TestWorld {
     return s;
   }
 };
-
 
 }  // namespace hpn::stdlib

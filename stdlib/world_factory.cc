@@ -35,7 +35,8 @@ bool draw_svg(const ir::Module& m, planner::Task&, planner::World& world, const 
     for (const auto& v : regions[i].area.pts) p.pts.emplace_back(v.x, v.y);
     svg.polygon(p, Style{colours[i % 6], colours[i % 6], 0.02, 0.35, false});
     geometry::Box2 rb = geometry::bounds(p);  // label along the top edge, clear of bodies
-    svg.label(geometry::Vec2((rb.lo.x() + rb.hi.x()) / 2, rb.hi.y() - 0.15), m.name(regions[i].name), 0.2, "#333");
+    svg.label(geometry::Vec2((rb.lo.x() + rb.hi.x()) / 2, rb.hi.y() - 0.15), m.name(regions[i].name), 0.2,
+              "#333");
   }
   svg.region(g->obstacles(), Style{"#555", "#333", 0.01, 1, false});
   if (run) {
@@ -63,7 +64,8 @@ bool draw_svg(const ir::Module& m, planner::Task&, planner::World& world, const 
   geometry::Polygon2 robot;
   for (const auto& v : ws.robot_shape.pts) robot.pts.emplace_back(v.x, v.y);
   const ir::Pose& h = ws.has_home ? ws.home : ws.robot_pose;
-  svg.polygon(geometry::transformed(robot, geometry::Pose2{h.x, h.y, h.theta}), Style{"none", "#d62828", 0.03, 1, false});
+  svg.polygon(geometry::transformed(robot, geometry::Pose2{h.x, h.y, h.theta}),
+              Style{"none", "#d62828", 0.03, 1, false});
   svg.label(geometry::Vec2(h.x, h.y), "robot", 0.16, "#d62828");
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << svg.str();

@@ -31,7 +31,7 @@ std::unique_ptr<planner::World> make_geometric_world(const ir::Module& m, planne
                                                      std::vector<WorldIssue>* issues);
 
 // Draws the world (and, when `run` is given, its executed paths and final state).
-bool draw_svg(const ir::Module& m, planner::Task& task, planner::World& world,
-              const planner::RunResult* run, const std::string& path, std::string* error);
+bool draw_svg(const ir::Module& m, planner::Task& task, planner::World& world, const planner::RunResult* run,
+              const std::string& path, std::string* error);
 
 }  // namespace hpn::stdlib

@@ -81,7 +81,8 @@ struct Simulator {
       on[b] = -3;
     } else if (s.prim == "unstack" && a.size() == 2) {
       int b = block(a[0]), c = block(a[1]);
-      if (holding != -2 || on[b] != c || !clear(b)) return fail("unstack(" + a[0] + ", " + a[1] + ") is illegal");
+      if (holding != -2 || on[b] != c || !clear(b))
+        return fail("unstack(" + a[0] + ", " + a[1] + ") is illegal");
       holding = b;
       on[b] = -3;
     } else if (s.prim == "putdown" && a.size() == 1) {
@@ -91,7 +92,8 @@ struct Simulator {
       on[b] = kTable;
     } else if (s.prim == "stack" && a.size() == 2) {
       int b = block(a[0]), c = block(a[1]);
-      if (holding != b || b == c || !clear(c) || on[c] == -3) return fail("stack(" + a[0] + ", " + a[1] + ") is illegal");
+      if (holding != b || b == c || !clear(c) || on[c] == -3)
+        return fail("stack(" + a[0] + ", " + a[1] + ") is illegal");
       holding = -2;
       on[b] = c;
     } else {
@@ -110,12 +112,13 @@ struct Case {
   Config start, goal;
 };
 
-hpn::planner::RunResult solve(const std::string& domain, const std::string& dname, const Case& c,
-                              bool flat, double fail_rate, uint64_t seed) {
+hpn::planner::RunResult solve(const std::string& domain, const std::string& dname, const Case& c, bool flat,
+                              double fail_rate, uint64_t seed) {
   std::string objs;
   for (int b = 0; b < c.n; ++b) objs += (b ? ", " : "") + name(b);
-  std::string problem = "problem random for " + dname + "\nobject " + objs + ": Block\ninit Holding() = nothing, " +
-                        literals(c.start, true) + "\ngoal " + literals(c.goal, false) + "\n";
+  std::string problem = "problem random for " + dname + "\nobject " + objs +
+                        ": Block\ninit Holding() = nothing, " + literals(c.start, true) + "\ngoal " +
+                        literals(c.goal, false) + "\n";
   hpn::frontend::Compilation comp("");
   EXPECT_TRUE(comp.compile_text(domain, problem)) << problem;
   hpn::planner::Task task(comp.module());
