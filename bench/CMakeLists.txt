@@ -2,7 +2,7 @@
 # writes docs/results.md.
 find_package(benchmark REQUIRED)
 add_executable(builtins_bench builtins_bench.cc)
-target_link_libraries(builtins_bench PRIVATE hpn_stdlib hpn_geometry hpn_frontend benchmark::benchmark)
+target_link_libraries(builtins_bench PRIVATE hpn_pipeline hpn_geometry benchmark::benchmark)
 target_compile_definitions(builtins_bench PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(BUILD_TESTING)
   # The benchmark script in quick mode, so that it cannot rot.

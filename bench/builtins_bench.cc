@@ -3,28 +3,30 @@
 // memo tables do not hide the work. Run by bench/bench.py.
 #include <benchmark/benchmark.h>
 
-#include "frontend/compile.h"
-#include "planner/task.h"
+#include <cstdio>
+
 #include "stdlib/geo_world.h"
+#include "stdlib/pipeline.h"
 
 namespace {
 
 using namespace hpn;
 
 struct Fixture {
-  frontend::Compilation c{HPN_SOURCE_DIR "/stdlib/prelude"};
-  std::unique_ptr<planner::Task> task;
-  std::unique_ptr<stdlib::GeometricWorld> w;
+  stdlib::Pipeline p{HPN_SOURCE_DIR "/stdlib/prelude"};
+  planner::Task* task = nullptr;
+  stdlib::GeometricWorld* w = nullptr;
   Fixture() {
-    if (!c.compile(HPN_SOURCE_DIR "/examples/wash/domain.hpn", HPN_SOURCE_DIR "/examples/wash/problem.hpn"))
+    if (!p.load(HPN_SOURCE_DIR "/examples/wash/domain.hpn", HPN_SOURCE_DIR "/examples/wash/problem.hpn")) {
+      fputs(p.errors().c_str(), stderr);
       abort();
-    task = std::make_unique<planner::Task>(c.module());
-    std::vector<stdlib::WorldIssue> issues;
-    w = stdlib::GeometricWorld::create(c.module(), *task, stdlib::WorldOptions{}, &issues);
+    }
+    task = &p.task();
+    w = p.geometric();
   }
   ir::BuiltinId id(const std::string& n) const {
-    for (size_t i = 0; i < c.module().builtins.size(); ++i) {
-      if (c.module().builtins[i].name == n) return ir::BuiltinId(static_cast<uint32_t>(i));
+    for (size_t i = 0; i < p.module().builtins.size(); ++i) {
+      if (p.module().builtins[i].name == n) return ir::BuiltinId(static_cast<uint32_t>(i));
     }
     abort();
   }

@@ -2,45 +2,35 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "frontend/compile.h"
-#include "planner/hpn.h"
-#include "planner/task.h"
-#include "stdlib/world_factory.h"
+#include "cli/solve_options.h"
+#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 
 int run_render(const Context& ctx, const RenderOptions& o) {
-  frontend::Compilation c(ctx.stdlib_dir);
-  if (!c.compile(o.domain, o.problem)) {
-    c.diags().sort();
-    std::cerr << c.diags().render_text(c.sources());
-    return kExitInputError;
-  }
-  const ir::Module& m = c.module();
-  if (!m.problem.world.present) {
-    std::cerr << o.problem << ": error: the problem has no world to draw\n";
-    return kExitInputError;
-  }
-  planner::Task task(m);
-  std::string error;
+  stdlib::Pipeline p(ctx.stdlib_dir);
   stdlib::WorldOptions wo;
   wo.seed = o.seed;
-  std::vector<stdlib::WorldIssue> issues;
-  auto world = stdlib::make_geometric_world(m, task, wo, &issues);
-  if (!world) {
-    for (const auto& i : issues) c.diags().report(frontend::DiagKind::BadGeometry, i.loc, {i.message});
-    c.diags().sort();
-    std::cerr << c.diags().render_text(c.sources());
+  bool loaded = p.load(o.domain, o.problem, wo);
+  if (loaded && !p.has_world_block()) {
+    p.diags().report(frontend::DiagKind::NoWorldToDraw, p.module().problem.loc);
+    loaded = false;
+  }
+  if (!loaded) {
+    std::cerr << p.errors();
     return kExitInputError;
   }
   planner::RunResult run;
   if (o.plan) {
-    planner::HpnOptions ho;
-    ho.seed = o.seed;
-    run = planner::run_hpn(task, *world, ho);
+    SolveOptions so;  // solve's defaults, so the drawing shows the run `hpn solve` makes
+    so.seed = o.seed;
+    so.quiet = true;
+    run = p.run(hpn_options(so, p.module()));
   }
-  if (!stdlib::draw_svg(m, task, *world, o.plan ? &run : nullptr, o.out, &error)) {
-    std::cerr << "error: " << error << "\n";
+  if (stdlib::draw_svg(p.module(), p.task(), p.world(), o.plan ? &run : nullptr, o.out) !=
+      stdlib::DrawResult::kOk) {
+    p.diags().report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.out, ""});
+    std::cerr << p.errors();
     return kExitInputError;
   }
   return kExitOk;

@@ -1,76 +1,71 @@
-// `hpn solve`: compile, build the world, run HPN, print the result.
+// `hpn solve`: the pipeline (stdlib/pipeline.h) from the files to a run,
+// then the run printed and written as the options ask.
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <memory>
 
 #include "cli/output.h"
 #include "cli/solve_options.h"
 #include "cli/solve_run.h"
-#include "frontend/compile.h"
-#include "planner/hpn.h"
-#include "planner/symbolic_world.h"
-#include "planner/task.h"
-#include "stdlib/world_factory.h"
+#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
+namespace {
+
+// Progress for long searches, on stderr only when it is a terminal (docs/cli.md),
+// at most five times a second; `*shown` says whether a line must be erased.
+std::function<void(uint64_t)> progress_line(bool* shown) {
+  auto began = planner::Clock::now();
+  auto last = began;
+  return [shown, began, last](uint64_t expansions) mutable {
+    auto now = planner::Clock::now();
+    if (now - last < std::chrono::milliseconds(200)) return;
+    last = now;
+    std::fprintf(stderr, "\rhpn: planning, %llu expansions in this search, %.1f s\033[K",
+                 static_cast<unsigned long long>(expansions),
+                 std::chrono::duration<double>(now - began).count());
+    std::fflush(stderr);
+    *shown = true;
+  };
+}
+
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+int exit_code(planner::Outcome o) {
+  switch (o) {
+    case planner::Outcome::kSolved: return kExitOk;
+    case planner::Outcome::kNoPlan: return kExitNoPlan;
+    case planner::Outcome::kFailed: return kExitFailed;
+    case planner::Outcome::kLimit: return kExitLimit;
+  }
+  return kExitFailed;
+}
+
+}  // namespace
 
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
   SolveOutput r;
-  frontend::Compilation c(ctx.stdlib_dir);
-  if (!c.compile(o.domain, o.problem)) {
-    c.diags().sort();
-    r.err = c.diags().render_text(c.sources());
+  stdlib::Pipeline p(ctx.stdlib_dir);
+  stdlib::WorldOptions wo;
+  wo.seed = o.seed;
+  wo.slip = o.slip;
+  if (!p.load(o.domain, o.problem, wo)) {
+    r.err = p.errors();
     r.code = kExitInputError;
     return r;
   }
-  const ir::Module& m = c.module();
-  planner::Task task(m);
-  if (!task.init_errors.empty()) {
-    r.err = o.problem + ": error: " + task.init_errors.front() + "\n";
-    r.code = kExitInputError;
-    return r;
-  }
-  std::unique_ptr<planner::World> world;
-  if (m.problem.world.present) {
-    stdlib::WorldOptions wo;
-    wo.seed = o.seed;
-    wo.slip = o.slip;
-    std::vector<stdlib::WorldIssue> issues;
-    world = stdlib::make_geometric_world(m, task, wo, &issues);
-    if (!world) {
-      for (const auto& i : issues) c.diags().report(frontend::DiagKind::BadGeometry, i.loc, {i.message});
-      c.diags().sort();
-      r.err = c.diags().render_text(c.sources());
-      r.code = kExitInputError;
-      return r;
-    }
-  } else {
-    world = std::make_unique<planner::SymbolicWorld>();
-  }
-  planner::HpnOptions ho =
-      hpn_options(o, m.effects_mirrored && !m.problem.world.present, m.problem.world.present);
-  // Progress for long searches, on stderr only when it is a terminal (CLI.md),
-  // at most five times a second, erased when the run ends.
+  const ir::Module& m = p.module();
+  planner::HpnOptions ho = hpn_options(o, m);
   bool shown = false;
-  if (!o.quiet && isatty(STDERR_FILENO)) {
-    auto began = planner::Clock::now();
-    auto last = began;
-    ho.progress = [&shown, began, last](uint64_t expansions) mutable {
-      auto now = planner::Clock::now();
-      if (now - last < std::chrono::milliseconds(200)) return;
-      last = now;
-      std::fprintf(stderr, "\rhpn: planning, %llu expansions in this search, %.1f s\033[K",
-                   static_cast<unsigned long long>(expansions),
-                   std::chrono::duration<double>(now - began).count());
-      std::fflush(stderr);
-      shown = true;
-    };
-  }
-  planner::RunResult run = planner::run_hpn(task, *world, ho);
+  if (!o.quiet && isatty(STDERR_FILENO)) ho.progress = progress_line(&shown);
+  planner::RunResult run = p.run(ho);
   if (shown) {
     std::fprintf(stderr, "\r\033[K");
     std::fflush(stderr);
@@ -83,24 +78,21 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
     r.out = text_output(run, o.tree);
     if (run.status != planner::Outcome::kSolved) r.err = run.explanation + "\n";
   }
-  if (!o.tree_dot.empty()) {
-    std::ofstream(o.tree_dot) << tree_dot(run.tree);
-  }
-  if (!o.plan_out.empty()) {
-    std::ofstream(o.plan_out) << ipc_plan(run);
-  }
+  auto& diags = p.diags();
+  if (!o.tree_dot.empty() && !write_file(o.tree_dot, tree_dot(run.tree)))
+    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.tree_dot, ""});
+  if (!o.plan_out.empty() && !write_file(o.plan_out, ipc_plan(run)))
+    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.plan_out, ""});
   if (!o.svg.empty()) {
-    std::string svg_error;
-    if (!stdlib::draw_svg(m, task, *world, &run, o.svg, &svg_error)) {
-      r.err += "error: " + svg_error + "\n";
-    }
+    stdlib::DrawResult d = stdlib::draw_svg(m, p.task(), p.world(), &run, o.svg);
+    if (d == stdlib::DrawResult::kNoWorld)
+      diags.report(frontend::DiagKind::NoWorldToDraw, m.problem.loc);
+    else if (d == stdlib::DrawResult::kCannotWrite)
+      diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.svg, ""});
   }
-  switch (run.status) {
-    case planner::Outcome::kSolved: r.code = kExitOk; break;
-    case planner::Outcome::kNoPlan: r.code = kExitNoPlan; break;
-    case planner::Outcome::kFailed: r.code = kExitFailed; break;
-    case planner::Outcome::kLimit: r.code = kExitLimit; break;
-  }
+  r.err += p.errors();
+  // The run's outcome, unless a file it was asked to write is missing.
+  r.code = diags.has_errors() ? kExitInputError : exit_code(run.status);
   return r;
 }
 

@@ -166,7 +166,9 @@ int run_test(const Context& ctx, const TestOptions& o) {
   for (const auto& r : roots) {
     std::error_code ec;
     if (!fs::exists(r, ec)) {
-      std::cerr << "hpn test: no such file or folder: " << r << "\n";
+      frontend::DiagEngine diags;
+      diags.report(frontend::DiagKind::NoSuchPath, ir::SourceLoc::nowhere(), {r});
+      std::cerr << diags.render_text(frontend::SourceManager{});
       return kExitUsage;
     }
     collect(r, &files);

@@ -102,4 +102,9 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   return ho;
 }
 
+planner::HpnOptions hpn_options(const SolveOptions& o, const ir::Module& m) {
+  bool geometric = m.problem.world.present;
+  return hpn_options(o, m.effects_mirrored && !geometric, geometric);
+}
+
 }  // namespace hpn::cli

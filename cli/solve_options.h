@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "ir/module.h"
 #include "planner/hpn.h"
 
 namespace CLI {
@@ -23,10 +24,12 @@ bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* er
 
 // The planner options of a solve, with the defaults for the problem's kind:
 // `grounded` for a PDDL problem (every literal reachable through operator
-// targets, no world), where greedy search on h_FF is the measured best;
+// targets, no world), where weighted A* on h_FF is the measured best;
 // `geometric` for a problem with a world, where the peephole is off unless
 // asked for (measured: it shortened no plan there, and slips undid its flat
 // plans; docs/planner.md).
 planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geometric);
+// The same, the problem's kind read from its compiled module.
+planner::HpnOptions hpn_options(const SolveOptions& o, const ir::Module& m);
 
 }  // namespace hpn::cli

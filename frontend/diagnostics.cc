@@ -76,6 +76,11 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
 
 void DiagEngine::report(DiagKind kind, ir::SourceLoc loc, const std::vector<std::string>& args) {
   const DiagInfo& info = diag_info(kind);
+  if (loc.is_nowhere()) {
+    diags_.push_back({kind, info.severity, loc, format_message(info.message, args)});
+    ++(info.severity == Severity::Error ? errors_ : warnings_);
+    return;
+  }
   if (loc.file >= per_file_.size()) per_file_.resize(loc.file + 1, 0);
   if (info.severity == Severity::Error) {
     if (per_file_[loc.file] > kMaxErrorsPerFile) return;
@@ -112,6 +117,10 @@ void DiagEngine::sort() {
 }
 
 DiagView view_of(const SourceManager& sm, const Diagnostic& d) {
+  if (d.loc.is_nowhere()) {
+    return DiagView{
+        "", 0, 0, d.severity == Severity::Error ? "error" : "warning", diag_info(d.kind).code, d.message};
+  }
   const SourceFile& f = sm.file(d.loc.file);
   auto [line, col] = f.line_col(std::min<uint32_t>(d.loc.offset, f.text.size()));
   return DiagView{
@@ -127,6 +136,9 @@ std::string DiagEngine::render_text(const SourceManager& sm) const {
 
 std::string DiagEngine::render_one(const SourceManager& sm, const Diagnostic& d) {
   std::string out;
+  if (d.loc.is_nowhere()) {
+    return "hpn: " + std::string(d.severity == Severity::Error ? "error: " : "warning: ") + d.message + "\n";
+  }
   {
     const SourceFile& f = sm.file(d.loc.file);
     auto [line, col] = f.line_col(std::min<uint32_t>(d.loc.offset, f.text.size()));

@@ -8,12 +8,16 @@
 //     static predicate in the start state when a precondition allows, else
 //     over the objects of their type; equalities become filters;
 //   * mutex invariants found by a monotonicity analysis become `conflict`s.
+// And PDDL out: plans in the IPC format read and simulated as PDDL says
+// (pddl_plan.cc), and the symbolic part of a module written as PDDL
+// (pddl_write.cc).
 #pragma once
 #include <string>
 #include <vector>
 
 #include "frontend/ast.h"
 #include "frontend/diagnostics.h"
+#include "ir/module.h"
 
 namespace hpn::frontend::pddl {
 
@@ -90,5 +94,37 @@ File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags);
 // invariants the initial state breaks are dropped).
 void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::Problem* out_problem,
                DiagEngine& diags);
+
+// One step of a plan in the IPC format, `(name arg ...)`, lower-cased.
+struct PlanStep {
+  ir::SourceLoc loc;  // the step's text in the plan file
+  std::string text;   // as written, from '(' to ')'
+  std::string name;
+  std::vector<std::string> args;
+};
+
+// Reads a plan (one step per line, `;` comments, blank lines) from file
+// `file` of `sm`; false with a PlanSyntax diagnostic at the first bad line.
+bool parse_plan(const SourceManager& sm, uint32_t file, DiagEngine& diags, std::vector<PlanStep>* out);
+
+// Simulates the plan on the problem as PDDL says (ground atoms; types of the
+// arguments checked; deletes, then adds), independently of the operators hpn
+// plans with. False with a PlanInvalid diagnostic at the first illegal step,
+// or (nowhere) naming the first goal literal that does not hold at the end.
+// `cost`: the plan's cost (its length without :action-costs).
+bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep>& plan, DiagEngine& diags,
+                   double* cost);
+
+// The symbolic part of a module as PDDL text: the domain, and the problem
+// when the module has one. On failure both are empty and `error` says which
+// operator (at `loc`) or which part of the problem PDDL cannot say.
+struct Export {
+  std::string domain, problem;
+  std::string error;
+  ir::SourceLoc loc;
+};
+Export write_pddl(const ir::Module& m);
+// The PDDL spelling of an .hpn name: lower case, '_' written as '-'.
+std::string pddl_name(const std::string& hpn_name);
 
 }  // namespace hpn::frontend::pddl

@@ -57,14 +57,14 @@ Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
     if (ground(l, &lit))
       store.set(lit.atom, lit.value);
     else
-      init_errors.push_back("cannot evaluate an init literal");
+      init_errors.push_back({l.loc, "cannot evaluate this init literal"});
   }
   for (const auto& l : m.problem.goal) {
     Lit lit;
     if (ground(l, &lit))
       goal.push_back(lit);
     else
-      init_errors.push_back("cannot evaluate a goal literal");
+      init_errors.push_back({l.loc, "cannot evaluate this goal literal"});
   }
 }
 

@@ -28,9 +28,15 @@ class Task {
   std::vector<ValueId> object_values;  // by ObjectId, interned in declaration order
   std::vector<ValueId> region_values;  // by RegionId
   std::vector<std::string> object_names;
-  std::vector<Lit> goal;                 // the top goal, in the order written
-  std::vector<std::string> init_errors;  // literals init could not evaluate
-  std::mt19937_64 rng{0};                // the run's one generator: faults, slips, sampling
+  std::vector<Lit> goal;  // the top goal, in the order written
+  // Literals of init or the goal that could not be evaluated (the type
+  // checker should make this impossible), with where they were written.
+  struct InitError {
+    ir::SourceLoc loc;
+    std::string message;
+  };
+  std::vector<InitError> init_errors;
+  std::mt19937_64 rng{0};  // the run's one generator: faults, slips, sampling
 
   // A uniform draw in [0, 1) from `rng`, the same on every platform.
   double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

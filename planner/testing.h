@@ -1,44 +1,29 @@
-// The planner tests' shared fixture: a domain and a problem compiled from
-// text into a Task with a symbolic world, plus helpers to read example files
-// and to print a run's primitives. Included by *_test.cc only.
+// The planner tests' fixture, on the shared one (tests/testing.h): a domain
+// and a problem compiled from text into a Task with a symbolic world, plus
+// the top goal, flat levels and a run's primitives as text. Included by
+// *_test.cc only.
 #pragma once
-#include <gtest/gtest.h>
-
-#include <fstream>
-#include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "frontend/compile.h"
 #include "planner/hpn.h"
 #include "planner/instantiate.h"
 #include "planner/symbolic_world.h"
 #include "planner/task.h"
+#include "tests/testing.h"
 
 namespace hpn::planner {
 
-inline std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::read;
 
 struct Fixture {
-  frontend::Compilation c{""};
-  std::unique_ptr<Task> task;
+  testing::Loaded loaded;
+  frontend::Compilation& c;
+  Task* task;
   SymbolicWorld world;
 
-  Fixture(const std::string& domain, const std::string& problem) {
-    bool ok = c.compile_text(domain, problem);
-    if (!ok) {
-      c.diags().sort();
-      ADD_FAILURE() << c.diags().render_text(c.sources());
-      return;
-    }
-    task = std::make_unique<Task>(c.module());
-  }
+  Fixture(const std::string& domain, const std::string& problem)
+      : loaded(domain, problem), c(loaded.p.compilation()), task(loaded.task()) {}
   Goal top() const {
     std::vector<uint64_t> lits;
     for (Lit l : task->goal) lits.push_back(l.packed());

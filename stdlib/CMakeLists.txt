@@ -5,10 +5,13 @@ target_link_libraries(hpn_signatures PUBLIC hpn_ir)
 
 add_library(hpn_stdlib world_factory.cc geo_world.cc geo_suggest.cc geo_place.cc geo_kept.cc geo_exec.cc geo_grip.cc)
 target_link_libraries(hpn_stdlib PUBLIC hpn_planner hpn_signatures PRIVATE hpn_geometry)
+# The pipeline every command, test and benchmark runs: compile, task, world.
+add_library(hpn_pipeline pipeline.cc)
+target_link_libraries(hpn_pipeline PUBLIC hpn_frontend hpn_stdlib PRIVATE hpn_geometry)
 
 if(BUILD_TESTING)
   add_executable(stdlib_test geo_world_test.cc placement_test.cc grip_test.cc)
-  target_link_libraries(stdlib_test PRIVATE hpn_stdlib hpn_geometry hpn_frontend GTest::gtest_main)
+  target_link_libraries(stdlib_test PRIVATE hpn_pipeline hpn_geometry GTest::gtest_main)
   target_compile_definitions(stdlib_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(stdlib_test DISCOVERY_TIMEOUT 60)
 endif()

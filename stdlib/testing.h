@@ -1,17 +1,15 @@
-// The geometric world tests' shared fixture: a small domain and a problem
-// whose world block is given as text, compiled into a Task with a
-// GeometricWorld, plus helpers to call built-ins by name. Included by
-// *_test.cc only.
+// The geometric world tests' fixture, on the shared one (tests/testing.h): a
+// small domain and a problem whose world block is given as text, compiled
+// into a Task with a GeometricWorld, plus helpers to call built-ins by name.
+// Included by *_test.cc only.
 #pragma once
-#include <gtest/gtest.h>
-
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "frontend/compile.h"
 #include "planner/task.h"
 #include "stdlib/geo_world.h"
+#include "tests/testing.h"
 
 namespace hpn::stdlib {
 
@@ -23,41 +21,25 @@ operator Noop achieves Holding() = nothing { prim none }
 )";
 
 struct TestWorld {
-  frontend::Compilation c{""};
-  std::unique_ptr<planner::Task> task;
-  std::unique_ptr<GeometricWorld> w;
-  std::vector<WorldIssue> issues;
+  std::unique_ptr<testing::Loaded> loaded;
+  planner::Task* task = nullptr;
+  GeometricWorld* w = nullptr;     // null when the start state is unusable (see issues)
+  std::vector<WorldIssue> issues;  // the start state's problems (E0503), in the order found
 
   explicit TestWorld(const std::string& world_block, const std::string& objects = "a, b, c") {
     std::string problem = "problem p for t\nobject " + objects + ": Object\nworld {\n" + world_block +
                           "\n}\ninit Holding() = nothing\n";
-    if (!c.compile_text(kTestDomain, problem)) {
-      c.diags().sort();
-      ADD_FAILURE() << c.diags().render_text(c.sources());
-      return;
+    loaded = std::make_unique<testing::Loaded>(kTestDomain, problem, WorldOptions{}, false);
+    task = loaded->task();
+    w = loaded->p.geometric();
+    for (const auto& d : loaded->p.diags().diagnostics()) {
+      if (d.kind == frontend::DiagKind::BadGeometry) issues.push_back({d.loc, d.message});
     }
-    task = std::make_unique<planner::Task>(c.module());
-    w = GeometricWorld::create(c.module(), *task, WorldOptions{}, &issues);
+    if (!task) ADD_FAILURE() << loaded->p.errors();
   }
-  ir::BuiltinId builtin(const std::string& name) const {
-    const auto& b = c.module().builtins;
-    for (size_t i = 0; i < b.size(); ++i) {
-      if (b[i].name == name) return ir::BuiltinId(static_cast<uint32_t>(i));
-    }
-    return ir::BuiltinId();
-  }
-  ValueId obj(const std::string& name) const {
-    for (size_t i = 0; i < c.module().problem.objects.size(); ++i) {
-      if (c.module().name(c.module().problem.objects[i].name) == name) return task->object_values[i];
-    }
-    return planner::kNoValue;
-  }
-  ValueId region(const std::string& name) const {
-    for (size_t i = 0; i < c.module().problem.world.regions.size(); ++i) {
-      if (c.module().name(c.module().problem.world.regions[i].name) == name) return task->region_values[i];
-    }
-    return planner::kNoValue;
-  }
+  ir::BuiltinId builtin(const std::string& name) const { return loaded->builtin(name); }
+  ValueId obj(const std::string& name) const { return loaded->obj(name); }
+  ValueId region(const std::string& name) const { return loaded->region(name); }
   ValueId call(const std::string& name, const std::vector<ValueId>& args) {
     auto r = w->call(builtin(name), args, *task);
     EXPECT_TRUE(r.ok) << name << ": " << r.error;

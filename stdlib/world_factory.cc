@@ -1,4 +1,4 @@
-// The factory of the geometric world and the SVG drawing of worlds and runs.
+// The SVG drawing of worlds and runs.
 #include "stdlib/world_factory.h"
 
 #include <fstream>
@@ -8,19 +8,10 @@
 
 namespace hpn::stdlib {
 
-std::unique_ptr<planner::World> make_geometric_world(const ir::Module& m, planner::Task& task,
-                                                     const WorldOptions& options,
-                                                     std::vector<WorldIssue>* issues) {
-  return GeometricWorld::create(m, task, options, issues);
-}
-
-bool draw_svg(const ir::Module& m, planner::Task&, planner::World& world, const planner::RunResult* run,
-              const std::string& path, std::string* error) {
+DrawResult draw_svg(const ir::Module& m, planner::Task&, planner::World& world, const planner::RunResult* run,
+                    const std::string& path) {
   auto* g = dynamic_cast<GeometricWorld*>(&world);
-  if (!g) {
-    *error = "only a problem with a world can be drawn";
-    return false;
-  }
+  if (!g) return DrawResult::kNoWorld;
   using geometry::Style;
   geometry::Box2 view = g->workspace().bounds();
   view.lo -= geometry::Vec2(0.5, 0.5);
@@ -69,11 +60,7 @@ bool draw_svg(const ir::Module& m, planner::Task&, planner::World& world, const 
   svg.label(geometry::Vec2(h.x, h.y), "robot", 0.16, "#d62828");
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << svg.str();
-  if (!out) {
-    *error = "cannot write '" + path + "'";
-    return false;
-  }
-  return true;
+  return out ? DrawResult::kOk : DrawResult::kCannotWrite;
 }
 
 }  // namespace hpn::stdlib

@@ -1,5 +1,5 @@
-// The bridge from the CLI to the geometric world: builds the planner World
-// for a problem with a `world { }` block, and draws worlds and runs as SVG.
+// The world's options (seed, slip) and its start-state issues, and the SVG
+// drawing of worlds and runs.
 // The implementation lives over geometry/ and is the only place that knows
 // both the planner's values and the geometric types.
 #pragma once
@@ -25,13 +25,11 @@ struct WorldIssue {
   std::string message;
 };
 
-// Null (with `issues` filled) when the world's geometry is unusable.
-std::unique_ptr<planner::World> make_geometric_world(const ir::Module& m, planner::Task& task,
-                                                     const WorldOptions& options,
-                                                     std::vector<WorldIssue>* issues);
+enum class DrawResult { kOk, kNoWorld, kCannotWrite };
 
-// Draws the world (and, when `run` is given, its executed paths and final state).
-bool draw_svg(const ir::Module& m, planner::Task& task, planner::World& world, const planner::RunResult* run,
-              const std::string& path, std::string* error);
+// Draws the world (and, when `run` is given, its executed paths and final
+// state) into the SVG file `path`.
+DrawResult draw_svg(const ir::Module& m, planner::Task& task, planner::World& world,
+                    const planner::RunResult* run, const std::string& path);
 
 }  // namespace hpn::stdlib

@@ -1,7 +1,7 @@
 # tests: property tests, golden tests of the front end, the examples' golden
 # plans (through `hpn test`), end-to-end checks of exit codes and output.
 add_executable(property_test property_test.cc)
-target_link_libraries(property_test PRIVATE hpn_planner hpn_frontend GTest::gtest_main)
+target_link_libraries(property_test PRIVATE hpn_pipeline GTest::gtest_main)
 target_compile_definitions(property_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(property_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -8,19 +8,12 @@
 #include <random>
 #include <sstream>
 
-#include "frontend/compile.h"
 #include "planner/hpn.h"
-#include "planner/symbolic_world.h"
-#include "planner/task.h"
+#include "tests/testing.h"
 
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using hpn::testing::read;
 
 constexpr int kTable = -1;
 
@@ -119,16 +112,14 @@ hpn::planner::RunResult solve(const std::string& domain, const std::string& dnam
   std::string problem = "problem random for " + dname + "\nobject " + objs +
                         ": Block\ninit Holding() = nothing, " + literals(c.start, true) + "\ngoal " +
                         literals(c.goal, false) + "\n";
-  hpn::frontend::Compilation comp("");
-  EXPECT_TRUE(comp.compile_text(domain, problem)) << problem;
-  hpn::planner::Task task(comp.module());
-  hpn::planner::SymbolicWorld world;
+  hpn::testing::Loaded loaded(domain, problem);
+  if (!loaded.ok) return {};
   hpn::planner::HpnOptions o;
   o.flat = flat;
   o.fail_rate = fail_rate;
   o.seed = seed;
   o.max_replans = 1000;
-  return hpn::planner::run_hpn(task, world, o);
+  return loaded.p.run(o);
 }
 
 void check(const hpn::planner::RunResult& r, const Case& c, const std::string& what) {

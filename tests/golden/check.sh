@@ -65,7 +65,11 @@ for file in "$here"/lint/*.hpn "$here"/lint/*.pddl "$here"/lint/*.cmd; do
   name=$(basename "$file")
   if [ "${name##*.}" = cmd ]; then
     read -r args < "$file"
-    case "$args" in lint*) all_json+=$(cd "$here/lint" && eval "\"$hpn\" $args --json" 2>/dev/null) ;; esac
+    case "$args" in
+      lint*) all_json+=$(cd "$here/lint" && eval "\"$hpn\" $args --json" 2>/dev/null) ;;
+      # Other commands print no codes: the case's second line names what it covers.
+      *) all_json+=$(sed -n 's/^# covers \(E[0-9]*\)$/"\1"/p' "$file") ;;
+    esac
   else
     all_json+=$(cd "$here/lint" && "$hpn" lint --json "$name" 2>/dev/null)
   fi

@@ -36,7 +36,7 @@ if [ -d "$ipc" ]; then
   sed '4d' "$tmp/good" > "$tmp/bad"
   if "$hpn" validate "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" "$tmp/bad" 2> "$tmp/why"; then
     fail=$((fail + 1)); echo "FAIL: a corrupted plan was accepted"
-  elif grep -qE '^.*bad:4: step 4 .*: precondition .* does not hold$' "$tmp/why"; then pass=$((pass + 1));
+  elif grep -qE '^.*bad:4:1: error: step 4 .*: precondition .* does not hold$' "$tmp/why"; then pass=$((pass + 1));
   else fail=$((fail + 1)); echo "FAIL: corrupted plan diagnosis: $(cat "$tmp/why")"; fi
   python3 "$here/validate.py" "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" "$tmp/bad" > /dev/null \
     && { fail=$((fail + 1)); echo "FAIL: validate.py accepted a corrupted plan"; } || pass=$((pass + 1))

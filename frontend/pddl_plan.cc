@@ -1,0 +1,131 @@
+// Plans in the IPC format: reading them (one `(name arg ...)` per line, `;`
+// comments) and simulating them on a PDDL problem as PDDL says, for
+// `hpn validate` (pddl.h).
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "frontend/pddl.h"
+
+namespace hpn::frontend::pddl {
+namespace {
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string atom_text(const Atom& a, const std::map<std::string, std::string>& b) {
+  std::string s = "(" + a.pred;
+  for (const auto& t : a.args) s += " " + (t.var ? b.at(t.name) : t.name);
+  return s + ")";
+}
+
+}  // namespace
+
+bool parse_plan(const SourceManager& sm, uint32_t file, DiagEngine& diags, std::vector<PlanStep>* out) {
+  const SourceFile& f = sm.file(file);
+  for (uint32_t n = 1; n <= f.line_starts.size(); ++n) {
+    std::string_view line = f.line_text(n);
+    std::string body(line.substr(0, line.find(';')));
+    if (body.find_first_not_of(" \t\r") == std::string::npos) continue;
+    uint32_t start = f.line_starts[n - 1];
+    size_t open = body.find('(');
+    size_t close = body.rfind(')');
+    if (open == std::string::npos || close == std::string::npos || close < open) {
+      size_t first = body.find_first_not_of(" \t");
+      diags.report(DiagKind::PlanSyntax, ir::SourceLoc::make(file, start + static_cast<uint32_t>(first), 1),
+                   {"expected '(action arg ...)'"});
+      return false;
+    }
+    PlanStep s;
+    s.loc = ir::SourceLoc::make(file, start + static_cast<uint32_t>(open), static_cast<uint32_t>(close - open + 1));
+    s.text = body.substr(open, close - open + 1);
+    std::istringstream words(body.substr(open + 1, close - open - 1));
+    words >> s.name;
+    s.name = lower(s.name);
+    for (std::string w; words >> w;) s.args.push_back(lower(w));
+    if (s.name.empty()) {
+      diags.report(DiagKind::PlanSyntax, s.loc, {"a step without an action"});
+      return false;
+    }
+    out->push_back(std::move(s));
+  }
+  return true;
+}
+
+bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep>& plan, DiagEngine& diags,
+                   double* cost) {
+  std::map<std::string, std::string> parent{{"object", ""}};
+  for (const auto& t : d.types) parent[t.name] = t.type;
+  std::map<std::string, std::string> type_of;
+  for (const auto& o : d.constants) type_of[o.name] = o.type;
+  for (const auto& o : p.objects) type_of[o.name] = o.type;
+  auto is_a = [&](std::string t, const std::string& want) {
+    for (int guard = 0; guard < 1000 && !t.empty(); ++guard) {
+      if (t == want) return true;
+      t = parent.count(t) ? parent[t] : "";
+    }
+    return want == "object";
+  };
+  std::set<std::string> state;
+  const std::map<std::string, std::string> none;
+  for (const auto& a : p.init) state.insert(atom_text(a, none));
+  *cost = 0;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const PlanStep& s = plan[i];
+    auto illegal = [&](const std::string& why) {
+      diags.report(DiagKind::PlanInvalid, s.loc, {"step " + std::to_string(i + 1) + " " + s.text + ": " + why});
+      return false;
+    };
+    const Action* act = nullptr;
+    for (const auto& a : d.actions) {
+      if (a.name == s.name) act = &a;
+    }
+    if (!act) return illegal("no action '" + s.name + "' in domain " + d.name);
+    if (act->params.size() != s.args.size()) {
+      return illegal("'" + s.name + "' takes " + std::to_string(act->params.size()) + " arguments, not " +
+                     std::to_string(s.args.size()));
+    }
+    std::map<std::string, std::string> b;
+    for (size_t k = 0; k < s.args.size(); ++k) {
+      if (!type_of.count(s.args[k])) return illegal("unknown object '" + s.args[k] + "'");
+      if (!is_a(type_of[s.args[k]], act->params[k].type))
+        return illegal("'" + s.args[k] + "' is not a " + act->params[k].type);
+      b[act->params[k].name] = s.args[k];
+    }
+    for (const auto& l : act->pre) {
+      if (l.equality) {
+        auto val = [&](const Term& t) { return t.var ? b.at(t.name) : t.name; };
+        bool eq = val(l.atom.args[0]) == val(l.atom.args[1]);
+        if (eq == l.negated) {
+          std::string pre = "(= " + val(l.atom.args[0]) + " " + val(l.atom.args[1]) + ")";
+          return illegal("precondition " + (l.negated ? "(not " + pre + ")" : pre) + " does not hold");
+        }
+        continue;
+      }
+      std::string t = atom_text(l.atom, b);
+      if (state.count(t) == static_cast<size_t>(l.negated))
+        return illegal("precondition " + (l.negated ? "(not " + t + ")" : t) + " does not hold");
+    }
+    for (const auto& l : act->eff) {
+      if (l.negated) state.erase(atom_text(l.atom, b));
+    }
+    for (const auto& l : act->eff) {
+      if (!l.negated) state.insert(atom_text(l.atom, b));
+    }
+    *cost += d.action_costs ? act->cost : 1;
+  }
+  for (const auto& l : p.goal) {
+    std::string t = atom_text(l.atom, none);
+    if (state.count(t) == static_cast<size_t>(l.negated)) {
+      diags.report(DiagKind::PlanInvalid, ir::SourceLoc::nowhere(),
+                   {"the goal " + (l.negated ? "(not " + t + ")" : t) + " does not hold after " +
+                    std::to_string(plan.size()) + " steps"});
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace hpn::frontend::pddl

@@ -1,0 +1,142 @@
+// Unit tests of PDDL out: reading IPC plans, simulating them as PDDL says,
+// and writing an .hpn module as PDDL (read back and simulated).
+#include <gtest/gtest.h>
+
+#include "frontend/compile.h"
+#include "frontend/pddl.h"
+
+namespace hpn::frontend::pddl {
+namespace {
+
+const char* kDomain = R"((define (domain move)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types place)
+  (:predicates (at ?p - place) (link ?a - place ?b - place))
+  (:action go
+    :parameters (?a - place ?b - place)
+    :precondition (and (at ?a) (link ?a ?b) (not (at ?b)))
+    :effect (and (not (at ?a)) (at ?b))))
+)";
+const char* kProblem = R"((define (problem two) (:domain move)
+  (:objects x y z - place)
+  (:init (at x) (link x y) (link y z))
+  (:goal (at z)))
+)";
+
+struct Plan {
+  SourceManager sm;
+  DiagEngine diags;
+  std::vector<PlanStep> steps;
+  bool ok;
+  explicit Plan(const std::string& text) {
+    uint32_t f = sm.add("plan.txt", text);
+    ok = parse_plan(sm, f, diags, &steps);
+  }
+  std::string errors() const { return diags.render_text(sm); }
+};
+
+TEST(PddlPlan, ReadsStepsCommentsAndBlankLines) {
+  Plan p("; a plan\n\n(GO X y) ; first\n  (go y z)\n");
+  ASSERT_TRUE(p.ok) << p.errors();
+  ASSERT_EQ(p.steps.size(), 2u);
+  EXPECT_EQ(p.steps[0].name, "go");
+  EXPECT_EQ(p.steps[0].args, (std::vector<std::string>{"x", "y"}));
+  EXPECT_EQ(p.steps[1].text, "(go y z)");
+  EXPECT_EQ(p.steps[1].loc.offset, std::string("; a plan\n\n(GO X y) ; first\n  ").size());
+}
+
+TEST(PddlPlan, RejectsALineThatIsNotAStep) {
+  Plan p("(go x y)\ngo y z\n");
+  EXPECT_FALSE(p.ok);
+  EXPECT_NE(p.errors().find("plan.txt:2:1: error: expected '(action arg ...)'"), std::string::npos)
+      << p.errors();
+  Plan empty("()\n");
+  EXPECT_FALSE(empty.ok);
+  EXPECT_NE(empty.errors().find("a step without an action"), std::string::npos);
+}
+
+struct Sim {
+  Compilation c{""};
+  Sim() { EXPECT_TRUE(c.compile_text(kDomain, kProblem)); }
+  // "" when the plan is valid, else the first diagnostic's text.
+  std::string run(const std::string& plan_text, double* cost = nullptr) {
+    uint32_t f = c.sources().add("plan.txt", plan_text);
+    std::vector<PlanStep> plan;
+    if (!parse_plan(c.sources(), f, c.diags(), &plan)) return "syntax";
+    double k = 0;
+    if (simulate_plan(*c.pddl_domain(), *c.pddl_problem(), plan, c.diags(), &k)) {
+      if (cost) *cost = k;
+      return "";
+    }
+    return c.diags().diagnostics().back().message;
+  }
+};
+
+TEST(PddlPlan, SimulatesAValidPlan) {
+  Sim s;
+  double cost = 0;
+  EXPECT_EQ(s.run("(go x y)\n(go y z)\n", &cost), "");
+  EXPECT_EQ(cost, 2);
+}
+
+TEST(PddlPlan, NamesTheFirstIllegalStepAndWhy) {
+  Sim s;
+  EXPECT_EQ(s.run("(go x z)\n"), "step 1 (go x z): precondition (link x z) does not hold");
+  EXPECT_EQ(s.run("(go x y)\n(go x y)\n"), "step 2 (go x y): precondition (at x) does not hold");
+  EXPECT_EQ(s.run("(fly x y)\n"), "step 1 (fly x y): no action 'fly' in domain move");
+  EXPECT_EQ(s.run("(go x)\n"), "step 1 (go x): 'go' takes 2 arguments, not 1");
+  EXPECT_EQ(s.run("(go x w)\n"), "step 1 (go x w): unknown object 'w'");
+  EXPECT_EQ(s.run("(go x y)\n"), "the goal (at z) does not hold after 1 steps");
+}
+
+TEST(PddlWrite, AnHpnDomainRoundTripsThroughPddl) {
+  Compilation c{""};
+  ASSERT_TRUE(c.compile_text(R"(domain lamps
+type Lamp
+fluent On(l: Lamp): bool
+fluent Holding(): Lamp?
+operator SwitchOn(l: Lamp) achieves On(l) {
+  pre 0: Holding() = nothing
+  prim switch_on(l)
+}
+)",
+                             "problem two for lamps\nobject a, b: Lamp\ninit Holding() = nothing\n"
+                             "goal On(a) and On(b)\n"))
+      << c.diags().render_text(c.sources());
+  Export ex = write_pddl(c.module());
+  ASSERT_TRUE(ex.error.empty()) << ex.error;
+  EXPECT_NE(ex.domain.find("(:action switch-on"), std::string::npos) << ex.domain;
+  EXPECT_NE(ex.domain.find("(holding-nothing)"), std::string::npos) << ex.domain;
+  Compilation back{""};
+  ASSERT_TRUE(back.compile_text(ex.domain, ex.problem)) << back.diags().render_text(back.sources());
+  uint32_t f = back.sources().add("plan.txt", "(switch-on a)\n(switch-on b)\n");
+  std::vector<PlanStep> plan;
+  ASSERT_TRUE(parse_plan(back.sources(), f, back.diags(), &plan));
+  double cost = 0;
+  EXPECT_TRUE(simulate_plan(*back.pddl_domain(), *back.pddl_problem(), plan, back.diags(), &cost))
+      << back.diags().render_text(back.sources());
+  uint32_t g = back.sources().add("short.txt", "(switch-on a)\n");
+  plan.clear();
+  ASSERT_TRUE(parse_plan(back.sources(), g, back.diags(), &plan));
+  EXPECT_FALSE(simulate_plan(*back.pddl_domain(), *back.pddl_problem(), plan, back.diags(), &cost));
+}
+
+TEST(PddlWrite, RefusesWhatPddlCannotSayAtTheOperator) {
+  Compilation c{""};
+  ASSERT_TRUE(c.compile_text(R"(domain costly
+type Thing
+fluent Done(t: Thing): bool
+operator Do(t: Thing) achieves Done(t) {
+  cost 2
+  prim do(t)
+}
+)",
+                             "problem one for costly\nobject x: Thing\ngoal Done(x)\n"));
+  Export ex = write_pddl(c.module());
+  EXPECT_EQ(ex.error, "operator Do: only unit costs are exported");
+  EXPECT_TRUE(ex.domain.empty());
+  EXPECT_EQ(ex.loc.offset, c.module().operators[0].loc.offset);
+}
+
+}  // namespace
+}  // namespace hpn::frontend::pddl

@@ -1,0 +1,2 @@
+test no_such_folder
+# covers E0806

@@ -1,0 +1,2 @@
+validate ../../../examples/blocks/domain.hpn ../../../examples/blocks/problem.hpn inputs/plan_syntax.txt
+# covers E0804
