@@ -1,9 +1,11 @@
 // The `hpn` subcommands. Each takes the parsed options and returns the
-// process exit code of CLI.md (0 ok, 1 input errors, 2 usage, 3 no-plan,
+// process exit code of docs/cli.md (0 ok, 1 input errors, 2 usage, 3 no-plan,
 // 4 failed, 5 limit).
 #pragma once
 #include <string>
 #include <vector>
+
+#include "planner/search.h"
 
 namespace hpn::cli {
 
@@ -42,9 +44,9 @@ struct SolveOptions {
   bool json = false, tree = false, flat = false, quiet = false, peak_memory = false;
   uint64_t seed = 0;
   double fail_rate = 0, slip = 0;
-  uint64_t max_expansions = 200000;
-  double timeout = 300;
-  uint64_t max_replans = 100;
+  uint64_t max_expansions = planner::kDefaultMaxExpansions;
+  double timeout = planner::kDefaultTimeoutSeconds;
+  uint64_t max_replans = planner::kDefaultMaxReplans;
   double weight = -1;             // < 0: the search's default
   std::string search, heuristic;  // empty: the default for the problem's kind
   std::string preferred;          // "on", "off", empty: the default

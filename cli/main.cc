@@ -1,5 +1,5 @@
 // The `hpn` executable: parses the command line with CLI11 and dispatches to
-// the subcommands of CLI.md. Usage errors exit 2.
+// the subcommands of docs/cli.md. Usage errors exit 2.
 #include <CLI/CLI.hpp>
 #include <iostream>
 

@@ -111,7 +111,7 @@ nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain
   if (st.peak_memory_mb >= 0) j["stats"]["peak_memory_mb"] = std::round(st.peak_memory_mb * 10) / 10;
   j["final"] = {{"holds", r.final_holds}, {"literals", r.final_literals}};
   if (r.peephole_enabled) {
-    // Beside "stats", whose keys CLI.md fixes: the peephole's share of them.
+    // Beside "stats", whose keys docs/cli.md fixes: the peephole's share of them.
     j["peephole"] = {{"plans", st.peephole.plans},
                      {"adopted", st.peephole.adopted},
                      {"expansions", st.peephole.expansions},

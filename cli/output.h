@@ -1,4 +1,4 @@
-// Formatting of a run's result: the text form and the JSON object of CLI.md,
+// Formatting of a run's result: the text form and the JSON object of docs/cli.md,
 // the planning-and-execution tree as indented text, JSON and Graphviz DOT,
 // and the IPC plan format.
 #pragma once

@@ -39,7 +39,8 @@ bool parse_plan(const SourceManager& sm, uint32_t file, DiagEngine& diags, std::
       return false;
     }
     PlanStep s;
-    s.loc = ir::SourceLoc::make(file, start + static_cast<uint32_t>(open), static_cast<uint32_t>(close - open + 1));
+    s.loc = ir::SourceLoc::make(file, start + static_cast<uint32_t>(open),
+                                static_cast<uint32_t>(close - open + 1));
     s.text = body.substr(open, close - open + 1);
     std::istringstream words(body.substr(open + 1, close - open - 1));
     words >> s.name;
@@ -75,7 +76,8 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
   for (size_t i = 0; i < plan.size(); ++i) {
     const PlanStep& s = plan[i];
     auto illegal = [&](const std::string& why) {
-      diags.report(DiagKind::PlanInvalid, s.loc, {"step " + std::to_string(i + 1) + " " + s.text + ": " + why});
+      diags.report(DiagKind::PlanInvalid, s.loc,
+                   {"step " + std::to_string(i + 1) + " " + s.text + ": " + why});
       return false;
     };
     const Action* act = nullptr;

@@ -1,9 +1,10 @@
 // Unit tests of PDDL out: reading IPC plans, simulating them as PDDL says,
 // and writing an .hpn module as PDDL (read back and simulated).
+#include "frontend/pddl.h"
+
 #include <gtest/gtest.h>
 
 #include "frontend/compile.h"
-#include "frontend/pddl.h"
 
 namespace hpn::frontend::pddl {
 namespace {

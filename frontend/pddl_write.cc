@@ -253,7 +253,6 @@ struct Exporter {
 
 }  // namespace
 
-
 std::string pddl_name(const std::string& hpn_name) { return pname(hpn_name); }
 
 Export write_pddl(const ir::Module& m) {

@@ -2,7 +2,7 @@
 // steps, refine abstract ones recursively with next(α, o), check each
 // subgoal g_i after its step, and replan within the run's budget when the
 // world did something else. Records the executed primitives, the statistics
-// of CLI.md and the planning-and-execution tree.
+// of docs/cli.md and the planning-and-execution tree.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -16,9 +16,9 @@
 namespace hpn::planner {
 
 struct HpnOptions {
-  uint64_t max_expansions = 200000;
-  double timeout_seconds = 300;
-  uint64_t max_replans = 100;
+  uint64_t max_expansions = kDefaultMaxExpansions;
+  double timeout_seconds = kDefaultTimeoutSeconds;
+  uint64_t max_replans = kDefaultMaxReplans;
   bool flat = false;
   double weight = 1.0;
   SearchKind search = SearchKind::kAstar;

@@ -41,7 +41,8 @@ ReplayOutcome replay_primitives(Task& task, World& world, const std::vector<Prim
         std::vector<ValueId> env(op.slots.size(), kNoValue);
         bool direct = true;
         for (size_t k = 0; k < c.args.size() && direct; ++k) {
-          direct = c.args[k].kind == ir::ExprKind::kVar && task.has_type(args[k], op.slots[c.args[k].ref].type);
+          direct =
+              c.args[k].kind == ir::ExprKind::kVar && task.has_type(args[k], op.slots[c.args[k].ref].type);
           if (direct) env[c.args[k].ref] = args[k];
         }
         StepInstance si;

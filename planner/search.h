@@ -41,8 +41,14 @@ struct Penalties {
   std::map<std::vector<ValueId>, uint32_t> counts_;  // (op, binding...) -> times
 };
 
+// The budgets of a run when nobody says otherwise, defined here once for the
+// search, HPN and the command line (docs/cli.md).
+inline constexpr uint64_t kDefaultMaxExpansions = 200000;
+inline constexpr double kDefaultTimeoutSeconds = 300;
+inline constexpr uint64_t kDefaultMaxReplans = 100;
+
 struct SearchLimits {
-  uint64_t max_expansions = 200000;
+  uint64_t max_expansions = kDefaultMaxExpansions;
   Clock::time_point deadline = Clock::time_point::max();
   double weight = 1.0;  // of h in f = g + w·h (astar, wastar)
   const Penalties* penalties = nullptr;

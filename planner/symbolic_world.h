@@ -1,4 +1,4 @@
-// The symbolic world of WORLD.md section 1: the state is the stored fluents
+// The symbolic world of docs/builtins.md: the state is the stored fluents
 // alone. Executing a concrete step checks all of its operator's
 // preconditions, at every level, in the current store; if any fails the step
 // fails and nothing changes. Primitive names only label steps here.

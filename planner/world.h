@@ -1,7 +1,8 @@
 // The world interface: all the planner knows of geometry. A world evaluates
 // the tests behind computed fluents, answers built-in functions and
 // suggesters, and executes primitives, which it may refuse. The symbolic
-// world and the geometric world (stdlib/) implement it; tests use stubs.
+// world and the geometric world (stdlib/) implement it; planner_test.cc
+// derives worlds that refuse or misreport steps.
 // Shaped after OMPL's narrow interfaces: outcomes are values, not exceptions.
 #pragma once
 #include <string>

@@ -1,13 +1,15 @@
-// The geometric world of WORLD.md: a planner::World over geometry/. It owns
-// the simulated state (body poses, what the robot holds), the arenas of the
-// regions and paths it hands out as values, and the built-ins' implementations:
-// tests and functions in geo_world.cc, suggesters in geo_suggest.cc,
-// primitives in geo_exec.cc, drawing in geo_draw.cc.
+// The geometric world (docs/builtins.md): a planner::World over geometry/. It
+// owns the simulated state (body poses, what the robot holds), the arenas of
+// the regions and paths it hands out as values, and the built-ins'
+// implementations: tests and functions in geo_world.cc, suggesters in
+// geo_suggest.cc and geo_place.cc, grips and the order of moving bodies in
+// geo_grip.cc, what a placement keeps clear in geo_kept.cc, primitives in
+// geo_exec.cc; drawing is in world_factory.cc.
 //
-// Modelling choices (docs/builtins.md): the robot grasps a body by bringing its
-// centre over the body's centre, turned so that the body sits in its grip as
-// it did at the start (a fixed grasp per body); it carries the body rigidly,
-// turning with it, and after every primitive it returns home.
+// Modelling choices (docs/builtins.md): one grip per body, chosen from the
+// start state (the robot over the body where it stands clear there, else
+// beside it), a pose in the body's frame, so the robot carries the body
+// rigidly, turning with it; after every primitive it returns home.
 #pragma once
 #include <functional>
 #include <map>

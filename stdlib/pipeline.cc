@@ -9,8 +9,7 @@ namespace hpn::stdlib {
 Pipeline::Pipeline(std::string stdlib_dir) : compilation_(std::move(stdlib_dir)) {}
 Pipeline::~Pipeline() = default;
 
-bool Pipeline::load(const std::string& domain_path, const std::string& problem_path,
-                    const WorldOptions& wo) {
+bool Pipeline::load(const std::string& domain_path, const std::string& problem_path, const WorldOptions& wo) {
   if (!compilation_.compile(domain_path, problem_path)) return false;
   return problem_path.empty() || build(wo);
 }

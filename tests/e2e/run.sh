@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end checks of the `hpn` command line: exit codes of CLI.md, output
+# End-to-end checks of the `hpn` command line: exit codes of docs/cli.md, output
 # formats, determinism, and a run of every example problem.
 #   tests/e2e/run.sh BUILD/cli/hpn SOURCE_DIR
 set -u
