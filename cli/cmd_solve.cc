@@ -73,15 +73,15 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
   if (!o.peak_memory) run.stats.peak_memory_mb = -1;  // it varies from run to run: only when asked
 
   if (o.json) {
-    r.out = json_output(run, m.name(m.domain_name), m.name(m.problem.name), o.tree).dump(2) + "\n";
+    r.out = json_output(run, p.task(), o.tree).dump(2) + "\n";
   } else {
-    r.out = text_output(run, o.tree);
+    r.out = text_output(run, p.task(), o.tree);
     if (run.status != planner::Outcome::kSolved) r.err = run.explanation + "\n";
   }
   auto& diags = p.diags();
-  if (!o.tree_dot.empty() && !write_file(o.tree_dot, tree_dot(run.tree)))
+  if (!o.tree_dot.empty() && !write_file(o.tree_dot, tree_dot(run.tree, p.task())))
     diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.tree_dot, ""});
-  if (!o.plan_out.empty() && !write_file(o.plan_out, ipc_plan(run)))
+  if (!o.plan_out.empty() && !write_file(o.plan_out, ipc_plan(run, p.task())))
     diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.plan_out, ""});
   if (!o.svg.empty()) {
     stdlib::DrawResult d = stdlib::draw_svg(m, p.task(), p.world(), &run, o.svg);

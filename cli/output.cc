@@ -5,9 +5,13 @@
 #include <cstdio>
 #include <functional>
 
+#include "planner/run_text.h"
+
 namespace hpn::cli {
 
+using planner::PeepholeResult;
 using planner::RunResult;
+using planner::Task;
 using planner::TreeNode;
 
 std::string format_seconds(double s) {
@@ -24,51 +28,64 @@ std::string join(const std::vector<std::string>& xs) {
   return s;
 }
 
-void tree_text(const TreeNode& n, int depth, std::string* out) {
+// A plan step as the tree shows it: abstract ones marked.
+std::vector<std::string> plan_text(const Task& task, const TreeNode& n) {
+  std::vector<std::string> out;
+  out.reserve(n.plan.size());
+  for (const auto& st : n.plan)
+    out.push_back(planner::planned_call(task, st) + (st.abstract ? " [abstract]" : ""));
+  return out;
+}
+
+const char* peephole_name(PeepholeResult p) { return p == PeepholeResult::kAdopted ? "adopted" : "none"; }
+
+void tree_text(const Task& task, const TreeNode& n, int depth, std::string* out) {
   std::string pad(static_cast<size_t>(depth) * 2, ' ');
-  *out += pad + "goal {" + join(n.goal) + "}";
+  *out += pad + "goal {" + join(planner::lits_text(task, n.goal)) + "}";
   if (!n.levels.empty()) {
     *out += " levels {";
     for (size_t i = 0; i < n.levels.size(); ++i) {
-      *out += (i ? ", " : "") + n.levels[i].first + ": " + std::to_string(n.levels[i].second);
+      *out += (i ? ", " : "") + planner::op_name(task, n.levels[i].first) + ": " +
+              std::to_string(n.levels[i].second);
     }
     *out += "}";
   }
-  *out += " -> " + n.outcome;
+  *out += std::string(" -> ") + planner::node_outcome_name(n.outcome);
   if (n.plans > 1) *out += " after " + std::to_string(n.plans) + " plans";
-  if (!n.peephole.empty()) {
-    *out += " [peephole: " + std::string(n.peephole == "adopted" ? "flat plan adopted" : "no flat plan") +
+  if (n.peephole != PeepholeResult::kNotTried) {
+    *out += " [peephole: " +
+            std::string(n.peephole == PeepholeResult::kAdopted ? "flat plan adopted" : "no flat plan") +
             ", " + std::to_string(n.peephole_expansions) + " expansions]";
   }
   *out += "\n";
-  for (size_t i = 0; i < n.plan.size(); ++i) {
-    *out += pad + "  " + std::to_string(i + 1) + ") " + n.plan[i] + "\n";
-  }
-  for (const auto& c : n.children) tree_text(c, depth + 1, out);
+  std::vector<std::string> plan = plan_text(task, n);
+  for (size_t i = 0; i < plan.size(); ++i) *out += pad + "  " + std::to_string(i + 1) + ") " + plan[i] + "\n";
+  for (const auto& c : n.children) tree_text(task, c, depth + 1, out);
 }
 
-nlohmann::ordered_json tree_json(const TreeNode& n) {
+nlohmann::ordered_json tree_json(const Task& task, const TreeNode& n) {
   nlohmann::ordered_json j;
-  j["goal"] = n.goal;
+  j["goal"] = planner::lits_text(task, n.goal);
   nlohmann::ordered_json levels = nlohmann::ordered_json::object();
-  for (const auto& [name, l] : n.levels) levels[name] = l;
+  for (const auto& [op, l] : n.levels) levels[planner::op_name(task, op)] = l;
   j["levels"] = levels;
-  j["plan"] = n.plan;
+  j["plan"] = plan_text(task, n);
   j["plans"] = n.plans;
-  j["outcome"] = n.outcome;
-  if (!n.peephole.empty()) j["peephole"] = {{"result", n.peephole}, {"expansions", n.peephole_expansions}};
+  j["outcome"] = planner::node_outcome_name(n.outcome);
+  if (n.peephole != PeepholeResult::kNotTried)
+    j["peephole"] = {{"result", peephole_name(n.peephole)}, {"expansions", n.peephole_expansions}};
   nlohmann::ordered_json kids = nlohmann::ordered_json::array();
-  for (const auto& c : n.children) kids.push_back(tree_json(c));
+  for (const auto& c : n.children) kids.push_back(tree_json(task, c));
   j["children"] = kids;
   return j;
 }
 
 }  // namespace
 
-std::string text_output(const RunResult& r, bool tree) {
+std::string text_output(const RunResult& r, const Task& task, bool tree) {
   std::string out;
   if (tree) {
-    tree_text(r.tree, 0, &out);
+    tree_text(task, r.tree, 0, &out);
     if (r.peephole_enabled) {
       const auto& ps = r.stats.peephole;
       out += "peephole: plans=" + std::to_string(ps.plans) + " adopted=" + std::to_string(ps.adopted) +
@@ -77,7 +94,7 @@ std::string text_output(const RunResult& r, bool tree) {
   }
   int n = 1;
   for (const auto& s : r.steps) {
-    out += std::to_string(n++) + ". " + s.prim + "(" + join(s.args) + ")" + (s.ok ? "" : " [failed]") + "\n";
+    out += std::to_string(n++) + ". " + planner::step_call(task, s) + (s.ok ? "" : " [failed]") + "\n";
   }
   const auto& st = r.stats;
   out += std::string(planner::outcome_name(r.status)) + ": problems=" + std::to_string(st.problems) +
@@ -88,19 +105,19 @@ std::string text_output(const RunResult& r, bool tree) {
   return out + "\n";
 }
 
-nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain, const std::string& problem,
-                                   bool tree) {
+nlohmann::ordered_json json_output(const RunResult& r, const Task& task, bool tree) {
+  const ir::Module& m = task.module;
   nlohmann::ordered_json j;
   j["status"] = planner::outcome_name(r.status);
-  j["domain"] = domain;
-  j["problem"] = problem;
+  j["domain"] = m.name(m.domain_name);
+  j["problem"] = m.name(m.problem.name);
   nlohmann::ordered_json plan = nlohmann::ordered_json::array();
   int n = 1;
   for (const auto& s : r.steps) {
     plan.push_back({{"step", n++},
-                    {"prim", s.prim},
-                    {"args", s.args},
-                    {"operator", s.op},
+                    {"prim", planner::prim_name(task, s)},
+                    {"args", planner::step_args(task, s)},
+                    {"operator", planner::op_name(task, s.op)},
                     {"depth", s.depth},
                     {"ok", s.ok}});
   }
@@ -109,7 +126,7 @@ nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain
   j["stats"] = {{"problems", st.problems}, {"longest", st.longest},       {"steps", st.steps},
                 {"replans", st.replans},   {"expansions", st.expansions}, {"seconds", st.seconds}};
   if (st.peak_memory_mb >= 0) j["stats"]["peak_memory_mb"] = std::round(st.peak_memory_mb * 10) / 10;
-  j["final"] = {{"holds", r.final_holds}, {"literals", r.final_literals}};
+  j["final"] = {{"holds", r.final_holds}, {"literals", planner::lits_text(task, r.final_literals)}};
   if (r.peephole_enabled) {
     // Beside "stats", whose keys docs/cli.md fixes: the peephole's share of them.
     j["peephole"] = {{"plans", st.peephole.plans},
@@ -118,11 +135,11 @@ nlohmann::ordered_json json_output(const RunResult& r, const std::string& domain
                      {"seconds", st.peephole.seconds}};
   }
   if (r.status != planner::Outcome::kSolved) j["explanation"] = r.explanation;
-  if (tree) j["tree"] = tree_json(r.tree);
+  if (tree) j["tree"] = tree_json(task, r.tree);
   return j;
 }
 
-std::string tree_dot(const TreeNode& root) {
+std::string tree_dot(const TreeNode& root, const Task& task) {
   std::string out = "digraph hpn {\n  node [shape=box, fontname=\"monospace\", fontsize=10];\n";
   int next = 0;
   auto esc = [](const std::string& s) {
@@ -135,11 +152,15 @@ std::string tree_dot(const TreeNode& root) {
   };
   std::function<int(const TreeNode&)> visit = [&](const TreeNode& n) {
     int id = next++;
-    out += "  n" + std::to_string(id) + " [label=\"" + esc("{" + join(n.goal) + "}") + "\\n" + n.outcome;
-    if (!n.peephole.empty()) {
-      out += n.peephole == "adopted" ? " (peephole: flat plan adopted)" : " (peephole: no flat plan)";
+    out += "  n" + std::to_string(id) + " [label=\"" +
+           esc("{" + join(planner::lits_text(task, n.goal)) + "}") + "\\n" +
+           planner::node_outcome_name(n.outcome);
+    if (n.peephole != PeepholeResult::kNotTried) {
+      out += n.peephole == PeepholeResult::kAdopted ? " (peephole: flat plan adopted)"
+                                                    : " (peephole: no flat plan)";
     }
-    for (size_t i = 0; i < n.plan.size(); ++i) out += "\\l" + std::to_string(i + 1) + ") " + esc(n.plan[i]);
+    std::vector<std::string> plan = plan_text(task, n);
+    for (size_t i = 0; i < plan.size(); ++i) out += "\\l" + std::to_string(i + 1) + ") " + esc(plan[i]);
     out += "\\l\"];\n";
     for (const auto& c : n.children) {
       int cid = visit(c);
@@ -151,12 +172,12 @@ std::string tree_dot(const TreeNode& root) {
   return out + "}\n";
 }
 
-std::string ipc_plan(const RunResult& r) {
+std::string ipc_plan(const RunResult& r, const Task& task) {
   std::string out;
   for (const auto& s : r.steps) {
     if (!s.ok) continue;
-    out += "(" + s.prim;
-    for (const auto& a : s.args) out += " " + a;
+    out += "(" + planner::prim_name(task, s);
+    for (const auto& a : planner::step_args(task, s)) out += " " + a;
     out += ")\n";
   }
   return out;

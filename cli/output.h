@@ -10,10 +10,11 @@
 namespace hpn::cli {
 
 std::string format_seconds(double s);
-std::string text_output(const planner::RunResult& r, bool tree);
-nlohmann::ordered_json json_output(const planner::RunResult& r, const std::string& domain,
-                                   const std::string& problem, bool tree);
-std::string tree_dot(const planner::TreeNode& root);
-std::string ipc_plan(const planner::RunResult& r);
+// Each prints the run's data with the names and values of `task`, the task
+// the run was made on.
+std::string text_output(const planner::RunResult& r, const planner::Task& task, bool tree);
+nlohmann::ordered_json json_output(const planner::RunResult& r, const planner::Task& task, bool tree);
+std::string tree_dot(const planner::TreeNode& root, const planner::Task& task);
+std::string ipc_plan(const planner::RunResult& r, const planner::Task& task);
 
 }  // namespace hpn::cli

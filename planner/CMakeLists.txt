@@ -3,7 +3,7 @@
 add_library(hpn_planner values.cc state.cc task.cc eval.cc instantiate.cc conflicts.cc
   instance_cache.cc goal_count_heuristic.cc relaxed_heuristic.cc memory.cc mutex.cc
   action_elimination.cc
-  search.cc eager_search.cc hpn.cc symbolic_world.cc replay.cc)
+  search.cc eager_search.cc hpn.cc run_text.cc symbolic_world.cc replay.cc)
 target_link_libraries(hpn_planner PUBLIC hpn_ir)
 
 if(BUILD_TESTING)

@@ -7,6 +7,7 @@
 #include "planner/action_elimination.h"
 #include "planner/instantiate.h"
 #include "planner/memory.h"
+#include "planner/run_text.h"
 
 namespace hpn::planner {
 
@@ -68,7 +69,7 @@ class Hpn {
     Ret r = hpn(top, alpha, 0, result_.tree, &why);
     result_.final_holds = true;
     for (Lit l : task_.goal) {
-      result_.final_literals.push_back(task_.print_lit(l));
+      result_.final_literals.push_back(l);
       result_.final_holds = result_.final_holds && task_.holds(l, world_);
     }
     switch (r) {
@@ -154,25 +155,26 @@ class Hpn {
       return;
     }
     ExecutedStep rec;
-    rec.prim = task_.module.name(s.prim);
+    rec.op = s.op;
+    rec.prim = s.prim;
+    rec.args = s.prim_args;
     for (ValueId a : s.prim_args) {
-      rec.args.push_back(task_.print(a));
       if (rec.path == kNoValue && task_.values.get(a).kind == VKind::kPath) rec.path = a;
     }
-    rec.op = task_.module.name(task_.module.op(s.op).name);
     rec.depth = depth;
+    const std::string prim = task_.module.name(s.prim);
     ++result_.stats.steps;
     bool fault = opt_.fail_rate > 0 && task_.uniform() < opt_.fail_rate;
     if (fault) {
       rec.ok = false;
-      last_failure_ = rec.prim + " failed (injected fault)";
+      last_failure_ = prim + " failed (injected fault)";
     } else {
       ExecResult r = world_.execute(s, task_);
       rec.ok = r.ok;
-      if (!r.ok) last_failure_ = rec.prim + " was refused by the world: " + r.reason;
+      if (!r.ok) last_failure_ = prim + " was refused by the world: " + r.reason;
     }
     if (rec.ok) inst_.apply_effects(s);
-    std::string printed = rec.prim + "(" + join(rec.args) + ")";
+    std::string printed = step_call(task_, rec);
     bool ok = rec.ok;
     result_.steps.push_back(std::move(rec));
     if (!ok) return;
@@ -213,9 +215,10 @@ class Hpn {
   }
 
   Ret hpn(const Goal& goal, const Levels& alpha, int depth, TreeNode& node, std::string* why) {
-    node.goal = print_goal(goal);
+    node.goal.clear();
+    for (size_t i = 0; i < goal.size(); ++i) node.goal.push_back(goal.at(i));
     if (holds(goal)) {
-      node.outcome = "holds";
+      node.outcome = NodeOutcome::kHolds;
       return Ret::kOk;
     }
     SearchLimits limits{opt_.max_expansions, deadline_,      opt_.weight,    &penalties_,
@@ -253,16 +256,17 @@ class Hpn {
       uint64_t calls = task_.world_calls() - calls0;
       result_.stats.expansions += p.expansions;
       ++node.plans;
-      std::string where = (depth == 0 ? "the top goal {" : "the subgoal {") + join(node.goal) + "}";
+      std::string where =
+          (depth == 0 ? "the top goal {" : "the subgoal {") + join(lits_text(task_, node.goal)) + "}";
       if (p.status == PlanStatus::kExpansionLimit || p.status == PlanStatus::kTimeout ||
           p.status == PlanStatus::kMemoryLimit) {
         *why = "planning for " + where + ": " + join_lines(p.explanation);
-        node.outcome = "limit";
+        node.outcome = NodeOutcome::kLimit;
         return Ret::kLimit;
       }
       if (p.status == PlanStatus::kNoPlan) {
         *why = "no plan for " + where + ":\n  " + join_lines(p.explanation);
-        node.outcome = "no-plan";
+        node.outcome = NodeOutcome::kNoPlan;
         return Ret::kNoPlan;
       }
       Levels used = planned;
@@ -278,19 +282,20 @@ class Hpn {
       node.plan.clear();
       node.levels.clear();
       for (const auto& st : p.steps) {
-        node.plan.push_back(describe(st.inst) + (concrete(alpha_used, st.inst.op) ? "" : " [abstract]"));
-        std::string name = task_.module.name(task_.module.op(st.inst.op).name);
-        uint32_t level =
-            alpha_used.flat ? task_.module.op(st.inst.op).max_level() : alpha.of[st.inst.op.index()];
+        const ir::Operator& o = task_.module.op(st.inst.op);
+        node.plan.push_back({st.inst.op,
+                             {st.inst.env.begin(), st.inst.env.begin() + o.num_params},
+                             !concrete(alpha_used, st.inst.op)});
+        uint32_t level = alpha_used.flat ? o.max_level() : alpha.of[st.inst.op.index()];
         bool seen = false;
-        for (const auto& [n, l] : node.levels) seen = seen || n == name;
-        if (!seen) node.levels.emplace_back(name, level);
+        for (const auto& [op, l] : node.levels) seen = seen || op == st.inst.op;
+        if (!seen) node.levels.emplace_back(st.inst.op, level);
       }
       std::string deviation;
       for (const auto& st : p.steps) {
         if (Clock::now() > deadline_) {
           *why = "the time limit was reached while executing";
-          node.outcome = "limit";
+          node.outcome = NodeOutcome::kLimit;
           return Ret::kLimit;
         }
         bool ran = false;  // a primitive ran and the world accepted it
@@ -309,7 +314,7 @@ class Hpn {
           ancestors_.pop_back();
           if (r == Ret::kLimit || r == Ret::kBudget) {
             *why = sub_why;
-            node.outcome = r == Ret::kLimit ? "limit" : "failed";
+            node.outcome = r == Ret::kLimit ? NodeOutcome::kLimit : NodeOutcome::kFailed;
             return r;
           }
           if (r == Ret::kNoPlan) last_failure_ = sub_why;
@@ -317,8 +322,8 @@ class Hpn {
         bool stuck = false;
         if (own_cycle(start, &deviation, &stuck)) {
           if (stuck) {
-            *why = "no progress on {" + join(node.goal) + "}: " + deviation;
-            node.outcome = "no progress";
+            *why = "no progress on {" + join(lits_text(task_, node.goal)) + "}: " + deviation;
+            node.outcome = NodeOutcome::kNoProgress;
             return depth == 0 ? Ret::kBudget : Ret::kNoPlan;
           }
           go_flat = true;
@@ -326,8 +331,8 @@ class Hpn {
         }
         if (cycle_.pending) {
           // A cycle that began before this frame: its owner, a caller, handles it.
-          *why = "a cycle began before {" + join(node.goal) + "}";
-          node.outcome = "failed";
+          *why = "a cycle began before {" + join(lits_text(task_, node.goal)) + "}";
+          node.outcome = NodeOutcome::kFailed;
           return Ret::kNoPlan;
         }
         if (!holds(st.goal)) {
@@ -338,7 +343,7 @@ class Hpn {
         }
       }
       if (deviation.empty()) {
-        node.outcome = "achieved";
+        node.outcome = NodeOutcome::kAchieved;
         return Ret::kOk;
       }
       if (adopted) try_peephole = false;
@@ -348,19 +353,19 @@ class Hpn {
       // this one and those between return to it rather than replan.
       for (const Goal* g : ancestors_) {
         if (holds(*g)) {
-          node.outcome = "achieved above";
+          node.outcome = NodeOutcome::kAchievedAbove;
           return Ret::kOk;
         }
       }
       if (depth > 0 && local >= kLocalReplans) {
-        *why = "the subgoal {" + join(node.goal) + "} kept failing: " + deviation;
-        node.outcome = "failed";
+        *why = "the subgoal {" + join(lits_text(task_, node.goal)) + "} kept failing: " + deviation;
+        node.outcome = NodeOutcome::kFailed;
         return Ret::kNoPlan;
       }
       if (result_.stats.replans >= opt_.max_replans) {
         *why = "the replanning budget of " + std::to_string(opt_.max_replans) +
                " is spent; last deviation: " + deviation;
-        node.outcome = "failed";
+        node.outcome = NodeOutcome::kFailed;
         return Ret::kBudget;
       }
       ++result_.stats.replans;
@@ -391,10 +396,10 @@ class Hpn {
     result_.stats.expansions += q.expansions;
     node.peephole_expansions += q.expansions;
     if (q.status != PlanStatus::kFound) {
-      node.peephole = "none";
+      node.peephole = PeepholeResult::kNone;
       return false;
     }
-    node.peephole = "adopted";
+    node.peephole = PeepholeResult::kAdopted;
     ++ps.adopted;
     p = std::move(q);
     return true;

@@ -49,25 +49,51 @@ struct HpnOptions {
   std::function<void(uint64_t)> progress;
 };
 
+// The run is kept as data, in the task's ids and values; the output code
+// prints it (planner/run_text.h gives the shared textual forms).
+
+// One primitive the run asked the world to execute.
 struct ExecutedStep {
-  std::string prim;
-  std::vector<std::string> args;
-  std::string op;
-  int depth = 0;
+  ir::OperatorId op;
+  ir::SymbolId prim;
+  std::vector<ValueId> args;
+  int depth = 0;  // 0: a step of the top plan
   bool ok = true;
   ValueId path = kNoValue;  // the first path argument, for drawing
 };
 
+// One step of a plan PLAN returned: the operator, the values of its
+// parameters, and whether it was abstract at the levels it was planned at.
+struct PlannedStep {
+  ir::OperatorId op;
+  std::vector<ValueId> params;
+  bool abstract = false;
+};
+
+// How a node of the tree ended.
+enum class NodeOutcome : uint8_t {
+  kPending,        // not finished (the run stopped inside it)
+  kHolds,          // its goal held when it was reached
+  kAchieved,       // its plan ran and the goal holds
+  kAchievedAbove,  // a step above achieved it first
+  kFailed,
+  kNoPlan,
+  kNoProgress,  // the run kept coming back to a state it had left
+  kLimit,
+};
+const char* node_outcome_name(NodeOutcome o);
+
+// The peephole's flat PLAN call at a node, if one was made.
+enum class PeepholeResult : uint8_t { kNotTried, kAdopted, kNone };
+
 struct TreeNode {
-  std::vector<std::string> goal;
-  std::vector<std::pair<std::string, uint32_t>> levels;  // operators of the plan, with their level
-  std::vector<std::string> plan;                         // the last plan of this call
+  std::vector<Lit> goal;
+  std::vector<std::pair<ir::OperatorId, uint32_t>> levels;  // operators of the plan, with their level
+  std::vector<PlannedStep> plan;                            // the last plan of this call
   std::vector<TreeNode> children;
   uint32_t plans = 0;  // PLAN calls made here
-  std::string outcome;
-  // The peephole's flat PLAN call here, if one was made: "adopted" (its plan
-  // replaced the abstract one) or "none" (no flat plan within its budget).
-  std::string peephole;
+  NodeOutcome outcome = NodeOutcome::kPending;
+  PeepholeResult peephole = PeepholeResult::kNotTried;  // adopted: its plan replaced the abstract one
   uint64_t peephole_expansions = 0;
 };
 
@@ -92,8 +118,8 @@ struct RunResult {
   std::string explanation;
   TreeNode tree;
   bool final_holds = false;
-  std::vector<std::string> final_literals;
-  bool peephole_enabled = false;  // HpnOptions::peephole, for the output
+  std::vector<Lit> final_literals;  // the top goal, in the order written
+  bool peephole_enabled = false;    // HpnOptions::peephole, for the output
 };
 
 RunResult run_hpn(Task& task, World& world, const HpnOptions& options);

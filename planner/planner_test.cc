@@ -166,7 +166,7 @@ TEST(Hpn, PeepholeReplacesAnAbstractPlanByAShorterFlatOne) {
   EXPECT_EQ(q.stats.peephole.plans, 1u);
   EXPECT_EQ(q.stats.peephole.adopted, 1u);
   EXPECT_GT(q.stats.peephole.expansions, 0u);
-  EXPECT_EQ(q.tree.peephole, "adopted");
+  EXPECT_EQ(q.tree.peephole, PeepholeResult::kAdopted);
 }
 
 // A world that refuses the first `refusals` executions, then behaves.

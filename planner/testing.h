@@ -8,6 +8,7 @@
 
 #include "planner/hpn.h"
 #include "planner/instantiate.h"
+#include "planner/run_text.h"
 #include "planner/symbolic_world.h"
 #include "planner/task.h"
 #include "tests/testing.h"
@@ -37,11 +38,7 @@ struct Fixture {
   }
   std::vector<std::string> prims(const RunResult& r) const {
     std::vector<std::string> out;
-    for (const auto& s : r.steps) {
-      std::string line = s.prim + "(";
-      for (size_t i = 0; i < s.args.size(); ++i) line += (i ? ", " : "") + s.args[i];
-      out.push_back(line + ")" + (s.ok ? "" : " [failed]"));
-    }
+    for (const auto& s : r.steps) out.push_back(step_call(*task, s) + (s.ok ? "" : " [failed]"));
     return out;
   }
 };

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "planner/hpn.h"
+#include "planner/run_text.h"
 #include "tests/testing.h"
 
 namespace {
@@ -64,7 +65,15 @@ struct Simulator {
   }
   int block(const std::string& s) const { return std::stoi(s.substr(1)); }
 
-  bool step(const hpn::planner::ExecutedStep& s) {
+  // One executed primitive, as its name and argument names: the replay reads
+  // the run's output, not the planner's data.
+  struct Step {
+    std::string prim;
+    std::vector<std::string> args;
+    bool ok;
+  };
+
+  bool step(const Step& s) {
     if (!s.ok) return true;  // a refused step changes nothing
     const auto& a = s.args;
     if (s.prim == "pickup" && a.size() == 1) {
@@ -105,8 +114,13 @@ struct Case {
   Config start, goal;
 };
 
-hpn::planner::RunResult solve(const std::string& domain, const std::string& dname, const Case& c, bool flat,
-                              double fail_rate, uint64_t seed) {
+struct Run {
+  hpn::planner::RunResult result;
+  std::vector<Simulator::Step> steps;
+};
+
+Run solve(const std::string& domain, const std::string& dname, const Case& c, bool flat, double fail_rate,
+          uint64_t seed) {
   std::string objs;
   for (int b = 0; b < c.n; ++b) objs += (b ? ", " : "") + name(b);
   std::string problem = "problem random for " + dname + "\nobject " + objs +
@@ -119,14 +133,20 @@ hpn::planner::RunResult solve(const std::string& domain, const std::string& dnam
   o.fail_rate = fail_rate;
   o.seed = seed;
   o.max_replans = 1000;
-  return loaded.p.run(o);
+  Run run{loaded.p.run(o), {}};
+  for (const auto& s : run.result.steps) {
+    run.steps.push_back(
+        {hpn::planner::prim_name(loaded.p.task(), s), hpn::planner::step_args(loaded.p.task(), s), s.ok});
+  }
+  return run;
 }
 
-void check(const hpn::planner::RunResult& r, const Case& c, const std::string& what) {
+void check(const Run& run, const Case& c, const std::string& what) {
+  const hpn::planner::RunResult& r = run.result;
   ASSERT_EQ(r.status, hpn::planner::Outcome::kSolved) << what << ": " << r.explanation;
   Simulator sim;
   sim.on = c.start;
-  for (const auto& s : r.steps) ASSERT_TRUE(sim.step(s)) << what << ": " << sim.error;
+  for (const auto& s : run.steps) ASSERT_TRUE(sim.step(s)) << what << ": " << sim.error;
   EXPECT_EQ(sim.holding, -2) << what;
   EXPECT_EQ(sim.on, c.goal) << what << ": the goal does not hold after the replay";
 }
