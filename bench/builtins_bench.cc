@@ -31,7 +31,7 @@ struct Fixture {
     abort();
   }
   planner::ValueId call(const std::string& n, const std::vector<planner::ValueId>& args) {
-    return w->call(id(n), args, *task).value;
+    return w->call(id(n), args).value;
   }
   planner::ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
 };
@@ -64,8 +64,7 @@ void BM_swept_vol(benchmark::State& s) {
   auto& f = fx();
   auto loc = f.call("location", {f.task->object_values[0], f.start()});
   auto paths =
-      f.task->values
-          .get(f.call("suggest_paths", {f.task->object_values[0], loc, f.w->home(*f.task), f.start()}))
+      f.task->values.get(f.call("suggest_paths", {f.task->object_values[0], loc, f.w->home(), f.start()}))
           .elems;
   const auto* p = f.w->path_of(paths.at(0));
   for (auto _ : s) benchmark::DoNotOptimize(f.w->swept(*p, 0));

@@ -137,7 +137,7 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
       return fail("name '" + task_.module.name(ir::SymbolId(e.ref)) + "' is not in the problem");
     case ExprKind::kStart: return task_.values.intern(Value::of(VKind::kState));
     case ExprKind::kGoal: return task_.values.intern(Value::of(VKind::kGoal));
-    case ExprKind::kHome: return world_.home(task_);
+    case ExprKind::kHome: return world_.home();
     case ExprKind::kCall: {
       std::vector<ValueId> args;
       for (const auto& k : e.kids) {
@@ -147,7 +147,7 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
       }
       const auto& sig = task_.module.builtins[e.ref];
       if (sig.kind == ir::BuiltinKind::kTest) {
-        ValueId v = world_.test(ir::BuiltinId(e.ref), args, task_);
+        ValueId v = world_.test(ir::BuiltinId(e.ref), args);
         return v == kNoValue ? fail("test '" + sig.name + "' could not be evaluated") : v;
       }
       CallResult r = task_.call(ir::BuiltinId(e.ref), args, world_);

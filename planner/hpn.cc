@@ -169,7 +169,7 @@ class Hpn {
       rec.ok = false;
       last_failure_ = prim + " failed (injected fault)";
     } else {
-      ExecResult r = world_.execute(s, task_);
+      ExecResult r = world_.execute(s);
       rec.ok = r.ok;
       if (!r.ok) last_failure_ = prim + " was refused by the world: " + r.reason;
     }

@@ -172,13 +172,13 @@ TEST(Hpn, PeepholeReplacesAnAbstractPlanByAShorterFlatOne) {
 // A world that refuses the first `refusals` executions, then behaves.
 class FlakyWorld : public SymbolicWorld {
  public:
-  explicit FlakyWorld(int refusals) : refusals_(refusals) {}
-  ExecResult execute(const StepInstance& s, Task& t) override {
+  FlakyWorld(Task& task, int refusals) : SymbolicWorld(task), refusals_(refusals) {}
+  ExecResult execute(const StepInstance& s) override {
     if (refusals_ > 0) {
       --refusals_;
       return ExecResult{false, "the gripper slipped"};
     }
-    return SymbolicWorld::execute(s, t);
+    return SymbolicWorld::execute(s);
   }
 
  private:
@@ -187,7 +187,7 @@ class FlakyWorld : public SymbolicWorld {
 
 TEST(Hpn, ReplansAfterARefusedStep) {
   Fixture f(kBlocks, kSussman);
-  FlakyWorld world(1);
+  FlakyWorld world(*f.task, 1);
   RunResult r = run_hpn(*f.task, world, HpnOptions{});
   ASSERT_EQ(r.status, Outcome::kSolved);
   EXPECT_EQ(r.stats.replans, 1u);
@@ -197,7 +197,7 @@ TEST(Hpn, ReplansAfterARefusedStep) {
 
 TEST(Hpn, ReplanBudgetEndsTheRun) {
   Fixture f(kBlocks, kSussman);
-  FlakyWorld world(1000);
+  FlakyWorld world(*f.task, 1000);
   HpnOptions o;
   o.max_replans = 3;
   RunResult r = run_hpn(*f.task, world, o);
@@ -212,8 +212,10 @@ TEST(Hpn, ReplanBudgetEndsTheRun) {
 // it sets Broken(), which the goal wants false.
 class TrickWorld : public SymbolicWorld {
  public:
-  ExecResult execute(const StepInstance& s, Task& t) override {
-    ExecResult r = SymbolicWorld::execute(s, t);
+  using SymbolicWorld::SymbolicWorld;
+  ExecResult execute(const StepInstance& s) override {
+    Task& t = task_;
+    ExecResult r = SymbolicWorld::execute(s);
     if (r.ok && t.module.name(s.prim) == "a") {
       for (size_t f = 0; f < t.module.fluents.size(); ++f) {
         if (t.module.name(t.module.fluents[f].name) == "Broken") {
@@ -241,7 +243,7 @@ operator Fix achieves Broken() = false {
 )";
   Fixture f(dom, "problem p for trick\ninit Broken() = false\ngoal G(), Broken() = false\n");
   ASSERT_TRUE(f.task);
-  TrickWorld world;
+  TrickWorld world(*f.task);
   RunResult r = run_hpn(*f.task, world, HpnOptions{});
   // A first (cheaper), which breaks things; then a fix and B, since A now
   // costs 1 + 1: without the charge, fix and A would repeat until the

@@ -47,7 +47,7 @@ ReplayOutcome replay_primitives(Task& task, World& world, const std::vector<Prim
         }
         StepInstance si;
         if (!direct || !inst.rebuild(ir::OperatorId(static_cast<uint32_t>(o)), env, empty, &si)) continue;
-        ExecResult r = world.execute(si, task);
+        ExecResult r = world.execute(si);
         if (!r.ok) {
           why = r.reason;
           continue;

@@ -5,10 +5,10 @@
 
 namespace hpn::planner {
 
-ExecResult SymbolicWorld::execute(const StepInstance& step, Task& task) {
+ExecResult SymbolicWorld::execute(const StepInstance& step) {
   for (const auto& [level, p] : step.pres) {
-    if (!task.holds(p, *this)) {
-      return ExecResult{false, "precondition " + task.print_lit(p) + " (level " + std::to_string(level) +
+    if (!task_.holds(p, *this)) {
+      return ExecResult{false, "precondition " + task_.print_lit(p) + " (level " + std::to_string(level) +
                                    ") does not hold"};
     }
   }

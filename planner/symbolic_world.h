@@ -9,14 +9,18 @@ namespace hpn::planner {
 
 class SymbolicWorld : public World {
  public:
+  explicit SymbolicWorld(Task& task) : task_(task) {}
   bool geometric() const override { return false; }
   uint64_t version() const override { return version_; }
-  ValueId test(ir::BuiltinId, const std::vector<ValueId>&, Task&) override { return kNoValue; }
-  CallResult call(ir::BuiltinId, const std::vector<ValueId>&, Task&) override {
+  ValueId test(ir::BuiltinId, const std::vector<ValueId>&) override { return kNoValue; }
+  CallResult call(ir::BuiltinId, const std::vector<ValueId>&) override {
     return CallResult{false, kNothing, "built-ins need a problem with a world"};
   }
-  ExecResult execute(const StepInstance& step, Task& task) override;
-  ValueId home(Task&) override { return kNothing; }
+  ExecResult execute(const StepInstance& step) override;
+  ValueId home() override { return kNothing; }
+
+ protected:
+  Task& task_;
 
  private:
   uint64_t version_ = 0;

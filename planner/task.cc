@@ -85,7 +85,7 @@ ValueId Task::current(AtomId atom, World& world) {
     // The atom's args are copied: the world may intern atoms while testing.
     std::vector<ValueId> args = a.args;
     ++world_calls_;
-    ValueId v = world.test(f.test, args, *this);
+    ValueId v = world.test(f.test, args);
     test_memo_[atom] = {key, v};
     return v;
   }
@@ -211,7 +211,7 @@ CallResult Task::call(ir::BuiltinId b, const std::vector<ValueId>& args, World& 
   auto it = call_memo_.find(key);
   if (it != call_memo_.end()) return it->second;
   ++world_calls_;
-  CallResult r = world.call(b, args, *this);
+  CallResult r = world.call(b, args);
   call_memo_.emplace(std::move(key), r);
   return r;
 }

@@ -21,10 +21,11 @@ struct Fixture {
   testing::Loaded loaded;
   frontend::Compilation& c;
   Task* task;
-  SymbolicWorld world;
+  // The pipeline's world: symbolic for these problems (no world block).
+  World& world;
 
   Fixture(const std::string& domain, const std::string& problem)
-      : loaded(domain, problem), c(loaded.p.compilation()), task(loaded.task()) {}
+      : loaded(domain, problem), c(loaded.p.compilation()), task(loaded.task()), world(loaded.world()) {}
   Goal top() const {
     std::vector<uint64_t> lits;
     for (Lit l : task->goal) lits.push_back(l.packed());

@@ -1,6 +1,7 @@
-// The world interface: all the planner knows of geometry. A world evaluates
-// the tests behind computed fluents, answers built-in functions and
-// suggesters, and executes primitives, which it may refuse. The symbolic
+// The world interface: all the planner knows of geometry. A world is made
+// for one task (whose values it reads and interns its answers in); it
+// evaluates the tests behind computed fluents, answers built-in functions
+// and suggesters, and executes primitives, which it may refuse. The symbolic
 // world and the geometric world (stdlib/) implement it; planner_test.cc
 // derives worlds that refuse or misreport steps.
 // Shaped after OMPL's narrow interfaces: outcomes are values, not exceptions.
@@ -60,13 +61,16 @@ class World {
   // Changes whenever the world's state changes; memoised answers are keyed by it.
   virtual uint64_t version() const = 0;
   // The value of a computed fluent's test on the current state.
-  virtual ValueId test(ir::BuiltinId test, const std::vector<ValueId>& args, Task& task) = 0;
+  virtual ValueId test(ir::BuiltinId test, const std::vector<ValueId>& args) = 0;
   // A function or suggester.
-  virtual CallResult call(ir::BuiltinId fn, const std::vector<ValueId>& args, Task& task) = 0;
-  // Executes a concrete step's primitive; on refusal nothing changes.
-  virtual ExecResult execute(const StepInstance& step, Task& task) = 0;
+  virtual CallResult call(ir::BuiltinId fn, const std::vector<ValueId>& args) = 0;
+  // Executes a concrete step's primitive on the world's own state; on
+  // refusal nothing changes. The operator's target and side effects on the
+  // stored fluents are applied by the caller (Instantiator::apply_effects),
+  // never by the world.
+  virtual ExecResult execute(const StepInstance& step) = 0;
   // The robot's home pose, as a value.
-  virtual ValueId home(Task& task) = 0;
+  virtual ValueId home() = 0;
   // A hash of the world's own state beyond the task's store (the bodies'
   // poses, what the robot holds), equal for equal states: HPN notices by it
   // when a run returns to a state it has left (planner/hpn.cc). 0: none.

@@ -141,15 +141,15 @@ ExecResult GeometricWorld::clean_room(uint32_t room, const char* what) {
   return {true, ""};
 }
 
-ExecResult GeometricWorld::execute(const planner::StepInstance& step, planner::Task& task) {
+ExecResult GeometricWorld::execute(const planner::StepInstance& step) {
   try {
-    return execute_unguarded(step, task);
+    return execute_unguarded(step);
   } catch (const std::exception& e) {
     return {false, std::string("geometry failed: ") + e.what()};
   }
 }
 
-ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step, planner::Task&) {
+ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step) {
   if (!step.prim_builtin.valid())
     return {false, "'" + m_.name(step.prim) + "' is not a registered primitive"};
   const std::string& name = m_.builtins[step.prim_builtin.index()].name;

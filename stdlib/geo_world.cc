@@ -137,7 +137,7 @@ Region GeometricWorld::footprint_region(int o) const {
   return Region::from_polygon(geometry::transformed(b.shape, b.pose));
 }
 
-ValueId GeometricWorld::home(planner::Task&) { return home_value_; }
+ValueId GeometricWorld::home() { return home_value_; }
 
 uint64_t GeometricWorld::fingerprint() const {
   uint64_t h = 1469598103934665603ull;
@@ -266,24 +266,23 @@ bool GeometricWorld::clear_except(uint32_t region, const std::vector<int>& excep
   return true;
 }
 
-ValueId GeometricWorld::test(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task& task) {
+ValueId GeometricWorld::test(ir::BuiltinId test, const std::vector<ValueId>& args) {
   try {
-    return test_unguarded(test, args, task);
+    return test_unguarded(test, args);
   } catch (const std::exception&) {
     return planner::kNoValue;  // the evaluator reports that the test could not be evaluated
   }
 }
 
-planner::CallResult GeometricWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& args,
-                                         planner::Task& task) {
+planner::CallResult GeometricWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& args) {
   try {
-    return call_unguarded(fn, args, task);
+    return call_unguarded(fn, args);
   } catch (const std::exception& e) {
     return planner::CallResult{false, planner::kNothing, std::string("geometry failed: ") + e.what()};
   }
 }
 
-ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task&) {
+ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<ValueId>& args) {
   switch (builtin_of(test)) {
     case Builtin::kInRegion:
     case Builtin::kOverlaps: {
@@ -340,8 +339,7 @@ Region GeometricWorld::swept(const Path2& path, int carried) const {
   return Region::from_polygons(hulls);
 }
 
-planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::vector<ValueId>& args,
-                                                   planner::Task&) {
+planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::vector<ValueId>& args) {
   planner::CallResult r;
   r.ok = true;
   empty_reason_.clear();  // set by a suggester that finds nothing

@@ -60,10 +60,10 @@ class GeometricWorld : public planner::World {
 
   bool geometric() const override { return true; }
   uint64_t version() const override { return version_; }
-  ValueId test(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task& task) override;
-  planner::CallResult call(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task& task) override;
-  planner::ExecResult execute(const planner::StepInstance& step, planner::Task& task) override;
-  ValueId home(planner::Task& task) override;
+  ValueId test(ir::BuiltinId test, const std::vector<ValueId>& args) override;
+  planner::CallResult call(ir::BuiltinId fn, const std::vector<ValueId>& args) override;
+  planner::ExecResult execute(const planner::StepInstance& step) override;
+  ValueId home() override;
   uint64_t fingerprint() const override;  // the bodies' poses to the micrometre, what is held
 
   // For drawing and tests.
@@ -141,9 +141,9 @@ class GeometricWorld : public planner::World {
   GeometricWorld(const ir::Module& m, planner::Task& task) : m_(m), task_(task) {}
   // The interface methods without the guard that turns a geometry library's
   // exception into a refusal (a failed call, an inapplicable instance).
-  ValueId test_unguarded(ir::BuiltinId test, const std::vector<ValueId>& args, planner::Task& task);
-  planner::CallResult call_unguarded(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::Task& task);
-  planner::ExecResult execute_unguarded(const planner::StepInstance& step, planner::Task& task);
+  ValueId test_unguarded(ir::BuiltinId test, const std::vector<ValueId>& args);
+  planner::CallResult call_unguarded(ir::BuiltinId fn, const std::vector<ValueId>& args);
+  planner::ExecResult execute_unguarded(const planner::StepInstance& step);
   bool build(const WorldOptions& options, std::vector<WorldIssue>* issues);
 
   // Arenas.

@@ -76,7 +76,7 @@ TEST(GeoWorld, SweptVolumeOfStraightAndTurningPaths) {
 TEST(GeoWorld, SuggestersAndPrimitives) {
   World t(kRoom);
   ASSERT_TRUE(t.w);
-  ValueId home = t.w->home(*t.task);
+  ValueId home = t.w->home();
   // Placements of a on the shelf: inside it, and clear of c.
   auto shelf = t.seq(t.call("suggest_placements", {t.obj("a"), t.region("shelf"), t.start()}));
   ASSERT_FALSE(shelf.empty());
@@ -95,29 +95,28 @@ TEST(GeoWorld, SuggestersAndPrimitives) {
   // place without holding: refused, nothing changes.
   auto shelf_path = t.seq(t.call("suggest_paths", {t.obj("a"), places[0], home, t.start()}));
   ASSERT_EQ(shelf_path.size(), 1u);
-  auto refused = t.w->execute(t.primitive("place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
+  auto refused = t.w->execute(t.primitive("place", {t.obj("a"), places[0], shelf_path[0]}));
   EXPECT_FALSE(refused.ok);
   EXPECT_EQ(refused.reason, "the robot does not hold 'a'");
   uint64_t v0 = t.w->version();
   // pick then place.
-  auto picked = t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]}), *t.task);
+  auto picked = t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]}));
   ASSERT_TRUE(picked.ok) << picked.reason;
   EXPECT_GT(t.w->version(), v0);
   EXPECT_EQ(t.call("location", {t.obj("a"), t.start()}), planner::kNothing);  // held: nowhere
   EXPECT_FALSE(t.test("in_region", {t.obj("a"), t.region("left")}));
-  auto again = t.w->execute(
-      t.primitive("pick", {t.obj("b"), t.call("location", {t.obj("b"), t.start()}), to_a[0]}), *t.task);
+  auto again =
+      t.w->execute(t.primitive("pick", {t.obj("b"), t.call("location", {t.obj("b"), t.start()}), to_a[0]}));
   EXPECT_FALSE(again.ok);  // the hand is full
-  auto placed = t.w->execute(t.primitive("place", {t.obj("a"), places[0], shelf_path[0]}), *t.task);
+  auto placed = t.w->execute(t.primitive("place", {t.obj("a"), places[0], shelf_path[0]}));
   ASSERT_TRUE(placed.ok) << placed.reason;
   const auto& pa = t.w->bodies()[0].pose;
   EXPECT_TRUE(pa.x >= 6.2 && pa.x <= 7.3 && pa.y >= 0.7 && pa.y <= 1.8) << pa.x << ", " << pa.y;
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("dock")}));
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), places[0]}));
   // wash needs a washer, vacuum a clear floor.
-  EXPECT_EQ(t.w->execute(t.primitive("wash", {t.obj("a")}), *t.task).reason,
-            "the world has no region named washer");
-  auto vac = t.w->execute(t.primitive("vacuum", {t.region("strip")}), *t.task);
+  EXPECT_EQ(t.w->execute(t.primitive("wash", {t.obj("a")})).reason, "the world has no region named washer");
+  auto vac = t.w->execute(t.primitive("vacuum", {t.region("strip")}));
   EXPECT_FALSE(vac.ok);
   EXPECT_EQ(vac.reason, "cannot vacuum 'strip': 'b' is on the floor");
 }
@@ -129,11 +128,11 @@ TEST(GeoWorld, PickRefusesABlockedMotion) {
       "  body a box(0.4, 0.4) at (8, 1)\n  body b box(0.4, 1.8) at (5, 1)",
       "a, b");
   ASSERT_TRUE(t.w);
-  ValueId home = t.w->home(*t.task);
+  ValueId home = t.w->home();
   ValueId loc = t.call("location", {t.obj("a"), t.start()});
   auto p = t.seq(t.call("suggest_paths", {t.obj("a"), loc, home, t.start()}));
   ASSERT_EQ(p.size(), 1u);
-  auto r = t.w->execute(t.primitive("pick", {t.obj("a"), loc, p[0]}), *t.task);
+  auto r = t.w->execute(t.primitive("pick", {t.obj("a"), loc, p[0]}));
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.reason, "the motion hits body 'b' on the way to 'a'");
   ValueId sv = t.call("swept_vol", {p[0]});
@@ -148,7 +147,7 @@ TEST(GeoWorld, SuggestPathsPassesBodiesWhereThereIsRoomAndNotWhereThereIsNone) {
       "a, b");
   ASSERT_TRUE(open.w);
   ValueId loc = open.call("location", {open.obj("a"), open.start()});
-  auto p = open.seq(open.call("suggest_paths", {open.obj("a"), loc, open.w->home(*open.task), open.start()}));
+  auto p = open.seq(open.call("suggest_paths", {open.obj("a"), loc, open.w->home(), open.start()}));
   ASSERT_EQ(p.size(), 1u);
   ValueId sv = open.call("swept_vol", {p[0]});
   EXPECT_TRUE(open.test("clear_except", {sv, open.task->values.set({open.obj("a")})}));
@@ -160,8 +159,7 @@ TEST(GeoWorld, SuggestPathsPassesBodiesWhereThereIsRoomAndNotWhereThereIsNone) {
   ASSERT_TRUE(shut.w);
   loc = shut.call("location", {shut.obj("a"), shut.start()});
   EXPECT_TRUE(
-      shut.seq(shut.call("suggest_paths", {shut.obj("a"), loc, shut.w->home(*shut.task), shut.start()}))
-          .empty());
+      shut.seq(shut.call("suggest_paths", {shut.obj("a"), loc, shut.w->home(), shut.start()})).empty());
 }
 
 // Random worlds: a few boxes scattered among a few obstacles.
@@ -198,7 +196,7 @@ TEST(GeoWorld, RandomWorldProperties) {
     if (objs.empty()) continue;
     World t(block, objs);
     ASSERT_TRUE(t.w) << block;
-    ValueId home = t.w->home(*t.task);
+    ValueId home = t.w->home();
     const auto& bodies = t.w->bodies();
     for (size_t o = 0; o < bodies.size(); ++o) {
       ValueId ov = t.task->object_values[o];
@@ -238,7 +236,7 @@ TEST(GeoWorld, RandomWorldProperties) {
       }
       // Pick it and put it in the zone, where a placement is suggested.
       if (paths.empty()) continue;
-      auto picked = t.w->execute(t.primitive("pick", {ov, loc, paths[0]}), *t.task);
+      auto picked = t.w->execute(t.primitive("pick", {ov, loc, paths[0]}));
       if (!picked.ok) {
         EXPECT_NE(picked.reason.find("hits body"), std::string::npos) << "pick: " << picked.reason;
         continue;
@@ -247,7 +245,7 @@ TEST(GeoWorld, RandomWorldProperties) {
       ASSERT_FALSE(spots.empty());
       auto to_spot = t.seq(t.call("suggest_paths", {ov, spots[0], home, t.start()}));
       ASSERT_FALSE(to_spot.empty());
-      auto put = t.w->execute(t.primitive("place", {ov, spots[0], to_spot[0]}), *t.task);
+      auto put = t.w->execute(t.primitive("place", {ov, spots[0], to_spot[0]}));
       if (!put.ok) {
         // Only another body in the way may stop it; the robot still holds ov, so this world ends.
         EXPECT_NE(put.reason.find("hits body"), std::string::npos) << put.reason;

@@ -21,7 +21,7 @@ using geometry::Vec2;
 
 // The swept volume of the path to o where it stands.
 planner::ValueId path_to(TestWorld& t, const std::string& o, planner::ValueId* path) {
-  planner::ValueId home = t.w->home(*t.task);
+  planner::ValueId home = t.w->home();
   planner::ValueId loc = t.call("location", {t.obj(o), t.start()});
   auto paths = t.seq(t.call("suggest_paths", {t.obj(o), loc, home, t.start()}));
   EXPECT_EQ(paths.size(), 1u) << o;
@@ -50,9 +50,9 @@ TEST(Grip, NeighboursTooCloseToStandOverAreGraspedFromTheSide) {
   std::string first = a_blocked ? "b" : "a";
   planner::ValueId p = a_blocked ? pb : pa;
   planner::ValueId loc = t.call("location", {t.obj(first), t.start()});
-  auto picked = t.w->execute(t.primitive("pick", {t.obj(first), loc, p}), *t.task);
+  auto picked = t.w->execute(t.primitive("pick", {t.obj(first), loc, p}));
   ASSERT_TRUE(picked.ok) << picked.reason;
-  auto placed = t.w->execute(t.primitive("place", {t.obj(first), loc, p}), *t.task);
+  auto placed = t.w->execute(t.primitive("place", {t.obj(first), loc, p}));
   ASSERT_TRUE(placed.ok) << placed.reason;
 }
 

@@ -26,7 +26,7 @@ bool Pipeline::build(const WorldOptions& wo) {
   for (const auto& e : task_->init_errors) diags().report(frontend::DiagKind::Internal, e.loc, {e.message});
   if (!task_->init_errors.empty()) return false;
   if (!m.problem.world.present) {
-    world_ = std::make_unique<planner::SymbolicWorld>();
+    world_ = std::make_unique<planner::SymbolicWorld>(*task_);
     return true;
   }
   std::vector<WorldIssue> issues;

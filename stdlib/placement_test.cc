@@ -84,8 +84,7 @@ class Placing {
   }
   Result suggest() {
     Result r;
-    auto call = t->w->call(t->builtin("suggest_placements"), {t->obj("a"), t->region("target"), t->start()},
-                           *t->task);
+    auto call = t->w->call(t->builtin("suggest_placements"), {t->obj("a"), t->region("target"), t->start()});
     EXPECT_TRUE(call.ok) << call.error;
     r.placements = t->seq(call.value);
     r.reason = call.note;
@@ -212,15 +211,15 @@ TEST(Placements, RandomBodiesAndRegions) {
     ++found;
     if (i % 3 != 0) continue;
     // Pick the body and put it down there: the robot turns with it.
-    planner::ValueId home = t.w->home(*t.task);
+    planner::ValueId home = t.w->home();
     planner::ValueId loc = t.call("location", {t.obj("a"), t.start()});
     auto to_a = t.seq(t.call("suggest_paths", {t.obj("a"), loc, home, t.start()}));
     auto to_p = t.seq(t.call("suggest_paths", {t.obj("a"), r.placements[0], home, t.start()}));
     ASSERT_EQ(to_a.size(), 1u);
     ASSERT_EQ(to_p.size(), 1u);
-    auto picked = t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]}), *t.task);
+    auto picked = t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]}));
     ASSERT_TRUE(picked.ok) << picked.reason;
-    auto placed = t.w->execute(t.primitive("place", {t.obj("a"), r.placements[0], to_p[0]}), *t.task);
+    auto placed = t.w->execute(t.primitive("place", {t.obj("a"), r.placements[0], to_p[0]}));
     ASSERT_TRUE(placed.ok) << placed.reason;
     EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("target")}));
     ++executed;
@@ -251,12 +250,12 @@ TEST(Placements, TurnedPlacementKeepsItsOrientation) {
   Result r = w.suggest();
   ASSERT_FALSE(r.placements.empty()) << r.reason;
   TestWorld& t = *w.t;
-  planner::ValueId home = t.w->home(*t.task);
+  planner::ValueId home = t.w->home();
   planner::ValueId loc = t.call("location", {t.obj("a"), t.start()});
   auto to_a = t.seq(t.call("suggest_paths", {t.obj("a"), loc, home, t.start()}));
   auto to_p = t.seq(t.call("suggest_paths", {t.obj("a"), r.placements[0], home, t.start()}));
-  ASSERT_TRUE(t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]}), *t.task).ok);
-  auto placed = t.w->execute(t.primitive("place", {t.obj("a"), r.placements[0], to_p[0]}), *t.task);
+  ASSERT_TRUE(t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]})).ok);
+  auto placed = t.w->execute(t.primitive("place", {t.obj("a"), r.placements[0], to_p[0]}));
   ASSERT_TRUE(placed.ok) << placed.reason;
   double turned = std::fmod(std::fabs(t.w->bodies()[0].pose.theta), M_PI / 2);
   EXPECT_NEAR(turned, M_PI / 4, 1e-9);

@@ -41,12 +41,12 @@ struct TestWorld {
   ValueId obj(const std::string& name) const { return loaded->obj(name); }
   ValueId region(const std::string& name) const { return loaded->region(name); }
   ValueId call(const std::string& name, const std::vector<ValueId>& args) {
-    auto r = w->call(builtin(name), args, *task);
+    auto r = w->call(builtin(name), args);
     EXPECT_TRUE(r.ok) << name << ": " << r.error;
     return r.value;
   }
   bool test(const std::string& name, const std::vector<ValueId>& args) {
-    return w->test(builtin(name), args, *task) == planner::kTrue;
+    return w->test(builtin(name), args) == planner::kTrue;
   }
   ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
   std::vector<ValueId> seq(ValueId v) { return task->values.get(v).elems; }

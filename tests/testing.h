@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/symbolic_world.h"
 #include "stdlib/pipeline.h"
 
 namespace hpn::testing {
@@ -36,6 +37,15 @@ struct Loaded {
   const ir::Module& module() const { return p.module(); }
   // The task, or null when the problem did not compile.
   planner::Task* task() { return p.has_task() ? &p.task() : nullptr; }
+  // The world; when the problem did not load, a symbolic stand-in for a
+  // test that has already failed.
+  planner::World& world() {
+    if (ok) return p.world();
+    static const ir::Module empty;
+    static planner::Task none(empty);
+    static planner::SymbolicWorld stand_in(none);
+    return stand_in;
+  }
   // The messages of the diagnostics of one kind, in the order reported.
   std::vector<std::string> messages(frontend::DiagKind kind) {
     std::vector<std::string> out;
