@@ -6,7 +6,7 @@ namespace {
 
 class Simulator {
  public:
-  explicit Simulator(Task& task) : task_(task), start_(task.store) {}
+  explicit Simulator(Task& task) : task_(task), start_(task.state.store) {}
 
   // Runs the steps not in `removed` from the current state; a step whose
   // preconditions fail is removed too when `cascade_from` <= its index

@@ -94,7 +94,7 @@ ValueId Evaluator::compr(const ir::Expr& e, std::vector<ValueId>& env) {
     // Stored literals that hold at the start: every atom of the fluent with a value.
     std::vector<AtomId> atoms = task_.atoms.of_fluent(f);
     for (AtomId a : atoms) {
-      ValueId v = task_.store.get(a);
+      ValueId v = task_.state.store.get(a);
       if (v == kNoValue) continue;
       if (!visit(Lit{a, v})) return kNoValue;
     }

@@ -52,7 +52,7 @@ class Hpn {
  public:
   Hpn(Task& task, World& world, const HpnOptions& opt)
       : task_(task), world_(world), opt_(opt), inst_(task, world, nullptr) {
-    task_.rng.seed(opt.seed);
+    task_.state.rng.seed(opt.seed);
     start_ = Clock::now();
     double t = std::min(opt.timeout_seconds, 1e7);
     deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t));
@@ -164,7 +164,7 @@ class Hpn {
     rec.depth = depth;
     const std::string prim = task_.module.name(s.prim);
     ++result_.stats.steps;
-    bool fault = opt_.fail_rate > 0 && task_.uniform() < opt_.fail_rate;
+    bool fault = opt_.fail_rate > 0 && task_.state.uniform() < opt_.fail_rate;
     if (fault) {
       rec.ok = false;
       last_failure_ = prim + " failed (injected fault)";
@@ -189,7 +189,7 @@ class Hpn {
   // The store (unset and false alike) and the world's own state, hashed.
   uint64_t state_fingerprint() const {
     uint64_t h = world_.fingerprint() ^ 0x9e3779b97f4a7c15ull;
-    const auto& raw = task_.store.raw();
+    const auto& raw = task_.state.store.raw();
     for (size_t a = 0; a < raw.size(); ++a) {
       if (raw[a] == kNoValue || raw[a] == kFalse) continue;
       h = (h ^ (a * 0x100000001b3ull + raw[a])) * 0x100000001b3ull;

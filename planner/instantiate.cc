@@ -340,7 +340,7 @@ void Instantiator::apply_effects(const StepInstance& inst) {
     bool wild = false;
     for (ValueId a : e.args) wild = wild || a == kNoValue;
     if (!wild) {
-      task_.store.set(task_.atoms.intern(e.fluent, e.args), e.value);
+      task_.state.store.set(task_.atoms.intern(e.fluent, e.args), e.value);
       continue;
     }
     // Over the finite domain: every object of an entity-typed wildcard position;
@@ -371,7 +371,7 @@ void Instantiator::apply_effects(const StepInstance& inst) {
       while (!empty) {
         std::vector<ValueId> args;
         for (size_t i = 0; i < idx.size(); ++i) args.push_back(choices[i][idx[i]]);
-        task_.store.set(task_.atoms.intern(e.fluent, std::move(args)), e.value);
+        task_.state.store.set(task_.atoms.intern(e.fluent, std::move(args)), e.value);
         size_t k = 0;
         while (k < idx.size() && ++idx[k] == choices[k].size()) idx[k++] = 0;
         if (k == idx.size()) break;
@@ -379,12 +379,12 @@ void Instantiator::apply_effects(const StepInstance& inst) {
     } else {
       std::vector<AtomId> atoms = task_.atoms.of_fluent(e.fluent);
       for (AtomId a : atoms) {
-        if (effect_matches(e, a)) task_.store.set(a, e.value);
+        if (effect_matches(e, a)) task_.state.store.set(a, e.value);
       }
     }
   }
   if (!m.fluent(task_.atoms.get(inst.target.atom).fluent).computed) {
-    task_.store.set(inst.target.atom, inst.target.value);
+    task_.state.store.set(inst.target.atom, inst.target.value);
   }
 }
 

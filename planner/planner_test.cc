@@ -219,7 +219,8 @@ class TrickWorld : public SymbolicWorld {
     if (r.ok && t.module.name(s.prim) == "a") {
       for (size_t f = 0; f < t.module.fluents.size(); ++f) {
         if (t.module.name(t.module.fluents[f].name) == "Broken") {
-          t.store.set(t.atoms.intern(ir::FluentId(static_cast<uint32_t>(f)), std::vector<ValueId>{}), kTrue);
+          t.state.store.set(t.atoms.intern(ir::FluentId(static_cast<uint32_t>(f)), std::vector<ValueId>{}),
+                            kTrue);
         }
       }
     }

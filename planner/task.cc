@@ -5,12 +5,12 @@
 
 namespace hpn::planner {
 
-Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
+Task::Task(const ir::Module& m) : hierarchy_(m.hierarchy()), module(m) {
   for (size_t i = 0; i < m.problem.objects.size(); ++i) {
     Value v = Value::of(VKind::kEntity);
     v.i = static_cast<int64_t>(i);
-    object_values.push_back(values.intern(v));
-    object_names.push_back(m.name(m.problem.objects[i].name));
+    object_values_.push_back(values.intern(v));
+    object_names_.push_back(m.name(m.problem.objects[i].name));
   }
   entity_type_.assign(values.size(), ir::TypeId());
   for (size_t i = 0; i < object_values.size(); ++i)
@@ -24,7 +24,7 @@ Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
     }
   }
   for (size_t i = 0; i < m.problem.world.regions.size(); ++i) {
-    region_values.push_back(
+    region_values_.push_back(
         values.named_region(static_cast<uint32_t>(i), m.name(m.problem.world.regions[i].name)));
   }
   static_.assign(m.fluents.size(), true);
@@ -55,16 +55,16 @@ Task::Task(const ir::Module& m) : module(m), hierarchy(m.hierarchy()) {
   for (const auto& l : m.problem.init) {
     Lit lit;
     if (ground(l, &lit))
-      store.set(lit.atom, lit.value);
+      state.store.set(lit.atom, lit.value);
     else
-      init_errors.push_back({l.loc, "cannot evaluate this init literal"});
+      init_errors_.push_back({l.loc, "cannot evaluate this init literal"});
   }
   for (const auto& l : m.problem.goal) {
     Lit lit;
     if (ground(l, &lit))
-      goal.push_back(lit);
+      goal_.push_back(lit);
     else
-      init_errors.push_back({l.loc, "cannot evaluate this goal literal"});
+      init_errors_.push_back({l.loc, "cannot evaluate this goal literal"});
   }
 }
 
@@ -77,7 +77,7 @@ bool Task::is_computed(AtomId atom) const { return module.fluent(atoms.get(atom)
 ValueId Task::current(AtomId atom, World& world) {
   const Atom& a = atoms.get(atom);
   const ir::Fluent& f = module.fluent(a.fluent);
-  if (!f.computed) return stored_value(store, atom);
+  if (!f.computed) return stored_value(state.store, atom);
   if (atom >= test_memo_.size()) test_memo_.resize(atom + 1, {0, kNoValue});
   auto& slot = test_memo_[atom];
   uint64_t key = world.version() + 1;
@@ -144,7 +144,7 @@ bool Task::is_static(AtomId atom) {
       }
       ValueId want = constant_value(*this, c.lit.value);
       if (pargs.size() != c.lit.args.size() || want == kNoValue) continue;
-      ValueId now = stored_value(store, atoms.intern(c.lit.fluent, std::move(pargs)));
+      ValueId now = stored_value(state.store, atoms.intern(c.lit.fluent, std::move(pargs)));
       may = now != kNoValue && values.equal(now, want);
     }
     if (may) {

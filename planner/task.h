@@ -1,8 +1,15 @@
-// The run-time form of a compiled problem: the interned values of its
-// objects and regions, the atom table, the symbolic store initialised from
-// `init`, the top goal, and the memo tables for computed fluents and
-// built-in calls (keyed by the world's version). Everything the search and
-// execution share lives here, passed explicitly: no globals.
+// The run-time form of a compiled problem, in three parts with different
+// rules, passed explicitly (no globals):
+//   * the problem, frozen at construction: the module, the type hierarchy,
+//     the interned values and names of its objects and regions, the top
+//     goal (read-only members);
+//   * the interning tables of values and atoms, which only grow: an id, once
+//     given, always means the same value or atom;
+//   * the run's mutable state, `state`: the symbolic store (initialised from
+//     `init`, changed only by applying executed steps' effects) and the one
+//     random generator.
+// Memo tables of computed fluents and built-in calls (keyed by the world's
+// version) are private caches.
 #pragma once
 #include <random>
 #include <string>
@@ -20,26 +27,44 @@ class Task {
  public:
   explicit Task(const ir::Module& m);
 
-  const ir::Module& module;
-  ir::TypeHierarchy hierarchy;
-  ValueTable values;
-  AtomTable atoms;
-  Store store;
-  std::vector<ValueId> object_values;  // by ObjectId, interned in declaration order
-  std::vector<ValueId> region_values;  // by RegionId
-  std::vector<std::string> object_names;
-  std::vector<Lit> goal;  // the top goal, in the order written
+  Task(const Task&) = delete;
+  Task& operator=(const Task&) = delete;
+
   // Literals of init or the goal that could not be evaluated (the type
   // checker should make this impossible), with where they were written.
   struct InitError {
     ir::SourceLoc loc;
     std::string message;
   };
-  std::vector<InitError> init_errors;
-  std::mt19937_64 rng{0};  // the run's one generator: faults, slips, sampling
 
-  // A uniform draw in [0, 1) from `rng`, the same on every platform.
-  double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+ private:
+  ir::TypeHierarchy hierarchy_;
+  std::vector<ValueId> object_values_, region_values_;
+  std::vector<std::string> object_names_;
+  std::vector<Lit> goal_;
+  std::vector<InitError> init_errors_;
+
+ public:
+  // The problem, read-only.
+  const ir::Module& module;
+  const ir::TypeHierarchy& hierarchy = hierarchy_;
+  const std::vector<ValueId>& object_values = object_values_;  // by ObjectId, interned in declaration order
+  const std::vector<ValueId>& region_values = region_values_;  // by RegionId
+  const std::vector<std::string>& object_names = object_names_;
+  const std::vector<Lit>& goal = goal_;  // the top goal, in the order written
+  const std::vector<InitError>& init_errors = init_errors_;
+
+  // The interning tables: they only grow.
+  ValueTable values;
+  AtomTable atoms;
+
+  // The run's mutable state.
+  struct RunState {
+    Store store;
+    std::mt19937_64 rng{0};  // faults, slips, sampling
+    // A uniform draw in [0, 1) from `rng`, the same on every platform.
+    double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+  } state;
 
   // Does `lit` hold now? Stored atoms from the store (unset bools are false),
   // computed ones from the world's test (memoised per world version).

@@ -84,7 +84,7 @@ ExecResult GeometricWorld::place(int o, uint32_t at, uint32_t path) {
   if (slip_ > 0) {
     // The body slips by up to slip_ metres in a random direction; a slip into
     // something is shortened until the body rests free.
-    double d = slip_ * task_.uniform(), a = 2 * M_PI * task_.uniform();
+    double d = slip_ * task_.state.uniform(), a = 2 * M_PI * task_.state.uniform();
     for (int k = 0; k < 8 && d > 1e-9; ++k, d /= 2) {
       Pose2 slipped{r.pose.x + d * std::cos(a), r.pose.y + d * std::sin(a), r.pose.theta};
       if (free_at(slipped)) {
