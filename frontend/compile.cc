@@ -245,11 +245,22 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
           {d->pddl >= 0 ? "PDDL problem" : ".hpn problem", problem_path, d->pddl >= 0 ? ".hpn" : "PDDL"});
       return false;
     }
-    // Translate PDDL into the .hpn AST; from here on it is compiled like any domain.
-    auto& dm = const_cast<ast::File&>(*d);
+    // Translate PDDL into fresh .hpn ASTs (the files as read stay as they
+    // are); from here on they are compiled like any domain.
+    auto fresh = [&](const ast::File& from) -> ast::File& {
+      ast::File& f = translated_.emplace_back();
+      f.kind = from.kind;
+      f.file = from.file;
+      f.pddl = from.pddl;
+      return f;
+    };
+    ast::File& td = fresh(*d);
+    ast::File* tp = p ? &fresh(*p) : nullptr;
     const pddl::Problem* pp = p ? &pddl_files_[static_cast<size_t>(p->pddl)].problem : nullptr;
-    ast::Problem* out_p = p ? &const_cast<ast::File&>(*p).problem : nullptr;
-    pddl::translate(pddl_files_[static_cast<size_t>(d->pddl)].domain, pp, &dm.domain, out_p, diags_);
+    pddl::translate(pddl_files_[static_cast<size_t>(d->pddl)].domain, pp, &td.domain,
+                    tp ? &tp->problem : nullptr, diags_);
+    d = domain_ast_ = &td;
+    p = problem_ast_ = tp;
   }
   LowerInput in;
   std::vector<std::string> stack;

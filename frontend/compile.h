@@ -72,6 +72,7 @@ class Compilation {
   ast::File parse_any(uint32_t index);
   std::deque<ast::File> files_;
   std::deque<pddl::File> pddl_files_;
+  std::deque<ast::File> translated_;       // the .hpn ASTs of PDDL files
   std::vector<std::string> loaded_paths_;  // canonical, parallel to files_
   std::vector<std::string> spliced_;       // canonical paths already spliced
   const ast::File* domain_ast_ = nullptr;

@@ -68,7 +68,44 @@ bool Lowerer::run() {
   lower_conflicts();
   lower_operators();
   if (has_problem_) lower_problem();
+  if (has_problem_ && !symbolic_problem_) bind_primitives();
   return diags_.error_count() == before;
+}
+
+// The pass that needs the world: only a problem with a world executes
+// primitives, so there each `prim NAME(...)` must name a registered
+// primitive and match its signature; elsewhere the name labels the step.
+void Lowerer::bind_primitives() {
+  std::vector<std::string> prims;
+  for (const auto& b : m_.builtins) {
+    if (b.kind == ir::BuiltinKind::kPrimitive) prims.push_back(b.name);
+  }
+  for (auto& op : m_.operators) {
+    for (auto& c : op.clauses) {
+      if (c.kind != ir::ClauseKind::kPrim || !c.prim.valid()) continue;
+      const std::string& name = m_.name(c.prim);
+      const GlobalName* g = global(name);
+      if (!g || g->kind != GlobalName::kBuiltin) {
+        diags_.report(DiagKind::UnregisteredPrim, c.prim_loc, {name, did_you_mean(name, prims)});
+        continue;
+      }
+      const auto& sig = m_.builtins[g->index];
+      if (sig.kind != ir::BuiltinKind::kPrimitive) continue;  // reported when lowered
+      c.prim_builtin = ir::BuiltinId(g->index);
+      const auto& ps = builtin_params_[g->index];
+      if (ps.size() != c.args.size()) {
+        diags_.report(DiagKind::Arity, c.loc,
+                      {"primitive", name, std::to_string(ps.size()), ps.size() == 1 ? "" : "s",
+                       std::to_string(c.args.size()), c.args.size() == 1 ? "was" : "were"});
+        continue;
+      }
+      for (size_t i = 0; i < ps.size(); ++i) {
+        check_assignable(
+            c.args[i].type, ps[i], c.args[i].loc,
+            "argument " + std::to_string(i + 1) + " ('" + sig.params[i].name + "') of '" + name + "'");
+      }
+    }
+  }
 }
 
 void Lowerer::collect_types() {
@@ -363,34 +400,13 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
       for (const auto& a : c.args) out.args.push_back(lower_expr(*a, s));
       if (c.prim.empty()) return;  // prim none: definitional
       out.prim = m_.symbols.intern(c.prim);
-      const GlobalName* g = global(c.prim);
-      if (g && g->kind == GlobalName::kBuiltin) {
+      out.prim_loc = c.prim_loc;
+      if (const GlobalName* g = global(c.prim); g && g->kind == GlobalName::kBuiltin) {
         const auto& sig = m_.builtins[g->index];
         if (sig.kind != ir::BuiltinKind::kPrimitive) {
           diags_.report(DiagKind::WrongBuiltinKind, c.prim_loc,
                         {c.prim, ir::builtin_kind_name(sig.kind), "'prim' needs a primitive"});
-        } else if (has_problem_ && !symbolic_problem_) {
-          // Only a problem with a world executes primitives; elsewhere the name is a label.
-          out.prim_builtin = ir::BuiltinId(g->index);
-          const auto& ps = builtin_params_[g->index];
-          if (ps.size() != out.args.size()) {
-            diags_.report(DiagKind::Arity, c.loc,
-                          {"primitive", c.prim, std::to_string(ps.size()), ps.size() == 1 ? "" : "s",
-                           std::to_string(out.args.size()), out.args.size() == 1 ? "was" : "were"});
-          } else {
-            for (size_t i = 0; i < ps.size(); ++i) {
-              check_assignable(out.args[i].type, ps[i], out.args[i].loc,
-                               "argument " + std::to_string(i + 1) + " ('" + sig.params[i].name + "') of '" +
-                                   c.prim + "'");
-            }
-          }
         }
-      } else if (has_problem_ && !symbolic_problem_) {
-        std::vector<std::string> prims;
-        for (const auto& b : m_.builtins) {
-          if (b.kind == ir::BuiltinKind::kPrimitive) prims.push_back(b.name);
-        }
-        diags_.report(DiagKind::UnregisteredPrim, c.prim_loc, {c.prim, did_you_mean(c.prim, prims)});
       }
       op.has_prim = true;
       break;

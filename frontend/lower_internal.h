@@ -50,6 +50,7 @@ class Lowerer {
   void lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim, bool* seen_cost);
   void lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s, ir::Clause* out);
   void lower_problem();
+  void bind_primitives();
   void lower_world();
   ir::Polygon lower_area(const ast::ShapeExpr& s);
   void check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what);

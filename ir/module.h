@@ -106,7 +106,8 @@ struct Clause {
   Expr expr;
   Literal lit;
   SymbolId prim;
-  BuiltinId prim_builtin;
+  SourceLoc prim_loc;      // the primitive's name
+  BuiltinId prim_builtin;  // bound only for a problem with a world
   std::vector<Expr> args;
 };
 
