@@ -181,22 +181,30 @@ int run_test(const Context& ctx, const TestOptions& o) {
     std::string text = read_file(f);
     // Variants: the plain one when P.expected exists (--update rewrites, never
     // creates it); each named one its `# hpn-test NAME:` line declares.
-    std::vector<std::pair<std::string, std::string>> variants;  // name, options
+    struct Variant {
+      std::string name, options;
+      uint32_t line = 0;  // of its hpn-test line, from 1 (0: none)
+    };
+    std::vector<Variant> variants;
     std::error_code ec;
     fs::path plain = f;
     plain.replace_extension(".expected");
     bool has_plain = fs::exists(plain, ec);
-    std::string plain_options;
-    for (const auto& line : lines_of(text)) {
+    Variant plain_variant;
+    std::vector<std::string> lines = lines_of(text);
+    for (size_t n = 0; n < lines.size(); ++n) {
       std::string name, options;
-      if (!test_options_line(line, &name, &options)) continue;
+      if (!test_options_line(lines[n], &name, &options)) continue;
+      Variant v{name, options, static_cast<uint32_t>(n + 1)};
       if (name.empty())
-        plain_options = options;
+        plain_variant = v;
       else
-        variants.emplace_back(name, options);
+        variants.push_back(v);
     }
-    if (has_plain) variants.insert(variants.begin(), {"", plain_options});
-    for (const auto& [name, options] : variants) {
+    if (has_plain) variants.insert(variants.begin(), plain_variant);
+    frontend::SourceManager sm;
+    uint32_t file = sm.add(f.string(), text);
+    for (const auto& [name, options, line_no] : variants) {
       fs::path expected = f;
       expected.replace_extension(name.empty() ? ".expected" : "." + name + ".expected");
       std::string label = f.string() + (name.empty() ? "" : " [" + name + "]");
@@ -205,8 +213,19 @@ int run_test(const Context& ctx, const TestOptions& o) {
       so.domain = frontend::Compilation::find_domain_for(so.problem, "", nullptr);
       std::string error;
       parse_solve_words(options, &so, &error);
-      if (!error.empty() || so.domain.empty()) {
-        std::cout << "FAIL " << label << ": " << (error.empty() ? "cannot find its domain" : error) << "\n";
+      if (!error.empty()) {
+        // Located at its hpn-test line, as the compiler would say it.
+        frontend::DiagEngine diags;
+        const frontend::SourceFile& sf = sm.file(file);
+        uint32_t start = line_no > 0 ? sf.line_starts[line_no - 1] : 0;
+        uint32_t length = line_no > 0 ? static_cast<uint32_t>(sf.line_text(line_no).size()) : 1;
+        diags.report(frontend::DiagKind::TestOptions, ir::SourceLoc::make(file, start, length), {error});
+        std::cout << "FAIL " << label << ":\n" << diags.render_text(sm);
+        ++failed;
+        continue;
+      }
+      if (so.domain.empty()) {
+        std::cout << "FAIL " << label << ": cannot find its domain\n";
         ++failed;
         continue;
       }

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/solve_options.h"
 #include "frontend/compile.h"
+#include "frontend/diagnostics.h"
 
 #ifndef HPN_VERSION
 #define HPN_VERSION "0.0.0"
@@ -20,6 +21,13 @@ const char* kOverview =
 }  // namespace
 
 namespace {
+
+int usage_error(const std::string& what) {
+  hpn::frontend::DiagEngine diags;
+  diags.report(hpn::frontend::DiagKind::Usage, hpn::ir::SourceLoc::nowhere(), {what});
+  std::cerr << diags.render_text(hpn::frontend::SourceManager{}) << "run 'hpn help' for usage\n";
+  return hpn::cli::kExitUsage;
+}
 
 int run(int argc, char** argv) {
   using namespace hpn::cli;
@@ -91,9 +99,7 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "hpn: " << e.what() << "\n";
-    std::cerr << "run 'hpn help' for usage\n";
-    return kExitUsage;
+    return usage_error(e.what());
   }
 
   if (app.got_subcommand(help)) {
@@ -107,8 +113,7 @@ int run(int argc, char** argv) {
         return kExitOk;
       }
     }
-    std::cerr << "hpn: unknown command '" << help_topic << "'\n";
-    return kExitUsage;
+    return usage_error("unknown command '" + help_topic + "'");
   }
   if (app.got_subcommand(solve)) return run_solve(ctx, so);
   if (app.got_subcommand(lint)) return run_lint(ctx, lo);

@@ -145,7 +145,7 @@ expect_code test-pass 0 "$hpn" test "$tmp/t"
 # hpn-test lines are parsed as solve's options, with the same ranges.
 { echo "# hpn-test: --fail-rate 2"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
 expect_code test-bad-option 1 "$hpn" test "$tmp/t"
-expect_grep test-bad-option-why "$tmp/out" 'FAIL .*problem.hpn: --fail-rate: Value 2 not in range'
+expect_grep test-bad-option-why "$tmp/out" 'problem.hpn:1:1: error: bad hpn-test options: --fail-rate: Value 2 not in range'
 { echo "# hpn-test: --search astar --heuristic goal-count --weight 1"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
 expect_code test-search-options 0 "$hpn" test "$tmp/t"
 

@@ -1,0 +1,2 @@
+test inputs/bad_test_options
+# covers E0809
