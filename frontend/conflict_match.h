@@ -1,7 +1,9 @@
-// Matching of `conflict` declarations against a list of literals whose
-// arguments are compared by their printed form: constants in a problem's
-// goal, or variables and constants of one operator's preconditions. Used by
-// the goal-consistency error and the contradictory-preconditions warning.
+// Matching of `conflict` declarations against literals as written:
+// constants in a problem's goal, or variables and constants of one
+// operator's preconditions (numbers compared by kind and value, as the
+// planner compares values; the rest by name). The backtracking is the
+// planner's own (ir/conflict_match.h). Used by the goal-consistency error
+// and the contradictory-preconditions warning.
 #pragma once
 #include <vector>
 

@@ -2,7 +2,9 @@
 #include "planner/conflicts.h"
 
 #include <algorithm>
+#include <span>
 
+#include "ir/conflict_match.h"
 #include "planner/eval.h"
 
 namespace hpn::planner {
@@ -189,25 +191,25 @@ bool ConflictChecker::pairs_inconsistent(const std::vector<uint64_t>& fresh) {
   return false;
 }
 
-bool ConflictChecker::match_from(size_t conflict, size_t k, size_t anchor_pos, size_t anchor_lit) {
-  const std::vector<Pattern>& pats = patterns_[conflict];
-  if (k == pats.size()) return when_holds(conflict);
-  auto try_one = [&](size_t i) {
-    if (std::find(used_.begin(), used_.end(), i) != used_.end()) return false;
-    size_t mark = trail_.size();
-    if (match_lit(pats[k], lits_[i])) {
-      used_.push_back(i);
-      if (match_from(conflict, k + 1, anchor_pos, anchor_lit)) return true;
-      used_.pop_back();
-    }
-    undo(mark);
-    return false;
-  };
-  if (k == anchor_pos) return try_one(anchor_lit);
-  for (size_t i : bucket(pats[k].fluent)) {
-    if (try_one(i)) return true;
+// The goal's literals as the shared matcher sees them: conflict literal
+// `anchor_pos` tries only the fresh literal `anchor`, the others their
+// fluent's bucket; arguments bind in env_ and are taken back through the trail.
+struct ConflictChecker::Side {
+  ConflictChecker& cc;
+  size_t conflict, anchor_pos, anchor;
+  std::span<const size_t> candidates(size_t k) const {
+    if (k == anchor_pos) return {&anchor, 1};
+    return cc.bucket(cc.patterns_[conflict][k].fluent);
   }
-  return false;
+  bool match(size_t k, size_t i) { return cc.match_lit(cc.patterns_[conflict][k], cc.lits_[i]); }
+  size_t mark() const { return cc.trail_.size(); }
+  void undo(size_t mark) { cc.undo(mark); }
+  bool done() { return cc.when_holds(conflict); }
+};
+
+bool ConflictChecker::match_from(size_t conflict, size_t anchor_pos, size_t anchor_lit) {
+  Side side{*this, conflict, anchor_pos, anchor_lit};
+  return ir::match_conflict(side, patterns_[conflict].size(), &used_);
 }
 
 bool ConflictChecker::inconsistent(const Goal& g, const std::vector<uint64_t>* fresh, std::string* why) {
@@ -253,7 +255,7 @@ bool ConflictChecker::inconsistent(const Goal& g, const std::vector<uint64_t>* f
         env_.assign(con.slots.size(), kNoValue);
         trail_.clear();
         used_.clear();
-        if (match_from(c, 0, k, li)) {
+        if (match_from(c, k, li)) {
           if (!why) return true;
           std::string s;
           for (size_t u = 0; u < used_.size(); ++u) s += (u ? " and " : "") + task_.print_lit(lits[used_[u]]);

@@ -41,7 +41,9 @@ class ConflictChecker {
   bool pair_conflicts(Lit a, Lit b);                            // some two-literal conflict, either order
   bool pair_conflicts_memo(Lit a, Lit b);                       // the same, remembered
   bool pairs_inconsistent(const std::vector<uint64_t>& fresh);  // over lits_
-  bool match_from(size_t conflict, size_t k, size_t anchor_pos, size_t anchor_lit);
+  // Does `conflict` match the goal with its literal `anchor_pos` at the goal's literal `anchor_lit`?
+  bool match_from(size_t conflict, size_t anchor_pos, size_t anchor_lit);
+  struct Side;
   const std::vector<size_t>& bucket(ir::FluentId f) const { return buckets_[f.index()]; }
   bool match_arg(const PatArg& a, ValueId v);
   bool match_lit(const Pattern& pat, Lit lit);
