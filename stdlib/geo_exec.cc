@@ -103,10 +103,28 @@ ExecResult GeometricWorld::place(int o, uint32_t at, uint32_t path) {
   return {true, ""};
 }
 
-ExecResult GeometricWorld::wash(int o) {
+// Washing happens where the operator says: every region its preconditions
+// require the body to lie in (an `In(o, R)` over `in_region`) must hold it,
+// and there must be at least one.
+ExecResult GeometricWorld::wash(const planner::StepInstance& step, int o) {
   const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
-  if (washer_ < 0) return {false, "the world has no region named washer"};
-  if (!in_region(o, static_cast<uint32_t>(washer_))) return {false, "'" + name + "' is not in the washer"};
+  ValueId body = task_.object_values[static_cast<size_t>(o)];
+  bool named = false;
+  for (const auto& [level, lit] : step.pres) {
+    const planner::Atom& a = task_.atoms.get(lit.atom);
+    const ir::Fluent& f = m_.fluent(a.fluent);
+    if (!f.computed || builtin_of(f.test) != Builtin::kInRegion || lit.value != planner::kTrue ||
+        a.args.size() != 2 || a.args[0] != body)
+      continue;
+    uint32_t r = region_of(a.args[1]);
+    if (r == UINT32_MAX) continue;
+    named = true;
+    if (!in_region(o, r)) return {false, "'" + name + "' is not in " + task_.print(a.args[1])};
+  }
+  if (!named) {
+    return {false, "wash(" + name + ") needs its operator to say where washing happens: a precondition In(" +
+                       name + ", REGION) over in_region"};
+  }
   return {true, ""};
 }
 
@@ -176,7 +194,7 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step) 
       if (o < 0 || !bodies_[static_cast<size_t>(o)].present || bodies_[static_cast<size_t>(o)].held) {
         return {false, "wash needs a body that is down"};
       }
-      return wash(o);
+      return wash(step, o);
     }
     case Builtin::kVacuum:
     case Builtin::kMop: {

@@ -69,7 +69,6 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     RegionRec r;
     r.area = Region::from_polygon(to_polygon(ws.regions[i].area));
     r.name = m_.name(ws.regions[i].name);
-    if (r.name == "washer") washer_ = static_cast<int>(i);
     regions_.push_back(std::move(r));
   }
   // Bodies.

@@ -244,7 +244,7 @@ class GeometricWorld : public planner::World {
   // Primitives (geo_exec.cc).
   planner::ExecResult pick(int o, uint32_t at, uint32_t path);
   planner::ExecResult place(int o, uint32_t at, uint32_t path);
-  planner::ExecResult wash(int o);
+  planner::ExecResult wash(const planner::StepInstance& step, int o);
   planner::ExecResult clean_room(uint32_t room, const char* what);
   bool motion_clear(const Path2& path, int carried, int ignore_body, std::string* why) const;
 
@@ -267,7 +267,6 @@ class GeometricWorld : public planner::World {
   std::map<std::tuple<int, double, double, double>, uint32_t> footprint_index_;
   std::vector<Executed> executed_;
   ValueId home_value_ = 0;
-  int washer_ = -1;  // RegionId of the region named washer, if any
   std::string empty_reason_;
   mutable std::map<std::pair<long long, long long>, std::vector<Vec2>> routes_;
   // corridors_blocked per (body, point to the micrometre) in the state of

@@ -114,8 +114,20 @@ TEST(GeoWorld, SuggestersAndPrimitives) {
   EXPECT_TRUE(pa.x >= 6.2 && pa.x <= 7.3 && pa.y >= 0.7 && pa.y <= 1.8) << pa.x << ", " << pa.y;
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("dock")}));
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), places[0]}));
-  // wash needs a washer, vacuum a clear floor.
-  EXPECT_EQ(t.w->execute(t.primitive("wash", {t.obj("a")})).reason, "the world has no region named washer");
+  // wash happens where its operator's In preconditions say (a is in dock,
+  // not in left), and needs one; vacuum needs a clear floor.
+  EXPECT_EQ(t.w->execute(t.primitive("wash", {t.obj("a")})).reason,
+            "wash(a) needs its operator to say where washing happens: a precondition In(a, REGION) over "
+            "in_region");
+  auto wash_in = [&](const std::string& region) {
+    planner::StepInstance s = t.primitive("wash", {t.obj("a")});
+    ir::FluentId in(1);  // kTestDomain's In(o, r) = test in_region
+    s.pres.emplace_back(
+        0, planner::Lit{t.task->atoms.intern(in, {t.obj("a"), t.region(region)}), planner::kTrue});
+    return t.w->execute(s);
+  };
+  EXPECT_TRUE(wash_in("dock").ok) << wash_in("dock").reason;
+  EXPECT_EQ(wash_in("left").reason, "'a' is not in left");
   auto vac = t.w->execute(t.primitive("vacuum", {t.region("strip")}));
   EXPECT_FALSE(vac.ok);
   EXPECT_EQ(vac.reason, "cannot vacuum 'strip': 'b' is on the floor");

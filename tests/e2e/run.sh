@@ -248,6 +248,13 @@ for seed in 1 2 3 4 5 6 7 8 9 10; do
   expect_code "wash faults seed $seed" 0 "$hpn" solve "$ex/wash/domain.hpn" "$ex/wash/problem.hpn" --fail-rate 0.25 --seed "$seed"
 done
 
+# No region is special by its name: the wash domain with its washer renamed
+# washes in the sink its operator names.
+mkdir -p "$tmp/sink"
+sed 's/washer/sink/g' "$ex/wash/domain.hpn" > "$tmp/sink/domain.hpn"
+sed 's/washer/sink/g' "$ex/wash/problem.hpn" > "$tmp/sink/problem.hpn"
+expect_code wash-in-a-sink 0 "$hpn" solve "$tmp/sink/domain.hpn" "$tmp/sink/problem.hpn"
+
 # The language reference explains every diagnostic code.
 for code in $(grep -oE '"[EW][0-9]{4}"' "$src/frontend/diagnostics.def" | tr -d '"'); do
   if grep -q "^| $code |" "$src/docs/language.md"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL docs: $code is not explained in docs/language.md"; fi
