@@ -140,7 +140,8 @@ int run_fmt(const Context&, const FmtOptions& o) {
     std::ofstream w(f, std::ios::binary | std::ios::trunc);
     w << out;
     if (!w) {
-      std::cerr << f << ": error: cannot write the formatted file\n";
+      diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {f, ""});
+      std::cerr << diags.render_text(sm);
       rc = kExitInputError;
     }
   }
