@@ -98,16 +98,16 @@ class Hpn {
   bool holds(const Goal& g) { return task_.holds_all(g, world_); }
 
   std::vector<std::string> print_goal(const Goal& g) {
-    std::vector<std::string> out;
-    for (size_t i = 0; i < g.size(); ++i) out.push_back(task_.print_lit(g.at(i)));
-    return out;
+    std::vector<Lit> lits;
+    lits.reserve(g.size());
+    for (size_t i = 0; i < g.size(); ++i) lits.push_back(g.at(i));
+    return lits_text(task_, lits);
   }
 
-  std::string describe(const StepInstance& s) {
+  // A planned step as it was chosen: the operator and its parameters.
+  PlannedStep planned_step(const StepInstance& s, bool abstract) const {
     const ir::Operator& o = task_.module.op(s.op);
-    std::string out = task_.module.name(o.name) + "(";
-    for (uint32_t i = 0; i < o.num_params; ++i) out += (i ? ", " : "") + task_.print(s.env[i]);
-    return out + ")";
+    return {s.op, {s.env.begin(), s.env.begin() + o.num_params}, abstract};
   }
 
   bool concrete(const Levels& a, ir::OperatorId op) const {
@@ -283,9 +283,7 @@ class Hpn {
       node.levels.clear();
       for (const auto& st : p.steps) {
         const ir::Operator& o = task_.module.op(st.inst.op);
-        node.plan.push_back({st.inst.op,
-                             {st.inst.env.begin(), st.inst.env.begin() + o.num_params},
-                             !concrete(alpha_used, st.inst.op)});
+        node.plan.push_back(planned_step(st.inst, !concrete(alpha_used, st.inst.op)));
         uint32_t level = alpha_used.flat ? o.max_level() : alpha.of[st.inst.op.index()];
         bool seen = false;
         for (const auto& [op, l] : node.levels) seen = seen || op == st.inst.op;
@@ -337,7 +335,8 @@ class Hpn {
         }
         if (!holds(st.goal)) {
           if (ran) penalties_.add(st.inst);
-          deviation = "after " + describe(st.inst) + ", {" + join(print_goal(st.goal)) + "} does not hold" +
+          deviation = "after " + planned_call(task_, planned_step(st.inst, false)) + ", {" +
+                      join(print_goal(st.goal)) + "} does not hold" +
                       (last_failure_.empty() ? "" : " (" + last_failure_ + ")");
           break;
         }
