@@ -76,16 +76,16 @@ bool Lowerer::run() {
 // primitives, so there each `prim NAME(...)` must name a registered
 // primitive and match its signature; elsewhere the name labels the step.
 void Lowerer::bind_primitives() {
-  std::vector<std::string> prims;
-  for (const auto& b : m_.builtins) {
-    if (b.kind == ir::BuiltinKind::kPrimitive) prims.push_back(b.name);
-  }
   for (auto& op : m_.operators) {
     for (auto& c : op.clauses) {
       if (c.kind != ir::ClauseKind::kPrim || !c.prim.valid()) continue;
       const std::string& name = m_.name(c.prim);
       const GlobalName* g = global(name);
       if (!g || g->kind != GlobalName::kBuiltin) {
+        std::vector<std::string> prims;
+        for (const auto& b : m_.builtins) {
+          if (b.kind == ir::BuiltinKind::kPrimitive) prims.push_back(b.name);
+        }
         diags_.report(DiagKind::UnregisteredPrim, c.prim_loc, {name, did_you_mean(name, prims)});
         continue;
       }

@@ -7,6 +7,7 @@
 
 #include "frontend/parser.h"
 #include "frontend/pddl.h"
+#include "ir/symbols.h"
 
 namespace hpn::frontend::pddl {
 namespace {
@@ -68,8 +69,7 @@ class Reader {
         }
         auto n = std::make_unique<Node>();
         n->text = src_.substr(start, i_ - start);
-        std::transform(n->text.begin(), n->text.end(), n->text.begin(),
-                       [](unsigned char ch) { return std::tolower(ch); });
+        n->text = ir::ascii_lower(std::move(n->text));
         n->loc = loc(start, i_ - start);
         stack.back()->kids.push_back(std::move(n));
       }

@@ -6,14 +6,10 @@
 #include <sstream>
 
 #include "frontend/pddl.h"
+#include "ir/symbols.h"
 
 namespace hpn::frontend::pddl {
 namespace {
-
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string atom_text(const Atom& a, const std::map<std::string, std::string>& b) {
   std::string s = "(" + a.pred;
@@ -44,8 +40,8 @@ bool parse_plan(const SourceManager& sm, uint32_t file, DiagEngine& diags, std::
     s.text = body.substr(open, close - open + 1);
     std::istringstream words(body.substr(open + 1, close - open - 1));
     words >> s.name;
-    s.name = lower(s.name);
-    for (std::string w; words >> w;) s.args.push_back(lower(w));
+    s.name = ir::ascii_lower(s.name);
+    for (std::string w; words >> w;) s.args.push_back(ir::ascii_lower(w));
     if (s.name.empty()) {
       diags.report(DiagKind::PlanSyntax, s.loc, {"a step without an action"});
       return false;

@@ -10,6 +10,12 @@
 
 namespace hpn::ir {
 
+// `s` in ASCII lower case: PDDL names and IPC plans compare case-insensitively.
+inline std::string ascii_lower(std::string s) {
+  for (auto& c : s) c = (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+  return s;
+}
+
 class SymbolTable {
  public:
   SymbolId intern(std::string_view name) {

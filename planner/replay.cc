@@ -3,30 +3,22 @@
 
 #include <map>
 
+#include "ir/symbols.h"
 #include "planner/instantiate.h"
 
 namespace hpn::planner {
-namespace {
-
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-}  // namespace
-
 ReplayOutcome replay_primitives(Task& task, World& world, const std::vector<PrimitiveStep>& plan) {
   const ir::Module& m = task.module;
   Instantiator inst(task, world, nullptr);
   std::map<std::string, ValueId> objects;
   for (size_t i = 0; i < m.problem.objects.size(); ++i)
-    objects[lower(m.name(m.problem.objects[i].name))] = task.object_values[i];
+    objects[ir::ascii_lower(m.name(m.problem.objects[i].name))] = task.object_values[i];
   const Goal empty;
   for (size_t i = 0; i < plan.size(); ++i) {
     const PrimitiveStep& s = plan[i];
     std::vector<ValueId> args;
     for (const auto& a : s.args) {
-      auto it = objects.find(lower(a));
+      auto it = objects.find(ir::ascii_lower(a));
       if (it == objects.end()) return {i, "unknown object '" + a + "'"};
       args.push_back(it->second);
     }
@@ -35,7 +27,7 @@ ReplayOutcome replay_primitives(Task& task, World& world, const std::vector<Prim
     for (size_t o = 0; o < m.operators.size() && !done; ++o) {
       const ir::Operator& op = m.operators[o];
       for (const auto& c : op.clauses) {
-        if (c.kind != ir::ClauseKind::kPrim || lower(m.name(c.prim)) != lower(s.name) ||
+        if (c.kind != ir::ClauseKind::kPrim || ir::ascii_lower(m.name(c.prim)) != ir::ascii_lower(s.name) ||
             c.args.size() != args.size())
           continue;
         std::vector<ValueId> env(op.slots.size(), kNoValue);
