@@ -45,7 +45,6 @@ void Lowerer::declare(const std::string& name, GlobalName g) {
 
 bool Lowerer::run() {
   has_problem_ = in_.problem != nullptr;
-  symbolic_problem_ = has_problem_ && !in_.problem->has_world;
   m_.builtins = stdlib::builtin_signatures();
   for (size_t i = 0; i < m_.builtins.size(); ++i) {
     const auto& b = m_.builtins[i];
@@ -68,8 +67,15 @@ bool Lowerer::run() {
   lower_conflicts();
   lower_operators();
   if (has_problem_) lower_problem();
-  if (has_problem_ && !symbolic_problem_) bind_primitives();
+  // The pass that needs the world.
+  if (has_problem_ && in_.problem->has_world) bind_primitives();
+  if (has_problem_ && !in_.problem->has_world) check_world_uses();
   return diags_.error_count() == before;
+}
+
+// A symbolic problem has nothing to run built-ins or computed fluents on.
+void Lowerer::check_world_uses() {
+  for (const auto& u : world_uses_) diags_.report(DiagKind::NeedsWorld, u.loc, {u.what, u.name});
 }
 
 // The pass that needs the world: only a problem with a world executes

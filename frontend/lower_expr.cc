@@ -189,7 +189,7 @@ ir::Expr Lowerer::lower_call(const ast::Expr& e, Scope& s) {
     out.kind = ExprKind::kNothing;
     return out;
   }
-  if (symbolic_problem_) diags_.report(DiagKind::NeedsWorld, e.name_loc, {"built-in", e.name});
+  world_uses_.push_back({"built-in", e.name, e.name_loc});
   out.ref = g->index;
   out.type = builtin_results_[g->index];
   const auto& params = builtin_params_[g->index];
@@ -512,9 +512,8 @@ ir::Literal Lowerer::lower_literal(const ast::Literal& l, Scope& s) {
   }
   out.fluent = ir::FluentId(g->index);
   const ir::Fluent& f = m_.fluents[g->index];
-  if (symbolic_problem_ && f.computed && s.mode != Scope::kConflict) {
-    diags_.report(DiagKind::NeedsWorld, l.fluent_loc, {"computed fluent", l.fluent});
-  }
+  if (f.computed && s.mode != Scope::kConflict)
+    world_uses_.push_back({"computed fluent", l.fluent, l.fluent_loc});
   bool arity_ok = l.args.size() == f.params.size();
   if (!arity_ok) {
     diags_.report(DiagKind::Arity, l.loc,

@@ -51,6 +51,7 @@ class Lowerer {
   void lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s, ir::Clause* out);
   void lower_problem();
   void bind_primitives();
+  void check_world_uses();
   void lower_world();
   ir::Polygon lower_area(const ast::ShapeExpr& s);
   void check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what);
@@ -84,7 +85,14 @@ class Lowerer {
   std::vector<std::vector<ir::TypeRef>> builtin_params_;
   std::vector<ir::TypeRef> builtin_results_;
   bool has_problem_ = false;
-  bool symbolic_problem_ = false;
+  // Built-in calls and computed fluents the domain uses, recorded whether or
+  // not there is a world; the world pass reports them for a symbolic problem.
+  struct WorldUse {
+    const char* what;
+    std::string name;
+    ir::SourceLoc loc;
+  };
+  std::vector<WorldUse> world_uses_;
   // Shared scalar types.
   ir::TypeRef t_bool_, t_int_, t_real_, t_string_, t_region_, t_pose_, t_path_, t_state_, t_goal_, t_nothing_,
       t_unknown_;
