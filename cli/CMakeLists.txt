@@ -1,7 +1,17 @@
 # cli: the `hpn` executable and its subcommands. Depends on everything.
+# The viewer's page, style and script (viewer/) are embedded as strings.
+set(HPN_VIEWER_ASSETS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.html ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.css
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/viewer -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
+  DEPENDS ${HPN_VIEWER_ASSETS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
+  COMMENT "Embedding the HTML viewer")
 add_library(hpn_cli cmd_lint.cc cmd_solve.cc cmd_test.cc cmd_render.cc cmd_validate.cc cmd_export.cc output.cc
-  solve_options.cc)
-target_link_libraries(hpn_cli PUBLIC hpn_frontend hpn_planner hpn_stdlib hpn_pipeline nlohmann_json::nlohmann_json CLI11::CLI11)
+  solve_options.cc viewer_record.cc viewer_page.cc ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc)
+target_link_libraries(hpn_cli PUBLIC hpn_frontend hpn_planner hpn_stdlib hpn_pipeline nlohmann_json::nlohmann_json CLI11::CLI11
+  PRIVATE hpn_geometry)
 add_executable(hpn main.cc)
 target_link_libraries(hpn PRIVATE hpn_cli CLI11::CLI11)
 target_compile_definitions(hpn PRIVATE HPN_VERSION="${PROJECT_VERSION}")

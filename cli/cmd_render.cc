@@ -1,14 +1,25 @@
-// `hpn render`: draw a problem's world (and with --plan, a solved run) as SVG.
+// `hpn render`: draw a problem's world (and with --plan, a solved run) as
+// SVG, or as the viewer's HTML page.
+#include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "cli/commands.h"
 #include "cli/solve_options.h"
+#include "cli/viewer_page.h"
+#include "cli/viewer_record.h"
 #include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 
 int run_render(const Context& ctx, const RenderOptions& o) {
   stdlib::Pipeline p(ctx.stdlib_dir);
+  if (o.out.empty() && o.html.empty()) {
+    p.diags().report(frontend::DiagKind::Usage, ir::SourceLoc::nowhere(),
+                     {"render needs -o FILE.svg, --html FILE.html or both"});
+    std::cerr << p.errors() << "run 'hpn help' for usage\n";
+    return kExitUsage;
+  }
   stdlib::WorldOptions wo;
   wo.seed = o.seed;
   bool loaded = p.load(o.domain, o.problem, wo);
@@ -21,15 +32,25 @@ int run_render(const Context& ctx, const RenderOptions& o) {
     return kExitInputError;
   }
   planner::RunResult run;
+  RunRecorder recorder(p.task(), p.world());
   if (o.plan) {
     SolveOptions so;  // solve's defaults, so the drawing shows the run `hpn solve` makes
     so.seed = o.seed;
     so.quiet = true;
-    run = p.run(hpn_options(so, p.module()));
+    planner::HpnOptions ho = hpn_options(so, p.module());
+    ho.on_step = [&recorder](const planner::ExecutedStep& s) { recorder.on_step(s); };
+    run = p.run(ho);
   }
-  if (stdlib::draw_svg(p.module(), p.task(), p.world(), o.plan ? &run : nullptr, o.out) !=
-      stdlib::DrawResult::kOk) {
+  if (!o.out.empty() && stdlib::draw_svg(p.module(), p.task(), p.world(), o.plan ? &run : nullptr, o.out) !=
+                            stdlib::DrawResult::kOk) {
     p.diags().report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.out, ""});
+  }
+  if (!o.html.empty()) {
+    std::ofstream out(o.html, std::ios::binary | std::ios::trunc);
+    out << viewer_page(viewer_document(o.plan ? &run : nullptr, p.task(), recorder));
+    if (!out) p.diags().report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.html, ""});
+  }
+  if (p.diags().has_errors()) {
     std::cerr << p.errors();
     return kExitInputError;
   }

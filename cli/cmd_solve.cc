@@ -6,10 +6,13 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "cli/output.h"
 #include "cli/solve_options.h"
 #include "cli/solve_run.h"
+#include "cli/viewer_page.h"
+#include "cli/viewer_record.h"
 #include "stdlib/pipeline.h"
 
 namespace hpn::cli {
@@ -65,6 +68,11 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
   planner::HpnOptions ho = hpn_options(o, m);
   bool shown = false;
   if (!o.quiet && isatty(STDERR_FILENO)) ho.progress = progress_line(&shown);
+  std::unique_ptr<RunRecorder> recorder;
+  if (!o.html.empty()) {
+    recorder = std::make_unique<RunRecorder>(p.task(), p.world());
+    ho.on_step = [&recorder](const planner::ExecutedStep& s) { recorder->on_step(s); };
+  }
   planner::RunResult run = p.run(ho);
   if (shown) {
     std::fprintf(stderr, "\r\033[K");
@@ -73,7 +81,9 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
   if (!o.peak_memory) run.stats.peak_memory_mb = -1;  // it varies from run to run: only when asked
 
   if (o.json) {
-    r.out = json_output(run, p.task(), o.tree).dump(2) + "\n";
+    nlohmann::ordered_json j = json_output(run, p.task(), o.tree);
+    if (p.geometric()) add_final_bodies(*p.geometric(), &j);
+    r.out = j.dump(2) + "\n";
   } else {
     r.out = text_output(run, p.task(), o.tree);
     if (run.status != planner::Outcome::kSolved) r.err = run.explanation + "\n";
@@ -83,6 +93,8 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
     diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.tree_dot, ""});
   if (!o.plan_out.empty() && !write_file(o.plan_out, ipc_plan(run, p.task())))
     diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.plan_out, ""});
+  if (recorder && !write_file(o.html, viewer_page(viewer_document(&run, p.task(), *recorder))))
+    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.html, ""});
   if (!o.svg.empty()) {
     stdlib::DrawResult d = stdlib::draw_svg(m, p.task(), p.world(), &run, o.svg);
     if (d == stdlib::DrawResult::kNoWorld)

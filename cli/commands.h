@@ -52,7 +52,7 @@ struct SolveOptions {
   std::string preferred;          // "on", "off", empty: the default
   std::string peephole;           // "on", "off", empty: the default
   uint64_t memory_limit_mb = 0;   // 0: half the machine's memory
-  std::string svg, tree_dot, plan_out;
+  std::string svg, tree_dot, plan_out, html;
 };
 int run_solve(const Context& ctx, const SolveOptions& o);
 
@@ -73,7 +73,7 @@ struct ExportOptions {
 int run_export(const Context& ctx, const ExportOptions& o);
 
 struct RenderOptions {
-  std::string domain, problem, out;
+  std::string domain, problem, out, html;  // at least one of out (SVG) and html
   bool plan = false;
   uint64_t seed = 0;
 };

@@ -62,10 +62,11 @@ int run(int argc, char** argv) {
   fmt->add_flag("--check", fo.check, "change nothing; exit 1 if any file would change");
 
   RenderOptions ro;
-  auto* render = app.add_subcommand("render", "draw the world as SVG");
+  auto* render = app.add_subcommand("render", "draw the world as SVG or as an HTML page");
   render->add_option("domain", ro.domain, "the domain file")->required();
   render->add_option("problem", ro.problem, "the problem file")->required();
-  render->add_option("-o,--output", ro.out, "the SVG file to write")->required();
+  render->add_option("-o,--output", ro.out, "the SVG file to write");
+  render->add_option("--html", ro.html, "the HTML page to write (docs/viewer.md)");
   render->add_flag("--plan", ro.plan, "solve first and draw the executed paths and the final state");
   render->add_option("--seed", ro.seed, "seed for --plan");
 

@@ -48,6 +48,9 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
       ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--svg", o.svg, "draw the world and the executed plan to this SVG file");
+  app.add_option("--html", o.html,
+                 "write the run as one self-contained HTML page: the world with a timeline, the tree, the "
+                 "statistics (docs/viewer.md)");
   app.add_option("--plan-out", o.plan_out, "write the executed primitives in the IPC plan format");
 }
 

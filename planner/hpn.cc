@@ -177,6 +177,7 @@ class Hpn {
     std::string printed = step_call(task_, rec);
     bool ok = rec.ok;
     result_.steps.push_back(std::move(rec));
+    if (opt_.on_step) opt_.on_step(result_.steps.back());
     if (!ok) return;
     history_.push_back({s, printed});
     std::vector<size_t>& visits = seen_[state_fingerprint()];
@@ -215,6 +216,12 @@ class Hpn {
   }
 
   Ret hpn(const Goal& goal, const Levels& alpha, int depth, TreeNode& node, std::string* why) {
+    node.first_step = result_.steps.size();
+    struct StepRange {
+      TreeNode& node;
+      const std::vector<ExecutedStep>& steps;
+      ~StepRange() { node.end_step = steps.size(); }
+    } range{node, result_.steps};
     node.goal.clear();
     for (size_t i = 0; i < goal.size(); ++i) node.goal.push_back(goal.at(i));
     if (holds(goal)) {

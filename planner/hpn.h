@@ -15,6 +15,8 @@
 
 namespace hpn::planner {
 
+struct ExecutedStep;
+
 struct HpnOptions {
   uint64_t max_expansions = kDefaultMaxExpansions;
   double timeout_seconds = kDefaultTimeoutSeconds;
@@ -47,6 +49,9 @@ struct HpnOptions {
   // (empty: nothing is told); cheap, or it throttles itself. It must not
   // print to stdout: output stays the same.
   std::function<void(uint64_t)> progress;
+  // Told each executed step once its effects are applied (empty: nothing is
+  // told): the viewer's recorder snapshots the world there.
+  std::function<void(const ExecutedStep&)> on_step;
 };
 
 // The run is kept as data, in the task's ids and values; the output code
@@ -95,6 +100,9 @@ struct TreeNode {
   NodeOutcome outcome = NodeOutcome::kPending;
   PeepholeResult peephole = PeepholeResult::kNotTried;  // adopted: its plan replaced the abstract one
   uint64_t peephole_expansions = 0;
+  // The executed steps (indices into RunResult::steps) made while this node
+  // was being worked on: [first_step, end_step).
+  size_t first_step = 0, end_step = 0;
 };
 
 enum class Outcome { kSolved, kNoPlan, kFailed, kLimit };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "frontend/compile.h"
@@ -125,9 +126,15 @@ TEST(Search, SussmanOptimalFlat) {
   EXPECT_EQ(r.stats.problems, 1u);
 }
 
-TEST(Hpn, LevelsRefineRecursively) {
+// The Sussman anomaly for the domain with levels.
+std::string sussman_hier() {
   std::string prob = kSussman;
   prob.replace(prob.find("for blocks"), 10, "for blocks_hier");
+  return prob;
+}
+
+TEST(Hpn, LevelsRefineRecursively) {
+  const std::string prob = sussman_hier();
   Fixture f(kBlocksHier, prob);
   HpnOptions hier;
   hier.peephole = false;  // the recursion itself, not the flat plan that replaces it
@@ -147,9 +154,39 @@ TEST(Hpn, LevelsRefineRecursively) {
   EXPECT_EQ(q.steps.size(), 6u);
 }
 
+// The tree records which executed steps each node made, nested in its
+// parent's; on_step is told every step, once its effects are applied.
+TEST(Hpn, TreeNodesKnowTheirStepsAndEachStepIsTold) {
+  const std::string prob = sussman_hier();
+  Fixture f(kBlocksHier, prob);
+  HpnOptions o;
+  o.peephole = false;
+  o.fail_rate = 0.2;
+  o.seed = 3;
+  std::vector<bool> told;
+  o.on_step = [&](const ExecutedStep& s) { told.push_back(s.ok); };
+  RunResult r = run_hpn(*f.task, f.world, o);
+  ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+  ASSERT_EQ(told.size(), r.steps.size());
+  for (size_t i = 0; i < told.size(); ++i) EXPECT_EQ(told[i], r.steps[i].ok);
+  EXPECT_EQ(r.tree.first_step, 0u);
+  EXPECT_EQ(r.tree.end_step, r.steps.size());
+  std::function<void(const TreeNode&)> nested = [&](const TreeNode& n) {
+    EXPECT_LE(n.first_step, n.end_step);
+    size_t at = n.first_step;
+    for (const auto& c : n.children) {
+      EXPECT_GE(c.first_step, at);  // children in order, inside their parent
+      EXPECT_LE(c.end_step, n.end_step);
+      at = c.end_step;
+      nested(c);
+    }
+  };
+  nested(r.tree);
+  EXPECT_FALSE(r.tree.children.empty());
+}
+
 TEST(Hpn, PeepholeReplacesAnAbstractPlanByAShorterFlatOne) {
-  std::string prob = kSussman;
-  prob.replace(prob.find("for blocks"), 10, "for blocks_hier");
+  const std::string prob = sussman_hier();
   // Without it: the abstract order Stack(b, c), Stack(a, b) costs 10 steps.
   Fixture f(kBlocksHier, prob);
   HpnOptions off;

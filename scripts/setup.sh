@@ -16,6 +16,20 @@ if [ -n "$missing" ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing
 fi
+# The viewer's browser test (tests/viewer) needs Chromium and, from npm,
+# playwright-core; without them ctest reports it skipped.
+if [ "${1:-}" = "--test" ]; then
+  if [ ! -x /usr/bin/chromium ]; then
+    echo "installing: chromium (for the viewer's browser test)"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium fonts-dejavu-core ||
+      echo "chromium could not be installed: the viewer's browser test will be skipped"
+  fi
+  if command -v npm > /dev/null && [ ! -d tests/viewer/node_modules/playwright-core ]; then
+    (cd tests/viewer && npm ci --no-audit --no-fund --loglevel=error) ||
+      echo "playwright-core could not be installed: the viewer's browser test will be skipped"
+  fi
+fi
 build=${HPN_BUILD_DIR:-build}
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON ${HPN_CMAKE_ARGS:-} > /dev/null
 if [ "${1:-}" = "--test" ]; then

@@ -93,6 +93,7 @@ ExecResult GeometricWorld::place(int o, uint32_t at, uint32_t path) {
       }
     }
   }
+  last_slip_ = std::hypot(final_pose.x - r.pose.x, final_pose.y - r.pose.y);
   b.pose = final_pose;
   b.held = false;
   held_ = -1;

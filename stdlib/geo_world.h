@@ -89,6 +89,8 @@ class GeometricWorld : public planner::World {
   const std::vector<Body>& initial_bodies() const { return initial_; }
   const std::vector<Executed>& executed() const { return executed_; }
   int held() const { return held_; }
+  // How far the body the last `place` put down slipped from its placement (0: none).
+  double last_slip() const { return last_slip_; }
   const Region& workspace() const { return workspace_; }
   const Region& obstacles() const { return obstacle_region_; }
   const ir::Module& module() const { return m_; }
@@ -259,6 +261,7 @@ class GeometricWorld : public planner::World {
   double slip_ = 0;
   std::vector<Body> bodies_, initial_;
   int held_ = -1;
+  double last_slip_ = 0;
   geometry::CollisionScene fixed_;    // obstacles and the workspace boundary
   geometry::CollisionScene movable_;  // the bodies that are down
   std::vector<RegionRec> regions_;    // named regions first, by RegionId

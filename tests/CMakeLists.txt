@@ -14,3 +14,8 @@ add_test(NAME end_to_end
 add_test(NAME pddl_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pddl/run.sh $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})
 set_tests_properties(pddl_end_to_end PROPERTIES TIMEOUT 900)
+# The HTML viewer in headless Chromium; skipped (exit 77) without Chromium,
+# Node.js 20 or playwright-core.
+add_test(NAME viewer_browser
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run.sh $<TARGET_FILE:hpn>)
+set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -171,6 +171,21 @@ for f in w p s; do
     && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL svg $f is not well-formed"; }
 done
 expect_code render-symbolic 1 "$hpn" render "$B/domain.hpn" "$B/problem.hpn" -o "$tmp/x.svg"
+# The HTML viewer (the browser checks are tests/viewer): one self-contained page,
+# the run's data inlined, no reference to another file; the JSON's final bodies.
+expect_code solve-html 0 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --html "$tmp/run.html"
+expect_grep html-data "$tmp/run.html" '<script type="application/json" id="hpn-data">\{"domain":"doorway"'
+if grep -qE '(src|href)="' "$tmp/run.html"; then fail=$((fail + 1)); echo "FAIL html refers to another file"; else pass=$((pass + 1)); fi
+expect_code symbolic-html 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --html "$tmp/b.html"
+expect_grep symbolic-html-no-scene "$tmp/b.html" '"scene":null'
+expect_code render-html 0 "$hpn" render "$D/domain.hpn" "$D/problem.hpn" --html "$tmp/w.html"
+expect_grep render-html-world "$tmp/w.html" '"status":"world"'
+expect_code render-no-output 2 "$hpn" render "$D/domain.hpn" "$D/problem.hpn"
+expect_grep render-no-output-why "$tmp/err" "hpn: error: render needs -o FILE.svg, --html FILE.html or both"
+expect_code html-cannot-write 1 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --html "$tmp/no/such/dir/x.html"
+expect_grep html-cannot-write-why "$tmp/err" "cannot write"
+expect_code json-bodies 0 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --json
+expect_grep json-bodies-final "$tmp/out" '"bodies": \['
 expect_code overlap 1 "$hpn" solve "$D/domain.hpn" "$src/tests/e2e/inputs/overlap.hpn"
 expect_grep overlap-why "$tmp/err" "overlap.hpn:10:3: error: bodies 'a' and 'b' overlap at the start"
 # The doorway under faults, ten seeds: always solved, and the blocker moves before a.
