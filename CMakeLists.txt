@@ -65,6 +65,7 @@ add_subdirectory(frontend)
 add_subdirectory(planner)
 add_subdirectory(geometry)
 add_subdirectory(stdlib)
+add_subdirectory(lsp)
 add_subdirectory(cli)
 
 if(BUILD_TESTING)

@@ -79,4 +79,7 @@ struct RenderOptions {
 };
 int run_render(const Context& ctx, const RenderOptions& o);
 
+// `hpn lsp`: the language server over stdio (lsp/server.h).
+int run_lsp(const Context& ctx);
+
 }  // namespace hpn::cli

@@ -70,6 +70,11 @@ int run(int argc, char** argv) {
   render->add_flag("--plan", ro.plan, "solve first and draw the executed paths and the final state");
   render->add_option("--seed", ro.seed, "seed for --plan");
 
+  auto* lsp = app.add_subcommand("lsp", "run the language server on stdin and stdout (docs/editors.md)");
+  bool lsp_stdio = false;
+  lsp->add_flag("--stdio", lsp_stdio,
+                "talk over stdin and stdout (the only way; accepted for editors that pass it)");
+
   ValidateOptions vo;
   auto* validate = app.add_subcommand(
       "validate", "check a plan in the IPC format against a PDDL or symbolic .hpn problem");
@@ -124,6 +129,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand(test)) return run_test(ctx, to);
   if (app.got_subcommand(validate)) return run_validate(ctx, vo);
   if (app.got_subcommand(exp)) return run_export(ctx, eo);
+  if (app.got_subcommand(lsp)) return run_lsp(ctx);
   std::cout << app.help();
   return kExitUsage;
 }

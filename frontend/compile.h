@@ -41,12 +41,15 @@ class Compilation {
                                      std::string* domain_name);
 
   SourceManager& sources() { return sources_; }
+  const SourceManager& sources() const { return sources_; }
   DiagEngine& diags() { return diags_; }
   const ir::Module& module() const { return *module_; }
   std::unique_ptr<ir::Module> take_module() { return std::move(module_); }
   // The root AST files (for fmt and tools).
   const ast::File* domain_ast() const { return domain_ast_; }
   const ast::File* problem_ast() const { return problem_ast_; }
+  // Every .hpn file parsed, imports included (for the language server's index).
+  const std::deque<ast::File>& files() const { return files_; }
   // The PDDL sources, when the domain (and problem) were PDDL.
   const pddl::Domain* pddl_domain() const {
     return domain_ast_ && domain_ast_->pddl >= 0 ? &pddl_files_[static_cast<size_t>(domain_ast_->pddl)].domain

@@ -121,6 +121,7 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags
   const auto* bytes = reinterpret_cast<const unsigned char*>(src.data());
   const auto* end = bytes + src.size();
   std::vector<Token> out;
+  out.reserve(src.size() / 4 + 16);  // about one token per four bytes: no regrowth on large files
   uint32_t newlines = 0;
   bool in_garbage = false;
   size_t i = 0;

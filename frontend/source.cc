@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -43,6 +44,14 @@ uint32_t SourceManager::add(std::string path, std::string text) {
 }
 
 bool SourceManager::load(const std::string& path, uint32_t* index, std::string* error) {
+  if (overlay_) {
+    std::error_code ec;
+    auto it = overlay_->find(std::filesystem::absolute(path, ec).lexically_normal().string());
+    if (it != overlay_->end()) {
+      *index = add(path, it->second);
+      return true;
+    }
+  }
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) {
     *error = "no such file";

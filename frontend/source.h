@@ -3,6 +3,8 @@
 // a diagnostic is printed.
 #pragma once
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,13 +25,19 @@ class SourceManager {
  public:
   // Adds a file from memory; returns its index.
   uint32_t add(std::string path, std::string text);
-  // Reads a file from disk. Returns false (and leaves `error` set) when it cannot be read.
+  // Reads a file from disk, or from the overlay when it holds the path.
+  // Returns false (and leaves `error` set) when it cannot be read.
   bool load(const std::string& path, uint32_t* index, std::string* error);
+  // Texts that stand for files (an editor's unsaved buffers), by absolute,
+  // lexically normal path; load() reads them instead of the disk.
+  using Overlay = std::map<std::string, std::string>;
+  void set_overlay(std::shared_ptr<const Overlay> overlay) { overlay_ = std::move(overlay); }
   const SourceFile& file(uint32_t i) const { return files_[i]; }
   size_t size() const { return files_.size(); }
 
  private:
   std::vector<SourceFile> files_;
+  std::shared_ptr<const Overlay> overlay_;
 };
 
 }  // namespace hpn::frontend

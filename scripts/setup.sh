@@ -16,19 +16,25 @@ if [ -n "$missing" ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing
 fi
-# The viewer's browser test (tests/viewer) needs Chromium and, from npm,
-# playwright-core; without them ctest reports it skipped.
+# The editor and browser tests need Chromium (tests/viewer, with
+# playwright-core from npm) and Neovim (tests/lsp); without them ctest
+# reports those tests skipped, not passed.
 if [ "${1:-}" = "--test" ]; then
-  if [ ! -x /usr/bin/chromium ]; then
-    echo "installing: chromium (for the viewer's browser test)"
+  tools=""
+  [ -x /usr/bin/chromium ] || tools="$tools chromium fonts-dejavu-core"
+  command -v nvim > /dev/null || tools="$tools neovim"
+  if [ -n "$tools" ]; then
+    echo "installing, for the editor and browser tests:$tools"
     apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium fonts-dejavu-core ||
-      echo "chromium could not be installed: the viewer's browser test will be skipped"
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $tools ||
+      echo "could not install$tools: their tests will be skipped"
   fi
-  if command -v npm > /dev/null && [ ! -d tests/viewer/node_modules/playwright-core ]; then
-    (cd tests/viewer && npm ci --no-audit --no-fund --loglevel=error) ||
-      echo "playwright-core could not be installed: the viewer's browser test will be skipped"
-  fi
+  for dir in tests/viewer editors/vscode; do
+    if command -v npm > /dev/null && [ ! -d "$dir/node_modules" ]; then
+      (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error) ||
+        echo "npm ci failed in $dir: its tests will be skipped"
+    fi
+  done
 fi
 build=${HPN_BUILD_DIR:-build}
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON ${HPN_CMAKE_ARGS:-} > /dev/null

@@ -19,3 +19,13 @@ set_tests_properties(pddl_end_to_end PROPERTIES TIMEOUT 900)
 add_test(NAME viewer_browser
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run.sh $<TARGET_FILE:hpn>)
 set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The language server through the protocol, as an editor drives it.
+add_test(NAME lsp_protocol
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/lsp/protocol_test.py $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})
+set_tests_properties(lsp_protocol PROPERTIES TIMEOUT 300)
+# A real client: headless Neovim's built-in LSP client; skipped (77) without nvim.
+add_test(NAME lsp_neovim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lsp/neovim_test.sh $<TARGET_FILE:hpn>)
+set_tests_properties(lsp_neovim PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# The VS Code extension's TextMate grammar through vscode-textmate; skipped without Node.js.
+add_test(NAME editor_grammar COMMAND bash ${PROJECT_SOURCE_DIR}/editors/vscode/test/run.sh)
+set_tests_properties(editor_grammar PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
