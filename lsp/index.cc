@@ -51,8 +51,9 @@ std::string squeeze(const std::string& text, uint32_t begin, uint32_t end) {
 }
 
 bool top_keyword(Tok k) {
-  return k == Tok::kDomain || k == Tok::kProblem || k == Tok::kImport || k == Tok::kType || k == Tok::kFluent ||
-         k == Tok::kOperator || k == Tok::kConflict || k == Tok::kInit || k == Tok::kGoal || k == Tok::kWorld;
+  return k == Tok::kDomain || k == Tok::kProblem || k == Tok::kImport || k == Tok::kType ||
+         k == Tok::kFluent || k == Tok::kOperator || k == Tok::kConflict || k == Tok::kInit ||
+         k == Tok::kGoal || k == Tok::kWorld;
 }
 
 // Index of the token starting at `offset` (or the first after it).
@@ -118,7 +119,8 @@ Index::Index(const frontend::Compilation& c) : sources_(c.sources()) {
     s.name = b.name;
     s.builtin_kind = ir::builtin_kind_name(b.kind);
     s.detail = b.name + "(";
-    for (size_t i = 0; i < b.params.size(); ++i) s.detail += (i ? ", " : "") + b.params[i].name + ": " + b.params[i].type;
+    for (size_t i = 0; i < b.params.size(); ++i)
+      s.detail += (i ? ", " : "") + b.params[i].name + ": " + b.params[i].type;
     s.detail += ")";
     if (!b.result.empty()) s.detail += " -> " + b.result;
     s.doc = b.doc;
@@ -207,7 +209,8 @@ void Index::index_file(const frontend::Compilation& c, const ast::File& f) {
       Symbol s = make(SymKind::kOperator, od.name, od.name_loc);
       size_t i = token_at(toks, od.name_loc.offset);
       size_t brace = i;
-      while (brace < toks.size() && toks[brace].kind != Tok::kLBrace && toks[brace].kind != Tok::kEof) ++brace;
+      while (brace < toks.size() && toks[brace].kind != Tok::kLBrace && toks[brace].kind != Tok::kEof)
+        ++brace;
       s.detail = "operator " + squeeze(text, od.name_loc.offset,
                                        brace < toks.size() ? toks[brace].offset : od.name_loc.offset);
       int op = top(std::move(s));
@@ -244,8 +247,9 @@ void Index::index_file(const frontend::Compilation& c, const ast::File& f) {
     ps.detail = "problem " + p.name + " for " + p.domain;
     top(std::move(ps));
     for (const auto& od : p.objects) {
-      std::string type = od.type.name.empty() ? squeeze(text, od.type.loc.offset, od.type.loc.offset + od.type.loc.length)
-                                              : od.type.name;
+      std::string type = od.type.name.empty()
+                             ? squeeze(text, od.type.loc.offset, od.type.loc.offset + od.type.loc.length)
+                             : od.type.name;
       for (const auto& [name, loc] : od.names) {
         Symbol s = make(SymKind::kObject, name, loc);
         s.detail = "object ";
@@ -357,7 +361,8 @@ const Occurrence* Index::occurrence_at(const std::string& path, uint32_t offset)
                              [](const Occurrence& o, const std::pair<uint32_t, uint32_t>& k) {
                                return o.file != k.first ? o.file < k.first : o.offset + o.length < k.second;
                              });
-  if (it != occurrences_.end() && it->file == file && it->offset <= offset && offset <= it->offset + it->length)
+  if (it != occurrences_.end() && it->file == file && it->offset <= offset &&
+      offset <= it->offset + it->length)
     return &*it;
   return nullptr;
 }

@@ -17,7 +17,17 @@
 
 namespace hpn::lsp {
 
-enum class SymKind : uint8_t { kDomain, kProblem, kType, kFluent, kOperator, kBuiltin, kObject, kRegion, kVariable };
+enum class SymKind : uint8_t {
+  kDomain,
+  kProblem,
+  kType,
+  kFluent,
+  kOperator,
+  kBuiltin,
+  kObject,
+  kRegion,
+  kVariable
+};
 const char* sym_kind_name(SymKind k);  // "fluent", "operator", ...
 
 struct Symbol {
@@ -74,9 +84,9 @@ class Index {
  private:
   struct FileInfo {
     std::string path;
-    std::vector<frontend::Token> tokens;  // with comments
-    std::vector<int> top;                 // top-level symbols
-    std::vector<int> containers;          // operators and conflicts, by extent
+    std::vector<frontend::Token> tokens;      // with comments
+    std::vector<int> top;                     // top-level symbols
+    std::vector<int> containers;              // operators and conflicts, by extent
     std::unordered_map<uint32_t, int> decls;  // name offset -> symbol
     bool indexed = false;
   };
@@ -89,10 +99,10 @@ class Index {
   std::vector<Occurrence> occurrences_;  // sorted by file, then offset
   std::vector<FileInfo> files_;
   // name -> symbol, the first declaration winning as in lowering
-  std::unordered_map<std::string, int> globals_;    // types, fluents, objects, regions, built-ins
+  std::unordered_map<std::string, int> globals_;  // types, fluents, objects, regions, built-ins
   std::unordered_map<std::string, int> operators_;
   std::unordered_map<int, std::unordered_map<std::string, int>> variables_;  // container -> name -> symbol
-  mutable std::unordered_map<std::string, int> keys_;  // built on the first find_key
+  mutable std::unordered_map<std::string, int> keys_;                        // built on the first find_key
   int domain_ = -1;
 };
 

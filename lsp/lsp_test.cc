@@ -110,9 +110,10 @@ TEST(Server, AnswersASessionAndExitsCleanly) {
   EXPECT_NE(out.str().find("-32002"), std::string::npos);
   EXPECT_TRUE(s.handle(msg("initialize", nlohmann::json::object(), 2)));
   EXPECT_NE(out.str().find("hoverProvider"), std::string::npos);
-  EXPECT_TRUE(s.handle(msg("textDocument/didOpen",
-                           {{"textDocument",
-                             {{"uri", "file:///nonexistent/d.hpn"}, {"version", 1}, {"text", "domain d\nfluent P(: bool\n"}}}})));
+  EXPECT_TRUE(s.handle(msg(
+      "textDocument/didOpen",
+      {{"textDocument",
+        {{"uri", "file:///nonexistent/d.hpn"}, {"version", 1}, {"text", "domain d\nfluent P(: bool\n"}}}})));
   EXPECT_NE(out.str().find("publishDiagnostics"), std::string::npos);
   EXPECT_NE(out.str().find("\"severity\":1"), std::string::npos);
   EXPECT_TRUE(s.handle("{not json"));

@@ -19,7 +19,8 @@ std::optional<std::string> read_message(std::istream& in, std::string* error, si
         *error = "a message without a Content-Length header";
         return std::string();
       }
-      std::string body(static_cast<size_t>(std::min<long long>(length, static_cast<long long>(max_bytes))), '\0');
+      std::string body(static_cast<size_t>(std::min<long long>(length, static_cast<long long>(max_bytes))),
+                       '\0');
       in.read(body.data(), static_cast<std::streamsize>(body.size()));
       if (static_cast<size_t>(in.gcount()) != body.size()) return std::nullopt;
       if (static_cast<size_t>(length) > max_bytes) {
@@ -31,7 +32,8 @@ std::optional<std::string> read_message(std::istream& in, std::string* error, si
     }
     any_header = true;
     std::string lower = line;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     const std::string key = "content-length:";
     if (lower.compare(0, key.size(), key) == 0) {
       try {
@@ -129,7 +131,8 @@ uint32_t offset_of(const frontend::SourceFile& f, Position p) {
   if (f.line_starts.empty()) return 0;
   if (p.line >= f.line_starts.size()) return static_cast<uint32_t>(f.text.size());
   uint32_t i = f.line_starts[p.line];
-  uint32_t end = p.line + 1 < f.line_starts.size() ? f.line_starts[p.line + 1] : static_cast<uint32_t>(f.text.size());
+  uint32_t end =
+      p.line + 1 < f.line_starts.size() ? f.line_starts[p.line + 1] : static_cast<uint32_t>(f.text.size());
   uint32_t units = 0;
   while (i < end && units < p.character && f.text[i] != '\n') {
     auto c = static_cast<unsigned char>(f.text[i]);

@@ -27,8 +27,7 @@ constexpr int kRequestFailed = -32803;
 // One framed message's body; nullopt at the end of the stream. A header
 // block without a usable Content-Length is skipped; `error` then says why.
 // Bodies over `max_bytes` are read and dropped (error set).
-std::optional<std::string> read_message(std::istream& in, std::string* error,
-                                        size_t max_bytes = 64u << 20);
+std::optional<std::string> read_message(std::istream& in, std::string* error, size_t max_bytes = 64u << 20);
 void write_message(std::ostream& out, const json& msg);
 
 // file:///a%20b/c.hpn <-> /a b/c.hpn. Other schemes map to a path under

@@ -41,7 +41,7 @@ int completion_kind(SymKind k) {
     case SymKind::kOperator:
     case SymKind::kBuiltin: return 3;  // Function
     case SymKind::kObject:
-    case SymKind::kRegion: return 21;  // Constant
+    case SymKind::kRegion: return 21;   // Constant
     case SymKind::kVariable: return 6;  // Variable
   }
   return 1;
@@ -60,7 +60,7 @@ const std::set<std::string>& builtin_types() {
 
 // Words that are keywords only where they stand (problems and worlds).
 const std::set<std::string>& contextual_keywords() {
-  static const std::set<std::string> k = {"object", "workspace", "robot", "obstacle", "body",
+  static const std::set<std::string> k = {"object", "workspace", "robot",   "obstacle", "body",
                                           "rect",   "box",       "polygon", "at"};
   return k;
 }
@@ -88,7 +88,8 @@ json Server::hover(const json& params) {
   json range = range_json(sf, o->offset, o->length);
   if (o->symbol < 0) {
     std::string word = sf.text.substr(o->offset, o->length);
-    if (builtin_types().count(word)) return {{"contents", markdown("(type) " + word, "a built-in type")}, {"range", range}};
+    if (builtin_types().count(word))
+      return {{"contents", markdown("(type) " + word, "a built-in type")}, {"range", range}};
     return nullptr;
   }
   const Symbol& s = a.index()->symbols()[static_cast<size_t>(o->symbol)];
@@ -123,7 +124,8 @@ json Server::references(const json& params) {
       if (occ.declaration && !with_decl) continue;
       std::string path = normal_path(sm.file(occ.file).path);
       if (!seen.insert(path + ":" + std::to_string(occ.offset)).second) continue;
-      out.push_back({{"uri", path_to_uri(path)}, {"range", range_json(sm.file(occ.file), occ.offset, occ.length)}});
+      out.push_back(
+          {{"uri", path_to_uri(path)}, {"range", range_json(sm.file(occ.file), occ.offset, occ.length)}});
     }
   }
   return out;
@@ -147,13 +149,13 @@ json Server::document_symbols(const json& params) {
   };
   for (size_t i = 0; i < syms.size(); ++i) {
     const Symbol& s = syms[i];
-    if (s.file != f || s.path != d->path || s.length == 0 || s.kind == SymKind::kVariable)
-      continue;
+    if (s.file != f || s.path != d->path || s.length == 0 || s.kind == SymKind::kVariable) continue;
     json j = item(s);
     if (s.kind == SymKind::kOperator) {
       json kids = json::array();
       for (size_t v = 0; v < syms.size(); ++v) {
-        if (syms[v].kind == SymKind::kVariable && syms[v].container == static_cast<int>(i)) kids.push_back(item(syms[v]));
+        if (syms[v].kind == SymKind::kVariable && syms[v].container == static_cast<int>(i))
+          kids.push_back(item(syms[v]));
       }
       j["children"] = kids;
     }
@@ -180,10 +182,12 @@ json Server::workspace_symbols(const json& params) {
       std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return std::tolower(c); });
       if (low.find(query) == std::string::npos) continue;
       if (!seen.insert(a.index()->key(static_cast<int>(i))).second) continue;
-      out.push_back({{"name", s.name},
-                     {"kind", symbol_kind(s.kind)},
-                     {"containerName", sym_kind_name(s.kind)},
-                     {"location", {{"uri", path_to_uri(s.path)}, {"range", range_json(sm.file(s.file), s.offset, s.length)}}}});
+      out.push_back(
+          {{"name", s.name},
+           {"kind", symbol_kind(s.kind)},
+           {"containerName", sym_kind_name(s.kind)},
+           {"location",
+            {{"uri", path_to_uri(s.path)}, {"range", range_json(sm.file(s.file), s.offset, s.length)}}}});
     }
   }
   return out;
@@ -191,14 +195,16 @@ json Server::workspace_symbols(const json& params) {
 
 json Server::completion(const json& params) {
   json items = json::array();
-  auto add = [&](const std::string& label, int kind, const std::string& detail, const std::string& doc_text = "") {
+  auto add = [&](const std::string& label, int kind, const std::string& detail,
+                 const std::string& doc_text = "") {
     json it = {{"label", label}, {"kind", kind}};
     if (!detail.empty()) it["detail"] = detail;
     if (!doc_text.empty()) it["documentation"] = {{"kind", "markdown"}, {"value", doc_text}};
     items.push_back(it);
   };
   auto snippet = [&](const std::string& label, const std::string& body, const std::string& detail) {
-    items.push_back({{"label", label}, {"kind", 15}, {"insertText", body}, {"insertTextFormat", 2}, {"detail", detail}});
+    items.push_back(
+        {{"label", label}, {"kind", 15}, {"insertText", body}, {"insertTextFormat", 2}, {"detail", detail}});
   };
   At w;
   if (!at(params, &w)) return {{"isIncomplete", false}, {"items", items}};
@@ -214,9 +220,12 @@ json Server::completion(const json& params) {
     if (t.kind == Tok::kComment) continue;
     before.push_back(&t);
   }
-  if (!before.empty() && before.back()->kind == Tok::kIdent && before.back()->offset + before.back()->length >= off)
+  if (!before.empty() && before.back()->kind == Tok::kIdent &&
+      before.back()->offset + before.back()->length >= off)
     before.pop_back();
-  auto prev = [&](size_t k) -> Tok { return before.size() > k ? before[before.size() - 1 - k]->kind : Tok::kEof; };
+  auto prev = [&](size_t k) -> Tok {
+    return before.size() > k ? before[before.size() - 1 - k]->kind : Tok::kEof;
+  };
   // Inside an unclosed '(' of a name: its arguments.
   int depth = 0;
   bool in_args = false;
@@ -227,14 +236,15 @@ json Server::completion(const json& params) {
       break;
     }
   }
-  bool line_start = before.empty() || toks.empty() ||
-                    sf.line_col(off).first != sf.line_col(before.back()->offset).first;
+  bool line_start =
+      before.empty() || toks.empty() || sf.line_col(off).first != sf.line_col(before.back()->offset).first;
   int container = a.index()->container_at(file, off);
   const auto& syms = a.index()->symbols();
   auto globals = [&](std::initializer_list<SymKind> kinds, const std::string& builtin_kind = "") {
     std::set<std::string> seen;
     for (const auto& s : syms) {
-      if (std::find(kinds.begin(), kinds.end(), s.kind) == kinds.end() || (s.length == 0 && !s.path.empty())) continue;
+      if (std::find(kinds.begin(), kinds.end(), s.kind) == kinds.end() || (s.length == 0 && !s.path.empty()))
+        continue;
       if (s.kind == SymKind::kBuiltin && !builtin_kind.empty() && s.builtin_kind != builtin_kind) continue;
       if (s.kind == SymKind::kOperator && s.name == "conflict") continue;
       if (!seen.insert(s.name).second) continue;
@@ -273,9 +283,12 @@ json Server::completion(const json& params) {
     for (const char* k : {"define", "exists", "pre", "effect", "prim", "cost"}) add(k, 14, "clause");
     snippet("pre", "pre ${1:0}: ${2:Fluent}(${3})", "a precondition at a level");
   } else if (line_start) {
-    for (const char* k : {"import", "type", "fluent", "operator", "conflict", "object", "init", "goal", "world"})
+    for (const char* k :
+         {"import", "type", "fluent", "operator", "conflict", "object", "init", "goal", "world"})
       add(k, 14, "declaration");
-    snippet("operator", "operator ${1:Name}(${2:X}: ${3:Type})\n  achieves ${4:Fluent}(${2:X})\n{\n  pre 0: $0\n  prim none\n}",
+    snippet("operator",
+            "operator ${1:Name}(${2:X}: ${3:Type})\n  achieves ${4:Fluent}(${2:X})\n{\n  pre 0: $0\n  prim "
+            "none\n}",
             "an operator with one precondition");
     snippet("fluent", "fluent ${1:Name}(${2:x}: ${3:Type}): bool", "a boolean fluent");
   } else {
@@ -362,7 +375,8 @@ json Server::rename(const json& params) {
   std::string to = params.value("newName", std::string());
   if (!o || o->symbol < 0) throw std::runtime_error("nothing to rename here");
   const Symbol s = a.index()->symbols()[static_cast<size_t>(o->symbol)];
-  if (s.kind == SymKind::kBuiltin) throw std::runtime_error("'" + s.name + "' is a built-in: it cannot be renamed");
+  if (s.kind == SymKind::kBuiltin)
+    throw std::runtime_error("'" + s.name + "' is a built-in: it cannot be renamed");
   if (!stdlib_dir_.empty() && s.path.rfind(normal_path(stdlib_dir_) + "/", 0) == 0)
     throw std::runtime_error("'" + s.name + "' is declared in the standard library (" + s.path + ")");
   // The new name must lex as one identifier, and keep its role.
@@ -372,10 +386,12 @@ json Server::rename(const json& params) {
   if (scratch.has_errors() || toks.size() != 2 || toks[0].kind != Tok::kIdent || toks[0].text != to)
     throw std::runtime_error("'" + to + "' is not a name (a keyword, or not an identifier)");
   if (s.kind == SymKind::kVariable && !looks_variable(to))
-    throw std::runtime_error("a variable's name starts with a capital letter or '?': '" + to + "' would name a constant");
+    throw std::runtime_error("a variable's name starts with a capital letter or '?': '" + to +
+                             "' would name a constant");
   if (s.kind != SymKind::kVariable && s.kind != SymKind::kOperator && looks_variable(to) &&
       (s.kind == SymKind::kObject || s.kind == SymKind::kRegion))
-    throw std::runtime_error("'" + to + "' looks like a variable: objects and regions start with a lower-case letter");
+    throw std::runtime_error("'" + to +
+                             "' looks like a variable: objects and regions start with a lower-case letter");
   if (to == s.name) return {{"changes", json::object()}};
   std::vector<Analysis*> all = related(a);
   std::string key = a.index()->key(o->symbol);
@@ -404,7 +420,8 @@ json Server::rename(const json& params) {
     for (const auto& occ : r->index()->occurrences_of(sym)) {
       std::string path = normal_path(rsm.file(occ.file).path);
       if (!seen.insert(path + ":" + std::to_string(occ.offset)).second) continue;
-      changes[path_to_uri(path)].push_back({{"range", range_json(rsm.file(occ.file), occ.offset, occ.length)}, {"newText", to}});
+      changes[path_to_uri(path)].push_back(
+          {{"range", range_json(rsm.file(occ.file), occ.offset, occ.length)}, {"newText", to}});
     }
   }
   return {{"changes", changes}};
@@ -418,7 +435,8 @@ json Server::formatting(const json& params) {
   frontend::DiagEngine diags;
   uint32_t f = sm.add(d->path, d->text);
   std::string out;
-  if (!frontend::format_source(sm, f, diags, &out)) throw std::runtime_error("the file does not lex cleanly: fix its errors first");
+  if (!frontend::format_source(sm, f, diags, &out))
+    throw std::runtime_error("the file does not lex cleanly: fix its errors first");
   if (out == d->text) return json::array();
   return {{{"range", range_json(sm.file(f), 0, static_cast<uint32_t>(d->text.size()))}, {"newText", out}}};
 }
@@ -434,20 +452,41 @@ json Server::semantic_tokens(const json& params) {
   const auto& sf = a.compilation->sources().file(file);
   const auto& toks = a.index()->tokens(file);
   const auto& occs = a.index()->occurrences();
-  // Legend (initialize): keyword type function variable parameter property enumMember comment string number namespace macro
-  enum { kKeyword, kType, kFunction, kVariable, kParameter, kProperty, kEnumMember, kComment, kString, kNumber, kNamespace, kMacro };
+  // Legend (initialize): keyword type function variable parameter property enumMember comment string number
+  // namespace macro
+  enum {
+    kKeyword,
+    kType,
+    kFunction,
+    kVariable,
+    kParameter,
+    kProperty,
+    kEnumMember,
+    kComment,
+    kString,
+    kNumber,
+    kNamespace,
+    kMacro
+  };
   uint32_t last_line = 0, last_char = 0;
-  size_t oi = std::lower_bound(occs.begin(), occs.end(), file, [](const Occurrence& o, uint32_t fl) { return o.file < fl; }) - occs.begin();
+  size_t oi = std::lower_bound(occs.begin(), occs.end(), file,
+                               [](const Occurrence& o, uint32_t fl) { return o.file < fl; }) -
+              occs.begin();
   for (const auto& t : toks) {
     if (t.kind == Tok::kEof) break;
     int type = -1, mods = 0;
-    if (t.kind == Tok::kComment) type = kComment;
-    else if (t.kind == Tok::kString) type = kString;
-    else if (t.kind == Tok::kInt || t.kind == Tok::kReal) type = kNumber;
-    else if (frontend::is_reserved(t.kind)) type = kKeyword;
+    if (t.kind == Tok::kComment)
+      type = kComment;
+    else if (t.kind == Tok::kString)
+      type = kString;
+    else if (t.kind == Tok::kInt || t.kind == Tok::kReal)
+      type = kNumber;
+    else if (frontend::is_reserved(t.kind))
+      type = kKeyword;
     else if (t.kind == Tok::kIdent) {
       while (oi < occs.size() && occs[oi].file == file && occs[oi].offset < t.offset) ++oi;
-      const Occurrence* o = oi < occs.size() && occs[oi].file == file && occs[oi].offset == t.offset ? &occs[oi] : nullptr;
+      const Occurrence* o =
+          oi < occs.size() && occs[oi].file == file && occs[oi].offset == t.offset ? &occs[oi] : nullptr;
       if (o && o->symbol >= 0) {
         const Symbol& s = a.index()->symbols()[static_cast<size_t>(o->symbol)];
         if (o->declaration) mods |= 1;
@@ -457,7 +496,10 @@ json Server::semantic_tokens(const json& params) {
           case SymKind::kType: type = kType; break;
           case SymKind::kFluent: type = kProperty; break;
           case SymKind::kOperator: type = kFunction; break;
-          case SymKind::kBuiltin: type = kMacro; mods |= 2; break;
+          case SymKind::kBuiltin:
+            type = kMacro;
+            mods |= 2;
+            break;
           case SymKind::kObject:
           case SymKind::kRegion: type = kEnumMember; break;
           case SymKind::kVariable: type = s.detail.rfind("parameter", 0) == 0 ? kParameter : kVariable; break;
@@ -494,7 +536,8 @@ json Server::code_actions(const json& params) {
   if (!diags.is_array()) return out;
   static const std::regex mean("did you mean '([^']+)'");
   for (const auto& dg : diags) {
-    if (!dg.is_object() || !dg.contains("message") || !dg["message"].is_string() || !dg.contains("range")) continue;
+    if (!dg.is_object() || !dg.contains("message") || !dg["message"].is_string() || !dg.contains("range"))
+      continue;
     std::smatch m;
     const std::string msg = dg["message"];
     if (!std::regex_search(msg, m, mean)) continue;
@@ -536,9 +579,11 @@ json Server::folding_ranges(const json& params) {
         }
       }
     }
-    if (toks[i].kind == Tok::kComment && (i == 0 || toks[i - 1].kind != Tok::kComment || toks[i].newlines_before != 1)) {
+    if (toks[i].kind == Tok::kComment &&
+        (i == 0 || toks[i - 1].kind != Tok::kComment || toks[i].newlines_before != 1)) {
       size_t j = i;
-      while (j + 1 < toks.size() && toks[j + 1].kind == Tok::kComment && toks[j + 1].newlines_before == 1) ++j;
+      while (j + 1 < toks.size() && toks[j + 1].kind == Tok::kComment && toks[j + 1].newlines_before == 1)
+        ++j;
       uint32_t l0 = position_of(sf, toks[i].offset).line, l1 = position_of(sf, toks[j].offset).line;
       if (l1 > l0) out.push_back({{"startLine", l0}, {"endLine", l1}, {"kind", "comment"}});
     }

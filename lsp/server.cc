@@ -33,7 +33,8 @@ Header header_of(const std::string& text) {
   if (toks.size() >= 2 && toks[0].kind == frontend::Tok::kDomain && toks[1].kind == frontend::Tok::kIdent) {
     h.kind = frontend::FileKind::kDomain;
     h.name = toks[1].text;
-  } else if (toks.size() >= 4 && toks[0].kind == frontend::Tok::kProblem && toks[2].kind == frontend::Tok::kFor) {
+  } else if (toks.size() >= 4 && toks[0].kind == frontend::Tok::kProblem &&
+             toks[2].kind == frontend::Tok::kFor) {
     h.kind = frontend::FileKind::kProblem;
     h.name = toks[1].text;
     h.domain = toks[3].text;
@@ -56,7 +57,9 @@ std::string read_file(const std::string& path) {
 }  // namespace
 
 Server::Server(std::string stdlib_dir, std::ostream& out)
-    : stdlib_dir_(std::move(stdlib_dir)), out_(out), overlay_(std::make_shared<frontend::SourceManager::Overlay>()) {}
+    : stdlib_dir_(std::move(stdlib_dir)),
+      out_(out),
+      overlay_(std::make_shared<frontend::SourceManager::Overlay>()) {}
 
 Server::~Server() = default;
 
@@ -115,13 +118,15 @@ json Server::dispatch(const std::string& method, const json& params, bool* handl
     initialized_ = true;
     if (params.contains("workspaceFolders") && params["workspaceFolders"].is_array()) {
       for (const auto& f : params["workspaceFolders"]) {
-        if (f.is_object() && f.contains("uri") && f["uri"].is_string()) folders_.push_back(uri_to_path(f["uri"]));
+        if (f.is_object() && f.contains("uri") && f["uri"].is_string())
+          folders_.push_back(uri_to_path(f["uri"]));
       }
     } else if (params.contains("rootUri") && params["rootUri"].is_string()) {
       folders_.push_back(uri_to_path(params["rootUri"]));
     }
-    json legend = {{"tokenTypes", {"keyword", "type", "function", "variable", "parameter", "property", "enumMember",
-                                   "comment", "string", "number", "namespace", "macro"}},
+    json legend = {{"tokenTypes",
+                    {"keyword", "type", "function", "variable", "parameter", "property", "enumMember",
+                     "comment", "string", "number", "namespace", "macro"}},
                    {"tokenModifiers", {"declaration", "defaultLibrary"}}};
     return {{"capabilities",
              {{"textDocumentSync", {{"openClose", true}, {"change", 1}, {"save", {{"includeText", false}}}}},
@@ -216,7 +221,8 @@ std::string Server::text_of(const std::string& path) {
 }
 
 std::string Server::find_domain(const std::string& problem_path, const std::string& text, std::string* name) {
-  if (frontend::pddl::looks_like_pddl(text)) return frontend::Compilation::find_domain_for(problem_path, "", name);
+  if (frontend::pddl::looks_like_pddl(text))
+    return frontend::Compilation::find_domain_for(problem_path, "", name);
   Header h = header_of(text);
   *name = h.domain;
   if (h.domain.empty()) return "";
@@ -239,7 +245,8 @@ std::string Server::find_domain(const std::string& problem_path, const std::stri
       ++seen;
       if (it->path().extension() != ".hpn" || !is_file(it->path())) continue;
       Header dh = header_of(read_file(it->path().string()));
-      if (dh.kind == frontend::FileKind::kDomain && dh.name == h.domain) return normal_path(it->path().string());
+      if (dh.kind == frontend::FileKind::kDomain && dh.name == h.domain)
+        return normal_path(it->path().string());
     }
   }
   return "";
@@ -255,7 +262,8 @@ std::unique_ptr<Server::Analysis> Server::analyze(const std::string& path, const
   if (!problem) {
     if (frontend::pddl::looks_like_pddl(text)) {
       std::string low;
-      for (char ch : text.substr(0, 4096)) low += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      for (char ch : text.substr(0, 4096))
+        low += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
       size_t d = low.find("(domain"), p = low.find("(problem");
       problem = p != std::string::npos && (d == std::string::npos || p < d);
     } else {
@@ -309,11 +317,14 @@ json Server::diagnostics_for(const Document& d) {
       const Occurrence* o = a.index()->occurrence_at(d.path, diag.loc.offset);
       if (o && o->symbol >= 0) {
         const Symbol& dup = a.index()->symbols()[static_cast<size_t>(o->symbol)];
-        int first = dup.kind == SymKind::kOperator ? a.index()->operator_named(dup.name) : a.index()->global(dup.name);
-        if (first >= 0 && first != o->symbol && !a.index()->symbols()[static_cast<size_t>(first)].path.empty()) {
+        int first = dup.kind == SymKind::kOperator ? a.index()->operator_named(dup.name)
+                                                   : a.index()->global(dup.name);
+        if (first >= 0 && first != o->symbol &&
+            !a.index()->symbols()[static_cast<size_t>(first)].path.empty()) {
           const Symbol& s = a.index()->symbols()[static_cast<size_t>(first)];
           item["relatedInformation"] = {
-              {{"location", {{"uri", path_to_uri(s.path)}, {"range", range_json(sm.file(s.file), s.offset, s.length)}}},
+              {{"location",
+                {{"uri", path_to_uri(s.path)}, {"range", range_json(sm.file(s.file), s.offset, s.length)}}},
                {"message", "first declared here"}}};
         }
       }
@@ -325,7 +336,8 @@ json Server::diagnostics_for(const Document& d) {
 }
 
 const Server::Document* Server::doc(const json& params) {
-  if (!params.is_object() || !params.contains("textDocument") || !params["textDocument"].is_object()) return nullptr;
+  if (!params.is_object() || !params.contains("textDocument") || !params["textDocument"].is_object())
+    return nullptr;
   const json& td = params["textDocument"];
   if (!td.contains("uri") || !td["uri"].is_string()) return nullptr;
   auto it = docs_.find(uri_to_path(td["uri"]));
@@ -364,8 +376,10 @@ std::vector<Server::Analysis*> Server::related(Analysis& a) {
   std::set<std::string> problems;
   for (const auto& [path, d] : docs_) problems.insert(path);
   std::error_code ec;
-  for (fs::directory_iterator it(fs::path(domain).parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
-    if (it->path().extension() == ".hpn" && is_file(it->path())) problems.insert(normal_path(it->path().string()));
+  for (fs::directory_iterator it(fs::path(domain).parent_path(), ec), end; !ec && it != end;
+       it.increment(ec)) {
+    if (it->path().extension() == ".hpn" && is_file(it->path()))
+      problems.insert(normal_path(it->path().string()));
   }
   for (const auto& p : problems) {
     if (p == a.problem || p == domain) continue;
@@ -392,7 +406,8 @@ int run_server(std::istream& in, std::ostream& out, const std::string& stdlib_di
     std::optional<std::string> body = read_message(in, &error);
     if (!body) return 1;  // the stream ended without `exit`
     if (!error.empty()) {
-      write_message(out, {{"jsonrpc", "2.0"}, {"id", nullptr}, {"error", {{"code", kParseError}, {"message", error}}}});
+      write_message(
+          out, {{"jsonrpc", "2.0"}, {"id", nullptr}, {"error", {{"code", kParseError}, {"message", error}}}});
       continue;
     }
     if (!s.handle(*body)) return s.exit_code();
