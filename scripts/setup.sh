@@ -21,7 +21,10 @@ fi
 # reports those tests skipped, not passed.
 if [ "${1:-}" = "--test" ]; then
   tools=""
-  [ -x /usr/bin/chromium ] || tools="$tools chromium fonts-dejavu-core"
+  [ -x /usr/bin/chromium ] || tools="$tools chromium"
+  # The viewer's golden screenshots were taken with DejaVu as every font.
+  dpkg-query -W -f='${Status}' fonts-dejavu-core 2>/dev/null | grep -q "install ok installed" ||
+    tools="$tools fonts-dejavu-core"
   command -v nvim > /dev/null || tools="$tools neovim"
   if [ -n "$tools" ]; then
     echo "installing, for the editor and browser tests:$tools"

@@ -9,22 +9,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 command -v nvim > /dev/null || { echo "SKIPPED: no nvim"; exit 77; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-cat > "$tmp/wash.hpn" <<'HPN'
-# Washing, for the Neovim test.
-domain wash
-
-import "manipulation.hpn"
-
-# Whether o has been washed.
-fluent Clean(o: Object): bool
-
-operator Wash(O: Object)
-  achieves Clean(O)
-{
-  pre 0: Inn(O, washer)
-  prim wash(O)
-}
-HPN
+cp "$here/inputs/wash_typo.hpn" "$tmp/wash.hpn"  # a domain with one unknown fluent
 HOME=$tmp XDG_CONFIG_HOME=$tmp XDG_DATA_HOME=$tmp XDG_STATE_HOME=$tmp HPN="$hpn" HPN_FILE="$tmp/wash.hpn" \
   HPN_OUT="$tmp/out.txt" timeout 60 nvim --headless --clean -n -u NONE -c "luafile $here/neovim_test.lua" > "$tmp/nvim.log" 2>&1
 cat > "$tmp/want.txt" <<'WANT'
