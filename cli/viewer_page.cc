@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/output.h"
+#include "geometry/svg.h"
 #include "planner/run_text.h"
 
 namespace hpn::cli {
@@ -114,15 +115,7 @@ ordered_json viewer_document(const planner::RunResult* run, const planner::Task&
 
 std::string viewer_page(const ordered_json& doc) {
   std::string title = doc.value("problem", std::string()) + " (" + doc.value("domain", std::string()) + ")";
-  std::string escaped;
-  for (char c : title) {
-    if (c == '<')
-      escaped += "&lt;";
-    else if (c == '&')
-      escaped += "&amp;";
-    else
-      escaped += c;
-  }
+  std::string escaped = geometry::xml_escape(title);
   return fill(kViewerHtml, {{"{{TITLE}}", escaped},
                             {"/*{{CSS}}*/", kViewerCss},
                             {"/*{{JS}}*/", kViewerJs},

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "frontend/lexer.h"
 #include "frontend/lower.h"
@@ -44,24 +45,17 @@ std::string find_stdlib_dir(const std::string& argv0) {
   return HPN_SOURCE_STDLIB;
 }
 
-FileKind sniff_kind(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return FileKind::kUnknown;
-  {
-    std::string head(4096, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(in.gcount()));
-    in.clear();
-    in.seekg(0);
-    if (pddl::looks_like_pddl(head)) {
-      std::string low;
-      for (char c : head) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      size_t d = low.find("(domain"), p = low.find("(problem");
-      if (p != std::string::npos && (d == std::string::npos || p < d)) return FileKind::kProblem;
-      if (d != std::string::npos) return FileKind::kDomain;
-      return FileKind::kUnknown;
-    }
+FileKind sniff_kind_text(const std::string& text) {
+  std::string head = text.substr(0, 4096);
+  if (pddl::looks_like_pddl(head)) {
+    std::string low;
+    for (char c : head) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    size_t d = low.find("(domain"), p = low.find("(problem");
+    if (p != std::string::npos && (d == std::string::npos || p < d)) return FileKind::kProblem;
+    if (d != std::string::npos) return FileKind::kDomain;
+    return FileKind::kUnknown;
   }
+  std::istringstream in(text);
   std::string word, line;
   // Skip blank lines and comments; the first word decides.
   while (std::getline(in, line)) {
@@ -74,6 +68,14 @@ FileKind sniff_kind(const std::string& path) {
   if (word == "domain") return FileKind::kDomain;
   if (word == "problem") return FileKind::kProblem;
   return FileKind::kUnknown;
+}
+
+FileKind sniff_kind(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return FileKind::kUnknown;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return sniff_kind_text(text.str());
 }
 
 std::string Compilation::find_domain_for(const std::string& problem_path, const std::string& given,

@@ -20,8 +20,10 @@ std::string find_stdlib_dir(const std::string& argv0);
 
 enum class FileKind { kUnknown, kDomain, kProblem };
 
-// The kind of a file from its first token, without a full parse ("" when unreadable).
+// The kind of a file from its first token, without a full parse (kUnknown when unreadable).
 FileKind sniff_kind(const std::string& path);
+// The same from text (an editor's buffer).
+FileKind sniff_kind_text(const std::string& text);
 
 class Compilation {
  public:

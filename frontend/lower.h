@@ -3,6 +3,7 @@
 // operators, problem contents). Errors are reported and lowering carries on,
 // substituting `unknown` types so that one mistake does not cascade.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "frontend/ast.h"
@@ -18,6 +19,9 @@ struct LowerInput {
   const SourceManager* sources = nullptr;
   bool builtins = true;  // false for PDDL input: no world, so its names may be anything
 };
+
+// A name that is a variable where nothing declares it: a capital first letter or '?'.
+bool looks_like_variable(const std::string& name);
 
 // Fills `out`. Returns false when errors were reported.
 bool lower(const LowerInput& in, DiagEngine& diags, ir::Module* out);

@@ -10,12 +10,10 @@ namespace hpn::frontend {
 using ir::ExprKind;
 using ir::TypeKind;
 
-namespace {
 // Variables are capitalised in .hpn and start with '?' in translated PDDL.
 bool looks_like_variable(const std::string& n) {
   return !n.empty() && (std::isupper(static_cast<unsigned char>(n[0])) || n[0] == '?');
 }
-}  // namespace
 
 uint32_t Lowerer::line_of(ir::SourceLoc l) const {
   if (!sm_ || l.file >= sm_->size()) return 0;

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <set>
 
+#include "frontend/lower.h"
 #include "lsp/protocol.h"
 #include "stdlib/signatures.h"
 
@@ -29,10 +30,6 @@ const char* sym_kind_name(SymKind k) {
 }
 
 namespace {
-
-bool looks_variable(const std::string& n) {
-  return !n.empty() && (std::isupper(static_cast<unsigned char>(n[0])) || n[0] == '?');
-}
 
 // The source text of [begin, end) with runs of white space as one space.
 std::string squeeze(const std::string& text, uint32_t begin, uint32_t end) {
@@ -306,7 +303,7 @@ void Index::resolve_file(uint32_t file) {
       continue;
     }
     int container = container_at(file, t.offset);
-    if (container >= 0 && looks_variable(n)) {
+    if (container >= 0 && frontend::looks_like_variable(n)) {
       auto vs = variables_.find(container);
       if (vs != variables_.end()) occ.symbol = lookup(vs->second, n);
       if (occ.symbol < 0 && lookup(globals_, n) < 0) {

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "frontend/format.h"
+#include "frontend/lower.h"
 #include "lsp/server.h"
 #include "stdlib/signatures.h"
 
@@ -45,10 +46,6 @@ int completion_kind(SymKind k) {
     case SymKind::kVariable: return 6;  // Variable
   }
   return 1;
-}
-
-bool looks_variable(const std::string& n) {
-  return !n.empty() && (std::isupper(static_cast<unsigned char>(n[0])) || n[0] == '?');
 }
 
 // The types the language knows without declarations.
@@ -385,10 +382,10 @@ json Server::rename(const json& params) {
   auto toks = frontend::lex(sm, sm.add("name", to), scratch);
   if (scratch.has_errors() || toks.size() != 2 || toks[0].kind != Tok::kIdent || toks[0].text != to)
     throw std::runtime_error("'" + to + "' is not a name (a keyword, or not an identifier)");
-  if (s.kind == SymKind::kVariable && !looks_variable(to))
+  if (s.kind == SymKind::kVariable && !frontend::looks_like_variable(to))
     throw std::runtime_error("a variable's name starts with a capital letter or '?': '" + to +
                              "' would name a constant");
-  if (s.kind != SymKind::kVariable && s.kind != SymKind::kOperator && looks_variable(to) &&
+  if (s.kind != SymKind::kVariable && s.kind != SymKind::kOperator && frontend::looks_like_variable(to) &&
       (s.kind == SymKind::kObject || s.kind == SymKind::kRegion))
     throw std::runtime_error("'" + to +
                              "' looks like a variable: objects and regions start with a lower-case letter");

@@ -252,24 +252,13 @@ std::string Server::find_domain(const std::string& problem_path, const std::stri
   return "";
 }
 
-std::unique_ptr<Server::Analysis> Server::analyze(const std::string& path, const std::string& problem_of) {
+std::unique_ptr<Server::Analysis> Server::analyze(const std::string& path) {
   auto a = std::make_unique<Analysis>();
   a->compilation = std::make_unique<frontend::Compilation>(stdlib_dir_);
   frontend::Compilation& c = *a->compilation;
   c.sources().set_overlay(overlay_);
   std::string text = text_of(path);
-  bool problem = !problem_of.empty();
-  if (!problem) {
-    if (frontend::pddl::looks_like_pddl(text)) {
-      std::string low;
-      for (char ch : text.substr(0, 4096))
-        low += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-      size_t d = low.find("(domain"), p = low.find("(problem");
-      problem = p != std::string::npos && (d == std::string::npos || p < d);
-    } else {
-      problem = header_of(text).kind == frontend::FileKind::kProblem;
-    }
-  }
+  bool problem = frontend::sniff_kind_text(text) == frontend::FileKind::kProblem;
   if (problem) {
     a->problem = path;
     a->domain = find_domain(path, text, &a->domain_name);
@@ -306,7 +295,7 @@ json Server::diagnostics_for(const Document& d) {
     const frontend::SourceFile& f = sm.file(diag.loc.file);
     if (normal_path(f.path) != d.path) continue;
     const frontend::DiagInfo& info = frontend::diag_info(diag.kind);
-    json r = range_json(f, diag.loc.offset, std::max<uint32_t>(diag.loc.length, 0));
+    json r = range_json(f, diag.loc.offset, diag.loc.length);
     json item = {{"range", r},
                  {"severity", diag.severity == frontend::Severity::Error ? 1 : 2},
                  {"code", info.code},

@@ -55,7 +55,7 @@ class Server {
   void publish_all();
   json diagnostics_for(const Document& d);
   Analysis& analysis(const std::string& path);  // cached until the next change
-  std::unique_ptr<Analysis> analyze(const std::string& path, const std::string& problem_of = "");
+  std::unique_ptr<Analysis> analyze(const std::string& path);
   std::string find_domain(const std::string& problem_path, const std::string& text, std::string* name);
   // Analyses of the files that may mention what `a` declares: the unit itself,
   // and the problems (open, or beside the domain on disk) of its domain.
