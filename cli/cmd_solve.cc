@@ -82,7 +82,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
 
   if (o.json) {
     nlohmann::ordered_json j = json_output(run, p.task(), o.tree);
-    if (p.geometric()) add_final_bodies(*p.geometric(), &j);
+    if (p.geometric()) add_bodies(*p.geometric(), &j);
     r.out = j.dump(2) + "\n";
   } else {
     r.out = text_output(run, p.task(), o.tree);

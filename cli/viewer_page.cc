@@ -90,15 +90,16 @@ ordered_json viewer_document(const planner::RunResult* run, const planner::Task&
     d["status"] = "world";
     d["steps"] = ordered_json::array();
     d["frames"] = ordered_json::array();
-    if (rec.geometric()) d["final"] = {{"bodies", bodies_json(*rec.geometric())}};
+    if (rec.geometric()) d["bodies"] = bodies_json(*rec.geometric());
     return d;
   }
   ordered_json summary = json_output(*run, task, false);
-  if (rec.geometric()) add_final_bodies(*rec.geometric(), &summary);
+
   d["status"] = summary["status"];
   d["stats"] = summary["stats"];
   if (summary.contains("explanation")) d["explanation"] = summary["explanation"];
   d["final"] = summary["final"];
+  if (rec.geometric()) d["bodies"] = bodies_json(*rec.geometric());
   ordered_json steps = ordered_json::array();
   for (const auto& s : run->steps) {
     steps.push_back({{"text", planner::step_call(task, s)},

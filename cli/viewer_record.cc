@@ -109,8 +109,8 @@ ordered_json bodies_json(const stdlib::GeometricWorld& world) {
   return out;
 }
 
-void add_final_bodies(const stdlib::GeometricWorld& world, ordered_json* doc) {
-  (*doc)["final"]["bodies"] = bodies_json(world);
+void add_bodies(const stdlib::GeometricWorld& world, ordered_json* doc) {
+  (*doc)["bodies"] = bodies_json(world);
 }
 
 void RunRecorder::on_step(const planner::ExecutedStep& step) {

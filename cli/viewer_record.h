@@ -18,11 +18,11 @@ class GeometricWorld;
 
 namespace hpn::cli {
 
-// The bodies' poses as `final.bodies` of `hpn solve --json` gives them:
+// The bodies' poses as `bodies` of `hpn solve --json` gives them:
 // [{name, x, y, theta, held}], in millimetres and 1e-4 radians.
 nlohmann::ordered_json bodies_json(const stdlib::GeometricWorld& world);
-// Adds them to a solve document's "final" object.
-void add_final_bodies(const stdlib::GeometricWorld& world, nlohmann::ordered_json* doc);
+// Adds them to a solve document, beside "final" (whose keys docs/cli.md fixes).
+void add_bodies(const stdlib::GeometricWorld& world, nlohmann::ordered_json* doc);
 
 class RunRecorder {
  public:

@@ -185,7 +185,7 @@ expect_grep render-no-output-why "$tmp/err" "hpn: error: render needs -o FILE.sv
 expect_code html-cannot-write 1 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --html "$tmp/no/such/dir/x.html"
 expect_grep html-cannot-write-why "$tmp/err" "cannot write"
 expect_code json-bodies 0 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --json
-expect_grep json-bodies-final "$tmp/out" '"bodies": \['
+expect_grep json-bodies-top-level "$tmp/out" '^  "bodies": \['
 expect_code overlap 1 "$hpn" solve "$D/domain.hpn" "$src/tests/e2e/inputs/overlap.hpn"
 expect_grep overlap-why "$tmp/err" "overlap.hpn:10:3: error: bodies 'a' and 'b' overlap at the start"
 # The doorway under faults, ten seeds: always solved, and the blocker moves before a.

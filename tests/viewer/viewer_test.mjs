@@ -129,13 +129,13 @@ try {
       await page.click("#play");
       await page.waitForFunction(() => document.body.dataset.atEnd === "true", null, { timeout: 60000 });
     }
-    const finalBodies = (json && json.final.bodies) || [];
+    const finalBodies = (json && json.bodies) || [];
     const drawn = await page.evaluate(() => window.hpnViewer.bodies());
     for (const b of finalBodies) {
       if (b.held) continue;
       const d = drawn.find((x) => x.name === b.name);
       check(d && Math.abs(d.x - b.x) < 1e-3 && Math.abs(d.y - b.y) < 1e-3 && Math.abs(d.theta - b.theta) < 1e-3,
-        `${c.name}: body ${b.name} at the JSON's final pose (${b.x}, ${b.y}, ${b.theta}) after play` + (d ? `, drawn at (${d.x}, ${d.y}, ${d.theta})` : ""));
+        `${c.name}: body ${b.name} at the JSON's final pose (bodies) (${b.x}, ${b.y}, ${b.theta}) after play` + (d ? `, drawn at (${d.x}, ${d.y}, ${d.theta})` : ""));
     }
     // The drawn transform too, not only the model behind it.
     if (finalBodies.length) {
