@@ -67,6 +67,7 @@ add_subdirectory(geometry)
 add_subdirectory(stdlib)
 add_subdirectory(lsp)
 add_subdirectory(cli)
+add_subdirectory(examples/plugin)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

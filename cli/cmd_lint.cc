@@ -5,10 +5,12 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/solve_run.h"
 #include "frontend/compile.h"
 #include "frontend/format.h"
 #include "frontend/lint.h"
 #include "ir/dump.h"
+#include "stdlib/extensions.h"
 
 namespace hpn::cli {
 namespace {
@@ -60,8 +62,14 @@ int run_lint(const Context& ctx, const LintOptions& o) {
   std::string text;
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
   int errors = 0, warnings = 0;
+  stdlib::Extensions ext;
+  if (!load_plugins(o.plugins, &ext, &text)) {
+    std::cerr << text;
+    return kExitInputError;
+  }
   for (const auto& u : plan_units(o.files)) {
     frontend::Compilation c(ctx.stdlib_dir);
+    for (const auto& [origin, lines] : ext.declarations()) c.add_registered(origin, lines);
     if (compile_unit(c, u)) frontend::lint_module(c.module(), c.diags());
     c.diags().sort();
     // Print each diagnostic once, even when a domain is checked alone and with its problem.

@@ -13,6 +13,7 @@
 #include "cli/solve_run.h"
 #include "cli/viewer_page.h"
 #include "cli/viewer_record.h"
+#include "stdlib/extensions.h"
 #include "stdlib/pipeline.h"
 
 namespace hpn::cli {
@@ -53,9 +54,32 @@ int exit_code(planner::Outcome o) {
 
 }  // namespace
 
-SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o) {
+bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* ext, std::string* err) {
+  frontend::DiagEngine diags;
+  for (const auto& path : plugins) {
+    std::string why;
+    if (!ext->load_plugin(path, &why))
+      diags.report(frontend::DiagKind::PluginLoad, ir::SourceLoc::nowhere(), {path, why});
+  }
+  if (!diags.has_errors()) return true;
+  *err = diags.render_text(frontend::SourceManager{});
+  return false;
+}
+
+SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks) {
   SolveOutput r;
+  stdlib::Extensions own;
+  const stdlib::Extensions* ext = hooks.extensions;
+  if (!ext && !o.plugins.empty()) {
+    if (!load_plugins(o.plugins, &own, &r.err)) {
+      r.code = kExitInputError;
+      return r;
+    }
+    ext = &own;
+  }
   stdlib::Pipeline p(ctx.stdlib_dir);
+  p.set_extensions(ext);
+  if (hooks.world) p.set_world_factory(hooks.world);
   stdlib::WorldOptions wo;
   wo.seed = o.seed;
   wo.slip = o.slip;

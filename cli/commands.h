@@ -23,6 +23,7 @@ struct Context {
 
 struct LintOptions {
   std::vector<std::string> files;
+  std::vector<std::string> plugins;  // --plugin: shared libraries of built-ins (docs/extending.md)
   bool json = false;
   bool werror = false;
 };
@@ -53,6 +54,7 @@ struct SolveOptions {
   std::string peephole;           // "on", "off", empty: the default
   uint64_t memory_limit_mb = 0;   // 0: half the machine's memory
   std::string svg, tree_dot, plan_out, html;
+  std::vector<std::string> plugins;  // --plugin: shared libraries of built-ins (docs/extending.md)
 };
 int run_solve(const Context& ctx, const SolveOptions& o);
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 
@@ -13,6 +14,16 @@ struct SolveOutput {
   int code = 0;
 };
 
-SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o);
+// What a caller outside the command line adds to a solve (the Python
+// module): built-ins and a world of its own.
+struct SolveHooks {
+  const stdlib::Extensions* extensions = nullptr;  // used instead of loading o.plugins
+  stdlib::WorldFactory world;                      // empty: hpn's own worlds
+};
+
+SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks = {});
+
+// Loads o.plugins into `ext`; false with the diagnostics in *err.
+bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* ext, std::string* err);
 
 }  // namespace hpn::cli

@@ -67,7 +67,7 @@ struct Literal {
 };
 
 struct TypeExpr {
-  enum Kind : uint8_t { kNamed, kSet, kOptional } kind = kNamed;
+  enum Kind : uint8_t { kNamed, kSet, kSeq, kOptional } kind = kNamed;  // kSeq: built-in declarations only
   Loc loc;
   std::string name;
   std::unique_ptr<TypeExpr> elem;
@@ -93,6 +93,20 @@ struct FluentDecl {
   TypeExpr value;
   std::string test;  // empty: stored
   Loc test_loc;
+};
+
+// `builtin KIND NAME(params): RESULT`: an external built-in's signature
+// (docs/extending.md); KIND is test, function, suggester or primitive, and a
+// primitive has no result.
+struct BuiltinDecl {
+  Loc loc;  // the name
+  std::string name;
+  std::string kind;
+  Loc kind_loc;
+  std::vector<ParamDecl> params;
+  bool has_result = false;
+  TypeExpr result;
+  Loc decl_loc;  // the whole declaration
 };
 
 struct ConflictDecl {
@@ -140,6 +154,7 @@ struct Domain {
   std::vector<Import> imports;
   std::vector<TypeDecl> types;
   std::vector<FluentDecl> fluents;
+  std::vector<BuiltinDecl> builtins;
   std::vector<ConflictDecl> conflicts;
   std::vector<OperatorDecl> operators;
 };

@@ -212,6 +212,10 @@ const ast::File* Compilation::add_text(const std::string& path, const std::strin
   return &files_.back();
 }
 
+void Compilation::add_registered(const std::string& origin, const std::string& builtin_lines) {
+  registered_.push_back(add_text(origin, "domain registered\n" + builtin_lines));
+}
+
 bool Compilation::compile_text(const std::string& domain_text, const std::string& problem_text) {
   const ast::File* d = add_text("domain.hpn", domain_text);
   const ast::File* p = problem_text.empty() ? nullptr : add_text("problem.hpn", problem_text);
@@ -271,6 +275,9 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
   in.problem = p ? &p->problem : nullptr;
   in.sources = &sources_;
   in.builtins = d->pddl < 0;
+  for (const auto* r : registered_) {
+    if (r->kind == ast::File::kDomain) in.registered.push_back(&r->domain);
+  }
   if (p && p->problem.domain != d->domain.name) {
     diags_.report(DiagKind::DomainMismatch, p->problem.domain_loc,
                   {p->problem.name, p->problem.domain, d->domain.name});

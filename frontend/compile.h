@@ -42,6 +42,12 @@ class Compilation {
   static std::string find_domain_for(const std::string& problem_path, const std::string& given,
                                      std::string* domain_name);
 
+  // Signatures of built-ins that something outside the domain implements (a
+  // plugin, Python), as `builtin` lines: `origin` names the file they appear
+  // to come from in diagnostics. Call before compile(). A domain's own
+  // declaration of the same name takes precedence.
+  void add_registered(const std::string& origin, const std::string& builtin_lines);
+
   SourceManager& sources() { return sources_; }
   const SourceManager& sources() const { return sources_; }
   DiagEngine& diags() { return diags_; }
@@ -83,6 +89,7 @@ class Compilation {
   const ast::File* domain_ast_ = nullptr;
   const ast::File* problem_ast_ = nullptr;
   std::unique_ptr<ir::Module> module_ = std::make_unique<ir::Module>();
+  std::vector<const ast::File*> registered_;  // from add_registered
 };
 
 }  // namespace hpn::frontend

@@ -20,7 +20,8 @@ bool is_top_starter(const Token& t) {
     case Tok::kInit:
     case Tok::kGoal:
     case Tok::kWorld: return true;
-    default: return t.kind == Tok::kIdent && t.text == "object" && t.newlines_before > 0;
+    default:
+      return t.kind == Tok::kIdent && (t.text == "object" || t.text == "builtin") && t.newlines_before > 0;
   }
 }
 
@@ -154,7 +155,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
         space = false;
       } else if (t.kind == Tok::kLParen) {
         space = !((p == Tok::kIdent && prev->text != "at") || p == Tok::kObjects || p == Tok::kLParen);
-      } else if (t.kind == Tok::kLt && p == Tok::kIdent && prev->text == "set") {
+      } else if (t.kind == Tok::kLt && p == Tok::kIdent && (prev->text == "set" || prev->text == "seq")) {
         space = false;
       } else if (p == Tok::kLt && angle > 0) {
         space = false;
@@ -191,7 +192,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
         if (paren > 0) --paren;
         break;
       case Tok::kLt:
-        if (prev && prev->kind == Tok::kIdent && prev->text == "set") ++angle;
+        if (prev && prev->kind == Tok::kIdent && (prev->text == "set" || prev->text == "seq")) ++angle;
         break;
       case Tok::kGt:
         if (angle > 0) --angle;

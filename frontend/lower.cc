@@ -35,7 +35,7 @@ void Lowerer::declare(const std::string& name, GlobalName g) {
   if (inserted) return;
   static const char* kinds[] = {"a type", "a fluent", "a built-in", "an object", "a region"};
   std::string line = it->second.loc.valid ? std::to_string(line_of(it->second.loc)) : "0";
-  if (it->second.kind == GlobalName::kBuiltin) {
+  if (it->second.kind == GlobalName::kBuiltin && !it->second.loc.valid) {
     diags_.report(DiagKind::Duplicate, g.loc, {name, "a built-in of the stdlib"});
   } else {
     diags_.report(DiagKind::Duplicate, g.loc,
@@ -62,30 +62,41 @@ bool Lowerer::run() {
   int before = diags_.error_count();
   collect_types();
   th_ = m_.hierarchy();
+  collect_builtins();
   collect_fluents();
   collect_problem_names();
   lower_conflicts();
   lower_operators();
   if (has_problem_) lower_problem();
   // The pass that needs the world.
-  if (has_problem_ && in_.problem->has_world) bind_primitives();
-  if (has_problem_ && !in_.problem->has_world) check_world_uses();
+  if (has_problem_ && in_.problem->has_world) bind_primitives(/*declared_only=*/false);
+  if (has_problem_ && !in_.problem->has_world) {
+    check_world_uses();
+    bind_primitives(/*declared_only=*/true);
+  }
   return diags_.error_count() == before;
 }
 
 // A symbolic problem has nothing to run built-ins or computed fluents on.
+// A declared built-in (or a computed fluent over a declared test) runs
+// outside hpn's worlds, so it needs none.
 void Lowerer::check_world_uses() {
-  for (const auto& u : world_uses_) diags_.report(DiagKind::NeedsWorld, u.loc, {u.what, u.name});
+  for (const auto& u : world_uses_) {
+    if (!u.declared) diags_.report(DiagKind::NeedsWorld, u.loc, {u.what, u.name});
+  }
 }
 
 // The pass that needs the world: only a problem with a world executes
 // primitives, so there each `prim NAME(...)` must name a registered
 // primitive and match its signature; elsewhere the name labels the step.
-void Lowerer::bind_primitives() {
+// In a symbolic problem only declared primitives are bound (their
+// implementation runs the step); other names stay labels.
+void Lowerer::bind_primitives(bool declared_only) {
   for (auto& op : m_.operators) {
     for (auto& c : op.clauses) {
       if (c.kind != ir::ClauseKind::kPrim || !c.prim.valid()) continue;
       const std::string& name = m_.name(c.prim);
+      if (declared_only && !is_declared_builtin(name)) continue;
       const GlobalName* g = global(name);
       if (!g || g->kind != GlobalName::kBuiltin) {
         std::vector<std::string> prims;

@@ -18,6 +18,9 @@ struct LowerInput {
   const ast::Problem* problem = nullptr;  // may be null: a domain alone
   const SourceManager* sources = nullptr;
   bool builtins = true;  // false for PDDL input: no world, so its names may be anything
+  // `builtin` declarations registered from outside (a plugin, Python): used
+  // for the names the domain does not declare itself.
+  std::vector<const ast::Domain*> registered;
 };
 
 // A name that is a variable where nothing declares it: a capital first letter or '?'.

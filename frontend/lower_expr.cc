@@ -83,7 +83,19 @@ ir::TypeRef Lowerer::lower_type(const ast::TypeExpr& t) {
   switch (t.kind) {
     case ast::TypeExpr::kSet: return m_.types.set_of(lower_type(*t.elem));
     case ast::TypeExpr::kOptional: return m_.types.optional_of(lower_type(*t.elem));
+    case ast::TypeExpr::kSeq:
+      if (sig_types_) return m_.types.seq_of(lower_type(*t.elem));
+      diags_.report(
+          DiagKind::BadBuiltinDecl, t.loc,
+          {"seq<T> is the type of a suggester's answer; it is written only in a 'builtin' declaration"});
+      return t_unknown_;
     case ast::TypeExpr::kNamed: break;
+  }
+  if (sig_types_) {
+    static const std::map<std::string, TypeKind> sig_only = {
+        {"state", TypeKind::kState}, {"goal", TypeKind::kGoal}, {"entity", TypeKind::kAnyEntity}};
+    auto s = sig_only.find(t.name);
+    if (s != sig_only.end()) return m_.types.get(s->second);
   }
   static const std::map<std::string, TypeKind> scalars = {
       {"bool", TypeKind::kBool},     {"int", TypeKind::kInt},       {"real", TypeKind::kReal},
@@ -187,7 +199,7 @@ ir::Expr Lowerer::lower_call(const ast::Expr& e, Scope& s) {
     out.kind = ExprKind::kNothing;
     return out;
   }
-  world_uses_.push_back({"built-in", e.name, e.name_loc});
+  world_uses_.push_back({"built-in", e.name, e.name_loc, sig.declared()});
   out.ref = g->index;
   out.type = builtin_results_[g->index];
   const auto& params = builtin_params_[g->index];
@@ -511,7 +523,8 @@ ir::Literal Lowerer::lower_literal(const ast::Literal& l, Scope& s) {
   out.fluent = ir::FluentId(g->index);
   const ir::Fluent& f = m_.fluents[g->index];
   if (f.computed && s.mode != Scope::kConflict)
-    world_uses_.push_back({"computed fluent", l.fluent, l.fluent_loc});
+    world_uses_.push_back({"computed fluent", l.fluent, l.fluent_loc,
+                           f.test.valid() && m_.builtins[f.test.index()].declared()});
   bool arity_ok = l.args.size() == f.params.size();
   if (!arity_ok) {
     diags_.report(DiagKind::Arity, l.loc,

@@ -43,6 +43,7 @@ class Lowerer {
   void declare(const std::string& name, GlobalName g);
   void collect_types();
   void collect_fluents();
+  void collect_builtins();  // lower_builtins.cc
   void collect_problem_names();
   void lower_conflicts();
   void lower_operators();
@@ -50,7 +51,7 @@ class Lowerer {
   void lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim, bool* seen_cost);
   void lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s, ir::Clause* out);
   void lower_problem();
-  void bind_primitives();
+  void bind_primitives(bool declared_only);
   void check_world_uses();
   void lower_world();
   ir::Polygon lower_area(const ast::ShapeExpr& s);
@@ -69,6 +70,7 @@ class Lowerer {
   uint32_t add_slot(Scope& s, const std::string& name, ir::TypeRef type, ir::SlotKind kind,
                     ir::SourceLoc loc);
   ir::TypeRef parse_sig_type(const std::string& text);
+  bool is_declared_builtin(const std::string& name) const;
   std::vector<std::string> names_of(GlobalName::Kind k) const;
   std::vector<std::string> value_names(const Scope& s) const;
   std::string tname(ir::TypeRef t) const { return m_.type_name(t); }
@@ -85,12 +87,14 @@ class Lowerer {
   std::vector<std::vector<ir::TypeRef>> builtin_params_;
   std::vector<ir::TypeRef> builtin_results_;
   bool has_problem_ = false;
+  bool sig_types_ = false;  // lowering a `builtin` declaration: seq<T>, state, goal and entity are types
   // Built-in calls and computed fluents the domain uses, recorded whether or
   // not there is a world; the world pass reports them for a symbolic problem.
   struct WorldUse {
     const char* what;
     std::string name;
     ir::SourceLoc loc;
+    bool declared = false;  // a declared built-in: it runs outside the world
   };
   std::vector<WorldUse> world_uses_;
   // Shared scalar types.

@@ -124,7 +124,7 @@ class Parser {
       case Tok::kGoal:
       case Tok::kWorld:
       case Tok::kEof: return true;
-      default: return at_ident("object") && cur().newlines_before > 0;
+      default: return (at_ident("object") || at_ident("builtin")) && cur().newlines_before > 0;
     }
   }
   void sync_top() {
@@ -191,16 +191,24 @@ class Parser {
             seen_decl = true;
             parse_operator(d);
             break;
+          case Tok::kIdent:
+            if (!at_ident("builtin")) {
+              error_expected("a declaration (import, type, fluent, builtin, conflict or operator)");
+              break;
+            }
+            seen_decl = true;
+            parse_builtin_decl(d);
+            break;
           case Tok::kInit:
           case Tok::kGoal:
           case Tok::kWorld:
             diags_.report(DiagKind::Expected, loc_of(cur()),
-                          {"a domain declaration (type, fluent, conflict, operator)",
+                          {"a domain declaration (type, fluent, builtin, conflict, operator)",
                            describe(cur()) + ", which belongs in a problem file"});
             advance();
             sync_top();
             break;
-          default: error_expected("a declaration (import, type, fluent, conflict or operator)");
+          default: error_expected("a declaration (import, type, fluent, builtin, conflict or operator)");
         }
       } catch (const SyntaxError&) {
         if (!at_top_starter()) advance();
@@ -228,10 +236,10 @@ class Parser {
     DepthGuard g(*this);
     ast::TypeExpr t;
     ir::SourceLoc start = loc_of(cur());
-    if (at_ident("set") && peek().kind == Tok::kLt) {
+    if ((at_ident("set") || at_ident("seq")) && peek().kind == Tok::kLt) {
+      t.kind = cur().text == "set" ? ast::TypeExpr::kSet : ast::TypeExpr::kSeq;
       advance();
       advance();
-      t.kind = ast::TypeExpr::kSet;
       t.elem = std::make_unique<ast::TypeExpr>(parse_type());
       expect(Tok::kGt);
     } else {
@@ -284,6 +292,29 @@ class Parser {
       f.test_loc = tl;
     }
     d.fluents.push_back(std::move(f));
+  }
+
+  // builtin KIND NAME(params)[: RESULT]; KIND is `test` (a keyword) or a word.
+  void parse_builtin_decl(ast::Domain& d) {
+    ast::BuiltinDecl b;
+    ir::SourceLoc start = loc_of(advance());
+    b.kind_loc = loc_of(cur());
+    if (accept(Tok::kTest)) {
+      b.kind = "test";
+    } else {
+      auto [k, kl] = expect_name("the built-in's kind (test, function, suggester or primitive)");
+      b.kind = k;
+    }
+    auto [name, l] = expect_name("the built-in's name");
+    b.name = name;
+    b.loc = l;
+    b.params = parse_params();
+    if (accept(Tok::kColon)) {
+      b.has_result = true;
+      b.result = parse_type();
+    }
+    b.decl_loc = span(start);
+    d.builtins.push_back(std::move(b));
   }
 
   void parse_conflict(ast::Domain& d) {

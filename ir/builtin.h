@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "ir/source_loc.h"
+
 namespace hpn::ir {
 
 enum class BuiltinKind : uint8_t { kTest, kFunction, kSuggester, kPrimitive };
@@ -22,6 +24,8 @@ struct BuiltinSig {
   std::vector<BuiltinParam> params;
   std::string result;  // empty for primitives
   std::string doc;     // one line: what it returns or does
+  SourceLoc loc;       // a `builtin` declaration in a domain: its name (invalid for the stdlib's)
+  bool declared() const { return loc.valid; }
 };
 
 }  // namespace hpn::ir

@@ -161,6 +161,13 @@ std::string dump_module(const Module& m) {
     if (t.parent.valid()) os << " < " << m.name(m.entity_types[t.parent.index()].name);
     os << "\n";
   }
+  for (const auto& b : m.builtins) {
+    if (!b.declared()) continue;
+    os << "builtin " << builtin_kind_name(b.kind) << " " << b.name << "(";
+    for (size_t i = 0; i < b.params.size(); ++i)
+      os << (i ? ", " : "") << b.params[i].name << ": " << b.params[i].type;
+    os << ")" << (b.result.empty() ? "" : ": " + b.result) << "\n";
+  }
   for (const auto& f : m.fluents) {
     os << "fluent " << m.name(f.name) << "(";
     for (size_t i = 0; i < f.params.size(); ++i) {

@@ -5,15 +5,20 @@
 
 namespace hpn::planner {
 
-ExecResult SymbolicWorld::execute(const StepInstance& step) {
+ExecResult check_preconditions(Task& task, const StepInstance& step, World& world) {
   for (const auto& [level, p] : step.pres) {
-    if (!task_.holds(p, *this)) {
-      return ExecResult{false, "precondition " + task_.print_lit(p) + " (level " + std::to_string(level) +
+    if (!task.holds(p, world)) {
+      return ExecResult{false, "precondition " + task.print_lit(p) + " (level " + std::to_string(level) +
                                    ") does not hold"};
     }
   }
-  ++version_;
   return ExecResult{true, ""};
+}
+
+ExecResult SymbolicWorld::execute(const StepInstance& step) {
+  ExecResult r = check_preconditions(task_, step, *this);
+  if (r.ok) ++version_;
+  return r;
 }
 
 }  // namespace hpn::planner

@@ -7,6 +7,10 @@
 
 namespace hpn::planner {
 
+// The symbolic world's execution check: every precondition of the step, at
+// every level, holds now (computed ones asked of `world`); else why not.
+ExecResult check_preconditions(Task& task, const StepInstance& step, World& world);
+
 class SymbolicWorld : public World {
  public:
   explicit SymbolicWorld(Task& task) : task_(task) {}

@@ -6,8 +6,11 @@ target_link_libraries(hpn_signatures PUBLIC hpn_ir)
 add_library(hpn_stdlib world_factory.cc geo_world.cc geo_suggest.cc geo_place.cc geo_kept.cc geo_exec.cc geo_grip.cc)
 target_link_libraries(hpn_stdlib PUBLIC hpn_planner hpn_signatures PRIVATE hpn_geometry)
 # The pipeline every command, test and benchmark runs: compile, task, world.
-add_library(hpn_pipeline pipeline.cc)
-target_link_libraries(hpn_pipeline PUBLIC hpn_frontend hpn_stdlib PRIVATE hpn_geometry)
+add_library(hpn_pipeline pipeline.cc extensions.cc plugin.cc)
+target_link_libraries(hpn_pipeline PUBLIC hpn_frontend hpn_stdlib PRIVATE hpn_geometry ${CMAKE_DL_LIBS})
+install(FILES hpn_plugin.h DESTINATION include/hpn RENAME plugin.h)
+# Where plugins built with hpn (examples/plugin) find <hpn/plugin.h>.
+configure_file(hpn_plugin.h ${PROJECT_BINARY_DIR}/include/hpn/plugin.h COPYONLY)
 
 if(BUILD_TESTING)
   add_executable(stdlib_test geo_world_test.cc placement_test.cc grip_test.cc)

@@ -1,7 +1,10 @@
 // The pipeline: compile, task, world, run (pipeline.h).
 #include "stdlib/pipeline.h"
 
+#include <algorithm>
+
 #include "planner/symbolic_world.h"
+#include "stdlib/extensions.h"
 #include "stdlib/geo_world.h"
 
 namespace hpn::stdlib {
@@ -9,13 +12,20 @@ namespace hpn::stdlib {
 Pipeline::Pipeline(std::string stdlib_dir) : compilation_(std::move(stdlib_dir)) {}
 Pipeline::~Pipeline() = default;
 
+void Pipeline::register_declarations() {
+  if (!ext_) return;
+  for (const auto& [origin, lines] : ext_->declarations()) compilation_.add_registered(origin, lines);
+}
+
 bool Pipeline::load(const std::string& domain_path, const std::string& problem_path, const WorldOptions& wo) {
+  register_declarations();
   if (!compilation_.compile(domain_path, problem_path)) return false;
   return problem_path.empty() || build(wo);
 }
 
 bool Pipeline::load_text(const std::string& domain_text, const std::string& problem_text,
                          const WorldOptions& wo) {
+  register_declarations();
   if (!compilation_.compile_text(domain_text, problem_text)) return false;
   return problem_text.empty() || build(wo);
 }
@@ -25,23 +35,73 @@ bool Pipeline::build(const WorldOptions& wo) {
   task_ = std::make_unique<planner::Task>(m);
   for (const auto& e : task_->init_errors) diags().report(frontend::DiagKind::Internal, e.loc, {e.message});
   if (!task_->init_errors.empty()) return false;
-  if (!m.problem.world.present) {
+  bool external = world_factory_ && m.problem.world.present;
+  if (!check_implemented(external)) return false;
+  if (external) {
+    std::string why;
+    world_ = world_factory_(m, *task_, &why);
+    if (!world_) {
+      diags().report(frontend::DiagKind::BadGeometry, m.problem.world.loc,
+                     {"the world could not be made: " + why});
+      return false;
+    }
+  } else if (!m.problem.world.present) {
     world_ = std::make_unique<planner::SymbolicWorld>(*task_);
-    return true;
+  } else {
+    std::vector<WorldIssue> issues;
+    std::unique_ptr<GeometricWorld> g = GeometricWorld::create(m, *task_, wo, &issues);
+    if (!g) {
+      for (const auto& i : issues) diags().report(frontend::DiagKind::BadGeometry, i.loc, {i.message});
+      return false;
+    }
+    geometric_ = g.get();
+    world_ = std::move(g);
   }
-  std::vector<WorldIssue> issues;
-  std::unique_ptr<GeometricWorld> g = GeometricWorld::create(m, *task_, wo, &issues);
-  if (!g) {
-    for (const auto& i : issues) diags().report(frontend::DiagKind::BadGeometry, i.loc, {i.message});
-    return false;
-  }
-  geometric_ = g.get();
-  world_ = std::move(g);
+  if (ext_ && !ext_->empty()) world_ = std::make_unique<ExtendedWorld>(std::move(world_), *ext_, *task_);
   return true;
 }
 
+// Every declared built-in needs an implementation before planning starts: a
+// registered one of the same kind, or a world from outside, which answers
+// whatever it is asked.
+bool Pipeline::check_implemented(bool external_world) {
+  bool ok = true;
+  for (const auto& sig : module().builtins) {
+    if (!sig.declared()) continue;
+    const ExternalBuiltin* e = ext_ ? ext_->find(sig.name) : nullptr;
+    if (e && e->kind != sig.kind) {
+      diags().report(frontend::DiagKind::BadBuiltinDecl, sig.loc,
+                     {"'" + sig.name + "' is declared a " + ir::builtin_kind_name(sig.kind) + ", but " +
+                      e->origin + " implements a " + ir::builtin_kind_name(e->kind)});
+      ok = false;
+    } else if (!e && !external_world) {
+      diags().report(frontend::DiagKind::Unimplemented, sig.loc,
+                     {sig.name,
+                      "load a plugin that does (--plugin lib.so) or register one from Python "
+                      "(docs/extending.md)"});
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 planner::RunResult Pipeline::run(const planner::HpnOptions& options) {
-  return planner::run_hpn(*task_, *world_, options);
+  planner::RunResult r = planner::run_hpn(*task_, *world_, options);
+  // What code outside hpn raised, once per distinct message.
+  std::vector<std::string> errors = world_->errors();
+  std::vector<std::pair<std::string, int>> distinct;
+  for (const auto& e : errors) {
+    auto it = std::find_if(distinct.begin(), distinct.end(), [&](const auto& d) { return d.first == e; });
+    if (it == distinct.end())
+      distinct.push_back({e, 1});
+    else
+      ++it->second;
+  }
+  for (const auto& [e, n] : distinct) {
+    if (!r.explanation.empty()) r.explanation += "\n";
+    r.explanation += "outside hpn: " + e + (n > 1 ? " (" + std::to_string(n) + "x)" : "");
+  }
+  return r;
 }
 
 std::string Pipeline::errors() {

@@ -5,6 +5,7 @@
 // the way is a diagnostic in diags(), located in the input where it has a
 // place there, so every caller reports it the same way.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -17,6 +18,12 @@
 namespace hpn::stdlib {
 
 class GeometricWorld;
+class Extensions;
+
+// A world from outside hpn (Python's world=): made for the compiled problem
+// and its task; null with *error set when it cannot be.
+using WorldFactory =
+    std::function<std::unique_ptr<planner::World>(const ir::Module&, planner::Task&, std::string* error)>;
 
 class Pipeline {
  public:
@@ -24,6 +31,14 @@ class Pipeline {
   ~Pipeline();
   Pipeline(const Pipeline&) = delete;
   Pipeline& operator=(const Pipeline&) = delete;
+
+  // Built-ins from outside (plugins, Python): their signatures are visible to
+  // the compiler, declared built-ins they implement run there. Set before
+  // load(); `ext` must outlive the pipeline.
+  void set_extensions(const Extensions* ext) { ext_ = ext; }
+  // A world from outside, used instead of the geometric world for a problem
+  // with a `world { }` block (whose description it may read from the module).
+  void set_world_factory(WorldFactory f) { world_factory_ = std::move(f); }
 
   // Compiles the files (the problem may be empty: a domain alone) and, for a
   // problem, builds its task and world. False when anything failed; errors()
@@ -50,11 +65,15 @@ class Pipeline {
 
  private:
   bool build(const WorldOptions& wo);
+  void register_declarations();
+  bool check_implemented(bool external_world);
 
   frontend::Compilation compilation_;
   std::unique_ptr<planner::Task> task_;
   std::unique_ptr<planner::World> world_;
   GeometricWorld* geometric_ = nullptr;
+  const Extensions* ext_ = nullptr;
+  WorldFactory world_factory_;
 };
 
 }  // namespace hpn::stdlib

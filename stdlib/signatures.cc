@@ -7,7 +7,8 @@ using ir::BuiltinKind;
 
 const std::vector<ir::BuiltinSig>& builtin_signatures() {
   static const std::vector<ir::BuiltinSig> sigs = {
-#define HPN_BUILTIN(id, name, kind, result, doc, ...) {#name, BuiltinKind::kind, {__VA_ARGS__}, result, doc},
+#define HPN_BUILTIN(id, name, kind, result, doc, ...) \
+  {#name, BuiltinKind::kind, {__VA_ARGS__}, result, doc, {}},
 #include "stdlib/builtins.def"
 #undef HPN_BUILTIN
   };

@@ -1,0 +1,2 @@
+solve unimplemented/roads.hpn unimplemented/trip.hpn
+# covers E0416
