@@ -17,6 +17,7 @@ option(HPN_WERROR "Treat warnings as errors" OFF)
 option(HPN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HPN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(HPN_BENCH "Build the benchmarks" ON)
+option(HPN_PYTHON "Build the Python module when pybind11 and Python's headers are found" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -47,6 +48,26 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 
+# The Python module (python/, docs/extending.md): Debian's interpreter, whose
+# packages (python3-shapely) the examples use. Every library is then built
+# position-independent, to link into the module. Not under the sanitizers:
+# an instrumented module cannot load into an uninstrumented interpreter.
+set(HPN_HAVE_PYTHON OFF)
+if(HPN_PYTHON AND NOT HPN_SANITIZE)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(HPN_HAVE_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "pybind11-dev or python3-dev not found: the Python module is not built")
+  endif()
+endif()
+
 # OMPL ships variables, not a target: wrap them.
 add_library(hpn_ompl INTERFACE IMPORTED)
 target_include_directories(hpn_ompl INTERFACE ${OMPL_INCLUDE_DIRS})
@@ -68,6 +89,9 @@ add_subdirectory(stdlib)
 add_subdirectory(lsp)
 add_subdirectory(cli)
 add_subdirectory(examples/plugin)
+if(HPN_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

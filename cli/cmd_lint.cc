@@ -57,17 +57,12 @@ bool compile_unit(frontend::Compilation& c, const Unit& u) {
 
 }  // namespace
 
-int run_lint(const Context& ctx, const LintOptions& o) {
+std::vector<frontend::DiagView> lint_files(const Context& ctx, const std::vector<std::string>& files,
+                                           const stdlib::Extensions& ext, std::string* text, int* errors,
+                                           int* warnings) {
   std::set<std::string> seen;
-  std::string text;
-  nlohmann::ordered_json all = nlohmann::ordered_json::array();
-  int errors = 0, warnings = 0;
-  stdlib::Extensions ext;
-  if (!load_plugins(o.plugins, &ext, &text)) {
-    std::cerr << text;
-    return kExitInputError;
-  }
-  for (const auto& u : plan_units(o.files)) {
+  std::vector<frontend::DiagView> all;
+  for (const auto& u : plan_units(files)) {
     frontend::Compilation c(ctx.stdlib_dir);
     for (const auto& [origin, lines] : ext.declarations()) c.add_registered(origin, lines);
     if (compile_unit(c, u)) frontend::lint_module(c.module(), c.diags());
@@ -78,18 +73,33 @@ int run_lint(const Context& ctx, const LintOptions& o) {
       std::string key = v.file + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) + ":" +
                         v.code + ":" + v.message;
       if (!seen.insert(key).second) continue;
-      text += frontend::DiagEngine::render_one(c.sources(), d);
-      all.push_back({{"file", v.file},
-                     {"line", v.line},
-                     {"column", v.column},
-                     {"severity", v.severity},
-                     {"code", v.code},
-                     {"message", v.message}});
+      *text += frontend::DiagEngine::render_one(c.sources(), d);
+      all.push_back(v);
       if (d.severity == frontend::Severity::Error)
-        ++errors;
+        ++*errors;
       else
-        ++warnings;
+        ++*warnings;
     }
+  }
+  return all;
+}
+
+int run_lint(const Context& ctx, const LintOptions& o) {
+  std::string text;
+  int errors = 0, warnings = 0;
+  stdlib::Extensions ext;
+  if (!load_plugins(o.plugins, &ext, &text)) {
+    std::cerr << text;
+    return kExitInputError;
+  }
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (const auto& v : lint_files(ctx, o.files, ext, &text, &errors, &warnings)) {
+    all.push_back({{"file", v.file},
+                   {"line", v.line},
+                   {"column", v.column},
+                   {"severity", v.severity},
+                   {"code", v.code},
+                   {"message", v.message}});
   }
   if (o.json)
     std::cout << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

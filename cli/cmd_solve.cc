@@ -80,11 +80,17 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
   stdlib::Pipeline p(ctx.stdlib_dir);
   p.set_extensions(ext);
   if (hooks.world) p.set_world_factory(hooks.world);
+  if (hooks.on_task) p.set_on_task(hooks.on_task);
   stdlib::WorldOptions wo;
   wo.seed = o.seed;
   wo.slip = o.slip;
-  if (!p.load(o.domain, o.problem, wo)) {
+  auto fill_diagnostics = [&] {
+    for (const auto& d : p.diags().diagnostics())
+      r.diagnostics.push_back(frontend::view_of(p.compilation().sources(), d));
+  };
+  if (!(hooks.texts ? p.load_text(o.domain, o.problem, wo) : p.load(o.domain, o.problem, wo))) {
     r.err = p.errors();
+    fill_diagnostics();
     r.code = kExitInputError;
     return r;
   }
@@ -127,6 +133,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
       diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.svg, ""});
   }
   r.err += p.errors();
+  fill_diagnostics();
   // The run's outcome, unless a file it was asked to write is missing.
   r.code = diags.has_errors() ? kExitInputError : exit_code(run.status);
   return r;

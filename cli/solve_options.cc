@@ -60,6 +60,10 @@ bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* er
   std::istringstream in(text);
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);
+  return parse_solve_args(words, o, error);
+}
+
+bool parse_solve_args(std::vector<std::string> words, SolveOptions* o, std::string* error) {
   std::reverse(words.begin(), words.end());  // CLI11 takes them last first
   CLI::App app{"hpn-test options", "hpn-test"};
   add_solve_options(app, *o);

@@ -4,6 +4,7 @@
 // and heuristic) are resolved by resolve_search_defaults().
 #pragma once
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "ir/module.h"
@@ -21,6 +22,8 @@ void add_solve_options(CLI::App& app, SolveOptions& o);
 // Parses the options written in an hpn-test line into `o`; false with the
 // parser's message when a word is unknown or a value out of range.
 bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* error);
+// The same from words already split (a word may hold spaces).
+bool parse_solve_args(std::vector<std::string> words, SolveOptions* o, std::string* error);
 
 // The planner options of a solve, with the defaults for the problem's kind:
 // `grounded` for a PDDL problem (every literal reachable through operator

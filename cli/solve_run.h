@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "frontend/diagnostics.h"
 #include "stdlib/pipeline.h"
 
 namespace hpn::cli {
@@ -12,6 +13,7 @@ struct SolveOutput {
   std::string out;  // what goes to stdout
   std::string err;  // what goes to stderr
   int code = 0;
+  std::vector<frontend::DiagView> diagnostics;  // the diagnostics in err, as data
 };
 
 // What a caller outside the command line adds to a solve (the Python
@@ -19,9 +21,17 @@ struct SolveOutput {
 struct SolveHooks {
   const stdlib::Extensions* extensions = nullptr;  // used instead of loading o.plugins
   stdlib::WorldFactory world;                      // empty: hpn's own worlds
+  bool texts = false;                              // o.domain and o.problem are source text, not paths
+  std::function<void(const ir::Module&, planner::Task&)> on_task;  // once the task is made
 };
 
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks = {});
+
+// `hpn lint`'s diagnostics of the files (each printed once) with the
+// registrations' signatures of `ext` visible; counts errors and warnings.
+std::vector<frontend::DiagView> lint_files(const Context& ctx, const std::vector<std::string>& files,
+                                           const stdlib::Extensions& ext, std::string* text, int* errors,
+                                           int* warnings);
 
 // Loads o.plugins into `ext`; false with the diagnostics in *err.
 bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* ext, std::string* err);

@@ -16,9 +16,14 @@ namespace hpn::geometry {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+namespace {
+bool seeded = false;
+}  // namespace
+
+// OMPL draws each new generator's seed from one process-wide sequence;
+// restarting that sequence makes a run in a long-lived process (the Python
+// module) sample exactly as a fresh `hpn solve` does.
 void seed_motion_planning(uint32_t seed) {
-  static bool seeded = false;
-  if (seeded) return;
   seeded = true;
   ompl::msg::noOutputHandler();
   ompl::RNG::setSeed(seed == 0 ? 1 : seed);
@@ -38,7 +43,7 @@ bool path_clear(const CollisionScene& scene, const Footprint& fp, const Path2& p
 }
 
 std::optional<Path2> plan_motion(const MotionRequest& r) {
-  seed_motion_planning(1);
+  if (!seeded) seed_motion_planning(1);
   const Footprint& fp = r.footprint;
   auto valid = [&](const Pose2& p) {
     if (p.x < r.bounds.lo.x() || p.x > r.bounds.hi.x() || p.y < r.bounds.lo.y() || p.y > r.bounds.hi.y())

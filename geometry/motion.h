@@ -27,7 +27,7 @@ struct MotionRequest {
   double time_limit = 1.0;  // 20,000 planner iterations a second (10x as a clock limit)
 };
 
-// Seeds OMPL's generator; effective only on the first call in a process.
+// Seeds OMPL's generator anew (each world calls it once, when it is built).
 void seed_motion_planning(uint32_t seed);
 
 std::optional<Path2> plan_motion(const MotionRequest& request);

@@ -35,6 +35,21 @@ const ExternalBuiltin* Extensions::find(const std::string& name) const {
   return it == index_.end() ? nullptr : &builtins_[it->second];
 }
 
+bool Extensions::remove(const std::string& name) {
+  auto it = index_.find(name);
+  if (it == index_.end()) return false;
+  builtins_.erase(builtins_.begin() + static_cast<std::ptrdiff_t>(it->second));
+  index_.clear();
+  for (size_t i = 0; i < builtins_.size(); ++i) index_.emplace(builtins_[i].name, i);
+  return true;
+}
+
+std::vector<std::string> Extensions::names() const {
+  std::vector<std::string> out;
+  for (const auto& b : builtins_) out.push_back(b.name);
+  return out;
+}
+
 std::string builtin_line(const ExternalBuiltin& b) {
   return "builtin " + std::string(ir::builtin_kind_name(b.kind)) + " " + b.name + b.signature + "\n";
 }

@@ -50,6 +50,10 @@ class Extensions {
   // Loads every built-in of a plugin; false with why when it cannot.
   bool load_plugin(const std::string& path, std::string* error);
   const ExternalBuiltin* find(const std::string& name) const;
+  // Forgets a registration; false when there was none.
+  bool remove(const std::string& name);
+  // The registered names, in registration order.
+  std::vector<std::string> names() const;
   bool empty() const { return builtins_.empty(); }
   // The registrations with a signature, as `builtin` lines per origin, for
   // frontend::Compilation::add_registered.

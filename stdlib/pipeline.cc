@@ -35,6 +35,13 @@ bool Pipeline::build(const WorldOptions& wo) {
   task_ = std::make_unique<planner::Task>(m);
   for (const auto& e : task_->init_errors) diags().report(frontend::DiagKind::Internal, e.loc, {e.message});
   if (!task_->init_errors.empty()) return false;
+  if (on_task_) on_task_(m, *task_);
+  if (world_factory_ && !m.problem.world.present) {
+    diags().report(
+        frontend::DiagKind::Usage, m.problem.loc,
+        {"a world from outside hpn needs a problem with a `world { }` block, which it is made from"});
+    return false;
+  }
   bool external = world_factory_ && m.problem.world.present;
   if (!check_implemented(external)) return false;
   if (external) {

@@ -39,6 +39,8 @@ class Pipeline {
   // A world from outside, used instead of the geometric world for a problem
   // with a `world { }` block (whose description it may read from the module).
   void set_world_factory(WorldFactory f) { world_factory_ = std::move(f); }
+  // Called once the task is made, before its world.
+  void set_on_task(std::function<void(const ir::Module&, planner::Task&)> f) { on_task_ = std::move(f); }
 
   // Compiles the files (the problem may be empty: a domain alone) and, for a
   // problem, builds its task and world. False when anything failed; errors()
@@ -74,6 +76,7 @@ class Pipeline {
   GeometricWorld* geometric_ = nullptr;
   const Extensions* ext_ = nullptr;
   WorldFactory world_factory_;
+  std::function<void(const ir::Module&, planner::Task&)> on_task_;
 };
 
 }  // namespace hpn::stdlib

@@ -29,3 +29,11 @@ set_tests_properties(lsp_neovim PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 # The VS Code extension's TextMate grammar through vscode-textmate; skipped without Node.js.
 add_test(NAME editor_grammar COMMAND bash ${PROJECT_SOURCE_DIR}/editors/vscode/test/run.sh)
 set_tests_properties(editor_grammar PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# The Python module (python/, docs/extending.md): hpn.solve against the
+# command line on every example, Python built-ins and worlds, the examples in
+# examples/python with their golden outputs (regenerate: add --update).
+if(HPN_HAVE_PYTHON)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_hpn.py $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 600)
+endif()
