@@ -51,8 +51,8 @@ int run(int argc, char** argv) {
   lint->add_option("files", lo.files, "domain and problem files")->required();
   lint->add_flag("--json", lo.json, "print the diagnostics as a JSON array on stdout");
   lint->add_flag("--werror", lo.werror, "treat warnings as errors");
-  lint->add_option("--plugin", lo.plugins,
-                   "load built-ins' signatures from this shared library (repeatable)");
+  lint->add_option("--plugin", lo.plugins, "load built-ins' signatures from this shared library (repeatable)")
+      ->allow_extra_args(false);
 
   IrOptions io;
   auto* irc = app.add_subcommand("ir", "print the compiled IR in a stable text form");

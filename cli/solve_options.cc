@@ -12,7 +12,8 @@ namespace hpn::cli {
 void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_flag("--json", o.json, "machine output on stdout");
   app.add_option("--plugin", o.plugins,
-                 "load built-ins from this shared library (repeatable; docs/extending.md)");
+                 "load built-ins from this shared library (repeatable; docs/extending.md)")
+      ->allow_extra_args(false);
   app.add_flag("--tree", o.tree, "print the planning-and-execution tree");
   app.add_option("--tree-dot", o.tree_dot, "write the planning-and-execution tree as Graphviz DOT");
   app.add_option("--seed", o.seed, "seed of every random choice (default 0)");

@@ -27,6 +27,17 @@ bool kind_of(const std::string& word, ir::BuiltinKind* k) {
 
 }  // namespace
 
+// Without reporting: does every type a declaration names exist here? A
+// registration's built-in over types this domain lacks is one it cannot use.
+bool Lowerer::type_resolves(const ast::TypeExpr& t) const {
+  if (t.kind != ast::TypeExpr::kNamed) return type_resolves(*t.elem);
+  static const std::set<std::string> builtin_types = {"bool", "int",  "real",  "string", "region",
+                                                      "pose", "path", "state", "goal",   "entity"};
+  if (builtin_types.count(t.name)) return true;
+  const GlobalName* g = global(t.name);
+  return g && g->kind == GlobalName::kType;
+}
+
 bool Lowerer::is_declared_builtin(const std::string& name) const {
   const GlobalName* g = global(name);
   return g && g->kind == GlobalName::kBuiltin && m_.builtins[g->index].declared();
@@ -43,6 +54,11 @@ void Lowerer::collect_builtins() {
     bool registered = part >= in_.domain_parts.size();
     for (const auto& b : parts[part]->builtins) {
       if (registered && own.count(b.name)) continue;
+      if (registered) {
+        bool usable = !b.has_result || type_resolves(b.result);
+        for (const auto& p : b.params) usable = usable && type_resolves(p.type);
+        if (!usable) continue;
+      }
       ir::BuiltinSig sig;
       sig.name = b.name;
       sig.loc = b.loc;

@@ -71,6 +71,7 @@ class Lowerer {
                     ir::SourceLoc loc);
   ir::TypeRef parse_sig_type(const std::string& text);
   bool is_declared_builtin(const std::string& name) const;
+  bool type_resolves(const ast::TypeExpr& t) const;
   std::vector<std::string> names_of(GlobalName::Kind k) const;
   std::vector<std::string> value_names(const Scope& s) const;
   std::string tname(ir::TypeRef t) const { return m_.type_name(t); }

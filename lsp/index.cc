@@ -85,7 +85,9 @@ uint32_t extent_end(const std::vector<frontend::Token>& toks, size_t i) {
   for (size_t j = i + 1; j < toks.size() && toks[j].kind != Tok::kEof; ++j) {
     const auto& t = toks[j];
     if (depth == 0 && top_keyword(t.kind) && t.newlines_before > 0) break;
-    if (depth == 0 && t.kind == Tok::kIdent && t.text == "object" && t.newlines_before > 0) break;
+    if (depth == 0 && t.kind == Tok::kIdent && (t.text == "object" || t.text == "builtin") &&
+        t.newlines_before > 0)
+      break;
     if (t.kind == Tok::kLBrace) ++depth;
     if (t.kind == Tok::kRBrace) depth = std::max(0, depth - 1);
     if (t.kind != Tok::kComment) end = t.offset + t.length;
@@ -98,7 +100,7 @@ uint32_t extent_end(const std::vector<frontend::Token>& toks, size_t i) {
 
 int Index::add(Symbol s) {
   int id = static_cast<int>(symbols_.size());
-  if (s.kind != SymKind::kBuiltin && s.file < files_.size()) {
+  if ((s.kind != SymKind::kBuiltin || !s.path.empty()) && s.file < files_.size()) {
     FileInfo& fi = files_[s.file];
     if (s.length > 0) fi.decls.emplace(s.offset, id);
     if (s.kind == SymKind::kOperator) fi.containers.push_back(id);
@@ -192,6 +194,21 @@ void Index::index_file(const frontend::Compilation& c, const ast::File& f) {
       size_t i = token_at(toks, fl.loc.offset);
       s.detail = "fluent " + squeeze(text, fl.loc.offset, extent_end(toks, i > 0 ? i - 1 : i));
       globals_.emplace(fl.name, top(std::move(s)));
+    }
+    // Declared built-ins: built-ins with a place (definition, hover with the
+    // declaration's doc comment), still not renamable.
+    for (const auto& b : d.builtins) {
+      Symbol s = make(SymKind::kBuiltin, b.name, b.loc);
+      s.builtin_kind = b.kind;
+      size_t i = token_at(toks, b.loc.offset);
+      s.detail = squeeze(text, b.loc.offset, extent_end(toks, i > 0 ? i - 1 : i));
+      size_t kw = i >= 2 ? i - 2 : 0;  // `builtin`, before the kind
+      s.extent_begin = toks[kw].offset;
+      s.extent_end = extent_end(toks, i > 0 ? i - 1 : i);
+      s.doc = doc_above(toks, kw);
+      int bid = add(std::move(s));
+      fi.top.push_back(bid);
+      globals_[b.name] = bid;
     }
     for (const auto& cd : d.conflicts) {
       Symbol s = make(SymKind::kOperator, "conflict", cd.loc);

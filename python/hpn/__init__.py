@@ -12,8 +12,14 @@ import json
 import os
 import tempfile
 
-from . import _hpn
-from ._hpn import Ref
+# Installed (PREFIX/lib/pythonX.Y/dist-packages/hpn), the stdlib's preludes
+# are PREFIX/share/hpn/stdlib; from a build tree hpn finds them in the source.
+_installed_stdlib = os.path.normpath(os.path.join(os.path.dirname(__file__), *[".."] * 4, "share", "hpn", "stdlib"))
+if "HPN_STDLIB" not in os.environ and os.path.isdir(_installed_stdlib):
+    os.environ["HPN_STDLIB"] = _installed_stdlib
+
+from . import _hpn  # noqa: E402
+from ._hpn import Ref  # noqa: E402
 
 __all__ = ["solve", "lint", "builtin", "unregister", "registered", "Ref", "Error", "CompileError", "UsageError"]
 

@@ -259,6 +259,33 @@ goal Clean(a) and In(a, washer)
     check("result" in r, "still answering after a message that is not JSON", r)
     check(any(n.get("error", {}).get("code") == -32700 for n in c.notes), "garbage answered with -32700", c.notes)
     c.drain()
+    # ---- declared built-ins (docs/extending.md): hover, definition, completion ----
+    ROADS = """domain roads
+
+type Town
+
+# Towns with an open road to b, nearest first.
+builtin suggester neighbours(b: Town): seq<Town>
+builtin primitive drive(from: Town, to: Town)
+
+fluent At(t: Town): bool
+
+operator Drive(B: Town)
+  achieves At(B)
+{
+  exists A in neighbours(B)
+  pre 0: At(A)
+  prim drive(A, B)
+}
+"""
+    (tmp / "roads.hpn").write_text(ROADS)
+    ruri = (tmp / "roads.hpn").as_uri()
+    c.open(ruri, ROADS)
+    h = hover(ruri, where(ROADS, "neighbours(B)"))
+    check(h and h["contents"]["value"] == "```hpn\n(suggester) neighbours(b: Town): seq<Town>\n```\n\nTowns with an open road to b, nearest first.",
+          "hover of a declared suggester with its doc comment", h)
+    check(definition(ruri, where(ROADS, "drive(A")) == {"uri": ruri, "range": rng(6, 18, 6, 23)},
+          "definition of a declared primitive: its declaration")
     r = c.request("textDocument/hover", {"textDocument": {"uri": "file:///nonexistent/x.hpn"}, "position": pos(9, 9)})
     check(r.get("result", "x") is None, "hover in a document not open: null", r)
     r = c.request("textDocument/hover", {"textDocument": 7})

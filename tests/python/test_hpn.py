@@ -255,6 +255,18 @@ class PythonWorlds(unittest.TestCase):
         self.assertEqual(doc["status"], "failed")
         self.assertIn("RuntimeError: the arm's controller crashed", doc["explanation"])
 
+    def test_the_readme_example(self):
+        import hpn
+
+        sys.path.insert(0, os.path.join(SRC, "examples", "python"))
+        from shapely_world import ShapelyWorld
+
+        here = os.path.join(SRC, "examples", "python")
+        doc = hpn.solve(os.path.join(here, "domain.hpn"), os.path.join(here, "tidy.hpn"),
+                        world=ShapelyWorld(fault_rate=0.2, seed=1))
+        self.assertEqual((doc["status"], len(doc["plan"])), ("solved", 7))
+        self.assertIn("len(doc[\"plan\"])  # ('solved', 7)", open(os.path.join(SRC, "README.md")).read())
+
     def test_a_world_needs_a_world_block(self):
         import hpn
 

@@ -1,0 +1,1 @@
+lint --plugin roads.so plugin/undeclared.hpn

@@ -1,0 +1,1 @@
+lint plugin/undeclared.hpn
