@@ -13,8 +13,11 @@ install(FILES hpn_plugin.h DESTINATION include/hpn RENAME plugin.h)
 configure_file(hpn_plugin.h ${PROJECT_BINARY_DIR}/include/hpn/plugin.h COPYONLY)
 
 if(BUILD_TESTING)
-  add_executable(stdlib_test geo_world_test.cc placement_test.cc grip_test.cc)
+  add_library(hpn_bad_abi_plugin MODULE bad_abi_plugin.cc)
+  add_executable(stdlib_test geo_world_test.cc placement_test.cc grip_test.cc extensions_test.cc)
   target_link_libraries(stdlib_test PRIVATE hpn_pipeline hpn_geometry GTest::gtest_main)
-  target_compile_definitions(stdlib_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(stdlib_test hpn_bad_abi_plugin hpn_roads_plugin)
+  target_compile_definitions(stdlib_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HPN_BAD_ABI_PLUGIN="$<TARGET_FILE:hpn_bad_abi_plugin>" HPN_ROADS_PLUGIN="$<TARGET_FILE:hpn_roads_plugin>")
   gtest_discover_tests(stdlib_test DISCOVERY_TIMEOUT 60)
 endif()

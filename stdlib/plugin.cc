@@ -173,19 +173,28 @@ bool Extensions::load_plugin(const std::string& path, std::string* error) {
   }
   const hpn_plugin* p = init();
   if (!p || p->abi != HPN_PLUGIN_ABI) {
-    dlclose(h);
+    // The message first: p points into the library.
     *error = "it was built for plugin ABI " + std::to_string(p ? p->abi : 0) + ", this hpn speaks ABI " +
              std::to_string(HPN_PLUGIN_ABI) + "; rebuild it against this hpn's <hpn/plugin.h>";
+    dlclose(h);
     return false;
+  }
+  // Every definition is checked before any is registered.
+  for (size_t i = 0; i < p->count; ++i) {
+    const hpn_builtin_def& d = p->builtins[i];
+    ir::BuiltinKind k;
+    if (!d.name || !d.fn || !kind_named(d.kind, &k)) {
+      *error =
+          "built-in " + std::to_string(i + 1) + " of its table has no name, no function or an unknown kind";
+      dlclose(h);
+      return false;
+    }
   }
   libraries_.push_back(h);
   for (size_t i = 0; i < p->count; ++i) {
     const hpn_builtin_def& d = p->builtins[i];
     ExternalBuiltin b;
-    if (!d.name || !d.fn || !kind_named(d.kind, &b.kind)) {
-      *error = "built-in " + std::to_string(i + 1) + " has no name, no function or an unknown kind";
-      return false;
-    }
+    kind_named(d.kind, &b.kind);
     b.name = d.name;
     b.signature = d.signature ? d.signature : "";
     b.origin = path;

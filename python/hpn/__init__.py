@@ -69,8 +69,8 @@ def solve(domain, problem, *, world=None, plugins=(), **options):
     or source text (a str with a newline in it). Options are the command
     line's with `_` for `-`: seed=3, fail_rate=0.1, slip=0.02, flat=True,
     max_expansions=1000, timeout=5, max_replans=10, search="astar", ...
-    `world`: an object implementing the world interface (docs/extending.md)
-    for a problem with a `world { }` block. `plugins`: shared libraries of
+    `world`: an object implementing the world interface (docs/extending.md),
+    or a class whose instance does, for a problem with a `world { }` block. `plugins`: shared libraries of
     built-ins, as --plugin. A run that ends no-plan, failed or at a limit is
     a document like any other (its "status" says so); input errors raise
     CompileError, bad options UsageError."""
@@ -80,6 +80,8 @@ def solve(domain, problem, *, world=None, plugins=(), **options):
     texts = _is_text(domain) or _is_text(problem)
     d = (domain if _is_text(domain) else _read(domain)) if texts else os.fspath(domain)
     p = (problem if _is_text(problem) else _read(problem)) if texts else os.fspath(problem)
+    if isinstance(world, type):
+        world = world()  # a class: its instance
     code, out, err, diagnostics = _hpn.solve(d, p, texts, _words(options), [os.fspath(x) for x in plugins], world)
     if code == 2:
         raise UsageError(err, diagnostics)
