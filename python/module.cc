@@ -79,6 +79,24 @@ py::list diag_dicts(const std::vector<frontend::DiagView>& ds) {
   return out;
 }
 
+// The E0810 lines `hpn: error: cannot load plugin ...` of load_plugins, as diagnostics.
+py::list plugin_diagnostics(const std::string& text) {
+  std::vector<frontend::DiagView> ds;
+  const std::string prefix = "hpn: error: ";
+  for (size_t b = 0, e; b < text.size(); b = e + 1) {
+    e = text.find('\n', b);
+    if (e == std::string::npos) e = text.size();
+    std::string line = text.substr(b, e - b);
+    if (line.rfind(prefix, 0) != 0) continue;
+    frontend::DiagView v;
+    v.severity = "error";
+    v.code = "E0810";
+    v.message = line.substr(prefix.size());
+    ds.push_back(v);
+  }
+  return diag_dicts(ds);
+}
+
 cli::Context context() {
   cli::Context ctx;
   ctx.argv0 = "hpn";
@@ -100,11 +118,9 @@ py::tuple solve(const std::string& domain, const std::string& problem, bool text
   cli::SolveHooks hooks;
   hooks.texts = texts;
   stdlib::Extensions plugin_ext;
-  for (const auto& p : plugins) {
-    std::string err;
-    if (!plugin_ext.load_plugin(p, &err))
-      return py::make_tuple(cli::kExitInputError, "", "cannot load plugin '" + p + "': " + err, py::list());
-  }
+  std::string err;
+  if (!cli::load_plugins(plugins, &plugin_ext, &err))
+    return py::make_tuple(cli::kExitInputError, "", err, plugin_diagnostics(err));
   // Python's registrations and the plugins', together.
   stdlib::Extensions merged;
   auto copy = [&](const stdlib::Extensions& from) {
@@ -123,11 +139,11 @@ py::tuple solve(const std::string& domain, const std::string& problem, bool text
   };
   if (python_world) {
     hooks.world = [&](const ir::Module& m, planner::Task&,
-                      std::string* err) -> std::unique_ptr<planner::World> {
+                      std::string* why_not) -> std::unique_ptr<planner::World> {
       try {
         if (py::hasattr(world, "setup")) world.attr("setup")(world_spec(m));
       } catch (py::error_already_set& e) {
-        *err = "setup raised " + describe(e);
+        *why_not = "setup raised " + describe(e);
         return nullptr;
       }
       return std::make_unique<PyWorld>(world, *bridge, m);
@@ -142,10 +158,8 @@ py::tuple solve(const std::string& domain, const std::string& problem, bool text
 
 py::tuple lint(const std::vector<std::string>& files, const std::vector<std::string>& plugins) {
   stdlib::Extensions merged;
-  for (const auto& p : plugins) {
-    std::string err;
-    if (!merged.load_plugin(p, &err)) throw py::value_error("cannot load plugin '" + p + "': " + err);
-  }
+  std::string err;
+  if (!cli::load_plugins(plugins, &merged, &err)) throw py::value_error(err);
   for (const auto& name : registry().names()) merged.add(*registry().find(name));
   std::string text;
   int errors = 0, warnings = 0;

@@ -96,7 +96,7 @@ def lint(*sources, plugins=()):
     linted as domain.hpn or problem.hpn. Registered Python built-ins count as
     declared."""
     with tempfile.TemporaryDirectory() as tmp:
-        files = []
+        files = []  # a plugin that cannot be loaded raises ValueError
         for s in sources:
             if _is_text(s):
                 kind = "problem" if s.lstrip().startswith("problem") else "domain"

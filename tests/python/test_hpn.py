@@ -113,6 +113,14 @@ class Errors(unittest.TestCase):
         self.assertEqual((d["file"], d["line"], d["column"], d["code"]), ("domain.hpn", 2, 10, "E0101"))
         self.assertIn("domain.hpn:2:10: error:", str(e.exception))
 
+    def test_a_plugin_that_cannot_be_loaded(self):
+        import hpn
+
+        with self.assertRaises(hpn.CompileError) as e:
+            hpn.solve(*self.wash(), plugins=["./no_such_plugin.so"])
+        self.assertEqual([d["code"] for d in e.exception.diagnostics], ["E0810"])
+        self.assertIn("hpn: error: cannot load plugin './no_such_plugin.so'", str(e.exception))
+
     def test_limits_are_documents_not_exceptions(self):
         import hpn
 
