@@ -50,10 +50,21 @@ find_package(GTest REQUIRED)
 
 # The Python module (python/, docs/extending.md): Debian's interpreter, whose
 # packages (python3-shapely) the examples use. Every library is then built
-# position-independent, to link into the module. Not under the sanitizers:
-# an instrumented module cannot load into an uninstrumented interpreter.
+# position-independent, to link into the module. Under the sanitizers (GCC)
+# the module loads into Debian's uninstrumented interpreter with the
+# sanitizers' runtimes preloaded (HPN_PYTHON_PRELOAD, used by the tests).
 set(HPN_HAVE_PYTHON OFF)
-if(HPN_PYTHON AND NOT HPN_SANITIZE)
+set(HPN_PYTHON_PRELOAD "")
+if(HPN_PYTHON AND HPN_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _asan
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE _ubsan
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(EXISTS "${_asan}" AND EXISTS "${_ubsan}")
+    set(HPN_PYTHON_PRELOAD "${_asan} ${_ubsan}")
+  endif()
+endif()
+if(HPN_PYTHON AND (NOT HPN_SANITIZE OR HPN_PYTHON_PRELOAD))
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3)
   endif()

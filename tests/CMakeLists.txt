@@ -35,5 +35,12 @@ set_tests_properties(editor_grammar PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 if(HPN_HAVE_PYTHON)
   add_test(NAME python_module
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_hpn.py $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python_module PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 600)
+  if(HPN_PYTHON_PRELOAD)
+    # Instrumented module, uninstrumented interpreter: the runtimes first;
+    # the interpreter's own allocations are not leak-checked.
+    set_tests_properties(python_module PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LD_PRELOAD=${HPN_PYTHON_PRELOAD};ASAN_OPTIONS=detect_leaks=0" TIMEOUT 1200)
+  else()
+    set_tests_properties(python_module PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 600)
+  endif()
 endif()
