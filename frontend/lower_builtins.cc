@@ -9,24 +9,6 @@
 
 namespace hpn::frontend {
 
-namespace {
-
-bool kind_of(const std::string& word, ir::BuiltinKind* k) {
-  static const std::pair<const char*, ir::BuiltinKind> kinds[] = {{"test", ir::BuiltinKind::kTest},
-                                                                  {"function", ir::BuiltinKind::kFunction},
-                                                                  {"suggester", ir::BuiltinKind::kSuggester},
-                                                                  {"primitive", ir::BuiltinKind::kPrimitive}};
-  for (const auto& [w, kind] : kinds) {
-    if (word == w) {
-      *k = kind;
-      return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
-
 // Without reporting: does every type a declaration names exist here? A
 // registration's built-in over types this domain lacks is one it cannot use.
 bool Lowerer::type_resolves(const ast::TypeExpr& t) const {
@@ -62,7 +44,7 @@ void Lowerer::collect_builtins() {
       ir::BuiltinSig sig;
       sig.name = b.name;
       sig.loc = b.loc;
-      if (!kind_of(b.kind, &sig.kind)) {
+      if (!ir::builtin_kind_of(b.kind, &sig.kind)) {
         diags_.report(
             DiagKind::BadBuiltinDecl, b.kind_loc,
             {"'" + b.kind + "' is not a kind of built-in; write test, function, suggester or primitive" +

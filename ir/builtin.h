@@ -12,6 +12,8 @@ namespace hpn::ir {
 enum class BuiltinKind : uint8_t { kTest, kFunction, kSuggester, kPrimitive };
 
 const char* builtin_kind_name(BuiltinKind k);
+// The kind a word names ("test", "function", "suggester", "primitive"); false for any other word.
+bool builtin_kind_of(const std::string& word, BuiltinKind* k);
 
 struct BuiltinParam {
   std::string name;

@@ -13,6 +13,17 @@ const char* builtin_kind_name(BuiltinKind k) {
   return "?";
 }
 
+bool builtin_kind_of(const std::string& word, BuiltinKind* k) {
+  for (auto kind :
+       {BuiltinKind::kTest, BuiltinKind::kFunction, BuiltinKind::kSuggester, BuiltinKind::kPrimitive}) {
+    if (word == builtin_kind_name(kind)) {
+      *k = kind;
+      return true;
+    }
+  }
+  return false;
+}
+
 const char* expr_kind_name(ExprKind k) {
   switch (k) {
     case ExprKind::kVar: return "var";

@@ -54,12 +54,7 @@ void register_builtin(const std::string& name, const std::string& kind, const st
                       py::object fn) {
   stdlib::ExternalBuiltin b;
   b.name = name;
-  bool known = false;
-  for (auto k : {ir::BuiltinKind::kTest, ir::BuiltinKind::kFunction, ir::BuiltinKind::kSuggester,
-                 ir::BuiltinKind::kPrimitive}) {
-    if (kind == ir::builtin_kind_name(k)) b.kind = k, known = true;
-  }
-  if (!known)
+  if (!ir::builtin_kind_of(kind, &b.kind))
     throw py::value_error("kind must be test, function, suggester or primitive, not '" + kind + "'");
   if (!PyCallable_Check(fn.ptr()))
     throw py::type_error("the implementation of '" + name + "' is not callable");

@@ -120,17 +120,6 @@ struct Args {
   }
 };
 
-bool kind_named(const char* word, ir::BuiltinKind* k) {
-  for (auto kind : {ir::BuiltinKind::kTest, ir::BuiltinKind::kFunction, ir::BuiltinKind::kSuggester,
-                    ir::BuiltinKind::kPrimitive}) {
-    if (word && std::string(word) == ir::builtin_kind_name(kind)) {
-      *k = kind;
-      return true;
-    }
-  }
-  return false;
-}
-
 // A name without a slash is looked for in $HPN_PLUGIN_PATH's folders, then
 // beside the executable in ../lib/hpn/plugins, then in the current folder;
 // a path is the file named (never the dynamic linker's search).
@@ -183,7 +172,7 @@ bool Extensions::load_plugin(const std::string& path, std::string* error) {
   for (size_t i = 0; i < p->count; ++i) {
     const hpn_builtin_def& d = p->builtins[i];
     ir::BuiltinKind k;
-    if (!d.name || !d.fn || !kind_named(d.kind, &k)) {
+    if (!d.name || !d.fn || !ir::builtin_kind_of(d.kind ? d.kind : "", &k)) {
       *error =
           "built-in " + std::to_string(i + 1) + " of its table has no name, no function or an unknown kind";
       dlclose(h);
@@ -194,7 +183,7 @@ bool Extensions::load_plugin(const std::string& path, std::string* error) {
   for (size_t i = 0; i < p->count; ++i) {
     const hpn_builtin_def& d = p->builtins[i];
     ExternalBuiltin b;
-    kind_named(d.kind, &b.kind);
+    ir::builtin_kind_of(d.kind, &b.kind);
     b.name = d.name;
     b.signature = d.signature ? d.signature : "";
     b.origin = path;
