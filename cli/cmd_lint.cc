@@ -1,7 +1,6 @@
 // `hpn lint`, `hpn ir` and `hpn fmt`: the authoring tools over the front end.
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <set>
 
 #include "cli/commands.h"
@@ -92,17 +91,9 @@ int run_lint(const Context& ctx, const LintOptions& o) {
     std::cerr << text;
     return kExitInputError;
   }
-  nlohmann::ordered_json all = nlohmann::ordered_json::array();
-  for (const auto& v : lint_files(ctx, o.files, ext, &text, &errors, &warnings)) {
-    all.push_back({{"file", v.file},
-                   {"line", v.line},
-                   {"column", v.column},
-                   {"severity", v.severity},
-                   {"code", v.code},
-                   {"message", v.message}});
-  }
+  std::vector<frontend::DiagView> all = lint_files(ctx, o.files, ext, &text, &errors, &warnings);
   if (o.json)
-    std::cout << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    std::cout << frontend::render_json(all);
   else
     std::cerr << text;
   if (errors > 0) return kExitInputError;

@@ -176,10 +176,9 @@ std::string DiagEngine::render_one(const SourceManager& sm, const Diagnostic& d)
   return out;
 }
 
-std::string DiagEngine::render_json(const SourceManager& sm) const {
+std::string render_json(const std::vector<DiagView>& views) {
   nlohmann::ordered_json arr = nlohmann::ordered_json::array();
-  for (const auto& d : diags_) {
-    DiagView v = view_of(sm, d);
+  for (const auto& v : views) {
     arr.push_back({{"file", v.file},
                    {"line", v.line},
                    {"column", v.column},
@@ -188,6 +187,12 @@ std::string DiagEngine::render_json(const SourceManager& sm) const {
                    {"message", v.message}});
   }
   return arr.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+std::string DiagEngine::render_json(const SourceManager& sm) const {
+  std::vector<DiagView> views;
+  for (const auto& d : diags_) views.push_back(view_of(sm, d));
+  return frontend::render_json(views);
 }
 
 }  // namespace hpn::frontend

@@ -72,6 +72,8 @@ struct DiagView {
   std::string severity, code, message;
 };
 DiagView view_of(const SourceManager& sm, const Diagnostic& d);
+// The `--json` array of diagnostics (`hpn lint --json`, render_json).
+std::string render_json(const std::vector<DiagView>& views);
 
 // "did you mean" over candidate names (Damerau-free Levenshtein), or "".
 std::string suggest(const std::string& name, const std::vector<std::string>& candidates);
