@@ -159,6 +159,10 @@ Region Region::minkowski(const Polygon2& shape) const {
 }
 
 Region Region::minkowski_by_decomposition(const Polygon2& shape) const {
+  return Region::from_polygons(minkowski_pieces(shape));
+}
+
+std::vector<Polygon2> Region::minkowski_pieces(const Polygon2& shape) const {
   std::vector<Polygon2> pieces;
   std::vector<Polygon2> shape_pieces = convex_pieces(shape);
   for (const auto& t : triangles()) {
@@ -169,7 +173,7 @@ Region Region::minkowski_by_decomposition(const Polygon2& shape) const {
       pieces.push_back(convex_hull(std::move(sums)));
     }
   }
-  return Region::from_polygons(pieces);
+  return pieces;
 }
 
 bool Region::empty() const { return impl_->set.is_empty(); }

@@ -25,6 +25,10 @@ class Region {
   // The same by convex decomposition (the sum of two convex polygons is the
   // hull of their vertex sums): the fallback when CGAL's convolution throws.
   Region minkowski_by_decomposition(const Polygon2& shape) const;
+  // The convex pieces whose union is this ⊕ shape, not merged: what a caller
+  // that only tests points against the sum needs, without the cost of the
+  // union (most of a parking suggester's time in clutter).
+  std::vector<Polygon2> minkowski_pieces(const Polygon2& shape) const;
 
   bool empty() const;
   double area() const;

@@ -1,6 +1,6 @@
 // What the world keeps between suggester calls, and why it may: Minkowski
 // sums of a body's mirrored shape with the obstacles or a region (neither
-// ever changes), the placements inside a space, each other body's clearance
+// ever changes) and their unmerged pieces, the placements inside a space, each other body's clearance
 // (the body grown by the shape and by the robot standing at its grip) while that
 // body stands still, and the free space of the robot's inscribed disc per
 // state, which tells when a motion search cannot succeed.
@@ -32,6 +32,21 @@ const Region& GeometricWorld::grown_by(int o, double theta, uint32_t what) const
   if (it != grown_by_.end()) return it->second;
   const Region& r = what == kObstaclesKey ? obstacle_region_ : regions_[what].area;
   return grown_by_.emplace(key, r.minkowski(geometry::reflected(oriented_shape(o, theta)))).first->second;
+}
+
+const GeometricWorld::Pieces& GeometricWorld::grown_pieces(int o, double theta, uint32_t region) const {
+  auto key = std::make_tuple(o, theta_key(theta), region);
+  auto it = grown_pieces_.find(key);
+  if (it != grown_pieces_.end()) return it->second;
+  // Each piece grown by a hair, so that a point on an edge two pieces share
+  // (inside their union) is inside one of them.
+  constexpr double kSeam = 1e-7;
+  Pieces pieces;
+  for (const auto& p :
+       regions_[region].area.minkowski_pieces(geometry::reflected(oriented_shape(o, theta)))) {
+    pieces.push_back(Region::Component{geometry::inflate_convex(p, kSeam), {}});
+  }
+  return grown_pieces_.emplace(key, std::move(pieces)).first->second;
 }
 
 const Region& GeometricWorld::free_within(int o, const std::vector<uint32_t>* within) const {
@@ -134,6 +149,7 @@ void GeometricWorld::forget_kept() {
   path_index_.clear();
   corridors_.clear();
   grown_by_.clear();
+  grown_pieces_.clear();
   within_free_.clear();
   clearance_of_.clear();
   disc_.reset();

@@ -74,10 +74,10 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& ne
 std::vector<Vec2> GeometricWorld::pick_points(const Region& free,
                                               const std::function<double(const Vec2&)>& cost, double spacing,
                                               size_t count, const Footprint& carrying) const {
-  return pick_points(free, {}, cost, spacing, count, carrying, Pose2{0, 0, home_.theta});
+  return pick_points(free, Excluded{}, cost, spacing, count, carrying, Pose2{0, 0, home_.theta});
 }
 
-std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vector<const Region*>& exclude,
+std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Excluded& exclude,
                                               const std::function<double(const Vec2&)>& cost, double spacing,
                                               size_t count, const Footprint& carrying,
                                               const Pose2& robot_at) const {
@@ -96,8 +96,11 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vec
   constexpr double kSlack = 0.06;
   std::vector<geometry::RingsView> views, excluded;
   for (const auto& part : free.components()) views.push_back({&part.outer, &part.holes});
-  for (const Region* e : exclude) {
+  for (const Region* e : exclude.regions) {
     for (const auto& part : e->components()) excluded.push_back({&part.outer, &part.holes});
+  }
+  for (const Pieces* e : exclude.pieces) {
+    for (const auto& part : *e) excluded.push_back({&part.outer, &part.holes});
   }
   double x0 = std::ceil(b.lo.x() / spacing) * spacing, y0 = std::ceil(b.lo.y() / spacing) * spacing;
   std::vector<Vec2> cands;
@@ -134,7 +137,12 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const std::vec
     // the robot no room: points from its own shape, each checked exactly
     // (boundary included) against free minus the excluded.
     Region rest = free;
-    for (const Region* e : exclude) rest = rest.subtract(*e);
+    for (const Region* e : exclude.regions) rest = rest.subtract(*e);
+    for (const Pieces* e : exclude.pieces) {
+      std::vector<Polygon2> polys;
+      for (const auto& part : *e) polys.push_back(part.outer);
+      rest = rest.subtract(Region::from_polygons(polys));
+    }
     cands.clear();
     for (const auto& c : rest.components()) {
       for (const Vec2& p : thin_points(c.outer, spacing)) cands.push_back(p);
@@ -214,13 +222,13 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
   std::vector<Vec2> pts;
   if (parking) {
     // Everything blocked is tested point by point, never subtracted.
-    std::vector<const Region*> blocked = others_clearance(o, theta);
-    blocked.insert(blocked.begin(), &grown_by(o, theta, kObstaclesKey));
-    for (uint32_t a : avoid) blocked.push_back(&grown_by(o, theta, a));
+    Excluded blocked{others_clearance(o, theta), {}};
+    blocked.regions.insert(blocked.regions.begin(), &grown_by(o, theta, kObstaclesKey));
+    for (uint32_t a : avoid) blocked.pieces.push_back(&grown_pieces(o, theta, a));
     pts = pick_points(within, blocked, cost, spacing, count, carrying, robot_at);
-    if (pts.empty() &&
-        pick_points(within, {&grown_by(o, theta, kObstaclesKey)}, cost, spacing, 1, carrying, robot_at)
-            .empty()) {
+    if (pts.empty() && pick_points(within, Excluded{{&grown_by(o, theta, kObstaclesKey)}, {}}, cost, spacing,
+                                   1, carrying, robot_at)
+                           .empty()) {
       f.stage = within.subtract(grown_by(o, theta, kObstaclesKey)).empty() ? 1 : 2;
     } else {
       f.stage = 3;
@@ -233,11 +241,10 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
     // Clear placements leave room for the robot too: it stands at its grip
     // to put it down, and to pick it up again. The regions to avoid are
     // avoided by both kinds.
-    std::vector<const Region*> avoided;
-    avoided.reserve(avoid.size());
-    for (uint32_t a : avoid) avoided.push_back(&grown_by(o, theta, a));
-    std::vector<const Region*> clear_of = others_clearance(o, theta);
-    clear_of.insert(clear_of.end(), avoided.begin(), avoided.end());
+    Excluded avoided;
+    avoided.pieces.reserve(avoid.size());
+    for (uint32_t a : avoid) avoided.pieces.push_back(&grown_pieces(o, theta, a));
+    Excluded clear_of{others_clearance(o, theta), avoided.pieces};
     pts = pick_points(fixed_free, clear_of, cost, spacing, count, carrying, robot_at);
     f.clear = pts.size();
     if (pts.size() < count) {

@@ -169,8 +169,15 @@ class GeometricWorld : public planner::World {
   // by the boundary tolerance) gives points from its own geometry instead.
   std::vector<Vec2> pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
                                 double spacing, size_t count, const Footprint& carrying) const;
+  // What pick_points leaves out: regions, and unions kept as their pieces
+  // (grown_pieces), each never merged with the others.
+  using Pieces = std::vector<Region::Component>;
+  struct Excluded {
+    std::vector<const Region*> regions;
+    std::vector<const Pieces*> pieces;
+  };
   // The same over free minus the union of `exclude`, never computed.
-  std::vector<Vec2> pick_points(const Region& free, const std::vector<const Region*>& exclude,
+  std::vector<Vec2> pick_points(const Region& free, const Excluded& exclude,
                                 const std::function<double(const Vec2&)>& cost, double spacing, size_t count,
                                 const Footprint& carrying, const Pose2& robot_at) const;
   // Orientations to try for body o in `area`: its current one first, then
@@ -232,6 +239,9 @@ class GeometricWorld : public planner::World {
   // Each at o's current orientation, or at `theta`.
   const Region& grown_by(int o, uint32_t what) const;
   const Region& grown_by(int o, double theta, uint32_t what) const;
+  // grown_by of a region as its convex pieces, unmerged (Region::minkowski_pieces):
+  // the regions to avoid, which parking and placements test points against.
+  const Pieces& grown_pieces(int o, double theta, uint32_t region) const;
   const Region& free_within(int o, const std::vector<uint32_t>* within) const;
   const Region& free_within(int o, double theta, const std::vector<uint32_t>* within) const;
   std::vector<const Region*> others_clearance(int o) const;
@@ -288,6 +298,7 @@ class GeometricWorld : public planner::World {
   mutable std::unordered_map<PointKey, int, PointKeyHash> corridors_;
   mutable uint64_t corridors_version_ = UINT64_MAX;
   mutable std::map<std::tuple<int, long long, uint32_t>, Region> grown_by_;
+  mutable std::map<std::tuple<int, long long, uint32_t>, Pieces> grown_pieces_;
   mutable std::map<std::tuple<int, long long, std::vector<uint32_t>>, Region> within_free_;
   // (o, o's orientation, other body, its pose) -> robot_clearance of it
   mutable std::map<std::tuple<int, long long, int, long long, long long, long long>, Region> clearance_of_;
