@@ -34,19 +34,24 @@ const Region& GeometricWorld::grown_by(int o, double theta, uint32_t what) const
   return grown_by_.emplace(key, r.minkowski(geometry::reflected(oriented_shape(o, theta)))).first->second;
 }
 
-const GeometricWorld::Pieces& GeometricWorld::grown_pieces(int o, double theta, uint32_t region) const {
+const GeometricWorld::Pieces& GeometricWorld::grown_parts(int o, double theta, uint32_t region) const {
   auto key = std::make_tuple(o, theta_key(theta), region);
-  auto it = grown_pieces_.find(key);
-  if (it != grown_pieces_.end()) return it->second;
-  // Each piece grown by a hair, so that a point on an edge two pieces share
-  // (inside their union) is inside one of them.
-  constexpr double kSeam = 1e-7;
-  Pieces pieces;
-  for (const auto& p :
-       regions_[region].area.minkowski_pieces(geometry::reflected(oriented_shape(o, theta)))) {
-    pieces.push_back(Region::Component{geometry::inflate_convex(p, kSeam), {}});
+  auto [it, fresh] = grown_pieces_.try_emplace(key);
+  GrownPieces& g = it->second;
+  if (++g.asked > kMergeAfter) {
+    g.pieces.clear();
+    return grown_by(o, theta, region).components();
   }
-  return grown_pieces_.emplace(key, std::move(pieces)).first->second;
+  if (fresh) {
+    // Each piece grown by a hair, so that a point on an edge two pieces
+    // share (inside their union) is inside one of them.
+    constexpr double kSeam = 1e-7;
+    for (const auto& p :
+         regions_[region].area.minkowski_pieces(geometry::reflected(oriented_shape(o, theta)))) {
+      g.pieces.push_back(Region::Component{geometry::inflate_convex(p, kSeam), {}});
+    }
+  }
+  return g.pieces;
 }
 
 const Region& GeometricWorld::free_within(int o, const std::vector<uint32_t>* within) const {

@@ -99,8 +99,10 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Excluded
   for (const Region* e : exclude.regions) {
     for (const auto& part : e->components()) excluded.push_back({&part.outer, &part.holes});
   }
-  for (const Pieces* e : exclude.pieces) {
-    for (const auto& part : *e) excluded.push_back({&part.outer, &part.holes});
+  for (uint32_t a : exclude.avoid) {
+    for (const auto& part : grown_parts(exclude.body, exclude.theta, a)) {
+      excluded.push_back({&part.outer, &part.holes});
+    }
   }
   double x0 = std::ceil(b.lo.x() / spacing) * spacing, y0 = std::ceil(b.lo.y() / spacing) * spacing;
   std::vector<Vec2> cands;
@@ -138,11 +140,7 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Excluded
     // (boundary included) against free minus the excluded.
     Region rest = free;
     for (const Region* e : exclude.regions) rest = rest.subtract(*e);
-    for (const Pieces* e : exclude.pieces) {
-      std::vector<Polygon2> polys;
-      for (const auto& part : *e) polys.push_back(part.outer);
-      rest = rest.subtract(Region::from_polygons(polys));
-    }
+    for (uint32_t a : exclude.avoid) rest = rest.subtract(grown_by(exclude.body, exclude.theta, a));
     cands.clear();
     for (const auto& c : rest.components()) {
       for (const Vec2& p : thin_points(c.outer, spacing)) cands.push_back(p);
@@ -222,12 +220,11 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
   std::vector<Vec2> pts;
   if (parking) {
     // Everything blocked is tested point by point, never subtracted.
-    Excluded blocked{others_clearance(o, theta), {}};
+    Excluded blocked{others_clearance(o, theta), o, theta, avoid};
     blocked.regions.insert(blocked.regions.begin(), &grown_by(o, theta, kObstaclesKey));
-    for (uint32_t a : avoid) blocked.pieces.push_back(&grown_pieces(o, theta, a));
     pts = pick_points(within, blocked, cost, spacing, count, carrying, robot_at);
-    if (pts.empty() && pick_points(within, Excluded{{&grown_by(o, theta, kObstaclesKey)}, {}}, cost, spacing,
-                                   1, carrying, robot_at)
+    if (pts.empty() && pick_points(within, Excluded{{&grown_by(o, theta, kObstaclesKey)}, -1, 0, {}}, cost,
+                                   spacing, 1, carrying, robot_at)
                            .empty()) {
       f.stage = within.subtract(grown_by(o, theta, kObstaclesKey)).empty() ? 1 : 2;
     } else {
@@ -241,10 +238,8 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
     // Clear placements leave room for the robot too: it stands at its grip
     // to put it down, and to pick it up again. The regions to avoid are
     // avoided by both kinds.
-    Excluded avoided;
-    avoided.pieces.reserve(avoid.size());
-    for (uint32_t a : avoid) avoided.pieces.push_back(&grown_pieces(o, theta, a));
-    Excluded clear_of{others_clearance(o, theta), avoided.pieces};
+    Excluded avoided{{}, o, theta, avoid};
+    Excluded clear_of{others_clearance(o, theta), o, theta, avoid};
     pts = pick_points(fixed_free, clear_of, cost, spacing, count, carrying, robot_at);
     f.clear = pts.size();
     if (pts.size() < count) {

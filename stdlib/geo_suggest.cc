@@ -202,9 +202,8 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
   auto cost = [&](const Vec2& p) { return 1000.0 * corridors_blocked(o, p) + (p - here).norm(); };
   auto park = [&](double theta) {
     Region free = free_within(o, theta, within);
-    Excluded blocked{others_clearance(o, theta), {}};
+    Excluded blocked{others_clearance(o, theta), o, theta, avoid};
     blocked.regions.insert(blocked.regions.begin(), &grown_by(o, theta, kObstaclesKey));
-    for (uint32_t a : avoid) blocked.pieces.push_back(&grown_pieces(o, theta, a));
     Pose2 robot_at = grasp_pose(o, Pose2{0, 0, theta});
     return pick_points(free, blocked, cost, spacing, kParkings, robot_footprint(o, kReachMargin), robot_at);
   };

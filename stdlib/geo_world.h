@@ -169,12 +169,15 @@ class GeometricWorld : public planner::World {
   // by the boundary tolerance) gives points from its own geometry instead.
   std::vector<Vec2> pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
                                 double spacing, size_t count, const Footprint& carrying) const;
-  // What pick_points leaves out: regions, and unions kept as their pieces
-  // (grown_pieces), each never merged with the others.
+  // What pick_points leaves out: regions, and the regions `avoid` grown by
+  // body `body` at `theta` (as grown_parts); nothing is merged with anything
+  // else.
   using Pieces = std::vector<Region::Component>;
   struct Excluded {
     std::vector<const Region*> regions;
-    std::vector<const Pieces*> pieces;
+    int body = -1;
+    double theta = 0;
+    std::vector<uint32_t> avoid;
   };
   // The same over free minus the union of `exclude`, never computed.
   std::vector<Vec2> pick_points(const Region& free, const Excluded& exclude,
@@ -239,9 +242,14 @@ class GeometricWorld : public planner::World {
   // Each at o's current orientation, or at `theta`.
   const Region& grown_by(int o, uint32_t what) const;
   const Region& grown_by(int o, double theta, uint32_t what) const;
-  // grown_by of a region as its convex pieces, unmerged (Region::minkowski_pieces):
-  // the regions to avoid, which parking and placements test points against.
-  const Pieces& grown_pieces(int o, double theta, uint32_t region) const;
+  // grown_by of a region as parts to test points against (the regions to
+  // avoid in parking and placements): its convex pieces, unmerged
+  // (Region::minkowski_pieces), for the first kMergeAfter asks, then the
+  // components of the merged sum. Merging costs a CGAL union, which a sum
+  // asked for a few times (hierarchical planning in clutter) does not repay
+  // and one asked for again and again (a long flat search) does.
+  static constexpr unsigned kMergeAfter = 16;
+  const Pieces& grown_parts(int o, double theta, uint32_t region) const;
   const Region& free_within(int o, const std::vector<uint32_t>* within) const;
   const Region& free_within(int o, double theta, const std::vector<uint32_t>* within) const;
   std::vector<const Region*> others_clearance(int o) const;
@@ -298,7 +306,11 @@ class GeometricWorld : public planner::World {
   mutable std::unordered_map<PointKey, int, PointKeyHash> corridors_;
   mutable uint64_t corridors_version_ = UINT64_MAX;
   mutable std::map<std::tuple<int, long long, uint32_t>, Region> grown_by_;
-  mutable std::map<std::tuple<int, long long, uint32_t>, Pieces> grown_pieces_;
+  struct GrownPieces {
+    Pieces pieces;
+    unsigned asked = 0;
+  };
+  mutable std::map<std::tuple<int, long long, uint32_t>, GrownPieces> grown_pieces_;
   mutable std::map<std::tuple<int, long long, std::vector<uint32_t>>, Region> within_free_;
   // (o, o's orientation, other body, its pose) -> robot_clearance of it
   mutable std::map<std::tuple<int, long long, int, long long, long long, long long>, Region> clearance_of_;
