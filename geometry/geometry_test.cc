@@ -101,6 +101,10 @@ TEST(Region, MinkowskiFallbackAgreesWithCgal) {
       EXPECT_NEAR(exact.area(), fallback.area(), 1e-9);
       EXPECT_NEAR(exact.subtract(fallback).area(), 0, 1e-9);
       EXPECT_NEAR(fallback.subtract(exact).area(), 0, 1e-9);
+      // The unmerged pieces cover the sum exactly.
+      Region pieces = Region::from_polygons(r->minkowski_pieces(s));
+      EXPECT_NEAR(exact.subtract(pieces).area(), 0, 1e-9);
+      EXPECT_NEAR(pieces.subtract(exact).area(), 0, 1e-9);
     }
   }
 }
@@ -155,6 +159,17 @@ TEST(Grid, AgreesWithPointTests) {
   EXPECT_LT(with_cut.size(), hits.size());
   // The row limit: stops after the row that passes it.
   EXPECT_LT(grid_inside(parts, {}, -0.2, -0.2, 3.2, 2.7, s, slack, 10).size(), 40u);
+
+  // The same cut given as overlapping pieces (as the suggesters pass the
+  // regions to avoid): the same points, whether a piece meets a row or not.
+  std::vector<Polygon2> pieces{box(1.52, -1, 2.0, 0.64), box(1.9, -1, 2.23, 0.3), box(1.9, 0.2, 2.23, 0.64),
+                               box(5, 5, 6, 6)};
+  std::vector<Polygon2> none;
+  std::vector<RingsView> piece_views;
+  for (const auto& p : pieces) piece_views.push_back({&p, &none});
+  auto with_pieces = grid_inside(parts, piece_views, -0.2, -0.2, 3.2, 2.7, s, slack, 100000);
+  ASSERT_EQ(with_pieces.size(), with_cut.size());
+  for (size_t i = 0; i < with_cut.size(); ++i) EXPECT_EQ(with_pieces[i].p, with_cut[i].p);
 }
 
 TEST(Collision, OverlapTouchAndDistance) {
