@@ -1,9 +1,10 @@
 // What the world keeps between suggester calls, and why it may: Minkowski
 // sums of a body's mirrored shape with the obstacles or a region (neither
-// ever changes) and their unmerged pieces, the placements inside a space, each other body's clearance
-// (the body grown by the shape and by the robot standing at its grip) while that
-// body stands still, and the free space of the robot's inscribed disc per
-// state, which tells when a motion search cannot succeed.
+// ever changes) and their unmerged pieces, the placements inside a space,
+// each other body's clearance (the body grown by the shape and by the robot
+// standing at its grip) while that body stands still, and the free space of
+// the robot's inscribed disc per state, which tells when a motion search
+// cannot succeed.
 #include <cmath>
 
 #include "stdlib/geo_world.h"
@@ -38,10 +39,8 @@ const GeometricWorld::Pieces& GeometricWorld::grown_parts(int o, double theta, u
   auto key = std::make_tuple(o, theta_key(theta), region);
   auto [it, fresh] = grown_pieces_.try_emplace(key);
   GrownPieces& g = it->second;
-  if (++g.asked > kMergeAfter) {
-    g.pieces.clear();
-    return grown_by(o, theta, region).components();
-  }
+  // The pieces stay once made: a caller may still hold views of them.
+  if (++g.asked > kMergeAfter) return grown_by(o, theta, region).components();
   if (fresh) {
     // Each piece grown by a hair, so that a point on an edge two pieces
     // share (inside their union) is inside one of them.
