@@ -166,6 +166,7 @@ TEST(Grid, AgreesWithPointTests) {
                                box(5, 5, 6, 6)};
   std::vector<Polygon2> none;
   std::vector<RingsView> piece_views;
+  piece_views.reserve(pieces.size());
   for (const auto& p : pieces) piece_views.push_back({&p, &none});
   auto with_pieces = grid_inside(parts, piece_views, -0.2, -0.2, 3.2, 2.7, s, slack, 100000);
   ASSERT_EQ(with_pieces.size(), with_cut.size());
