@@ -1,14 +1,17 @@
 // How the robot holds each body, and in what order bodies are moved. One
 // grip per body, chosen from the start state and kept for the whole run (so
-// one path per body and target serves every state). The robot stands over the body's centre when it can do so
-// clear of the fixed obstacles and of every other body; where neighbours
-// crowd it, it stands beside the body instead, on the side with the fewest
-// bodies in its way (nearest the side facing home on a tie). Without this,
-// two bodies standing close could never be picked: the robot over either
-// would stand on the other. The order (rank_bodies) is what suggest_paths
-// keeps a path through clutter to: crossing only bodies ranked earlier.
+// one path per body and target serves every state). The robot stands over
+// the body's centre when it can do so clear of the fixed obstacles and of
+// every other body; where neighbours crowd it, it stands beside the body
+// instead, on the side with the fewest bodies in its way (nearest the side
+// facing home on a tie). Without this, two bodies standing close could never
+// be picked: the robot over either would stand on the other. Chosen one body
+// at a time, grips can still leave bodies each in the other's way (a cycle
+// of "must move first"); untangle_grips then changes single grips until no
+// cycle is left. The order (rank_bodies) is what suggest_paths keeps a path
+// through clutter to: crossing only bodies ranked earlier.
 #include <algorithm>
-#include <climits>
+#include <cstdint>
 #include <cmath>
 
 #include "stdlib/geo_world.h"
@@ -27,43 +30,96 @@ double support(const Polygon2& p, const Vec2& u) {
   return best;
 }
 
+// The bodies on cycles of "must move before" (a -> b for each b that a's
+// chosen grip touches), by Tarjan's strongly connected components, kept
+// iterative so that any number of bodies fits the stack.
+size_t bodies_on_cycles(const std::vector<const std::vector<int>*>& edges) {
+  size_t n = edges.size(), next = 0, on_cycles = 0;
+  std::vector<size_t> index(n, SIZE_MAX), low(n, 0);
+  std::vector<bool> on_stack(n, false);
+  std::vector<size_t> stack;
+  std::vector<std::pair<size_t, size_t>> frames;  // (node, next edge)
+  for (size_t root = 0; root < n; ++root) {
+    if (index[root] != SIZE_MAX) continue;
+    frames.emplace_back(root, 0);
+    while (!frames.empty()) {
+      auto& [v, e] = frames.back();
+      if (e == 0 && index[v] == SIZE_MAX) {
+        index[v] = low[v] = next++;
+        stack.push_back(v);
+        on_stack[v] = true;
+      }
+      const std::vector<int>* out = edges[v];
+      if (out && e < out->size()) {
+        auto w = static_cast<size_t>((*out)[e++]);
+        if (index[w] == SIZE_MAX) {
+          frames.emplace_back(w, 0);
+        } else if (on_stack[w]) {
+          low[v] = std::min(low[v], index[w]);
+        }
+        continue;
+      }
+      size_t done = v;
+      frames.pop_back();
+      if (!frames.empty()) low[frames.back().first] = std::min(low[frames.back().first], low[done]);
+      if (low[done] != index[done]) continue;
+      size_t size = 0;
+      for (size_t w = SIZE_MAX; w != done; ++size) {
+        w = stack.back();
+        stack.pop_back();
+        on_stack[w] = false;
+      }
+      if (size > 1) on_cycles += size;
+    }
+  }
+  return on_cycles;
+}
+
 }  // namespace
 
-Pose2 GeometricWorld::choose_grip(size_t o, const std::vector<std::vector<int>>& touches,
-                                  std::vector<int>* touched) const {
+size_t untangle_grips(const std::vector<std::vector<GripOption>>& options, std::vector<size_t>* choice) {
+  size_t n = options.size();
+  std::vector<const std::vector<int>*> edges(n, nullptr);
+  size_t touched = 0;
+  for (size_t o = 0; o < n; ++o) {
+    if (options[o].empty()) continue;
+    edges[o] = &options[o][(*choice)[o]].met;
+    touched += edges[o]->size();
+  }
+  std::pair<size_t, size_t> now{bodies_on_cycles(edges), touched};
+  while (now.first > 0) {
+    std::pair<size_t, size_t> best = now;
+    size_t best_o = SIZE_MAX, best_i = 0;
+    for (size_t o = 0; o < n; ++o) {
+      const std::vector<int>* kept = edges[o];
+      for (size_t i = 0; i < options[o].size(); ++i) {
+        if (i == (*choice)[o]) continue;
+        edges[o] = &options[o][i].met;
+        std::pair<size_t, size_t> score{bodies_on_cycles(edges), touched - kept->size() + edges[o]->size()};
+        if (score.first < now.first && score < best) best = score, best_o = o, best_i = i;
+      }
+      edges[o] = kept;
+    }
+    if (best_o == SIZE_MAX) break;  // no single change helps
+    (*choice)[best_o] = best_i;
+    edges[best_o] = &options[best_o][best_i].met;
+    now = best;
+  }
+  return now.first;
+}
+
+std::vector<GripOption> GeometricWorld::grip_options(size_t o) const {
   const Body& b = bodies_[o];
   Footprint robot = robot_footprint(-1, kReachMargin);
-  // The bodies the robot meets standing at `at` (false where a fixed
-  // obstacle or the workspace boundary is in its way).
-  auto crowd = [&](const Pose2& at, std::vector<int>* met) {
-    met->clear();
-    if (fixed_.collides(robot, at)) return false;
-    *met = movable_.collisions(robot, at, {static_cast<int>(o)});
-    return true;
+  std::vector<GripOption> out;
+  // The robot standing at `at`, if clear of the fixed obstacles, with the
+  // bodies it meets there.
+  auto add = [&](const Pose2& at) {
+    if (fixed_.collides(robot, at)) return;
+    out.push_back({at, movable_.collisions(robot, at, {static_cast<int>(o)})});
   };
-  // Of those, the bodies whose own grip (chosen already) touches o: each
-  // would have to move before the other.
-  auto mutual = [&](const std::vector<int>& met) {
-    int n = 0;
-    for (int q : met) {
-      const auto& t = touches[static_cast<size_t>(q)];
-      n += std::find(t.begin(), t.end(), static_cast<int>(o)) != t.end() ? 1 : 0;
-    }
-    return n;
-  };
-  Pose2 over{b.pose.x, b.pose.y, home_.theta};
-  std::vector<int> met;
-  bool over_ok = crowd(over, &met);
-  if (over_ok && met.empty()) {
-    touched->clear();
-    return geometry::relative(b.pose, over);
-  }
-  // Candidates by (bodies in a mutual block, bodies met); over the body
-  // first on a tie, then the sides from home's.
-  Pose2 best = over;
-  std::pair<int, int> best_score{over_ok ? mutual(met) : INT_MAX,
-                                 over_ok ? static_cast<int>(met.size()) : INT_MAX};
-  *touched = met;
+  add(Pose2{b.pose.x, b.pose.y, home_.theta});
+  if (!out.empty() && out[0].met.empty()) return out;  // over it, touching nothing
   Polygon2 body = geometry::transformed(b.shape, Pose2{0, 0, b.pose.theta});
   Polygon2 bare = geometry::transformed(robot_shape_, Pose2{0, 0, home_.theta});
   Vec2 centre = b.pose.position();
@@ -76,33 +132,52 @@ Pose2 GeometricWorld::choose_grip(size_t o, const std::vector<std::vector<int>>&
     Vec2 u(std::cos(phi), std::sin(phi));
     double d = support(bare, u) + support(body, -u) + kGripGap;
     Pose2 at{centre.x() - d * u.x(), centre.y() - d * u.y(), home_.theta};
-    // The robot must stand clear of the fixed obstacles, and get home with
-    // the body held so.
-    if (!crowd(at, &met) ||
-        fixed_.collides(carrying_footprint(&b.shape, geometry::relative(b.pose, at), kReachMargin), home_)) {
+    // Beside it, the robot must also get home with the body held so.
+    if (fixed_.collides(carrying_footprint(&b.shape, geometry::relative(b.pose, at), kReachMargin), home_)) {
       continue;
     }
-    std::pair<int, int> score{mutual(met), static_cast<int>(met.size())};
-    if (score < best_score) {
-      best = at;
-      best_score = score;
-      *touched = met;
-    }
+    add(at);
   }
-  return geometry::relative(b.pose, best);
+  return out;
 }
 
 void GeometricWorld::choose_grips() {
   // Nearest home first: a body farther in avoids standing on a nearer one
-  // that would have to stand on it.
+  // that would have to stand on it. Each body takes the option with the
+  // fewest bodies in a mutual block (whose own grip, chosen already, touches
+  // it: each would have to move before the other), then the fewest met;
+  // the first on a tie (over the body, then the sides from home's).
   std::vector<size_t> order;
   for (size_t o = 0; o < bodies_.size(); ++o) {
     if (bodies_[o].present) order.push_back(o);
   }
   auto dist = [&](size_t o) { return (bodies_[o].pose.position() - home_.position()).norm(); };
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return dist(a) < dist(b); });
-  std::vector<std::vector<int>> touches(bodies_.size());
-  for (size_t o : order) bodies_[o].grip = choose_grip(o, touches, &touches[o]);
+  std::vector<std::vector<GripOption>> options(bodies_.size());
+  std::vector<size_t> choice(bodies_.size(), 0);
+  std::vector<const std::vector<int>*> touches(bodies_.size(), nullptr);
+  for (size_t o : order) {
+    options[o] = grip_options(o);
+    std::pair<size_t, size_t> best{SIZE_MAX, SIZE_MAX};
+    for (size_t i = 0; i < options[o].size(); ++i) {
+      size_t mutual = 0;
+      for (int q : options[o][i].met) {
+        const auto* t = touches[static_cast<size_t>(q)];
+        if (t && std::find(t->begin(), t->end(), static_cast<int>(o)) != t->end()) ++mutual;
+      }
+      std::pair<size_t, size_t> score{mutual, options[o][i].met.size()};
+      if (score < best) best = score, choice[o] = i;
+    }
+    if (!options[o].empty()) touches[o] = &options[o][choice[o]].met;
+  }
+  untangle_grips(options, &choice);
+  for (size_t o : order) {
+    // With no option (the fixed obstacles crowd it everywhere) the robot
+    // stands over it and the motion planner will say where it cannot go.
+    Pose2 at = options[o].empty() ? Pose2{bodies_[o].pose.x, bodies_[o].pose.y, home_.theta}
+                                  : options[o][choice[o]].at;
+    bodies_[o].grip = geometry::relative(bodies_[o].pose, at);
+  }
 }
 
 void GeometricWorld::rank_bodies() {

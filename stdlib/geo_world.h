@@ -52,6 +52,20 @@ inline Polygon2 tiny_square(double e) {
   return geometry::rectangle(geometry::Box2{Vec2(-e, -e), Vec2(e, e)});
 }
 
+// One place the robot may stand to grasp a body (world coordinates), with
+// the bodies it touches there: those must be moved before it.
+struct GripOption {
+  Pose2 at;
+  std::vector<int> met;
+};
+
+// Changes `choice` (an index into each body's options, or any value for a
+// body without options) so that the bodies that must move before others
+// form no cycle where one grip at a time can undo it: while a cycle is left,
+// the single change that leaves the fewest bodies on cycles (then the fewest
+// touched) is made. Returns how many bodies remain on cycles (geo_grip.cc).
+size_t untangle_grips(const std::vector<std::vector<GripOption>>& options, std::vector<size_t>* choice);
+
 class GeometricWorld : public planner::World {
  public:
   // Null when the geometry is unusable; `issues` says why, with locations.
@@ -219,10 +233,10 @@ class GeometricWorld : public planner::World {
   Region robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape,
                          const Pose2& robot_at) const;
   // Body::grip of every body, chosen once from the start state, nearest
-  // home first (geo_grip.cc); choose_grip is one body's, given the bodies
-  // the robot touches at the grips chosen so far, and says whom it touches.
+  // home first, then untangled (geo_grip.cc); grip_options are the places
+  // the robot may stand to grasp body o: over it, else beside it.
   void choose_grips();
-  Pose2 choose_grip(size_t o, const std::vector<std::vector<int>>& touches, std::vector<int>* touched) const;
+  std::vector<GripOption> grip_options(size_t o) const;
   // Sets Body::rank from the start state: bodies the robot touches where it
   // stands to grasp a body come before it; otherwise (and to break cycles)
   // bodies nearer home come first.

@@ -128,5 +128,87 @@ TEST(Grip, NoTwoBodiesInClutterBlockEachOther) {
   }
 }
 
+// The untangling of grips (untangle_grips): where the grips chosen one body
+// at a time leave two bodies each in the other's way, another grip of one of
+// them breaks the cycle; a cycle no single grip undoes is left and counted.
+TEST(Grip, UntanglingBreaksACycleOfBodiesInEachOthersWay) {
+  std::vector<std::vector<GripOption>> options(3);
+  options[0] = {{Pose2{}, {1}}, {Pose2{}, {2}}};  // a: touching b, else c
+  options[1] = {{Pose2{}, {0}}};                  // b: only touching a
+  options[2] = {{Pose2{}, {}}};
+  std::vector<size_t> choice{0, 0, 0};
+  EXPECT_EQ(untangle_grips(options, &choice), 0u);
+  EXPECT_EQ(choice, (std::vector<size_t>{1, 0, 0}));
+}
+
+TEST(Grip, UntanglingPrefersTheGripTouchingFewest) {
+  std::vector<std::vector<GripOption>> options(4);
+  options[0] = {{Pose2{}, {1}}, {Pose2{}, {2, 3}}, {Pose2{}, {3}}};
+  options[1] = {{Pose2{}, {2}}};
+  options[2] = {{Pose2{}, {0}}};  // a -> b -> c -> a
+  options[3] = {};                // no option at all
+  std::vector<size_t> choice{0, 0, 0, 0};
+  EXPECT_EQ(untangle_grips(options, &choice), 0u);
+  EXPECT_EQ(choice[0], 2u);
+}
+
+TEST(Grip, UntanglingLeavesACycleNoSingleGripUndoes) {
+  std::vector<std::vector<GripOption>> options(2);
+  options[0] = {{Pose2{}, {1}}};
+  options[1] = {{Pose2{}, {0}}, {Pose2{}, {0}}};
+  std::vector<size_t> choice{0, 0};
+  EXPECT_EQ(untangle_grips(options, &choice), 2u);
+}
+
+// Cluttered retrieval with 25 obstructions (bench/clutter_gen.py 25 3): the
+// target's grip over it touched o20, o20's every grip touches the target,
+// so neither could ever be picked; untangled, the target is gripped from a
+// side and no two bodies stand each in the other's way where they are grasped.
+TEST(Grip, ClutterWhereTheNearestGripsBlockEachOther) {
+  std::string objects = "target";
+  for (int i = 0; i < 25; ++i) objects += ", o" + std::to_string(i);
+  TestWorld t(R"(workspace rect(0, 0, 2.5, 2.5)
+  robot box(0.2, 0.2) at (0.25, 0.25)
+  body target box(0.14, 0.14) at (1.25, 1.25)
+  body o0 box(0.105, 0.141) at (1.274, 1.563, 1.966)
+  body o1 box(0.175, 0.121) at (1.532, 1.242, 2.008)
+  body o2 box(0.121, 0.158) at (1.741, 1.347, 2.761)
+  body o3 box(0.109, 0.170) at (1.124, 0.701, 1.397)
+  body o4 box(0.065, 0.070) at (1.722, 1.048, 0.682)
+  body o5 box(0.138, 0.138) at (1.075, 1.403, 2.841)
+  body o6 box(0.195, 0.186) at (1.508, 1.674, 1.788)
+  body o7 box(0.126, 0.200) at (1.765, 0.772, 0.973)
+  body o8 box(0.055, 0.080) at (1.550, 1.407, 1.282)
+  body o9 box(0.056, 0.180) at (1.138, 1.157, 0.986)
+  body o10 box(0.134, 0.143) at (1.042, 0.986, 2.955)
+  body o11 box(0.158, 0.086) at (0.985, 1.238, 0.946)
+  body o12 box(0.086, 0.078) at (1.327, 1.695, 1.367)
+  body o13 box(0.075, 0.101) at (0.795, 1.436, 2.043)
+  body o14 box(0.084, 0.068) at (1.455, 1.069, 1.664)
+  body o15 box(0.171, 0.102) at (1.376, 0.915, 0.407)
+  body o16 box(0.091, 0.102) at (1.134, 1.679, 1.310)
+  body o17 box(0.150, 0.160) at (1.587, 0.962, 1.771)
+  body o18 box(0.137, 0.170) at (1.568, 0.721, 0.114)
+  body o19 box(0.051, 0.100) at (0.922, 1.069, 1.370)
+  body o20 box(0.158, 0.140) at (1.392, 1.424, 1.743)
+  body o21 box(0.064, 0.121) at (1.422, 1.212, 0.518)
+  body o22 box(0.063, 0.094) at (0.776, 0.873, 2.670)
+  body o23 box(0.067, 0.054) at (1.661, 1.473, 3.036)
+  body o24 box(0.081, 0.131) at (0.869, 0.993, 1.458))",
+              objects);
+  ASSERT_TRUE(t.w);
+  const auto& bodies = t.w->bodies();
+  EXPECT_GT(std::hypot(bodies[0].grip.x, bodies[0].grip.y), 0.1);  // beside the target
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    for (size_t j = i + 1; j < bodies.size(); ++j) {
+      auto stands_on = [&](size_t a, size_t b) {
+        Pose2 at = geometry::compose(bodies[a].pose, bodies[a].grip);
+        Polygon2 robot = geometry::transformed(geometry::rectangle({Vec2(-0.1, -0.1), Vec2(0.1, 0.1)}), at);
+        return convex_overlap(robot, geometry::transformed(bodies[b].shape, bodies[b].pose));
+      };
+      EXPECT_FALSE(stands_on(i, j) && stands_on(j, i)) << i << " and " << j;
+    }
+  }
+}
 }  // namespace
 }  // namespace hpn::stdlib
