@@ -52,6 +52,7 @@ struct SolveOptions {
   std::string search, heuristic;  // empty: the default for the problem's kind
   std::string preferred;          // "on", "off", empty: the default
   std::string peephole;           // "on", "off", empty: the default
+  std::string partial;            // "on", "off", empty: the default
   uint64_t memory_limit_mb = 0;   // 0: half the machine's memory
   std::string svg, tree_dot, plan_out, html;
   std::vector<std::string> plugins;  // --plugin: shared libraries of built-ins (docs/extending.md)

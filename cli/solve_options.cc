@@ -49,6 +49,10 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
                  "on or off: try a flat plan, on a small budget, before refining an abstract one (default: "
                  "on without a world, off with one)")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--partial", o.partial,
+                 "on or off: regress a goal's literals that hold now only when the search returns to it "
+                 "(default: on for .hpn problems, off for PDDL)")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--svg", o.svg, "draw the world and the executed plan to this SVG file");
   app.add_option("--html", o.html,
@@ -108,6 +112,11 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   }
   ho.preferred = o.preferred == "on";  // measured: helpful-operator preference did not pay (docs/planner.md)
   ho.peephole = o.peephole.empty() ? !geometric : o.peephole == "on";
+  // Measured (docs/results.md): on .hpn problems the literals that hold now
+  // are most of a refined subgoal (clutter: 170 of 180) and waiting with
+  // them made every cluttered instance solvable; on the IPC instances it
+  // slowed gripper and lengthened logistics plans.
+  ho.partial_expansion = o.partial.empty() ? !grounded : o.partial == "on";
   ho.memory_limit_mb = o.memory_limit_mb ? o.memory_limit_mb : (planner::physical_memory_bytes() >> 20) / 2;
   return ho;
 }

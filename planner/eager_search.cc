@@ -50,6 +50,7 @@ struct Node {
   bool superseded;  // a cheaper node of the same goal replaced it
   bool expanded;    // popped from some open list already
   bool satisfied;   // the goal holds in the start state
+  bool deferred;    // its literals that hold now are still to be regressed
 
   bool same_goal(const Goal& x) const {
     return x.hash() == hash && x.size() == n_lits && std::equal(lits, lits + n_lits, x.lits().begin());
@@ -61,8 +62,10 @@ struct OpenEntry {
   double f;
   double h;
   uint32_t id;
+  bool rest = false;  // the second half of a node's expansion (see expand)
   bool operator>(const OpenEntry& o) const {
     if (f != o.f) return f > o.f;
+    if (rest != o.rest) return rest;
     if (h != o.h) return h > o.h;
     return id > o.id;
   }
@@ -167,7 +170,7 @@ class EagerSearch {
     uint32_t id = static_cast<uint32_t>(nodes_.size());
     nodes_.push_back(Node{goal_arena_.copy(goal.lits().data(), goal.size()), goal.hash(), g, h,
                           env_arena_.copy(env.data(), env.size()), static_cast<uint32_t>(goal.size()), parent,
-                          op, static_cast<uint32_t>(env.size()), false, false, sat});
+                          op, static_cast<uint32_t>(env.size()), false, false, sat, false});
     return id;
   }
 
@@ -197,7 +200,7 @@ class EagerSearch {
   }
 
   // The best open node not yet expanded nor superseded, from the list whose
-  // turn it is; false when both are empty.
+  // turn it is, or the rest of a node's expansion; false when both are empty.
   bool next_node(uint32_t* id) {
     for (;;) {
       int which = 0;
@@ -205,11 +208,19 @@ class EagerSearch {
         which = 1;
       if (open_[which].empty()) return false;
       ++priority_[which];
-      *id = open_[which].top().id;
+      OpenEntry e = open_[which].top();
       open_[which].pop();
-      Node& n = nodes_[*id];
+      Node& n = nodes_[e.id];
+      *id = e.id;
+      if (e.rest) {
+        if (n.superseded || !n.deferred) continue;
+        n.deferred = false;
+        expanding_held_ = true;
+        return true;
+      }
       if (n.superseded || n.expanded) continue;
       n.expanded = true;
+      expanding_held_ = false;
       return true;
     }
   }
@@ -247,12 +258,24 @@ class EagerSearch {
     return false;
   }
 
-  // Every operator instance regressing every literal of the node's goal.
+  // Every operator instance regressing a literal of the node's goal, in two
+  // halves (a partial expansion): first those false now, the ones a plan
+  // must achieve; the literals that hold now need achieving only where an
+  // earlier step undoes them, so their half waits in the open list at the
+  // node's f plus one step (or at its f, behind every other node of that f,
+  // where h is admissible), and runs only if the search gets there. A
+  // subgoal of 180 literals with 170 holding made 580 successors an
+  // expansion, nearly all of them achieving what already held.
   void expand(uint32_t id) {
-    ++result_.expansions;
+    if (!expanding_held_) ++result_.expansions;  // a node counts once
     nodes_[id].goal(&current_);
+    bool held_left = false;
     for (size_t li = 0; li < current_.size(); ++li) {
       Lit lit = current_.at(li);
+      if (limits_.partial_expansion && task_.holds(lit, world_) != expanding_held_) {
+        held_left = held_left || !expanding_held_;
+        continue;
+      }
       for (ir::OperatorId op : cache_.achievers(task_.atoms.fluent(lit.atom))) {
         // A large expansion stops early too: the clock is read after the
         // world was asked anything, else every 16 operators.
@@ -263,6 +286,12 @@ class EagerSearch {
             cache_.instances(op, lit, current_, [&](StepInstance& s) { generate(id, lit, op, s); });
         if (unified && id == 0) root_unified_[li] = true;
       }
+    }
+    if (held_left) {
+      Node& n = nodes_[id];
+      n.deferred = true;
+      double step = limits_.heuristic == HeuristicKind::kHmax ? 0 : 1;
+      open_[0].push(OpenEntry{f_of(n.g + step, n.h), n.h, id, true});
     }
   }
 
@@ -373,6 +402,7 @@ class EagerSearch {
   uint64_t world_calls0_ = 0;  // Task::world_calls when run() began
   const bool penalised_;
   Goal current_;                 // the goal being expanded
+  bool expanding_held_ = false;  // its half of literals holding now (expand)
   Goal pre_;                     // scratch: a candidate preimage
   std::vector<uint64_t> fresh_;  // scratch: its literals new from the operator
 };

@@ -230,6 +230,7 @@ class Hpn {
     }
     SearchLimits limits{opt_.max_expansions, deadline_,      opt_.weight,    &penalties_,
                         opt_.search,         opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
+    limits.partial_expansion = opt_.partial_expansion;
     if (opt_.progress) limits.progress = &opt_.progress;
     const size_t start = history_.size();
     // After a repeating cycle, this frame plans flat: every precondition at

@@ -26,6 +26,7 @@ struct HpnOptions {
   SearchKind search = SearchKind::kAstar;
   HeuristicKind heuristic = HeuristicKind::kGoalCount;
   bool preferred = false;
+  bool partial_expansion = false;  // SearchLimits::partial_expansion
   // A second search for a PLAN call that the first spends `after`
   // expansions on without a plan (after = 0: none): the rest of the call's
   // budget goes to this search, heuristic and weight instead. The default

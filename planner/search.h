@@ -64,6 +64,9 @@ struct SearchLimits {
   // Called with the expansions so far before each expansion (null: never):
   // the command line's progress line on a terminal, which throttles itself.
   const std::function<void(uint64_t)>* progress = nullptr;
+  // Expand a goal in two halves: the literals false now first, those that
+  // hold now when the search comes back to the goal (eager_search.cc).
+  bool partial_expansion = false;
 };
 
 struct PlanStep {

@@ -135,11 +135,13 @@ TEST(Heuristic, NamesRoundTrip) {
   EXPECT_FALSE(parse_heuristic("lmcut", &h));
 }
 
-size_t plan_length(const std::string& domain, const std::string& problem, SearchKind s, HeuristicKind h) {
+size_t plan_length(const std::string& domain, const std::string& problem, SearchKind s, HeuristicKind h,
+                   bool partial = false) {
   Fixture f(domain, problem);
   SearchLimits lim;
   lim.search = s;
   lim.heuristic = h;
+  lim.partial_expansion = partial;
   lim.weight = s == SearchKind::kWastar ? 3 : 1;
   PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), lim);
   EXPECT_EQ(p.status, PlanStatus::kFound) << search_name(s) << " " << heuristic_name(h);
@@ -151,6 +153,26 @@ TEST(Search, AstarOnHmaxIsOptimal) {
   EXPECT_EQ(plan_length(kBlocks, kSussman, SearchKind::kAstar, HeuristicKind::kHmax), 6u);
   EXPECT_EQ(plan_length(kBlocks, kReverse, SearchKind::kAstar, HeuristicKind::kHmax),
             plan_length(kBlocks, kReverse, SearchKind::kAstar, HeuristicKind::kGoalCount));
+}
+
+// Partial expansion regresses the literals that hold now only when the
+// search comes back to a goal: where one of them must be undone and done
+// again (On(a, b) in undo.hpn), the plan is still found, and A* on h_max
+// stays optimal.
+TEST(Search, PartialExpansionKeepsPlansAndOptimality) {
+  const std::string undo = read(HPN_SOURCE_DIR "/examples/blocks/undo.hpn");
+  for (const std::string* problem : {&kSussman, &kReverse, &undo}) {
+    size_t optimum = plan_length(kBlocks, *problem, SearchKind::kAstar, HeuristicKind::kHmax);
+    EXPECT_EQ(plan_length(kBlocks, *problem, SearchKind::kAstar, HeuristicKind::kHmax, true), optimum);
+    for (auto s : {SearchKind::kAstar, SearchKind::kWastar, SearchKind::kGbfs}) {
+      for (auto h : {HeuristicKind::kGoalCount, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+        EXPECT_GE(plan_length(kBlocks, *problem, s, h, true), optimum);
+      }
+    }
+  }
+  EXPECT_EQ(plan_length(kBlocks, read(HPN_SOURCE_DIR "/examples/blocks/undo.hpn"), SearchKind::kAstar,
+                        HeuristicKind::kGoalCount, true),
+            6u);
 }
 
 TEST(Search, EveryAlgorithmAndHeuristicSolvesAndExecutes) {
