@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Cluttered retrieval (bench/clutter_gen.py) solved with examples/swap's
-domain, for each number of obstructions and seed (10 seeds with 10
-obstructions, 3 otherwise), with the default search (A* on goal count, then
+domain, for each number of obstructions and seed (10 seeds with 10 and 25
+obstructions, 3 with 5), with the default search (A* on goal count, then
 weighted A* on h_add) and with weighted A* on h_add alone:
 
   python3 bench/clutter_bench.py BUILD_DIR [--timeout S]
@@ -26,7 +26,7 @@ def main():
     configs = [("default", []), ("wastar, hadd", ["--search", "wastar", "--heuristic", "hadd"])]
     rows = []
     for n in (5, 10, 25):
-        for seed in range(1, 11 if n == 10 else 4):
+        for seed in range(1, 4 if n == 5 else 11):
             path = os.path.join(tmp, f"c{n}_{seed}.hpn")
             with open(path, "w") as f:
                 subprocess.run([sys.executable, os.path.join(ROOT, "bench", "clutter_gen.py"), str(n), str(seed)],
