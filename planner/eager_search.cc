@@ -311,6 +311,7 @@ class EagerSearch {
     if (slot.id != GoalIndex::kEmpty) {
       // A goal seen before (so consistent): kept unless this path is cheaper.
       Node& old = nodes_[slot.id];
+      if (old.satisfied) ng += first_penalty(s);
       if (old.g <= ng || limits_.search == SearchKind::kGbfs) return;
       old.superseded = true;
       double h = old.h;
@@ -337,11 +338,18 @@ class EagerSearch {
         return;
       }
       double h = heuristic_->estimate(pre_);
-      nid = add_node(pre_, ng, h, satisfied(pre_, h), parent, op, s.env);
+      bool sat = satisfied(pre_, h);
+      if (sat) ng += first_penalty(s);
+      nid = add_node(pre_, ng, h, sat, parent, op, s.env);
       best_.fill(slot, pre_, nid);
     }
     ++result_.generated;
     push(nid, limits_.preferred && heuristic_->helpful(lit, s));
+  }
+
+  double first_penalty(const StepInstance& s) const {
+    return limits_.first_penalties && !limits_.first_penalties->empty() ? limits_.first_penalties->of(s)
+                                                                        : 0.0;
   }
 
   // The plan: from the found node up to the root, each step with g_i.

@@ -53,6 +53,7 @@ class Hpn {
   Hpn(Task& task, World& world, const HpnOptions& opt)
       : task_(task), world_(world), opt_(opt), inst_(task, world, nullptr) {
     task_.state.rng.seed(opt.seed);
+    for (const auto& o : task_.module.operators) first_penalties_.params_of.push_back(o.num_params);
     start_ = Clock::now();
     double t = std::min(opt.timeout_seconds, 1e7);
     deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t));
@@ -231,6 +232,7 @@ class Hpn {
     SearchLimits limits{opt_.max_expansions, deadline_,      opt_.weight,    &penalties_,
                         opt_.search,         opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
     limits.partial_expansion = opt_.partial_expansion;
+    limits.first_penalties = &first_penalties_;
     if (opt_.progress) limits.progress = &opt_.progress;
     const size_t start = history_.size();
     // After a repeating cycle, this frame plans flat: every precondition at
@@ -343,6 +345,7 @@ class Hpn {
         }
         if (!holds(st.goal)) {
           if (ran) penalties_.add(st.inst);
+          if (!concrete(alpha_used, st.inst.op)) first_penalties_.add(st.inst);
           deviation = "after " + planned_call(task_, planned_step(st.inst, false)) + ", {" +
                       join(print_goal(st.goal)) + "} does not hold" +
                       (last_failure_.empty() ? "" : " (" + last_failure_ + ")");
@@ -444,7 +447,8 @@ class Hpn {
     size_t visits = 0;        // how many times that state has now been reached
   };
   Cycle cycle_;
-  Penalties penalties_;  // instances that ran but missed their step's goal
+  Penalties penalties_;        // instances that ran but missed their step's goal
+  Penalties first_penalties_;  // abstract steps whose refinement missed its goal
 };
 
 }  // namespace

@@ -3,9 +3,10 @@
 
 namespace hpn::planner {
 
-std::vector<ValueId> Penalties::key(const StepInstance& s) {
+std::vector<ValueId> Penalties::key(const StepInstance& s) const {
   std::vector<ValueId> k{s.op.value};
-  k.insert(k.end(), s.env.begin(), s.env.end());
+  size_t n = params_of.empty() ? s.env.size() : std::min<size_t>(s.env.size(), params_of[s.op.index()]);
+  k.insert(k.end(), s.env.begin(), s.env.begin() + static_cast<std::ptrdiff_t>(n));
   return k;
 }
 

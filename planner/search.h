@@ -32,12 +32,16 @@ using Clock = std::chrono::steady_clock;
 // another choice before repeating it.
 struct Penalties {
   double per = 1.0;
+  // When set (by OperatorId), an instance is known by its operator and its
+  // parameters alone (the first params_of[op] slots), not by what its
+  // `exists` chose in the state it was planned in.
+  std::vector<uint32_t> params_of;
   void add(const StepInstance& s);
   double of(const StepInstance& s) const;
   bool empty() const { return counts_.empty(); }
 
  private:
-  static std::vector<ValueId> key(const StepInstance& s);
+  std::vector<ValueId> key(const StepInstance& s) const;
   std::map<std::vector<ValueId>, uint32_t> counts_;  // (op, binding...) -> times
 };
 
@@ -64,6 +68,10 @@ struct SearchLimits {
   // Called with the expansions so far before each expansion (null: never):
   // the command line's progress line on a terminal, which throttles itself.
   const std::function<void(uint64_t)>* progress = nullptr;
+  // Abstract steps whose refinement failed: each such instance costs that
+  // much more where it would be the plan's first step (the node whose
+  // preimage holds now), so a replan tries another order before it.
+  const Penalties* first_penalties = nullptr;
   // Expand a goal in two halves: the literals false now first, those that
   // hold now when the search comes back to the goal (eager_search.cc).
   bool partial_expansion = false;

@@ -175,6 +175,28 @@ TEST(Search, PartialExpansionKeepsPlansAndOptimality) {
             6u);
 }
 
+// A first-step penalty (SearchLimits::first_penalties) charges an instance
+// only where it would be the plan's first step: in gripper, where either
+// ball may be picked first, the penalised pick gives way to another of the
+// same length, and the penalised one may still come later.
+TEST(Search, FirstStepPenaltyTriesAnotherOrder) {
+  Fixture f(kGripperDomain, kGripperProblem);
+  SearchLimits lim;
+  lim.search = SearchKind::kAstar;
+  lim.heuristic = HeuristicKind::kHmax;
+  PlanResult first = plan(*f.task, f.world, f.top(), f.levels(), lim);
+  ASSERT_EQ(first.status, PlanStatus::kFound);
+  Penalties penalties;
+  for (const auto& o : f.c.module().operators) penalties.params_of.push_back(o.num_params);
+  penalties.add(first.steps.front().inst);
+  lim.first_penalties = &penalties;
+  PlanResult second = plan(*f.task, f.world, f.top(), f.levels(), lim);
+  ASSERT_EQ(second.status, PlanStatus::kFound);
+  EXPECT_EQ(second.steps.size(), first.steps.size());
+  EXPECT_EQ(penalties.of(second.steps.front().inst), 0.0);
+  EXPECT_EQ(second.cost, first.cost);
+}
+
 TEST(Search, EveryAlgorithmAndHeuristicSolvesAndExecutes) {
   for (auto s : {SearchKind::kAstar, SearchKind::kWastar, SearchKind::kGbfs}) {
     for (auto h :

@@ -11,8 +11,8 @@
 // cycle is left. The order (rank_bodies) is what suggest_paths keeps a path
 // through clutter to: crossing only bodies ranked earlier.
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 
 #include "stdlib/geo_world.h"
 
