@@ -35,6 +35,7 @@ constexpr int kLocalReplans = 2;
 // the abstract plan took, and at least these many (docs/planner.md).
 constexpr uint64_t kPeepholeExpansions = 10000;
 constexpr uint64_t kPeepholeWorldCalls = 20;
+constexpr double kPeepholeWeight = 1.5;  // its second, informed try
 
 // A run that comes back to a state it has left has gone round a cycle. Once
 // is ordinary in HPN (a block picked up, stacked, and taken off again when a
@@ -399,6 +400,19 @@ class Hpn {
     budget.max_world_calls = std::max(kPeepholeWorldCalls, world_calls);
     auto t0 = Clock::now();
     PlanResult q = plan(task_, world_, goal, flat, budget);
+    if (q.status == PlanStatus::kExpansionLimit && opt_.fallback.after > 0) {
+      // With the default search, a second try on the same budget: weighted
+      // A* (w = 1.5) on h_FF, which finds a short flat plan where A* on goal
+      // count spends the budget on a plateau (9 blocks: 30,407 expansions
+      // against 2,690, for 20 steps where the optimum is 18).
+      SearchLimits informed = budget;
+      informed.search = SearchKind::kWastar;
+      informed.heuristic = HeuristicKind::kHff;
+      informed.weight = kPeepholeWeight;
+      PlanResult r = plan(task_, world_, goal, flat, informed);
+      r.expansions += q.expansions;
+      q = std::move(r);
+    }
     PeepholeStats& ps = result_.stats.peephole;
     ++ps.plans;
     ps.expansions += q.expansions;
