@@ -10,7 +10,7 @@ length), the geometric examples end to end, and the cost of each built-in
 (bench/builtins_bench). Writes docs/results.md; --quick runs small sizes
 only and prints instead of writing (CI uses it so the script cannot rot).
 """
-import json, os, random, statistics, subprocess, sys, tempfile, time
+import json, os, random, re, statistics, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -155,17 +155,21 @@ def main():
               "```\npython3 bench/bench.py build\n```\n\n(the numbers move by up to 2x with machine load).\n\n")
     notes_path = os.path.join(ROOT, "bench", "results_notes.md")
     notes = open(notes_path).read() if os.path.exists(notes_path) else ""
-    # bench/paper_table's section is kept as it is.
+    # The sections other scripts write (between <!-- NAME: begin --> and
+    # <!-- NAME: end -->: bench/paper_table, ipc_search.py, clutter_bench.py,
+    # plan_quality.py, ...) are kept as they are: those before this script's
+    # part stay before it, those after its notes stay after them.
     results = os.path.join(ROOT, "docs", "results.md")
     old = open(results).read() if os.path.exists(results) else ""
-    begin, end = "<!-- paper_table: begin -->", "<!-- paper_table: end -->"
-    paper = old[old.index(begin):old.index(end) + len(end)] + "\n\n" if begin in old and end in old else ""
-    # And those of bench/ipc_search.py and bench/clutter_bench.py.
-    for begin, end in (("<!-- ipc_search: begin -->", "<!-- ipc_search: end -->"),
-                       ("<!-- clutter: begin -->", "<!-- clutter: end -->")):
-        paper += old[old.index(begin):old.index(end) + len(end)] + "\n\n" if begin in old and end in old else ""
+    mine = old.find("## Front end: lint of generated domains")
+    before, after = "", ""
+    for m in re.finditer(r"<!-- ([\w-]+): begin -->.*?<!-- \1: end -->", old, re.S):
+        if mine < 0 or m.start() < mine:
+            before += m.group(0) + "\n\n"
+        else:
+            after += "\n" + m.group(0) + "\n"
     with open(results, "w") as f:
-        f.write(header + paper + text + "\n" + notes)
+        f.write(header + before + text + "\n" + notes + after)
     print(text)
 
 
