@@ -87,7 +87,7 @@ class GeometricWorld : public planner::World {
     Pose2 pose;
     bool held = false;
     // Where the robot stands, in the body's own frame, at every grasp of it
-    // (choose_grip in geo_grip.cc): turned by the robot's home orientation
+    // (choose_grips in geo_grip.cc): turned by the robot's home orientation
     // minus the body's start orientation, over the body or beside it.
     Pose2 grip;
     // The body's place in an order of moving them (rank_bodies): a path to
