@@ -4,8 +4,9 @@ Fast Downward's results on this machine kind (../shared/pddl/fd_reference.tsv).
 
   python3 bench/ipc_search.py BUILD_DIR [--timeout S] [--optimal-timeout S] [--quick]
 
-For each instance: the default search (weighted A*, w = 1.5, on h_FF with h^2
-mutexes), whole-process wall time, plan length checked by `hpn validate` and
+For each instance: the default search (forward greedy best-first search on
+h_FF with preferred actions and lazy evaluation, then weighted A* for a
+shorter plan on a small budget), whole-process wall time, plan length checked by `hpn validate` and
 by tests/pddl/validate.py; then A* on h_max (optimal) with its own timeout,
 compared with A*+LM-cut's optimal lengths. Writes the section between the
 ipc_search markers of docs/results.md (--quick: prints it only)."""
@@ -50,6 +51,9 @@ def valid(hpn, dom, prob, plan):
     return a.returncode == 0 and b.returncode == 0
 
 
+OPT_EXPANSIONS = 5000000  # the default 200,000 stops forward A* before 10 s on logistics-5
+
+
 def main():
     build = sys.argv[1]
     if not os.path.isdir(PDDL):
@@ -76,7 +80,8 @@ def main():
         ok = status == "solved" and valid(hpn, dom, prob, plan)
         lama = ref[(d, inst, "fd-lama-first")]
         lmcut = ref.get((d, inst, "fd-astar-lmcut"), {})
-        ostatus, owall, osteps = solve(hpn, dom, prob, ["--search", "astar", "--heuristic", "hmax"], opt_timeout, plan)
+        ostatus, owall, osteps = solve(hpn, dom, prob, ["--search", "astar", "--heuristic", "hmax", "--max-expansions", str(OPT_EXPANSIONS)],
+                                       opt_timeout, plan)
         ook = ostatus == "solved" and valid(hpn, dom, prob, plan)
         solved += ok
         within_fd += ok and wall <= float(lama["wall_s"])
@@ -88,8 +93,9 @@ def main():
                     f"{lama['wall_s']} | {lama['plan_length']} | {ostatus} | {owall:.2f} | "
                     f"{osteps if ook else '-'} | {lmcut.get('plan_length', '-')} |")
     out = ["<!-- ipc_search: begin -->", "## PDDL: IPC instances, informed search\n",
-           f"Measured by `python3 bench/ipc_search.py build` (default search: `--search wastar --weight 1.5 --heuristic hff`, "
-           f"`--timeout {timeout:g}`; optimal: `--search astar --heuristic hmax`, `--timeout {opt_timeout:g}`). "
+           f"Measured by `python3 bench/ipc_search.py build` (default search: progression, `--search gbfs --heuristic hff --preferred on --lazy on --improve on`, "
+           f"`--timeout {timeout:g}`; optimal: `--search astar --heuristic hmax` (progression, eager), `--max-expansions {OPT_EXPANSIONS}`, "
+           f"`--timeout {opt_timeout:g}`). "
            "Seconds are whole-process wall time, as Fast Downward's in `shared/pddl/fd_reference.tsv` "
            "(lama-first, and A*+LM-cut for optimal lengths). Every plan was accepted by `hpn validate` and by "
            "`tests/pddl/validate.py`.\n",

@@ -53,6 +53,9 @@ struct SolveOptions {
   std::string preferred;          // "on", "off", empty: the default
   std::string peephole;           // "on", "off", empty: the default
   std::string partial;            // "on", "off", empty: the default
+  std::string direction;          // "regression", "progression", empty: the default
+  std::string lazy;               // "on", "off", empty: the default
+  std::string improve;            // "on", "off", empty: the default
   uint64_t memory_limit_mb = 0;   // 0: half the machine's memory
   std::string svg, tree_dot, plan_out, html;
   std::vector<std::string> plugins;  // --plugin: shared libraries of built-ins (docs/extending.md)

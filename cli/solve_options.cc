@@ -25,9 +25,10 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_option("--timeout", o.timeout, "seconds for the whole run (default 300)")
       ->check(CLI::Range(0.0, 1e9));
   app.add_option("--max-replans", o.max_replans, "replans over the whole run (default 100)");
-  app.add_option("--search", o.search,
-                 "astar, wastar or gbfs (default: wastar with weight 1.5 for PDDL; for .hpn problems astar, "
-                 "then wastar on hadd for a PLAN call astar has not solved in 200 expansions)")
+  app.add_option(
+         "--search", o.search,
+         "astar, wastar or gbfs (default: for PDDL gbfs forward, wastar with weight 1.5 backward; for .hpn "
+         "problems astar, then wastar on hadd for a PLAN call astar has not solved in 200 expansions)")
       ->check(CLI::IsMember({"astar", "wastar", "gbfs"}));
   app.add_option("--heuristic", o.heuristic,
                  "goal-count, hmax, hadd or hff (default: hff for PDDL, goal-count for .hpn problems)")
@@ -36,8 +37,10 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
          "--weight", o.weight,
          "weight of h in f = g + w*h (default 1 for astar, 3 for wastar, 1.5 for PDDL's default wastar)")
       ->check(CLI::Range(0.0, 1e6));
-  app.add_option("--preferred", o.preferred,
-                 "on or off: a second open list for the heuristic's helpful operators (default off)")
+  app.add_option(
+         "--preferred", o.preferred,
+         "on or off: a second open list for the heuristic's helpful operators (default: on for PDDL forward, "
+         "else off)")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--memory-limit", o.memory_limit_mb,
                  "megabytes of resident memory before the run ends with 'limit' (default half the machine's)")
@@ -52,6 +55,20 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_option("--partial", o.partial,
                  "on or off: regress a goal's literals that hold now only when the search returns to it "
                  "(default: on for .hpn problems, off for PDDL)")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--direction", o.direction,
+                 "regression or progression: search back from the goal, or forward from the state over the "
+                 "ground task where it grounds (default: progression for PDDL, regression for .hpn problems)")
+      ->check(CLI::IsMember({"regression", "progression"}));
+  app.add_option(
+         "--lazy", o.lazy,
+         "on or off: with progression, estimate a state when it is expanded, not when it is generated "
+         "(default: on, but for astar)")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option(
+         "--improve", o.improve,
+         "on or off: with progression, once a plan is found early, spend what is left of a small budget "
+         "on weighted A* for a shorter one (default: on, but for astar)")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--svg", o.svg, "draw the world and the executed plan to this SVG file");
@@ -82,6 +99,9 @@ bool parse_solve_args(std::vector<std::string> words, SolveOptions* o, std::stri
 }
 
 constexpr uint64_t kFallbackAfter = 200;
+// The improvement's budget in ForwardRelaxed::work units (about 0.3 s here):
+// gripper prob20's 125 steps need 24 million after greedy search's 2.
+constexpr uint64_t kImproveWork = 30000000;
 
 planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geometric) {
   planner::HpnOptions ho;
@@ -91,17 +111,30 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   ho.flat = o.flat;
   ho.fail_rate = o.fail_rate;
   ho.seed = o.seed;
-  // PDDL: weighted A* (w = 1.5) on h_FF, measured on the shared IPC
-  // instances (docs/results.md): all 37 solved with plans within 1.1x
-  // lama-first's, where greedy search solved 36, 33 of them that short.
-  std::string search = o.search.empty() ? (grounded ? "wastar" : "astar") : o.search;
+  // Direction, measured on the shared IPC instances (docs/results.md):
+  // progression over the ground task solves all 37 within lama-first's
+  // time and 1.1x its plan lengths, regression 34. Progression only where
+  // the task grounds (PDDL translations); elsewhere plan() regresses.
+  bool forward = o.direction.empty() ? grounded : o.direction == "progression";
+  ho.direction = forward ? planner::Direction::kProgression : planner::Direction::kRegression;
+  // PDDL forward: greedy best-first on h_FF with preferred actions and lazy
+  // evaluation (as LAMA's first iteration), then weighted A* for a shorter
+  // plan on what is left of a small budget. PDDL backward: weighted A*
+  // (w = 1.5) on h_FF, where greedy search solved 36, 33 of them short.
+  const bool pddl_default = grounded && o.search.empty();
+  std::string search = !o.search.empty() ? o.search : !grounded ? "astar" : forward ? "gbfs" : "wastar";
   std::string heuristic = o.heuristic.empty() ? (grounded ? "hff" : "goal-count") : o.heuristic;
   planner::parse_search(search, &ho.search);
   planner::parse_heuristic(heuristic, &ho.heuristic);
   ho.weight = o.weight >= 0 ? o.weight
                             : (ho.search != planner::SearchKind::kWastar ? 1.0
-                               : (grounded && o.search.empty())          ? 1.5
+                               : pddl_default                            ? 1.5
                                                                          : 3.0);
+  // Lazy evaluation loses A*'s optimality (a node waits at its parent's h),
+  // and A*'s first plan is already the shortest.
+  const bool astar = ho.search == planner::SearchKind::kAstar;
+  ho.lazy_evaluation = o.lazy.empty() ? !astar : o.lazy == "on";
+  ho.improve_work = (o.improve.empty() ? !astar : o.improve == "on") ? kImproveWork : 0;
   // Neither search nor heuristic chosen on a .hpn problem: A* on goal count,
   // then weighted A* on h_add for a PLAN call it has not solved within
   // kFallbackAfter expansions (measured in docs/results.md, "Cluttered
@@ -110,7 +143,9 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   if (!grounded && o.search.empty() && o.heuristic.empty() && o.weight < 0) {
     ho.fallback.after = kFallbackAfter;
   }
-  ho.preferred = o.preferred == "on";  // measured: helpful-operator preference did not pay (docs/planner.md)
+  // Measured (docs/planner.md): preferred actions pay forward (LAMA's
+  // boost), not for regression's helpful operators.
+  ho.preferred = o.preferred.empty() ? pddl_default && forward : o.preferred == "on";
   ho.peephole = o.peephole.empty() ? !geometric : o.peephole == "on";
   // Measured (docs/results.md): on .hpn problems the literals that hold now
   // are most of a refined subgoal (clutter: 170 of 180) and waiting with

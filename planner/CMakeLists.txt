@@ -1,13 +1,14 @@
 # planner: states, goals, regression, conflicts, heuristics, best-first search, the HPN recursion
 # and the symbolic world. Depends on ir only (worlds plug in through world.h).
 add_library(hpn_planner values.cc state.cc task.cc eval.cc instantiate.cc conflicts.cc
-  instance_cache.cc goal_count_heuristic.cc relaxed_heuristic.cc memory.cc mutex.cc
+  instance_cache.cc goal_count_heuristic.cc relaxed_heuristic.cc memory.cc grounding.cc mutex.cc
+  forward_relaxed.cc forward_search.cc
   action_elimination.cc
   search.cc eager_search.cc hpn.cc run_text.cc symbolic_world.cc replay.cc)
 target_link_libraries(hpn_planner PUBLIC hpn_ir)
 
 if(BUILD_TESTING)
-  add_executable(planner_test planner_test.cc search_test.cc replay_test.cc)
+  add_executable(planner_test planner_test.cc search_test.cc forward_search_test.cc replay_test.cc)
   target_link_libraries(planner_test PRIVATE hpn_planner hpn_pipeline GTest::gtest_main)
   target_compile_definitions(planner_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(planner_test DISCOVERY_TIMEOUT 60)

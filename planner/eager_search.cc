@@ -5,11 +5,11 @@
 // open-addressed table; the open lists are binary heaps of (f, h, id).
 #include <algorithm>
 #include <deque>
-#include <queue>
 
 #include "planner/conflicts.h"
 #include "planner/memory.h"
 #include "planner/mutex.h"
+#include "planner/open_lists.h"
 #include "planner/search.h"
 
 namespace hpn::planner {
@@ -70,7 +70,6 @@ struct OpenEntry {
     return id > o.id;
   }
 };
-using OpenList = std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>>;
 
 // The best node of each goal seen: open addressing with linear probing over
 // (32 bits of hash, node id) pairs, 8 bytes a slot, so a probe touches one
@@ -137,6 +136,7 @@ class EagerSearch {
         heuristic_(make_heuristic(limits.heuristic, task, world, levels, root, cache_)),
         mutexes_(task, world, levels, root, cache_),
         best_(nodes_),
+        open_(limits.preferred),
         root_unified_(root.size(), false),
         calls_seen_(task.world_calls()),
         penalised_(limits.penalties && !limits.penalties->empty()) {}
@@ -177,12 +177,8 @@ class EagerSearch {
   void push(uint32_t id, bool preferred) {
     const Node& n = nodes_[id];
     OpenEntry e{f_of(n.g, n.h), n.h, id};
-    open_[0].push(e);
-    if (preferred) open_[1].push(e);
-    if (n.h < best_h_) {
-      best_h_ = n.h;
-      priority_[1] -= 1000;  // progress: serve the helpful successors first
-    }
+    open_.push(e, preferred);
+    open_.seen_h(n.h);
   }
 
   // The root node; false (with the explanation) when the root is inconsistent.
@@ -203,13 +199,8 @@ class EagerSearch {
   // turn it is, or the rest of a node's expansion; false when both are empty.
   bool next_node(uint32_t* id) {
     for (;;) {
-      int which = 0;
-      if (limits_.preferred && !open_[1].empty() && (open_[0].empty() || priority_[1] <= priority_[0]))
-        which = 1;
-      if (open_[which].empty()) return false;
-      ++priority_[which];
-      OpenEntry e = open_[which].top();
-      open_[which].pop();
+      OpenEntry e;
+      if (!open_.pop(&e)) return false;
       Node& n = nodes_[e.id];
       *id = e.id;
       if (e.rest) {
@@ -227,35 +218,7 @@ class EagerSearch {
 
   bool out_of_budget() {
     if (limits_.progress) (*limits_.progress)(result_.expansions);
-    if (result_.expansions >= limits_.max_expansions) {
-      result_.status = PlanStatus::kExpansionLimit;
-      result_.explanation.push_back("the expansion limit of " + std::to_string(limits_.max_expansions) +
-                                    " was reached");
-      return true;
-    }
-    if (limits_.max_world_calls != UINT64_MAX &&
-        task_.world_calls() - world_calls0_ > limits_.max_world_calls) {
-      result_.status = PlanStatus::kExpansionLimit;
-      result_.explanation.push_back("the limit of " + std::to_string(limits_.max_world_calls) +
-                                    " built-in calls was reached");
-      return true;
-    }
-    if (Clock::now() > limits_.deadline) {  // cheap next to an expansion
-      result_.status = PlanStatus::kTimeout;
-      result_.explanation.push_back("the time limit was reached");
-      return true;
-    }
-    if (limits_.memory_limit_mb && (result_.expansions & 1023) == 0) {
-      uint64_t mb = resident_bytes() >> 20;
-      if (mb > limits_.memory_limit_mb) {
-        result_.status = PlanStatus::kMemoryLimit;
-        result_.explanation.push_back("the memory limit of " + std::to_string(limits_.memory_limit_mb) +
-                                      " MB was reached (" + std::to_string(mb) + " MB resident after " +
-                                      std::to_string(result_.expansions) + " expansions)");
-        return true;
-      }
-    }
-    return false;
+    return budget_spent(limits_, result_.expansions, task_.world_calls() - world_calls0_, &result_);
   }
 
   // Every operator instance regressing a literal of the node's goal, in two
@@ -291,7 +254,7 @@ class EagerSearch {
       Node& n = nodes_[id];
       n.deferred = true;
       double step = limits_.heuristic == HeuristicKind::kHmax ? 0 : 1;
-      open_[0].push(OpenEntry{f_of(n.g + step, n.h), n.h, id, true});
+      open_.push(OpenEntry{f_of(n.g + step, n.h), n.h, id, true}, false);
     }
   }
 
@@ -402,9 +365,7 @@ class EagerSearch {
   Arena<uint64_t> goal_arena_;
   Arena<ValueId> env_arena_;
   GoalIndex best_;
-  OpenList open_[2];  // every node; the successors through helpful operators
-  int64_t priority_[2] = {0, 0};
-  double best_h_ = kInfiniteCost;
+  OpenLists<OpenEntry> open_;  // every node; the successors through helpful operators
   std::vector<bool> root_unified_;
   uint64_t clock_tick_ = 0, calls_seen_;
   uint64_t world_calls0_ = 0;  // Task::world_calls when run() began
@@ -417,8 +378,8 @@ class EagerSearch {
 
 }  // namespace
 
-PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
-                const SearchLimits& limits) {
+PlanResult regression_plan(Task& task, World& world, const Goal& root, const Levels& levels,
+                           const SearchLimits& limits) {
   return EagerSearch(task, world, root, levels, limits).run();
 }
 

@@ -233,6 +233,9 @@ class Hpn {
     SearchLimits limits{opt_.max_expansions, deadline_,      opt_.weight,    &penalties_,
                         opt_.search,         opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
     limits.partial_expansion = opt_.partial_expansion;
+    limits.direction = opt_.direction;
+    limits.lazy_evaluation = opt_.lazy_evaluation;
+    limits.improve_work = opt_.improve_work;
     limits.first_penalties = &first_penalties_;
     if (opt_.progress) limits.progress = &opt_.progress;
     const size_t start = history_.size();

@@ -26,7 +26,10 @@ struct HpnOptions {
   SearchKind search = SearchKind::kAstar;
   HeuristicKind heuristic = HeuristicKind::kGoalCount;
   bool preferred = false;
-  bool partial_expansion = false;  // SearchLimits::partial_expansion
+  bool partial_expansion = false;                // SearchLimits::partial_expansion
+  Direction direction = Direction::kRegression;  // SearchLimits::direction
+  bool lazy_evaluation = false;                  // SearchLimits::lazy_evaluation
+  uint64_t improve_work = 0;                     // SearchLimits::improve_work
   // A second search for a PLAN call that the first spends `after`
   // expansions on without a plan (after = 0: none): the rest of the call's
   // budget goes to this search, heuristic and weight instead. The default

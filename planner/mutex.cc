@@ -2,76 +2,19 @@
 #include "planner/mutex.h"
 
 #include <algorithm>
-#include <map>
 
 namespace hpn::planner {
 
 MutexPairs::MutexPairs(Task& task, World& world, const Levels& levels, const Goal& root,
                        InstanceCache& instances) {
-  if (!task.module.effects_mirrored || world.geometric()) return;
-  if (!build(task, world, levels, root, instances)) return;
+  if (!groundable(task, world)) return;
+  if (!ground(task, world, levels, root, instances, &t_)) return;
   fixpoint();
   enabled_ = true;
 }
 
-bool MutexPairs::build(Task& task, World& world, const Levels& levels, const Goal& root,
-                       InstanceCache& instances) {
-  auto fact = [&](uint64_t lit) {
-    auto [it, fresh] = index_.try_emplace(lit, static_cast<uint32_t>(facts_.size()));
-    if (fresh) {
-      facts_.push_back(lit);
-      initial_.push_back(task.holds(Lit::unpack(lit), world));
-    }
-    return it->second;
-  };
-  for (uint64_t l : root.lits()) fact(l);
-  std::map<std::vector<ValueId>, bool> seen;  // (primitive, arguments) of the actions kept
-  std::vector<ValueId> key;
-  bool ok = true;
-  for (size_t next = 0; next < facts_.size() && ok; ++next) {
-    if (facts_.size() > kMutexMaxFacts || actions_.size() > kMutexMaxInstances) return false;
-    Lit lit = Lit::unpack(facts_[next]);
-    for (ir::OperatorId op : instances.achievers(task.atoms.fluent(lit.atom))) {
-      instances.instances(op, lit, root, [&](StepInstance& s) {
-        // The sibling operators of one PDDL action give the same action.
-        key.assign(1, s.has_prim ? s.prim.value : UINT32_MAX - op.value);
-        key.insert(key.end(), s.prim_args.begin(), s.prim_args.end());
-        if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
-        if (!seen.emplace(key, true).second) return;
-        Action a;
-        for (const auto& [level, p] : s.pres) {
-          if (levels.active(op, level)) a.pre.push_back(fact(p.packed()));
-        }
-        a.add.push_back(fact(s.target.packed()));
-        for (const auto& e : s.effects) {
-          for (ValueId v : e.args) ok = ok && v != kNoValue;  // a quantified effect: not handled
-          if (!ok) return;
-          AtomId atom = task.atoms.intern(e.fluent, e.args);
-          a.add.push_back(fact(Lit{atom, e.value}.packed()));
-        }
-        std::sort(a.pre.begin(), a.pre.end());
-        a.pre.erase(std::unique(a.pre.begin(), a.pre.end()), a.pre.end());
-        std::sort(a.add.begin(), a.add.end());
-        a.add.erase(std::unique(a.add.begin(), a.add.end()), a.add.end());
-        actions_.push_back(std::move(a));
-      });
-    }
-  }
-  if (!ok) return false;
-  // Which facts each action changes: every value of the atoms it sets.
-  std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;
-  for (uint32_t f = 0; f < facts_.size(); ++f) by_atom[Lit::unpack(facts_[f]).atom].push_back(f);
-  for (auto& a : actions_) {
-    for (uint32_t e : a.add) {
-      const auto& same = by_atom[Lit::unpack(facts_[e]).atom];
-      a.changed.insert(a.changed.end(), same.begin(), same.end());
-    }
-  }
-  return true;
-}
-
 void MutexPairs::fixpoint() {
-  const size_t n = facts_.size();
+  const size_t n = t_.facts.size();
   words_ = (n + 63) / 64;
   rows_.assign(n * words_, 0);
   reach1_.assign(n, false);
@@ -84,16 +27,16 @@ void MutexPairs::fixpoint() {
     return true;
   };
   for (uint32_t a = 0; a < n; ++a) {
-    if (!initial_[a]) continue;
+    if (!t_.initial[a]) continue;
     reach1_[a] = true;
     for (uint32_t b = 0; b < n; ++b) {
-      if (initial_[b]) set2(a, b);
+      if (t_.initial[b]) set2(a, b);
     }
   }
   std::vector<uint64_t> mask(words_);
   for (bool changed = true; changed;) {
     changed = false;
-    for (const Action& act : actions_) {
+    for (const GroundAction& act : t_.actions) {
       bool applicable = true;
       for (size_t i = 0; i < act.pre.size() && applicable; ++i) {
         applicable = reach1_[act.pre[i]];
@@ -136,11 +79,11 @@ bool MutexPairs::violated(const Goal& g, const std::vector<uint64_t>& fresh) con
   if (!enabled_) return false;
   ids_.clear();
   for (uint64_t y : g.lits()) {
-    int32_t b = id(y);
+    int32_t b = t_.id(y);
     if (b >= 0) ids_.push_back(static_cast<uint32_t>(b));
   }
   for (uint64_t x : fresh) {
-    int32_t a = id(x);
+    int32_t a = t_.id(x);
     if (a < 0) continue;
     if (!reach1_[static_cast<size_t>(a)]) return true;
     for (uint32_t b : ids_) {
@@ -152,8 +95,8 @@ bool MutexPairs::violated(const Goal& g, const std::vector<uint64_t>& fresh) con
 
 uint64_t MutexPairs::count() const {
   uint64_t n = 0;
-  for (uint32_t a = 0; a < facts_.size(); ++a) {
-    for (uint32_t b = a + 1; b < facts_.size(); ++b) n += reach1_[a] && reach1_[b] && !reach2(a, b);
+  for (uint32_t a = 0; a < t_.facts.size(); ++a) {
+    for (uint32_t b = a + 1; b < t_.facts.size(); ++b) n += reach1_[a] && reach1_[b] && !reach2(a, b);
   }
   return n;
 }

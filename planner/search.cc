@@ -1,5 +1,9 @@
-// Penalties of instances that missed their goal; the search is eager_search.cc.
+// plan()'s choice of direction, the budgets both searches share, and the
+// penalties of instances that missed their goal. The searches are
+// eager_search.cc (regression) and forward_search.cc (progression).
 #include "planner/search.h"
+
+#include "planner/memory.h"
 
 namespace hpn::planner {
 
@@ -15,6 +19,46 @@ void Penalties::add(const StepInstance& s) { ++counts_[key(s)]; }
 double Penalties::of(const StepInstance& s) const {
   auto it = counts_.find(key(s));
   return it == counts_.end() ? 0.0 : per * it->second;
+}
+
+bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t world_calls, PlanResult* r) {
+  if (expansions >= limits.max_expansions) {
+    r->status = PlanStatus::kExpansionLimit;
+    r->explanation.push_back("the expansion limit of " + std::to_string(limits.max_expansions) +
+                             " was reached");
+    return true;
+  }
+  if (limits.max_world_calls != UINT64_MAX && world_calls > limits.max_world_calls) {
+    r->status = PlanStatus::kExpansionLimit;
+    r->explanation.push_back("the limit of " + std::to_string(limits.max_world_calls) +
+                             " built-in calls was reached");
+    return true;
+  }
+  if (Clock::now() > limits.deadline) {  // cheap next to an expansion
+    r->status = PlanStatus::kTimeout;
+    r->explanation.push_back("the time limit was reached");
+    return true;
+  }
+  if (limits.memory_limit_mb && (expansions & 1023) == 0) {
+    uint64_t mb = resident_bytes() >> 20;
+    if (mb > limits.memory_limit_mb) {
+      r->status = PlanStatus::kMemoryLimit;
+      r->explanation.push_back("the memory limit of " + std::to_string(limits.memory_limit_mb) +
+                               " MB was reached (" + std::to_string(mb) + " MB resident after " +
+                               std::to_string(expansions) + " expansions)");
+      return true;
+    }
+  }
+  return false;
+}
+
+PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
+                const SearchLimits& limits) {
+  if (limits.direction == Direction::kProgression && groundable(task, world)) {
+    PlanResult r;
+    if (progression_plan(task, world, root, levels, limits, &r)) return r;
+  }
+  return regression_plan(task, world, root, levels, limits);
 }
 
 }  // namespace hpn::planner

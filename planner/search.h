@@ -1,4 +1,7 @@
-// PLAN(s, γ, α): best-first regression search from a goal. A node is a goal;
+// PLAN(s, γ, α): best-first search for a plan from the state to a goal,
+// by regression (the default) or, for ground tasks, by progression.
+//
+// Regression: a node is a goal;
 // its successors are the preimages through every operator instance whose
 // target unifies with one of its literals. The order is A* (f = g + w·h),
 // weighted A* (the same with w > 1) or greedy best-first (f = h), with h from
@@ -8,6 +11,13 @@
 // that is served first after each improvement of h (as LAMA does).
 // Budgets (expansions, deadline, memory) are passed in, never global.
 // The search itself is eager_search.cc.
+//
+// Progression (forward_search.cc): where the task grounds completely
+// (grounding.h: PDDL translations), a node is a state of the ground task's
+// facts, its successors the applicable actions, its h the same relaxed
+// heuristics computed forward from it; the plan's g_i are then regressed
+// from the goal through its steps. Where the task does not ground, plan()
+// regresses.
 #pragma once
 #include <chrono>
 #include <functional>
@@ -15,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/grounding.h"
 #include "planner/heuristic.h"
 #include "planner/instantiate.h"
 #include "planner/state.h"
@@ -51,6 +62,8 @@ inline constexpr uint64_t kDefaultMaxExpansions = 200000;
 inline constexpr double kDefaultTimeoutSeconds = 300;
 inline constexpr uint64_t kDefaultMaxReplans = 100;
 
+enum class Direction { kRegression, kProgression };
+
 struct SearchLimits {
   uint64_t max_expansions = kDefaultMaxExpansions;
   Clock::time_point deadline = Clock::time_point::max();
@@ -75,7 +88,17 @@ struct SearchLimits {
   // Expand a goal in two halves: the literals false now first, those that
   // hold now when the search comes back to the goal (eager_search.cc).
   bool partial_expansion = false;
+  Direction direction = Direction::kRegression;
+  // Progression only: a node's h is computed when it is popped, and its
+  // successors enter the open lists with their parent's (as LAMA does).
+  bool lazy_evaluation = false;
+  // Progression only: once a plan is found, if the search's work
+  // (ForwardRelaxed::work) is still below this, weighted A* (w =
+  // kImproveWeight) seeks a cheaper one with the rest. 0: never.
+  uint64_t improve_work = 0;
 };
+
+inline constexpr double kImproveWeight = 1.5;
 
 struct PlanStep {
   StepInstance inst;
@@ -94,5 +117,16 @@ struct PlanResult {
 };
 
 PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits);
+
+// The two searches behind plan(). progression_plan() is false, leaving *out
+// alone, when the task does not ground (grounding.h).
+PlanResult regression_plan(Task& task, World& world, const Goal& root, const Levels& levels,
+                           const SearchLimits& limits);
+bool progression_plan(Task& task, World& world, const Goal& root, const Levels& levels,
+                      const SearchLimits& limits, PlanResult* out);
+
+// Whether a budget of `limits` is spent after `expansions` and `world_calls`
+// missed built-in calls; if so, says which in r's status and explanation.
+bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t world_calls, PlanResult* r);
 
 }  // namespace hpn::planner

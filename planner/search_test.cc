@@ -22,18 +22,6 @@ const std::string kReverse =
     "init Holding() = nothing, OnTable(a), On(b, a), On(c, b), On(d, c), Clear(d)\n"
     "goal On(a, b) and On(b, c) and On(c, d)\n";
 
-const std::string kGripperDomain = R"((define (domain gripper-strips)
-   (:predicates (room ?r) (ball ?b) (gripper ?g) (at-robby ?r) (at ?b ?r) (free ?g) (carry ?o ?g))
-   (:action move :parameters (?from ?to)
-       :precondition (and (room ?from) (room ?to) (at-robby ?from))
-       :effect (and (at-robby ?to) (not (at-robby ?from))))
-   (:action pick :parameters (?obj ?room ?gripper)
-       :precondition (and (ball ?obj) (room ?room) (gripper ?gripper) (at ?obj ?room) (at-robby ?room) (free ?gripper))
-       :effect (and (carry ?obj ?gripper) (not (at ?obj ?room)) (not (free ?gripper))))
-   (:action drop :parameters (?obj ?room ?gripper)
-       :precondition (and (ball ?obj) (room ?room) (gripper ?gripper) (carry ?obj ?gripper) (at-robby ?room))
-       :effect (and (at ?obj ?room) (free ?gripper) (not (carry ?obj ?gripper)))))
-)";
 const std::string kGripperProblem = R"((define (problem g2) (:domain gripper-strips)
    (:objects rooma roomb b1 b2 b3 left right)
    (:init (room rooma) (room roomb) (ball b1) (ball b2) (ball b3) (gripper left) (gripper right)

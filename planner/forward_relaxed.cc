@@ -1,0 +1,165 @@
+// The forward relaxed exploration and the relaxed plan.
+#include "planner/forward_relaxed.h"
+
+#include <algorithm>
+
+namespace hpn::planner {
+
+ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
+    : t_(task),
+      kind_(kind),
+      cost_(task.facts.size()),
+      best_(task.facts.size()),
+      done_(task.facts.size()),
+      pending_(task.actions.size()),
+      marked_(task.actions.size(), false),
+      is_goal_(task.facts.size(), false) {
+  for (uint32_t g : task.goal) is_goal_[g] = true;
+  for (const auto& a : task.actions) {
+    double c = a.inst.cost;
+    integral_ = integral_ && c >= 0 && c < 1e6 && c == static_cast<double>(static_cast<int64_t>(c));
+  }
+  std::vector<std::vector<uint32_t>> watchers(task.facts.size());
+  add_begin_.push_back(0);
+  for (uint32_t a = 0; a < task.actions.size(); ++a) {
+    const auto& pre = task.actions[a].pre;
+    if (pre.empty()) no_pre_.push_back(a);
+    for (uint32_t f : pre) watchers[f].push_back(a);
+    pre_count_.push_back(static_cast<uint32_t>(pre.size()));
+    action_cost_.push_back(task.actions[a].inst.cost);
+    adds_.insert(adds_.end(), task.actions[a].add.begin(), task.actions[a].add.end());
+    add_begin_.push_back(static_cast<uint32_t>(adds_.size()));
+  }
+  watch_begin_.push_back(0);
+  for (const auto& w : watchers) {
+    watch_.insert(watch_.end(), w.begin(), w.end());
+    watch_begin_.push_back(static_cast<uint32_t>(watch_.size()));
+  }
+}
+
+// Facts are priced in order of price: from buckets by integer price when
+// every action's cost is a whole number (PDDL's unit costs), else from a heap.
+bool ForwardRelaxed::explore(const uint64_t* state) {
+  std::fill(cost_.begin(), cost_.end(), kInfiniteCost);
+  std::fill(best_.begin(), best_.end(), -1);
+  std::fill(done_.begin(), done_.end(), false);
+  for (size_t a = 0; a < pending_.size(); ++a) pending_[a] = Pending{0.0, pre_count_[a]};
+  for (auto& b : buckets_) b.clear();
+  work_ += t_.facts.size() + t_.actions.size();
+  size_t queued = 0;
+  auto enqueue = [&](double c, uint32_t f) {
+    ++queued;
+    if (!integral_) {
+      heap_.emplace(c, f);
+      return;
+    }
+    size_t i = static_cast<size_t>(c);
+    if (i >= buckets_.size()) buckets_.resize(i + 1);
+    buckets_[i].push_back(f);
+  };
+  // An action reached at `value` (its preconditions' sum or max): its adds
+  // at that price plus its cost.
+  auto reach = [&](uint32_t a, double value) {
+    double c = value + action_cost_[a];
+    for (uint32_t i = add_begin_[a]; i < add_begin_[a + 1]; ++i) {
+      uint32_t e = adds_[i];
+      if (c < cost_[e]) {
+        cost_[e] = c;
+        best_[e] = static_cast<int32_t>(a);
+        enqueue(c, e);
+      }
+    }
+  };
+  for (uint32_t f = 0; f < t_.facts.size(); ++f) {
+    if (has(state, f)) {
+      cost_[f] = 0;
+      enqueue(0, f);
+    }
+  }
+  for (uint32_t a : no_pre_) reach(a, 0);
+  size_t goal_left = 0;
+  for (uint32_t g : t_.goal) goal_left += !has(state, g);
+  size_t bucket = 0;
+  head_ = 0;
+  const bool max = kind_ == HeuristicKind::kHmax;
+  while (queued > 0 && goal_left > 0) {
+    uint32_t f;
+    if (integral_) {
+      while (head_ == buckets_[bucket].size()) {
+        ++bucket;
+        head_ = 0;
+      }
+      f = buckets_[bucket][head_++];
+    } else {
+      f = heap_.top().second;
+      heap_.pop();
+    }
+    --queued;
+    if (done_[f]) continue;
+    done_[f] = true;
+    double c = cost_[f];
+    if (is_goal_[f] && !has(state, f)) --goal_left;
+    work_ += watch_begin_[f + 1] - watch_begin_[f];
+    for (uint32_t i = watch_begin_[f]; i < watch_begin_[f + 1]; ++i) {
+      Pending& p = pending_[watch_[i]];
+      p.value = max ? std::max(p.value, c) : p.value + c;
+      if (--p.unsat == 0) reach(watch_[i], p.value);
+    }
+  }
+  while (!heap_.empty()) heap_.pop();
+  return goal_left == 0;
+}
+
+double ForwardRelaxed::estimate(const uint64_t* state, std::vector<uint32_t>* preferred) {
+  if (preferred) preferred->clear();
+  if (kind_ == HeuristicKind::kGoalCount) {
+    double n = 0;
+    for (uint32_t g : t_.goal) n += !has(state, g);
+    return n;
+  }
+  if (!explore(state)) return kInfiniteCost;
+  if (kind_ == HeuristicKind::kHff || preferred) {
+    double h = relaxed_plan(state, preferred);
+    if (kind_ == HeuristicKind::kHff) return h;
+  }
+  double h = 0;
+  for (uint32_t g : t_.goal) h = kind_ == HeuristicKind::kHmax ? std::max(h, cost_[g]) : h + cost_[g];
+  return h;
+}
+
+double ForwardRelaxed::relaxed_plan(const uint64_t* state, std::vector<uint32_t>* preferred) {
+  double h = 0;
+  stack_.assign(t_.goal.begin(), t_.goal.end());
+  plan_.clear();
+  while (!stack_.empty()) {
+    uint32_t f = stack_.back();
+    stack_.pop_back();
+    int32_t best = best_[f];
+    if (has(state, f) || best < 0) continue;
+    uint32_t a = static_cast<uint32_t>(best);
+    if (marked_[a]) continue;
+    marked_[a] = true;
+    plan_.push_back(a);
+    h += action_cost_[a];
+    for (uint32_t p : t_.actions[a].pre) stack_.push_back(p);
+  }
+  for (uint32_t a : plan_) {
+    marked_[a] = false;
+    if (!preferred) continue;
+    const auto& pre = t_.actions[a].pre;
+    if (std::all_of(pre.begin(), pre.end(), [&](uint32_t p) { return has(state, p); })) preferred->push_back(a);
+  }
+  if (preferred) std::sort(preferred->begin(), preferred->end());
+  return h;
+}
+
+std::vector<uint32_t> ForwardRelaxed::unreachable_goal(const uint64_t* state) {
+  explore(state);
+  std::vector<uint32_t> out;
+  for (uint32_t g : t_.goal) {
+    if (cost_[g] == kInfiniteCost) out.push_back(g);
+  }
+  return out;
+}
+
+}  // namespace hpn::planner

@@ -1,0 +1,361 @@
+// The eager best-first progression search behind plan() for tasks that
+// ground completely (grounding.h): one short method per step (initialize,
+// next_node, expand, extract), as eager_search.cc. A node is a state, a
+// bitset over the ground task's facts kept in one array; the best node of
+// each state is found through an open-addressed table; the open lists are
+// binary heaps of (f, h, id), the second for successors through the
+// relaxed plan's applicable actions (preferred, as LAMA's).
+#include <algorithm>
+#include <string>
+
+#include "planner/forward_relaxed.h"
+#include "planner/open_lists.h"
+#include "planner/search.h"
+
+namespace hpn::planner {
+namespace {
+
+constexpr uint32_t kRoot = UINT32_MAX;
+constexpr uint64_t kImproveRatio = 20;
+
+class ForwardSearch {
+ public:
+  ForwardSearch(Task& task, const Goal& root, const SearchLimits& limits, const GroundTask& ground,
+                double cost_bound, uint64_t max_work)
+      : task_(task),
+        root_(root),
+        limits_(limits),
+        t_(ground),
+        cost_bound_(cost_bound),
+        max_work_(max_work),
+        words_((t_.facts.size() + 63) / 64 + 1),  // at least one word, so a state has an address
+        heuristic_(t_, limits.heuristic),
+        slots_(size_t{1} << bits_, kEmpty),
+        open_(limits.preferred),
+        scratch_(words_, 0) {
+    std::vector<std::vector<uint32_t>> by_first(t_.facts.size());
+    for (uint32_t a = 0; a < t_.actions.size(); ++a) {
+      if (t_.actions[a].pre.empty()) {
+        no_pre_.push_back(a);
+      } else {
+        by_first[t_.actions[a].pre[0]].push_back(a);
+      }
+    }
+    first_begin_.push_back(0);
+    for (const auto& v : by_first) {
+      first_.insert(first_.end(), v.begin(), v.end());
+      first_begin_.push_back(static_cast<uint32_t>(first_.size()));
+    }
+  }
+
+  PlanResult run() {
+    calls0_ = task_.world_calls();
+    if (!initialize()) return std::move(result_);
+    uint32_t id;
+    while (next_node(&id)) {
+      if (goal_holds(state(id))) {
+        extract(id);
+        return std::move(result_);
+      }
+      if (limits_.progress) (*limits_.progress)(result_.expansions);
+      if (budget_spent(limits_, result_.expansions, task_.world_calls() - calls0_, &result_)) {
+        return std::move(result_);
+      }
+      if (work() > max_work_) {
+        result_.status = PlanStatus::kExpansionLimit;
+        result_.explanation.push_back("the work budget was spent");
+        return std::move(result_);
+      }
+      expand(id);
+    }
+    result_.status = PlanStatus::kNoPlan;
+    result_.explanation.push_back("searched " + std::to_string(result_.expansions) +
+                                  " states forward from the current one (" + std::to_string(dead_ends_) +
+                                  " more from which even the relaxed goal is unreachable); none satisfies the goal");
+    return std::move(result_);
+  }
+
+  struct Node {
+    double g;
+    double h;         // its estimate; with lazy evaluation, its parent's until it is popped
+    uint32_t parent;  // kRoot for the start state
+    uint32_t action;  // the ground action from the parent
+    bool expanded;
+    bool evaluated;   // h is the node's own
+  };
+  struct OpenEntry {
+    double f;
+    double h;
+    uint32_t id;
+    bool operator>(const OpenEntry& o) const {
+      if (f != o.f) return f > o.f;
+      if (h != o.h) return h > o.h;
+      return id > o.id;
+    }
+  };
+  static constexpr uint32_t kEmpty = UINT32_MAX;
+
+  uint64_t work() const { return heuristic_.work() + scans_; }
+
+ private:
+  const uint64_t* state(uint32_t id) const {
+    return &states_[id / kChunkStates][static_cast<size_t>(id % kChunkStates) * words_];
+  }
+  static bool has(const uint64_t* s, uint32_t f) { return (s[f / 64] >> (f % 64)) & 1; }
+  bool goal_holds(const uint64_t* s) const {
+    return std::all_of(t_.goal.begin(), t_.goal.end(), [&](uint32_t f) { return has(s, f); });
+  }
+  double f_of(double g, double h) const { return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h; }
+  static size_t hash_of(const uint64_t* s, size_t n) {
+    size_t h = 0x9E3779B97F4A7C15ull;
+    for (size_t i = 0; i < n; ++i) h = (h ^ s[i]) * 0xBF58476D1CE4E5B9ull;
+    return h ^ (h >> 31);
+  }
+
+  // The slot of the state's node, or the empty slot where it would go.
+  uint32_t& slot(const uint64_t* s, size_t hash) {
+    size_t mask = slots_.size() - 1;
+    for (size_t i = hash & mask;; i = (i + 1) & mask) {
+      uint32_t id = slots_[i];
+      if (id == kEmpty || std::equal(s, s + words_, state(id))) return slots_[i];
+    }
+  }
+  void grow() {
+    std::vector<uint32_t> old(slots_.size() * 2, kEmpty);
+    old.swap(slots_);
+    for (uint32_t id : old) {
+      if (id != kEmpty) slot(state(id), hash_of(state(id), words_)) = id;
+    }
+  }
+
+  uint32_t add_node(const uint64_t* s, double g, double h, uint32_t parent, uint32_t action) {
+    uint32_t id = static_cast<uint32_t>(nodes_.size());
+    nodes_.push_back(Node{g, h, parent, action, false, !limits_.lazy_evaluation});
+    if (id % kChunkStates == 0) states_.emplace_back(kChunkStates * words_);
+    std::copy(s, s + words_, &states_.back()[static_cast<size_t>(id % kChunkStates) * words_]);
+    return id;
+  }
+
+  void push(uint32_t id, bool preferred) {
+    const Node& n = nodes_[id];
+    OpenEntry e{f_of(n.g, n.h), n.h, id};
+    open_.push(e, preferred);
+    if (n.evaluated) open_.seen_h(n.h);
+  }
+
+  // The start state's node; false (with the explanation) when even the
+  // relaxed goal is unreachable from it.
+  bool initialize() {
+    std::fill(scratch_.begin(), scratch_.end(), 0);
+    for (uint32_t f = 0; f < t_.facts.size(); ++f) {
+      if (t_.initial[f]) scratch_[f / 64] |= uint64_t{1} << (f % 64);
+    }
+    double h = heuristic_.estimate(scratch_.data(), nullptr);
+    if (h == kInfiniteCost) {
+      result_.status = PlanStatus::kNoPlan;
+      for (uint32_t f : heuristic_.unreachable_goal(scratch_.data())) {
+        result_.explanation.push_back("no sequence of actions from the current state achieves " +
+                                      task_.print_lit(Lit::unpack(t_.facts[f])) +
+                                      ", even ignoring what actions undo");
+      }
+      return false;
+    }
+    uint32_t id = add_node(scratch_.data(), 0, h, kRoot, 0);
+    nodes_[id].evaluated = true;
+    slot(state(id), hash_of(state(id), words_)) = id;
+    ++count_;
+    push(id, false);
+    return true;
+  }
+
+  // The best open node not yet expanded, from the list whose turn it is;
+  // false when both are empty.
+  bool next_node(uint32_t* id) {
+    OpenEntry e;
+    while (open_.pop(&e)) {
+      Node& n = nodes_[e.id];
+      if (n.expanded || e.f != f_of(n.g, n.h)) continue;  // done, or reached more cheaply since
+      n.expanded = true;
+      if (n.evaluated || evaluate(e.id)) {  // a dead end found now is dropped
+        *id = e.id;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Lazy evaluation: a node's own estimate, once it is popped (with its
+  // preferred actions); false for a dead end.
+  bool evaluate(uint32_t id) {
+    Node& n = nodes_[id];
+    n.h = heuristic_.estimate(state(id), limits_.preferred ? &preferred_ : nullptr);
+    n.evaluated = true;
+    have_preferred_ = true;
+    if (n.h == kInfiniteCost) {
+      ++dead_ends_;
+      return false;
+    }
+    open_.seen_h(n.h);
+    return true;
+  }
+
+  // Every applicable action's successor, as a new node unless its state
+  // has a node at least as cheap (or, evaluated eagerly, from which the goal
+  // is unreachable).
+  void expand(uint32_t id) {
+    ++result_.expansions;
+    scans_ += t_.actions.size() / 8;
+    if (limits_.preferred && !have_preferred_) heuristic_.estimate(state(id), &preferred_);
+    have_preferred_ = false;
+    applicable(state(id), &applicable_);
+    for (uint32_t a : applicable_) {
+      const GroundAction& act = t_.actions[a];
+      const uint64_t* s = state(id);
+      std::copy(s, s + words_, scratch_.begin());
+      for (uint32_t c : act.changed) scratch_[c / 64] &= ~(uint64_t{1} << (c % 64));
+      for (uint32_t e : act.add) scratch_[e / 64] |= uint64_t{1} << (e % 64);
+      double g = nodes_[id].g + act.inst.cost;
+      if (limits_.penalties) g += limits_.penalties->of(act.inst);
+      if (nodes_[id].parent == kRoot && limits_.first_penalties) g += limits_.first_penalties->of(act.inst);
+      if (g >= cost_bound_) continue;  // no cheaper than the plan to improve on
+      bool preferred = limits_.preferred && std::binary_search(preferred_.begin(), preferred_.end(), a);
+      size_t hash = hash_of(scratch_.data(), words_);
+      uint32_t& at = slot(scratch_.data(), hash);
+      if (at != kEmpty) {
+        Node& old = nodes_[at];
+        if (limits_.search == SearchKind::kGbfs || old.g <= g) continue;
+        old.g = g;  // reopened through a cheaper path
+        old.parent = id;
+        old.action = a;
+        old.expanded = false;
+        push(at, preferred);
+        continue;
+      }
+      double h = nodes_[id].h;
+      if (!limits_.lazy_evaluation) {
+        h = heuristic_.estimate(scratch_.data(), nullptr);
+        if (h == kInfiniteCost) {
+          ++dead_ends_;
+          continue;
+        }
+      }
+      uint32_t nid = add_node(scratch_.data(), g, h, id, a);
+      at = nid;
+      ++result_.generated;
+      push(nid, preferred);
+      if (++count_ * 2 > slots_.size()) grow();
+    }
+  }
+
+  // The actions applicable in s, ascending: those without preconditions,
+  // and those whose first precondition holds and then the rest.
+  void applicable(const uint64_t* s, std::vector<uint32_t>* out) {
+    out->assign(no_pre_.begin(), no_pre_.end());
+    for (size_t w = 0; w + 1 < words_; ++w) {
+      for (uint64_t bits = s[w]; bits; bits &= bits - 1) {
+        uint32_t f = static_cast<uint32_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(bits)));
+        for (uint32_t i = first_begin_[f]; i < first_begin_[f + 1]; ++i) {
+          uint32_t a = first_[i];
+          const auto& pre = t_.actions[a].pre;
+          scans_ += pre.size();
+          if (std::all_of(pre.begin() + 1, pre.end(), [&](uint32_t p) { return has(s, p); })) out->push_back(a);
+        }
+      }
+    }
+    std::sort(out->begin(), out->end());
+  }
+
+  // The plan: the actions from the start to the found node, each step's
+  // g_i regressed from the goal through the steps after it.
+  void extract(uint32_t id) {
+    std::vector<uint32_t> actions;
+    for (uint32_t n = id; nodes_[n].parent != kRoot; n = nodes_[n].parent) actions.push_back(nodes_[n].action);
+    std::reverse(actions.begin(), actions.end());
+    std::vector<uint64_t> g = root_.lits();
+    result_.steps.resize(actions.size());
+    for (size_t i = actions.size(); i-- > 0;) {
+      const GroundAction& act = t_.actions[actions[i]];
+      result_.steps[i].inst = act.inst;
+      result_.steps[i].goal = Goal(g);
+      // Before it: what it leaves alone, and its preconditions.
+      std::vector<uint64_t> before;
+      for (uint64_t l : g) {
+        int32_t f = t_.id(l);
+        bool set = f >= 0 && std::binary_search(act.changed.begin(), act.changed.end(), static_cast<uint32_t>(f));
+        if (!set) before.push_back(l);
+      }
+      for (uint32_t p : act.pre) before.push_back(t_.facts[p]);
+      g = Goal(std::move(before)).lits();
+    }
+    result_.cost = nodes_[id].g;
+    result_.status = PlanStatus::kFound;
+  }
+
+  Task& task_;
+  const Goal& root_;
+  const SearchLimits& limits_;
+  PlanResult result_;
+  const GroundTask& t_;
+  double cost_bound_;  // successors that cost this much are pruned
+  uint64_t max_work_;
+  uint64_t scans_ = 0;  // preconditions tested for applicability
+  // By fact, the actions whose first precondition it is (first_ from
+  // first_begin_[f] to first_begin_[f + 1]); those without any.
+  std::vector<uint32_t> first_, first_begin_, no_pre_;
+  std::vector<uint32_t> applicable_;  // scratch of expand()
+  size_t words_;
+  ForwardRelaxed heuristic_;
+  std::vector<Node> nodes_;
+  // words_ per node, in chunks of kChunkStates: never moved once written
+  // (a growing vector's copies took a quarter of depot p10's time).
+  static constexpr uint32_t kChunkStates = 4096;
+  std::vector<std::vector<uint64_t>> states_;
+  unsigned bits_ = 12;
+  std::vector<uint32_t> slots_;  // node ids by state hash, linear probing
+  size_t count_ = 0;
+  OpenLists<OpenEntry> open_;  // every node; the successors through preferred actions
+  std::vector<uint64_t> scratch_;      // a successor's state
+  std::vector<uint32_t> preferred_;    // the expanded state's preferred actions
+  bool have_preferred_ = false;        // computed by evaluate() for the node popped
+  uint64_t dead_ends_ = 0;
+  uint64_t calls0_ = 0;
+};
+
+}  // namespace
+
+bool progression_plan(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits,
+                      PlanResult* out) {
+  Rejections rejections;
+  Instantiator inst(task, world, &rejections);
+  InstanceCache cache(task, inst);
+  GroundTask ground_task;
+  if (!ground(task, world, levels, root, cache, &ground_task)) return false;
+  ForwardSearch first(task, root, limits, ground_task, kInfiniteCost, UINT64_MAX);
+  *out = first.run();
+  if (out->status == PlanStatus::kNoPlan) {
+    // Why grounding dropped instances: a static precondition false, say.
+    for (auto& line : rejections.describe(task)) out->explanation.push_back(std::move(line));
+  }
+  // The improvement's budget: at most improve_work in all, and at most
+  // kImproveRatio times what the first plan cost, so a plan found at once
+  // is not followed by a long search for one that may not exist.
+  uint64_t budget = std::min(limits.improve_work, kImproveRatio * first.work());
+  if (out->status != PlanStatus::kFound || first.work() >= budget) return true;
+  // A cheaper plan, sought on what is left of the improvement's budget.
+  SearchLimits better = limits;
+  better.search = SearchKind::kWastar;
+  better.weight = kImproveWeight;
+  ForwardSearch second(task, root, better, ground_task, out->cost, budget - first.work());
+  PlanResult q = second.run();
+  q.expansions += out->expansions;
+  q.generated += out->generated;
+  if (q.status == PlanStatus::kFound) {
+    *out = std::move(q);
+  } else {
+    out->expansions = q.expansions;
+    out->generated = q.generated;
+  }
+  return true;
+}
+
+}  // namespace hpn::planner

@@ -1,0 +1,73 @@
+// Grounding a PLAN call's task: the relevance closure of its goal.
+#include "planner/grounding.h"
+
+#include <algorithm>
+#include <map>
+
+namespace hpn::planner {
+
+bool groundable(const Task& task, const World& world) {
+  return task.module.effects_mirrored && !world.geometric();
+}
+
+bool ground(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,
+            GroundTask* out) {
+  GroundTask& t = *out;
+  auto fact = [&](uint64_t lit) {
+    auto [it, fresh] = t.index.try_emplace(lit, static_cast<uint32_t>(t.facts.size()));
+    if (fresh) {
+      t.facts.push_back(lit);
+      t.initial.push_back(task.holds(Lit::unpack(lit), world));
+    }
+    return it->second;
+  };
+  for (uint64_t l : root.lits()) t.goal.push_back(fact(l));
+  std::map<std::vector<ValueId>, bool> seen;  // (primitive, arguments) of the actions kept
+  std::vector<ValueId> key;
+  bool ok = true;
+  for (size_t next = 0; next < t.facts.size() && ok; ++next) {
+    if (t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions) return false;
+    Lit lit = Lit::unpack(t.facts[next]);
+    for (ir::OperatorId op : instances.achievers(task.atoms.fluent(lit.atom))) {
+      instances.instances(op, lit, root, [&](StepInstance& s) {
+        // The sibling operators of one PDDL action give the same action.
+        key.assign(1, s.has_prim ? s.prim.value : UINT32_MAX - op.value);
+        key.insert(key.end(), s.prim_args.begin(), s.prim_args.end());
+        if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
+        if (!seen.emplace(key, true).second) return;
+        GroundAction a;
+        for (const auto& [level, p] : s.pres) {
+          if (levels.active(op, level)) a.pre.push_back(fact(p.packed()));
+        }
+        a.add.push_back(fact(s.target.packed()));
+        for (const auto& e : s.effects) {
+          for (ValueId v : e.args) ok = ok && v != kNoValue;  // a quantified effect: not handled
+          if (!ok) return;
+          AtomId atom = task.atoms.intern(e.fluent, e.args);
+          a.add.push_back(fact(Lit{atom, e.value}.packed()));
+        }
+        std::sort(a.pre.begin(), a.pre.end());
+        a.pre.erase(std::unique(a.pre.begin(), a.pre.end()), a.pre.end());
+        std::sort(a.add.begin(), a.add.end());
+        a.add.erase(std::unique(a.add.begin(), a.add.end()), a.add.end());
+        a.inst = s;
+        t.actions.push_back(std::move(a));
+      });
+    }
+  }
+  if (!ok) return false;
+  // Which facts each action changes: every value of the atoms it sets.
+  std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;
+  for (uint32_t f = 0; f < t.facts.size(); ++f) by_atom[Lit::unpack(t.facts[f]).atom].push_back(f);
+  for (auto& a : t.actions) {
+    for (uint32_t e : a.add) {
+      const auto& same = by_atom[Lit::unpack(t.facts[e]).atom];
+      a.changed.insert(a.changed.end(), same.begin(), same.end());
+    }
+    std::sort(a.changed.begin(), a.changed.end());
+    a.changed.erase(std::unique(a.changed.begin(), a.changed.end()), a.changed.end());
+  }
+  return true;
+}
+
+}  // namespace hpn::planner

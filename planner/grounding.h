@@ -1,0 +1,51 @@
+// The ground task of one PLAN call: the literals relevant to its goal (the
+// goal's, and transitively every literal an instance achieving one of them
+// needs or changes) as numbered facts, and the distinct actions among those
+// instances with their preconditions and effects as facts. The closure is
+// complete only when every side effect is some operator's target
+// (ir::Module::effects_mirrored, as in PDDL translations) and the world is
+// symbolic; mutex.cc prunes regressed goals with it, forward_search.cc
+// searches it from the start state.
+#pragma once
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/instance_cache.h"
+
+namespace hpn::planner {
+
+// At most this many actions or facts; a larger closure is not grounded.
+constexpr size_t kGroundMaxActions = 60000;
+constexpr size_t kGroundMaxFacts = 12000;
+
+struct GroundAction {
+  std::vector<uint32_t> pre;      // facts, active at the call's levels
+  std::vector<uint32_t> add;      // facts it makes hold: its target's, then its side effects'
+  std::vector<uint32_t> changed;  // every fact of the atoms it sets (add among them)
+  StepInstance inst;              // the first of the sibling instances that give it
+};
+
+struct GroundTask {
+  std::vector<uint64_t> facts;  // the literal of each fact
+  std::vector<bool> initial;    // holds in the start state
+  std::vector<GroundAction> actions;
+  std::unordered_map<uint64_t, uint32_t> index;  // literal -> fact
+  std::vector<uint32_t> goal;                    // the root's facts
+
+  int32_t id(uint64_t lit) const {
+    auto it = index.find(lit);
+    return it == index.end() ? -1 : static_cast<int32_t>(it->second);
+  }
+};
+
+// Whether a PLAN call's task can be grounded completely at all: mirrored
+// effects and no geometric world.
+bool groundable(const Task& task, const World& world);
+
+// Grounds the closure of `root`; false when it is incomplete (a quantified
+// side effect) or larger than the limits above.
+bool ground(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,
+            GroundTask* out);
+
+}  // namespace hpn::planner
