@@ -147,7 +147,8 @@ double ForwardRelaxed::relaxed_plan(const uint64_t* state, std::vector<uint32_t>
     marked_[a] = false;
     if (!preferred) continue;
     const auto& pre = t_.actions[a].pre;
-    if (std::all_of(pre.begin(), pre.end(), [&](uint32_t p) { return has(state, p); })) preferred->push_back(a);
+    if (std::all_of(pre.begin(), pre.end(), [&](uint32_t p) { return has(state, p); }))
+      preferred->push_back(a);
   }
   if (preferred) std::sort(preferred->begin(), preferred->end());
   return h;

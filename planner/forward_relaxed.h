@@ -44,23 +44,23 @@ class ForwardRelaxed {
   // its precondition count and its cost.
   std::vector<uint32_t> watch_, watch_begin_, adds_, add_begin_, pre_count_;
   std::vector<double> action_cost_;
-  std::vector<uint32_t> no_pre_;                 // actions without preconditions
-  std::vector<double> cost_;     // by fact
-  std::vector<int32_t> best_;    // by fact: its cheapest achiever
-  std::vector<bool> done_;       // by fact: priced for good
+  std::vector<uint32_t> no_pre_;  // actions without preconditions
+  std::vector<double> cost_;      // by fact
+  std::vector<int32_t> best_;     // by fact: its cheapest achiever
+  std::vector<bool> done_;        // by fact: priced for good
   struct Pending {
     double value = 0;    // the sum or max of its priced preconditions' prices
     uint32_t unsat = 0;  // its preconditions not priced yet
   };
   std::vector<Pending> pending_;  // by action
-  std::vector<uint32_t> stack_;                  // scratch of relaxed_plan()
-  std::vector<bool> marked_;                     // by action: in the relaxed plan
-  std::vector<uint32_t> plan_;                   // the marked actions
-  std::vector<bool> is_goal_;                    // by fact
+  std::vector<uint32_t> stack_;   // scratch of relaxed_plan()
+  std::vector<bool> marked_;      // by action: in the relaxed plan
+  std::vector<uint32_t> plan_;    // the marked actions
+  std::vector<bool> is_goal_;     // by fact
   uint64_t work_ = 0;
-  bool integral_ = true;                         // every action costs a whole number
-  std::vector<std::vector<uint32_t>> buckets_;   // facts queued, by integer price
-  size_t head_ = 0;                              // the next of the bucket being priced
+  bool integral_ = true;                        // every action costs a whole number
+  std::vector<std::vector<uint32_t>> buckets_;  // facts queued, by integer price
+  size_t head_ = 0;                             // the next of the bucket being priced
   using Entry = std::pair<double, uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  // otherwise
 };

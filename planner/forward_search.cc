@@ -69,9 +69,10 @@ class ForwardSearch {
       expand(id);
     }
     result_.status = PlanStatus::kNoPlan;
-    result_.explanation.push_back("searched " + std::to_string(result_.expansions) +
-                                  " states forward from the current one (" + std::to_string(dead_ends_) +
-                                  " more from which even the relaxed goal is unreachable); none satisfies the goal");
+    result_.explanation.push_back(
+        "searched " + std::to_string(result_.expansions) + " states forward from the current one (" +
+        std::to_string(dead_ends_) +
+        " more from which even the relaxed goal is unreachable); none satisfies the goal");
     return std::move(result_);
   }
 
@@ -81,7 +82,7 @@ class ForwardSearch {
     uint32_t parent;  // kRoot for the start state
     uint32_t action;  // the ground action from the parent
     bool expanded;
-    bool evaluated;   // h is the node's own
+    bool evaluated;  // h is the node's own
   };
   struct OpenEntry {
     double f;
@@ -105,7 +106,9 @@ class ForwardSearch {
   bool goal_holds(const uint64_t* s) const {
     return std::all_of(t_.goal.begin(), t_.goal.end(), [&](uint32_t f) { return has(s, f); });
   }
-  double f_of(double g, double h) const { return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h; }
+  double f_of(double g, double h) const {
+    return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h;
+  }
   static size_t hash_of(const uint64_t* s, size_t n) {
     size_t h = 0x9E3779B97F4A7C15ull;
     for (size_t i = 0; i < n; ++i) h = (h ^ s[i]) * 0xBF58476D1CE4E5B9ull;
@@ -258,7 +261,8 @@ class ForwardSearch {
           uint32_t a = first_[i];
           const auto& pre = t_.actions[a].pre;
           scans_ += pre.size();
-          if (std::all_of(pre.begin() + 1, pre.end(), [&](uint32_t p) { return has(s, p); })) out->push_back(a);
+          if (std::all_of(pre.begin() + 1, pre.end(), [&](uint32_t p) { return has(s, p); }))
+            out->push_back(a);
         }
       }
     }
@@ -269,7 +273,8 @@ class ForwardSearch {
   // g_i regressed from the goal through the steps after it.
   void extract(uint32_t id) {
     std::vector<uint32_t> actions;
-    for (uint32_t n = id; nodes_[n].parent != kRoot; n = nodes_[n].parent) actions.push_back(nodes_[n].action);
+    for (uint32_t n = id; nodes_[n].parent != kRoot; n = nodes_[n].parent)
+      actions.push_back(nodes_[n].action);
     std::reverse(actions.begin(), actions.end());
     std::vector<uint64_t> g = root_.lits();
     result_.steps.resize(actions.size());
@@ -281,7 +286,8 @@ class ForwardSearch {
       std::vector<uint64_t> before;
       for (uint64_t l : g) {
         int32_t f = t_.id(l);
-        bool set = f >= 0 && std::binary_search(act.changed.begin(), act.changed.end(), static_cast<uint32_t>(f));
+        bool set =
+            f >= 0 && std::binary_search(act.changed.begin(), act.changed.end(), static_cast<uint32_t>(f));
         if (!set) before.push_back(l);
       }
       for (uint32_t p : act.pre) before.push_back(t_.facts[p]);
@@ -313,18 +319,18 @@ class ForwardSearch {
   unsigned bits_ = 12;
   std::vector<uint32_t> slots_;  // node ids by state hash, linear probing
   size_t count_ = 0;
-  OpenLists<OpenEntry> open_;  // every node; the successors through preferred actions
-  std::vector<uint64_t> scratch_;      // a successor's state
-  std::vector<uint32_t> preferred_;    // the expanded state's preferred actions
-  bool have_preferred_ = false;        // computed by evaluate() for the node popped
+  OpenLists<OpenEntry> open_;        // every node; the successors through preferred actions
+  std::vector<uint64_t> scratch_;    // a successor's state
+  std::vector<uint32_t> preferred_;  // the expanded state's preferred actions
+  bool have_preferred_ = false;      // computed by evaluate() for the node popped
   uint64_t dead_ends_ = 0;
   uint64_t calls0_ = 0;
 };
 
 }  // namespace
 
-bool progression_plan(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits,
-                      PlanResult* out) {
+bool progression_plan(Task& task, World& world, const Goal& root, const Levels& levels,
+                      const SearchLimits& limits, PlanResult* out) {
   Rejections rejections;
   Instantiator inst(task, world, &rejections);
   InstanceCache cache(task, inst);

@@ -2,7 +2,7 @@
 // tasks: every search, heuristic and option finds a plan the symbolic world
 // executes without a deviation, A* on h_max is as short as regression's,
 // the improvement never lengthens a plan, an unreachable goal is explained,
-// and a task that does not ground is regressed.
+// and symbolic .hpn tasks ground too.
 #include <gtest/gtest.h>
 
 #include "planner/hpn.h"
@@ -21,8 +21,13 @@ std::string problem(int balls, const std::string& extra_goal = "") {
     goal.append(" (at ").append(b).append(" roomb)");
   }
   std::string out = "(define (problem g) (:domain gripper-strips)\n (:objects rooma roomb roomc left right";
-  out.append(objects).append(")\n (:init (room rooma) (room roomb) (gripper left) (gripper right) (at-robby rooma)");
-  out.append(" (free left) (free right)").append(init).append(")\n (:goal (and").append(goal).append(extra_goal);
+  out.append(objects).append(
+      ")\n (:init (room rooma) (room roomb) (gripper left) (gripper right) (at-robby rooma)");
+  out.append(" (free left) (free right)")
+      .append(init)
+      .append(")\n (:goal (and")
+      .append(goal)
+      .append(extra_goal);
   return out.append(")))\n");
 }
 
@@ -37,7 +42,8 @@ SearchLimits forward(SearchKind s, HeuristicKind h) {
 
 TEST(Progression, EverySearchAndHeuristicExecutesWithoutDeviation) {
   for (auto s : {SearchKind::kAstar, SearchKind::kWastar, SearchKind::kGbfs}) {
-    for (auto h : {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+    for (auto h :
+         {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
       for (bool lazy : {false, true}) {
         Fixture f(kGripperDomain, problem(4));
         HpnOptions o;
@@ -62,7 +68,8 @@ TEST(Progression, EverySearchAndHeuristicExecutesWithoutDeviation) {
 TEST(Progression, AstarOnHmaxIsAsShortAsRegression) {
   for (int balls : {2, 3, 5}) {
     Fixture f(kGripperDomain, problem(balls));
-    PlanResult fwd = plan(*f.task, f.world, f.top(), f.levels(), forward(SearchKind::kAstar, HeuristicKind::kHmax));
+    PlanResult fwd =
+        plan(*f.task, f.world, f.top(), f.levels(), forward(SearchKind::kAstar, HeuristicKind::kHmax));
     SearchLimits back = forward(SearchKind::kAstar, HeuristicKind::kHmax);
     back.direction = Direction::kRegression;
     PlanResult bwd = plan(*f.task, f.world, f.top(), f.levels(), back);
@@ -97,12 +104,24 @@ TEST(Progression, UnreachableGoalIsExplained) {
   EXPECT_NE(all.find("at-robby(roomc)"), std::string::npos) << all;
 }
 
-TEST(Progression, ATaskThatDoesNotGroundIsRegressed) {
-  // The blocks domain in the operator language mirrors no side effects.
-  Fixture f(read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn"), read(HPN_SOURCE_DIR "/examples/blocks/problem.hpn"));
-  PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), forward(SearchKind::kAstar, HeuristicKind::kHmax));
+TEST(Progression, SymbolicHpnTasksGroundToo) {
+  // The blocks domain in the operator language: its side effects are not
+  // all targets, so the ground task may be incomplete, but the plan found
+  // is optimal and valid; an unsolvable one is left to regression.
+  const std::string blocks = read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn");
+  Fixture f(blocks, read(HPN_SOURCE_DIR "/examples/blocks/problem.hpn"));
+  PlanResult p =
+      plan(*f.task, f.world, f.top(), f.levels(), forward(SearchKind::kAstar, HeuristicKind::kHmax));
   ASSERT_EQ(p.status, PlanStatus::kFound);
   EXPECT_EQ(p.steps.size(), 6u);
+  HpnOptions o;
+  o.flat = true;
+  o.direction = Direction::kProgression;
+  o.search = SearchKind::kAstar;
+  o.heuristic = HeuristicKind::kHmax;
+  RunResult r = run_hpn(*f.task, f.world, o);
+  EXPECT_EQ(r.status, Outcome::kSolved);
+  EXPECT_EQ(r.stats.steps, 6u);
 }
 
 }  // namespace

@@ -6,8 +6,10 @@
 
 namespace hpn::planner {
 
-bool groundable(const Task& task, const World& world) {
-  return task.module.effects_mirrored && !world.geometric();
+bool groundable(const Task& /*task*/, const World& world) { return !world.geometric(); }
+
+bool grounds_completely(const Task& task, const World& world) {
+  return task.module.effects_mirrored && groundable(task, world);
 }
 
 bool ground(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,

@@ -4,8 +4,8 @@
 // instances with their preconditions and effects as facts. The closure is
 // complete only when every side effect is some operator's target
 // (ir::Module::effects_mirrored, as in PDDL translations) and the world is
-// symbolic; mutex.cc prunes regressed goals with it, forward_search.cc
-// searches it from the start state.
+// symbolic; mutex.cc prunes regressed goals with it only then,
+// forward_search.cc searches it from the start state.
 #pragma once
 #include <cstdint>
 #include <unordered_map>
@@ -39,9 +39,13 @@ struct GroundTask {
   }
 };
 
-// Whether a PLAN call's task can be grounded completely at all: mirrored
-// effects and no geometric world.
+// Whether a PLAN call's task can be grounded: a symbolic world. Its
+// closure is complete when, moreover, every side effect is some operator's
+// target (PDDL); otherwise an instance that achieves a relevant literal
+// only by a side effect may be missing, so a plan found is valid but "no
+// plan" proves nothing.
 bool groundable(const Task& task, const World& world);
+bool grounds_completely(const Task& task, const World& world);
 
 // Grounds the closure of `root`; false when it is incomplete (a quantified
 // side effect) or larger than the limits above.

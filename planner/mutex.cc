@@ -7,7 +7,7 @@ namespace hpn::planner {
 
 MutexPairs::MutexPairs(Task& task, World& world, const Levels& levels, const Goal& root,
                        InstanceCache& instances) {
-  if (!groundable(task, world)) return;
+  if (!grounds_completely(task, world)) return;
   if (!ground(task, world, levels, root, instances, &t_)) return;
   fixpoint();
   enabled_ = true;

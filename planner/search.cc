@@ -55,8 +55,13 @@ bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t worl
 PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
                 const SearchLimits& limits) {
   if (limits.direction == Direction::kProgression && groundable(task, world)) {
+    // Where grounding may have missed an instance, "no plan" is not final:
+    // the regression search decides.
     PlanResult r;
-    if (progression_plan(task, world, root, levels, limits, &r)) return r;
+    if (progression_plan(task, world, root, levels, limits, &r) &&
+        (r.status != PlanStatus::kNoPlan || grounds_completely(task, world))) {
+      return r;
+    }
   }
   return regression_plan(task, world, root, levels, limits);
 }
