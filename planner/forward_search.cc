@@ -207,7 +207,8 @@ class ForwardSearch {
   // is unreachable).
   void expand(uint32_t id) {
     ++result_.expansions;
-    scans_ += t_.actions.size() / 8;
+    scans_ +=
+        t_.actions.size() / 8;  // an expansion's fixed cost in work units (kImproveWork was set with it)
     if (limits_.preferred && !have_preferred_) heuristic_.estimate(state(id), &preferred_);
     have_preferred_ = false;
     applicable(state(id), &applicable_);
