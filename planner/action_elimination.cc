@@ -82,16 +82,9 @@ size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, con
   if (dropped == 0) return 0;
   // g_i anew: the top goal regressed through the steps from the last.
   Instantiator inst(task, world, nullptr);
-  Goal g = goal;
-  for (size_t k = steps->size(); k-- > 0;) {
-    (*steps)[k].goal = g;
-    Goal pre;
-    Lit clobbered;
-    if (!inst.preimage((*steps)[k].inst, (*steps)[k].inst.target, g, levels, &pre, &clobbered)) {
-      *steps = std::move(original);  // cannot happen for a plan that simulates; keep what PLAN found
-      return 0;
-    }
-    g = pre;
+  if (!regress_step_goals(inst, goal, levels, steps)) {
+    *steps = std::move(original);  // cannot happen for a plan that simulates; keep what PLAN found
+    return 0;
   }
   return dropped;
 }

@@ -7,7 +7,6 @@
 #include <deque>
 
 #include "planner/conflicts.h"
-#include "planner/memory.h"
 #include "planner/mutex.h"
 #include "planner/open_lists.h"
 #include "planner/search.h"

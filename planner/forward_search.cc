@@ -1,10 +1,12 @@
-// The eager best-first progression search behind plan() for tasks that
-// ground completely (grounding.h): one short method per step (initialize,
-// next_node, expand, extract), as eager_search.cc. A node is a state, a
-// bitset over the ground task's facts kept in one array; the best node of
-// each state is found through an open-addressed table; the open lists are
-// binary heaps of (f, h, id), the second for successors through the
-// relaxed plan's applicable actions (preferred, as LAMA's).
+// The best-first progression search behind plan() for tasks that ground
+// (grounding.h): one short method per step (initialize, next_node,
+// evaluate, expand, extract), as eager_search.cc, with eager or lazy
+// evaluation, and the improvement after the first plan
+// (progression_plan). A node is a state, a bitset over the ground task's
+// facts kept in chunked storage; the best node of each state is found
+// through an open-addressed table; the open lists (open_lists.h) are binary
+// heaps of (f, h, id), the second for successors through the relaxed plan's
+// applicable actions (preferred, as LAMA's).
 #include <algorithm>
 #include <string>
 
@@ -20,10 +22,12 @@ constexpr uint64_t kImproveRatio = 20;
 
 class ForwardSearch {
  public:
-  ForwardSearch(Task& task, const Goal& root, const SearchLimits& limits, const GroundTask& ground,
-                double cost_bound, uint64_t max_work)
+  ForwardSearch(Task& task, Instantiator& inst, const Goal& root, const Levels& levels,
+                const SearchLimits& limits, const GroundTask& ground, double cost_bound, uint64_t max_work)
       : task_(task),
+        inst_(inst),
         root_(root),
+        levels_(levels),
         limits_(limits),
         t_(ground),
         cost_bound_(cost_bound),
@@ -76,6 +80,9 @@ class ForwardSearch {
     return std::move(result_);
   }
 
+  uint64_t work() const { return heuristic_.work() + scans_; }
+
+ private:
   struct Node {
     double g;
     double h;         // its estimate; with lazy evaluation, its parent's until it is popped
@@ -96,9 +103,6 @@ class ForwardSearch {
   };
   static constexpr uint32_t kEmpty = UINT32_MAX;
 
-  uint64_t work() const { return heuristic_.work() + scans_; }
-
- private:
   const uint64_t* state(uint32_t id) const {
     return &states_[id / kChunkStates][static_cast<size_t>(id % kChunkStates) * words_];
   }
@@ -277,29 +281,22 @@ class ForwardSearch {
     for (uint32_t n = id; nodes_[n].parent != kRoot; n = nodes_[n].parent)
       actions.push_back(nodes_[n].action);
     std::reverse(actions.begin(), actions.end());
-    std::vector<uint64_t> g = root_.lits();
     result_.steps.resize(actions.size());
-    for (size_t i = actions.size(); i-- > 0;) {
-      const GroundAction& act = t_.actions[actions[i]];
-      result_.steps[i].inst = act.inst;
-      result_.steps[i].goal = Goal(g);
-      // Before it: what it leaves alone, and its preconditions.
-      std::vector<uint64_t> before;
-      for (uint64_t l : g) {
-        int32_t f = t_.id(l);
-        bool set =
-            f >= 0 && std::binary_search(act.changed.begin(), act.changed.end(), static_cast<uint32_t>(f));
-        if (!set) before.push_back(l);
-      }
-      for (uint32_t p : act.pre) before.push_back(t_.facts[p]);
-      g = Goal(std::move(before)).lits();
+    for (size_t i = 0; i < actions.size(); ++i) result_.steps[i].inst = t_.actions[actions[i]].inst;
+    if (!regress_step_goals(inst_, root_, levels_, &result_.steps)) {
+      result_.steps.clear();
+      result_.explanation.push_back("internal error: a forward plan's step goals could not be regressed");
+      result_.status = PlanStatus::kNoPlan;
+      return;
     }
     result_.cost = nodes_[id].g;
     result_.status = PlanStatus::kFound;
   }
 
   Task& task_;
+  Instantiator& inst_;  // for the plan's g_i
   const Goal& root_;
+  const Levels& levels_;
   const SearchLimits& limits_;
   PlanResult result_;
   const GroundTask& t_;
@@ -337,7 +334,7 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
   InstanceCache cache(task, inst);
   GroundTask ground_task;
   if (!ground(task, world, levels, root, cache, &ground_task)) return false;
-  ForwardSearch first(task, root, limits, ground_task, kInfiniteCost, UINT64_MAX);
+  ForwardSearch first(task, inst, root, levels, limits, ground_task, kInfiniteCost, UINT64_MAX);
   *out = first.run();
   if (out->status == PlanStatus::kNoPlan) {
     // Why grounding dropped instances: a static precondition false, say.
@@ -352,7 +349,7 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
   SearchLimits better = limits;
   better.search = SearchKind::kWastar;
   better.weight = kImproveWeight;
-  ForwardSearch second(task, root, better, ground_task, out->cost, budget - first.work());
+  ForwardSearch second(task, inst, root, levels, better, ground_task, out->cost, budget - first.work());
   PlanResult q = second.run();
   q.expansions += out->expansions;
   q.generated += out->generated;

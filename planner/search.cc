@@ -1,5 +1,5 @@
-// plan()'s choice of direction, the budgets both searches share, and the
-// penalties of instances that missed their goal. The searches are
+// plan()'s choice of direction, the budgets both searches share, the g_i of
+// a plan's steps, and the penalties of instances that missed their goal. The searches are
 // eager_search.cc (regression) and forward_search.cc (progression).
 #include "planner/search.h"
 
@@ -19,6 +19,19 @@ void Penalties::add(const StepInstance& s) { ++counts_[key(s)]; }
 double Penalties::of(const StepInstance& s) const {
   auto it = counts_.find(key(s));
   return it == counts_.end() ? 0.0 : per * it->second;
+}
+
+bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& levels,
+                        std::vector<PlanStep>* steps) {
+  Goal g = goal;
+  for (size_t k = steps->size(); k-- > 0;) {
+    (*steps)[k].goal = g;
+    Goal pre;
+    Lit clobbered;
+    if (!inst.preimage((*steps)[k].inst, (*steps)[k].inst.target, g, levels, &pre, &clobbered)) return false;
+    g = pre;
+  }
+  return true;
 }
 
 bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t world_calls, PlanResult* r) {

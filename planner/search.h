@@ -125,6 +125,12 @@ PlanResult regression_plan(Task& task, World& world, const Goal& root, const Lev
 bool progression_plan(Task& task, World& world, const Goal& root, const Levels& levels,
                       const SearchLimits& limits, PlanResult* out);
 
+// Sets each step's g_i: `goal` regressed through the steps after it, from
+// the last (Instantiator::preimage). False, leaving some g_i unset, when a
+// step clobbers what a later one needs: then `steps` is no plan for `goal`.
+bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& levels,
+                        std::vector<PlanStep>* steps);
+
 // Whether a budget of `limits` is spent after `expansions` and `world_calls`
 // missed built-in calls; if so, says which in r's status and explanation.
 bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t world_calls, PlanResult* r);
