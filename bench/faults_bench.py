@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Faults and thrashing: every geometric example and generated variants of
-the wash domain (bench/variants_gen.py), each under --fail-rate 0.3 and
-under --slip 0.05 with 20 seeds:
+the wash and clean_house domains (bench/variants_gen.py, bench/house_gen.py),
+each under --fail-rate 0.3 and under --slip 0.05 with 20 seeds:
 
   python3 bench/faults_bench.py BUILD_DIR [--variants N] [--seeds S]
 
@@ -19,6 +19,7 @@ from collections import Counter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from results_md import write_section  # noqa: E402
+from house_gen import problem as house  # noqa: E402
 from variants_gen import problem as variant  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -55,9 +56,15 @@ def main():
         with open(path, "w") as f:
             f.write(variant(v))
         probs.append((f"variant {v}", os.path.join(ROOT, "examples", "wash", "domain.hpn"), path))
+    for v in range(1, nvar + 1):
+        path = os.path.join(tmp, f"house{v}.hpn")
+        with open(path, "w") as f:
+            f.write(house(v))
+        probs.append((f"house variant {v}", os.path.join(ROOT, "examples", "clean_house", "domain.hpn"), path))
     out = ["<!-- faults-variants: begin -->", "## Faults on the examples and on generated variants", "",
            f"Measured by `python3 bench/faults_bench.py build --variants {nvar} --seeds {seeds}`: each problem "
-           f"with {seeds} seeds; *variant k* is `bench/variants_gen.py k` with `examples/wash/domain.hpn`. "
+           f"with {seeds} seeds; *variant k* is `bench/variants_gen.py k` with `examples/wash/domain.hpn`, "
+           "*house variant k* `bench/house_gen.py k` with `examples/clean_house/domain.hpn`. "
            "*Most repeats*: the most times one run moved one body between the same two places.", "",
            "| problem | fault | solved | mean steps | most repeats | outcomes other than solved |",
            "| --- | --- | --- | --- | --- | --- |"]

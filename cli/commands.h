@@ -52,6 +52,7 @@ struct SolveOptions {
   std::string search, heuristic;  // empty: the default for the problem's kind
   std::string preferred;          // "on", "off", empty: the default
   std::string peephole;           // "on", "off", empty: the default
+  std::string serialize;          // "on", "off", empty: the default
   std::string partial;            // "on", "off", empty: the default
   std::string direction;          // "regression", "progression", empty: the default
   std::string lazy;               // "on", "off", empty: the default

@@ -52,6 +52,10 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
                  "on or off: try a flat plan, on a small budget, before refining an abstract one (default: "
                  "on without a world, off with one)")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--serialize", o.serialize,
+                 "on or off: reorder an abstract plan to finish what each step starts before refining it "
+                 "(default: on with a world, off without)")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--partial", o.partial,
                  "on or off: regress a goal's literals that hold now only when the search returns to it "
                  "(default: on for .hpn problems, off for PDDL)")
@@ -147,6 +151,7 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   // boost), not for regression's helpful operators.
   ho.preferred = o.preferred.empty() ? pddl_default && forward : o.preferred == "on";
   ho.peephole = o.peephole.empty() ? !geometric : o.peephole == "on";
+  ho.serialize = o.serialize.empty() ? geometric : o.serialize == "on";
   // Measured (docs/results.md): on .hpn problems the literals that hold now
   // are most of a refined subgoal (clutter: 170 of 180) and waiting with
   // them made every cluttered instance solvable; on the IPC instances it

@@ -8,6 +8,7 @@
 #include "planner/instantiate.h"
 #include "planner/memory.h"
 #include "planner/run_text.h"
+#include "planner/serialize.h"
 
 namespace hpn::planner {
 
@@ -291,6 +292,10 @@ class Hpn {
       for (size_t o = 0; o < concrete_ops.size(); ++o)
         concrete_ops[o] = concrete(alpha_used, ir::OperatorId(static_cast<uint32_t>(o)));
       eliminate_redundant_steps(task_, world_, goal, alpha_used, concrete_ops, &p.steps);
+      if (opt_.serialize && !alpha_used.flat &&
+          std::any_of(p.steps.begin(), p.steps.end(),
+                      [&](const PlanStep& st) { return !concrete_ops[st.inst.op.index()]; }))
+        serialize_steps(task_, world_, goal, alpha_used, &first_penalties_, &p.steps);
       ++result_.stats.problems;
       result_.stats.longest = std::max<uint64_t>(result_.stats.longest, p.steps.size());
       node.plan.clear();

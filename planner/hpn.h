@@ -47,6 +47,9 @@ struct HpnOptions {
   // for the same goal from the same state is sought with a small budget
   // (docs/planner.md); found, it is executed instead.
   bool peephole = true;
+  // Serialization: an abstract plan's steps reordered to finish what they
+  // start (serialize.h) before it is refined.
+  bool serialize = false;
   double fail_rate = 0;
   uint64_t seed = 0;
   // Told the expansions of the PLAN call under way, before each expansion

@@ -58,8 +58,11 @@ I="$src/tests/e2e/inputs"
 # Clutter (bench/clutter_gen.py 10 5): solved, the goal holding in the world.
 expect_code clutter 0 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_10_5.hpn" --json
 expect_grep clutter-final "$tmp/out" '"holds": true'
-# (Seed 9: since first-step penalties, most seeds of it reach the goal.)
-expect_code no-progress 4 "$hpn" solve "$I/wash_blind.hpn" "$I/wash_two.hpn" --fail-rate 0.3 --seed 9
+# (Seed 9: since first-step penalties, most seeds of it reach the goal, and
+# with serialization, on by default with a world, all 20 tried do; off, this
+# one still cycles.)
+expect_code no-progress 4 "$hpn" solve "$I/wash_blind.hpn" "$I/wash_two.hpn" --fail-rate 0.3 --seed 9 \
+  --serialize off
 expect_grep no-progress-why "$tmp/err" '^no progress on \{.*\}: the run came back to a state it had left \(visit [0-9]+\), after (pick|place)\(a, '
 # Progress: on stderr when it is a terminal (through script(1), when there is
 # one), never otherwise, never with --quiet.

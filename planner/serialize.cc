@@ -1,0 +1,182 @@
+// The serialization pass of serialize.h: a greedy list schedule of the plan's
+// steps, each choice checked by regressing the goal through the whole order.
+#include "planner/serialize.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <set>
+
+#include "planner/instantiate.h"
+
+namespace hpn::planner {
+
+namespace {
+
+// The value of the step's first operator parameter, or kNoValue.
+ValueId subject(const Task& task, const StepInstance& s) {
+  if (task.module.op(s.op).num_params == 0 || s.env.empty()) return kNoValue;
+  return s.env[0];
+}
+
+class Serializer {
+ public:
+  Serializer(Task& task, World& world, const Goal& goal, const Levels& levels, const Penalties* charged)
+      : task_(task), world_(world), goal_(goal), levels_(levels), charged_(charged), inst_(task, world, nullptr) {}
+
+  bool run(std::vector<PlanStep>* steps) {
+    std::vector<PlanStep> done, left = *steps;
+    bool changed = false;
+    while (!left.empty()) {
+      size_t pick = choose(done, left);
+      changed = changed || pick != 0;
+      done.push_back(left[pick]);
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+    if (!changed || !valid(&done)) return false;
+    *steps = std::move(done);
+    return true;
+  }
+
+ private:
+  size_t choose(const std::vector<PlanStep>& done, const std::vector<PlanStep>& left) {
+    if (done.empty()) return first(left);
+    ValueId prev = subject(task_, done.back().inst);
+    if (prev != kNoValue) {
+      for (size_t i = 0; i < left.size(); ++i) {
+        if (subject(task_, left[i].inst) != prev) continue;
+        if (i == 0 || valid_with(done, left, i)) return i;
+        break;  // the next step on it cannot come yet: keep the order
+      }
+    }
+    for (size_t i = 0; i < left.size(); ++i) {
+      if (all_pres_hold(left[i].inst)) {
+        if (i == 0 || valid_with(done, left, i)) return i;
+        break;
+      }
+    }
+    return 0;
+  }
+
+  // The step to do first: the plan's own when all its preconditions hold
+  // now; else the earliest step that may come first and all of whose
+  // preconditions, at every level, hold now, unless it was charged as a
+  // first step that did not work (HPN's "orders that did not work"); else
+  // the plan's own.
+  size_t first(const std::vector<PlanStep>& left) {
+    if (all_pres_hold(left[0].inst)) return 0;
+    if (size_t i = unblocking(left); i != 0) return i;
+    for (size_t i = 1; i < left.size(); ++i) {
+      if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
+      if (all_pres_hold(left[i].inst) && valid_with({}, left, i)) return i;
+    }
+    return 0;
+  }
+
+  // Where the plan's first step has another step's subject in its way (a
+  // body to be washed next stands on the path of the first one to the
+  // washer), the earliest step on that subject, if it may come first and
+  // the first step's subject is not in its own way: done first, the body
+  // is not moved aside only to be picked again later. Else 0.
+  size_t unblocking(const std::vector<PlanStep>& left) {
+    std::set<ValueId> subjects;
+    for (const PlanStep& st : left) subjects.insert(subject(task_, st.inst));
+    subjects.erase(kNoValue);
+    ValueId own = subject(task_, left[0].inst);
+    std::set<ValueId> blockers = in_the_way(left[0].inst, subjects);
+    std::set<ValueId> tried;
+    for (size_t i = 1; i < left.size(); ++i) {
+      ValueId b = subject(task_, left[i].inst);
+      if (b == own || blockers.count(b) == 0 || !tried.insert(b).second) continue;
+      if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
+      if (in_the_way(left[i].inst, subjects).count(own) == 0 && valid_with({}, left, i)) return i;
+    }
+    return 0;
+  }
+
+  // The `subjects` that stand in the way of `s` now: named in a
+  // precondition of s (at any level) that does not hold, or in one that does
+  // not hold of a definitional instance (no primitive: Clear, Vacate)
+  // achieving such a precondition. Its own subject is left out.
+  std::set<ValueId> in_the_way(const StepInstance& s, const std::set<ValueId>& subjects) {
+    std::set<ValueId> out;
+    auto note = [&](Lit l) {
+      for (ValueId v : task_.atoms.get(l.atom).args) {
+        if (subjects.count(v) != 0) out.insert(v);
+      }
+    };
+    for (const auto& [level, p] : s.pres) {
+      if (task_.holds(p, world_)) continue;
+      note(p);
+      for (ir::OperatorId op : achievers(task_.atoms.fluent(p.atom))) {
+        inst_.instances(op, p, goal_, [&](StepInstance& d) {
+          if (d.has_prim) return;
+          for (const auto& [l2, q] : d.pres) {
+            if (!task_.holds(q, world_)) note(q);
+          }
+        });
+      }
+    }
+    out.erase(subject(task_, s));
+    return out;
+  }
+
+  // Operators whose target is fluent f, in declaration order.
+  std::vector<ir::OperatorId> achievers(ir::FluentId f) const {
+    std::vector<ir::OperatorId> out;
+    for (size_t o = 0; o < task_.module.operators.size(); ++o) {
+      ir::OperatorId id(static_cast<uint32_t>(o));
+      if (task_.module.op(id).target.fluent == f) out.push_back(id);
+    }
+    return out;
+  }
+
+  bool all_pres_hold(const StepInstance& s) {
+    for (const auto& [level, p] : s.pres) {
+      if (!task_.holds(p, world_)) return false;
+    }
+    return true;
+  }
+
+  // done + left[i] + the rest of left in order: still a plan?
+  bool valid_with(const std::vector<PlanStep>& done, const std::vector<PlanStep>& left, size_t i) {
+    std::vector<PlanStep> order = done;
+    order.push_back(left[i]);
+    for (size_t k = 0; k < left.size(); ++k) {
+      if (k != i) order.push_back(left[k]);
+    }
+    return valid(&order);
+  }
+
+  // Sets the g_i of `order`; true when it is a plan for the goal from now.
+  bool valid(std::vector<PlanStep>* order) {
+    if (!regress_step_goals(inst_, goal_, levels_, order)) return false;
+    Goal pre;
+    Lit clobbered;
+    const PlanStep& first = order->front();
+    if (!inst_.preimage(first.inst, first.inst.target, first.goal, levels_, &pre, &clobbered)) return false;
+    return task_.holds_all(pre, world_);
+  }
+
+  Task& task_;
+  World& world_;
+  const Goal& goal_;
+  const Levels& levels_;
+  const Penalties* charged_;
+  Instantiator inst_;
+};
+
+}  // namespace
+
+bool serialize_steps(Task& task, World& world, const Goal& goal, const Levels& levels, const Penalties* charged,
+                     std::vector<PlanStep>* steps) {
+  if (steps->size() < 3) return false;
+  // Plans with definitional steps (Clear, Vacate, Stow: the bodies in the
+  // way of one step, moved aside) are left alone: their order is how the
+  // parking places are chosen, one after the other.
+  for (const PlanStep& st : *steps) {
+    if (!st.inst.has_prim) return false;
+  }
+  return Serializer(task, world, goal, levels, charged).run(steps);
+}
+
+}  // namespace hpn::planner
