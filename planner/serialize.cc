@@ -21,7 +21,12 @@ ValueId subject(const Task& task, const StepInstance& s) {
 class Serializer {
  public:
   Serializer(Task& task, World& world, const Goal& goal, const Levels& levels, const Penalties* charged)
-      : task_(task), world_(world), goal_(goal), levels_(levels), charged_(charged), inst_(task, world, nullptr) {}
+      : task_(task),
+        world_(world),
+        goal_(goal),
+        levels_(levels),
+        charged_(charged),
+        inst_(task, world, nullptr) {}
 
   bool run(std::vector<PlanStep>* steps) {
     std::vector<PlanStep> done, left = *steps;
@@ -167,8 +172,8 @@ class Serializer {
 
 }  // namespace
 
-bool serialize_steps(Task& task, World& world, const Goal& goal, const Levels& levels, const Penalties* charged,
-                     std::vector<PlanStep>* steps) {
+bool serialize_steps(Task& task, World& world, const Goal& goal, const Levels& levels,
+                     const Penalties* charged, std::vector<PlanStep>* steps) {
   if (steps->size() < 3) return false;
   // Plans with definitional steps (Clear, Vacate, Stow: the bodies in the
   // way of one step, moved aside) are left alone: their order is how the

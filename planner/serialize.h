@@ -22,7 +22,7 @@ namespace hpn::planner {
 // regressed anew, the first step's preimage holding now); a step `charged`
 // (may be null) is not moved to the front. Plans with a definitional step
 // keep their order. Returns whether the order changed.
-bool serialize_steps(Task& task, World& world, const Goal& goal, const Levels& levels, const Penalties* charged,
-                     std::vector<PlanStep>* steps);
+bool serialize_steps(Task& task, World& world, const Goal& goal, const Levels& levels,
+                     const Penalties* charged, std::vector<PlanStep>* steps);
 
 }  // namespace hpn::planner

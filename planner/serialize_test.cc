@@ -70,16 +70,20 @@ std::vector<std::string> run(const std::string& domain, const std::string& probl
 }
 
 TEST(Serialize, FinishesOneObjectBeforeStartingTheNext) {
-  const std::string prob = "problem p for w\nobject a, b: Object\ngoal Stored(a) and Stored(b) and Clean(a) and Clean(b)\n";
-  const std::vector<std::string> interleaved = {"load(b)", "wash(b)", "load(a)", "wash(a)", "store(b)", "store(a)"};
+  const std::string prob =
+      "problem p for w\nobject a, b: Object\ngoal Stored(a) and Stored(b) and Clean(a) and Clean(b)\n";
+  const std::vector<std::string> interleaved = {"load(b)", "wash(b)",  "load(a)",
+                                                "wash(a)", "store(b)", "store(a)"};
   EXPECT_EQ(run(kWasher, prob, false), interleaved);
-  const std::vector<std::string> grouped = {"load(b)", "wash(b)", "store(b)", "load(a)", "wash(a)", "store(a)"};
+  const std::vector<std::string> grouped = {"load(b)", "wash(b)", "store(b)",
+                                            "load(a)", "wash(a)", "store(a)"};
   EXPECT_EQ(run(kWasher, prob, true), grouped);
 }
 
 TEST(Serialize, StartsWithAStepThatCanBeDoneNow) {
-  const std::string prob = "problem p for r\nobject r1, r2: Room\ninit Tidy(r1) = true\n"
-                           "goal Mopped(r1) and Mopped(r2) and Vacuumed(r1) and Vacuumed(r2)\n";
+  const std::string prob =
+      "problem p for r\nobject r1, r2: Room\ninit Tidy(r1) = true\n"
+      "goal Mopped(r1) and Mopped(r2) and Vacuumed(r1) and Vacuumed(r2)\n";
   // The planner's own order tidies r2 first and interleaves the rooms.
   const std::vector<std::string> own = {"tidy(r2)", "vacuum(r2)", "vacuum(r1)", "mop(r2)", "mop(r1)"};
   EXPECT_EQ(run(kRooms, prob, false), own);
@@ -89,8 +93,9 @@ TEST(Serialize, StartsWithAStepThatCanBeDoneNow) {
 }
 
 TEST(Serialize, DoesFirstWhatStandsInTheWayOfTheFirstStep) {
-  const std::string base = "problem p for u\nobject a, b, c: Object\n"
-                           "init WayFree(a, b) = true and WayFree(a, c) = true and WayFree(c, b) = true\n";
+  const std::string base =
+      "problem p for u\nobject a, b, c: Object\n"
+      "init WayFree(a, b) = true and WayFree(a, c) = true and WayFree(c, b) = true\n";
   // a stands in b's way and in c's; nothing is in a's.
   const std::string prob = base + "goal Done(b) and Done(a) and Done(c)\n";
   const std::vector<std::string> own = run(kWays, prob, false);

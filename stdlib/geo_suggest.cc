@@ -82,17 +82,18 @@ const std::vector<Vec2>& GeometricWorld::route_to(const Vec2& target) const {
 }
 
 int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
-  if (corridors_version_ != version_) {
+  if (corridors_version_ != version_ || corridors_paths_ != paths_.size()) {
     corridors_.clear();
     corridors_version_ = version_;
+    corridors_paths_ = paths_.size();
   }
   PointKey key{o, std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)};
   auto known = corridors_.find(key);
   if (known != corridors_.end()) return known->second;
   double width = radius(robot_shape_) + 2 * radius(bodies_[static_cast<size_t>(o)].shape) + 0.05;
-  auto near_route = [&](const std::vector<Vec2>& r) {
+  auto near_route = [&](const std::vector<Vec2>& r, double w) {
     for (size_t i = 0; i + 1 < r.size(); ++i) {
-      if (geometry::segment_distance(p, r[i], r[i + 1]) < width) return true;
+      if (geometry::segment_distance(p, r[i], r[i + 1]) < w) return true;
     }
     return false;
   };
@@ -100,7 +101,7 @@ int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
   for (const auto& r : regions_) {
     if (r.name.empty()) break;  // named regions come first
     geometry::Box2 b = r.area.bounds();
-    n += near_route(route_to((b.lo + b.hi) / 2)) ? 1 : 0;
+    n += near_route(route_to((b.lo + b.hi) / 2), width) ? 1 : 0;
     // Standing in a named region (a washer, a storage shelf, a room) takes
     // room that a goal is likely to want.
     double grow = radius(bodies_[static_cast<size_t>(o)].shape);
@@ -108,12 +109,44 @@ int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
                   p.y() < b.hi.y() + grow;
     n += inside ? 1 : 0;
   }
+  // The way to another body is the path planned for it where there is one
+  // (taken back carrying it: as wide as the robot or as the reach of the
+  // body at its grip, whichever is wider), else the route to it.
+  std::vector<Vec2> along;
   for (size_t q = 0; q < bodies_.size(); ++q) {
     if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
-    n += near_route(route_to(bodies_[q].pose.position())) ? 1 : 0;
+    const Path2* planned = known_path_to(q);
+    if (planned == nullptr) {
+      n += near_route(route_to(bodies_[q].pose.position()), width) ? 1 : 0;
+      continue;
+    }
+    along.clear();
+    for (const Pose2& at : planned->poses) along.push_back(at.position());
+    double reach =
+        std::max(radius(robot_shape_), bodies_[q].grip.position().norm() + radius(bodies_[q].shape));
+    n += near_route(along, reach + radius(bodies_[static_cast<size_t>(o)].shape) + 0.05) ? 1 : 0;
   }
   corridors_.emplace(key, n);
   return n;
+}
+
+const Path2* GeometricWorld::known_path_to(size_t q) const {
+  const Pose2& at = bodies_[q].pose;
+  auto fp = footprint_index_.find(std::make_tuple(static_cast<int>(q), at.x, at.y, at.theta));
+  if (fp == footprint_index_.end()) return nullptr;
+  auto known = path_index_.find({static_cast<int>(q), fp->second});
+  return known == path_index_.end() ? nullptr : &paths_[known->second].path;
+}
+
+void GeometricWorld::plan_leaving_paths(int o, const std::vector<uint32_t>& avoid) {
+  std::string reason = empty_reason_;
+  for (size_t q = 0; q < bodies_.size(); ++q) {
+    if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
+    bool leaving = false;
+    for (uint32_t a : avoid) leaving = leaving || (regions_[a].owner < 0 && overlaps(static_cast<int>(q), a));
+    if (leaving) suggest_paths(static_cast<int>(q), footprint_handle(static_cast<int>(q), bodies_[q].pose));
+  }
+  empty_reason_ = reason;
 }
 
 namespace {
@@ -199,6 +232,7 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
   double spacing = grid_spacing(workspace_.bounds());
   // Out of the likely future routes first, then near where the body is.
   Vec2 here = body.pose.position();
+  plan_leaving_paths(o, avoid);
   auto cost = [&](const Vec2& p) { return 1000.0 * corridors_blocked(o, p) + (p - here).norm(); };
   auto park = [&](double theta) {
     Region free = free_within(o, theta, within);

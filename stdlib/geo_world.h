@@ -222,6 +222,13 @@ class GeometricWorld : public planner::World {
   // How many likely future routes (home to each named region and to each
   // other body) a body parked at p would stand in.
   int corridors_blocked(int o, const Vec2& p) const;
+  // The path planned for body q to where it stands now, if one was (null:
+  // none yet): the way it will be taken, which the route to it only
+  // approximates.
+  const Path2* known_path_to(size_t q) const;
+  // Plans the paths of the other bodies that overlap a region of `avoid`
+  // (the ones that are to leave it too), so that parking o keeps off them.
+  void plan_leaving_paths(int o, const std::vector<uint32_t>& avoid);
   // A collision-free route for the bare robot from home to `target` (the
   // straight line when there is none), planned once and kept: the fixed
   // obstacles never move.
@@ -319,6 +326,7 @@ class GeometricWorld : public planner::World {
   };
   mutable std::unordered_map<PointKey, int, PointKeyHash> corridors_;
   mutable uint64_t corridors_version_ = UINT64_MAX;
+  mutable size_t corridors_paths_ = 0;  // paths_.size() when corridors_ was filled
   mutable std::map<std::tuple<int, long long, uint32_t>, Region> grown_by_;
   struct GrownPieces {
     Pieces pieces;

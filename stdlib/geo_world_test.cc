@@ -73,6 +73,34 @@ TEST(GeoWorld, SweptVolumeOfStraightAndTurningPaths) {
   EXPECT_GT(t.w->swept(straight, 0).area(), 4.5 * 0.5 - 1e-9);
 }
 
+// Two rooms, a wall at x = 5 with doorways at y 0.5-1.5 and 4.5-5.5; a crate
+// stands in the near one, so the way to q (round the crate, through the
+// far doorway) is not the bare robot's route (through the near one).
+const std::string kTwoDoors =
+    "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (1, 1)\n"
+    "  region west = rect(0, 0, 4.9, 6)\n  region east = rect(5.1, 0, 10, 6)\n"
+    "  obstacle rect(4.9, 0, 5.1, 0.5)\n  obstacle rect(4.9, 1.5, 5.1, 4.5)\n  obstacle rect(4.9, 5.5, 5.1, "
+    "6)\n"
+    "  body crate box(0.4, 0.4) at (5, 1)\n  body q box(0.4, 0.4) at (8, 3)\n  body o box(0.4, 0.4) at (5.6, "
+    "5.5)";
+
+TEST(GeoWorld, ParkingKeepsOffThePathsOfTheBodiesLeavingToo) {
+  World t(kTwoDoors, "crate, q, o");
+  ASSERT_TRUE(t.w);
+  // o, beside the far doorway, parked in the west room out of the east one,
+  // which q must leave too: not where q will be carried past (the places
+  // nearest o are just beside that way).
+  ValueId within = t.task->values.set({t.region("west")});
+  ValueId avoid = t.task->values.set({t.region("east")});
+  std::vector<ValueId> parks = t.seq(t.call("suggest_parking_in", {t.obj("o"), within, avoid, t.start()}));
+  ASSERT_FALSE(parks.empty());
+  ValueId at_q = t.call("location", {t.obj("q"), t.start()});
+  std::vector<ValueId> way = t.seq(t.call("suggest_paths", {t.obj("q"), at_q, t.w->home(), t.start()}));
+  ASSERT_EQ(way.size(), 1u);
+  ValueId swept = t.call("swept_vol", {way[0]});
+  for (ValueId park : parks) EXPECT_EQ(t.call("overlaps_region", {park, swept}), planner::kFalse);
+}
+
 TEST(GeoWorld, SuggestersAndPrimitives) {
   World t(kRoom);
   ASSERT_TRUE(t.w);
