@@ -84,50 +84,73 @@ const std::vector<Vec2>& GeometricWorld::route_to(const Vec2& target) const {
 int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
   if (corridors_version_ != version_ || corridors_paths_ != paths_.size()) {
     corridors_.clear();
+    corridor_lines_.clear();
     corridors_version_ = version_;
     corridors_paths_ = paths_.size();
   }
   PointKey key{o, std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)};
   auto known = corridors_.find(key);
   if (known != corridors_.end()) return known->second;
-  double width = radius(robot_shape_) + 2 * radius(bodies_[static_cast<size_t>(o)].shape) + 0.05;
-  auto near_route = [&](const std::vector<Vec2>& r, double w) {
-    for (size_t i = 0; i + 1 < r.size(); ++i) {
-      if (geometry::segment_distance(p, r[i], r[i + 1]) < w) return true;
-    }
-    return false;
-  };
+  auto lines = corridor_lines_.find(o);
+  if (lines == corridor_lines_.end()) lines = corridor_lines_.emplace(o, corridor_lines(o)).first;
   int n = 0;
+  for (const Corridor& c : lines->second) {
+    if (p.x() < c.box.lo.x() || p.x() > c.box.hi.x() || p.y() < c.box.lo.y() || p.y() > c.box.hi.y()) continue;
+    for (size_t i = 0; i + 1 < c.line.size(); ++i) {
+      if (geometry::segment_distance(p, c.line[i], c.line[i + 1]) < c.width) {
+        ++n;
+        break;
+      }
+    }
+  }
+  // Standing in a named region (a washer, a storage shelf, a room) takes
+  // room that a goal is likely to want.
+  double grow = radius(bodies_[static_cast<size_t>(o)].shape);
   for (const auto& r : regions_) {
     if (r.name.empty()) break;  // named regions come first
     geometry::Box2 b = r.area.bounds();
-    n += near_route(route_to((b.lo + b.hi) / 2), width) ? 1 : 0;
-    // Standing in a named region (a washer, a storage shelf, a room) takes
-    // room that a goal is likely to want.
-    double grow = radius(bodies_[static_cast<size_t>(o)].shape);
     bool inside = p.x() > b.lo.x() - grow && p.x() < b.hi.x() + grow && p.y() > b.lo.y() - grow &&
                   p.y() < b.hi.y() + grow;
     n += inside ? 1 : 0;
   }
+  corridors_.emplace(key, n);
+  return n;
+}
+
+std::vector<GeometricWorld::Corridor> GeometricWorld::corridor_lines(int o) const {
+  std::vector<Corridor> out;
+  double parked = radius(bodies_[static_cast<size_t>(o)].shape);
+  double width = radius(robot_shape_) + 2 * parked + 0.05;
+  auto add = [&](std::vector<Vec2> line, double w) {
+    Corridor c{std::move(line), w, {}};
+    c.box.lo = c.box.hi = c.line.front();
+    for (const Vec2& v : c.line) c.box.extend(v);
+    c.box.lo -= Vec2(w, w);
+    c.box.hi += Vec2(w, w);
+    out.push_back(std::move(c));
+  };
+  for (const auto& r : regions_) {
+    if (r.name.empty()) break;  // named regions come first
+    geometry::Box2 b = r.area.bounds();
+    add(route_to((b.lo + b.hi) / 2), width);
+  }
   // The way to another body is the path planned for it where there is one
   // (taken back carrying it: as wide as the robot or as the reach of the
   // body at its grip, whichever is wider), else the route to it.
-  std::vector<Vec2> along;
   for (size_t q = 0; q < bodies_.size(); ++q) {
     if (static_cast<int>(q) == o || !bodies_[q].present || bodies_[q].held) continue;
     const Path2* planned = known_path_to(q);
     if (planned == nullptr) {
-      n += near_route(route_to(bodies_[q].pose.position()), width) ? 1 : 0;
+      add(route_to(bodies_[q].pose.position()), width);
       continue;
     }
-    along.clear();
+    std::vector<Vec2> along;
     for (const Pose2& at : planned->poses) along.push_back(at.position());
     double reach =
         std::max(radius(robot_shape_), bodies_[q].grip.position().norm() + radius(bodies_[q].shape));
-    n += near_route(along, reach + radius(bodies_[static_cast<size_t>(o)].shape) + 0.05) ? 1 : 0;
+    add(std::move(along), reach + parked + 0.05);
   }
-  corridors_.emplace(key, n);
-  return n;
+  return out;
 }
 
 const Path2* GeometricWorld::known_path_to(size_t q) const {

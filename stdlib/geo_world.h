@@ -222,6 +222,14 @@ class GeometricWorld : public planner::World {
   // How many likely future routes (home to each named region and to each
   // other body) a body parked at p would stand in.
   int corridors_blocked(int o, const Vec2& p) const;
+  // The routes and paths corridors_blocked tests for body o, with how near
+  // a point must be to stand in each, and their boxes grown by that.
+  struct Corridor {
+    std::vector<Vec2> line;
+    double width;
+    geometry::Box2 box;
+  };
+  std::vector<Corridor> corridor_lines(int o) const;
   // The path planned for body q to where it stands now, if one was (null:
   // none yet): the way it will be taken, which the route to it only
   // approximates.
@@ -327,6 +335,7 @@ class GeometricWorld : public planner::World {
   mutable std::unordered_map<PointKey, int, PointKeyHash> corridors_;
   mutable uint64_t corridors_version_ = UINT64_MAX;
   mutable size_t corridors_paths_ = 0;  // paths_.size() when corridors_ was filled
+  mutable std::unordered_map<int, std::vector<Corridor>> corridor_lines_;  // by body, as corridors_
   mutable std::map<std::tuple<int, long long, uint32_t>, Region> grown_by_;
   struct GrownPieces {
     Pieces pieces;
