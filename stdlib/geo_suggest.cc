@@ -95,7 +95,8 @@ int GeometricWorld::corridors_blocked(int o, const Vec2& p) const {
   if (lines == corridor_lines_.end()) lines = corridor_lines_.emplace(o, corridor_lines(o)).first;
   int n = 0;
   for (const Corridor& c : lines->second) {
-    if (p.x() < c.box.lo.x() || p.x() > c.box.hi.x() || p.y() < c.box.lo.y() || p.y() > c.box.hi.y()) continue;
+    if (p.x() < c.box.lo.x() || p.x() > c.box.hi.x() || p.y() < c.box.lo.y() || p.y() > c.box.hi.y())
+      continue;
     for (size_t i = 0; i + 1 < c.line.size(); ++i) {
       if (geometry::segment_distance(p, c.line[i], c.line[i + 1]) < c.width) {
         ++n;
