@@ -13,9 +13,15 @@ Steps counted:
   where o starts in the washer);
 * each Vacuumed(r) and Mopped(r): one step;
 * each body no goal names that a goal body's pick or place cannot be
-  reached without moving (below): a pick and a place of it, since the
+  reached without moving (below), or that leaves the goal body no place in
+  its region (the disk inscribed in its footprint, inside the region and
+  off the other body, has nowhere to go): a pick and a place of it, since the
   robot holds at most one body and is empty-handed at a pick and holding
   the goal body at a place;
+* goal bodies that keep each other from their places in a cycle (two
+  bodies to swap): one of each cycle moved aside first, a pick and a place
+  more (a minimum feedback vertex set of the "keeps from its place" graph;
+  see _moved_twice);
 * each other body standing on the floor of a room to be cleaned (the world
   refuses vacuum and mop then): a pick and a place, since in the cleaning
   prelude only Stow and Vacate make a body leave a room, and both put it
@@ -134,12 +140,64 @@ class Relaxation:
             return None
         return inner.buffer((self.robot_circ + _circumradius(pts) + GRIP_GAP) * OUTER + 1e-3, SEGS)
 
+    def fills(self, body, placed, region):
+        """True when `placed` has no place in region clear of body where it starts: its footprint holds
+        the disk of its inradius, which must lie in the region and off the other body."""
+        d = _inradius(self.w["bodies"][placed][1]) - 1e-3
+        centres = self.w["regions"][region].buffer(-d, SEGS, join_style=2)
+        return centres.difference(self.w["bodies"][body][0].buffer(d, SEGS)).is_empty
+
     def blocks(self, body, zone):
         """True when the robot cannot reach zone with body where it starts (and no other body)."""
         free = self.fixed_free.difference(self.w["bodies"][body][0].buffer(self.r - 1e-3, SEGS))
         pieces = getattr(free, "geoms", [free])
         home = [p for p in pieces if p.intersects(self.w["home"])]
         return bool(home) and not any(p.intersects(zone) for p in home)
+
+
+def _moved_twice(w, relax):
+    """The fewest goal bodies that must be moved twice: among bodies whose
+    goal is only In(x, r), not true yet, let x -> y when y, where it starts,
+    keeps x from every place in r. Then y leaves its start before x's last
+    place. Along a cycle, take the body whose last place comes first: the
+    next one has left its start but not had its last place, and was not
+    held then (the robot held the first), so it was put down elsewhere
+    first: a pick and a place more. Every cycle has such a body, so they
+    hit every cycle: at least a minimum feedback vertex set, found here by
+    trying every set of bodies, the smallest first."""
+    import itertools
+    clean = {args[0] for f, args in w["goal"] if f == "Clean"}
+    single = {}
+    for fluent, args in w["goal"]:
+        if fluent == "In" and args[0] in w["bodies"] and args[1] in w["regions"] and args[0] not in clean:
+            if not w["regions"][args[1]].buffer(1e-6).contains(w["bodies"][args[0]][0]):
+                single[args[0]] = args[1]
+    if len(single) < 2 or len(single) > 12:
+        return []
+    def keeps(y, x):
+        z = relax.zone_place(x, single[x])
+        return relax.fills(y, x, single[x]) or (z is not None and relax.blocks(y, z))
+    edges = {x: [y for y in single if y != x and keeps(y, x)] for x in single}
+
+    def acyclic(removed):
+        state = {}
+
+        def visit(x):
+            state[x] = 1
+            for y in edges[x]:
+                if y in removed or state.get(y) == 2:
+                    continue
+                if state.get(y) == 1 or not visit(y):
+                    return False
+            state[x] = 2
+            return True
+        return all(x in removed or state.get(x) == 2 or visit(x) for x in sorted(single))
+
+    for k in range(len(single)):
+        for removed in itertools.combinations(sorted(single), k):
+            if acyclic(set(removed)):
+                return list(removed)
+    return sorted(single)
 
 
 def bound(text):
@@ -155,8 +213,9 @@ def bound(text):
             if not w["regions"][args[1]].buffer(1e-6).contains(w["bodies"][args[0]][0]):
                 steps += 2
                 reasons.append(f"2: pick and place {args[0]} into {args[1]}")
-                sites += [(f"picking {args[0]}", relax.zone_pick(args[0])),
-                          (f"placing {args[0]} in {args[1]}", relax.zone_place(args[0], args[1]))]
+                sites += [(f"picking {args[0]}", relax.zone_pick(args[0]), None),
+                          (f"placing {args[0]} in {args[1]}", relax.zone_place(args[0], args[1]),
+                           (args[0], args[1]))]
         elif fluent == "Clean" and args[0] in w["bodies"]:
             goal_bodies.add(args[0])
             if washer is not None and washer.buffer(1e-6).contains(w["bodies"][args[0]][0]):
@@ -165,18 +224,24 @@ def bound(text):
             else:
                 steps += 3
                 reasons.append(f"3: pick {args[0]}, place it in the washer, wash it")
-                sites.append((f"picking {args[0]}", relax.zone_pick(args[0])))
+                sites.append((f"picking {args[0]}", relax.zone_pick(args[0]), None))
                 if washer is not None:
-                    sites.append((f"placing {args[0]} in the washer", relax.zone_place(args[0], "washer")))
+                    sites.append((f"placing {args[0]} in the washer", relax.zone_place(args[0], "washer"),
+                                  (args[0], "washer")))
         elif fluent in ("Vacuumed", "Mopped") and args[0] in w["regions"]:
             steps += 1
             rooms.append(args[0])
     if rooms:
         reasons.append(f"{len(rooms)}: vacuum and mop steps")
+    twice = _moved_twice(w, relax)
+    if twice:
+        steps += 2 * len(twice)
+        reasons.append(f"{2 * len(twice)}: {', '.join(twice)} moved aside before their own place (goal bodies "
+                       "that keep each other from their places, in a cycle)")
     moved = set()
     for body in sorted(set(w["bodies"]) - goal_bodies):
-        for what, zone in sites:
-            if zone is not None and relax.blocks(body, zone):
+        for what, zone, place in sites:
+            if (zone is not None and relax.blocks(body, zone)) or (place and relax.fills(body, *place)):
                 steps += 2
                 moved.add(body)
                 reasons.append(f"2: {body} is in the way of {what}")

@@ -64,5 +64,28 @@ class LowerBoundTest(unittest.TestCase):
         self.assertEqual(lower_bound.bound(narrow.replace("B_POSE", "(5, 2.7, 0.7)"))[0], 7)
 
 
+    def test_bodies_to_swap_move_one_aside(self):
+        with open(os.path.join(ROOT, "examples", "swap", "problem.hpn")) as f:
+            text = f.read()
+        steps, why = lower_bound.bound(text)
+        self.assertEqual(steps, 6)  # a and b fill each other's regions: one is put down elsewhere first
+        self.assertTrue(any("in a cycle" in line for line in why))
+        # Regions with room for both: no cycle, each moved once.
+        roomy = text.replace("rect(1, 0.5, 2, 1.5)", "rect(0.5, 0.5, 3, 1.5)").replace(
+            "rect(6, 0.5, 7, 1.5)", "rect(5, 0.5, 7.5, 1.5)")
+        self.assertEqual(lower_bound.bound(roomy)[0], 4)
+        # One way only (b's region is elsewhere): b goes first, nothing moved twice.
+        one_way = text.replace("rect(1, 0.5, 2, 1.5)", "rect(1, 3, 2, 4)")
+        self.assertEqual(lower_bound.bound(one_way)[0], 4)
+
+    def test_body_filling_the_target_counts(self):
+        # b stands in the middle of a storage only a little larger than a: a has no place there.
+        text = CORRIDOR.replace("rect(8, 4, 9.5, 5.5)", "rect(8.5, 4.5, 9.1, 5.1)").replace(
+            "B_POSE", "(8.8, 4.8)")
+        steps, why = lower_bound.bound(text)
+        self.assertEqual(steps, 7)
+        self.assertIn("2: b is in the way of placing a in storage", why)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -100,8 +100,9 @@ class Serializer {
 
   // The `subjects` that stand in the way of `s` now: named in a
   // precondition of s (at any level) that does not hold, or in one that does
-  // not hold of a definitional instance (no primitive: Clear, Vacate)
-  // achieving such a precondition. Its own subject is left out.
+  // not hold of a definitional instance that chooses nothing (Clear: the
+  // bodies on a region) achieving such a precondition. Its own subject is
+  // left out.
   std::set<ValueId> in_the_way(const StepInstance& s, const std::set<ValueId>& subjects) {
     std::set<ValueId> out;
     auto note = [&](Lit l) {
@@ -125,12 +126,18 @@ class Serializer {
     return out;
   }
 
-  // Operators whose target is fluent f, in declaration order.
+  // The definitional operators whose target is fluent f and that choose
+  // nothing (no `exists`: instantiating them calls no suggester), in
+  // declaration order.
   std::vector<ir::OperatorId> achievers(ir::FluentId f) const {
     std::vector<ir::OperatorId> out;
     for (size_t o = 0; o < task_.module.operators.size(); ++o) {
       ir::OperatorId id(static_cast<uint32_t>(o));
-      if (task_.module.op(id).target.fluent == f) out.push_back(id);
+      const ir::Operator& op = task_.module.op(id);
+      if (op.target.fluent != f || op.has_prim) continue;
+      bool chooses = false;
+      for (const ir::Clause& c : op.clauses) chooses = chooses || c.kind == ir::ClauseKind::kExists;
+      if (!chooses) out.push_back(id);
     }
     return out;
   }
