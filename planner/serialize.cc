@@ -26,7 +26,19 @@ class Serializer {
         goal_(goal),
         levels_(levels),
         charged_(charged),
-        inst_(task, world, nullptr) {}
+        inst_(task, world, nullptr),
+        expanders_(task.module.fluents.size()) {
+    // The definitional operators that choose nothing (no `exists`:
+    // instantiating them calls no suggester), by target fluent, in
+    // declaration order: the ones in_the_way looks through.
+    for (size_t o = 0; o < task.module.operators.size(); ++o) {
+      ir::OperatorId id(static_cast<uint32_t>(o));
+      const ir::Operator& op = task.module.op(id);
+      bool chooses = false;
+      for (const ir::Clause& c : op.clauses) chooses = chooses || c.kind == ir::ClauseKind::kExists;
+      if (!op.has_prim && !chooses) expanders_[op.target.fluent.index()].push_back(id);
+    }
+  }
 
   bool run(std::vector<PlanStep>* steps) {
     std::vector<PlanStep> done, left = *steps;
@@ -113,7 +125,7 @@ class Serializer {
     for (const auto& [level, p] : s.pres) {
       if (task_.holds(p, world_)) continue;
       note(p);
-      for (ir::OperatorId op : achievers(task_.atoms.fluent(p.atom))) {
+      for (ir::OperatorId op : expanders_[task_.atoms.fluent(p.atom).index()]) {
         inst_.instances(op, p, goal_, [&](StepInstance& d) {
           if (d.has_prim) return;
           for (const auto& [l2, q] : d.pres) {
@@ -123,22 +135,6 @@ class Serializer {
       }
     }
     out.erase(subject(task_, s));
-    return out;
-  }
-
-  // The definitional operators whose target is fluent f and that choose
-  // nothing (no `exists`: instantiating them calls no suggester), in
-  // declaration order.
-  std::vector<ir::OperatorId> achievers(ir::FluentId f) const {
-    std::vector<ir::OperatorId> out;
-    for (size_t o = 0; o < task_.module.operators.size(); ++o) {
-      ir::OperatorId id(static_cast<uint32_t>(o));
-      const ir::Operator& op = task_.module.op(id);
-      if (op.target.fluent != f || op.has_prim) continue;
-      bool chooses = false;
-      for (const ir::Clause& c : op.clauses) chooses = chooses || c.kind == ir::ClauseKind::kExists;
-      if (!chooses) out.push_back(id);
-    }
     return out;
   }
 
@@ -175,6 +171,7 @@ class Serializer {
   const Levels& levels_;
   const Penalties* charged_;
   Instantiator inst_;
+  std::vector<std::vector<ir::OperatorId>> expanders_;  // by FluentId
 };
 
 }  // namespace
