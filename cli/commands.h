@@ -54,6 +54,7 @@ struct SolveOptions {
   std::string peephole;           // "on", "off", empty: the default
   std::string serialize;          // "on", "off", empty: the default
   std::string partial;            // "on", "off", empty: the default
+  std::string dead_ends;          // "on", "off", empty: the default (on)
   std::string direction;          // "regression", "progression", empty: the default
   std::string lazy;               // "on", "off", empty: the default
   std::string improve;            // "on", "off", empty: the default

@@ -60,6 +60,10 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
                  "on or off: regress a goal's literals that hold now only when the search returns to it "
                  "(default: on for .hpn problems, off for PDDL)")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--dead-ends", o.dead_ends,
+                 "on or off: in a flat PLAN call, drop a goal with a literal that nothing achieves there "
+                 "(default: on)")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--direction", o.direction,
                  "regression or progression: search back from the goal, or forward from the state over the "
                  "ground task where it grounds (default: progression for PDDL, regression for .hpn problems)")
@@ -103,6 +107,7 @@ bool parse_solve_args(std::vector<std::string> words, SolveOptions* o, std::stri
 }
 
 constexpr uint64_t kFallbackAfter = 200;
+constexpr uint64_t kFlatFallbackAfter = 5000;
 // The improvement's budget in ForwardRelaxed::work units (about 0.3 s here):
 // gripper prob20's 125 steps need 24 million after greedy search's 2.
 constexpr uint64_t kImproveWork = 30000000;
@@ -146,6 +151,11 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   // call needs that many, and lost on the plateaus of clutter).
   if (!grounded && o.search.empty() && o.heuristic.empty() && o.weight < 0) {
     ho.fallback.after = kFallbackAfter;
+    // And in a world, weighted A* on h_FF for a flat call those two have
+    // not solved within kFlatFallbackAfter (docs/planner.md, "Flat plans in
+    // a world": h_add solved 12 of 12 generated houses, h_FF 12 of 12
+    // generated washing variants and the paper's wash and wash_all).
+    if (geometric) ho.flat_fallback.after = kFlatFallbackAfter;
   }
   // Measured (docs/planner.md): preferred actions pay forward (LAMA's
   // boost), not for regression's helpful operators.
@@ -157,6 +167,7 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   // them made every cluttered instance solvable; on the IPC instances it
   // slowed gripper and lengthened logistics plans.
   ho.partial_expansion = o.partial.empty() ? !grounded : o.partial == "on";
+  ho.dead_ends = o.dead_ends != "off";
   ho.memory_limit_mb = o.memory_limit_mb ? o.memory_limit_mb : (planner::physical_memory_bytes() >> 20) / 2;
   return ho;
 }

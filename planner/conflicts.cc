@@ -24,7 +24,8 @@ ConflictChecker::PatArg ConflictChecker::compile(const ir::Expr& e, ir::TypeRef 
   return a;
 }
 
-ConflictChecker::ConflictChecker(Task& task, World& world) : task_(task), world_(world) {
+ConflictChecker::ConflictChecker(Task& task, World& world, bool flat_start)
+    : task_(task), world_(world), flat_start_(flat_start) {
   const ir::Module& m = task.module;
   for (const auto& c : m.conflicts) {
     std::vector<Pattern> pats;
@@ -87,7 +88,7 @@ bool ConflictChecker::match_arg(const PatArg& a, ValueId v) {
     }
     case PatArg::kConst: return task_.values.equal(a.value, v);
     case PatArg::kExpr: {
-      Evaluator ev(task_, world_, nullptr);
+      Evaluator ev(task_, world_, nullptr, flat_start_);
       ValueId x = ev.eval(*a.expr, env_);
       return x != kNoValue && task_.values.equal(x, v);
     }
@@ -110,7 +111,7 @@ bool ConflictChecker::when_holds(size_t conflict) {
   auto [a, b] = when_ne_[conflict];
   if (a != UINT32_MAX && env_[a] != kNoValue && env_[b] != kNoValue)
     return !task_.values.equal(env_[a], env_[b]);
-  Evaluator ev(task_, world_, nullptr);
+  Evaluator ev(task_, world_, nullptr, flat_start_);
   return ev.eval(c.when, env_) == kTrue;
 }
 

@@ -17,7 +17,9 @@ namespace hpn::planner {
 
 class ConflictChecker {
  public:
-  ConflictChecker(Task& task, World& world);
+  // `flat_start`: a flat PLAN call's; `start` in a `when` is then the flat
+  // start state (planner/eval.h).
+  ConflictChecker(Task& task, World& world, bool flat_start = false);
   // Is `g` inconsistent? `fresh` lists the literals new in g (all of them when null).
   // On true, `why` (when not null) describes the conflict.
   bool inconsistent(const Goal& g, const std::vector<uint64_t>* fresh, std::string* why);
@@ -51,6 +53,7 @@ class ConflictChecker {
 
   Task& task_;
   World& world_;
+  bool flat_start_;
   std::vector<std::vector<Pattern>> patterns_;  // by conflict, by literal
   // `when A != B` on two variables, by conflict: the slots, checked without the evaluator.
   std::vector<std::pair<uint32_t, uint32_t>> when_ne_;

@@ -129,9 +129,9 @@ class EagerSearch {
         root_(root),
         levels_(levels),
         limits_(limits),
-        inst_(task, world, &rejections_),
+        inst_(task, world, &rejections_, levels.flat),
         cache_(task, inst_),
-        conflicts_(task, world),
+        conflicts_(task, world, levels.flat),
         heuristic_(make_heuristic(limits.heuristic, task, world, levels, root, cache_)),
         mutexes_(task, world, levels, root, cache_),
         best_(nodes_),
@@ -231,6 +231,10 @@ class EagerSearch {
   void expand(uint32_t id) {
     if (!expanding_held_) ++result_.expansions;  // a node counts once
     nodes_[id].goal(&current_);
+    if (limits_.dead_ends && !expanding_held_ && dead_end(current_)) {
+      ++dead_ends_;
+      return;
+    }
     bool held_left = false;
     for (size_t li = 0; li < current_.size(); ++li) {
       Lit lit = current_.at(li);
@@ -255,6 +259,44 @@ class EagerSearch {
       double step = limits_.heuristic == HeuristicKind::kHmax ? 0 : 1;
       open_.push(OpenEntry{f_of(n.g + step, n.h), n.h, id, true}, false);
     }
+  }
+
+  // Is some literal of g, false now, out of every operator's reach in g: no
+  // instance achieves it, or each that does is definitional and needs a
+  // literal false now that none achieves? Then no plan passes through g.
+  // (Exact for operators that do not read the goal; for those that do, a
+  // judgement: an instance ruled out by g's literals, a parking place g
+  // leaves none of, comes back only if a step before undoes them.)
+  bool dead_end(const Goal& g) {
+    for (size_t li = 0; li < g.size(); ++li) {
+      if (!reachable(g.at(li), g, 1)) return true;
+    }
+    return false;
+  }
+
+  bool reachable(Lit lit, const Goal& g, int depth) {
+    if (task_.holds(lit, world_)) return true;
+    bool any = false;
+    for (ir::OperatorId op : cache_.achievers(task_.atoms.fluent(lit.atom))) {
+      cache_.instances(op, lit, g, [&](StepInstance& s) {
+        if (any) return;
+        if (s.has_prim || depth == 0) {
+          any = true;
+          return;
+        }
+        StepInstance def = s;  // reachable() may instantiate again
+        bool all = true;
+        for (const auto& [level, p] : def.pres) {
+          if (levels_.active(op, level) && !reachable(p, g, depth - 1)) {
+            all = false;
+            break;
+          }
+        }
+        any = all;
+      });
+      if (any) return true;
+    }
+    return false;
   }
 
   // The preimage of the expanded goal through `s`, as a new node unless a
@@ -343,6 +385,11 @@ class EagerSearch {
       }
     }
     for (auto& line : rejections_.describe(task_)) result_.explanation.push_back(std::move(line));
+    if (dead_ends_ > 0) {
+      result_.explanation.push_back(
+          std::to_string(dead_ends_) +
+          " goals were dropped: a literal of each, false now, has no achiever there");
+    }
     result_.explanation.push_back("searched " + std::to_string(result_.expansions) +
                                   " goals; none of them holds in the current state");
     result_.status = PlanStatus::kNoPlan;
@@ -367,6 +414,7 @@ class EagerSearch {
   OpenLists<OpenEntry> open_;  // every node; the successors through helpful operators
   std::vector<bool> root_unified_;
   uint64_t clock_tick_ = 0, calls_seen_;
+  uint64_t dead_ends_ = 0;
   uint64_t world_calls0_ = 0;  // Task::world_calls when run() began
   const bool penalised_;
   Goal current_;                 // the goal being expanded

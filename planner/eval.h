@@ -16,7 +16,11 @@ namespace hpn::planner {
 
 class Evaluator {
  public:
-  Evaluator(Task& task, World& world, const Goal* goal) : task_(task), world_(world), goal_(goal) {}
+  // `flat_start`: `start` is the state a flat plan starts from, a state value
+  // of its own (Value::i = 1) that suggesters can tell apart; see
+  // Instantiator.
+  Evaluator(Task& task, World& world, const Goal* goal, bool flat_start = false)
+      : task_(task), world_(world), goal_(goal), flat_start_(flat_start) {}
 
   ValueId eval(const ir::Expr& e, std::vector<ValueId>& env);
   const std::string& error() const { return error_; }
@@ -33,6 +37,7 @@ class Evaluator {
   Task& task_;
   World& world_;
   const Goal* goal_;
+  bool flat_start_;
   std::string error_;
   std::string empty_note_;
 };

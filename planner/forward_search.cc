@@ -330,7 +330,7 @@ class ForwardSearch {
 bool progression_plan(Task& task, World& world, const Goal& root, const Levels& levels,
                       const SearchLimits& limits, PlanResult* out) {
   Rejections rejections;
-  Instantiator inst(task, world, &rejections);
+  Instantiator inst(task, world, &rejections, levels.flat);
   InstanceCache cache(task, inst);
   GroundTask ground_task;
   if (!ground(task, world, levels, root, cache, &ground_task)) return false;

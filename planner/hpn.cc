@@ -126,22 +126,35 @@ class Hpn {
 
   // PLAN with the run's search; with a fallback, the first search stops
   // after `after` expansions and the fallback's gets the rest of the budget.
-  PlanResult search(const Goal& goal, const Levels& levels, const SearchLimits& limits) {
-    const HpnOptions::Fallback& fb = opt_.fallback;
-    if (fb.after == 0 || fb.after >= limits.max_expansions) return plan(task_, world_, goal, levels, limits);
-    SearchLimits first = limits;
-    first.max_expansions = fb.after;
-    PlanResult p = plan(task_, world_, goal, levels, first);
-    if (p.status != PlanStatus::kExpansionLimit) return p;
-    SearchLimits second = limits;
-    second.max_expansions = limits.max_expansions - p.expansions;
-    second.search = fb.search;
-    second.heuristic = fb.heuristic;
-    second.weight = fb.weight;
-    PlanResult q = plan(task_, world_, goal, levels, second);
-    q.expansions += p.expansions;
-    q.generated += p.generated;
-    return q;
+  PlanResult search(const Goal& goal, const Levels& levels, const SearchLimits& run_limits) {
+    SearchLimits limits = run_limits;
+    limits.dead_ends = opt_.dead_ends && levels.flat;
+    // The stages: the run's search, then each fallback from the expansion
+    // count it names (the flat one for flat PLAN calls only).
+    std::vector<const HpnOptions::Fallback*> stages;
+    if (opt_.fallback.after > 0) stages.push_back(&opt_.fallback);
+    if (levels.flat && opt_.flat_fallback.after > 0) stages.push_back(&opt_.flat_fallback);
+    PlanResult total;
+    uint64_t spent = 0;
+    for (size_t i = 0; i <= stages.size(); ++i) {
+      SearchLimits stage = limits;
+      if (i > 0) {
+        stage.search = stages[i - 1]->search;
+        stage.heuristic = stages[i - 1]->heuristic;
+        stage.weight = stages[i - 1]->weight;
+      }
+      uint64_t until = i < stages.size() ? stages[i]->after : limits.max_expansions;
+      if (until <= spent) continue;
+      bool last = until >= limits.max_expansions;
+      stage.max_expansions = std::min(until, limits.max_expansions) - spent;
+      PlanResult p = plan(task_, world_, goal, levels, stage);
+      p.expansions += total.expansions;
+      p.generated += total.generated;
+      spent = p.expansions;
+      total = std::move(p);
+      if (total.status != PlanStatus::kExpansionLimit || last) break;
+    }
+    return total;
   }
 
   bool all_pres_hold(const StepInstance& s) {

@@ -27,6 +27,7 @@ struct HpnOptions {
   HeuristicKind heuristic = HeuristicKind::kGoalCount;
   bool preferred = false;
   bool partial_expansion = false;                // SearchLimits::partial_expansion
+  bool dead_ends = true;                         // SearchLimits::dead_ends, for flat PLAN calls
   Direction direction = Direction::kRegression;  // SearchLimits::direction
   bool lazy_evaluation = false;                  // SearchLimits::lazy_evaluation
   uint64_t improve_work = 0;                     // SearchLimits::improve_work
@@ -42,6 +43,11 @@ struct HpnOptions {
     HeuristicKind heuristic = HeuristicKind::kHadd;
     double weight = 3.0;
   } fallback;
+  // A third search for flat PLAN calls, from `after` expansions on (0:
+  // none). The default for `--flat` in a world: weighted A* on h_FF, which
+  // solves the washing domains that goal count and h_add do not
+  // (docs/planner.md, "Flat plans in a world").
+  Fallback flat_fallback{0, SearchKind::kWastar, HeuristicKind::kHff, 3.0};
   uint64_t memory_limit_mb = 0;  // 0: none
   // The peephole: before a plan with abstract steps is refined, a flat plan
   // for the same goal from the same state is sought with a small budget

@@ -88,7 +88,7 @@ bool Instantiator::unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& e
     if (!bind(o.target.args[i], args[i])) return false;
   }
   if (!bind(o.target.value, lit.value)) return false;
-  Evaluator ev(task_, world_, nullptr);
+  Evaluator ev(task_, world_, nullptr, flat_start_);
   auto check = [&](const ir::Expr& e, ValueId v) {
     if (e.kind == ExprKind::kVar) return true;
     ValueId x = ev.eval(e, env);
@@ -101,7 +101,7 @@ bool Instantiator::unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& e
 }
 
 bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out) {
-  Evaluator ev(task_, world_, &g);
+  Evaluator ev(task_, world_, &g, flat_start_);
   ValueId args[16];
   std::vector<ValueId> many;  // only for fluents of more than 16 arguments
   ValueId* a = l.args.size() <= 16 ? args : (many.resize(l.args.size()), many.data());
@@ -128,7 +128,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
   switch (c.kind) {
     case ClauseKind::kDefine: {
       if (fixed) return walk(o, ci + 1, inst, g, fixed, yield);
-      Evaluator ev(task_, world_, &g);
+      Evaluator ev(task_, world_, &g, flat_start_);
       ValueId v = ev.eval(c.expr, env);
       if (v == kNoValue) return reject(o, "define " + var(c.slot) + ": " + ev.error());
       env[c.slot.index()] = v;
@@ -138,7 +138,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
     }
     case ClauseKind::kExists: {
       if (fixed) return walk(o, ci + 1, inst, g, fixed, yield);
-      Evaluator ev(task_, world_, &g);
+      Evaluator ev(task_, world_, &g, flat_start_);
       ValueId v = ev.eval(c.expr, env);
       if (v == kNoValue) return reject(o, "exists " + var(c.slot) + ": " + ev.error());
       std::vector<ValueId> cands = task_.values.get(v).elems;  // copy: values may grow
@@ -170,7 +170,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       return;
     }
     case ClauseKind::kPreForall: {
-      Evaluator ev(task_, world_, &g);
+      Evaluator ev(task_, world_, &g, flat_start_);
       ValueId v = ev.eval(c.expr, env);
       if (v == kNoValue) return reject(o, "forall: " + ev.error());
       std::vector<ValueId> elems = task_.values.get(v).elems;
@@ -200,7 +200,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
     case ClauseKind::kEffectForall: {
       EffectPattern e;
       e.fluent = c.lit.fluent;
-      Evaluator ev(task_, world_, &g);
+      Evaluator ev(task_, world_, &g, flat_start_);
       uint32_t q = c.kind == ClauseKind::kEffectForall ? c.slot.index() : UINT32_MAX;
       for (const auto& a : c.lit.args) {
         if (a.kind == ExprKind::kVar && a.ref == q) {
@@ -222,7 +222,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       return;
     }
     case ClauseKind::kPrim: {
-      Evaluator ev(task_, world_, &g);
+      Evaluator ev(task_, world_, &g, flat_start_);
       std::vector<ValueId> args;
       for (const auto& a : c.args) {
         ValueId v = ev.eval(a, env);
@@ -237,7 +237,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       return;
     }
     case ClauseKind::kCost: {
-      Evaluator ev(task_, world_, &g);
+      Evaluator ev(task_, world_, &g, flat_start_);
       ValueId v = ev.eval(c.expr, env);
       if (v == kNoValue || !task_.values.is_numeric(v) || task_.values.number(v) < 0) {
         return reject(o, "cost of " + opname + " is not a non-negative number");

@@ -52,8 +52,8 @@ class Rejections {
 
 class Instantiator {
  public:
-  Instantiator(Task& task, World& world, Rejections* rejections)
-      : task_(task), world_(world), rejections_(rejections) {}
+  Instantiator(Task& task, World& world, Rejections* rejections, bool flat_start = false)
+      : task_(task), world_(world), rejections_(rejections), flat_start_(flat_start) {}
 
   // Calls `yield` with each instance of `op` whose target unifies with `lit`,
   // evaluated against goal `g`. Returns false when the target does not unify.
@@ -84,6 +84,10 @@ class Instantiator {
   Task& task_;
   World& world_;
   Rejections* rejections_;
+  // A flat PLAN call's: `start` evaluates to the flat start state
+  // (planner/eval.h), which tells suggesters that the plan chooses every
+  // step now, for states it has not seen.
+  bool flat_start_;
   std::vector<uint64_t> scratch_, scratch_pres_;  // preimage literals, reused
 };
 

@@ -88,6 +88,10 @@ struct SearchLimits {
   // Expand a goal in two halves: the literals false now first, those that
   // hold now when the search comes back to the goal (eager_search.cc).
   bool partial_expansion = false;
+  // Drop a goal, when it is expanded, that has a literal false now which no
+  // instance achieves in it (through definitional steps, one level deep):
+  // eager_search.cc, dead_end.
+  bool dead_ends = false;
   Direction direction = Direction::kRegression;
   // Progression only: a node's h is computed when it is popped, and its
   // successors enter the open lists with their parent's (as LAMA does).

@@ -58,10 +58,43 @@ planner::CallResult PyWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& 
     }
     return planner::CallResult{true, v, ""};
   } catch (py::error_already_set& e) {
+    if (e.matches(PyExc_KeyError)) {
+      planner::CallResult d;
+      if (prelude_default(fn, args, &d)) return d;
+    }
     std::string why = describe(e);
     errors_.push_back(sig.name + ": " + why);
     return planner::CallResult{false, planner::kNothing, why};
   }
+}
+
+// The manipulation prelude's built-ins that only serve flat plans, for a
+// world that does not know them (docs/extending.md): Pick's sources are the
+// body's location alone, no placement is sure to overlap a region (the
+// conflicts on must_overlap prune nothing), and flat_plan reads the state.
+bool PyWorld::prelude_default(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::CallResult* out) {
+  planner::Task& task = bridge_.task();
+  const std::string& n = name(fn);
+  if (n == "flat_plan" && args.size() == 1) {
+    *out = planner::CallResult{true, task.values.boolean(task.values.get(args[0]).i != 0), ""};
+    return true;
+  }
+  if (n == "must_overlap") {
+    *out = planner::CallResult{true, planner::kFalse, ""};
+    return true;
+  }
+  if (n == "suggest_sources" && args.size() == 2) {
+    for (size_t b = 0; b < m_.builtins.size(); ++b) {
+      if (m_.builtins[b].name != "location") continue;
+      planner::CallResult at = call(ir::BuiltinId(static_cast<uint32_t>(b)), args);
+      if (!at.ok) return false;
+      std::vector<ValueId> one;
+      if (at.value != planner::kNothing) one.push_back(at.value);
+      *out = planner::CallResult{true, task.values.seq(std::move(one)), ""};
+      return true;
+    }
+  }
+  return false;
 }
 
 planner::ExecResult PyWorld::execute(const planner::StepInstance& step) {

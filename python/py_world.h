@@ -28,6 +28,7 @@ class PyWorld : public planner::World {
 
  private:
   const std::string& name(ir::BuiltinId b) const { return m_.builtins[b.index()].name; }
+  bool prelude_default(ir::BuiltinId fn, const std::vector<planner::ValueId>& args, planner::CallResult* out);
 
   py::object world_;
   Bridge& bridge_;

@@ -212,11 +212,14 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step) 
     case Builtin::kDisjoint:
     case Builtin::kOverlapsRegion:
     case Builtin::kContains:
+    case Builtin::kMustOverlap:
+    case Builtin::kFlatPlan:
     case Builtin::kPathLength:
     case Builtin::kSuggestParking:
     case Builtin::kSuggestParkingIn:
     case Builtin::kSuggestPlacements:
     case Builtin::kSuggestPlacementsAvoiding:
+    case Builtin::kSuggestSources:
     case Builtin::kSuggestPaths:
     case Builtin::kCount: break;
   }

@@ -184,6 +184,23 @@ std::string GeometricWorld::region_label(uint32_t region) {
   return regions_[region].name.empty() ? task_.print(region_value(region)) : regions_[region].name;
 }
 
+std::vector<uint32_t> GeometricWorld::suggest_sources(int o, bool flat) {
+  std::vector<uint32_t> out;
+  const Body& body = bodies_[static_cast<size_t>(o)];
+  if (!body.held) out.push_back(footprint_handle(o, body.pose));
+  if (!flat) return out;
+  // A flat plan picks a body from where one of its own earlier steps put it,
+  // which the state at planning time does not show: every placement the
+  // placing suggester offers it in a named region.
+  for (uint32_t r = 0; r < task_.region_values.size(); ++r) {
+    for (uint32_t h : suggest_placements(o, r)) {
+      if (std::find(out.begin(), out.end(), h) == out.end()) out.push_back(h);
+    }
+  }
+  empty_reason_.clear();
+  return out;
+}
+
 std::vector<uint32_t> GeometricWorld::suggest_placements(int o, uint32_t region) {
   return suggest_placements_avoiding(o, region, {});
 }

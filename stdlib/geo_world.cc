@@ -303,11 +303,14 @@ ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<Val
     case Builtin::kDisjoint:
     case Builtin::kOverlapsRegion:
     case Builtin::kContains:
+    case Builtin::kMustOverlap:
+    case Builtin::kFlatPlan:
     case Builtin::kPathLength:
     case Builtin::kSuggestParking:
     case Builtin::kSuggestParkingIn:
     case Builtin::kSuggestPlacements:
     case Builtin::kSuggestPlacementsAvoiding:
+    case Builtin::kSuggestSources:
     case Builtin::kSuggestPaths:
     case Builtin::kPick:
     case Builtin::kPlace:
@@ -392,6 +395,18 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       r.value = task_.values.boolean(which == Builtin::kDisjoint ? !v : v);
       break;
     }
+    case Builtin::kMustOverlap: {
+      int o = object_of(args[0]);
+      uint32_t l = region_of(args[1]), reg = region_of(args[2]);
+      if (o < 0) return planner::CallResult{false, 0, "not an object"};
+      if (l == UINT32_MAX || reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+      // Sound, not complete: false where o might fit inside l clear of r.
+      bool v = regions_[l].owner == o ? regions_[l].area.overlaps(regions_[reg].area)
+                                      : regions_[reg].area.contains(regions_[l].area);
+      r.value = task_.values.boolean(v);
+      break;
+    }
+    case Builtin::kFlatPlan: r.value = task_.values.boolean(task_.values.get(args[0]).i != 0); break;
     case Builtin::kPathLength: {
       const Value& p = task_.values.get(args[0]);
       if (p.kind != VKind::kPath || p.handle >= paths_.size())
@@ -428,6 +443,12 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       if (within.empty()) empty_reason_ = "no region to park in";
       r.value = seq(
           within.empty() ? std::vector<uint32_t>{} : suggest_parking(o, regions_of(args[2]), &within), false);
+      break;
+    }
+    case Builtin::kSuggestSources: {
+      int o = object_of(args[0]);
+      if (!need_body(o)) return r;
+      r.value = seq(suggest_sources(o, task_.values.get(args[1]).i != 0), false);
       break;
     }
     case Builtin::kSuggestPaths: {

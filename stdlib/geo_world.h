@@ -126,6 +126,9 @@ class GeometricWorld : public planner::World {
   bool overlaps(int o, uint32_t region) const;
   bool clear_except(uint32_t region, const std::vector<int>& except) const;
   std::vector<uint32_t> suggest_placements(int o, uint32_t region);
+  // Where o may be picked from: its footprint now (unless held); for a flat
+  // PLAN call also suggest_placements' answers in every named region.
+  std::vector<uint32_t> suggest_sources(int o, bool flat);
   // The same, overlapping none of `avoid`: places in a region that leave
   // room for what the goal still needs (nothing when avoid is empty).
   std::vector<uint32_t> suggest_placements_avoiding(int o, uint32_t region,

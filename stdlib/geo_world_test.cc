@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -55,6 +56,45 @@ TEST(GeoWorld, RegionFunctions) {
   EXPECT_NEAR(t.w->footprint_region(0).area(), 0.16, 1e-9);
   EXPECT_EQ(t.call("contains", {loc, loc}), planner::kTrue);
   EXPECT_EQ(t.call("location", {t.obj("a"), t.start()}), loc);  // the same footprint, the same value
+}
+
+TEST(GeoWorld, MustOverlapIsSureOrSaysNo) {
+  World t(kRoom);
+  ASSERT_TRUE(t.w);
+  ValueId at_a = t.call("location", {t.obj("a"), t.start()});  // (2, 3), inside left
+  ValueId at_b = t.call("location", {t.obj("b"), t.start()});  // (3, 3), across the strip
+  // A footprint of the body: it meets what it meets.
+  EXPECT_EQ(t.call("must_overlap", {t.obj("a"), at_a, t.region("left")}), planner::kTrue);
+  EXPECT_EQ(t.call("must_overlap", {t.obj("a"), at_a, t.region("strip")}), planner::kFalse);
+  EXPECT_EQ(t.call("must_overlap", {t.obj("b"), at_b, t.region("strip")}), planner::kTrue);
+  // Another body's footprint is only a region: b inside a's footprint would
+  // lie inside left, but nothing says b fits there clear of the strip.
+  EXPECT_EQ(t.call("must_overlap", {t.obj("b"), at_a, t.region("left")}), planner::kTrue);
+  EXPECT_EQ(t.call("must_overlap", {t.obj("b"), at_b, t.region("dock")}), planner::kFalse);
+  // A region inside another: anywhere in it, the body meets the outer one;
+  // a region partly outside proves nothing.
+  EXPECT_EQ(t.call("must_overlap", {t.obj("a"), t.region("strip"), t.region("left")}), planner::kTrue);
+  EXPECT_EQ(t.call("must_overlap", {t.obj("a"), t.region("left"), t.region("strip")}), planner::kFalse);
+}
+
+TEST(GeoWorld, SuggestSourcesAddsRegionPlacementsOnlyForAFlatPlan) {
+  World t(kRoom);
+  ASSERT_TRUE(t.w);
+  planner::Value flat = planner::Value::of(planner::VKind::kState);
+  flat.i = 1;
+  ValueId flat_start = t.task->values.intern(flat);
+  ValueId at_a = t.call("location", {t.obj("a"), t.start()});
+  // Refining in the now: the body is where it stands.
+  EXPECT_EQ(t.seq(t.call("suggest_sources", {t.obj("a"), t.start()})), std::vector<ValueId>{at_a});
+  // A flat plan: that first, then where Place would put it in each region.
+  std::vector<ValueId> all = t.seq(t.call("suggest_sources", {t.obj("a"), flat_start}));
+  ASSERT_GT(all.size(), 1u);
+  EXPECT_EQ(all[0], at_a);
+  for (const char* r : {"shelf", "dock"}) {
+    for (ValueId place : t.seq(t.call("suggest_placements", {t.obj("a"), t.region(r), t.start()}))) {
+      EXPECT_NE(std::find(all.begin(), all.end(), place), all.end()) << r;
+    }
+  }
 }
 
 TEST(GeoWorld, SweptVolumeOfStraightAndTurningPaths) {
