@@ -12,46 +12,22 @@ count within 50,000 expansions), and is exact where the two meet. (Flat A*
 alone is no optimum here: its plans are over placements suggested in the
 start state, and the shortest of them may deviate when executed.) Writes the section between the redundancy markers of
 docs/results.md (--quick: two variants of each and no example, prints only)."""
-import json
 import os
-import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import house_gen  # noqa: E402
 import lower_bound  # noqa: E402
-import variants_gen  # noqa: E402
+from geo_problems import problems, solve  # noqa: E402
 from results_md import write_section  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FLAT = ["--flat", "--search", "astar", "--heuristic", "goal-count", "--max-expansions", "50000"]
-
-
-def solve(hpn, domain, problem, extra, timeout=60):
-    try:
-        p = subprocess.run([hpn, "solve", domain, problem, "--json", "--timeout", str(timeout), *extra],
-                           capture_output=True, text=True, timeout=timeout + 30)
-        return json.loads(p.stdout)
-    except (subprocess.TimeoutExpired, json.JSONDecodeError):
-        return {"status": "error", "stats": {}}
 
 
 def main():
     hpn = os.path.join(sys.argv[1], "cli", "hpn")
     quick = "--quick" in sys.argv
     nvar = int(sys.argv[sys.argv.index("--variants") + 1]) if "--variants" in sys.argv else (2 if quick else 12)
-    tmp = tempfile.mkdtemp()
-    probs = []
-    for d in () if quick else ("swap", "wash", "wash_all", "clean_house", "clean_and_tidy", "doorway"):
-        probs.append((f"examples/{d}", os.path.join(ROOT, "examples", d, "domain.hpn"),
-                      os.path.join(ROOT, "examples", d, "problem.hpn")))
-    for kind, gen, dom in (("wash", variants_gen, "wash"), ("house", house_gen, "clean_house")):
-        for v in range(1, nvar + 1):
-            path = os.path.join(tmp, f"{kind}{v}.hpn")
-            with open(path, "w") as f:
-                f.write(gen.problem(v))
-            probs.append((f"{kind} variant {v}", os.path.join(ROOT, "examples", dom, "domain.hpn"), path))
+    probs = problems(not quick, nvar)
     out = ["<!-- redundancy: begin -->", "## Redundant steps on geometric problems", "",
            f"Measured by `/usr/bin/python3 bench/redundancy.py build --variants {nvar}`: the examples, and "
            f"variants {1}–{nvar} of `bench/variants_gen.py` (wash: other rooms, doorways, washers, one to three "

@@ -151,6 +151,7 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
 
 void GeometricWorld::forget_kept() {
   path_index_.clear();
+  failed_paths_.clear();
   corridors_.clear();
   grown_by_.clear();
   grown_pieces_.clear();

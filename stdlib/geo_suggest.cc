@@ -325,6 +325,17 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   // at one level is the path it is refined with at the next.
   auto known = path_index_.find({o, target_region});
   if (known != path_index_.end()) return {known->second};
+  // A path that could not be planned in this state is not sought again in
+  // it: parking calls plan the paths of the bodies leaving with theirs
+  // (plan_leaving_paths), outside the Task's memo of built-in calls.
+  if (failed_paths_version_ != version_) {
+    failed_paths_.clear();
+    failed_paths_version_ = version_;
+  }
+  if (auto failed = failed_paths_.find({o, target_region}); failed != failed_paths_.end()) {
+    empty_reason_ = failed->second;
+    return {};
+  }
   geometry::MotionRequest req;
   req.bounds = bounds_;
   req.footprint = robot_footprint(o, kPlanningMargin);
@@ -367,6 +378,7 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
       empty_reason_ = "the motion planner found no path from home to " + region_label(target_region) +
                       " for the robot carrying " + name;
     }
+    failed_paths_.emplace(std::make_pair(o, target_region), empty_reason_);
     return {};
   }
   PathRec rec;

@@ -317,6 +317,9 @@ class GeometricWorld : public planner::World {
   std::vector<RegionRec> regions_;    // named regions first, by RegionId
   std::vector<PathRec> paths_;
   std::map<std::pair<int, uint32_t>, uint32_t> path_index_;  // (body, target footprint) -> path
+  // (body, target footprint) -> why no path was found, in world version failed_paths_version_
+  std::map<std::pair<int, uint32_t>, std::string> failed_paths_;
+  uint64_t failed_paths_version_ = 0;
   std::map<std::tuple<int, double, double, double>, uint32_t> footprint_index_;
   std::vector<Executed> executed_;
   ValueId home_value_ = 0;
