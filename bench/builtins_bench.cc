@@ -33,7 +33,7 @@ struct Fixture {
   planner::ValueId call(const std::string& n, const std::vector<planner::ValueId>& args) {
     return w->call(id(n), args).value;
   }
-  planner::ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
+  planner::ValueId start() { return task->values.state(false); }
 };
 
 Fixture& fx() {

@@ -135,11 +135,7 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
     case ExprKind::kBind: return fail("pattern variable outside a pattern");
     case ExprKind::kUnresolved:
       return fail("name '" + task_.module.name(ir::SymbolId(e.ref)) + "' is not in the problem");
-    case ExprKind::kStart: {
-      Value st = Value::of(VKind::kState);
-      st.i = flat_start_ ? 1 : 0;
-      return task_.values.intern(st);
-    }
+    case ExprKind::kStart: return task_.values.state(flat_start_);
     case ExprKind::kGoal: return task_.values.intern(Value::of(VKind::kGoal));
     case ExprKind::kHome: return world_.home();
     case ExprKind::kCall: {

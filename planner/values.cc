@@ -69,6 +69,12 @@ ValueId ValueTable::set(std::vector<ValueId> elems) {
   return intern(std::move(v));
 }
 
+ValueId ValueTable::state(bool flat_start) {
+  Value v = Value::of(VKind::kState);
+  v.i = flat_start ? 1 : 0;
+  return intern(std::move(v));
+}
+
 ValueId ValueTable::seq(std::vector<ValueId> elems) {
   Value v = Value::of(VKind::kSeq);
   v.elems = std::move(elems);

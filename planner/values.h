@@ -70,6 +70,10 @@ class ValueTable {
   ValueId string(const std::string& s);
   ValueId set(std::vector<ValueId> elems);  // sorts and deduplicates
   ValueId seq(std::vector<ValueId> elems);
+  // The value of `start`: in a flat PLAN call the flat start state, a state
+  // value of its own (Value::i = 1) that built-ins tell apart (eval.h).
+  ValueId state(bool flat_start);
+  bool is_flat_start(ValueId v) const { return kinds_[v] == VKind::kState && values_[v].i != 0; }
   // A value made by the world (a region, pose or path) gets the next label.
   ValueId made(VKind kind, uint32_t handle);
   ValueId named_region(uint32_t region_id, const std::string& name);

@@ -76,7 +76,7 @@ bool PyWorld::prelude_default(ir::BuiltinId fn, const std::vector<ValueId>& args
   planner::Task& task = bridge_.task();
   const std::string& n = name(fn);
   if (n == "flat_plan" && args.size() == 1) {
-    *out = planner::CallResult{true, task.values.boolean(task.values.get(args[0]).i != 0), ""};
+    *out = planner::CallResult{true, task.values.boolean(task.values.is_flat_start(args[0])), ""};
     return true;
   }
   if (n == "must_overlap") {

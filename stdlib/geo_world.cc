@@ -406,7 +406,7 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       r.value = task_.values.boolean(v);
       break;
     }
-    case Builtin::kFlatPlan: r.value = task_.values.boolean(task_.values.get(args[0]).i != 0); break;
+    case Builtin::kFlatPlan: r.value = task_.values.boolean(task_.values.is_flat_start(args[0])); break;
     case Builtin::kPathLength: {
       const Value& p = task_.values.get(args[0]);
       if (p.kind != VKind::kPath || p.handle >= paths_.size())
@@ -448,7 +448,7 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
     case Builtin::kSuggestSources: {
       int o = object_of(args[0]);
       if (!need_body(o)) return r;
-      r.value = seq(suggest_sources(o, task_.values.get(args[1]).i != 0), false);
+      r.value = seq(suggest_sources(o, task_.values.is_flat_start(args[1])), false);
       break;
     }
     case Builtin::kSuggestPaths: {

@@ -80,9 +80,7 @@ TEST(GeoWorld, MustOverlapIsSureOrSaysNo) {
 TEST(GeoWorld, SuggestSourcesAddsRegionPlacementsOnlyForAFlatPlan) {
   World t(kRoom);
   ASSERT_TRUE(t.w);
-  planner::Value flat = planner::Value::of(planner::VKind::kState);
-  flat.i = 1;
-  ValueId flat_start = t.task->values.intern(flat);
+  ValueId flat_start = t.task->values.state(true);
   ValueId at_a = t.call("location", {t.obj("a"), t.start()});
   // Refining in the now: the body is where it stands.
   EXPECT_EQ(t.seq(t.call("suggest_sources", {t.obj("a"), t.start()})), std::vector<ValueId>{at_a});

@@ -48,7 +48,7 @@ struct TestWorld {
   bool test(const std::string& name, const std::vector<ValueId>& args) {
     return w->test(builtin(name), args) == planner::kTrue;
   }
-  ValueId start() { return task->values.intern(planner::Value::of(planner::VKind::kState)); }
+  ValueId start() { return task->values.state(false); }
   std::vector<ValueId> seq(ValueId v) { return task->values.get(v).elems; }
   uint32_t handle(ValueId v) { return task->values.get(v).handle; }
   // A step that runs primitive `prim` with `args`, for execute().
