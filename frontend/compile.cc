@@ -287,6 +287,7 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
   // The translation writes one operator per effect of each action, the other
   // effects as its side effects: every side effect is some sibling's target.
   module_->effects_mirrored = d->pddl >= 0;
+  module_->adds_win = d->pddl >= 0;
   if (!diags_.has_errors()) {
     for (const auto& e : ir::verify_module(*module_)) {
       diags_.report(DiagKind::Internal, module_->domain_loc, {e});

@@ -57,8 +57,10 @@ class Reader {
         ++i_;
       } else {
         size_t start = i_;
+        // A '?' starts a variable wherever it stands, as Fast Downward's
+        // reader takes it: `(aircraft?a)` is `(aircraft ?a)` (zenotravel).
         while (i_ < src_.size() && !std::isspace(static_cast<unsigned char>(src_[i_])) && src_[i_] != '(' &&
-               src_[i_] != ')' && src_[i_] != ';') {
+               src_[i_] != ')' && src_[i_] != ';' && (src_[i_] != '?' || i_ == start)) {
           auto u = static_cast<unsigned char>(src_[i_]);
           if (u < 0x21 || u >= 0x7f) {
             d_.report(u == 0 ? DiagKind::NotText : DiagKind::UnexpectedChar, loc(i_, 1),

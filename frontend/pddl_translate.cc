@@ -237,14 +237,17 @@ class Translator {
       for (size_t r = 0; r < rest.size() && !filter; ++r) {
         for (const auto& l : a.pre) {
           if (l.negated || l.equality || !static_[pred_index_.at(l.atom.pred)]) continue;
-          bool has = false, others_bound = true;
+          // The parameter once (a pattern binds it once), every other
+          // variable bound already.
+          int has = 0;
+          bool others_bound = true;
           for (const auto& t : l.atom.args) {
             if (t.name == rest[r]->name)
-              has = true;
+              ++has;
             else if (t.var && !bound->count(t.name))
               others_bound = false;
           }
-          if (has && others_bound) {
+          if (has == 1 && others_bound) {
             pick = r;
             filter = &l.atom;
             break;
@@ -270,14 +273,15 @@ class Translator {
           for (const auto& t : filter->args) e->pattern_args.push_back(name_expr(t.name, t.loc));
           return e;
         };
-        // Keep the parameter's own type: atoms ∩ objects(type) = atoms - (atoms - objects(type)).
+        // Keep the parameter's own type: atoms ∩ objects(type) = objects(type) - (objects(type) -
+        // atoms), whose elements are of the type (an `exists` takes its variable's type from them).
         const Predicate& sp = d_.predicates[pred_index_.at(filter->pred)];
         std::string ptype;
         for (size_t i = 0; i < filter->args.size(); ++i) {
           if (filter->args[i].name == p.name) ptype = sp.params[i].type;
         }
         if (ptype != p.type && p.type != "object") {
-          c.expr = minus(candidates(), minus(candidates(), objects_of(p.type, p.loc)));
+          c.expr = minus(objects_of(p.type, p.loc), minus(objects_of(p.type, p.loc), candidates()));
         } else {
           c.expr = candidates();
         }
@@ -430,11 +434,22 @@ class Translator {
       for (size_t i = 0; i < g.size(); ++i) {
         for (size_t j = i; j < g.size(); ++j) {
           if (i == j && d_.predicates[g[i].pred].params.size() < (g[i].key < 0 ? 1u : 2u)) continue;
+          // K takes the type of the position it first stands in: the more
+          // specific key first; keys of unrelated types never meet.
+          auto key_type = [&](size_t m) {
+            return g[m].key < 0 ? std::string("object")
+                                : d_.predicates[g[m].pred].params[static_cast<size_t>(g[m].key)].type;
+          };
+          size_t first = i, second = j;
+          if (!subtype(key_type(i), key_type(j))) {
+            if (!subtype(key_type(j), key_type(i))) continue;
+            std::swap(first, second);
+          }
           ast::ConflictDecl c;
           c.loc = d_.loc;
           int fresh = 0;
           std::string sig;
-          for (size_t m : {i, j}) {
+          for (size_t m : {first, second}) {
             const Predicate& p = d_.predicates[g[m].pred];
             Atom a;
             a.pred = p.name;
@@ -450,6 +465,18 @@ class Translator {
         }
       }
     }
+  }
+
+  // Is `a` the type `b` or below it?
+  bool subtype(std::string a, const std::string& b) const {
+    for (size_t guard = 0; guard <= d_.types.size(); ++guard) {
+      if (a == b || b == "object") return true;
+      auto it =
+          std::find_if(d_.types.begin(), d_.types.end(), [&](const TypedName& t) { return t.name == a; });
+      if (it == d_.types.end() || it->type == a) return false;
+      a = it->type;
+    }
+    return false;  // a cycle of parents
   }
 
   void problem(const Problem& p, ast::Problem* out) {

@@ -222,6 +222,10 @@ struct Module {
   // through targets alone reaches every literal that side effects could, and
   // relaxed reachability and mutexes computed over target achievers are sound.
   bool effects_mirrored = false;
+  // When one instance gives an atom two values: PDDL's rule (the atom holds
+  // afterwards: an add wins over a delete) rather than the .hpn rule (the
+  // target wins, then the later side effect), docs/language.md section 6.
+  bool adds_win = false;
 
   const std::string& name(SymbolId s) const { return symbols.name(s); }
   TypeHierarchy hierarchy() const;

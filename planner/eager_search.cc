@@ -185,6 +185,8 @@ class EagerSearch {
     std::string why;
     if (conflicts_.inconsistent(root_, nullptr, &why)) {
       result_.explanation.push_back("the goal is inconsistent: " + why);
+      result_.exhaustive = true;
+      result_.prunings.push_back("conflicts (the goal itself)");
       return false;
     }
     double h = heuristic_->estimate(root_);
@@ -264,20 +266,29 @@ class EagerSearch {
   // Is some literal of g, false now, out of every operator's reach in g: no
   // instance achieves it, or each that does is definitional and needs a
   // literal false now that none achieves? Then no plan passes through g.
-  // (Exact for operators that do not read the goal; for those that do, a
-  // judgement: an instance ruled out by g's literals, a parking place g
-  // leaves none of, comes back only if a step before undoes them.)
+  // The verdict is a proof when no side effect may set the literals it
+  // looked at (regression could reach them through a step taken for
+  // another literal) and no achiever reads the goal (an instance ruled out
+  // by g's literals, a parking place g leaves none of, comes back where a
+  // step before undoes them); otherwise it is a judgement, which plan()
+  // confirms by a search without the test before it reports "no plan".
   bool dead_end(const Goal& g) {
     for (size_t li = 0; li < g.size(); ++li) {
-      if (!reachable(g.at(li), g, 1)) return true;
+      judged_ = false;
+      if (!reachable(g.at(li), g, 1)) {
+        if (judged_) ++judged_dead_ends_;
+        return true;
+      }
     }
     return false;
   }
 
   bool reachable(Lit lit, const Goal& g, int depth) {
     if (task_.holds(lit, world_)) return true;
+    judged_ = judged_ || cache_.side_effect_may_set(lit);
     bool any = false;
     for (ir::OperatorId op : cache_.achievers(task_.atoms.fluent(lit.atom))) {
+      judged_ = judged_ || !cache_.cacheable(op);  // its instances depend on g
       cache_.instances(op, lit, g, [&](StepInstance& s) {
         if (any) return;
         if (s.has_prim || depth == 0) {
@@ -393,6 +404,15 @@ class EagerSearch {
     result_.explanation.push_back("searched " + std::to_string(result_.expansions) +
                                   " goals; none of them holds in the current state");
     result_.status = PlanStatus::kNoPlan;
+    result_.exhaustive = true;
+    result_.judged = judged_dead_ends_ > 0;
+    auto pruned = [&](const char* what, uint64_t n) {
+      if (n > 0) result_.prunings.push_back(std::string(what) + " (" + std::to_string(n) + "x)");
+    };
+    pruned("conflicts", rejections_.total(Rejections::kInconsistent));
+    pruned("mutexes", rejections_.total(Rejections::kMutex));
+    pruned("statics", rejections_.total(Rejections::kNeverHolds));
+    pruned("dead ends", dead_ends_);
   }
 
   Task& task_;
@@ -415,7 +435,9 @@ class EagerSearch {
   std::vector<bool> root_unified_;
   uint64_t clock_tick_ = 0, calls_seen_;
   uint64_t dead_ends_ = 0;
-  uint64_t world_calls0_ = 0;  // Task::world_calls when run() began
+  uint64_t judged_dead_ends_ = 0;  // of them, those decided by goal-reading operators
+  bool judged_ = false;            // dead_end's verdict looked at one
+  uint64_t world_calls0_ = 0;      // Task::world_calls when run() began
   const bool penalised_;
   Goal current_;                 // the goal being expanded
   bool expanding_held_ = false;  // its half of literals holding now (expand)

@@ -77,6 +77,8 @@ class ForwardSearch {
         "searched " + std::to_string(result_.expansions) + " states forward from the current one (" +
         std::to_string(dead_ends_) +
         " more from which even the relaxed goal is unreachable); none satisfies the goal");
+    result_.exhaustive = true;
+    if (dead_ends_ > 0) result_.prunings.push_back("relaxed dead ends (" + std::to_string(dead_ends_) + "x)");
     return std::move(result_);
   }
 
@@ -160,6 +162,7 @@ class ForwardSearch {
     double h = heuristic_.estimate(scratch_.data(), nullptr);
     if (h == kInfiniteCost) {
       result_.status = PlanStatus::kNoPlan;
+      result_.exhaustive = true;
       for (uint32_t f : heuristic_.unreachable_goal(scratch_.data())) {
         result_.explanation.push_back("no sequence of actions from the current state achieves " +
                                       task_.print_lit(Lit::unpack(t_.facts[f])) +
@@ -339,6 +342,8 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
   if (out->status == PlanStatus::kNoPlan) {
     // Why grounding dropped instances: a static precondition false, say.
     for (auto& line : rejections.describe(task)) out->explanation.push_back(std::move(line));
+    if (uint64_t n = rejections.total(Rejections::kNeverHolds))
+      out->prunings.push_back("statics (" + std::to_string(n) + "x)");
   }
   // The improvement's budget: at most improve_work in all, and at most
   // kImproveRatio times what the first plan cost, so a plan found at once

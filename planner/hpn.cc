@@ -272,7 +272,9 @@ class Hpn {
         bounded.max_expansions = std::min(limits.max_expansions, kCycleFlatExpansions);
         bounded.max_world_calls = kCycleFlatWorldCalls;
         p = search(goal, planned, bounded);
-        if (p.status == PlanStatus::kExpansionLimit) {
+        // A flat "no plan" proves little in a world whose suggesters answer
+        // for the start state only: the frame's own level refines later.
+        if (p.status == PlanStatus::kExpansionLimit || p.status == PlanStatus::kNoPlan) {
           result_.stats.expansions += p.expansions;
           planned.flat = false;
           go_flat = false;

@@ -2,6 +2,11 @@
 // their instances per (operator, literal).
 #include "planner/instance_cache.h"
 
+#include <algorithm>
+
+#include "planner/eval.h"
+#include "planner/heuristic.h"
+
 namespace hpn::planner {
 namespace {
 
@@ -33,13 +38,41 @@ bool goal_independent(const ir::Operator& o) {
 
 }  // namespace
 
-InstanceCache::InstanceCache(Task& task, Instantiator& inst) : inst_(inst) {
+InstanceCache::InstanceCache(Task& task, Instantiator& inst) : task_(task), inst_(inst) {
   const ir::Module& m = task.module;
   by_fluent_.resize(m.fluents.size());
+  sides_by_fluent_.resize(m.fluents.size());
   for (size_t o = 0; o < m.operators.size(); ++o) {
     by_fluent_[m.operators[o].target.fluent.index()].push_back(ir::OperatorId(static_cast<uint32_t>(o)));
     cacheable_.push_back(goal_independent(m.operators[o]));
+    double cost = 1;
+    for (const auto& c : m.operators[o].clauses) {
+      if (c.kind != ir::ClauseKind::kCost) continue;
+      ValueId v = constant_value(task, c.expr);
+      cost = v != kNoValue && task.values.is_numeric(v) ? task.values.number(v) : 0;
+    }
+    for (const auto& c : m.operators[o].clauses) {
+      if (c.kind == ir::ClauseKind::kEffect || c.kind == ir::ClauseKind::kEffectForall)
+        sides_by_fluent_[c.lit.fluent.index()].push_back(SideEffect{&c, cost});
+    }
   }
+}
+
+double InstanceCache::side_effect_cost(Lit lit) {
+  auto [it, fresh] = side_cost_.try_emplace(lit.packed(), kInfiniteCost);
+  if (!fresh) return it->second;
+  const Atom atom = task_.atoms.get(lit.atom);  // a copy: constant_value may intern
+  auto agrees = [&](const ir::Expr& e, ValueId v) {
+    ValueId c = constant_value(task_, e);
+    return c == kNoValue || task_.values.equal(c, v);
+  };
+  double best = kInfiniteCost;
+  for (const SideEffect& se : sides_by_fluent_[atom.fluent.index()]) {
+    bool all = agrees(se.clause->lit.value, lit.value);
+    for (size_t i = 0; all && i < atom.args.size(); ++i) all = agrees(se.clause->lit.args[i], atom.args[i]);
+    if (all) best = std::min(best, se.cost);
+  }
+  return side_cost_[lit.packed()] = best;
 }
 
 bool InstanceCache::instances(ir::OperatorId op, Lit lit, const Goal& g,

@@ -5,6 +5,7 @@
 // for the goal they are asked for, every time.
 #pragma once
 #include <functional>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -23,6 +24,17 @@ class InstanceCache {
   bool cacheable(ir::OperatorId op) const { return cacheable_[op.index()]; }
   // Operators by target fluent, in declaration order.
   const std::vector<ir::OperatorId>& achievers(ir::FluentId f) const { return by_fluent_[f.index()]; }
+  // Whether some operator's side effect may give `lit`'s atom its value: it
+  // names the fluent, and the constants of its pattern agree with `lit`.
+  // Regression can then achieve `lit` through a step taken for another
+  // literal, so no search may call `lit` unreachable for want of a target.
+  bool side_effect_may_set(Lit lit) {
+    return side_effect_cost(lit) < std::numeric_limits<double>::infinity();
+  }
+  // The least cost of a step whose side effect may set `lit` (an operator's
+  // cost that is not a constant counts as 0): a lower bound on what setting
+  // it that way costs; infinity (kInfiniteCost) where no side effect may.
+  double side_effect_cost(Lit lit);
   Instantiator& instantiator() { return inst_; }
 
  private:
@@ -41,8 +53,15 @@ class InstanceCache {
     std::vector<StepInstance> instances;
   };
 
+  Task& task_;
   Instantiator& inst_;
   std::vector<bool> cacheable_;
+  struct SideEffect {
+    const ir::Clause* clause;
+    double cost;  // its operator's, when constant; else 0
+  };
+  std::vector<std::vector<SideEffect>> sides_by_fluent_;
+  std::unordered_map<uint64_t, double> side_cost_;  // by literal
   std::vector<std::vector<ir::OperatorId>> by_fluent_;
   std::unordered_map<Key, Entry, KeyHash> cache_;
 };

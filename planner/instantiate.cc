@@ -11,6 +11,7 @@ using ir::ClauseKind;
 using ir::ExprKind;
 
 void Rejections::count(ir::OperatorId op, Code code, uint64_t lit, const std::string* text) {
+  ++totals_[code];
   if (op.index() >= counts_.size()) counts_.resize(op.index() + 1);
   auto& reasons = counts_[op.index()];
   for (auto& [k, n] : reasons) {
@@ -118,7 +119,13 @@ bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const
 void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
                         const std::function<void(StepInstance&)>& yield) {
   if (ci == o.clauses.size()) {
-    yield(inst);
+    StepInstance settled;
+    switch (settle_effects(inst, &settled)) {
+      case Settled::kAsIs: return yield(inst);
+      case Settled::kChanged: return yield(settled);
+      case Settled::kUndone:
+        return reject(o, "an add effect of the same action keeps its target from holding");
+    }
     return;
   }
   const ir::Clause& c = o.clauses[ci];
@@ -251,6 +258,53 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
   }
 }
 
+namespace {
+
+bool ground_effect(const EffectPattern& e) {
+  return std::find(e.args.begin(), e.args.end(), kNoValue) == e.args.end();
+}
+
+bool same_atom(const EffectPattern& e, ir::FluentId f, const std::vector<ValueId>& args) {
+  return e.fluent == f && e.args == args;
+}
+
+}  // namespace
+
+Instantiator::Settled Instantiator::settle_effects(const StepInstance& inst, StepInstance* settled) const {
+  const auto& fx = inst.effects;
+  const Atom& target = task_.atoms.get(inst.target.atom);
+  const bool adds_win = task_.module.adds_win;
+  auto loses = [&](size_t i) {
+    const EffectPattern& e = fx[i];
+    if (!ground_effect(e)) return false;
+    if (same_atom(e, target.fluent, target.args) && e.value != inst.target.value) return true;
+    for (size_t j = 0; j < fx.size(); ++j) {
+      if (j == i || !ground_effect(fx[j]) || !same_atom(fx[j], e.fluent, e.args) || fx[j].value == e.value)
+        continue;
+      if (adds_win ? e.value == kFalse : j > i) return true;
+    }
+    return false;
+  };
+  std::vector<bool> lost(fx.size(), false);
+  bool any = false;
+  for (size_t i = 0; i < fx.size(); ++i) {
+    lost[i] = loses(i);
+    any = any || lost[i];
+    // PDDL: a delete target with an add of its own atom does not achieve it.
+    if (lost[i] && adds_win && inst.target.value == kFalse && fx[i].value == kTrue &&
+        same_atom(fx[i], target.fluent, target.args)) {
+      return Settled::kUndone;
+    }
+  }
+  if (!any) return Settled::kAsIs;
+  *settled = inst;
+  settled->effects.clear();
+  for (size_t i = 0; i < fx.size(); ++i) {
+    if (!lost[i]) settled->effects.push_back(fx[i]);
+  }
+  return Settled::kChanged;
+}
+
 bool Instantiator::instances(ir::OperatorId op, Lit lit, const Goal& g,
                              const std::function<void(StepInstance&)>& yield) {
   const ir::Operator& o = task_.module.op(op);
@@ -301,6 +355,17 @@ std::string Instantiator::describe_effect(const EffectPattern& e) const {
   return s + ") = " + task_.print(e.value);
 }
 
+ValueId Instantiator::effect_value(const StepInstance& inst, AtomId atom) const {
+  ir::FluentId f = task_.atoms.fluent(atom);
+  ValueId v = kNoValue;
+  for (const auto& e : inst.effects) {
+    if (e.fluent != f || !effect_matches(e, atom)) continue;
+    // Applied in order, the later wins; under PDDL's rule a true one does.
+    if (!task_.module.adds_win || v != kTrue) v = e.value;
+  }
+  return v;
+}
+
 bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels, Goal* out,
                             Lit* clobbered) {
   // The literals of g that stay (g is sorted, so they are too) ...
@@ -309,18 +374,13 @@ bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, co
   for (size_t i = 0; i < g.size(); ++i) {
     Lit x = g.at(i);
     if (x == lit) continue;
-    ir::FluentId fx = task_.atoms.fluent(x.atom);
-    bool achieved = false;
-    for (const auto& e : inst.effects) {
-      if (e.fluent != fx || !effect_matches(e, x.atom)) continue;
-      if (task_.values.equal(e.value, x.value)) {
-        achieved = true;
-      } else {
-        *clobbered = x;
-        return false;
-      }
+    ValueId v = effect_value(inst, x.atom);
+    if (v == kNoValue) {
+      kept.push_back(x.packed());
+    } else if (!task_.values.equal(v, x.value)) {
+      *clobbered = x;
+      return false;
     }
-    if (!achieved) kept.push_back(x.packed());
   }
   // ... merged with the active preconditions, sorted on their own.
   std::vector<uint64_t>& pres = scratch_pres_;

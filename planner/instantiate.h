@@ -31,6 +31,7 @@ class Rejections {
   // "operator Pick rejected: clobbers In(a, storage) = true (12x); ..." lines, in operator order.
   std::vector<std::string> describe(const Task& task) const;
   bool empty() const;
+  uint64_t total(Code code) const { return totals_[code]; }  // over every operator
 
  private:
   struct Key {
@@ -48,6 +49,7 @@ class Rejections {
   // By OperatorId: at most 8 distinct reasons each, in first-seen order
   // (sorted when described). A flat scan: the search adds millions.
   std::vector<std::vector<std::pair<Key, uint64_t>>> counts_;
+  uint64_t totals_[kOther + 1] = {};
 };
 
 class Instantiator {
@@ -78,6 +80,14 @@ class Instantiator {
   void walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
             const std::function<void(StepInstance&)>& yield);
   bool ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out);
+  // An instance whose effects give one atom two values keeps only the effect
+  // whose value holds after execution (into `settled`, kChanged); kUndone
+  // when that undoes its target, kAsIs when nothing clashes (no copy made).
+  enum class Settled { kAsIs, kChanged, kUndone };
+  Settled settle_effects(const StepInstance& inst, StepInstance* settled) const;
+  // The value a side effect pattern leaves an atom when several match it
+  // (kNoValue: none matches).
+  ValueId effect_value(const StepInstance& inst, AtomId atom) const;
   void reject(const ir::Operator& o, const std::string& why);
   void reject_never(const ir::Operator& o, Lit static_pre);  // a static precondition that does not hold
 

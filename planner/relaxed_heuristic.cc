@@ -118,6 +118,15 @@ class RelaxedHeuristic : public Heuristic {
       for (ir::OperatorId op : cache_.achievers(task_.atoms.fluent(lit.atom))) {
         cache_.instances(op, lit, root_, [&](StepInstance& s) { add_instance(s, op, f); });
       }
+      // A side effect may set it through a step this graph never brings in
+      // (its target is needed nowhere yet, or only by a literal that holds
+      // now and that regression may still regress): for h_max, priced at
+      // least at that step's cost, so it stays admissible (A* on it
+      // optimal); h_add and h_FF guide, and leave such a literal unpriced.
+      if (use_sides_ && kind_ == RelaxedKind::kMax) {
+        double bound = cache_.side_effect_cost(lit);
+        if (bound < kInfiniteCost) relax(f, bound, -1);
+      }
     }
     pending_.clear();
     settle();

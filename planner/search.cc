@@ -65,8 +65,10 @@ bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t worl
   return false;
 }
 
-PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
-                const SearchLimits& limits) {
+namespace {
+
+PlanResult plan_once(Task& task, World& world, const Goal& root, const Levels& levels,
+                     const SearchLimits& limits) {
   if (limits.direction == Direction::kProgression && groundable(task, world)) {
     // Where grounding may have missed an instance, "no plan" is not final:
     // the regression search decides.
@@ -77,6 +79,43 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
     }
   }
   return regression_plan(task, world, root, levels, limits);
+}
+
+// The last line of a "no plan": whether the search saw everything it could
+// reach, and what cut it on the way.
+void say_how_searched(PlanResult* r) {
+  if (r->status != PlanStatus::kNoPlan) return;
+  std::string line = r->exhaustive ? "the search was exhaustive" : "the search was not exhaustive";
+  if (r->exhaustive) {
+    std::string cuts;
+    for (const auto& p : r->prunings) cuts += (cuts.empty() ? "" : ", ") + p;
+    line += cuts.empty() ? " and pruned nothing" : "; it pruned by " + cuts;
+  }
+  r->explanation.push_back(line);
+}
+
+}  // namespace
+
+PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
+                const SearchLimits& limits) {
+  PlanResult r = plan_once(task, world, root, levels, limits);
+  if (r.status != PlanStatus::kNoPlan || !r.judged) {
+    say_how_searched(&r);
+    return r;
+  }
+  // The dead-end test judged goals through operators that read the goal:
+  // "no plan" is reported only if a search without it finds none either.
+  SearchLimits exact = limits;
+  exact.dead_ends = false;
+  PlanResult c = plan_once(task, world, root, levels, exact);
+  c.expansions += r.expansions;
+  c.generated += r.generated;
+  const char* note = c.status == PlanStatus::kNoPlan
+                         ? "the dead-end test's verdict was confirmed by a search without it"
+                         : "the dead-end test found no plan, which a search without it did not confirm:";
+  c.explanation.insert(c.explanation.begin(), note);
+  say_how_searched(&c);
+  return c;
 }
 
 }  // namespace hpn::planner

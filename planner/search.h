@@ -118,6 +118,14 @@ struct PlanResult {
   uint64_t generated = 0;
   double cost = 0;
   std::vector<std::string> explanation;  // why no plan (one reason per line)
+  // kNoPlan: the search ran out of goals (or states), rather than trusting
+  // a claim it cannot check; `prunings` names what cut the search on the
+  // way, with counts. `judged`: one of them is a judgement, not a proof
+  // (the dead-end test through operators that read the goal), so plan()
+  // confirms the answer by a search without it.
+  bool exhaustive = false;
+  bool judged = false;
+  std::vector<std::string> prunings;
 };
 
 PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits);
