@@ -1,4 +1,5 @@
 // `hpn lint`, `hpn ir` and `hpn fmt`: the authoring tools over the front end.
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -10,6 +11,7 @@
 #include "frontend/lint.h"
 #include "ir/dump.h"
 #include "stdlib/extensions.h"
+#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 namespace {
@@ -17,7 +19,14 @@ namespace {
 // One compilation per file: a domain alone, or a problem with its domain.
 struct Unit {
   std::string domain, problem;
+  bool problems_follow = false;  // a domain alone that the run also lints with problems
 };
+
+std::string canonical(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : p.string();
+}
 
 std::vector<Unit> plan_units(const std::vector<std::string>& files) {
   std::vector<Unit> units;
@@ -32,17 +41,25 @@ std::vector<Unit> plan_units(const std::vector<std::string>& files) {
       units.push_back({f, ""});
     }
   }
+  std::set<std::string> with_problems;
+  for (const auto& u : units) {
+    if (!u.problem.empty() && !u.domain.empty()) with_problems.insert(canonical(u.domain));
+  }
+  for (auto& u : units) {
+    u.problems_follow = u.problem.empty() && with_problems.count(canonical(u.domain)) > 0;
+  }
   return units;
 }
 
-// Compiles a unit; a problem without a findable domain gets its own diagnostic.
+// Compiles a unit; a file that cannot be read is an error with no place, a
+// problem without a findable domain gets its own diagnostic.
 bool compile_unit(frontend::Compilation& c, const Unit& u) {
+  if (!stdlib::inputs_readable({u.domain, u.problem}, c.diags())) return false;
   if (u.domain.empty()) {
     uint32_t idx = 0;
     std::string err;
-    if (!c.sources().load(u.problem, &idx, &err)) {
-      idx = c.sources().add(u.problem, "");
-      c.diags().report(frontend::DiagKind::CannotRead, ir::SourceLoc::make(idx, 0, 0), {u.problem, err});
+    if (!c.sources().load(u.problem, &idx, &err)) {  // unreadable since inputs_readable() read it
+      c.diags().report(frontend::DiagKind::CannotRead, ir::SourceLoc::nowhere(), {u.problem, err});
       return false;
     }
     std::string dname;
@@ -64,7 +81,7 @@ std::vector<frontend::DiagView> lint_files(const Context& ctx, const std::vector
   for (const auto& u : plan_units(files)) {
     frontend::Compilation c(ctx.stdlib_dir);
     for (const auto& [origin, lines] : ext.declarations()) c.add_registered(origin, lines);
-    if (compile_unit(c, u)) frontend::lint_module(c.module(), c.diags());
+    if (compile_unit(c, u)) frontend::lint_module(c.module(), c.diags(), {u.problems_follow});
     c.diags().sort();
     // Print each diagnostic once, even when a domain is checked alone and with its problem.
     for (const auto& d : c.diags().diagnostics()) {
@@ -127,8 +144,7 @@ int run_fmt(const Context&, const FmtOptions& o) {
     uint32_t idx = 0;
     std::string err;
     if (!sm.load(f, &idx, &err)) {
-      idx = sm.add(f, "");
-      diags.report(frontend::DiagKind::CannotRead, ir::SourceLoc::make(idx, 0, 0), {f, err});
+      diags.report(frontend::DiagKind::CannotRead, ir::SourceLoc::nowhere(), {f, err});
       std::cerr << diags.render_text(sm);
       rc = kExitInputError;
       continue;

@@ -54,6 +54,7 @@ bool different_values(const ir::Module& m, const std::vector<ir::Slot>& slots, c
 struct Linter {
   const ir::Module& m;
   DiagEngine& d;
+  const LintOptions& options;
   std::set<uint32_t> achieved;     // fluents some target or side effect sets
   std::set<uint32_t> initialised;  // fluents init sets
 
@@ -94,6 +95,7 @@ struct Linter {
         uint32_t f = c.lit.fluent.index();
         const ir::Fluent& fl = m.fluents[f];
         if (fl.computed || achieved.count(f) || reported.count(f) || initialised.count(f)) continue;
+        if (!m.problem.present && options.problems_follow) continue;  // their inits decide
         // `F(...) = false` of a bool fluent holds by default.
         if (c.lit.value.kind == ExprKind::kBool && c.lit.value.i == 0) continue;
         reported.insert(f);
@@ -212,6 +214,8 @@ struct Linter {
 
 }  // namespace
 
-void lint_module(const ir::Module& m, DiagEngine& diags) { Linter{m, diags, {}, {}}.run(); }
+void lint_module(const ir::Module& m, DiagEngine& diags, const LintOptions& options) {
+  Linter{m, diags, options, {}, {}}.run();
+}
 
 }  // namespace hpn::frontend

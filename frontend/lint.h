@@ -9,6 +9,13 @@
 
 namespace hpn::frontend {
 
-void lint_module(const ir::Module& m, DiagEngine& diags);
+struct LintOptions {
+  // The module is a domain alone, and the same run lints problems of it
+  // (`hpn lint domain.hpn problem.hpn`): whether init sets a fluent that no
+  // operator achieves is left to those problems' lints, which know their init.
+  bool problems_follow = false;
+};
+
+void lint_module(const ir::Module& m, DiagEngine& diags, const LintOptions& options = {});
 
 }  // namespace hpn::frontend

@@ -136,6 +136,7 @@ void Lowerer::collect_types() {
       }
       declare(t.name, g);
       m_.entity_types.push_back(ir::EntityType{m_.symbols.intern(t.name), {}, t.loc});
+      type_in_error_.push_back(false);
       decls.push_back(&t);
     }
   }
@@ -146,20 +147,32 @@ void Lowerer::collect_types() {
     if (!g || g->kind != GlobalName::kType) {
       diags_.report(DiagKind::UnknownType, t->parent_loc,
                     {t->parent, did_you_mean(t->parent, names_of(GlobalName::kType))});
+      type_in_error_[i] = true;
       continue;
     }
     m_.entity_types[i].parent = ir::TypeId(g->index);
   }
   // Cycles: walk up from each type; more steps than types means a cycle.
+  std::vector<ir::TypeId> parents;  // as declared, before cycles are cut
+  for (const auto& t : m_.entity_types) parents.push_back(t.parent);
   for (size_t i = 0; i < m_.entity_types.size(); ++i) {
     ir::TypeId t = m_.entity_types[i].parent;
     for (size_t steps = 0; t.valid(); ++steps) {
       if (t.index() == i || steps > m_.entity_types.size()) {
         diags_.report(DiagKind::TypeCycle, m_.entity_types[i].loc, {m_.name(m_.entity_types[i].name)});
         m_.entity_types[i].parent = ir::TypeId();
+        type_in_error_[i] = true;
         break;
       }
       t = m_.entity_types[t.index()].parent;
+    }
+  }
+  // A type below one in error is in error too: its place in the hierarchy is unknown.
+  for (size_t i = 0; i < m_.entity_types.size(); ++i) {
+    ir::TypeId t = parents[i];
+    for (size_t steps = 0; t.valid() && !type_in_error_[i] && steps <= parents.size(); ++steps) {
+      type_in_error_[i] = type_in_error_[t.index()];
+      t = parents[t.index()];
     }
   }
 }
@@ -239,12 +252,9 @@ void Lowerer::collect_problem_names() {
         continue;
       }
       declare(name, g);
-      m_.problem.objects.push_back(
-          ir::Object{m_.symbols.intern(name), tid.valid() ? tid : ir::TypeId(0), loc});
-      if (!tid.valid() && m_.entity_types.empty()) {
-        m_.entity_types.push_back(ir::EntityType{m_.symbols.intern("?"), {}, {}});
-        th_ = m_.hierarchy();
-      }
+      // An unknown type leaves the object's type invalid (the module has an
+      // error): its uses are then of type `unknown`, not of some guessed type.
+      m_.problem.objects.push_back(ir::Object{m_.symbols.intern(name), tid, loc});
     }
   }
   for (const auto& w : p.world) {

@@ -58,6 +58,24 @@ uint32_t Lowerer::add_slot(Scope& s, const std::string& name, ir::TypeRef type, 
   return id;
 }
 
+// An entity type as a value type; `unknown` for a type whose ancestry is in error.
+ir::TypeRef Lowerer::entity_type(uint32_t type) {
+  if (type >= type_in_error_.size() || type_in_error_[type]) return t_unknown_;
+  return m_.types.entity(ir::TypeId(type));
+}
+
+// Does the type contain `unknown` (an error reported where it was written)?
+bool Lowerer::mentions_unknown(ir::TypeRef t) const {
+  const auto& n = m_.types.node(t);
+  switch (n.kind) {
+    case TypeKind::kUnknown: return true;
+    case TypeKind::kSet:
+    case TypeKind::kSeq:
+    case TypeKind::kOptional: return mentions_unknown(n.elem);
+    default: return false;
+  }
+}
+
 ir::TypeRef Lowerer::elem_type(ir::TypeRef c) {
   const auto& n = m_.types.node(c);
   if (n.kind == TypeKind::kSet || n.kind == TypeKind::kSeq) return n.elem;
@@ -104,7 +122,7 @@ ir::TypeRef Lowerer::lower_type(const ast::TypeExpr& t) {
   auto it = scalars.find(t.name);
   if (it != scalars.end()) return m_.types.get(it->second);
   const GlobalName* g = global(t.name);
-  if (g && g->kind == GlobalName::kType) return m_.types.entity(ir::TypeId(g->index));
+  if (g && g->kind == GlobalName::kType) return entity_type(g->index);
   std::vector<std::string> cands = names_of(GlobalName::kType);
   for (const auto& [n, k] : scalars) cands.push_back(n);
   cands.push_back("set");
@@ -128,7 +146,8 @@ ir::Expr Lowerer::lower_name(const ast::Expr& e, Scope& s) {
     if (g->kind == GlobalName::kObject) {
       out.kind = ExprKind::kObject;
       out.ref = g->index;
-      out.type = m_.types.entity(m_.problem.objects[g->index].type);
+      ir::TypeId t = m_.problem.objects[g->index].type;
+      out.type = t.valid() ? entity_type(t.index()) : t_unknown_;
     } else {
       out.kind = ExprKind::kRegion;
       out.ref = g->index;
@@ -466,7 +485,7 @@ ir::Expr Lowerer::lower_expr(const ast::Expr& e, Scope& s) {
       }
       out.kind = ExprKind::kObjects;
       out.ref = g->index;
-      out.type = m_.types.set_of(m_.types.entity(ir::TypeId(g->index)));
+      out.type = m_.types.set_of(entity_type(g->index));
       return out;
     }
     case ast::ExprKind::kSetLit: {
@@ -515,9 +534,18 @@ ir::Literal Lowerer::lower_literal(const ast::Literal& l, Scope& s) {
     else
       diags_.report(DiagKind::UnknownFluent, l.fluent_loc,
                     {l.fluent, did_you_mean(l.fluent, names_of(GlobalName::kFluent))});
-    // Lower the parts anyway, for their own errors.
-    for (const auto& a : l.args) lower_expr(*a, s);
-    if (l.value) lower_expr(*l.value, s);
+    // Lower the parts anyway, for their own errors, and keep them: the
+    // variables they use are used (an operator's target), and in a conflict a
+    // fresh name binds as it would in a known fluent's literal.
+    auto part = [&](const ast::Expr& e) {
+      if (s.mode == Scope::kConflict && e.kind == ast::ExprKind::kName && !s.visible.count(e.name) &&
+          !global(e.name)) {
+        add_slot(s, e.name, t_unknown_, ir::SlotKind::kPattern, e.loc);
+      }
+      return lower_expr(e, s);
+    };
+    for (const auto& a : l.args) out.args.push_back(part(*a));
+    if (l.value) out.value = part(*l.value);
     return out;
   }
   out.fluent = ir::FluentId(g->index);

@@ -2,6 +2,7 @@
 // and problems) and lower_expr.cc (expressions, literals, types).
 #pragma once
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -37,6 +38,8 @@ class Lowerer {
   ir::Expr lower_expr(const ast::Expr& e, Scope& s);
   ir::Literal lower_literal(const ast::Literal& l, Scope& s);
   ir::TypeRef elem_type(ir::TypeRef collection);
+  ir::TypeRef entity_type(uint32_t type);
+  bool mentions_unknown(ir::TypeRef t) const;
 
  private:
   // lower.cc
@@ -57,7 +60,8 @@ class Lowerer {
   ir::Polygon lower_area(const ast::ShapeExpr& s);
   void check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what);
   void check_goal_consistency();
-  void check_initialisation();
+  void check_initialisation(const std::set<uint32_t>& named_in_init, bool init_names_unknown);
+  bool has_values(ir::TypeRef t) const;
 
   // lower_expr.cc
   ir::Expr lower_name(const ast::Expr& e, Scope& s);
@@ -83,6 +87,9 @@ class Lowerer {
   DiagEngine& diags_;
   ir::Module& m_;
   ir::TypeHierarchy th_;
+  // Entity types whose ancestry is in error (an unknown parent, a cycle): they
+  // lower to `unknown`, so uses of them are not checked against a guess.
+  std::vector<bool> type_in_error_;
   std::unordered_map<std::string, GlobalName> globals_;
   std::unordered_map<std::string, uint32_t> operator_names_;  // -> line
   std::vector<std::vector<ir::TypeRef>> builtin_params_;

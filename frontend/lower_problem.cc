@@ -1,6 +1,7 @@
 // Lowering of a problem: its world geometry (with the checks that need no
 // geometry library), init and goal, and the problem-wide checks: stored
-// fluents that must be initialised, init set twice, inconsistent goals.
+// fluents that must be initialised (those with atoms: every parameter type
+// has a value in the problem), init set twice, inconsistent goals.
 #include <cmath>
 #include <map>
 #include <set>
@@ -189,27 +190,54 @@ void Lowerer::lower_problem() {
   Scope s;
   s.mode = Scope::kProblem;
   s.slots = &none;
+  // A literal with an error (an unknown name, a wrong argument) is reported
+  // where it is and left out of init or goal, so the problem-wide checks do
+  // not report what follows from it. The fluent it names still counts as set
+  // by init; when that name is unknown, what init sets is not known.
+  std::set<uint32_t> named_in_init;
+  bool init_names_unknown = false;
   for (const auto& l : p.init) {
+    const GlobalName* g = global(l.fluent);
+    if (g && g->kind == GlobalName::kFluent)
+      named_in_init.insert(g->index);
+    else
+      init_names_unknown = true;
+    int before = diags_.error_count();
     ir::Literal lit = lower_literal(l, s);
     if (lit.fluent.valid() && m_.fluent(lit.fluent).computed) {
       diags_.report(DiagKind::ComputedInInit, l.fluent_loc, {l.fluent});
       continue;
     }
-    if (lit.fluent.valid()) m_.problem.init.push_back(std::move(lit));
+    if (lit.fluent.valid() && diags_.error_count() == before) m_.problem.init.push_back(std::move(lit));
   }
   for (const auto& l : p.goal) {
+    int before = diags_.error_count();
     ir::Literal lit = lower_literal(l, s);
-    if (lit.fluent.valid()) m_.problem.goal.push_back(std::move(lit));
+    if (lit.fluent.valid() && diags_.error_count() == before) m_.problem.goal.push_back(std::move(lit));
   }
-  check_initialisation();
-  check_goal_consistency();
+  check_initialisation(named_in_init, init_names_unknown);
+  // A PDDL goal at odds with itself or with an invariant the translation
+  // found is a problem without a plan (the planner says so, exit 3), not an
+  // error in the input.
+  if (in_.builtins) check_goal_consistency();
 }
 
-void Lowerer::check_initialisation() {
-  std::set<uint32_t> initialised;
+// Does the problem have a value of this parameter type? Not when it is an
+// entity type without objects (of it or a subtype) or a region and the
+// problem names none: a fluent over it has no atom for init to set.
+bool Lowerer::has_values(ir::TypeRef t) const {
+  const auto& n = m_.types.node(t);
+  if (n.kind == TypeKind::kRegion) return !m_.problem.world.regions.empty();
+  if (n.kind != TypeKind::kEntity) return true;
+  for (const auto& o : m_.problem.objects) {
+    if (o.type.valid() && th_.is_subtype(o.type, n.entity)) return true;
+  }
+  return false;
+}
+
+void Lowerer::check_initialisation(const std::set<uint32_t>& named_in_init, bool init_names_unknown) {
   std::map<std::string, const ir::Literal*> seen;
   for (const auto& l : m_.problem.init) {
-    initialised.insert(l.fluent.index());
     std::string key = atom_key(m_, l);
     auto [it, inserted] = seen.emplace(key, &l);
     if (!inserted) {
@@ -222,10 +250,18 @@ void Lowerer::check_initialisation() {
       }
     }
   }
+  if (init_names_unknown) return;
   for (size_t i = 0; i < m_.fluents.size(); ++i) {
     const auto& f = m_.fluents[i];
-    if (f.computed || m_.types.kind(f.value) == TypeKind::kBool || initialised.count(i)) continue;
-    if (m_.types.kind(f.value) == TypeKind::kUnknown) continue;
+    if (f.computed || m_.types.kind(f.value) == TypeKind::kBool || named_in_init.count(i)) continue;
+    // A type in error is reported where it is written.
+    bool known = !mentions_unknown(f.value);
+    bool has_atoms = true;
+    for (const auto& p : f.params) {
+      known = known && !mentions_unknown(p.type);
+      has_atoms = has_atoms && has_values(p.type);
+    }
+    if (!known || !has_atoms) continue;
     diags_.report(DiagKind::Uninitialised, m_.problem.loc, {m_.name(f.name), tname(f.value)});
   }
 }

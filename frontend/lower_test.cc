@@ -128,6 +128,66 @@ TEST(Lower, ProblemChecks) {
   EXPECT_EQ(twice.messages(), "init sets Holding() twice, to nothing and to a\n");
 }
 
+// Blocks declared first: an object of an unknown type must not take it.
+const std::string kRooms =
+    "domain d\ntype Block\ntype Room\nfluent On(a: Block, b: Block): bool\nfluent In(b: Block, r: Room): "
+    "bool\n"
+    "fluent Holding(): Block?\nfluent Light(r: Room): int\n";
+
+TEST(Lower, UnknownObjectTypeDoesNotCascade) {
+  auto r = compile(kRooms,
+                   "problem p for d\nobject a: Block\nobject k: Rom\ninit Holding() = nothing, Light(k) = 1\n"
+                   "goal In(a, k)\n");
+  EXPECT_EQ(r.messages(), "unknown type 'Rom'; did you mean 'Room'?\n");
+}
+
+TEST(Lower, UnknownNamesInTheDomainDoNotCascade) {
+  // A type below an unknown parent fits anywhere; an unknown fluent's
+  // arguments still use (target) or bind (conflict) their variables.
+  auto r = compile(
+      "domain d\ntype Object\ntype Dish < Objec\ntype Plate < Dish\nfluent Clean(o: Object): bool\n"
+      "fluent Holding(r: Robt): Object?\nconflict Holdin() = O, Clean(O)\n"
+      "operator W(P: Plate) achieves Clean(P) {\n pre: Clean(P) = false\n}\n"
+      "operator D(O: Object) achieves Dryy(O) {\n pre: Clean(O)\n}\n",
+      "problem p for d\nobject a: Object\ngoal Clean(a)\n");
+  EXPECT_EQ(r.messages(),
+            "unknown type 'Objec'; did you mean 'Object'?\n"
+            "unknown type 'Robt'\n"
+            "unknown fluent 'Holdin'; did you mean 'Holding'?\n"
+            "unknown fluent 'Dryy'\n");
+}
+
+TEST(Lower, UnknownNamesInTheProblemDoNotCascade) {
+  std::string obj = "problem p for d\nobject a, b: Block\nobject r: Room\n";
+  auto names = compile(
+      kRooms, obj + "init Holding() = c, Holding() = a, Light(r) = 1\ngoal On(c, a) and not On(x, a)\n");
+  EXPECT_EQ(names.messages(),
+            "init and goal must be made of constants; 'c' is not an object, region or value\n"
+            "init and goal must be made of constants; 'c' is not an object, region or value\n"
+            "init and goal must be made of constants; 'x' is not an object, region or value\n");
+  // Init names Light wrongly, so what it sets is not known: no E0501.
+  auto fluent = compile(kRooms, obj + "init Holding() = nothing, Lght(r) = 1\n");
+  EXPECT_EQ(fluent.messages(), "unknown fluent 'Lght'; did you mean 'Light'?\n");
+  auto arity = compile(kRooms, obj + "init Holding(a) = nothing, Light(r) = 1\n");
+  EXPECT_EQ(arity.messages(), "fluent 'Holding' takes 0 arguments, but 1 was given\n");
+}
+
+TEST(Lower, NothingToInitialiseWithoutObjects) {
+  std::string dom = kRooms + "type Dish < Block\nfluent Dirt(r: region): int\n";
+  // No Room and no region: Light and Dirt have no atoms.
+  auto none = compile(dom, "problem p for d\nobject a: Block\ninit Holding() = nothing\n");
+  EXPECT_TRUE(none.ok) << none.messages();
+  // Objects of a subtype are objects of the type; a region gives Dirt atoms.
+  auto some =
+      compile(dom,
+              "problem p for d\nobject a: Dish\nobject r: Room\nworld {\n workspace rect(0, 0, 1, 1)\n "
+              "region w = rect(0, 0, 1, 1)\n}\n");
+  EXPECT_EQ(some.messages(),
+            "stored fluent 'Holding' of type Block? is never set in init\n"
+            "stored fluent 'Light' of type int is never set in init\n"
+            "stored fluent 'Dirt' of type int is never set in init\n");
+}
+
 TEST(Lower, LintWarnings) {
   auto r = compile(kHeader + R"(
 fluent Ready(o: Object): bool
@@ -148,6 +208,32 @@ operator A(O: Object) achieves Clean(O) {
             "fluent 'Holding' is needed by a precondition of operator 'A', but no operator achieves it; it "
             "must hold in init\n"
             "preconditions of operator 'A' contradict each other: Holding() = nothing and Holding() = O\n");
+}
+
+TEST(Lower, LintLeavesInitToTheProblems) {
+  std::string dom =
+      kHeader +
+      "fluent Ready(o: Object): bool\noperator A(O: Object) achieves Clean(O) {\n pre: Ready(O)\n}\n";
+  auto alone = compile(dom, "", true);
+  EXPECT_EQ(
+      alone.messages(),
+      "fluent 'Ready' is needed by a precondition of operator 'A', but no operator achieves it; it must "
+      "hold in init\n");
+  // `hpn lint domain.hpn problem.hpn`: the problem's lint decides, from its init.
+  Result before = compile(dom);
+  ASSERT_TRUE(before.ok);
+  lint_module(before.c->module(), before.c->diags(), {.problems_follow = true});
+  EXPECT_EQ(before.messages(), "");
+  auto sets = compile(
+      dom, "problem p for d\nobject a: Object\ninit Holding() = nothing, Ready(a)\ngoal Clean(a)\n", true);
+  EXPECT_EQ(sets.messages().find("Ready"), std::string::npos) << sets.messages();
+  auto unset =
+      compile(dom, "problem p for d\nobject a: Object\ninit Holding() = nothing\ngoal Clean(a)\n", true);
+  EXPECT_NE(
+      unset.messages().find("fluent 'Ready' is needed by a precondition of operator 'A', but no operator "
+                            "achieves it and init never sets it\n"),
+      std::string::npos)
+      << unset.messages();
 }
 
 TEST(Lower, DumpIsStable) {

@@ -1,0 +1,1 @@
+lint inputs/unknown_names_problem.hpn

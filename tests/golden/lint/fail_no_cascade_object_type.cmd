@@ -1,0 +1,1 @@
+lint inputs/unknown_type_problem.hpn

@@ -1,0 +1,1 @@
+lint inputs/init_sets_problem.hpn

@@ -1,0 +1,1 @@
+lint inputs/rooms.hpn inputs/init_sets_problem.hpn

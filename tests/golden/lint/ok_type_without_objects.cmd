@@ -1,0 +1,1 @@
+lint inputs/no_rooms_problem.hpn
