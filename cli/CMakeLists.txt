@@ -9,9 +9,15 @@ add_custom_command(
   DEPENDS ${HPN_VIEWER_ASSETS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
   COMMENT "Embedding the HTML viewer")
 add_library(hpn_cli cmd_lint.cc cmd_solve.cc cmd_test.cc cmd_render.cc cmd_validate.cc cmd_export.cc output.cc
-  solve_options.cc viewer_record.cc viewer_page.cc cmd_lsp.cc ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc)
+  solve_options.cc numeric_option.cc viewer_record.cc viewer_page.cc cmd_lsp.cc ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc)
 target_link_libraries(hpn_cli PUBLIC hpn_frontend hpn_planner hpn_stdlib hpn_pipeline hpn_lsp nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE hpn_geometry)
 add_executable(hpn main.cc)
 target_link_libraries(hpn PRIVATE hpn_cli CLI11::CLI11)
 target_compile_definitions(hpn PRIVATE HPN_VERSION="${PROJECT_VERSION}")
+
+if(BUILD_TESTING)
+  add_executable(cli_test numeric_option_test.cc)
+  target_link_libraries(cli_test PRIVATE hpn_cli GTest::gtest_main)
+  gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60)
+endif()

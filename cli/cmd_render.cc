@@ -32,7 +32,7 @@ int run_render(const Context& ctx, const RenderOptions& o) {
     return kExitInputError;
   }
   planner::RunResult run;
-  RunRecorder recorder(p.task(), p.world());
+  RunRecorder recorder(p.task(), p.geometric());
   if (o.plan) {
     SolveOptions so;  // solve's defaults, so the drawing shows the run `hpn solve` makes
     so.seed = o.seed;
@@ -41,7 +41,7 @@ int run_render(const Context& ctx, const RenderOptions& o) {
     ho.on_step = [&recorder](const planner::ExecutedStep& s) { recorder.on_step(s); };
     run = p.run(ho);
   }
-  if (!o.out.empty() && stdlib::draw_svg(p.module(), p.task(), p.world(), o.plan ? &run : nullptr, o.out) !=
+  if (!o.out.empty() && stdlib::draw_svg(p.module(), p.geometric(), o.plan ? &run : nullptr, o.out) !=
                             stdlib::DrawResult::kOk) {
     p.diags().report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.out, ""});
   }

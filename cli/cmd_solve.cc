@@ -95,12 +95,23 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     return r;
   }
   const ir::Module& m = p.module();
+  // A drawing it cannot make is refused before the run, not after it.
+  if (!o.svg.empty() && !p.geometric()) {
+    p.diags().report(
+        frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(),
+        {o.svg, p.has_world_block() ? ": --svg draws hpn's own worlds, not one from outside hpn"
+                                    : ": --svg draws a world, and the problem has no `world { }` block"});
+    r.err = p.errors();
+    fill_diagnostics();
+    r.code = kExitInputError;
+    return r;
+  }
   planner::HpnOptions ho = hpn_options(o, m);
   bool shown = false;
   if (!o.quiet && isatty(STDERR_FILENO)) ho.progress = progress_line(&shown);
   std::unique_ptr<RunRecorder> recorder;
   if (!o.html.empty()) {
-    recorder = std::make_unique<RunRecorder>(p.task(), p.world());
+    recorder = std::make_unique<RunRecorder>(p.task(), p.geometric());
     ho.on_step = [&recorder](const planner::ExecutedStep& s) { recorder->on_step(s); };
   }
   planner::RunResult run = p.run(ho);
@@ -125,13 +136,8 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.plan_out, ""});
   if (recorder && !write_file(o.html, viewer_page(viewer_document(&run, p.task(), *recorder))))
     diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.html, ""});
-  if (!o.svg.empty()) {
-    stdlib::DrawResult d = stdlib::draw_svg(m, p.task(), p.world(), &run, o.svg);
-    if (d == stdlib::DrawResult::kNoWorld)
-      diags.report(frontend::DiagKind::NoWorldToDraw, m.problem.loc);
-    else if (d == stdlib::DrawResult::kCannotWrite)
-      diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.svg, ""});
-  }
+  if (!o.svg.empty() && stdlib::draw_svg(m, p.geometric(), &run, o.svg) != stdlib::DrawResult::kOk)
+    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.svg, ""});
   r.err += p.errors();
   fill_diagnostics();
   // The run's outcome, unless a file it was asked to write is missing.

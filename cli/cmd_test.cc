@@ -120,8 +120,10 @@ std::vector<std::string> lines_of(const std::string& s) {
   return out;
 }
 
-// A unified diff of two short texts (LCS on lines, all changes in one hunk per region).
-std::string unified_diff(const std::string& a, const std::string& b, const std::string& name) {
+// A unified diff of two short texts (LCS on lines, all changes in one hunk per
+// region), from the text labelled `from` to the one labelled `to`.
+std::string unified_diff(const std::string& a, const std::string& b, const std::string& from,
+                         const std::string& to) {
   auto x = lines_of(a), y = lines_of(b);
   size_t n = x.size(), m = y.size();
   std::vector<std::vector<uint32_t>> L(n + 1, std::vector<uint32_t>(m + 1, 0));
@@ -130,8 +132,8 @@ std::string unified_diff(const std::string& a, const std::string& b, const std::
       L[i][j] = x[i] == y[j] ? L[i + 1][j + 1] + 1 : std::max(L[i + 1][j], L[i][j + 1]);
     }
   }
-  std::string out = "--- " + name + ".expected\n+++ " + name + " (actual)\n@@ -1," + std::to_string(n) +
-                    " +1," + std::to_string(m) + " @@\n";
+  std::string out =
+      "--- " + from + "\n+++ " + to + "\n@@ -1," + std::to_string(n) + " +1," + std::to_string(m) + " @@\n";
   size_t i = 0, j = 0;
   while (i < n || j < m) {
     if (i < n && j < m && x[i] == y[j]) {
@@ -144,6 +146,12 @@ std::string unified_diff(const std::string& a, const std::string& b, const std::
     }
   }
   return out;
+}
+
+// What a case printed, named after its expected file: P.expected's is
+// "P (actual)", P.tree.expected's "P.tree (actual)".
+std::string actual_label(const fs::path& expected) {
+  return (expected.parent_path() / expected.stem()).string() + " (actual)";
 }
 
 void collect(const fs::path& p, std::vector<fs::path>* out) {
@@ -248,7 +256,8 @@ int run_test(const Context& ctx, const TestOptions& o) {
         ++failed;
         std::cout << "FAIL " << label << (exists ? "" : ": no " + expected.string() + " (run with --update)")
                   << "\n"
-                  << unified_diff(strip_seconds(want), strip_seconds(actual), expected.string());
+                  << unified_diff(strip_seconds(want), strip_seconds(actual), expected.string(),
+                                  actual_label(expected));
         if (!r.err.empty()) std::cout << "stderr:\n" << r.err;
       }
     }

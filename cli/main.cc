@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/numeric_option.h"
 #include "cli/solve_options.h"
 #include "frontend/compile.h"
 #include "frontend/diagnostics.h"
@@ -70,7 +71,7 @@ int run(int argc, char** argv) {
   render->add_option("-o,--output", ro.out, "the SVG file to write");
   render->add_option("--html", ro.html, "the HTML page to write (docs/viewer.md)");
   render->add_flag("--plan", ro.plan, "solve first and draw the executed paths and the final state");
-  render->add_option("--seed", ro.seed, "seed for --plan");
+  add_integer_option(*render, "--seed", ro.seed, 0, kMaxInteger, "seed for --plan (default 0)");
 
   auto* lsp = app.add_subcommand("lsp", "run the language server on stdin and stdout (docs/editors.md)");
   bool lsp_stdio = false;
@@ -111,13 +112,15 @@ int run(int argc, char** argv) {
   }
 
   if (app.got_subcommand(help)) {
+    // As `hpn --help` and `hpn COMMAND --help` print them. (app.help() would
+    // print the help of the subcommand parsed, `help` itself.)
     if (help_topic.empty()) {
-      std::cout << app.help();
+      std::cout << app.get_formatter()->make_help(&app, "hpn", CLI::AppFormatMode::Normal);
       return kExitOk;
     }
     for (auto* sub : app.get_subcommands({})) {
       if (sub->get_name() == help_topic) {
-        std::cout << sub->help();
+        std::cout << sub->help("hpn");
         return kExitOk;
       }
     }

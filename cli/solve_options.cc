@@ -1,10 +1,12 @@
-// Option definitions of `solve` (CLI11), shared by main.cc and cmd_test.cc.
+// Option definitions of `solve` (CLI11), shared by main.cc, cmd_test.cc and
+// the Python module; every number is range-checked (numeric_option.h).
 #include "cli/solve_options.h"
 
 #include <CLI/CLI.hpp>
 #include <sstream>
 #include <vector>
 
+#include "cli/numeric_option.h"
 #include "planner/memory.h"
 
 namespace hpn::cli {
@@ -16,15 +18,14 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
       ->allow_extra_args(false);
   app.add_flag("--tree", o.tree, "print the planning-and-execution tree");
   app.add_option("--tree-dot", o.tree_dot, "write the planning-and-execution tree as Graphviz DOT");
-  app.add_option("--seed", o.seed, "seed of every random choice (default 0)");
-  app.add_option("--fail-rate", o.fail_rate, "probability that a primitive fails")
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--slip", o.slip, "displace each placed body by up to D metres")
-      ->check(CLI::Range(0.0, 1e6));
-  app.add_option("--max-expansions", o.max_expansions, "expansions per PLAN call (default 200000)");
-  app.add_option("--timeout", o.timeout, "seconds for the whole run (default 300)")
-      ->check(CLI::Range(0.0, 1e9));
-  app.add_option("--max-replans", o.max_replans, "replans over the whole run (default 100)");
+  add_integer_option(app, "--seed", o.seed, 0, kMaxInteger, "seed of every random choice (default 0)");
+  add_number_option(app, "--fail-rate", o.fail_rate, 0, 1, "probability that a primitive fails (default 0)");
+  add_number_option(app, "--slip", o.slip, 0, 1e6, "displace each placed body by up to D metres (default 0)");
+  add_integer_option(app, "--max-expansions", o.max_expansions, 0, kMaxInteger,
+                     "expansions per PLAN call (default 200000)");
+  add_number_option(app, "--timeout", o.timeout, 0, 1e9, "seconds for the whole run (default 300)");
+  add_integer_option(app, "--max-replans", o.max_replans, 0, kMaxInteger,
+                     "replans over the whole run (default 100)");
   app.add_option(
          "--search", o.search,
          "astar, wastar or gbfs (default: for PDDL gbfs forward, wastar with weight 1.5 backward; for .hpn "
@@ -33,18 +34,17 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   app.add_option("--heuristic", o.heuristic,
                  "goal-count, hmax, hadd or hff (default: hff for PDDL, goal-count for .hpn problems)")
       ->check(CLI::IsMember({"goal-count", "hmax", "hadd", "hff"}));
-  app.add_option(
-         "--weight", o.weight,
-         "weight of h in f = g + w*h (default 1 for astar, 3 for wastar, 1.5 for PDDL's default wastar)")
-      ->check(CLI::Range(0.0, 1e6));
+  add_number_option(
+      app, "--weight", o.weight, 0, 1e6,
+      "weight of h in f = g + w*h (default 1 for astar, 3 for wastar, 1.5 for PDDL's default wastar)");
   app.add_option(
          "--preferred", o.preferred,
          "on or off: a second open list for the heuristic's helpful operators (default: on for PDDL forward, "
          "else off)")
       ->check(CLI::IsMember({"on", "off"}));
-  app.add_option("--memory-limit", o.memory_limit_mb,
-                 "megabytes of resident memory before the run ends with 'limit' (default half the machine's)")
-      ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
+  add_integer_option(app, "--memory-limit", o.memory_limit_mb, 1, uint64_t{1} << 40,
+                     "megabytes of resident memory before the run ends with 'limit' (default half the "
+                     "machine's)");
   app.add_flag("--peak-memory", o.peak_memory,
                "report the peak resident memory (peak_memory_mb) in the statistics");
   app.add_flag("--flat", o.flat, "every precondition at level 0: no hierarchy");

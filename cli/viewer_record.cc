@@ -71,8 +71,8 @@ ordered_json rings(const geometry::Region& r, double tol = 0) {
 
 }  // namespace
 
-RunRecorder::RunRecorder(const planner::Task& task, planner::World& world)
-    : task_(task), geo_(dynamic_cast<const stdlib::GeometricWorld*>(&world)) {
+RunRecorder::RunRecorder(const planner::Task& task, const stdlib::GeometricWorld* world)
+    : task_(task), geo_(world) {
   if (geo_) {
     motions_seen_ = geo_->executed().size();
     for (const auto& b : geo_->bodies())

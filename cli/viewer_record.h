@@ -27,7 +27,9 @@ void add_bodies(const stdlib::GeometricWorld& world, nlohmann::ordered_json* doc
 class RunRecorder {
  public:
   // Takes the state as it is now (before the run) as the first frame.
-  RunRecorder(const planner::Task& task, planner::World& world);
+  // `world` is the run's geometric world (Pipeline::geometric(), which the
+  // world the planner runs in may wrap), null for a symbolic one.
+  RunRecorder(const planner::Task& task, const stdlib::GeometricWorld* world);
   // HpnOptions::on_step: called after each executed step.
   void on_step(const planner::ExecutedStep& step);
 

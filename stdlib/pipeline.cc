@@ -17,7 +17,21 @@ void Pipeline::register_declarations() {
   for (const auto& [origin, lines] : ext_->declarations()) compilation_.add_registered(origin, lines);
 }
 
+bool inputs_readable(const std::vector<std::string>& paths, frontend::DiagEngine& diags) {
+  bool ok = true;
+  for (const auto& path : paths) {
+    frontend::SourceManager probe;  // read the way the front end reads, for its reasons
+    uint32_t index = 0;
+    std::string why;
+    if (path.empty() || probe.load(path, &index, &why)) continue;
+    diags.report(frontend::DiagKind::CannotRead, ir::SourceLoc::nowhere(), {path, why});
+    ok = false;
+  }
+  return ok;
+}
+
 bool Pipeline::load(const std::string& domain_path, const std::string& problem_path, const WorldOptions& wo) {
+  if (!inputs_readable({domain_path, problem_path}, diags())) return false;
   register_declarations();
   if (!compilation_.compile(domain_path, problem_path)) return false;
   return problem_path.empty() || build(wo);

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "frontend/compile.h"
 #include "planner/hpn.h"
@@ -24,6 +25,14 @@ class Extensions;
 // and its task; null with *error set when it cannot be.
 using WorldFactory =
     std::function<std::unique_ptr<planner::World>(const ir::Module&, planner::Task&, std::string* error)>;
+
+// Reports each non-empty path of `paths` that cannot be read (missing, a
+// folder, no permission) as an error with no place in any input, printed as
+// `hpn: error: cannot read 'x.hpn': no such file` (docs/cli.md); true when
+// every one can be read. The front end, reading a file it was given, would
+// locate the error at line 1 of an empty file. Commands call it, through
+// load() or directly, before they compile.
+bool inputs_readable(const std::vector<std::string>& paths, frontend::DiagEngine& diags);
 
 class Pipeline {
  public:
@@ -44,7 +53,8 @@ class Pipeline {
 
   // Compiles the files (the problem may be empty: a domain alone) and, for a
   // problem, builds its task and world. False when anything failed; errors()
-  // then says what. The compiled module stays available after a build error.
+  // then says what (a file that cannot be read: inputs_readable()). The
+  // compiled module stays available after a build error.
   bool load(const std::string& domain_path, const std::string& problem_path, const WorldOptions& wo = {});
   // The same from source text (files named domain.hpn and problem.hpn).
   bool load_text(const std::string& domain_text, const std::string& problem_text,

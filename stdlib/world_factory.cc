@@ -8,9 +8,8 @@
 
 namespace hpn::stdlib {
 
-DrawResult draw_svg(const ir::Module& m, planner::Task&, planner::World& world, const planner::RunResult* run,
+DrawResult draw_svg(const ir::Module& m, const GeometricWorld* g, const planner::RunResult* run,
                     const std::string& path) {
-  auto* g = dynamic_cast<GeometricWorld*>(&world);
   if (!g) return DrawResult::kNoWorld;
   using geometry::Style;
   geometry::Box2 view = g->workspace().bounds();

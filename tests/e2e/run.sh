@@ -32,15 +32,55 @@ expect_grep() {  # name, file, pattern
 # Commands and usage.
 expect_code version 0 "$hpn" --version
 expect_grep version-text "$tmp/out" '^hpn [0-9]+\.[0-9]+\.[0-9]+'
+# `hpn help` lists the commands, as `hpn --help` does; `hpn help COMMAND`
+# prints what `hpn COMMAND --help` prints.
 expect_code help 0 "$hpn" help
+expect_grep help-lists-commands "$tmp/out" '^  solve +compile a domain and a problem'
+expect_grep help-lists-export "$tmp/out" '^  export-pddl +write the symbolic part'
+"$hpn" --help > "$tmp/help"
+if cmp -s "$tmp/out" "$tmp/help"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL help: 'hpn help' differs from 'hpn --help'"; fi
 expect_code help-solve 0 "$hpn" help solve
+cp "$tmp/out" "$tmp/help"
 expect_code solve-help 0 "$hpn" solve --help
+if cmp -s "$tmp/out" "$tmp/help"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL help: 'hpn help solve' differs from 'hpn solve --help'"; fi
+expect_grep solve-help-ranges "$tmp/out" '^  --fail-rate NUMBER in \[0, 1\]$'
 expect_code unknown-command 2 "$hpn" frobnicate
 expect_code solve-missing-args 2 "$hpn" solve
 expect_code bad-option 2 "$hpn" solve "$ex/blocks/domain.hpn" "$ex/blocks/problem.hpn" --fail-rate 2
 
-# Exit codes of solve.
 B="$ex/blocks"
+# Every numeric option is range-checked where it is read: a negative, NaN,
+# infinite, overflowing or non-numeric value is a usage error (E0808, exit 2)
+# naming the option and its range. (--max-replans -1 once wrapped to 2^64 - 1.)
+for bad in "--seed -1" "--seed 99999999999999999999999" "--seed 18446744073709551616" "--seed 1.5" \
+  "--seed abc" "--seed 0x10" "--seed -inf" "--fail-rate nan" "--fail-rate inf" "--fail-rate -0.1" \
+  "--fail-rate 2" "--fail-rate 0x1p-1" "--fail-rate x" "--slip nan" "--slip -1" "--slip inf" "--slip 1e7" \
+  "--max-expansions -5" "--max-expansions 1e3" "--max-expansions 99999999999999999999999" \
+  "--max-expansions nan" "--timeout nan" "--timeout -1" "--timeout inf" "--timeout 1e400" "--timeout 1s" \
+  "--max-replans -1" "--max-replans nan" "--max-replans 2.5" "--weight nan" "--weight -1" "--weight inf" \
+  "--weight w" "--memory-limit 0" "--memory-limit -1" "--memory-limit 1.5" "--memory-limit 1099511627777"; do
+  expect_code "range $bad" 2 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" $bad
+  expect_grep "range-why $bad" "$tmp/err" "^hpn: error: ${bad%% *}: ${bad#* } is not (an integer|a number) in \[[0-9]+, [0-9]+\]$"
+  if [ -s "$tmp/out" ]; then fail=$((fail + 1)); echo "FAIL range $bad: solved anyway"; else pass=$((pass + 1)); fi
+done
+"$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --fail-rate nan 2> "$tmp/err" > /dev/null
+expect_grep range-fail-rate-text "$tmp/err" '^hpn: error: --fail-rate: nan is not a number in \[0, 1\]$'
+"$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --max-replans -1 2> "$tmp/err" > /dev/null
+expect_grep range-max-replans-text "$tmp/err" '^hpn: error: --max-replans: -1 is not an integer in \[0, 18446744073709551615\]$'
+expect_grep range-usage-hint "$tmp/err" "^run 'hpn help' for usage$"
+# The bounds themselves are accepted.
+expect_code range-bounds 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --seed 18446744073709551615 --fail-rate 0 \
+  --slip 0 --max-expansions 18446744073709551615 --timeout 1000000000 --max-replans 0 --weight 1 \
+  --memory-limit 1099511627776
+expect_code range-fail-rate-one 4 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --fail-rate 1 --max-replans 0
+expect_code range-zero-expansions 5 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --max-expansions 0
+# render's --seed, too.
+for bad in "-1" "99999999999999999999999" "nan"; do
+  expect_code "render-seed $bad" 2 "$hpn" render "$ex/doorway/domain.hpn" "$ex/doorway/problem.hpn" -o "$tmp/r.svg" --seed "$bad"
+  expect_grep "render-seed-why $bad" "$tmp/err" "^hpn: error: --seed: $bad is not an integer in \[0, 18446744073709551615\]$"
+done
+
+# Exit codes of solve.
 expect_code solved 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn"
 expect_grep solved-line "$tmp/out" '^solved: problems=1 longest=6 steps=6 replans=0 expansions=[0-9]+ seconds=[0-9.]+$'
 expect_code no-plan 3 "$hpn" solve "$B/domain.hpn" "$B/impossible.hpn"
@@ -51,6 +91,46 @@ expect_code failed 4 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --fail-rate 1
 expect_grep failed-why "$tmp/err" 'replanning budget of 5 is spent'
 expect_code input-error 1 "$hpn" solve "$B/domain.hpn" "$src/tests/golden/lint/fail_unknown_fluent.hpn"
 expect_code unreadable 1 "$hpn" solve "$B/domain.hpn" "$tmp/nonexistent.hpn"
+# A file that cannot be read has no place in any input: one `hpn: error:`
+# line (no empty source line and caret), exit 1, whichever command reads it.
+nx="$tmp/nonexistent.hpn"
+expect_unreadable() {  # name, path, reason, command...
+  local name=$1 path=$2 why=$3
+  shift 3
+  expect_code "unreadable-$name" 1 "$hpn" "$@"
+  if [ "$(cat "$tmp/err")" = "hpn: error: cannot read '$path': $why" ]; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1)); echo "FAIL unreadable-$name: not one 'hpn: error: cannot read' line"; head -5 "$tmp/err"
+  fi
+}
+expect_unreadable solve-problem "$nx" "no such file" solve "$B/domain.hpn" "$nx"
+expect_unreadable solve-domain "$nx" "no such file" solve "$nx" "$B/problem.hpn"
+expect_unreadable solve-folder "$tmp" "is a directory" solve "$B/domain.hpn" "$tmp"
+expect_unreadable lint "$nx" "no such file" lint "$nx"
+expect_unreadable lint-problem-domain "$nx" "no such file" lint "$nx" "$B/problem.hpn"
+expect_unreadable lint-folder "$tmp" "is a directory" lint "$tmp"
+expect_unreadable ir "$nx" "no such file" ir "$nx"
+expect_unreadable fmt "$nx" "no such file" fmt "$nx"
+expect_unreadable fmt-check "$nx" "no such file" fmt --check "$nx"
+expect_unreadable validate "$nx" "no such file" validate "$B/domain.hpn" "$nx" "$nx"
+expect_unreadable validate-plan "$nx" "no such file" validate "$B/domain.hpn" "$B/problem.hpn" "$nx"
+expect_unreadable render "$nx" "no such file" render "$B/domain.hpn" "$nx" -o "$tmp/x.svg"
+expect_unreadable export-pddl "$nx" "no such file" export-pddl "$nx" "$B/problem.hpn" -o "$tmp/pddl"
+expect_code unreadable-lint-json 1 "$hpn" lint --json "$nx"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d==[{'file':'','line':0,'column':0,'severity':'error','code':'E0001','message':\"cannot read '\"+sys.argv[2]+\"': no such file\"}], d" "$tmp/out" "$nx" \
+  && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL unreadable-lint-json-shape"; }
+expect_code unreadable-test 2 "$hpn" test "$nx"
+expect_grep unreadable-test-why "$tmp/err" "^hpn: error: no such file or folder: '$nx'$"
+# A case whose domain cannot be read (only without root, which reads anyway).
+if [ "$(id -u)" != 0 ]; then
+  mkdir -p "$tmp/locked"
+  cp "$B/domain.hpn" "$B/problem.hpn" "$B/problem.expected" "$tmp/locked/"
+  chmod 000 "$tmp/locked/domain.hpn"
+  expect_code unreadable-test-domain 1 "$hpn" test "$tmp/locked"
+  expect_grep unreadable-test-domain-why "$tmp/out" "^hpn: error: cannot read '$tmp/locked/domain.hpn': cannot be opened for reading$"
+  chmod 644 "$tmp/locked/domain.hpn"
+fi
 expect_code no-plan-swap 3 "$hpn" solve "$ex/swap_symbolic/domain.hpn" "$ex/swap_symbolic/no_room.hpn"
 # A run that keeps coming back to the same state ends naming the cycle, not
 # by exhausting a budget (a domain whose placements ignore the goal's needs).
@@ -144,12 +224,31 @@ sed 's/^6\. stack(a, b)$/6. stack(b, a)/' "$B/problem.expected" > "$tmp/t/proble
 expect_code test-mismatch 1 "$hpn" test "$tmp/t"
 expect_grep test-diff "$tmp/out" '^-6\. stack\(b, a\)$'
 expect_grep test-summary "$tmp/out" '^0 passed, 1 failed$'
+# The diff names the expected file once, and the actual output after it.
+expect_grep test-diff-from "$tmp/out" "^--- $tmp/t/problem\.expected\$"
+expect_grep test-diff-to "$tmp/out" "^\+\+\+ $tmp/t/problem \(actual\)\$"
+cp "$B/problem.expected" "$tmp/t/problem.expected"
+{ echo "# hpn-test seeded: --seed 3"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
+sed 's/^6\. stack(a, b)$/6. stack(b, a)/' "$B/problem.expected" > "$tmp/t/problem.seeded.expected"
+expect_code test-variant-mismatch 1 "$hpn" test "$tmp/t"
+expect_grep test-variant-diff-from "$tmp/out" "^--- $tmp/t/problem\.seeded\.expected\$"
+expect_grep test-variant-diff-to "$tmp/out" "^\+\+\+ $tmp/t/problem\.seeded \(actual\)\$"
+rm "$tmp/t/problem.seeded.expected"
+cp "$B/problem.hpn" "$tmp/t/problem.hpn"
 cp "$B/problem.expected" "$tmp/t/problem.expected"
 expect_code test-pass 0 "$hpn" test "$tmp/t"
 # hpn-test lines are parsed as solve's options, with the same ranges.
 { echo "# hpn-test: --fail-rate 2"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
 expect_code test-bad-option 1 "$hpn" test "$tmp/t"
-expect_grep test-bad-option-why "$tmp/out" 'problem.hpn:1:1: error: bad hpn-test options: --fail-rate: Value 2 not in range'
+expect_grep test-bad-option-why "$tmp/out" 'problem.hpn:1:1: error: bad hpn-test options: --fail-rate: 2 is not a number in \[0, 1\]$'
+# Every numeric option there is range-checked too: E0809 at the line.
+for bad in "--seed -1" "--seed 99999999999999999999999" "--max-expansions -5" "--max-replans -1" \
+  "--fail-rate nan" "--slip inf" "--timeout nan" "--weight -inf" "--memory-limit 0" "--max-replans x"; do
+  { echo "# hpn-test: $bad"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
+  expect_code "test-range $bad" 1 "$hpn" test "$tmp/t"
+  expect_grep "test-range-why $bad" "$tmp/out" "problem.hpn:1:1: error: bad hpn-test options: ${bad%% *}: ${bad#* } is not (an integer|a number) in \[[0-9]+, [0-9]+\]$"
+  expect_grep "test-range-summary $bad" "$tmp/out" '^0 passed, 1 failed$'
+done
 { echo "# hpn-test: --search astar --heuristic goal-count --weight 1"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
 expect_code test-search-options 0 "$hpn" test "$tmp/t"
 
@@ -175,6 +274,36 @@ for f in w p s; do
     && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL svg $f is not well-formed"; }
 done
 expect_code render-symbolic 1 "$hpn" render "$B/domain.hpn" "$B/problem.hpn" -o "$tmp/x.svg"
+# solve --svg of a problem without a world is refused before the run: no
+# steps, no file, one `hpn: error:` line.
+rm -f "$tmp/x.svg"
+expect_code solve-svg-symbolic 1 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --svg "$tmp/x.svg"
+expect_grep solve-svg-symbolic-why "$tmp/err" "^hpn: error: cannot write '$tmp/x.svg': --svg draws a world, and the problem has no \`world \{ \}\` block$"
+if [ -s "$tmp/out" ] || [ -e "$tmp/x.svg" ] || [ "$(wc -l < "$tmp/err")" -ne 1 ]; then
+  fail=$((fail + 1)); echo "FAIL solve-svg-symbolic: solved first, wrote a file or said more"; else pass=$((pass + 1)); fi
+# A plugin wraps the geometric world (stdlib/extensions.h): the drawing and
+# the viewer still find it, so the SVG has the bodies and the page the scene.
+roads="$(dirname "$hpn")/../lib/hpn/plugins/roads.so"
+if [ -f "$roads" ]; then
+  expect_code plugin-svg-html 0 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --plugin "$roads" --svg "$tmp/pl.svg" \
+    --html "$tmp/pl.html" --json
+  expect_grep plugin-json-bodies "$tmp/out" '^  "bodies": \['
+  expect_grep plugin-svg-body-a "$tmp/pl.svg" '>a</text>'
+  expect_grep plugin-svg-body-blocker "$tmp/pl.svg" '>blocker</text>'
+  expect_grep plugin-svg-robot "$tmp/pl.svg" '>robot</text>'
+  python3 - "$tmp/pl.html" <<'PY' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL plugin-html-scene"; }
+import json, re, sys
+page = open(sys.argv[1]).read()
+doc = json.loads(re.search(r'<script type="application/json" id="hpn-data">(.*?)</script>', page, re.S).group(1))
+scene = doc["scene"]
+assert scene and scene["workspace"] and [b["name"] for b in scene["bodies"]] == ["a", "blocker"], scene
+assert doc["frames"] and all("motions" in f for f in doc["frames"]), doc["frames"]
+PY
+  expect_code plugin-by-name 0 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --plugin roads.so --svg "$tmp/pl2.svg"
+  expect_grep plugin-by-name-svg "$tmp/pl2.svg" '>blocker</text>'
+else
+  fail=$((fail + 1)); echo "FAIL plugin: no $roads (examples/plugin builds it)"
+fi
 # The HTML viewer (the browser checks are tests/viewer): one self-contained page,
 # the run's data inlined, no reference to another file; the JSON's final bodies.
 expect_code solve-html 0 "$hpn" solve "$D/domain.hpn" "$D/problem.hpn" --html "$tmp/run.html"
