@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "frontend/compile.h"
 #include "python/bridge.h"
 #include "python/py_world.h"
+#include "python/registration.h"
 #include "stdlib/extensions.h"
 
 namespace hpn::python {
@@ -50,14 +52,22 @@ planner::CallResult call_python(const py::object& fn, const stdlib::ExternalCall
   }
 }
 
+void check_registration(const std::string& name, const std::string& kind, const std::string& signature) {
+  std::string why = registration_error(name, kind, signature);
+  if (!why.empty()) throw py::value_error("cannot register built-in '" + name + "': " + why);
+}
+
 void register_builtin(const std::string& name, const std::string& kind, const std::string& signature,
                       py::object fn) {
+  // Checked before anything is kept: a refused registration leaves the
+  // registry as it was.
+  check_registration(name, kind, signature);
+  if (!PyCallable_Check(fn.ptr()))
+    throw py::type_error("the implementation of built-in '" + name + "' must be callable, not " +
+                         std::string(py::str(py::type::of(fn).attr("__name__"))));
   stdlib::ExternalBuiltin b;
   b.name = name;
-  if (!ir::builtin_kind_of(kind, &b.kind))
-    throw py::value_error("kind must be test, function, suggester or primitive, not '" + kind + "'");
-  if (!PyCallable_Check(fn.ptr()))
-    throw py::type_error("the implementation of '" + name + "' is not callable");
+  ir::builtin_kind_of(kind, &b.kind);
   b.signature = signature;
   b.origin = "python";
   b.fn = [fn](const stdlib::ExternalCall& c) { return call_python(fn, c); };
@@ -97,6 +107,29 @@ cli::Context context() {
   ctx.argv0 = "hpn";
   ctx.stdlib_dir = frontend::find_stdlib_dir("hpn");
   return ctx;
+}
+
+// The options of `hpn solve` by their long names, each with its kind, for
+// hpn.solve to check the types of its keywords: "flag", "int", "real" or
+// "text". The values' ranges stay the option definitions' own.
+std::vector<std::pair<std::string, std::string>> solve_option_kinds() {
+  cli::SolveOptions o;
+  CLI::App app;
+  cli::add_solve_options(app, o);
+  auto starts = [](const std::string& s, std::initializer_list<const char*> prefixes) {
+    return std::any_of(prefixes.begin(), prefixes.end(), [&](const char* p) { return s.rfind(p, 0) == 0; });
+  };
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const CLI::Option* opt : app.get_options()) {
+    if (opt->get_lnames().empty()) continue;
+    std::string type = opt->get_type_name();  // "INT in [0, 100]", "NUMBER in [0, 1]", "TEXT:{on,off}"
+    std::string kind = opt->get_expected_max() == 0        ? "flag"
+                       : starts(type, {"INT", "UINT"})     ? "int"
+                       : starts(type, {"NUMBER", "FLOAT"}) ? "real"
+                                                           : "text";
+    out.emplace_back(opt->get_lnames()[0], kind);
+  }
+  return out;
 }
 
 // (exit code, stdout, stderr, diagnostics) of `hpn solve --json` with these words.
@@ -207,6 +240,13 @@ PYBIND11_MODULE(_hpn, m) {
       .def("__hash__", [](const Ref& r) { return r.id; });
   m.def("solve", &solve);
   m.def("lint", &lint);
+  m.def("solve_options", &solve_option_kinds);
+  m.def("option_error", [](const std::vector<std::string>& words) {
+    cli::SolveOptions o;
+    std::string why;
+    return cli::parse_solve_args(words, &o, &why) ? std::string() : why;
+  });
+  m.def("check", &check_registration);
   m.def("register", &register_builtin);
   m.def("unregister", [](const std::string& name) { return registry().remove(name); });
   m.def("registered", [] { return registry().names(); });

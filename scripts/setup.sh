@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what hpn needs on Debian 12 (as root), builds it in Release and,
 # with --test, builds and runs the whole test suite through ctest.
-#   scripts/setup.sh           install, build, solve an example
+#   scripts/setup.sh           install, build hpn and its Python module, solve an example
 #   scripts/setup.sh --test    install, build, run every test
 set -eu
 cd "$(dirname "$0")/.."
@@ -46,6 +46,10 @@ if [ "${1:-}" = "--test" ]; then
   cmake --build "$build" -j2
   ctest --test-dir "$build" --output-on-failure -j2
 else
-  cmake --build "$build" -j2 --target hpn
+  # The command and, where pybind11 and Python's headers were found, the
+  # Python module (PYTHONPATH=$build/python /usr/bin/python3, docs/extending.md).
+  targets=hpn
+  cmake --build "$build" --target help | grep -q '^hpn_python:' && targets="$targets hpn_python"
+  cmake --build "$build" -j2 --target $targets
   "$build/cli/hpn" solve examples/blocks/domain.hpn examples/blocks/problem.hpn
 fi

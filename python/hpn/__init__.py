@@ -8,9 +8,43 @@ written in Python, and worlds written in Python. docs/extending.md is the guide.
     @hpn.builtin("road_km", "(a: Town, b: Town) -> real", kind="function")
     def road_km(a, b): ...
 """
+import difflib
 import json
+import numbers
+import operator
 import os
 import tempfile
+
+
+def _check_interpreter():
+    """ImportError, naming the interpreter hpn was built for, when another
+    one imports it: the extension is that interpreter's, and so are the
+    packages the examples use (Debian's python3-shapely). A virtual
+    environment of that interpreter is that interpreter."""
+    try:
+        from . import _build
+    except ImportError:  # not laid out by CMake: nothing to compare with
+        return
+    import platform
+    import sys
+    import sysconfig
+
+    same_abi = (sysconfig.get_config_var("SOABI") or "") == _build.SOABI
+    if same_abi and os.path.realpath(sys.base_prefix) == os.path.realpath(_build.BASE_PREFIX):
+        return
+    if same_abi and os.environ.get("HPN_ANY_PYTHON") == "1":
+        return
+    this = sys.executable or "this interpreter"
+    anyway = (f"; or set HPN_ANY_PYTHON=1 to import it anyway, since both speak {_build.SOABI}"
+              if same_abi else "")
+    raise ImportError(
+        f"hpn was built for {_build.EXECUTABLE} (Python {_build.VERSION}, in {_build.BASE_PREFIX}); this is "
+        f"{this} (Python {platform.python_version()}, in {sys.base_prefix}). Run it with {_build.EXECUTABLE}, "
+        f"or rebuild hpn for this interpreter (cmake -S . -B build -DPython_EXECUTABLE={this}, with "
+        f"pybind11 and its headers){anyway}")
+
+
+_check_interpreter()
 
 # Installed (PREFIX/lib/pythonX.Y/dist-packages/hpn), the stdlib's preludes
 # are PREFIX/share/hpn/stdlib; from a build tree hpn finds them in the source.
@@ -50,17 +84,74 @@ def _read(source):
         return f.read()
 
 
+# hpn.solve's keywords: `hpn solve`'s options with `_` for `-`, but for those
+# hpn.solve sets itself (--json) or takes as its own argument (--plugin).
+_OPTIONS = {name.replace("-", "_"): kind for name, kind in _hpn.solve_options()
+            if name not in ("help", "json", "plugin")}
+_WORLD_METHODS = ("test", "call", "execute")
+_WORLD_OPTIONAL = ("setup", "home", "version", "fingerprint")
+
+
+def _unexpected(key):
+    close = difflib.get_close_matches(key, list(_OPTIONS) + ["world", "plugins"], n=1)
+    hint = f"; did you mean '{close[0]}'?" if close else ""
+    return TypeError(f"hpn.solve() got an unexpected keyword argument '{key}'{hint}")
+
+
+def _word(key, value):
+    """The command line's word for one keyword's value, None for the
+    default; TypeError when the value has the wrong type (the option's own
+    definition judges its range)."""
+    kind = _OPTIONS.get(key)
+    if kind is None:
+        raise _unexpected(key)
+    if value is None:
+        return None
+    if kind == "flag":
+        if not isinstance(value, bool):
+            raise TypeError(f"hpn.solve: {key} must be True or False, not {type(value).__name__}")
+        return "" if value else None
+    if kind in ("int", "real") and not isinstance(value, bool):
+        try:
+            return str(operator.index(value))  # an int, or a NumPy integer
+        except TypeError:
+            if kind == "real" and isinstance(value, numbers.Real):
+                return repr(float(value))
+    elif kind == "text" and isinstance(value, (str, os.PathLike)) and isinstance(os.fspath(value), str):
+        return os.fspath(value)
+    want = {"int": "an int", "real": "a number", "text": "a str"}[kind]
+    raise TypeError(f"hpn.solve: {key} must be {want}, not {type(value).__name__}")
+
+
 def _words(options):
     words = []
     for key, value in options.items():
-        flag = "--" + key.replace("_", "-")
-        if value is True:
-            words.append(flag)
-        elif value is False or value is None:
-            continue
-        else:
-            words += [flag, str(value)]
+        word = _word(key, value)
+        if word is not None:
+            words += ["--" + key.replace("_", "-")] + ([word] if word else [])
     return words
+
+
+def _world(world):
+    """`world` itself, once it looks like a world (docs/extending.md)."""
+    what = "a world must be an object with the methods test(name, args), call(name, args) and " \
+        "execute(name, args) (docs/extending.md, \"Python worlds\")"
+    if isinstance(world, type):
+        raise TypeError(f"hpn.solve: {what}; world={world.__name__} is a class: pass an instance, "
+                        f"world={world.__name__}(...)")
+    missing = [m for m in _WORLD_METHODS if not callable(getattr(world, m, None))]
+    uncallable = [m for m in _WORLD_OPTIONAL if hasattr(world, m) and not callable(getattr(world, m))]
+    if missing or uncallable:
+        why = [f"it has no method{'s' if len(missing) > 1 else ''} {', '.join(missing)}"] if missing else []
+        why += [f"its {m} is not a method" for m in uncallable]
+        raise TypeError(f"hpn.solve: {what}; world={_short_repr(world)} ({type(world).__name__}): "
+                        + ", and ".join(why))
+    return world
+
+
+def _short_repr(x):
+    r = repr(x)
+    return r if len(r) <= 60 else r[:57] + "..."
 
 
 def solve(domain, problem, *, world=None, plugins=(), **options):
@@ -70,24 +161,37 @@ def solve(domain, problem, *, world=None, plugins=(), **options):
     line's with `_` for `-`: seed=3, fail_rate=0.1, slip=0.02, flat=True,
     max_expansions=1000, timeout=5, max_replans=10, search="astar", ...
     `world`: an object implementing the world interface (docs/extending.md),
-    or a class whose instance does, for a problem with a `world { }` block. `plugins`: shared libraries of
+    for a problem with a `world { }` block. `plugins`: shared libraries of
     built-ins, as --plugin. A run that ends no-plan, failed or at a limit is
     a document like any other (its "status" says so); input errors raise
-    CompileError, bad options UsageError."""
-    for key in ("json", "plugin"):
-        if key in options:
-            raise UsageError(f"'{key}' is not an option of hpn.solve")
+    CompileError. An unknown keyword, a value of the wrong type or a world
+    that is none raise TypeError; a value out of range UsageError (a
+    ValueError) naming the option."""
+    words = _words(options)
+    refused = _hpn.option_error(words)
+    if refused:
+        raise UsageError(_which_option(options, refused))
+    if world is not None:
+        world = _world(world)
     texts = _is_text(domain) or _is_text(problem)
     d = (domain if _is_text(domain) else _read(domain)) if texts else os.fspath(domain)
     p = (problem if _is_text(problem) else _read(problem)) if texts else os.fspath(problem)
-    if isinstance(world, type):
-        world = world()  # a class: its instance
-    code, out, err, diagnostics = _hpn.solve(d, p, texts, _words(options), [os.fspath(x) for x in plugins], world)
+    code, out, err, diagnostics = _hpn.solve(d, p, texts, words, [os.fspath(x) for x in plugins], world)
     if code == 2:
         raise UsageError(err, diagnostics)
     if code == 1:
         raise CompileError(err, diagnostics)
     return json.loads(out)
+
+
+def _which_option(options, err):
+    """The option layer's message for a refused value, led by the keyword
+    that holds it: "seed=-1: --seed: -1 is not an integer in [0, ...]"."""
+    for key, value in options.items():
+        one = _hpn.option_error(_words({key: value}))
+        if one:
+            return f"{key}={value!r}: {one}"
+    return err
 
 
 def lint(*sources, plugins=()):
@@ -115,11 +219,20 @@ def builtin(name, signature, kind="function", fn=None):
     b: Town) -> real" or "(a: Town, b: Town): real"; kind is "test",
     "function", "suggester" or "primitive". Without `fn` it is a decorator.
     A domain may declare the same name with `builtin KIND NAME(...)`; its
-    declaration then wins and must agree in kind."""
+    declaration then wins and must agree in kind.
+
+    The registration is checked here, before it is kept: a malformed
+    signature, an unknown kind, a reserved word or a stdlib built-in's name
+    raise ValueError, arguments of the wrong type (a non-callable `fn`)
+    TypeError, and nothing is registered."""
+    for arg, value in (("name", name), ("signature", signature), ("kind", kind)):
+        if not isinstance(value, str):
+            raise TypeError(f"hpn.builtin: {arg} must be a str, not {type(value).__name__}")
     sig = signature.strip()
     if "->" in sig:
         params, result = sig.rsplit("->", 1)
         sig = params.rstrip() + ": " + result.strip()
+    _hpn.check(name, kind, sig)
 
     def register(f):
         _hpn.register(name, kind, sig, f)
