@@ -117,6 +117,14 @@ class Hpn {
     return a.flat || a.of[op.index()] >= task_.module.op(op).max_level();
   }
 
+  // Does `a` leave some operator's preconditions to a finer level?
+  bool abstract(const Levels& a) const {
+    for (size_t o = 0; o < task_.module.operators.size(); ++o) {
+      if (!concrete(a, ir::OperatorId(static_cast<uint32_t>(o)))) return true;
+    }
+    return false;
+  }
+
   uint32_t next_level(const Levels& a, ir::OperatorId op) const {
     for (uint32_t l : task_.module.op(op).levels) {
       if (l > a.of[op.index()]) return l;
@@ -282,6 +290,23 @@ class Hpn {
         }
       } else {
         p = search(goal, planned, limits);
+      }
+      if (p.status == PlanStatus::kNoPlan && depth == 0 && !planned.flat && abstract(planned)) {
+        // No plan for the top goal at abstract levels proves none at all
+        // only where abstraction is a relaxation; it is not where a literal
+        // only a side effect sets is reached through a precondition left to
+        // a finer level. A flat search decides.
+        Levels flat = planned;
+        flat.flat = true;
+        PlanResult q = search(goal, flat, limits);
+        q.expansions += p.expansions;
+        if (q.status == PlanStatus::kFound) planned = flat;
+        if (q.status != PlanStatus::kFound && q.status != PlanStatus::kNoPlan) {
+          q.explanation.insert(q.explanation.begin(),
+                               "no plan at the abstract levels, and a flat search, which may find one they "
+                               "cannot, stopped:");
+        }
+        p = std::move(q);
       }
       uint64_t calls = task_.world_calls() - calls0;
       result_.stats.expansions += p.expansions;

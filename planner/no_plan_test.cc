@@ -1,0 +1,187 @@
+// Unit tests of the answers "no plan" rests on, each of a class the
+// differential harness (tests/differential/) or a user found wrong: an
+// action that adds and deletes one atom, a literal only a side effect sets
+// (the dead-end test and h_max), a no-plan's account of its search.
+#include <gtest/gtest.h>
+
+#include "planner/hpn.h"
+#include "planner/search.h"
+#include "planner/testing.h"
+
+namespace hpn::planner {
+namespace {
+
+// `move ?f ?t` adds (at ?t) and deletes (at ?f): moving from a place to
+// itself leaves (at ?f) true, as PDDL says (deletes before adds). The goal
+// needs the robot away from `a` once, then back.
+const char* kLoop = R"((define (domain loop)
+  (:predicates (at ?p) (done))
+  (:action move :parameters (?f ?t) :precondition (at ?f) :effect (and (at ?t) (not (at ?f))))
+  (:action finish :parameters () :precondition (not (at a)) :effect (done)))
+)";
+const char* kLoopProblem = R"((define (problem p) (:domain loop) (:objects a b)
+  (:init (at a)) (:goal (and (at a) (done))))
+)";
+
+TEST(NoPlan, AnActionThatAddsAndDeletesOneAtomLeavesItTrue) {
+  for (Direction d : {Direction::kProgression, Direction::kRegression}) {
+    for (auto h : {HeuristicKind::kHff, HeuristicKind::kHmax}) {
+      Fixture f(kLoop, kLoopProblem);
+      HpnOptions o;
+      o.direction = d;
+      o.heuristic = h;
+      o.search = h == HeuristicKind::kHmax ? SearchKind::kAstar : SearchKind::kGbfs;
+      RunResult r = run_hpn(*f.task, f.world, o);
+      ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+      // move(a, a) changes nothing: the shortest plan leaves and comes back.
+      EXPECT_EQ(f.prims(r), (std::vector<std::string>{"move(a, b)", "finish()", "move(b, a)"}));
+    }
+  }
+}
+
+TEST(NoPlan, ADeleteTargetUndoneByItsOwnAddIsNoAchiever) {
+  Fixture f(kLoop, kLoopProblem);
+  Rejections rej;
+  Instantiator inst(*f.task, f.world, &rej);
+  // move/2 achieves (at ?f) = false; for ?f = ?t = a its add keeps it true.
+  ir::OperatorId del;
+  for (size_t o = 0; o < f.c.module().operators.size(); ++o) {
+    if (f.c.module().name(f.c.module().operators[o].name) == "move/2") del = ir::OperatorId(uint32_t(o));
+  }
+  ASSERT_TRUE(del.valid());
+  ValueId a = f.task->object_values[0];
+  AtomId at_a = f.task->atoms.intern(f.c.module().operators[del.index()].target.fluent, {a});
+  std::vector<std::string> tos;
+  inst.instances(del, Lit{at_a, kFalse}, f.top(), [&](StepInstance& s) {
+    tos.push_back(f.task->print(s.prim_args[1]));
+    for (const auto& e : s.effects)
+      EXPECT_NE(e.args, std::vector<ValueId>{a}) << "an effect on at(a) left in";
+  });
+  EXPECT_EQ(tos, std::vector<std::string>{"b"});
+  EXPECT_EQ(rej.total(Rejections::kOther), 1u);
+}
+
+// Carrying() = nothing is never a target: only Unload's side effect sets it.
+const char* kDelivery = R"(domain delivery
+type Package
+type Room
+fluent At(p: Package): Room?
+fluent RobotAt(): Room?
+fluent Carrying(): Package?
+fluent Link(a: Room, b: Room): bool
+operator Move(R: Room) achieves RobotAt() = R {
+  exists F in objects(Room)
+  pre 0: RobotAt() = F
+  pre 0: Link(F, R)
+  prim move(F, R)
+}
+operator Load(P: Package) achieves Carrying() = P {
+  exists R in objects(Room)
+  pre 0: At(P) = R
+  pre 1: RobotAt() = R
+  pre 0: Carrying() = nothing
+  effect At(P) = nothing
+  prim load(P, R)
+}
+operator Unload(P: Package, R: Room) achieves At(P) = R {
+  pre 0: Carrying() = P
+  pre 1: RobotAt() = R
+  effect Carrying() = nothing
+  prim unload(P, R)
+}
+)";
+const char* kDeliveryProblem = R"(problem two for delivery
+object p1, p2: Package
+object r1, r2, r3: Room
+init RobotAt() = r1, Carrying() = p1, At(p2) = r1
+init Link(r1, r2), Link(r2, r1), Link(r2, r3), Link(r3, r2)
+goal At(p1) = r3 and At(p2) = r2
+)";
+
+TEST(NoPlan, ALiteralOnlyASideEffectSetsIsNoDeadEnd) {
+  for (bool dead_ends : {true, false}) {
+    Fixture f(kDelivery, kDeliveryProblem);
+    HpnOptions o;
+    o.dead_ends = dead_ends;
+    o.flat = true;
+    RunResult r = run_hpn(*f.task, f.world, o);
+    ASSERT_EQ(r.status, Outcome::kSolved) << dead_ends << ": " << r.explanation;
+    EXPECT_EQ(r.steps.size(), 8u);
+  }
+}
+
+TEST(NoPlan, ADeadEndJudgementIsConfirmedBeforeItIsReported) {
+  // No plan at all (nothing links r3 back), so the judgement must be
+  // confirmed and the explanation says so.
+  std::string p = kDeliveryProblem;
+  p.replace(p.find("goal At(p1) = r3"), 16, "goal At(p1) = r1");
+  p.replace(p.find("Link(r3, r2)"), 12, "Link(r2, r2)");
+  p.replace(p.find("RobotAt() = r1"), 14, "RobotAt() = r3");
+  Fixture f(kDelivery, p);
+  Levels flat = f.levels();
+  SearchLimits lim;
+  lim.dead_ends = true;
+  PlanResult r = plan(*f.task, f.world, f.top(), flat, lim);
+  ASSERT_EQ(r.status, PlanStatus::kNoPlan);
+  ASSERT_FALSE(r.explanation.empty());
+  EXPECT_EQ(r.explanation.front(), "the dead-end test's verdict was confirmed by a search without it");
+  EXPECT_EQ(r.explanation.back().rfind("the search was exhaustive", 0), 0u) << r.explanation.back();
+}
+
+// Op0's side effect is the only way to F3() = o4, and F2(o3), Op0's
+// target, enters a goal only by regressing F0(o3), which holds now: h_max
+// priced F3() = o4 infinite and A* returned a plan of cost 7 for one of 5.
+const char* kSideOnly = R"(domain gen
+type Tb
+fluent F0(p0: Tb): bool
+fluent F1(p0: Tb): bool
+fluent F2(p0: Tb): bool
+fluent F3(): Tb?
+operator Op0(A: Tb) achieves F2(A) = true {
+  pre 1: F0(A) = true
+  effect F3() = o4
+  prim op0(A)
+  cost 1
+}
+operator Op1(A: Tb) achieves F1(A) = true {
+  pre 1: F0(o3) = true
+  effect F2(A) = true
+  prim op1(A)
+  cost 3
+}
+operator Op2(A: Tb) achieves F0(A) = true {
+  pre 0: F2(A) = true
+  prim op2(A)
+  cost 1
+}
+operator Op4(A: Tb) achieves F1(A) = true {
+  prim op4(A)
+  cost 3
+}
+operator Op5(A: Tb) achieves F1(A) = false {
+  pre 1: F1(o4) = true
+  pre 0: F2(A) = false
+  pre 1: F1(A) = true
+  effect F3() = A
+  prim op5(A)
+  cost 1
+}
+)";
+const char* kSideOnlyProblem = R"(problem p for gen
+object o3, o4: Tb
+init F0(o3) = true, F0(o4) = true, F3() = nothing
+goal F1(o4) = false and F3() = o4 and F1(o3) = true
+)";
+
+TEST(NoPlan, HmaxStaysAdmissibleForLiteralsOnlyASideEffectSets) {
+  Fixture f(kSideOnly, kSideOnlyProblem);
+  Levels flat = f.levels();
+  SearchLimits lim;
+  lim.heuristic = HeuristicKind::kHmax;
+  PlanResult r = plan(*f.task, f.world, f.top(), flat, lim);
+  ASSERT_EQ(r.status, PlanStatus::kFound);
+  EXPECT_EQ(r.cost, 5);  // op0(o3), op2(o3), op1(o3): the regression optimum
+}
+
+}  // namespace
+}  // namespace hpn::planner
