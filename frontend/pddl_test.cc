@@ -139,5 +139,59 @@ operator Do(t: Thing) achieves Done(t) {
   EXPECT_EQ(ex.loc.offset, c.module().operators[0].loc.offset);
 }
 
+// ---- The translation: cases the differential harness found refused.
+
+std::string compile_errors(const std::string& domain, const std::string& problem) {
+  Compilation c{""};
+  c.compile_text(domain, problem);
+  return c.diags().render_text(c.sources());
+}
+
+const char* kTyped = R"((define (domain typed)
+  (:requirements :strips :typing :equality)
+  (:types ta - object tb - ta)
+  (:predicates (f0 ?p0 - ta ?p1 - ta) (f1 ?p0 - tb) (f2 ?p0 - tb) (link ?a - ta ?b - tb))
+  (:action a0 :parameters (?x0 - tb ?x1 - tb)
+   :precondition (and (f0 ?x1 ?x0) (f1 ?x1) (link ?x1 ?x1) (not (= ?x1 ?x0)))
+   :effect (and (f2 ?x1) (not (f2 ?x0)))))
+)";
+const char* kTypedProblem = R"((define (problem p) (:domain typed) (:objects u v - tb w - ta)
+  (:init (f0 u v) (f0 v u) (f1 u) (link u u) (f2 v)) (:goal (and (f2 u))))
+)";
+
+TEST(PddlTranslate, AStaticFilterKeepsTheParameterType) {
+  // ?x1 - tb is bound for a0/2 by (f0 ?x1 ?x0), whose position is ta: its
+  // candidates stay of type tb, so (f1 ?x1) type-checks.
+  EXPECT_EQ(compile_errors(kTyped, kTypedProblem), "");
+}
+
+TEST(PddlTranslate, AParameterTwiceInAnAtomIsNoFilterPattern) {
+  // (link ?x1 ?x1) would bind ?x1 twice in one pattern.
+  std::string d = kTyped;
+  d.replace(d.find("(f0 ?x1 ?x0) (f1 ?x1) (link ?x1 ?x1)"), 36, "(link ?x1 ?x1) (f1 ?x1)");
+  EXPECT_EQ(compile_errors(d, kTypedProblem), "");
+}
+
+TEST(PddlTranslate, AQuestionMarkStartsAVariableAnywhere) {
+  std::string d = kTyped;
+  d.replace(d.find("(f1 ?x1)"), 8, "(f1?x1)");
+  EXPECT_EQ(compile_errors(d, kTypedProblem), "");
+}
+
+TEST(PddlTranslate, AGoalAgainstAnInvariantIsNoInputError) {
+  // Holding (at b x) and (at b y) at once breaks "b is at one place": no
+  // plan, which the planner says (exit 3), not an error in the problem.
+  const char* d = R"((define (domain one)
+    (:requirements :strips)
+    (:predicates (at ?o ?p) (link ?a ?b))
+    (:action go :parameters (?o ?a ?b) :precondition (and (at ?o ?a) (link ?a ?b))
+     :effect (and (at ?o ?b) (not (at ?o ?a)))))
+  )";
+  const char* p = R"((define (problem t) (:domain one) (:objects b x y)
+    (:init (at b x) (link x y)) (:goal (and (at b x) (at b y))))
+  )";
+  EXPECT_EQ(compile_errors(d, p), "");
+}
+
 }  // namespace
 }  // namespace hpn::frontend::pddl

@@ -434,22 +434,11 @@ class Translator {
       for (size_t i = 0; i < g.size(); ++i) {
         for (size_t j = i; j < g.size(); ++j) {
           if (i == j && d_.predicates[g[i].pred].params.size() < (g[i].key < 0 ? 1u : 2u)) continue;
-          // K takes the type of the position it first stands in: the more
-          // specific key first; keys of unrelated types never meet.
-          auto key_type = [&](size_t m) {
-            return g[m].key < 0 ? std::string("object")
-                                : d_.predicates[g[m].pred].params[static_cast<size_t>(g[m].key)].type;
-          };
-          size_t first = i, second = j;
-          if (!subtype(key_type(i), key_type(j))) {
-            if (!subtype(key_type(j), key_type(i))) continue;
-            std::swap(first, second);
-          }
           ast::ConflictDecl c;
           c.loc = d_.loc;
           int fresh = 0;
           std::string sig;
-          for (size_t m : {first, second}) {
+          for (size_t m : {i, j}) {
             const Predicate& p = d_.predicates[g[m].pred];
             Atom a;
             a.pred = p.name;
@@ -465,18 +454,6 @@ class Translator {
         }
       }
     }
-  }
-
-  // Is `a` the type `b` or below it?
-  bool subtype(std::string a, const std::string& b) const {
-    for (size_t guard = 0; guard <= d_.types.size(); ++guard) {
-      if (a == b || b == "object") return true;
-      auto it =
-          std::find_if(d_.types.begin(), d_.types.end(), [&](const TypedName& t) { return t.name == a; });
-      if (it == d_.types.end() || it->type == a) return false;
-      a = it->type;
-    }
-    return false;  // a cycle of parents
   }
 
   void problem(const Problem& p, ast::Problem* out) {
