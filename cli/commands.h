@@ -55,6 +55,8 @@ struct SolveOptions {
   std::string serialize;          // "on", "off", empty: the default
   std::string partial;            // "on", "off", empty: the default
   std::string dead_ends;          // "on", "off", empty: the default (on)
+  std::string mutexes;            // "on", "off", empty: the default (on)
+  std::string eliminate;          // "on", "off", empty: the default (on)
   std::string direction;          // "regression", "progression", empty: the default
   std::string lazy;               // "on", "off", empty: the default
   std::string improve;            // "on", "off", empty: the default

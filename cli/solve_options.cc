@@ -64,6 +64,14 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
                  "on or off: in a flat PLAN call, drop a goal with a literal that nothing achieves there "
                  "(default: on)")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--mutexes", o.mutexes,
+                 "on or off: prune regressed goals that no reachable state satisfies (h^2 mutexes, where the "
+                 "task grounds completely; default: on)")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--eliminate", o.eliminate,
+                 "on or off: drop the steps of a concrete symbolic plan the rest reaches the goal without "
+                 "(default: on)")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--direction", o.direction,
                  "regression or progression: search back from the goal, or forward from the state over the "
                  "ground task where it grounds (default: progression for PDDL, regression for .hpn problems)")
@@ -168,6 +176,8 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   // slowed gripper and lengthened logistics plans.
   ho.partial_expansion = o.partial.empty() ? !grounded : o.partial == "on";
   ho.dead_ends = o.dead_ends != "off";
+  ho.mutexes = o.mutexes != "off";
+  ho.eliminate = o.eliminate != "off";
   ho.memory_limit_mb = o.memory_limit_mb ? o.memory_limit_mb : (planner::physical_memory_bytes() >> 20) / 2;
   return ho;
 }

@@ -133,7 +133,7 @@ class EagerSearch {
         cache_(task, inst_),
         conflicts_(task, world, levels.flat),
         heuristic_(make_heuristic(limits.heuristic, task, world, levels, root, cache_)),
-        mutexes_(task, world, levels, root, cache_),
+        mutexes_(task, world, levels, root, cache_, limits.mutexes),
         best_(nodes_),
         open_(limits.preferred),
         root_unified_(root.size(), false),

@@ -255,6 +255,7 @@ class Hpn {
     SearchLimits limits{opt_.max_expansions, deadline_,      opt_.weight,    &penalties_,
                         opt_.search,         opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
     limits.partial_expansion = opt_.partial_expansion;
+    limits.mutexes = opt_.mutexes;
     limits.direction = opt_.direction;
     limits.lazy_evaluation = opt_.lazy_evaluation;
     limits.improve_work = opt_.improve_work;
@@ -331,7 +332,7 @@ class Hpn {
       std::vector<bool> concrete_ops(task_.module.operators.size());
       for (size_t o = 0; o < concrete_ops.size(); ++o)
         concrete_ops[o] = concrete(alpha_used, ir::OperatorId(static_cast<uint32_t>(o)));
-      eliminate_redundant_steps(task_, world_, goal, alpha_used, concrete_ops, &p.steps);
+      if (opt_.eliminate) eliminate_redundant_steps(task_, world_, goal, alpha_used, concrete_ops, &p.steps);
       if (opt_.serialize && !alpha_used.flat &&
           std::any_of(p.steps.begin(), p.steps.end(),
                       [&](const PlanStep& st) { return !concrete_ops[st.inst.op.index()]; }))

@@ -28,6 +28,8 @@ struct HpnOptions {
   bool preferred = false;
   bool partial_expansion = false;                // SearchLimits::partial_expansion
   bool dead_ends = true;                         // SearchLimits::dead_ends, for flat PLAN calls
+  bool mutexes = true;                           // SearchLimits::mutexes
+  bool eliminate = true;                         // action elimination of concrete plans
   Direction direction = Direction::kRegression;  // SearchLimits::direction
   bool lazy_evaluation = false;                  // SearchLimits::lazy_evaluation
   uint64_t improve_work = 0;                     // SearchLimits::improve_work

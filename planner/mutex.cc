@@ -6,8 +6,8 @@
 namespace hpn::planner {
 
 MutexPairs::MutexPairs(Task& task, World& world, const Levels& levels, const Goal& root,
-                       InstanceCache& instances) {
-  if (!grounds_completely(task, world)) return;
+                       InstanceCache& instances, bool enable) {
+  if (!enable || !grounds_completely(task, world)) return;
   if (!ground(task, world, levels, root, instances, &t_)) return;
   fixpoint();
   enabled_ = true;

@@ -17,7 +17,9 @@ namespace hpn::planner {
 
 class MutexPairs {
  public:
-  MutexPairs(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances);
+  // `enable`: false leaves it disabled (--mutexes off).
+  MutexPairs(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,
+             bool enable = true);
 
   bool enabled() const { return enabled_; }
   // Does g hold a literal no reachable state has, or a pair of literals no

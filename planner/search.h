@@ -92,6 +92,9 @@ struct SearchLimits {
   // instance achieves in it (through definitional steps, one level deep):
   // eager_search.cc, dead_end.
   bool dead_ends = false;
+  // Prune regressed goals by h^2 mutexes where the task grounds completely
+  // (mutex.h).
+  bool mutexes = true;
   Direction direction = Direction::kRegression;
   // Progression only: a node's h is computed when it is popped, and its
   // successors enter the open lists with their parent's (as LAMA does).

@@ -44,3 +44,21 @@ if(HPN_HAVE_PYTHON)
     set_tests_properties(python_module PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 600)
   endif()
 endif()
+
+# The differential harness (tests/differential/, docs/testing.md): random
+# .hpn and PDDL tasks under every configuration that must agree on
+# solvability, judged by an oracle that shares no code with hpn. In-process
+# through the Python module where it is built (3,000 cases in about a
+# minute and a half); 80 as subprocesses of the instrumented hpn under the
+# sanitizers.
+if(HPN_HAVE_PYTHON AND NOT HPN_SANITIZE)
+  add_test(NAME differential
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/differential/run.py --cases 1500 --seed 1)
+  set_tests_properties(differential PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+                       SKIP_RETURN_CODE 77 TIMEOUT 900)
+else()
+  add_test(NAME differential
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/differential/run.py --cases 40 --seed 1
+                   --hpn $<TARGET_FILE:hpn>)
+  set_tests_properties(differential PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
