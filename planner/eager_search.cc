@@ -272,13 +272,18 @@ class EagerSearch {
   // by g's literals, a parking place g leaves none of, comes back where a
   // step before undoes them); otherwise it is a judgement, which plan()
   // confirms by a search without the test before it reports "no plan".
+  // A* on h_max promises the cheapest plan, which a judgement could cut:
+  // there only proofs prune.
   bool dead_end(const Goal& g) {
+    const bool optimal = limits_.search == SearchKind::kAstar && limits_.heuristic == HeuristicKind::kHmax &&
+                         limits_.weight <= 1;
     for (size_t li = 0; li < g.size(); ++li) {
       judged_ = false;
-      if (!reachable(g.at(li), g, 1)) {
-        if (judged_) ++judged_dead_ends_;
-        return true;
-      }
+      if (reachable(g.at(li), g, 1)) continue;
+      if (!judged_) return true;
+      if (optimal) continue;
+      ++judged_dead_ends_;
+      return true;
     }
     return false;
   }

@@ -183,5 +183,54 @@ TEST(NoPlan, HmaxStaysAdmissibleForLiteralsOnlyASideEffectSets) {
   EXPECT_EQ(r.cost, 5);  // op0(o3), op2(o3), op1(o3): the regression optimum
 }
 
+// F1(o4) = true only a side effect sets (Op0's forall, after its own
+// F1(o4) = false: the later wins). The dead-end test's judgement dropped
+// the goal Op1 regresses to, and A* on h_max returned op2 (cost 3) for an
+// optimum of 2: under A* on h_max only proofs prune.
+const char* kJudged = R"(domain gen
+type Ta
+type Tb < Ta
+type Tc
+fluent F0(p0: Ta, p1: Tb): bool
+fluent F1(p0: Tc): bool
+operator Op0(A: Ta, B: Tb) achieves F0(A, B) = false {
+  exists C in objects(Ta) - {A}
+  pre 1: F0(C, B) = true
+  pre 1: F0(B, o3) = false
+  effect F1(o4) = false
+  effect forall Q: Tc. F1(Q) = true
+  prim op0(A, B, C)
+  cost 1
+}
+operator Op1(A: Ta, B: Tb) achieves F0(A, B) = true {
+  pre 1: F1(o4) = true
+  prim op1(A, B)
+  cost 1
+}
+operator Op2(A: Tb, B: Tb) achieves F0(A, B) = true {
+  effect F0(A, o2) = true
+  prim op2(A, B)
+  cost 3
+}
+)";
+const char* kJudgedProblem = R"(problem p for gen
+object o0, o1: Ta
+object o2, o3: Tb
+object o4: Tc
+init F0(o1, o2) = true, F0(o1, o3) = true, F0(o2, o2) = true
+goal F0(o3, o2) = true and F0(o3, o3) = false and F0(o2, o2) = true
+)";
+
+TEST(NoPlan, NoJudgementCutsTheOptimumOfAStarOnHmax) {
+  Fixture f(kJudged, kJudgedProblem);
+  Levels flat = f.levels();
+  SearchLimits lim;
+  lim.heuristic = HeuristicKind::kHmax;
+  lim.dead_ends = true;
+  PlanResult r = plan(*f.task, f.world, f.top(), flat, lim);
+  ASSERT_EQ(r.status, PlanStatus::kFound);
+  EXPECT_EQ(r.cost, 2);  // op0(o3, o3, o1), then op1(o3, o2)
+}
+
 }  // namespace
 }  // namespace hpn::planner

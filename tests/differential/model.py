@@ -157,7 +157,7 @@ def _hpn_operator(rng, task, k, targetable):
     names = iter("ABCDEFGH")
     for t in params:
         # A parameter may be of a subtype of the position's type.
-        sub = [s for s in task.subtypes(t) if task.objects_of(s)]
+        sub = [s for s in sorted(task.subtypes(t)) if task.objects_of(s)]
         v = Var(next(names), rng.choice(sub), "param")
         op.params.append(v)
     if vtype == "bool":

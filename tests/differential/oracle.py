@@ -292,7 +292,7 @@ def regression_optimum(task, state=None, limit=30000):
             by_target = {}
             for inst in hpn_instances(c, named):
                 by_target.setdefault(inst.target, []).append(inst)
-        for lit in goal:
+        for lit in sorted(goal, key=repr):  # not a set's order, which varies by process
             for inst in by_target.get(lit, ()):
                 pre = _preimage(goal, lit, inst)
                 if pre is None or not _consistent(pre, pairs):

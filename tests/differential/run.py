@@ -193,9 +193,11 @@ def run_case(runner, kind, seed, stats):
     configs = HPN_CONFIGS if kind == "hpn" else PDDL_CONFIGS
     for name, opts, how in configs:
         opts = [str(seed) if o == "SEED" else o for o in opts]
-        doc = runner.solve(domain, problem, ext, opts + ["--max-expansions", "20000", "--timeout", "20"])
+        doc = runner.solve(domain, problem, ext, opts + ["--max-expansions", "20000", "--timeout", "10"])
         stats["runs"] += 1
         stats["status:" + doc.get("status", "?")] = stats.get("status:" + doc.get("status", "?"), 0) + 1
+        if doc.get("status") == "limit":  # not a disagreement, but worth a look
+            print(f"limit {kind} seed {seed} {name}: {doc.get('explanation', '')[:200]}", flush=True)
         judge(task, name, how, doc, truth, problems)
     return problems, domain, problem
 
