@@ -357,6 +357,27 @@ void Lowerer::lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s,
     s.visible.erase(c.var);
 }
 
+// The pattern of `effect forall X: T. F(args) = V` matches atoms by their
+// arguments: X may be an argument (in any number of places, one value in
+// all), and the value only where it is an argument too.
+void Lowerer::check_forall_effect(const ast::Clause& c, const ir::Clause& out) {
+  std::function<bool(const ir::Expr&)> uses = [&](const ir::Expr& e) {
+    if (e.kind == ir::ExprKind::kVar && e.ref == out.slot.index()) return true;
+    for (const auto& k : e.kids) {
+      if (uses(k)) return true;
+    }
+    return false;
+  };
+  auto bare = [&](const ir::Expr& e) { return e.kind == ir::ExprKind::kVar && e.ref == out.slot.index(); };
+  bool as_arg = false, wrong = false;
+  for (const auto& a : out.lit.args) {
+    as_arg = as_arg || bare(a);
+    wrong = wrong || (!bare(a) && uses(a));
+  }
+  wrong = wrong || (uses(out.lit.value) && !(bare(out.lit.value) && as_arg));
+  if (wrong) diags_.report(DiagKind::ForallEffectUse, c.var_loc, {c.var});
+}
+
 void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim,
                            bool* seen_cost) {
   ir::Clause out;
@@ -418,6 +439,7 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
       out.kind = ir::ClauseKind::kEffectForall;
       ir::TypeRef t = lower_type(c.forall_type);
       lower_quantified(c, t, s, &out);
+      check_forall_effect(c, out);
       break;
     }
     case ast::ClauseKind::kPrim: {

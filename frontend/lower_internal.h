@@ -1,6 +1,7 @@
 // Internal to lowering: the Lowerer's state, shared by lower.cc (declarations
 // and problems) and lower_expr.cc (expressions, literals, types).
 #pragma once
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -60,6 +61,7 @@ class Lowerer {
   ir::Polygon lower_area(const ast::ShapeExpr& s);
   void check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what);
   void check_goal_consistency();
+  void check_forall_effect(const ast::Clause& c, const ir::Clause& out);
   void check_initialisation(const std::set<uint32_t>& named_in_init, bool init_names_unknown);
   bool has_values(ir::TypeRef t) const;
 

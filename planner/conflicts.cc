@@ -233,7 +233,7 @@ bool ConflictChecker::inconsistent(const Goal& g, const std::vector<uint64_t>* f
   }
   // With fresh literals, pair conflicts go through the pair memo; the
   // general matcher (and its buckets) is needed only for the others.
-  bool fast = fresh && !pair_list_.empty();
+  bool fast = fresh && !why && !pair_list_.empty();
   if (fast && pairs_inconsistent(*fresh)) return true;
   if (fast && !has_general_) return false;
   for (uint32_t f : touched_) buckets_[f].clear();

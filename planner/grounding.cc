@@ -57,7 +57,7 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
       });
     }
   }
-  if (!ok) return false;
+  if (!ok || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions) return false;
   // Which facts each action changes: every value of the atoms it sets.
   std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;
   for (uint32_t f = 0; f < t.facts.size(); ++f) by_atom[Lit::unpack(t.facts[f]).atom].push_back(f);

@@ -10,6 +10,24 @@ namespace hpn::planner {
 using ir::ClauseKind;
 using ir::ExprKind;
 
+bool concrete(const ir::Module& m, const Levels& a, ir::OperatorId op) {
+  return a.flat || a.of[op.index()] >= m.op(op).max_level();
+}
+
+bool abstract(const ir::Module& m, const Levels& a) {
+  for (size_t o = 0; o < m.operators.size(); ++o) {
+    if (!concrete(m, a, ir::OperatorId(static_cast<uint32_t>(o)))) return true;
+  }
+  return false;
+}
+
+uint32_t next_level(const ir::Module& m, const Levels& a, ir::OperatorId op) {
+  for (uint32_t l : m.op(op).levels) {
+    if (l > a.of[op.index()]) return l;
+  }
+  return m.op(op).max_level();
+}
+
 void Rejections::count(ir::OperatorId op, Code code, uint64_t lit, const std::string* text) {
   ++totals_[code];
   if (op.index() >= counts_.size()) counts_.resize(op.index() + 1);
@@ -220,8 +238,12 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
         e.args.push_back(v);
         e.wild_types.push_back(task_.module.types.unknown());
       }
-      e.value = ev.eval(c.lit.value, env);
-      if (e.value == kNoValue) return reject(o, "a side effect's value could not be evaluated");
+      if (c.lit.value.kind == ExprKind::kVar && c.lit.value.ref == q) {
+        e.value_is_var = true;  // the lowering made sure the variable names an argument too
+      } else {
+        e.value = ev.eval(c.lit.value, env);
+        if (e.value == kNoValue) return reject(o, "a side effect's value could not be evaluated");
+      }
 
       inst.effects.push_back(std::move(e));
       walk(o, ci + 1, inst, g, fixed, yield);
@@ -337,9 +359,11 @@ bool Instantiator::rebuild(ir::OperatorId op, const std::vector<ValueId>& env, c
 bool Instantiator::effect_matches(const EffectPattern& e, AtomId atom) const {
   if (task_.atoms.fluent(atom) != e.fluent) return false;
   const Atom& a = task_.atoms.get(atom);
+  ValueId q = kNoValue;  // the quantified variable's value: one in every wildcard position
   for (size_t i = 0; i < e.args.size(); ++i) {
     if (e.args[i] == kNoValue) {
-      if (!task_.has_type(a.args[i], e.wild_types[i])) return false;
+      if (!task_.has_type(a.args[i], e.wild_types[i]) || (q != kNoValue && a.args[i] != q)) return false;
+      q = a.args[i];
     } else if (!task_.values.equal(e.args[i], a.args[i])) {
       return false;
     }
@@ -347,12 +371,21 @@ bool Instantiator::effect_matches(const EffectPattern& e, AtomId atom) const {
   return true;
 }
 
+ValueId Instantiator::effect_value_at(const EffectPattern& e, AtomId atom) const {
+  if (!e.value_is_var) return e.value;
+  const Atom& a = task_.atoms.get(atom);
+  for (size_t i = 0; i < e.args.size(); ++i) {
+    if (e.args[i] == kNoValue) return a.args[i];
+  }
+  return kNoValue;
+}
+
 std::string Instantiator::describe_effect(const EffectPattern& e) const {
   std::string s = task_.module.name(task_.module.fluent(e.fluent).name) + "(";
   for (size_t i = 0; i < e.args.size(); ++i) {
     s += (i ? ", " : "") + (e.args[i] == kNoValue ? std::string("*") : task_.print(e.args[i]));
   }
-  return s + ") = " + task_.print(e.value);
+  return s + ") = " + (e.value_is_var ? std::string("*") : task_.print(e.value));
 }
 
 ValueId Instantiator::effect_value(const StepInstance& inst, AtomId atom) const {
@@ -361,7 +394,7 @@ ValueId Instantiator::effect_value(const StepInstance& inst, AtomId atom) const 
   for (const auto& e : inst.effects) {
     if (e.fluent != f || !effect_matches(e, atom)) continue;
     // Applied in order, the later wins; under PDDL's rule a true one does.
-    if (!task_.module.adds_win || v != kTrue) v = e.value;
+    if (!task_.module.adds_win || v != kTrue) v = effect_value_at(e, atom);
   }
   return v;
 }
@@ -403,43 +436,25 @@ void Instantiator::apply_effects(const StepInstance& inst) {
       task_.state.store.set(task_.atoms.intern(e.fluent, e.args), e.value);
       continue;
     }
-    // Over the finite domain: every object of an entity-typed wildcard position;
-    // other wildcard positions range over the atoms already in the store.
-    bool enumerable = true;
+    // Over the finite domain: every object of an entity type, the one
+    // quantified variable's value in each of its positions; a variable of
+    // another type ranges over the atoms already in the store.
+    ir::TypeRef qt;
     for (size_t i = 0; i < e.args.size(); ++i) {
-      if (e.args[i] == kNoValue) {
-        auto k = m.types.kind(e.wild_types[i]);
-        enumerable = enumerable && (k == ir::TypeKind::kEntity || k == ir::TypeKind::kAnyEntity);
-      }
+      if (e.args[i] == kNoValue) qt = e.wild_types[i];
     }
-    if (enumerable) {
-      std::vector<std::vector<ValueId>> choices;
-      for (size_t i = 0; i < e.args.size(); ++i) {
-        std::vector<ValueId> c;
-        if (e.args[i] != kNoValue) {
-          c.push_back(e.args[i]);
-        } else {
-          for (ValueId ov : task_.object_values) {
-            if (task_.has_type(ov, e.wild_types[i])) c.push_back(ov);
-          }
-        }
-        choices.push_back(std::move(c));
-      }
-      std::vector<size_t> idx(choices.size(), 0);
-      bool empty = false;
-      for (const auto& c : choices) empty = empty || c.empty();
-      while (!empty) {
-        std::vector<ValueId> args;
-        for (size_t i = 0; i < idx.size(); ++i) args.push_back(choices[i][idx[i]]);
-        task_.state.store.set(task_.atoms.intern(e.fluent, std::move(args)), e.value);
-        size_t k = 0;
-        while (k < idx.size() && ++idx[k] == choices[k].size()) idx[k++] = 0;
-        if (k == idx.size()) break;
+    auto k = m.types.kind(qt);
+    if (k == ir::TypeKind::kEntity || k == ir::TypeKind::kAnyEntity) {
+      for (ValueId ov : task_.object_values) {
+        if (!task_.has_type(ov, qt)) continue;
+        std::vector<ValueId> args = e.args;
+        for (ValueId& a : args) a = a == kNoValue ? ov : a;
+        task_.state.store.set(task_.atoms.intern(e.fluent, std::move(args)), e.value_is_var ? ov : e.value);
       }
     } else {
       std::vector<AtomId> atoms = task_.atoms.of_fluent(e.fluent);
       for (AtomId a : atoms) {
-        if (effect_matches(e, a)) task_.state.store.set(a, e.value);
+        if (effect_matches(e, a)) task_.state.store.set(a, effect_value_at(e, a));
       }
     }
   }

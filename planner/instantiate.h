@@ -21,6 +21,13 @@ struct Levels {
   bool active(ir::OperatorId op, uint32_t level) const { return flat || level <= of[op.index()]; }
 };
 
+// Is `op` concrete at `a`: at least its highest precondition level?
+bool concrete(const ir::Module& m, const Levels& a, ir::OperatorId op);
+// Does `a` leave some operator's preconditions to a finer level?
+bool abstract(const ir::Module& m, const Levels& a);
+// next(α, o): the level of o's above α(o), or its highest.
+uint32_t next_level(const ir::Module& m, const Levels& a, ir::OperatorId op);
+
 // Why operator instances were rejected, counted, for explanations. Reasons
 // are recorded as codes and formatted only when an explanation is printed.
 class Rejections {
@@ -73,6 +80,9 @@ class Instantiator {
   void apply_effects(const StepInstance& inst);
 
   bool effect_matches(const EffectPattern& e, AtomId atom) const;
+  // The value a matching pattern gives `atom` (its own argument, for a
+  // pattern whose value is the quantified variable).
+  ValueId effect_value_at(const EffectPattern& e, AtomId atom) const;
   std::string describe_effect(const EffectPattern& e) const;
 
  private:

@@ -232,5 +232,81 @@ TEST(NoPlan, NoJudgementCutsTheOptimumOfAStarOnHmax) {
   EXPECT_EQ(r.cost, 2);  // op0(o3, o3, o1), then op1(o3, o2)
 }
 
+// `effect forall X: Room. Link(X, X) = false` clears the loops only: an atom
+// whose two arguments differ is no match, so Link(r1, r2) is not clobbered
+// and stays true; `Owner(X) = X` gives each room its own value.
+const char* kForall = R"(domain loops
+type Room
+fluent Link(a: Room, b: Room): bool
+fluent Owner(r: Room): Room?
+fluent Done(): bool
+operator Reset() achieves Done() = true {
+  effect forall X: Room. Link(X, X) = false
+  effect forall Y: Room. Owner(Y) = Y
+  prim reset()
+}
+)";
+const char* kForallProblem = R"(problem p for loops
+object r1, r2: Room
+init Link(r1, r1), Link(r1, r2), Link(r2, r2), Owner(r1) = r2, Owner(r2) = r1
+goal Done() = true and Link(r1, r2) = true
+)";
+
+TEST(NoPlan, AForallEffectMatchesOneValueInEveryPlaceOfItsVariable) {
+  for (Direction d : {Direction::kProgression, Direction::kRegression}) {
+    Fixture f(kForall, kForallProblem);
+    HpnOptions o;
+    o.direction = d;
+    RunResult r = run_hpn(*f.task, f.world, o);
+    ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+    EXPECT_EQ(f.prims(r), std::vector<std::string>{"reset()"});
+    const ir::Module& m = f.c.module();
+    ir::FluentId link, owner;
+    for (size_t i = 0; i < m.fluents.size(); ++i) {
+      if (m.name(m.fluents[i].name) == "Link") link = ir::FluentId(uint32_t(i));
+      if (m.name(m.fluents[i].name) == "Owner") owner = ir::FluentId(uint32_t(i));
+    }
+    ValueId r1 = f.task->object_values[0], r2 = f.task->object_values[1];
+    auto value = [&](ir::FluentId fl, std::vector<ValueId> args) {
+      return f.task->stored_value(f.task->state.store, f.task->atoms.intern(fl, std::move(args)));
+    };
+    EXPECT_EQ(value(link, {r1, r1}), kFalse);
+    EXPECT_EQ(value(link, {r2, r2}), kFalse);
+    EXPECT_EQ(value(link, {r1, r2}), kTrue);
+    EXPECT_EQ(value(owner, {r1}), r1);
+    EXPECT_EQ(value(owner, {r2}), r2);
+  }
+}
+
+// Unload's room needs the robot there at level 1, and nothing links r3:
+// the abstract plan is found, its refinement finds none. Replanning the
+// same abstract plan cannot help (nothing ran, nothing changed), so the
+// frame plans flat and the run ends "no plan", not "failed" after every
+// replan of the budget.
+TEST(NoPlan, ARefinementThatCannotBeginEndsNoPlanNotTheReplanBudget) {
+  std::string p = kDeliveryProblem;
+  p.replace(p.find(", Link(r2, r3), Link(r3, r2)"), 28, "");
+  Fixture f(kDelivery, p);
+  HpnOptions o;
+  RunResult r = run_hpn(*f.task, f.world, o);
+  EXPECT_EQ(r.status, Outcome::kNoPlan) << r.explanation;
+  EXPECT_LE(r.stats.replans, 2u);
+  EXPECT_TRUE(r.steps.empty());
+}
+
+// Progression answers a root goal against a declared conflict as
+// regression does: at once, naming it.
+TEST(NoPlan, ProgressionReportsARootGoalAgainstAConflict) {
+  Fixture f(read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn"), read(HPN_SOURCE_DIR "/examples/blocks/impossible.hpn"));
+  SearchLimits lim;
+  lim.direction = Direction::kProgression;
+  PlanResult r = plan(*f.task, f.world, f.top(), f.levels(), lim);
+  ASSERT_EQ(r.status, PlanStatus::kNoPlan);
+  EXPECT_EQ(r.expansions, 0u);
+  std::string all;
+  for (const auto& l : r.explanation) all += l + "\n";
+  EXPECT_NE(all.find("the goal is inconsistent"), std::string::npos) << all;
+}
+
 }  // namespace
 }  // namespace hpn::planner

@@ -89,7 +89,8 @@ class RelaxedHeuristic : public Heuristic {
   }
 
   bool sets(const EffectPattern& e, Lit l) const {
-    return task_.values.equal(e.value, l.value) && cache_.instantiator().effect_matches(e, l.atom);
+    const Instantiator& in = cache_.instantiator();
+    return in.effect_matches(e, l.atom) && task_.values.equal(in.effect_value_at(e, l.atom), l.value);
   }
 
   void link_side(uint32_t inst, uint32_t f) {

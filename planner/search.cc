@@ -3,6 +3,7 @@
 // eager_search.cc (regression) and forward_search.cc (progression).
 #include "planner/search.h"
 
+#include "planner/conflicts.h"
 #include "planner/memory.h"
 
 namespace hpn::planner {
@@ -69,7 +70,10 @@ namespace {
 
 PlanResult plan_once(Task& task, World& world, const Goal& root, const Levels& levels,
                      const SearchLimits& limits) {
-  if (limits.direction == Direction::kProgression && groundable(task, world)) {
+  // A root goal against a declared conflict is no goal to search forward
+  // for: regression reports it at once, naming the conflict.
+  if (limits.direction == Direction::kProgression && groundable(task, world) &&
+      !ConflictChecker(task, world, levels.flat).inconsistent(root, nullptr, nullptr)) {
     // Where grounding may have missed an instance, "no plan" is not final:
     // the regression search decides.
     PlanResult r;

@@ -18,12 +18,16 @@ namespace hpn::planner {
 
 class Task;
 
-// A side effect: literal pattern, with kNoValue arguments matching any value of wild_types[i].
+// A side effect: ground, or a pattern over every atom it matches (`effect
+// forall X: T. F(..., X, ..., X) = V`): the quantified variable stands in
+// each wildcard position (args[i] == kNoValue), one value in all of them,
+// and may be the value too.
 struct EffectPattern {
   ir::FluentId fluent;
   std::vector<ValueId> args;
   std::vector<ir::TypeRef> wild_types;  // per argument; meaningful where args[i] == kNoValue
-  ValueId value = kNoValue;
+  ValueId value = kNoValue;             // kNoValue where value_is_var
+  bool value_is_var = false;            // the value is the quantified variable's
 };
 
 // One ground operator instance: what regression chose and execution runs.

@@ -1,0 +1,84 @@
+// PLAN calls of an HPN frame: fallback stages, the flat try after a cycle,
+// the flat confirmation of an abstract top-level no-plan.
+#include "planner/hpn_plan.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace hpn::planner {
+
+PlanResult FramePlanner::search(const Goal& goal, const Levels& levels, const SearchLimits& run_limits) {
+  SearchLimits limits = run_limits;
+  limits.dead_ends = opt_.dead_ends && levels.flat;
+  // The stages: the run's search, then each fallback from the expansion
+  // count it names (the flat one for flat PLAN calls only).
+  std::vector<const HpnOptions::Fallback*> stages;
+  if (opt_.fallback.after > 0) stages.push_back(&opt_.fallback);
+  if (levels.flat && opt_.flat_fallback.after > 0) stages.push_back(&opt_.flat_fallback);
+  PlanResult total;
+  uint64_t spent = 0;
+  for (size_t i = 0; i <= stages.size(); ++i) {
+    SearchLimits stage = limits;
+    if (i > 0) {
+      stage.search = stages[i - 1]->search;
+      stage.heuristic = stages[i - 1]->heuristic;
+      stage.weight = stages[i - 1]->weight;
+    }
+    uint64_t until = i < stages.size() ? stages[i]->after : limits.max_expansions;
+    if (until <= spent) continue;
+    bool last = until >= limits.max_expansions;
+    stage.max_expansions = std::min(until, limits.max_expansions) - spent;
+    PlanResult p = planner::plan(task_, world_, goal, levels, stage);
+    p.expansions += total.expansions;
+    p.generated += total.generated;
+    spent = p.expansions;
+    total = std::move(p);
+    if (total.status != PlanStatus::kExpansionLimit || last) break;
+  }
+  return total;
+}
+
+PlanResult FramePlanner::plan(const Goal& goal, const Levels& alpha, int depth, const SearchLimits& limits,
+                              bool* go_flat, Levels* planned) {
+  *planned = alpha;
+  planned->flat = alpha.flat || *go_flat;
+  PlanResult p;
+  if (*go_flat && !alpha.flat) {
+    SearchLimits bounded = limits;
+    bounded.max_expansions = std::min(limits.max_expansions, kCycleFlatExpansions);
+    bounded.max_world_calls = kCycleFlatWorldCalls;
+    p = search(goal, *planned, bounded);
+    // A flat "no plan" proves little in a world whose suggesters answer
+    // for the start state only: the frame's own level refines later. In a
+    // symbolic world it is final (its judgements confirmed, search.cc).
+    bool final_no_plan = p.status == PlanStatus::kNoPlan && !world_.geometric();
+    if (!final_no_plan && (p.status == PlanStatus::kExpansionLimit || p.status == PlanStatus::kNoPlan)) {
+      stats_.expansions += p.expansions;
+      planned->flat = false;
+      *go_flat = false;
+      p = search(goal, *planned, limits);
+    }
+  } else {
+    p = search(goal, *planned, limits);
+  }
+  if (p.status == PlanStatus::kNoPlan && depth == 0 && !planned->flat && abstract(task_.module, *planned)) {
+    // No plan for the top goal at abstract levels proves none at all only
+    // where abstraction is a relaxation; it is not where a literal only a
+    // side effect sets is reached through a precondition left to a finer
+    // level. A flat search decides.
+    Levels flat = *planned;
+    flat.flat = true;
+    PlanResult q = search(goal, flat, limits);
+    q.expansions += p.expansions;
+    if (q.status == PlanStatus::kFound) *planned = flat;
+    if (q.status != PlanStatus::kFound && q.status != PlanStatus::kNoPlan) {
+      q.explanation.insert(q.explanation.begin(),
+                           "no plan at the abstract levels, and a flat search, which may find one they "
+                           "cannot, stopped:");
+    }
+    p = std::move(q);
+  }
+  return p;
+}
+
+}  // namespace hpn::planner
