@@ -8,31 +8,33 @@ each under --fail-rate 0.3 and under --slip 0.05 with 20 seeds:
 For each problem and fault: runs that reached the goal, mean executed steps,
 and the most times one body was moved between the same two places in one
 run (a move is a pick from one region and the place that follows it;
-regions are the printed values of the run). Writes the section between the
-faults-variants markers of docs/results.md."""
+regions are the printed values of the run). Every run is replayed by the
+independent geometric checker (tests/geo_check), and its rejections are
+counted. Writes the section between the faults-variants markers of
+docs/results.md."""
+import json
 import os
-import re
 import subprocess
 import sys
 import tempfile
 from collections import Counter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests", "geo_check"))
 from results_md import write_section  # noqa: E402
 from house_gen import problem as house  # noqa: E402
 from variants_gen import problem as variant  # noqa: E402
+from runs import Tally  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-STEP = re.compile(r"^\d+\. (pick|place)\((\w+), (\S+?), \S+\)( \[failed\])?$")
 
 
-def most_repeated_move(lines):
+def most_repeated_move(plan):
     held_from, moves = {}, Counter()
-    for line in lines:
-        m = STEP.match(line)
-        if not m or m.group(4):
+    for step in plan:
+        if step["prim"] not in ("pick", "place") or not step["ok"] or len(step["args"]) < 2:
             continue
-        prim, body, region = m.group(1), m.group(2), m.group(3)
+        prim, body, region = step["prim"], step["args"][0], step["args"][1]
         if prim == "pick":
             held_from[body] = region
         elif body in held_from:
@@ -68,25 +70,33 @@ def main():
            "*Most repeats*: the most times one run moved one body between the same two places.", "",
            "| problem | fault | solved | mean steps | most repeats | outcomes other than solved |",
            "| --- | --- | --- | --- | --- | --- |"]
+    tally = Tally()
     for name, dom, prob in probs:
         for fault in (["--fail-rate", "0.3"], ["--slip", "0.05"]):
             solved, steps, worst, others = 0, [], 0, Counter()
             for seed in range(1, seeds + 1):
-                p = subprocess.run([hpn, "solve", dom, prob, *fault, "--seed", str(seed), "--timeout", "60"],
+                opts = [*fault, "--seed", str(seed)]
+                p = subprocess.run([hpn, "solve", dom, prob, *opts, "--timeout", "60", "--json", "--quiet"],
                                    capture_output=True, text=True)
-                lines = p.stdout.strip().splitlines()
-                last = lines[-1] if lines else "error"
-                status = last.split(":")[0]
+                try:
+                    doc = json.loads(p.stdout)
+                except json.JSONDecodeError:
+                    doc = {"status": "error", "plan": None}
+                status = doc["status"]
                 if status == "solved":
                     solved += 1
-                    steps.append(int(last.split("steps=")[1].split()[0]))
+                    steps.append(doc["stats"]["steps"])
                 else:
                     others[status] += 1
-                worst = max(worst, most_repeated_move(lines))
+                if doc["plan"] is not None:
+                    worst = max(worst, most_repeated_move(doc["plan"]))
+                    tally.check(f"{name} {' '.join(opts)}", prob, doc, opts)
             mean = f"{sum(steps) / len(steps):.1f}" if steps else "-"
             other = ", ".join(f"{k} {v}" for k, v in sorted(others.items())) or "-"
             out.append(f"| {name} | `{' '.join(fault)}` | {solved}/{seeds} | {mean} | {worst} | {other} |")
             print(out[-1], flush=True)
+    out += ["", tally.summary() + "."]
+    print(out[-1], flush=True)
     out.append("<!-- faults-variants: end -->")
     write_section("faults-variants", "\n".join(out) + "\n", after="plan-quality")
 

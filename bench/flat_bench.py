@@ -12,9 +12,11 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests", "geo_check"))
 import lower_bound  # noqa: E402
 from geo_problems import problems, solve  # noqa: E402
 from results_md import write_section  # noqa: E402
+from runs import Tally  # noqa: E402
 
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
@@ -25,9 +27,12 @@ def main():
     nvar = int(sys.argv[sys.argv.index("--variants") + 1]) if "--variants" in sys.argv else (1 if quick else 12)
     rows, solved, clean, at_bound, worst = [], 0, 0, 0, 0.0
     probs = problems(not quick, nvar)
+    tally = Tally()  # every run replayed by the independent geometric checker
     for name, dom, prob in probs:
         hier = solve(hpn, dom, prob, [])
         flat = solve(hpn, dom, prob, ["--flat"])
+        tally.check(name, prob, hier)
+        tally.check(f"{name} --flat", prob, flat)
         with open(prob) as f:
             bound = lower_bound.bound(f.read())[0]
         st = flat.get("stats", {})
@@ -48,7 +53,8 @@ def main():
              f"1–{nvar} of `bench/variants_gen.py` and `bench/house_gen.py`, beside the hierarchical run's "
              "steps and `bench/lower_bound.py`'s certified bound. Seconds: planning and execution. "
              f"**{solved} of {len(probs)} solved** (the slowest in {worst:.1f} s); {clean} without a replan, "
-             f"{at_bound} of them with a plan at the lower bound (so a shortest plan).")
+             f"{at_bound} of them with a plan at the lower bound (so a shortest plan). "
+             f"{tally.summary()}.")
     text = "\n".join(["<!-- flat: begin -->", "## Flat plans", "", intro, "",
                       "| problem | hierarchical steps | `--flat` | steps | replans | expansions | seconds | "
                       "lower bound |", "| --- | --- | --- | --- | --- | --- | --- | --- |"] + rows +

@@ -16,9 +16,11 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests", "geo_check"))
 import lower_bound  # noqa: E402
 from geo_problems import problems, solve  # noqa: E402
 from results_md import write_section  # noqa: E402
+from runs import Tally  # noqa: E402
 
 FLAT = ["--flat", "--search", "astar", "--heuristic", "goal-count", "--max-expansions", "50000"]
 
@@ -39,14 +41,18 @@ def main():
            "| problem | steps | steps, serialize off | shortest | redundant | redundant, off | seconds | "
            "seconds, off |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     exact, zero, worse = 0, 0, 0
+    tally = Tally()  # every run replayed by the independent geometric checker
     for name, dom, prob in probs:
         on = solve(hpn, dom, prob, [])
         off = solve(hpn, dom, prob, ["--serialize", "off"])
+        tally.check(name, prob, on)
+        tally.check(f"{name} --serialize off", prob, off)
         if on["status"] != "solved" or off["status"] != "solved":
             out.append(f"| {name} | {on['status']} | {off['status']} | - | - | - | - | - |")
             continue
         s_on, s_off = on["stats"]["steps"], off["stats"]["steps"]
         flat = solve(hpn, dom, prob, FLAT, timeout=20)
+        tally.check(f"{name} --flat", prob, flat)
         with open(prob) as f:
             bound = lower_bound.bound(f.read())[0]
         # Every run that reached the goal without a replan executed a plan.
@@ -65,7 +71,7 @@ def main():
                    f"{on['stats']['seconds']:.2f} | {off['stats']['seconds']:.2f} |")
         print(out[-1], flush=True)
     out += ["", f"Exact shortest known for {exact} of {len(probs)}; executed with no redundant step: {zero}; "
-            f"more steps with serialization than without: {worse}."]
+            f"more steps with serialization than without: {worse}.", "", tally.summary() + "."]
     out.append("<!-- redundancy: end -->")
     text = "\n".join(out) + "\n"
     print(text)

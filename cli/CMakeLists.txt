@@ -17,7 +17,7 @@ target_link_libraries(hpn PRIVATE hpn_cli CLI11::CLI11)
 target_compile_definitions(hpn PRIVATE HPN_VERSION="${PROJECT_VERSION}")
 
 if(BUILD_TESTING)
-  add_executable(cli_test numeric_option_test.cc)
+  add_executable(cli_test numeric_option_test.cc solve_options_test.cc)
   target_link_libraries(cli_test PRIVATE hpn_cli GTest::gtest_main)
   gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60)
 endif()

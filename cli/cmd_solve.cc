@@ -123,7 +123,10 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
 
   if (o.json) {
     nlohmann::ordered_json j = json_output(run, p.task(), o.tree);
-    if (p.geometric()) add_bodies(*p.geometric(), &j);
+    if (p.geometric()) {
+      add_bodies(*p.geometric(), &j);
+      add_geometry(*p.geometric(), run, p.task(), &j);
+    }
     r.out = j.dump(2) + "\n";
   } else {
     r.out = text_output(run, p.task(), o.tree);

@@ -1,11 +1,14 @@
-// Text, JSON, DOT and IPC renderings of a run.
+// Text, JSON, DOT and IPC renderings of a run, and the geometry of its
+// executed steps in a geometric world.
 #include "cli/output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 
 #include "planner/run_text.h"
+#include "stdlib/geo_world.h"
 
 namespace hpn::cli {
 
@@ -137,6 +140,83 @@ nlohmann::ordered_json json_output(const RunResult& r, const Task& task, bool tr
   if (r.status != planner::Outcome::kSolved) j["explanation"] = r.explanation;
   if (tree) j["tree"] = tree_json(task, r.tree);
   return j;
+}
+
+namespace {
+
+// Poses and points at full precision: the checker replays them exactly.
+nlohmann::ordered_json pose_json(const geometry::Pose2& p) { return {p.x, p.y, p.theta}; }
+
+nlohmann::ordered_json ring_json(const geometry::Polygon2& p) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& v : p.pts) out.push_back({v.x(), v.y()});
+  return out;
+}
+
+// The step's region arguments that the problem does not name: a footprint
+// as its body and pose, any other as its polygons.
+nlohmann::ordered_json made_regions(const stdlib::GeometricWorld& world, const Task& task,
+                                    const planner::ExecutedStep& s) {
+  const ir::Module& m = task.module;
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < s.args.size(); ++i) {
+    planner::ValueId v = s.args[i];
+    const geometry::Region* area = world.region_area(v);
+    if (!area ||
+        std::find(task.region_values.begin(), task.region_values.end(), v) != task.region_values.end())
+      continue;
+    nlohmann::ordered_json r = {{"arg", i}, {"value", task.print(v)}};
+    int body = -1;
+    geometry::Pose2 pose;
+    if (world.footprint_of(v, &body, &pose)) {
+      r["footprint"] = m.name(m.problem.objects[static_cast<size_t>(body)].name);
+      r["pose"] = pose_json(pose);
+    } else {
+      nlohmann::ordered_json polys = nlohmann::ordered_json::array();
+      for (const auto& c : area->components()) {
+        nlohmann::ordered_json holes = nlohmann::ordered_json::array();
+        for (const auto& h : c.holes) holes.push_back(ring_json(h));
+        polys.push_back({{"outer", ring_json(c.outer)}, {"holes", holes}});
+      }
+      r["polygons"] = polys;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_geometry(const stdlib::GeometricWorld& world, const RunResult& r, const Task& task,
+                  nlohmann::ordered_json* doc) {
+  const ir::Module& m = task.module;
+  auto body_name = [&](int o) -> nlohmann::ordered_json {
+    if (o < 0) return nullptr;
+    return m.name(m.problem.objects[static_cast<size_t>(o)].name);
+  };
+  const auto& done = world.done();
+  const auto& executed = world.executed();
+  size_t ok =
+      static_cast<size_t>(std::count_if(r.steps.begin(), r.steps.end(), [](const auto& s) { return s.ok; }));
+  if (ok != done.size()) return;  // a world wrapped by another: its record is not the run's
+  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+  size_t k = 0;
+  for (size_t n = 0; n < r.steps.size(); ++n) {
+    const planner::ExecutedStep& s = r.steps[n];
+    if (!s.ok) continue;
+    const auto& d = done[k++];
+    nlohmann::ordered_json motions = nlohmann::ordered_json::array();
+    for (size_t i = d.first_motion; i < d.first_motion + d.motions; ++i) {
+      nlohmann::ordered_json poses = nlohmann::ordered_json::array();
+      for (const auto& p : executed[i].path.poses) poses.push_back(pose_json(p));
+      motions.push_back({{"carried", body_name(executed[i].carried)}, {"poses", poses}});
+    }
+    nlohmann::ordered_json g = {
+        {"step", n + 1}, {"motions", motions}, {"regions", made_regions(world, task, s)}};
+    if (d.put_down >= 0) g["put_down"] = {{"body", body_name(d.put_down)}, {"pose", pose_json(d.rest)}};
+    steps.push_back(g);
+  }
+  (*doc)["geometry"] = {{"steps", steps}};
 }
 
 std::string tree_dot(const TreeNode& root, const Task& task) {

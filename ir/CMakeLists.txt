@@ -1,3 +1,10 @@
 # ir: the compiled module, its text dump and its verifier. Depends on nothing.
 add_library(hpn_ir types.cc module.cc dump.cc verify.cc)
 target_include_directories(hpn_ir PUBLIC ${PROJECT_SOURCE_DIR})
+
+if(BUILD_TESTING)
+  # The verifier's tests build their modules with the front end.
+  add_executable(ir_test verify_test.cc)
+  target_link_libraries(ir_test PRIVATE hpn_ir hpn_frontend GTest::gtest_main)
+  gtest_discover_tests(ir_test DISCOVERY_TIMEOUT 60)
+endif()

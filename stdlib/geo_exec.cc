@@ -1,6 +1,7 @@
 // The primitives, simulated for real: each checks the gripper, where the body
 // is, and the whole motion against the obstacles and the current bodies with
-// FCL, and changes nothing when it cannot be done.
+// FCL, and changes nothing when it cannot be done. Each one carried out is
+// recorded in done(): its motions and where a body put down came to rest.
 #include <cmath>
 
 #include "geometry/motion.h"
@@ -161,11 +162,26 @@ ExecResult GeometricWorld::clean_room(uint32_t room, const char* what) {
 }
 
 ExecResult GeometricWorld::execute(const planner::StepInstance& step) {
+  const size_t motions_before = executed_.size();
+  const int held_before = held_;
+  ExecResult r;
   try {
-    return execute_unguarded(step);
+    r = execute_unguarded(step);
   } catch (const std::exception& e) {
-    return {false, std::string("geometry failed: ") + e.what()};
+    r = {false, std::string("geometry failed: ") + e.what()};
   }
+  if (r.ok) {
+    // What the step used, for the JSON's "geometry" (done()).
+    Done d;
+    d.first_motion = motions_before;
+    d.motions = executed_.size() - motions_before;
+    if (held_before >= 0 && held_ < 0) {
+      d.put_down = held_before;
+      d.rest = bodies_[static_cast<size_t>(held_before)].pose;
+    }
+    done_.push_back(d);
+  }
+  return r;
 }
 
 ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step) {

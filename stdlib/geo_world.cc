@@ -199,6 +199,14 @@ const Region* GeometricWorld::region_area(ValueId v) const {
   return h == UINT32_MAX ? nullptr : &regions_[h].area;
 }
 
+bool GeometricWorld::footprint_of(ValueId v, int* body, Pose2* pose) const {
+  uint32_t h = region_of(v);
+  if (h == UINT32_MAX || regions_[h].owner < 0) return false;
+  *body = regions_[h].owner;
+  *pose = regions_[h].pose;
+  return true;
+}
+
 const Path2* GeometricWorld::path_of(ValueId v) const {
   const Value& x = task_.values.get(v);
   return x.kind == VKind::kPath && x.handle < paths_.size() ? &paths_[x.handle].path : nullptr;

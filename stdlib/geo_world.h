@@ -99,9 +99,21 @@ class GeometricWorld : public planner::World {
     int carried = -1;
     bool ok = true;
   };
+  // One per primitive the world carried out (a successful execute()), in
+  // order: its motions, executed()[first_motion, first_motion + motions),
+  // and, when it put a body down, which and where that body came to rest
+  // (after a slip). `hpn solve --json` exports them ("geometry", docs/cli.md)
+  // for the independent checker of tests/geo_check.
+  struct Done {
+    size_t first_motion = 0;
+    size_t motions = 0;
+    int put_down = -1;
+    Pose2 rest;
+  };
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<Body>& initial_bodies() const { return initial_; }
   const std::vector<Executed>& executed() const { return executed_; }
+  const std::vector<Done>& done() const { return done_; }
   int held() const { return held_; }
   // How far the body the last `place` put down slipped from its placement (0: none).
   double last_slip() const { return last_slip_; }
@@ -111,6 +123,9 @@ class GeometricWorld : public planner::World {
   Region footprint_region(int object) const;  // current footprint (empty while held)
   // The geometry behind region and path values (null for other values).
   const Region* region_area(ValueId v) const;
+  // For a region value that is a footprint of a body (from location or a
+  // suggester): the body and the footprint's pose; false for other values.
+  bool footprint_of(ValueId v, int* body, Pose2* pose) const;
   const Path2* path_of(ValueId v) const;
   // Is the path, re-checked every `step` metres, clear of the fixed obstacles
   // and the workspace boundary for the robot carrying its body?
@@ -322,6 +337,7 @@ class GeometricWorld : public planner::World {
   uint64_t failed_paths_version_ = 0;
   std::map<std::tuple<int, double, double, double>, uint32_t> footprint_index_;
   std::vector<Executed> executed_;
+  std::vector<Done> done_;
   ValueId home_value_ = 0;
   std::string empty_reason_;
   mutable std::map<std::pair<long long, long long>, std::vector<Vec2>> routes_;

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end checks of the `hpn` command line: exit codes of docs/cli.md, output
-# formats, determinism, and a run of every example problem.
+# formats, determinism, and a run of every example problem. A check that
+# cannot run here (no script(1), running as root) is printed as SKIP and
+# counted in the last line, never as passed.
 #   tests/e2e/run.sh BUILD/cli/hpn SOURCE_DIR
 set -u
 hpn=$(realpath "$1")
@@ -10,6 +12,12 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 pass=0
 fail=0
+skip=0
+
+skipped() {  # name, why
+  skip=$((skip + 1))
+  echo "SKIP $1: $2"
+}
 
 expect_code() {  # name, wanted exit code, command...
   local name=$1 want=$2
@@ -128,8 +136,12 @@ if [ "$(id -u)" != 0 ]; then
   cp "$B/domain.hpn" "$B/problem.hpn" "$B/problem.expected" "$tmp/locked/"
   chmod 000 "$tmp/locked/domain.hpn"
   expect_code unreadable-test-domain 1 "$hpn" test "$tmp/locked"
-  expect_grep unreadable-test-domain-why "$tmp/out" "^hpn: error: cannot read '$tmp/locked/domain.hpn': cannot be opened for reading$"
+  # The case runs in its problem's folder: the answer names the domain as it is there.
+  expect_grep unreadable-test-domain-why "$tmp/out" "^\\+hpn: error: cannot read 'domain\\.hpn': cannot be opened for reading$"
   chmod 644 "$tmp/locked/domain.hpn"
+else
+  skipped unreadable-test-domain "running as root, which reads a file of mode 000"
+  skipped unreadable-test-domain-why "running as root, which reads a file of mode 000"
 fi
 expect_code no-plan-swap 3 "$hpn" solve "$ex/swap_symbolic/domain.hpn" "$ex/swap_symbolic/no_room.hpn"
 # A run that keeps coming back to the same state ends naming the cycle, not
@@ -154,6 +166,9 @@ if command -v script > /dev/null; then
   expect_grep progress-on-tty "$tmp/tty" 'hpn: planning, [0-9]+ expansions in this search'
   script -qc "'$hpn' solve '$W/domain.hpn' '$W/problem.hpn' --flat --timeout 1.5 --quiet" /dev/null > "$tmp/tty" 2>&1
   if grep -q "hpn: planning" "$tmp/tty"; then fail=$((fail + 1)); echo "FAIL progress with --quiet"; else pass=$((pass + 1)); fi
+else
+  skipped progress-on-tty "no script(1) (util-linux) to give hpn a terminal"
+  skipped progress-quiet-on-tty "no script(1) (util-linux) to give hpn a terminal"
 fi
 # A body that fits nowhere: the explanation names the suggester call and why, in text and JSON.
 expect_code no-fit 3 "$hpn" solve "$ex/fits/domain.hpn" "$ex/fits/no_fit.hpn"
@@ -204,12 +219,28 @@ expect_code lint-json 1 "$hpn" lint --json "$src/tests/golden/lint/fail_unknown_
 python3 -c "import json; d=json.load(open('$tmp/out')); assert d[0]['code']=='E0302' and d[0]['line']==7 and d[0]['column']==10" \
   && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL lint-json-shape"; }
 
-# Determinism: identical output apart from seconds, with faults too.
+# Determinism: identical output apart from seconds, with faults too. Both
+# runs must succeed (exit 0, something on stdout): two crashes are not alike.
+same_twice() {  # command... -> 0 when two runs exit 0 and print the same; else why, on stdout
+  local a b
+  "$@" > "$tmp/det_a" 2> "$tmp/det_a_err"; a=$?
+  "$@" > "$tmp/det_b" 2> "$tmp/det_b_err"; b=$?
+  if [ "$a" -ne 0 ] || [ "$b" -ne 0 ]; then echo "the runs exited $a and $b"; return 1; fi
+  if [ ! -s "$tmp/det_a" ]; then echo "the runs printed nothing"; return 1; fi
+  sed -i 's/seconds=[0-9.]*//' "$tmp/det_a" "$tmp/det_b"
+  if ! cmp -s "$tmp/det_a" "$tmp/det_b" || ! cmp -s "$tmp/det_a_err" "$tmp/det_b_err"; then
+    echo "the runs differ"; return 1
+  fi
+}
 for opts in "" "--fail-rate 0.3 --seed 7" "--tree"; do
-  "$hpn" solve "$B/blocks_hier.hpn" "$B/tower4_hier.hpn" $opts | sed 's/seconds=[0-9.]*//' > "$tmp/a"
-  "$hpn" solve "$B/blocks_hier.hpn" "$B/tower4_hier.hpn" $opts | sed 's/seconds=[0-9.]*//' > "$tmp/b"
-  if cmp -s "$tmp/a" "$tmp/b"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL determinism $opts"; fi
+  if why=$(same_twice "$hpn" solve "$B/blocks_hier.hpn" "$B/tower4_hier.hpn" $opts); then pass=$((pass + 1));
+  else fail=$((fail + 1)); echo "FAIL determinism $opts: $why"; fi
 done
+# The check itself: two runs that crash alike, or print nothing, are no pass.
+if (same_twice sh -c 'kill -SEGV $$') > /dev/null 2>&1; then fail=$((fail + 1)); echo "FAIL determinism check: two crashes passed";
+else pass=$((pass + 1)); fi
+if same_twice true > /dev/null; then fail=$((fail + 1)); echo "FAIL determinism check: two silent runs passed";
+else pass=$((pass + 1)); fi
 
 # Tree as DOT, plan in IPC format.
 expect_code tree-dot 0 "$hpn" solve "$B/blocks_hier.hpn" "$B/sussman_hier.hpn" --tree-dot "$tmp/t.dot" --plan-out "$tmp/plan.txt"
@@ -251,6 +282,72 @@ for bad in "--seed -1" "--seed 99999999999999999999999" "--max-expansions -5" "-
 done
 { echo "# hpn-test: --search astar --heuristic goal-count --weight 1"; cat "$B/problem.hpn"; } > "$tmp/t/problem.hpn"
 expect_code test-search-options 0 "$hpn" test "$tmp/t"
+
+# A golden is the whole answer: a solved run's is its stdout alone; otherwise
+# `exit: N` and `--- stderr` with the explanation follow, and both are compared.
+if grep -qE '^(exit: |--- stderr$)' "$B/problem.expected"; then
+  fail=$((fail + 1)); echo "FAIL test-golden-solved: a solved run's golden has more than its stdout"; else pass=$((pass + 1)); fi
+expect_grep test-golden-exit "$B/impossible.expected" '^exit: 3$'
+expect_grep test-golden-stderr "$B/impossible.expected" '^--- stderr$'
+expect_grep test-golden-why "$B/impossible.expected" '^  the goal is inconsistent: On\(a, c\) = true and On\(b, c\) = true conflict$'
+mkdir -p "$tmp/w"
+cp "$B/domain.hpn" "$B/impossible.hpn" "$tmp/w/"
+sed 's/^exit: 3$/exit: 5/' "$B/impossible.expected" > "$tmp/w/impossible.expected"
+expect_code test-exit-code 1 "$hpn" test "$tmp/w"
+expect_grep test-exit-code-diff "$tmp/out" '^-exit: 5$'
+expect_grep test-exit-code-diff-actual "$tmp/out" '^\+exit: 3$'
+sed 's/the goal is inconsistent/the goal is odd/' "$B/impossible.expected" > "$tmp/w/impossible.expected"
+expect_code test-stderr 1 "$hpn" test "$tmp/w"
+expect_grep test-stderr-diff "$tmp/out" '^\+  the goal is inconsistent: '
+head -1 "$B/impossible.expected" > "$tmp/w/impossible.expected"  # stdout alone, as goldens were
+expect_code test-stdout-only 1 "$hpn" test "$tmp/w"
+expect_grep test-stdout-only-diff "$tmp/out" '^\+--- stderr$'
+# Diagnostics name the files as they are in the problem's folder, so the
+# answer is the same wherever `hpn test` runs.
+mkdir -p "$tmp/e/sub"
+cp "$B/domain.hpn" "$tmp/e/sub/"
+sed 's/^goal On(a, b)/goal Onn(a, b)/' "$B/problem.hpn" > "$tmp/e/sub/typo.hpn"
+expect_code test-update-creates 0 "$hpn" test --update "$tmp/e"
+expect_grep test-update-created "$tmp/out" "^updated $tmp/e/sub/typo\.expected$"
+expect_grep test-input-error-exit "$tmp/e/sub/typo.expected" '^exit: 1$'
+expect_grep test-input-error-where "$tmp/e/sub/typo.expected" "^typo\.hpn:9:6: error: unknown fluent 'Onn'"
+(cd "$tmp" && "$hpn" test e > "$tmp/out" 2>&1)
+expect_grep test-relative-path "$tmp/out" '^1 passed, 0 failed$'
+(cd "$tmp/e/sub" && "$hpn" test > "$tmp/out" 2>&1)
+expect_grep test-from-the-folder "$tmp/out" '^1 passed, 0 failed$'
+# Every problem is a test and every expected file belongs to one: a problem
+# without its golden fails (P.expected and each P.NAME.expected), and so does
+# a golden without its case, unless the problem says why with `# hpn-test: none`.
+mkdir -p "$tmp/o"
+cp "$B/domain.hpn" "$B/problem.hpn" "$tmp/o/"
+expect_code test-no-expected 1 "$hpn" test "$tmp/o"
+expect_grep test-no-expected-why "$tmp/out" "^FAIL $tmp/o/problem\.hpn: no $tmp/o/problem\.expected \(run with --update"
+{ echo "# hpn-test tree: --tree"; cat "$B/problem.hpn"; } > "$tmp/o/problem.hpn"
+cp "$B/problem.expected" "$tmp/o/"
+expect_code test-no-variant-expected 1 "$hpn" test "$tmp/o"
+expect_grep test-no-variant-expected-why "$tmp/out" "^FAIL $tmp/o/problem\.hpn \[tree\]: no $tmp/o/problem\.tree\.expected"
+cp "$B/problem.hpn" "$tmp/o/problem.hpn"
+cp "$B/problem.expected" "$tmp/o/problem.tree.expected"
+expect_code test-orphan-variant 1 "$hpn" test "$tmp/o"
+expect_grep test-orphan-variant-why "$tmp/out" "^FAIL $tmp/o/problem\.tree\.expected: no case compares with it: .*, and no .# hpn-test tree:. line in a problem $tmp/o/problem\.hpn$"
+rm "$tmp/o/problem.tree.expected"
+cp "$B/problem.expected" "$tmp/o/gone.expected"
+expect_code test-orphan 1 "$hpn" test "$tmp/o"
+expect_grep test-orphan-why "$tmp/out" "^FAIL $tmp/o/gone\.expected: no case compares with it: no problem $tmp/o/gone\.hpn$"
+expect_grep test-orphan-summary "$tmp/out" '^1 passed, 1 failed$'
+mv "$tmp/o/gone.expected" "$tmp/o/domain.expected"  # beside a domain: no case either
+expect_code test-orphan-domain 1 "$hpn" test "$tmp/o"
+rm "$tmp/o/domain.expected"
+{ echo "# hpn-test: none solved by the other suite"; cat "$B/problem.hpn"; } > "$tmp/o/problem.hpn"
+expect_code test-none-and-expected 1 "$hpn" test "$tmp/o"
+expect_grep test-none-and-expected-why "$tmp/out" "^FAIL $tmp/o/problem\.hpn: $tmp/o/problem\.expected exists, but the problem says"
+rm "$tmp/o/problem.expected"
+expect_code test-none 0 "$hpn" test "$tmp/o"
+expect_grep test-none-printed "$tmp/out" "^unchecked $tmp/o/problem\.hpn: solved by the other suite$"
+expect_grep test-none-summary "$tmp/out" '^0 passed, 0 failed, 1 unchecked$'
+{ echo "# hpn-test: none"; cat "$B/problem.hpn"; } > "$tmp/o/problem.hpn"
+expect_code test-none-no-reason 1 "$hpn" test "$tmp/o"
+expect_grep test-none-no-reason-why "$tmp/out" "problem\.hpn:1:1: error: bad hpn-test options: 'none' needs a reason"
 
 # Search options: every heuristic solves the Sussman anomaly; A* on h_max finds the optimum.
 for h in goal-count hmax hadd hff; do
@@ -346,20 +443,39 @@ cp "$src/tests/golden/fmt/messy.hpn" "$tmp/m.hpn"
 expect_code fmt-rewrites 0 "$hpn" fmt "$tmp/m.hpn"
 expect_code fmt-idempotent 0 "$hpn" fmt --check "$tmp/m.hpn"
 
-# Every example: it lints without errors and every problem solves.
-for dir in "$ex"/*/; do
-  for p in "$dir"*.hpn; do
-    [ "$(head -c 200 "$p" | grep -c '^problem')" -gt 0 ] || continue
-    case "$p" in *impossible.hpn|*no_room.hpn|*no_fit.hpn) continue ;; esac
-    d=$("$hpn" lint "$p" > /dev/null 2>&1; echo $?)
-    if [ "$d" != 0 ]; then fail=$((fail + 1)); echo "FAIL lint ${p#$src/}"; continue; fi
-    opts=$(grep -oE '#\s*hpn-test:.*' "$p" | sed 's/#\s*hpn-test://')
-    domain=$(dirname "$p")/domain.hpn
-    name=$(grep -oE '^problem [A-Za-z0-9_]+ for [A-Za-z0-9_]+' "$p" | awk '{print $4}')
-    [ -f "$(dirname "$p")/$name.hpn" ] && domain="$(dirname "$p")/$name.hpn"
-    expect_code "solve ${p#$src/}" 0 "$hpn" solve "$domain" "$p" $opts
-  done
-done
+# Every example: it lints without errors and every problem solves (the three
+# that show a no-plan end in one: exit 3). A problem is found as hpn finds
+# one: by the first word after blank lines and comments, anywhere under examples/.
+first_word() { awk '/^[ \t\r]*(#|$)/ { next } { w = $1; sub(/[#\r].*/, "", w); print w; exit }' "$1"; }
+found=0
+while IFS= read -r p; do
+  [ "$(first_word "$p")" = problem ] || continue
+  found=$((found + 1))
+  d=$("$hpn" lint "$p" > /dev/null 2>&1; echo $?)
+  if [ "$d" != 0 ]; then fail=$((fail + 1)); echo "FAIL lint ${p#$src/}"; continue; fi
+  opts=$(grep -oE '#\s*hpn-test:.*' "$p" | sed 's/#\s*hpn-test://')
+  [[ $opts =~ ^[[:space:]]*none([[:space:]]|$) ]] && opts=""
+  domain=$(dirname "$p")/domain.hpn
+  name=$(grep -oE '^problem [A-Za-z0-9_]+ for [A-Za-z0-9_]+' "$p" | awk '{print $4}')
+  [ -f "$(dirname "$p")/$name.hpn" ] && domain="$(dirname "$p")/$name.hpn"
+  want=0
+  case "$p" in */impossible.hpn|*/no_room.hpn|*/no_fit.hpn) want=3 ;; esac
+  expect_code "solve ${p#$src/}" "$want" "$hpn" solve "$domain" "$p" $opts
+done < <(find "$ex" -name '*.hpn' | sort)
+# ... and it found every one: as many as there are plain goldens P.expected
+# beside a P.hpn and `# hpn-test: none` lines (`hpn test examples` makes
+# every problem have one or the other).
+goldens=0
+while IFS= read -r e; do [ -f "${e%.expected}.hpn" ] && goldens=$((goldens + 1)); done < <(find "$ex" -name '*.expected')
+unchecked=$(grep -rlE '^#\s*hpn-test:\s*none(\s|$)' --include='*.hpn' "$ex" | wc -l)
+if [ "$found" -gt 0 ] && [ "$found" -eq $((goldens + unchecked)) ]; then pass=$((pass + 1)); else
+  fail=$((fail + 1)); echo "FAIL example problems: the loop found $found, there are $goldens goldens and $unchecked unchecked"; fi
+# The finder itself: comments and blank lines before `problem`, a domain, a comment alone.
+printf '# a comment\n\n  # another\n\nproblem p for d\n' > "$tmp/fw1.hpn"
+printf 'domain d\n# problem p for d\n' > "$tmp/fw2.hpn"
+printf '# problem p for d\n' > "$tmp/fw3.hpn"
+if [ "$(first_word "$tmp/fw1.hpn")" = problem ] && [ "$(first_word "$tmp/fw2.hpn")" = domain ] &&
+   [ -z "$(first_word "$tmp/fw3.hpn")" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL the example finder"; fi
 
 # The README's solve examples print what the README says (timings aside).
 python3 - "$hpn" "$src" <<'PY' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL README examples"; }
@@ -408,5 +524,5 @@ for code in $(grep -oE '"[EW][0-9]{4}"' "$src/frontend/diagnostics.def" | tr -d 
   if grep -q "^| $code |" "$src/docs/language.md"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL docs: $code is not explained in docs/language.md"; fi
 done
 
-echo "$pass passed, $fail failed"
+echo "$pass passed, $fail failed, $skip skipped"
 [ "$fail" -eq 0 ]

@@ -2,17 +2,21 @@
 # PDDL end to end: solve our own small domains and a quick subset of the IPC
 # instances in ../shared/pddl (read in place, never copied), and check every
 # plan with `hpn validate` and with the independent validate.py; a corrupted
-# plan must be rejected at the step at fault.
+# plan must be rejected at the step at fault. Without the IPC instances
+# ($HPN_PDDL_DIR, default ../shared/pddl) the rest still runs, and then the
+# suite exits 77 (skipped in ctest) unless something failed.
 #   tests/pddl/run.sh BUILD/cli/hpn SOURCE_DIR
 set -u
 hpn=$(realpath "$1")
 src=$(realpath "$2")
 here="$src/tests/pddl"
-ipc="$src/../shared/pddl"
+ipc="${HPN_PDDL_DIR:-$src/../shared/pddl}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 pass=0
 fail=0
+skip=0
+ipc_cases="blocks/probBLOCKS-4-0 blocks/probBLOCKS-6-0 blocks/probBLOCKS-8-0 gripper/prob01 gripper/prob02 miconic/s1-0"
 
 check() {  # domain problem [expected status]
   local d=$1 p=$2 name
@@ -28,7 +32,7 @@ check() {  # domain problem [expected status]
 
 check "$here/deliver-domain.pddl" "$here/deliver-p1.pddl"
 if [ -d "$ipc" ]; then
-  for p in blocks/probBLOCKS-4-0 blocks/probBLOCKS-6-0 blocks/probBLOCKS-8-0 gripper/prob01 gripper/prob02 miconic/s1-0; do
+  for p in $ipc_cases; do
     check "$ipc/$(dirname $p)/domain.pddl" "$ipc/$p.pddl"
   done
   # A corrupted plan: the fourth step removed.
@@ -41,7 +45,9 @@ if [ -d "$ipc" ]; then
   python3 "$here/validate.py" "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" "$tmp/bad" > /dev/null \
     && { fail=$((fail + 1)); echo "FAIL: validate.py accepted a corrupted plan"; } || pass=$((pass + 1))
 else
-  echo "note: $ipc not found; IPC instances skipped"
+  for p in $ipc_cases; do echo "SKIP $p: no $ipc"; skip=$((skip + 2)); done  # hpn validate, validate.py
+  echo "SKIP the corrupted plan: no $ipc"
+  skip=$((skip + 2))
 fi
 # Round trip: export an .hpn example, solve the PDDL, validate in the original.
 for pair in blocks/domain.hpn:blocks/problem.hpn blocks/domain.hpn:blocks/tower4.hpn blocks/blocks_hier.hpn:blocks/undo_hier.hpn \
@@ -69,5 +75,6 @@ else pass=$((pass + 1)); fi
 "$hpn" solve "$src/examples/blocks/domain.hpn" "$src/examples/blocks/tower4.hpn" --plan-out "$tmp/b" > /dev/null
 "$hpn" validate "$src/examples/blocks/domain.hpn" "$src/examples/blocks/tower4.hpn" "$tmp/b" > /dev/null \
   && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: validate of an .hpn plan"; }
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+echo "$pass passed, $fail failed, $skip skipped"
+[ "$fail" -eq 0 ] || exit 1
+if [ "$skip" -gt 0 ]; then echo "SKIPPED: the IPC instances (no $ipc)"; exit 77; fi
