@@ -20,18 +20,6 @@ using frontend::Diagnostic;
 
 const std::vector<std::string> kKinds = {"test", "function", "suggester", "primitive"};
 
-// The parameters and result a registration without a signature is checked
-// with: the simplest declaration of its kind.
-const char* stand_in_signature(ir::BuiltinKind k) {
-  switch (k) {
-    case ir::BuiltinKind::kTest: return "(): bool";
-    case ir::BuiltinKind::kFunction: return "(): int";
-    case ir::BuiltinKind::kSuggester: return "(): seq<int>";
-    case ir::BuiltinKind::kPrimitive: return "()";
-  }
-  return "()";
-}
-
 // "" when `name` is one identifier, as a domain would write it.
 std::string name_error(const std::string& name) {
   frontend::SourceManager sm;
@@ -43,6 +31,18 @@ std::string name_error(const std::string& name) {
   if (one && frontend::is_reserved(toks[0].kind))
     return "'" + name + "' is a reserved word of the language and cannot name a built-in";
   return "'" + name + "' is not a name: a built-in is named by one identifier (letters, digits and '_')";
+}
+
+// What an empty (or blank) signature lacks, with a signature of the kind's shape.
+std::string empty_signature_error(ir::BuiltinKind k) {
+  std::string what = "the signature is empty: write the parameters";
+  switch (k) {
+    case ir::BuiltinKind::kTest: return what + " and the result, as '(a: Town, b: Town): bool'";
+    case ir::BuiltinKind::kFunction: return what + " and the result, as '(a: Town, b: Town): real'";
+    case ir::BuiltinKind::kSuggester: return what + " and the result, as '(a: Town): seq<Town>'";
+    case ir::BuiltinKind::kPrimitive: return what + ", as '(from: Town, to: Town)'";
+  }
+  return what;
 }
 
 // The errors, each with its line of the compiled text and a caret under it.
@@ -98,8 +98,8 @@ std::string registration_error(const std::string& name, const std::string& kind,
     return "kind must be test, function, suggester or primitive, not '" + kind + "'" +
            frontend::did_you_mean(kind, kKinds);
   }
-  const std::string text = "domain registration\nbuiltin " + kind + " " + name +
-                           (signature.empty() ? stand_in_signature(k) : signature) + "\n";
+  if (signature.find_first_not_of(" \t\r\n") == std::string::npos) return empty_signature_error(k);
+  const std::string text = "domain registration\nbuiltin " + kind + " " + name + signature + "\n";
   Compilation first("");
   first.compile_text(text, "");
   // The types it names that this domain lacks are left to the domains that

@@ -9,8 +9,8 @@
 namespace hpn::python {
 
 // "" when the registration is well formed; else what is wrong with it, with
-// the declaration's line and a caret under the place. An empty signature
-// (the domain declares the built-in) has only its name and kind checked.
+// the declaration's line and a caret under the place. An empty or blank
+// signature is refused like any other that a domain could not write.
 // The entity types the signature names need not exist: each domain brings
 // its own, and a registration over types a domain lacks is left out there.
 std::string registration_error(const std::string& name, const std::string& kind,

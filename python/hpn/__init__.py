@@ -79,6 +79,27 @@ def _is_text(source):
     return not isinstance(source, os.PathLike) and "\n" in source
 
 
+def _check_source(caller, what, name, source):
+    """TypeError unless `source` is a str (a path or source text) or a path
+    object of a str path."""
+    if isinstance(source, str) or (isinstance(source, os.PathLike) and isinstance(os.fspath(source), str)):
+        return
+    raise TypeError(f"{caller}: {what} must be str or os.PathLike, not {type(source).__name__} "
+                    f"({name}={_short_repr(source)})")
+
+
+def _plugin_paths(caller, plugins):
+    """The paths of `plugins`, a list of paths; TypeError for one path given
+    alone, which would otherwise be read character by character."""
+    if isinstance(plugins, (str, bytes)):
+        raise TypeError(f"{caller}: plugins must be a list of paths, not a string "
+                        f"(plugins=[{plugins!r}] for one plugin)")
+    if isinstance(plugins, os.PathLike):
+        raise TypeError(f"{caller}: plugins must be a list of paths, not a single path "
+                        f"(plugins=[{plugins!r}] for one plugin)")
+    return [os.fspath(x) for x in plugins]
+
+
 def _read(source):
     with open(os.fspath(source), encoding="utf-8", errors="surrogateescape") as f:
         return f.read()
@@ -161,12 +182,17 @@ def solve(domain, problem, *, world=None, plugins=(), **options):
     line's with `_` for `-`: seed=3, fail_rate=0.1, slip=0.02, flat=True,
     max_expansions=1000, timeout=5, max_replans=10, search="astar", ...
     `world`: an object implementing the world interface (docs/extending.md),
-    for a problem with a `world { }` block. `plugins`: shared libraries of
-    built-ins, as --plugin. A run that ends no-plan, failed or at a limit is
-    a document like any other (its "status" says so); input errors raise
-    CompileError. An unknown keyword, a value of the wrong type or a world
-    that is none raise TypeError; a value out of range UsageError (a
-    ValueError) naming the option."""
+    for a problem with a `world { }` block. `plugins`: a list of shared
+    libraries of built-ins, as --plugin. A run that ends no-plan, failed or
+    at a limit is a document like any other (its "status" says so); input
+    errors raise CompileError. A domain, problem or plugins of the wrong
+    type, an unknown keyword, a value of the wrong type or a world that is
+    none raise TypeError; a value out of range UsageError (a ValueError)
+    naming the option, and so does a world for a problem without a
+    `world { }` block."""
+    for name, source in (("domain", domain), ("problem", problem)):
+        _check_source("hpn.solve", "domain and problem", name, source)
+    plugin_paths = _plugin_paths("hpn.solve", plugins)
     words = _words(options)
     refused = _hpn.option_error(words)
     if refused:
@@ -176,12 +202,22 @@ def solve(domain, problem, *, world=None, plugins=(), **options):
     texts = _is_text(domain) or _is_text(problem)
     d = (domain if _is_text(domain) else _read(domain)) if texts else os.fspath(domain)
     p = (problem if _is_text(problem) else _read(problem)) if texts else os.fspath(problem)
-    code, out, err, diagnostics = _hpn.solve(d, p, texts, words, [os.fspath(x) for x in plugins], world)
+    code, out, err, diagnostics = _hpn.solve(d, p, texts, words, plugin_paths, world)
     if code == 2:
         raise UsageError(err, diagnostics)
+    if code == 1 and world is not None and _usage_only(diagnostics):
+        raise UsageError(f"world={_short_repr(world)} ({type(world).__name__}): {err}", diagnostics)
     if code == 1:
         raise CompileError(err, diagnostics)
     return json.loads(out)
+
+
+def _usage_only(diagnostics):
+    """Whether the errors are all usage errors (E0808), as a world given for
+    a problem without a `world { }` block: the pipeline reports it with the
+    input's errors, but it is the call that is wrong, not the input."""
+    errors = [d["code"] for d in diagnostics if d["severity"] == "error"]
+    return bool(errors) and all(code == "E0808" for code in errors)
 
 
 def _which_option(options, err):
@@ -197,8 +233,11 @@ def _which_option(options, err):
 def lint(*sources, plugins=()):
     """The diagnostics `hpn lint --json` prints for these files (a domain,
     problems), as a list of dicts; source text (a str with a newline) is
-    linted as domain.hpn or problem.hpn. Registered Python built-ins count as
-    declared."""
+    linted as domain.hpn or problem.hpn, the names its diagnostics give, as
+    hpn.solve's. Registered Python built-ins count as declared."""
+    for s in sources:
+        _check_source("hpn.lint", "sources", "source", s)
+    plugin_paths = _plugin_paths("hpn.lint", plugins)
     with tempfile.TemporaryDirectory() as tmp:
         files = []  # a plugin that cannot be loaded raises ValueError
         for s in sources:
@@ -210,8 +249,17 @@ def lint(*sources, plugins=()):
                 files.append(path)
             else:
                 files.append(os.fspath(s))
-        diagnostics, _text = _hpn.lint(files, [os.fspath(x) for x in plugins])
-    return diagnostics
+        diagnostics, _text = _hpn.lint(files, plugin_paths)
+        return [_untemp(d, tmp) for d in diagnostics]
+
+
+def _untemp(diagnostic, tmp):
+    """`diagnostic` with the temporary folder that source text was written to
+    taken out of its file and message: /tmp/tmpab12/domain.hpn is domain.hpn."""
+    for folder in {tmp, os.path.realpath(tmp)}:
+        for key in ("file", "message"):
+            diagnostic[key] = diagnostic[key].replace(folder + os.sep, "")
+    return diagnostic
 
 
 def builtin(name, signature, kind="function", fn=None):
@@ -221,9 +269,9 @@ def builtin(name, signature, kind="function", fn=None):
     A domain may declare the same name with `builtin KIND NAME(...)`; its
     declaration then wins and must agree in kind.
 
-    The registration is checked here, before it is kept: a malformed
-    signature, an unknown kind, a reserved word or a stdlib built-in's name
-    raise ValueError, arguments of the wrong type (a non-callable `fn`)
+    The registration is checked here, before it is kept: a malformed or
+    empty signature, an unknown kind, a reserved word or a stdlib built-in's
+    name raise ValueError, arguments of the wrong type (a non-callable `fn`)
     TypeError, and nothing is registered."""
     for arg, value in (("name", name), ("signature", signature), ("kind", kind)):
         if not isinstance(value, str):

@@ -132,6 +132,41 @@ class Errors(unittest.TestCase):
         self.assertEqual([d["code"] for d in e.exception.diagnostics], ["E0810"])
         self.assertIn("hpn: error: cannot load plugin './no_such_plugin.so'", str(e.exception))
 
+    def test_plugins_must_be_a_list_not_a_string(self):
+        import pathlib
+
+        import hpn
+
+        for plugins, what in [("roads.so", "a string"), (b"roads.so", "a string"),
+                              (pathlib.Path("roads.so"), "a single path")]:
+            message = f"plugins must be a list of paths, not {what} (plugins=[{plugins!r}] for one plugin)"
+            with self.subTest(plugins=plugins), self.assertRaises(TypeError) as e:
+                hpn.solve(*self.wash(), plugins=plugins)
+            self.assertEqual(str(e.exception), "hpn.solve: " + message)
+            with self.subTest(plugins=plugins), self.assertRaises(TypeError) as e:
+                hpn.lint(*self.wash(), plugins=plugins)
+            self.assertEqual(str(e.exception), "hpn.lint: " + message)
+        self.assertEqual(hpn.solve(*self.wash(), plugins=["roads.so"])["status"], "solved")
+
+    def test_domain_and_problem_must_be_str_or_paths(self):
+        import pathlib
+
+        import hpn
+
+        domain, problem = self.wash()
+        for args, message in [
+            ((3, 4), "hpn.solve: domain and problem must be str or os.PathLike, not int (domain=3)"),
+            ((domain, None), "hpn.solve: domain and problem must be str or os.PathLike, not NoneType (problem=None)"),
+            ((domain.encode(), problem), "hpn.solve: domain and problem must be str or os.PathLike, not bytes"),
+        ]:
+            with self.subTest(args=args), self.assertRaises(TypeError) as e:
+                hpn.solve(*args)
+            self.assertTrue(str(e.exception).startswith(message), str(e.exception))
+        with self.assertRaises(TypeError) as e:
+            hpn.lint(domain, 3)
+        self.assertEqual(str(e.exception), "hpn.lint: sources must be str or os.PathLike, not int (source=3)")
+        self.assertEqual(hpn.solve(pathlib.Path(domain), problem)["status"], "solved")
+
     def test_limits_are_documents_not_exceptions(self):
         import hpn
 
@@ -146,6 +181,20 @@ class Errors(unittest.TestCase):
         self.assertEqual([d for d in hpn.lint(*self.wash()) if d["severity"] == "error"], [])
         ds = hpn.lint("domain x\ntype T\nfluent F(t: T): bool\nfluent F(t: T): bool\n")
         self.assertEqual(ds[0]["code"], "E0307")
+
+    def test_lint_names_source_text_as_solve_does(self):
+        import hpn
+
+        domain = "domain x\ntype T\nfluent F(t: T): bool\nfluent F(t: T): bool\n"
+        ds = hpn.lint(domain, "problem p for x\nobjects a: T\ngoal F(a)\n")
+        self.assertEqual([(d["file"], d["line"], d["code"]) for d in ds],
+                         [("domain.hpn", 4, "E0307"), ("problem.hpn", 2, "E0101"), ("problem.hpn", 3, "E0408")])
+        with self.assertRaises(hpn.CompileError) as e:
+            hpn.solve(domain, "problem p for x\nobject a: T\ngoal F(a)\n")
+        self.assertEqual(e.exception.diagnostics[0]["file"], "domain.hpn")
+        alone = hpn.lint("problem p for nowhere\ngoal F()\n")
+        self.assertEqual([(d["file"], d["code"]) for d in alone], [("problem.hpn", "E0206")])
+        self.assertIn("problem 'problem.hpn'", alone[0]["message"])
 
 
 class PythonBuiltins(unittest.TestCase):
@@ -279,7 +328,6 @@ class RegistrationIsChecked(unittest.TestCase):
              "kind must be test, function, suggester or primitive, not 'widget'"),
             (("in_region", "(a: entity) -> bool", "test", ok), ValueError,
              "'in_region' is already declared as a built-in of the stdlib"),
-            (("in_region", "", "test", ok), ValueError, "already declared as a built-in of the stdlib"),
             (("domain", "(a: entity) -> bool", "test", ok), ValueError,
              "'domain' is a reserved word of the language and cannot name a built-in"),
             (("world", "() -> bool", "test", ok), ValueError, "'world' is a reserved word"),
@@ -315,6 +363,20 @@ class RegistrationIsChecked(unittest.TestCase):
                 self.assertEqual(hpn.registered(), [])
         self.still_works()
 
+    def test_an_empty_signature_is_refused(self):
+        import hpn
+
+        for signature, kind, example in [("", "function", "'(a: Town, b: Town): real'"),
+                                         ("  \t\n", "test", "'(a: Town, b: Town): bool'"),
+                                         (" ", "primitive", "'(from: Town, to: Town)'")]:
+            with self.subTest(signature=signature, kind=kind), self.assertRaises(ValueError) as e:
+                hpn.builtin("bad", signature, kind=kind, fn=lambda *a: True)
+            self.assertEqual(str(e.exception), "cannot register built-in 'bad': the signature is empty: write the "
+                                               f"parameters{' and the result' if kind != 'primitive' else ''}, "
+                                               f"as {example}")
+            self.assertEqual(hpn.registered(), [])
+        self.still_works()
+
     def test_the_decorator_refuses_before_the_function(self):
         import hpn
 
@@ -340,10 +402,9 @@ class RegistrationIsChecked(unittest.TestCase):
         for name, signature, kind in [("near", "(a: Town, b: set<Town>?) -> Town?", "function"),
                                       ("drive", "(from: Town, to: Town)", "primitive"),
                                       ("options", "(s: state, r: region) -> seq<pose>", "suggester"),
-                                      ("open", "(a: Town): bool", "test"),
-                                      ("declared_by_the_domain", "", "test")]:
+                                      ("open", "(a: Town): bool", "test")]:
             hpn.builtin(name, signature, kind=kind, fn=lambda *a: None)
-        self.assertEqual(hpn.registered(), ["near", "drive", "options", "open", "declared_by_the_domain"])
+        self.assertEqual(hpn.registered(), ["near", "drive", "options", "open"])
         self.still_works()
 
 
@@ -507,10 +568,15 @@ class PythonWorlds(unittest.TestCase):
             def execute(self, name, args):
                 return "nothing here"
 
-        with self.assertRaises(hpn.CompileError) as e:
+        with self.assertRaises(hpn.UsageError) as e:
             blocks = os.path.join(SRC, "examples", "blocks")
             hpn.solve(os.path.join(blocks, "domain.hpn"), os.path.join(blocks, "problem.hpn"), world=Nowhere())
+        self.assertIsInstance(e.exception, ValueError)
+        self.assertNotIsInstance(e.exception, hpn.CompileError)
         self.assertEqual([d["code"] for d in e.exception.diagnostics], ["E0808"])
+        self.assertTrue(str(e.exception).startswith("world=<"), str(e.exception))
+        self.assertIn("(Nowhere): ", str(e.exception))
+        self.assertIn("a world from outside hpn needs a problem with a `world { }` block", str(e.exception))
 
 
 class OtherInterpreters(unittest.TestCase):
