@@ -143,8 +143,9 @@ struct OperatorDecl {
 };
 
 struct Import {
-  Loc loc;
+  Loc loc;  // the whole statement
   std::string path;
+  Loc path_loc;  // the path's string
 };
 
 struct Domain {

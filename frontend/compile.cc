@@ -194,7 +194,7 @@ void Compilation::collect_imports(const ast::File& f, std::vector<const ast::Dom
     if (!g) continue;
     if (g->kind != ast::File::kDomain) {
       if (g->kind == ast::File::kProblem) {
-        diags_.report(DiagKind::WrongFileKind, imp.loc, {"domain", imp.path, "problem"});
+        diags_.report(DiagKind::WrongFileKind, imp.path_loc, {"domain", imp.path, "problem"});
       }
       continue;
     }
@@ -228,29 +228,55 @@ bool Compilation::compile(const std::string& domain_path, const std::string& pro
   return compile_files(d, p, domain_path, problem_path);
 }
 
+// Where a file says what it is: the `domain` or `problem` word of an .hpn
+// file, the `(domain NAME)` or `(problem NAME)` of a PDDL one.
+ir::SourceLoc Compilation::header_loc(const ast::File& f) const {
+  ir::SourceLoc l;
+  if (f.pddl >= 0) {
+    const pddl::File& pf = pddl_files_[static_cast<size_t>(f.pddl)];
+    l = pf.kind == pddl::File::kProblem ? pf.problem.name_loc : pf.domain.name_loc;
+  } else {
+    l = f.kind == ast::File::kProblem ? f.problem.loc : f.domain.loc;
+  }
+  return l.valid ? l : ir::SourceLoc::make(f.file, 0, 1);
+}
+
 bool Compilation::compile_files(const ast::File* d, const ast::File* p, const std::string& domain_path,
                                 const std::string& problem_path) {
   if (d && d->kind == ast::File::kProblem) {
-    diags_.report(DiagKind::WrongFileKind, ir::SourceLoc::make(d->file, 0, 7),
-                  {"domain", domain_path, "problem"});
+    diags_.report(DiagKind::WrongFileKind, header_loc(*d), {"domain", domain_path, "problem"});
     d = nullptr;
   }
   if (p && p->kind == ast::File::kDomain) {
-    diags_.report(DiagKind::WrongFileKind, ir::SourceLoc::make(p->file, 0, 6),
-                  {"problem", problem_path, "domain"});
+    diags_.report(DiagKind::WrongFileKind, header_loc(*p), {"problem", problem_path, "domain"});
     p = nullptr;
   }
   domain_ast_ = d;
   problem_ast_ = p;
   if (!d || d->kind != ast::File::kDomain) return false;
   if (!problem_path.empty() && (!p || p->kind != ast::File::kProblem)) return false;
-  if (d->pddl >= 0 || (p && p->pddl >= 0)) {
-    if (p && (d->pddl >= 0) != (p->pddl >= 0)) {
-      diags_.report(
-          DiagKind::WrongFileKind, ir::SourceLoc::make(p->file, 0, 1),
-          {d->pddl >= 0 ? "PDDL problem" : ".hpn problem", problem_path, d->pddl >= 0 ? ".hpn" : "PDDL"});
-      return false;
+  if (p && (d->pddl >= 0) != (p->pddl >= 0)) {
+    diags_.report(
+        DiagKind::WrongFileKind, header_loc(*p),
+        {d->pddl >= 0 ? "PDDL problem" : ".hpn problem", problem_path, d->pddl >= 0 ? ".hpn" : "PDDL"});
+    return false;
+  }
+  // A problem for another domain is reported once: checked against this
+  // domain, every name it uses from its own would be a false error. The
+  // domain is then checked alone.
+  if (p) {
+    bool is_pddl = p->pddl >= 0;
+    const auto* pp = is_pddl ? &pddl_files_[static_cast<size_t>(p->pddl)].problem : nullptr;
+    const std::string& for_domain = is_pddl ? pp->domain : p->problem.domain;
+    const std::string& domain_name =
+        is_pddl ? pddl_files_[static_cast<size_t>(d->pddl)].domain.name : d->domain.name;
+    if (for_domain != domain_name) {
+      diags_.report(DiagKind::DomainMismatch, is_pddl ? pp->domain_loc : p->problem.domain_loc,
+                    {is_pddl ? pp->name : p->problem.name, for_domain, domain_name});
+      p = nullptr;
     }
+  }
+  if (d->pddl >= 0) {
     // Translate PDDL into fresh .hpn ASTs (the files as read stay as they
     // are); from here on they are compiled like any domain.
     auto fresh = [&](const ast::File& from) -> ast::File& {
@@ -266,7 +292,7 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
     pddl::translate(pddl_files_[static_cast<size_t>(d->pddl)].domain, pp, &td.domain,
                     tp ? &tp->problem : nullptr, diags_);
     d = domain_ast_ = &td;
-    p = problem_ast_ = tp;
+    if (p) p = problem_ast_ = tp;
   }
   LowerInput in;
   std::vector<std::string> stack;
@@ -277,10 +303,6 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
   in.builtins = d->pddl < 0;
   for (const auto* r : registered_) {
     if (r->kind == ast::File::kDomain) in.registered.push_back(&r->domain);
-  }
-  if (p && p->problem.domain != d->domain.name) {
-    diags_.report(DiagKind::DomainMismatch, p->problem.domain_loc,
-                  {p->problem.name, p->problem.domain, d->domain.name});
   }
   // Lower even after syntax errors: the parts that parsed still get checked.
   lower(in, diags_, module_.get());

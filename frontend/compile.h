@@ -74,6 +74,7 @@ class Compilation {
   const ast::File* add_text(const std::string& path, const std::string& text);
   bool compile_files(const ast::File* d, const ast::File* p, const std::string& domain_path,
                      const std::string& problem_path);
+  ir::SourceLoc header_loc(const ast::File& f) const;
   void collect_imports(const ast::File& f, std::vector<const ast::Domain*>* parts,
                        std::vector<std::string>* stack);
 

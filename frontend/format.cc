@@ -101,6 +101,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
   int block_depth = 0, paren = 0, angle = 0;
   bool block_pending = false, world_pending = false, in_world = false;
   bool prev_unary = false, prev_comment = false;
+  bool prev_trailing = false;  // the comment just written ends a line of code
   std::string o;
   const Token* prev = nullptr;
 
@@ -128,7 +129,12 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
       else
         o += " ";
     } else if (prev_comment) {
-      newline(closes_block ? block_depth - 1 : block_depth + (paren > 0 || inline_open ? 2 : 0), blank);
+      // After a trailing comment the line break is the one the code before it
+      // asks for: an operator or world block still gets its blank line.
+      bool force_blank = prev_trailing && block_depth == 0 && at_stmt_level &&
+                         (t.kind == Tok::kOperator || t.kind == Tok::kWorld);
+      newline(closes_block ? block_depth - 1 : block_depth + (paren > 0 || inline_open ? 2 : 0),
+              blank || force_blank);
     } else if (closes_block) {
       newline(block_depth - 1, false);
     } else if (block_depth == 0 && at_stmt_level && is_top_starter(t)) {
@@ -179,6 +185,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
 
     // Update the structure.
     prev_unary = t.kind == Tok::kMinus && (!prev || expects_operand(prev->kind));
+    prev_trailing = t.kind == Tok::kComment && prev && prev->kind != Tok::kComment && t.newlines_before == 0;
     prev_comment = t.kind == Tok::kComment;
     switch (t.kind) {
       case Tok::kOperator:

@@ -1,6 +1,7 @@
 // The authoring checks.
 #include "frontend/lint.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <string>
@@ -58,6 +59,29 @@ struct Linter {
   std::set<uint32_t> achieved;     // fluents some target or side effect sets
   std::set<uint32_t> initialised;  // fluents init sets
 
+  // A PDDL domain is translated into one operator per effect of each action
+  // (`move/1`, `move/2`, ...), each with the action's preconditions and its
+  // `prim` naming the action. Warnings name what the user wrote: the action,
+  // the predicate, the literal in PDDL syntax.
+  bool pddl() const { return m.effects_mirrored; }
+  const char* op_noun() const { return pddl() ? "action" : "operator"; }
+  const char* fluent_noun() const { return pddl() ? "predicate" : "fluent"; }
+  std::string op_name(const ir::Operator& o) const {
+    if (pddl()) {
+      for (const auto& c : o.clauses) {
+        if (c.kind == ClauseKind::kPrim && c.prim.valid()) return m.name(c.prim);
+      }
+    }
+    return m.name(o.name);
+  }
+  std::string lit_text(const ir::Literal& l, const std::vector<ir::Slot>* slots) const {
+    if (!pddl() || l.value.kind != ExprKind::kBool) return ir::literal_to_string(m, l, slots);
+    std::string atom = "(" + m.name(m.fluents[l.fluent.index()].name);
+    for (const auto& a : l.args) atom += " " + ir::expr_to_string(m, a, slots);
+    atom += ")";
+    return l.value.i ? atom : "(not " + atom + ")";
+  }
+
   void run() {
     for (const auto& o : m.operators) {
       achieved.insert(o.target.fluent.index());
@@ -68,7 +92,11 @@ struct Linter {
       }
     }
     for (const auto& l : m.problem.init) initialised.insert(l.fluent.index());
-    for (const auto& o : m.operators) check_operator(o);
+    // The siblings of one PDDL action share its preconditions: check them once.
+    std::set<std::string> checked;
+    for (const auto& o : m.operators) {
+      if (!pddl() || checked.insert(op_name(o)).second) check_operator(o);
+    }
     unachieved();
     if (m.problem.present) {
       never_initialised();
@@ -86,7 +114,7 @@ struct Linter {
         if (!fl.computed && initialised.count(f)) continue;
         if (fl.computed) continue;  // the world may make it hold
         reported.insert(f);
-        d.report(DiagKind::Unachieved, g.loc, {m.name(fl.name), "the goal", ""});
+        d.report(DiagKind::Unachieved, g.loc, {fluent_noun(), m.name(fl.name), "the goal", op_noun(), ""});
       }
     }
     for (const auto& o : m.operators) {
@@ -100,7 +128,8 @@ struct Linter {
         if (c.lit.value.kind == ExprKind::kBool && c.lit.value.i == 0) continue;
         reported.insert(f);
         d.report(DiagKind::Unachieved, c.lit.loc,
-                 {m.name(fl.name), "a precondition of operator '" + m.name(o.name) + "'",
+                 {fluent_noun(), m.name(fl.name),
+                  std::string("a precondition of ") + op_noun() + " '" + op_name(o) + "'", op_noun(),
                   m.problem.present ? " and init never sets it" : "; it must hold in init"});
       }
     }
@@ -143,7 +172,7 @@ struct Linter {
       if (c.kind != ClauseKind::kPre) continue;
       std::string text = ir::literal_to_string(m, c.lit, slots);
       if (!seen.insert(text).second) {
-        d.report(DiagKind::DuplicatePre, c.lit.loc, {text});
+        d.report(DiagKind::DuplicatePre, c.lit.loc, {lit_text(c.lit, slots)});
         continue;
       }
       pres.push_back(&c.lit);
@@ -151,7 +180,7 @@ struct Linter {
       auto [it, inserted] = by_atom.emplace(atom, &c.lit);
       if (!inserted && different_values(m, o.slots, c.lit.value, it->second->value)) {
         d.report(DiagKind::Contradictory, c.lit.loc,
-                 {m.name(o.name), ir::literal_to_string(m, *it->second, slots) + " and " + text});
+                 {op_noun(), op_name(o), lit_text(*it->second, slots) + " and " + lit_text(c.lit, slots)});
       }
     }
     for (const auto& cf : m.conflicts) {
@@ -160,10 +189,12 @@ struct Linter {
       if (conflict_matches(m, cf, pres, slots, &used)) {
         std::string what;
         for (size_t k = 0; k < used.size(); ++k) {
-          what += (k ? " and " : "") + ir::literal_to_string(m, *pres[used[k]], slots);
+          what += (k ? " and " : "") + lit_text(*pres[used[k]], slots);
         }
+        // A PDDL domain declares no conflicts: its conflicts are invariants hpn infers.
         d.report(DiagKind::Contradictory, pres[used.back()]->loc,
-                 {m.name(o.name), what + " (a declared conflict)"});
+                 {op_noun(), op_name(o),
+                  what + (pddl() ? " (an invariant of the domain)" : " (a declared conflict)")});
       }
     }
     // Variables that hide an object or region of the problem.
@@ -181,10 +212,16 @@ struct Linter {
   }
 
   void never_initialised() {
+    // PDDL's init is closed-world: a predicate it leaves out is false by
+    // definition, so saying so would only be noise.
+    if (pddl()) return;
     for (const auto& f : m.fluents) {
       if (f.computed || m.types.kind(f.value) != ir::TypeKind::kBool) continue;
       uint32_t id = static_cast<uint32_t>(&f - m.fluents.data());
-      if (!initialised.count(id)) d.report(DiagKind::NeverInitialised, m.problem.loc, {m.name(f.name)});
+      if (!initialised.count(id)) {
+        d.report(DiagKind::NeverInitialised, m.problem.loc,
+                 {"bool fluent", m.name(f.name)});
+      }
     }
   }
 
@@ -203,11 +240,36 @@ struct Linter {
         }
       }
     }
-    for (const auto& o : m.operators) {
-      if (!needed.count(o.target.fluent.index())) {
-        d.report(DiagKind::UnusableOperator, o.loc,
-                 {m.name(o.name), m.name(m.fluents[o.target.fluent.index()].name)});
+    if (!pddl()) {
+      for (const auto& o : m.operators) {
+        if (!needed.count(o.target.fluent.index())) {
+          d.report(DiagKind::UnusableOperator, o.loc,
+                   {"operator", m.name(o.name),
+                    "fluent '" + m.name(m.fluents[o.target.fluent.index()].name) + "'"});
+        }
       }
+      return;
+    }
+    // A PDDL action can be used when one of its effects is needed: report it
+    // once, when none is, with the predicates of its effects.
+    std::vector<std::string> order;
+    std::map<std::string, const ir::Operator*> first;
+    std::map<std::string, bool> usable;
+    std::map<std::string, std::vector<std::string>> targets;
+    for (const auto& o : m.operators) {
+      std::string a = op_name(o);
+      if (first.emplace(a, &o).second) order.push_back(a);
+      if (needed.count(o.target.fluent.index())) usable[a] = true;
+      std::string t = m.name(m.fluents[o.target.fluent.index()].name);
+      auto& ts = targets[a];
+      if (std::find(ts.begin(), ts.end(), t) == ts.end()) ts.push_back(t);
+    }
+    for (const auto& a : order) {
+      if (usable[a]) continue;
+      const auto& ts = targets[a];
+      std::string what = ts.size() == 1 ? "predicate" : "any of the predicates";
+      for (size_t k = 0; k < ts.size(); ++k) what += std::string(k ? ", '" : " '") + ts[k] + "'";
+      d.report(DiagKind::UnusableOperator, first[a]->loc, {"action", a, what});
     }
   }
 };

@@ -171,7 +171,7 @@ class Parser {
               diags_.report(DiagKind::ImportPlacement, il,
                             {"'import' must come before the domain's other declarations"});
             } else {
-              d.imports.push_back({span(il), s.text});
+              d.imports.push_back({span(il), s.text, loc_of(s)});
             }
             break;
           }
@@ -743,6 +743,13 @@ class Parser {
     ast::ObjectDecl d;
     d.loc = loc_of(advance());
     do {
+      // A reserved word in the list is reported and skipped: the other names
+      // are still declared, so their uses give no cascade of unknown names.
+      if (is_reserved(cur().kind) && (peek().kind == Tok::kComma || peek().kind == Tok::kColon)) {
+        diags_.report(DiagKind::ReservedName, loc_of(cur()), {cur().text});
+        advance();
+        continue;
+      }
       auto [n, l] = expect_name("an object name");
       d.names.emplace_back(n, l);
     } while (accept(Tok::kComma));

@@ -117,6 +117,25 @@ goal In(a, storage) and Clean(a)
   EXPECT_EQ(pr.goal.size(), 2u);
 }
 
+// A reserved word among object names is reported once, at the word; the other
+// names of the statement are kept (no cascade of unknown names after it).
+TEST(Parser, ReservedObjectNameKeepsTheOthers) {
+  auto p = run("problem one for wash\nobject in, a: Room\nobject pre: Room\nobject b: Room\ngoal F(a)\n");
+  EXPECT_EQ(p->messages(),
+            "'in' is a reserved word and cannot be used as a name\n"
+            "'pre' is a reserved word and cannot be used as a name\n");
+  ASSERT_EQ(p->diags.diagnostics().size(), 2u);
+  EXPECT_EQ(p->diags.diagnostics()[0].loc.offset, 28u);  // the word 'in'
+  const ast::Problem& pr = p->file.problem;
+  ASSERT_EQ(pr.objects.size(), 3u);
+  ASSERT_EQ(pr.objects[0].names.size(), 1u);
+  EXPECT_EQ(pr.objects[0].names[0].first, "a");
+  EXPECT_EQ(pr.objects[0].type.name, "Room");
+  EXPECT_TRUE(pr.objects[1].names.empty());
+  EXPECT_EQ(pr.objects[2].names[0].first, "b");
+  EXPECT_EQ(pr.goal.size(), 1u);
+}
+
 TEST(Parser, NestingLimitIsADiagnostic) {
   std::string deep = "domain t\noperator A achieves F() { define X = " + std::string(200000, '(') + "1" +
                      std::string(200000, ')') + " }";

@@ -234,16 +234,19 @@ def lint(*sources, plugins=()):
     """The diagnostics `hpn lint --json` prints for these files (a domain,
     problems), as a list of dicts; source text (a str with a newline) is
     linted as domain.hpn or problem.hpn, the names its diagnostics give, as
-    hpn.solve's. Registered Python built-ins count as declared."""
+    hpn.solve's (a second text of the same kind is problem2.hpn, and so on).
+    Registered Python built-ins count as declared."""
     for s in sources:
         _check_source("hpn.lint", "sources", "source", s)
     plugin_paths = _plugin_paths("hpn.lint", plugins)
     with tempfile.TemporaryDirectory() as tmp:
         files = []  # a plugin that cannot be loaded raises ValueError
+        texts = {"domain": 0, "problem": 0}
         for s in sources:
             if _is_text(s):
                 kind = "problem" if s.lstrip().startswith("problem") else "domain"
-                path = os.path.join(tmp, f"{kind}.hpn")
+                texts[kind] += 1
+                path = os.path.join(tmp, f"{kind}{texts[kind] if texts[kind] > 1 else ''}.hpn")
                 with open(path, "w", encoding="utf-8") as f:
                     f.write(s)
                 files.append(path)

@@ -195,6 +195,11 @@ class Errors(unittest.TestCase):
         alone = hpn.lint("problem p for nowhere\ngoal F()\n")
         self.assertEqual([(d["file"], d["code"]) for d in alone], [("problem.hpn", "E0206")])
         self.assertIn("problem 'problem.hpn'", alone[0]["message"])
+        # Two problem texts are two files: each is linted, under its own name.
+        two = hpn.lint(domain.replace("fluent F(t: T): bool\n", "", 1), "problem p for x\nobject a: T\ngoal F(a)\n",
+                       "problem q for x\nobject b: T\ngoal F(c)\n")
+        self.assertEqual([(d["file"], d["line"], d["code"]) for d in two if d["severity"] == "error"],
+                         [("problem2.hpn", 3, "E0408")])
 
 
 class PythonBuiltins(unittest.TestCase):

@@ -1,0 +1,1 @@
+lint simple.hpn inputs/rooms_problem.hpn

@@ -1,0 +1,1 @@
+lint inputs/reserved_objects_problem.hpn

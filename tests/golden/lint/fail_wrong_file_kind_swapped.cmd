@@ -1,0 +1,2 @@
+solve inputs/commented_problem.hpn simple.hpn
+# covers E0205

@@ -1,0 +1,1 @@
+lint inputs/names_domain.pddl inputs/names_problem.pddl
