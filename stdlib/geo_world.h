@@ -131,6 +131,11 @@ class GeometricWorld : public planner::World {
   // and the workspace boundary for the robot carrying its body?
   bool path_clear_of_fixed(ValueId path, double step) const;
   Region swept(const Path2& path, int carried) const;
+  // The check every motion of a primitive passes before it is carried out:
+  // the robot with body `carried` (-1: none) along the path, against the
+  // fixed obstacles, the workspace boundary and every body down but
+  // `ignore_body`; on false `*why` says what it hits.
+  bool motion_clear(const Path2& path, int carried, int ignore_body, std::string* why) const;
   // Forgets the kept Minkowski sums, disc spaces and per-body paths, so that
   // the next suggester call computes everything: for benchmarks only (a run
   // relies on keeping one path per body and target).
@@ -313,7 +318,6 @@ class GeometricWorld : public planner::World {
   planner::ExecResult place(int o, uint32_t at, uint32_t path);
   planner::ExecResult wash(const planner::StepInstance& step, int o);
   planner::ExecResult clean_room(uint32_t room, const char* what);
-  bool motion_clear(const Path2& path, int carried, int ignore_body, std::string* why) const;
 
   const ir::Module& m_;
   planner::Task& task_;

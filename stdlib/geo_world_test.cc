@@ -217,6 +217,30 @@ TEST(GeoWorld, PickRefusesABlockedMotion) {
   EXPECT_FALSE(t.test("clear_except", {sv, t.task->values.set({t.obj("a")})}));
 }
 
+// The refusals every motion passes: through a wall, out of the workspace,
+// into a body; a motion clear of all three passes.
+TEST(GeoWorld, AMotionIsRefusedThroughAWallOutOfTheWorkspaceAndIntoABody) {
+  World t(
+      "  workspace rect(0, 0, 10, 4)\n  robot box(0.5, 0.5) at (1, 1)\n  obstacle rect(4.9, 0, 5.1, 2)\n"
+      "  body a box(0.4, 0.4) at (8, 3)",
+      "a");
+  ASSERT_TRUE(t.w);
+  auto line = [](double x0, double y0, double x1, double y1) {
+    geometry::Path2 p;
+    p.poses = {{x0, y0, 0}, {x1, y1, 0}};
+    return p;
+  };
+  std::string why;
+  EXPECT_FALSE(t.w->motion_clear(line(1, 1, 8, 1), -1, -1, &why));
+  EXPECT_EQ(why, "the motion hits an obstacle");
+  EXPECT_FALSE(t.w->motion_clear(line(1, 1, 1, 6), -1, -1, &why));
+  EXPECT_EQ(why, "the motion leaves the workspace");
+  EXPECT_FALSE(t.w->motion_clear(line(6, 3, 9, 3), -1, -1, &why));
+  EXPECT_EQ(why, "the motion hits body 'a'");
+  EXPECT_TRUE(t.w->motion_clear(line(6, 3, 9, 3), -1, 0, &why)) << why;
+  EXPECT_TRUE(t.w->motion_clear(line(1, 3, 7, 3), -1, -1, &why)) << why;
+}
+
 TEST(GeoWorld, SuggestPathsPassesBodiesWhereThereIsRoomAndNotWhereThereIsNone) {
   // Room to pass b: the path goes around it, so nothing need be moved.
   World open(
