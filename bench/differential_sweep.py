@@ -35,10 +35,12 @@ def main():
         sys.exit(r.stderr or "the harness did not run")
     s = json.load(open(out))
     statuses = ", ".join(f"{k.split(':')[1]} {v}" for k, v in sorted(s.items()) if k.startswith("status:"))
+    how = f" --hpn {a.hpn}" if a.hpn else ""
+    mode = f"hpn as a subprocess, {a.hpn}" if a.hpn else "hpn in-process through the Python module"
     text = f"""<!-- differential: begin -->
 ## Differential harness: configurations against an oracle
 
-`PYTHONPATH=build/python /usr/bin/python3 bench/differential_sweep.py --cases {a.cases} --seed {a.seed}`
+Measured by `PYTHONPATH=build/python /usr/bin/python3 bench/differential_sweep.py --cases {a.cases} --seed {a.seed}{how}`
 (tests/differential/, docs/testing.md): {s['cases']} generated tasks, half .hpn
 (levels, side-effect-only literals, `define`, goal-reading operators,
 invariant conflicts) and half STRIPS PDDL (up to six parameters, equalities,
@@ -52,7 +54,7 @@ every configuration that must agree on solvability ({s['runs']} runs:
 * **Disagreements: {s['disagreements']}** (a plan that does not replay, a
   no-plan where the oracle finds a plan, A* on h_max off the optimum, a
   hierarchical no-plan from a state the oracle can still solve).
-* {s['seconds']} s on this machine (hpn in-process through the Python module).
+* {s['seconds']} s on this machine ({mode}).
 <!-- differential: end -->
 """
     write_section("differential", text)

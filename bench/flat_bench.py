@@ -47,7 +47,7 @@ def main():
         at_bound += st["replans"] == 0 and st["steps"] == bound
         rows.append(f"| {name} | {hier.get('stats', {}).get('steps', '-')} | solved | {st['steps']} | "
                     f"{st['replans']} | {st['expansions']} | {secs:.2f} | {bound} |")
-    intro = (f"Measured by `/usr/bin/python3 bench/flat_bench.py build --variants {nvar}`: `hpn solve --flat` "
+    intro = (f"Measured by `/usr/bin/python3 bench/flat_bench.py build --variants {nvar}{' --quick' if quick else ''}`: `hpn solve --flat` "
              "with its default search (A* on goal count, then weighted A* on h_add, then on h_FF: "
              "docs/planner.md, \"Flat plans in a world\") and `--timeout 60`, on the examples and variants "
              f"1–{nvar} of `bench/variants_gen.py` and `bench/house_gen.py`, beside the hierarchical run's "

@@ -28,8 +28,10 @@ def main():
     hpn = os.path.join(sys.argv[1], "cli", "hpn")
     seeds = int(arg("--seeds", 3))
     timeout = arg("--timeout", 30)
+    command = "python3 bench/ipc_fresh.py build" + (f" --seeds {seeds}" if seeds != 3 else "") + \
+        (f" --timeout {timeout:g}" if timeout != 30 else "")
     tmp = tempfile.mkdtemp()
-    rows = []
+    rows, runs, solved_all, valid_all = [], 0, 0, 0
     for gen, folder, sizes, unit in DOMAINS:
         dom = os.path.join(PDDL, folder, "domain.pddl")
         for n in sizes:
@@ -46,14 +48,17 @@ def main():
                     solved += 1
                     lengths.append(steps)
                     ok += valid(hpn, dom, prob, plan)
+            runs, solved_all, valid_all = runs + seeds, solved_all + solved, valid_all + ok
             med = statistics.median(lengths) if lengths else "-"
             rows.append(f"| {gen} | {n} {unit} | {solved}/{seeds} | {ok}/{solved} | {max(walls):.2f} | {med} |")
             print(rows[-1], flush=True)
     table_section("ipc_fresh", "### Freshly generated instances",
-                  f"Measured by `python3 bench/ipc_fresh.py build` (`--seeds {seeds}`, `--timeout {timeout:g}`): "
-                  "instances of `bench/ipc_gen.py` with the shared domain files, at the shared instances' "
+                  f"Measured by `{command}` (`--seeds {seeds}`, `--timeout {timeout:g}`): "
+                  "instances of `bench/ipc_gen.py DOMAIN SIZE SEED` (seeds 1 to "
+                  f"{seeds}) with the shared domain files, at the shared instances' "
                   "sizes, solved with the default PDDL search. Seconds: the slowest run's whole-process wall "
-                  "time; valid: accepted by both validators.",
+                  "time; valid: the solved runs whose plan both `hpn validate` and `tests/pddl/validate.py` "
+                  f"accepted. Solved {solved_all} of {runs} runs; {valid_all} of those {solved_all} plans valid.",
                   ["domain", "size", "solved", "valid", "slowest s", "median length"], rows, after="ipc_search")
 
 

@@ -3,8 +3,10 @@
 sending a didChange (the whole text, one character edited) to receiving the
 publishDiagnostics for it, median and worst of N edits, on the examples'
 domains and problems and on generated domains of 1,000 and 10,000 operators.
-Writes the `lsp` section of docs/results.md.
-    bench/lsp_bench.py BUILD [--edits N] [--quick]"""
+Writes the `lsp` section of docs/results.md (--quick: 3 edits, a generated
+domain of 100 operators, prints only).
+
+    python3 bench/lsp_bench.py BUILD [--edits N] [--quick]"""
 import argparse
 import os
 import pathlib
@@ -83,10 +85,11 @@ def main():
     if a.quick:
         return
     table_section("lsp", "## The language server: diagnostics after a change",
-                  "`bench/lsp_bench.py build`: `hpn lsp` driven over pipes (tests/lsp/lsp_client.py); "
+                  f"Measured by `python3 bench/lsp_bench.py build{f' --edits {a.edits}' if a.edits != 20 else ''}`: "
+                  "`hpn lsp` driven over pipes (tests/lsp/lsp_client.py); "
                   "the milliseconds from sending a didChange (the whole text) to receiving its "
-                  "publishDiagnostics, over 20 edits (5 for the generated domains), and for the first "
-                  "didOpen. Each change recompiles, lints and indexes the document's unit.",
+                  f"publishDiagnostics, over {a.edits} edits ({max(5, a.edits // 4)} for the generated domains), "
+                  "and for the first didOpen. Each change recompiles, lints and indexes the document's unit.",
                   ["document", "lines", "open ms", "change ms, median", "change ms, worst"], rows)
 
 

@@ -8,10 +8,10 @@ start and goal towers) are solved with the levels of
 examples/blocks/blocks_hier.hpn, with the peephole on and off, and flat by
 A* on h_max, which is admissible, so its plan is the shortest (unit costs).
 The ratio is executed steps over that optimum, per problem; the table gives
-its median and maximum per size and mode, with the planning seconds. The
-examples are listed too, with the same comparison where a flat optimum is
-found within the time limit. Writes the section between the plan-quality
-markers of docs/results.md (--quick: 10 problems, prints only)."""
+its median and maximum per size and mode, with the planning seconds, over
+the problems whose optimum was found within the time limit (60 s; 20 s with
+--quick). Writes the section between the plan-quality markers of
+docs/results.md (--quick: 10 problems, prints only)."""
 import json
 import os
 import statistics
@@ -41,6 +41,7 @@ def main():
     hpn = os.path.join(sys.argv[1], "cli", "hpn")
     quick = "--quick" in sys.argv
     count = int(sys.argv[sys.argv.index("--problems") + 1]) if "--problems" in sys.argv else (10 if quick else 50)
+    opt_timeout = 20 if quick else 60
     tmp = tempfile.mkdtemp()
     modes = [("hierarchical, peephole on", ["--peephole", "on"]), ("hierarchical, peephole off", ["--peephole", "off"])]
     ratios = {m: {} for m, _ in modes}
@@ -51,7 +52,7 @@ def main():
         path = os.path.join(tmp, f"b{n}_{i}.hpn")
         with open(path, "w") as f:
             f.write(blocks_problem(n, 1000 + i, "blocks_hier"))
-        best = solve(hpn, HIER, path, ["--flat", "--heuristic", "hmax"], timeout=20 if quick else 60)
+        best = solve(hpn, HIER, path, ["--flat", "--heuristic", "hmax"], timeout=opt_timeout)
         optimal_found.setdefault(n, [0, 0])
         optimal_found[n][1] += 1
         if best is None:
@@ -65,10 +66,12 @@ def main():
             ratios[m].setdefault(n, []).append(j["stats"]["steps"] / opt)
             secs[m].setdefault(n, []).append(j["stats"]["seconds"])
     out = ["<!-- plan-quality: begin -->", "## Plan quality: executed steps against the shortest plan", "",
-           f"Measured by `python3 bench/plan_quality.py build --problems {count}`: random blocks problems "
-           "(6 to 10 blocks, random start and goal towers) with the levels of `examples/blocks/blocks_hier.hpn`; "
-           "the shortest plan is flat A* on h_max (admissible: an optimum). Ratio = executed steps / optimum, "
-           "over the problems whose optimum was found within 60 s.", "",
+           f"Measured by `python3 bench/plan_quality.py build --problems {count}{' --quick' if quick else ''}`: "
+           f"random blocks problems ({min(optimal_found, default=6)} to {max(optimal_found, default=10)} blocks, "
+           f"random start and goal towers: `bench/bench.py`'s generator, seeds 1000 to {999 + count}) with the levels of "
+           "`examples/blocks/blocks_hier.hpn`; the shortest plan is flat A* on h_max (admissible: an optimum). "
+           "Ratio = executed steps / optimum, over the problems whose optimum was found within "
+           f"{opt_timeout} s.", "",
            "| blocks | optimum found | mode | median ratio | max ratio | median seconds |",
            "| --- | --- | --- | --- | --- | --- |"]
     for n in sorted(optimal_found):

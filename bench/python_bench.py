@@ -4,9 +4,11 @@
 argument conversion, the call, the answer's conversion; past the memo), minus
 n direct calls of the same Python function from Python. Median of 7 rounds.
 
-    PYTHONPATH=build/python python3 bench/python_bench.py [--calls 200000]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--calls 200000]
 
-writes the `python` section of docs/results.md.
+(the interpreter the module was built for: build/python/hpn/_build.py names
+it) writes the `python` section of docs/results.md, with the command as run:
+the PYTHONPATH is where `hpn` was imported from.
 """
 import argparse
 import os
@@ -18,6 +20,10 @@ import hpn
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from results_md import table_section  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROUNDS = 7
+LIMIT_US = 20  # issue 15: hpn's overhead per call
 
 DOMAIN = """domain bench
 type Cell
@@ -45,11 +51,11 @@ def main():
     n = ap.parse_args().calls
     hpn.builtin("weight", "(a: Cell, b: Cell) -> real", fn=weight)
     hpn.builtin("near", "(a: Cell) -> seq<Cell>", kind="suggester", fn=near)
-    rows = []
+    rows, within = [], 0
     for name, args, fn, kind in (("weight", ["c1", "c2"], weight, "function, (Cell, Cell) -> real"),
                                  ("near", ["c1"], near, "suggester, (Cell) -> seq<Cell> of 2")):
         rounds = []
-        for _ in range(7):
+        for _ in range(ROUNDS):
             through = hpn._hpn._time_calls(DOMAIN, PROBLEM, name, args, n)
             t0 = time.perf_counter()
             for _ in range(n):
@@ -60,12 +66,19 @@ def main():
         through_us = statistics.median(t / n * 1e6 for t, _ in rounds)
         direct_us = statistics.median(d / n * 1e6 for _, d in rounds)
         rows.append(f"| `{name}({', '.join(args)})` | {kind} | {direct_us:.2f} | {through_us:.2f} | {over:.2f} |")
+        within += over <= LIMIT_US
+    where = os.path.dirname(os.path.dirname(os.path.abspath(hpn.__file__)))
+    rel = os.path.relpath(where, ROOT)
+    python = "/usr/bin/python3" if os.path.realpath(sys.executable) == os.path.realpath("/usr/bin/python3") \
+        else sys.executable
     table_section(
         "python", "## Python built-ins: the cost of a call",
-        f"`PYTHONPATH=build/python python3 bench/python_bench.py --calls {n}`: {n:,} calls of a registered "
+        f"Measured by `PYTHONPATH={where if rel.startswith('..') else rel} {python} bench/python_bench.py "
+        f"--calls {n}`: {n:,} calls of a registered "
         "Python built-in through hpn's dispatch (hpn's values to Python, the call, the answer back to an hpn "
-        "value; the memo bypassed), against the same number of direct calls of the function from Python; "
-        "median of 7 rounds, microseconds a call. Issue 15 asks for at most 20 us over the call.",
+        f"value; the memo bypassed), against the same number of direct calls of the function from Python; "
+        f"median of {ROUNDS} rounds, microseconds a call. Issue 15 asks for at most {LIMIT_US:g} us over the "
+        f"call: the overhead is within it for {within} of {len(rows)} built-ins.",
         ["built-in", "kind", "direct call, us", "through hpn, us", "hpn's overhead, us"], rows, after="lsp")
 
 

@@ -31,7 +31,7 @@ def main():
     nvar = int(sys.argv[sys.argv.index("--variants") + 1]) if "--variants" in sys.argv else (2 if quick else 12)
     probs = problems(not quick, nvar)
     out = ["<!-- redundancy: begin -->", "## Redundant steps on geometric problems", "",
-           f"Measured by `/usr/bin/python3 bench/redundancy.py build --variants {nvar}`: the examples, and "
+           f"Measured by `/usr/bin/python3 bench/redundancy.py build --variants {nvar}{' --quick' if quick else ''}`: the examples, and "
            f"variants {1}–{nvar} of `bench/variants_gen.py` (wash: other rooms, doorways, washers, one to three "
            "objects, crates in doorways) and of `bench/house_gen.py` (clean_house: 2x2 to 3x2 rooms, other "
            "doorways, two to five boxes, some in doorways), each with serialization on (the default) and "
