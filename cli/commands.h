@@ -2,6 +2,7 @@
 // process exit code of docs/cli.md (0 ok, 1 input errors, 2 usage, 3 no-plan,
 // 4 failed, 5 limit).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,18 +49,13 @@ struct SolveOptions {
   uint64_t max_expansions = planner::kDefaultMaxExpansions;
   double timeout = planner::kDefaultTimeoutSeconds;
   uint64_t max_replans = planner::kDefaultMaxReplans;
-  double weight = -1;             // < 0: the search's default
-  std::string search, heuristic;  // empty: the default for the problem's kind
-  std::string preferred;          // "on", "off", empty: the default
-  std::string peephole;           // "on", "off", empty: the default
-  std::string serialize;          // "on", "off", empty: the default
-  std::string partial;            // "on", "off", empty: the default
-  std::string dead_ends;          // "on", "off", empty: the default (on)
-  std::string mutexes;            // "on", "off", empty: the default (on)
-  std::string eliminate;          // "on", "off", empty: the default (on)
-  std::string direction;          // "regression", "progression", empty: the default
-  std::string lazy;               // "on", "off", empty: the default
-  std::string improve;            // "on", "off", empty: the default
+  double weight = -1;  // < 0: the search's default
+  // Unset: the default for the problem's kind (hpn_options, solve_options.h).
+  std::optional<planner::SearchKind> search;
+  std::optional<planner::HeuristicKind> heuristic;
+  std::optional<planner::Direction> direction;
+  // The on/off switches, each unset unless the command line names it.
+  std::optional<bool> preferred, peephole, serialize, partial, dead_ends, mutexes, eliminate, lazy, improve;
   uint64_t memory_limit_mb = 0;   // 0: half the machine's memory
   std::string svg, tree_dot, plan_out, html;
   std::vector<std::string> plugins;  // --plugin: shared libraries of built-ins (docs/extending.md)

@@ -235,18 +235,18 @@ TEST(SolveOptions, WordsStored) {
   EXPECT_EQ(o.html, "h.html");
   EXPECT_EQ(o.plan_out, "p.txt");
   EXPECT_EQ(o.plugins, (std::vector<std::string>{"a.so", "b.so"}));
-  EXPECT_EQ(o.search, "gbfs");
-  EXPECT_EQ(o.heuristic, "hadd");
-  EXPECT_EQ(o.direction, "progression");
-  EXPECT_EQ(o.preferred, "on");
-  EXPECT_EQ(o.peephole, "off");
-  EXPECT_EQ(o.serialize, "on");
-  EXPECT_EQ(o.partial, "off");
-  EXPECT_EQ(o.dead_ends, "off");
-  EXPECT_EQ(o.mutexes, "off");
-  EXPECT_EQ(o.eliminate, "off");
-  EXPECT_EQ(o.lazy, "on");
-  EXPECT_EQ(o.improve, "off");
+  EXPECT_EQ(o.search, SearchKind::kGbfs);
+  EXPECT_EQ(o.heuristic, HeuristicKind::kHadd);
+  EXPECT_EQ(o.direction, planner::Direction::kProgression);
+  EXPECT_EQ(o.preferred, true);
+  EXPECT_EQ(o.peephole, false);
+  EXPECT_EQ(o.serialize, true);
+  EXPECT_EQ(o.partial, false);
+  EXPECT_EQ(o.dead_ends, false);
+  EXPECT_EQ(o.mutexes, false);
+  EXPECT_EQ(o.eliminate, false);
+  EXPECT_EQ(o.lazy, true);
+  EXPECT_EQ(o.improve, false);
 }
 
 TEST(SolveOptions, NothingSaidNothingStored) {
@@ -254,10 +254,11 @@ TEST(SolveOptions, NothingSaidNothingStored) {
   std::string error;
   ASSERT_TRUE(parse_solve_words("  ", &o, &error)) << error;
   EXPECT_FALSE(o.json || o.tree || o.flat || o.quiet || o.peak_memory);
-  for (const std::string* s : {&o.search, &o.heuristic, &o.direction, &o.preferred, &o.peephole, &o.serialize,
-                               &o.partial, &o.dead_ends, &o.mutexes, &o.eliminate, &o.lazy, &o.improve,
-                               &o.svg, &o.html, &o.tree_dot, &o.plan_out})
-    EXPECT_EQ(*s, "");
+  EXPECT_FALSE(o.search || o.heuristic || o.direction);
+  for (const std::optional<bool>* b : {&o.preferred, &o.peephole, &o.serialize, &o.partial, &o.dead_ends,
+                                       &o.mutexes, &o.eliminate, &o.lazy, &o.improve})
+    EXPECT_FALSE(b->has_value());
+  for (const std::string* s : {&o.svg, &o.html, &o.tree_dot, &o.plan_out}) EXPECT_EQ(*s, "");
   EXPECT_EQ(o.weight, -1);
   EXPECT_TRUE(o.plugins.empty());
 }
@@ -293,7 +294,7 @@ TEST(SolveOptions, AUsageErrorLeavesOtherOptionsAlone) {
   SolveOptions o;
   std::string error;
   EXPECT_FALSE(parse_solve_words("--search dfs", &o, &error));
-  EXPECT_EQ(o.search, "");
+  EXPECT_FALSE(o.search.has_value());
   EXPECT_EQ(o.max_expansions, planner::kDefaultMaxExpansions);
 }
 

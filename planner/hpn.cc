@@ -137,13 +137,11 @@ class Hpn {
   }
 
   SearchLimits frame_limits() {
-    SearchLimits limits{opt_.max_expansions, deadline_,      opt_.weight,    &penalties_,
-                        opt_.search,         opt_.heuristic, opt_.preferred, opt_.memory_limit_mb};
-    limits.partial_expansion = opt_.partial_expansion;
-    limits.mutexes = opt_.mutexes;
-    limits.direction = opt_.direction;
-    limits.lazy_evaluation = opt_.lazy_evaluation;
-    limits.improve_work = opt_.improve_work;
+    SearchLimits limits;
+    static_cast<SearchConfig&>(limits) = opt_;
+    limits.dead_ends = false;  // FramePlanner::search asks for it in flat calls
+    limits.deadline = deadline_;
+    limits.penalties = &penalties_;
     limits.first_penalties = &first_penalties_;
     if (opt_.progress) limits.progress = &opt_.progress;
     return limits;

@@ -17,22 +17,14 @@ namespace hpn::planner {
 
 struct ExecutedStep;
 
-struct HpnOptions {
-  uint64_t max_expansions = kDefaultMaxExpansions;
+// A run's options: the search's (SearchConfig, read by every PLAN call of
+// the run) and HPN's own.
+struct HpnOptions : SearchConfig {
+  HpnOptions() { dead_ends = true; }  // for flat PLAN calls (hpn_plan.cc)
   double timeout_seconds = kDefaultTimeoutSeconds;
   uint64_t max_replans = kDefaultMaxReplans;
   bool flat = false;
-  double weight = 1.0;
-  SearchKind search = SearchKind::kAstar;
-  HeuristicKind heuristic = HeuristicKind::kGoalCount;
-  bool preferred = false;
-  bool partial_expansion = false;                // SearchLimits::partial_expansion
-  bool dead_ends = true;                         // SearchLimits::dead_ends, for flat PLAN calls
-  bool mutexes = true;                           // SearchLimits::mutexes
-  bool eliminate = true;                         // action elimination of concrete plans
-  Direction direction = Direction::kRegression;  // SearchLimits::direction
-  bool lazy_evaluation = false;                  // SearchLimits::lazy_evaluation
-  uint64_t improve_work = 0;                     // SearchLimits::improve_work
+  bool eliminate = true;  // action elimination of concrete plans
   // A second search for a PLAN call that the first spends `after`
   // expansions on without a plan (after = 0: none): the rest of the call's
   // budget goes to this search, heuristic and weight instead. The default
@@ -50,7 +42,6 @@ struct HpnOptions {
   // solves the washing domains that goal count and h_add do not
   // (docs/planner.md, "Flat plans in a world").
   Fallback flat_fallback{0, SearchKind::kWastar, HeuristicKind::kHff, 3.0};
-  uint64_t memory_limit_mb = 0;  // 0: none
   // The peephole: before a plan with abstract steps is refined, a flat plan
   // for the same goal from the same state is sought with a small budget
   // (docs/planner.md); found, it is executed instead.

@@ -6,6 +6,8 @@
 #include <queue>
 #include <unordered_map>
 
+#include "planner/names.h"
+
 namespace hpn::planner {
 namespace {
 
@@ -251,50 +253,10 @@ std::unique_ptr<Heuristic> make_relaxed_heuristic(RelaxedKind kind, Task& task, 
   return std::make_unique<RelaxedHeuristic>(kind, task, world, levels, root, instances);
 }
 
-bool parse_heuristic(const std::string& name, HeuristicKind* out) {
-  if (name == "goal-count")
-    *out = HeuristicKind::kGoalCount;
-  else if (name == "hmax")
-    *out = HeuristicKind::kHmax;
-  else if (name == "hadd")
-    *out = HeuristicKind::kHadd;
-  else if (name == "hff")
-    *out = HeuristicKind::kHff;
-  else
-    return false;
-  return true;
-}
-
-const char* heuristic_name(HeuristicKind k) {
-  switch (k) {
-    case HeuristicKind::kGoalCount: return "goal-count";
-    case HeuristicKind::kHmax: return "hmax";
-    case HeuristicKind::kHadd: return "hadd";
-    case HeuristicKind::kHff: return "hff";
-  }
-  return "?";
-}
-
-bool parse_search(const std::string& name, SearchKind* out) {
-  if (name == "astar")
-    *out = SearchKind::kAstar;
-  else if (name == "wastar")
-    *out = SearchKind::kWastar;
-  else if (name == "gbfs")
-    *out = SearchKind::kGbfs;
-  else
-    return false;
-  return true;
-}
-
-const char* search_name(SearchKind k) {
-  switch (k) {
-    case SearchKind::kAstar: return "astar";
-    case SearchKind::kWastar: return "wastar";
-    case SearchKind::kGbfs: return "gbfs";
-  }
-  return "?";
-}
+bool parse_heuristic(const std::string& name, HeuristicKind* out) { return parse_name(kHeuristicNames, name, out); }
+const char* heuristic_name(HeuristicKind k) { return name_of(kHeuristicNames, k); }
+bool parse_search(const std::string& name, SearchKind* out) { return parse_name(kSearchNames, name, out); }
+const char* search_name(SearchKind k) { return name_of(kSearchNames, k); }
 
 std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, Task& task, World& world, const Levels& levels,
                                           const Goal& root, InstanceCache& instances) {

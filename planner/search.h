@@ -64,33 +64,22 @@ inline constexpr uint64_t kDefaultMaxReplans = 100;
 
 enum class Direction { kRegression, kProgression };
 
-struct SearchLimits {
+// What a search is asked to do, chosen once for a run: the options a user
+// names (docs/cli.md). HpnOptions is one; each PLAN call's SearchLimits is
+// one too, with the call's budgets and what the run has learnt beside it.
+struct SearchConfig {
   uint64_t max_expansions = kDefaultMaxExpansions;
-  Clock::time_point deadline = Clock::time_point::max();
   double weight = 1.0;  // of h in f = g + w·h (astar, wastar)
-  const Penalties* penalties = nullptr;
   SearchKind search = SearchKind::kAstar;
   HeuristicKind heuristic = HeuristicKind::kGoalCount;
   bool preferred = false;        // a second open list for helpful operators
   uint64_t memory_limit_mb = 0;  // the process's resident memory; 0: none
-  // Calls of the world's functions and suggesters that missed the memo
-  // (Task::world_calls), counted from the start of this search: a
-  // deterministic measure of geometric work, where expansions are cheap
-  // beside the motion planning behind them.
-  uint64_t max_world_calls = UINT64_MAX;
-  // Called with the expansions so far before each expansion (null: never):
-  // the command line's progress line on a terminal, which throttles itself.
-  const std::function<void(uint64_t)>* progress = nullptr;
-  // Abstract steps whose refinement failed: each such instance costs that
-  // much more where it would be the plan's first step (the node whose
-  // preimage holds now), so a replan tries another order before it.
-  const Penalties* first_penalties = nullptr;
   // Expand a goal in two halves: the literals false now first, those that
   // hold now when the search comes back to the goal (eager_search.cc).
   bool partial_expansion = false;
   // Drop a goal, when it is expanded, that has a literal false now which no
   // instance achieves in it (through definitional steps, one level deep):
-  // eager_search.cc, dead_end.
+  // eager_search.cc, dead_end. (HPN asks for it in flat PLAN calls only.)
   bool dead_ends = false;
   // Prune regressed goals by h^2 mutexes where the task grounds completely
   // (mutex.h).
@@ -103,6 +92,24 @@ struct SearchLimits {
   // (ForwardRelaxed::work) is still below this, weighted A* (w =
   // kImproveWeight) seeks a cheaper one with the rest. 0: never.
   uint64_t improve_work = 0;
+};
+
+// One PLAN call: its configuration, its budgets and the run's penalties.
+struct SearchLimits : SearchConfig {
+  Clock::time_point deadline = Clock::time_point::max();
+  const Penalties* penalties = nullptr;
+  // Calls of the world's functions and suggesters that missed the memo
+  // (Task::world_calls), counted from the start of this search: a
+  // deterministic measure of geometric work, where expansions are cheap
+  // beside the motion planning behind them.
+  uint64_t max_world_calls = UINT64_MAX;
+  // Called with the expansions so far before each expansion (null: never):
+  // the command line's progress line on a terminal, which throttles itself.
+  const std::function<void(uint64_t)>* progress = nullptr;
+  // Abstract steps whose refinement failed: each such instance costs that
+  // much more where it would be the plan's first step (the node whose
+  // preimage holds now), so a replan tries another order before it.
+  const Penalties* first_penalties = nullptr;
 };
 
 inline constexpr double kImproveWeight = 1.5;
