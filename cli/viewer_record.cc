@@ -146,7 +146,8 @@ void RunRecorder::on_step(const planner::ExecutedStep& step) {
       last_bodies_[o] = std::move(now);
     }
     f["moved"] = moved;
-    bool placed = step.ok && task_.module.name(step.prim) == "place";
+    // Whatever its name, a step that put a body down (the world's record of it).
+    bool placed = step.ok && !geo_->done().empty() && geo_->done().back().put_down >= 0;
     if (placed && geo_->last_slip() > 1e-9) f["slip"] = mm(geo_->last_slip());
   }
   std::vector<std::string> now = literals_now();
