@@ -43,6 +43,8 @@ struct TypedName {
   std::string name;
   std::string type = "object";
   ir::SourceLoc loc;
+  ir::SourceLoc type_loc;  // of the type after '-' (invalid: `object` by default, at the name)
+  const ir::SourceLoc& where_type() const { return type_loc.valid ? type_loc : loc; }
 };
 
 struct Predicate {

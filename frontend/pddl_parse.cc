@@ -134,13 +134,16 @@ class Interpreter {
           d_.report(DiagKind::PddlUnsupported, t.loc, {"'either' types"});
           throw Failed{};
         }
-        for (size_t j = out.size() - pending; j < out.size(); ++j) out[j].type = t.text;
+        for (size_t j = out.size() - pending; j < out.size(); ++j) {
+          out[j].type = t.text;
+          out[j].type_loc = t.loc;
+        }
         pending = 0;
         continue;
       }
       const std::string& w = word(k, vars ? "a variable" : "a name");
       if (vars && w[0] != '?') expected(k, "a variable (?name)");
-      out.push_back(TypedName{w, "object", k.loc});
+      out.push_back(TypedName{w, "object", k.loc, {}});
       ++pending;
     }
     return out;

@@ -143,7 +143,7 @@ class Translator {
       for (const auto& a : p.params) {
         std::string n = a.name;  // (in ?obj ?obj) is sloppy but common: number the repeats
         for (int k = 2; !used.insert(n).second; ++k) n = a.name + "_" + std::to_string(k);
-        f.params.push_back(ast::ParamDecl{a.loc, n, named_type(a.type, a.loc)});
+        f.params.push_back(ast::ParamDecl{a.loc, n, named_type(a.type, a.where_type())});
       }
       f.value = named_type("bool", p.loc);
       out->fluents.push_back(std::move(f));
@@ -468,7 +468,7 @@ class Translator {
       ast::ObjectDecl d;
       d.loc = o.loc;
       d.names.emplace_back(o.name, o.loc);
-      d.type = named_type(o.type, o.loc);
+      d.type = named_type(o.type, o.where_type());
       out->objects.push_back(std::move(d));
     };
     for (const auto& c : d_.constants) add_object(c);

@@ -6,7 +6,7 @@ namespace {
 
 class Simulator {
  public:
-  explicit Simulator(Task& task) : task_(task), start_(task.state.store) {}
+  Simulator(Task& task, World& world) : task_(task), inst_(task, world, nullptr), start_(task.state.store) {}
 
   // Runs the steps not in `removed` from the current state; a step whose
   // preconditions fail is removed too when `cascade_from` <= its index
@@ -24,8 +24,7 @@ class Simulator {
         removed[i] = true;
         continue;
       }
-      state_.set(s.target.atom, s.target.value);
-      for (const auto& e : s.effects) state_.set(task_.atoms.intern(e.fluent, e.args), e.value);
+      inst_.apply_effects(s, state_);  // as execution will: quantified effects over every atom they match
     }
     for (size_t i = 0; i < goal.size(); ++i) {
       if (!holds(goal.at(i))) return false;
@@ -40,6 +39,7 @@ class Simulator {
   }
 
   Task& task_;
+  Instantiator inst_;
   Store start_, state_;
 };
 
@@ -55,12 +55,9 @@ size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, con
     }
     for (const auto& e : st.inst.effects) {
       if (task.module.fluent(e.fluent).computed) return 0;
-      for (ValueId a : e.args) {
-        if (a == kNoValue) return 0;  // a quantified side effect
-      }
     }
   }
-  Simulator sim(task);
+  Simulator sim(task, world);
   std::vector<bool> removed(steps->size(), false);
   if (!sim.run(*steps, removed, steps->size(), goal)) return 0;  // not a plan from here as simulated
   std::vector<PlanStep> original = *steps;

@@ -397,17 +397,27 @@ class EagerSearch {
   void explain_no_plan() {
     for (size_t i = 0; i < root_.size(); ++i) {
       if (!root_unified_[i] && !task_.holds(root_.at(i), world_)) {
-        result_.explanation.push_back("no operator achieves " + task_.print_lit(root_.at(i)));
+        // Operators with this target whose instances were all rejected say
+        // why below; with none, nothing in the domain achieves it.
+        bool targeted = false;
+        for (ir::OperatorId op : cache_.achievers(task_.atoms.fluent(root_.at(i).atom)))
+          targeted = targeted || rejections_.rejected(op);
+        result_.explanation.push_back(
+            (targeted ? "no instance of an operator achieves " : "no operator achieves ") +
+            task_.print_lit(root_.at(i)));
       }
     }
     for (auto& line : rejections_.describe(task_)) result_.explanation.push_back(std::move(line));
     if (dead_ends_ > 0) {
-      result_.explanation.push_back(
-          std::to_string(dead_ends_) +
-          " goals were dropped: a literal of each, false now, has no achiever there");
+      result_.explanation.push_back(std::to_string(dead_ends_) +
+                                    (dead_ends_ == 1 ? " goal was dropped: a literal of it"
+                                                     : " goals were dropped: a literal of each") +
+                                    ", false now, has no achiever there");
     }
     result_.explanation.push_back("searched " + std::to_string(result_.expansions) +
-                                  " goals; none of them holds in the current state");
+                                  (result_.expansions == 1 ? " goal; it does not hold"
+                                                           : " goals; none of them holds") +
+                                  " in the current state");
     result_.status = PlanStatus::kNoPlan;
     result_.exhaustive = true;
     result_.judged = judged_dead_ends_ > 0;

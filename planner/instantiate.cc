@@ -2,6 +2,7 @@
 #include "planner/instantiate.h"
 
 #include <algorithm>
+#include <map>
 
 #include "planner/eval.h"
 
@@ -54,13 +55,24 @@ bool Rejections::empty() const {
 
 std::vector<std::string> Rejections::describe(const Task& task) const {
   const ir::Module& m = task.module;
-  std::vector<std::string> out;
+  // A PDDL action is one operator per effect (`drive/1`, `drive/2`): its
+  // lines are one, under the action's name.
+  const bool pddl = m.effects_mirrored;
+  std::vector<std::pair<std::string, std::map<std::string, uint64_t>>> lines;  // in operator order
+  std::vector<std::vector<std::string>> order;  // each line's reasons, in the order first given
   for (size_t op = 0; op < counts_.size(); ++op) {
     if (counts_[op].empty()) continue;
     auto reasons = counts_[op];
     std::sort(reasons.begin(), reasons.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::string line = "operator " + m.name(m.operators[op].name) + " rejected:";
-    bool first = true;
+    std::string name = m.name(m.operators[op].name);
+    if (pddl && name.find('/') != std::string::npos) name = name.substr(0, name.rfind('/'));
+    auto at = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == name; });
+    if (at == lines.end()) {
+      lines.emplace_back(name, std::map<std::string, uint64_t>{});
+      order.emplace_back();
+      at = lines.end() - 1;
+    }
+    std::vector<std::string>& seen = order[static_cast<size_t>(at - lines.begin())];
     for (const auto& [key, n] : reasons) {
       std::string why = key.code == kClobbers       ? "clobbers " + task.print_lit(Lit::unpack(key.lit))
                         : key.code == kInconsistent ? "its preimage is inconsistent"
@@ -69,7 +81,16 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
                         : key.code == kNeverHolds
                             ? "needs " + task.print_lit(Lit::unpack(key.lit)) + ", which no operator changes"
                             : key.text;
-      line += (first ? " " : "; ") + why + " (" + std::to_string(n) + "x)";
+      if (!at->second.count(why)) seen.push_back(why);
+      at->second[why] += n;
+    }
+  }
+  std::vector<std::string> out;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::string line = std::string(pddl ? "action " : "operator ") + lines[i].first + " rejected:";
+    bool first = true;
+    for (const std::string& why : order[i]) {
+      line += (first ? " " : "; ") + why + " (" + std::to_string(lines[i].second[why]) + "x)";
       first = false;
     }
     out.push_back(line);
@@ -177,6 +198,9 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       env[c.slot.index()] = kNoValue;
       if (!any) {
         const std::string& note = ev.empty_note();
+        // A PDDL action's equalities are translated to `exists _eqN`.
+        if (task_.module.effects_mirrored && var(c.slot).rfind("_eq", 0) == 0)
+          return reject(o, "its equality preconditions do not hold");
         reject(o, "no candidates for " + var(c.slot) + (note.empty() ? "" : " (" + note + ")"));
       }
       return;
@@ -426,14 +450,16 @@ bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, co
   return true;
 }
 
-void Instantiator::apply_effects(const StepInstance& inst) {
+void Instantiator::apply_effects(const StepInstance& inst) { apply_effects(inst, task_.state.store); }
+
+void Instantiator::apply_effects(const StepInstance& inst, Store& store) {
   const ir::Module& m = task_.module;
   for (const auto& e : inst.effects) {
     if (m.fluent(e.fluent).computed) continue;
     bool wild = false;
     for (ValueId a : e.args) wild = wild || a == kNoValue;
     if (!wild) {
-      task_.state.store.set(task_.atoms.intern(e.fluent, e.args), e.value);
+      store.set(task_.atoms.intern(e.fluent, e.args), e.value);
       continue;
     }
     // Over the finite domain: every object of an entity type, the one
@@ -449,17 +475,17 @@ void Instantiator::apply_effects(const StepInstance& inst) {
         if (!task_.has_type(ov, qt)) continue;
         std::vector<ValueId> args = e.args;
         for (ValueId& a : args) a = a == kNoValue ? ov : a;
-        task_.state.store.set(task_.atoms.intern(e.fluent, std::move(args)), e.value_is_var ? ov : e.value);
+        store.set(task_.atoms.intern(e.fluent, std::move(args)), e.value_is_var ? ov : e.value);
       }
     } else {
       std::vector<AtomId> atoms = task_.atoms.of_fluent(e.fluent);
       for (AtomId a : atoms) {
-        if (effect_matches(e, a)) task_.state.store.set(a, effect_value_at(e, a));
+        if (effect_matches(e, a)) store.set(a, effect_value_at(e, a));
       }
     }
   }
   if (!m.fluent(task_.atoms.get(inst.target.atom).fluent).computed) {
-    task_.state.store.set(inst.target.atom, inst.target.value);
+    store.set(inst.target.atom, inst.target.value);
   }
 }
 

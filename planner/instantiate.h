@@ -35,9 +35,11 @@ class Rejections {
   enum Code : uint8_t { kClobbers, kInconsistent, kNeverHolds, kMutex, kOther };
   void add(ir::OperatorId op, const std::string& why);  // kOther, with text
   void add(ir::OperatorId op, Code code, Lit lit = {});
-  // "operator Pick rejected: clobbers In(a, storage) = true (12x); ..." lines, in operator order.
+  // "operator Pick rejected: clobbers In(a, storage) = true (12x); ..." lines, in operator order
+  // (for PDDL, "action drive rejected: ...", one line for an action's operators).
   std::vector<std::string> describe(const Task& task) const;
   bool empty() const;
+  bool rejected(ir::OperatorId op) const { return op.index() < counts_.size() && !counts_[op.index()].empty(); }
   uint64_t total(Code code) const { return totals_[code]; }  // over every operator
 
  private:
@@ -76,8 +78,10 @@ class Instantiator {
   bool preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels, Goal* out,
                 Lit* clobbered);
 
-  // Stored side effects and the target, applied after a successful execution.
+  // Stored side effects and the target, applied after a successful execution
+  // (to the task's store, or to `store`: a simulation's copy).
   void apply_effects(const StepInstance& inst);
+  void apply_effects(const StepInstance& inst, Store& store);
 
   bool effect_matches(const EffectPattern& e, AtomId atom) const;
   // The value a matching pattern gives `atom` (its own argument, for a

@@ -338,5 +338,126 @@ TEST(Hpn, AlreadyTrueGoalNeedsNoPlan) {
   EXPECT_TRUE(r.steps.empty());
 }
 
+// A plan whose steps carry a quantified side effect is still shortened by
+// action elimination: simulated as execution applies it, over every atom
+// it matches. (Visited(c) is only a side effect of Drive: regression reaches
+// TruckAt() = c through Unload's precondition, then needs Load again, and
+// those last two steps change nothing; found by a new user.)
+TEST(Hpn, EliminationShortensPlansWithQuantifiedEffects) {
+  const char* dom = R"(domain deliv
+
+type Place
+type Parcel
+
+fluent TruckAt(): Place
+fluent At(p: Parcel, l: Place): bool
+fluent Loaded(p: Parcel): bool
+fluent Road(a: Place, b: Place): bool
+fluent Fueled(): bool
+fluent Depot(l: Place): bool
+fluent Visited(l: Place): bool
+
+conflict Loaded(P), At(P, L)
+
+operator Drive(To: Place)
+  achieves TruckAt() = To
+{
+  exists From in objects(Place) - {To}
+  pre 0: TruckAt() = From
+  pre 0: Road(From, To)
+  pre 1: Fueled()
+  effect Fueled() = false
+  effect Visited(To)
+  prim drive(From, To)
+}
+
+operator Refuel achieves Fueled() {
+  exists L in { L for Depot(L) in start }
+  pre 0: TruckAt() = L
+  prim refuel(L)
+}
+
+operator Load(P: Parcel)
+  achieves Loaded(P)
+{
+  exists L in objects(Place)
+  pre 0: At(P, L)
+  pre 1: TruckAt() = L
+  effect At(P, L) = false
+  prim load(P, L)
+}
+
+operator Unload(P: Parcel, L: Place)
+  achieves At(P, L)
+{
+  pre 0: Loaded(P)
+  pre 1: TruckAt() = L
+  effect Loaded(P) = false
+  prim unload(P, L)
+}
+
+operator Clean(L: Place)
+  achieves Visited(L) = false
+{
+  pre 0: TruckAt() = L
+  effect forall P: Parcel. Loaded(P) = false
+  prim sweep(L)
+}
+)";
+  const char* prob = R"(problem visit for deliv
+
+object depot, a, b, c: Place
+object x, y: Parcel
+
+init TruckAt() = depot
+init Road(depot, a), Road(a, depot), Road(a, b), Road(b, a), Road(b, c), Road(c, b)
+init Depot(depot), Depot(a), Depot(b), Depot(c), Fueled()
+init At(x, a), At(y, b), Visited(a)
+goal Visited(c) and not Visited(a) and Loaded(x)
+)";
+  for (bool eliminate : {true, false}) {
+    Fixture f(dom, prob);
+    HpnOptions o;
+    o.flat = true;
+    o.eliminate = eliminate;
+    RunResult r = run_hpn(*f.task, f.world, o);
+    ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+    std::vector<std::string> shortest{"drive(depot, a)", "refuel(a)", "sweep(a)",   "load(x, a)",
+                                      "drive(a, b)",     "refuel(b)", "drive(b, c)"};
+    if (eliminate) {
+      EXPECT_EQ(f.prims(r), shortest);
+    } else {
+      EXPECT_GT(r.steps.size(), shortest.size());
+    }
+  }
+}
+
+// A PDDL action's operators (one per effect) are one line of a no-plan's
+// account, under the action's name, and its equalities are named as such.
+TEST(Search, APddlNoPlanNamesActionsAsWritten) {
+  const char* dom = R"((define (domain ferry) (:requirements :strips :equality)
+  (:predicates (at ?c ?p) (ferry-at ?p))
+  (:action sail :parameters (?from ?to) :precondition (and (ferry-at ?from) (not (= ?from ?to)))
+     :effect (and (ferry-at ?to) (not (ferry-at ?from))))
+  (:action carry :parameters (?c ?from ?to) :precondition (and (at ?c ?from) (ferry-at ?from) (= ?from ?to))
+     :effect (and (at ?c ?to) (not (at ?c ?from)))))
+)";
+  const char* prob = R"((define (problem p) (:domain ferry) (:objects car north south)
+  (:init (at car north) (ferry-at north)) (:goal (at car south))))";
+  Fixture f(dom, prob);
+  SearchLimits lim;
+  lim.direction = Direction::kRegression;
+  PlanResult r = plan(*f.task, f.world, f.top(), f.levels(), lim);
+  ASSERT_EQ(r.status, PlanStatus::kNoPlan);
+  std::string all;
+  for (const auto& l : r.explanation) all += l + "\n";
+  EXPECT_NE(
+      all.find("action sail rejected: its equality preconditions do not hold (6x)\naction carry rejected: "),
+      std::string::npos)
+      << all;
+  EXPECT_EQ(all.find("/1"), std::string::npos) << all;
+  EXPECT_EQ(all.find("_eq"), std::string::npos) << all;
+}
+
 }  // namespace
 }  // namespace hpn::planner

@@ -1,0 +1,1 @@
+lint ../../pddl/deliver-domain.pddl inputs/pddl_unknown_type.pddl
