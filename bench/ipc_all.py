@@ -12,7 +12,7 @@ as a Slurm job array, then merge:
   bench/ipc_all.py run JOBS --hpn build/cli/hpn --fd DOWNWARD_DIR [--jobs 2] [--timeout 30]
   bench/ipc_all.py slurm JOBS --hpn ... --fd ... > sweep.sbatch; sbatch sweep.sbatch
   bench/ipc_all.py job JOBS INDEX --hpn ... --fd ...    (what each job runs)
-  bench/ipc_all.py merge JOBS [--write]                 (totals; --write: docs/results.md)
+  bench/ipc_all.py merge JOBS [--write] [--timeout S] [--parallel N]  (totals; --write: docs/results.md)
 
 `plan` samples, from every folder, the smallest instances by file size (and
 the domain file each needs, by Fast Downward's naming rules). A job records,
@@ -233,6 +233,20 @@ def cmd_merge(a):
                f"{tot['false_np']}. Where both solve ({len(ratios_t)}): median time ratio hpn/FD "
                f"{med(ratios_t)}, median cost ratio {med(ratios_l)}; median wall hpn {med(walls_h)} s, FD "
                f"{med(walls_f)} s.")
+    # Why hpn did not read the others, and what stopped the runs it read.
+    refused, stopped = {}, {}
+    for v in by.values():
+        h = v.get("hpn", {})
+        if h.get("status") == "refused":
+            why = h.get("note", "").split("error: ", 1)[-1]
+            why = why.split(";")[0] if why.startswith("requirement") else why.split(",")[0]
+            refused[why] = refused.get(why, 0) + 1
+        elif h.get("status") not in ("solved", None):
+            stopped[h["status"]] = stopped.get(h["status"], 0) + 1
+    summary += (" Not read: " + "; ".join(f"{n} {why}" for why, n in sorted(refused.items(), key=lambda x: -x[1]))
+                + "." if refused else "")
+    summary += (" Of those read and not solved: " + ", ".join(f"{n} {s}" for s, n in sorted(stopped.items()))
+                + "." if stopped else "")
     print(summary)
     for d, p, note in false:
         print(f"false no-plan: {d}/{p}: {note}")
@@ -240,7 +254,7 @@ def cmd_merge(a):
         from results_md import write_section
 
         text = ["<!-- ipc_all: begin -->", "## The public IPC collection beside lama-first\n",
-                f"`bench/ipc_all.py` (plan --per-domain {a.per_domain}, run --timeout 30 --jobs 2, merge "
+                f"`bench/ipc_all.py` (plan --per-domain {a.per_domain}, run --timeout {a.timeout:g} --jobs {a.parallel}, merge "
                 "--write) over aibasel/downward-benchmarks, with aibasel/downward built beside it; both "
                 "outside the repository.\n", summary + "\n",
                 "| folder | instances | read | hpn solved | lama-first solved | time ratio (median) | cost "
@@ -271,6 +285,8 @@ def main():
     m.add_argument("jobs")
     m.add_argument("--write", action="store_true")
     m.add_argument("--per-domain", type=int, default=3)
+    m.add_argument("--timeout", type=float, default=30, help="what the runs were given (for the text)")
+    m.add_argument("--parallel", type=int, default=2, help="how many ran at once (for the text)")
     a = ap.parse_args()
     {"plan": cmd_plan, "run": cmd_run, "slurm": cmd_slurm, "job": cmd_job, "merge": cmd_merge}[a.cmd](a)
 
