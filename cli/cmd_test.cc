@@ -44,7 +44,8 @@ std::string strip_seconds(const std::string& s) {
   std::string out;
   size_t i = 0;
   auto number_char = [](char c) {
-    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+';
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '-' ||
+           c == '+';
   };
   for (;;) {
     size_t text = s.find("seconds=", i), json = s.find("\"seconds\": ", i);

@@ -219,8 +219,7 @@ struct Linter {
       if (f.computed || m.types.kind(f.value) != ir::TypeKind::kBool) continue;
       uint32_t id = static_cast<uint32_t>(&f - m.fluents.data());
       if (!initialised.count(id)) {
-        d.report(DiagKind::NeverInitialised, m.problem.loc,
-                 {"bool fluent", m.name(f.name)});
+        d.report(DiagKind::NeverInitialised, m.problem.loc, {"bool fluent", m.name(f.name)});
       }
     }
   }

@@ -414,10 +414,10 @@ class EagerSearch {
                                                      : " goals were dropped: a literal of each") +
                                     ", false now, has no achiever there");
     }
-    result_.explanation.push_back("searched " + std::to_string(result_.expansions) +
-                                  (result_.expansions == 1 ? " goal; it does not hold"
-                                                           : " goals; none of them holds") +
-                                  " in the current state");
+    result_.explanation.push_back(
+        "searched " + std::to_string(result_.expansions) +
+        (result_.expansions == 1 ? " goal; it does not hold" : " goals; none of them holds") +
+        " in the current state");
     result_.status = PlanStatus::kNoPlan;
     result_.exhaustive = true;
     result_.judged = judged_dead_ends_ > 0;

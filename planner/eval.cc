@@ -203,7 +203,8 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
       ValueId a = eval(e.kids[0], env);
       if (a == kNoValue) return a;
       const Value& x = task_.values.get(a);
-      if (x.kind == VKind::kInt && x.i == std::numeric_limits<int64_t>::min()) return fail("integer overflow");
+      if (x.kind == VKind::kInt && x.i == std::numeric_limits<int64_t>::min())
+        return fail("integer overflow");
       ValueId n = negate(task_.values, a);
       return n == kNoValue ? fail("negation of a non-number") : n;
     }

@@ -39,7 +39,9 @@ class Rejections {
   // (for PDDL, "action drive rejected: ...", one line for an action's operators).
   std::vector<std::string> describe(const Task& task) const;
   bool empty() const;
-  bool rejected(ir::OperatorId op) const { return op.index() < counts_.size() && !counts_[op.index()].empty(); }
+  bool rejected(ir::OperatorId op) const {
+    return op.index() < counts_.size() && !counts_[op.index()].empty();
+  }
   uint64_t total(Code code) const { return totals_[code]; }  // over every operator
 
  private:

@@ -297,7 +297,8 @@ TEST(NoPlan, ARefinementThatCannotBeginEndsNoPlanNotTheReplanBudget) {
 // Progression answers a root goal against a declared conflict as
 // regression does: at once, naming it.
 TEST(NoPlan, ProgressionReportsARootGoalAgainstAConflict) {
-  Fixture f(read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn"), read(HPN_SOURCE_DIR "/examples/blocks/impossible.hpn"));
+  Fixture f(read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn"),
+            read(HPN_SOURCE_DIR "/examples/blocks/impossible.hpn"));
   SearchLimits lim;
   lim.direction = Direction::kProgression;
   PlanResult r = plan(*f.task, f.world, f.top(), f.levels(), lim);

@@ -253,7 +253,9 @@ std::unique_ptr<Heuristic> make_relaxed_heuristic(RelaxedKind kind, Task& task, 
   return std::make_unique<RelaxedHeuristic>(kind, task, world, levels, root, instances);
 }
 
-bool parse_heuristic(const std::string& name, HeuristicKind* out) { return parse_name(kHeuristicNames, name, out); }
+bool parse_heuristic(const std::string& name, HeuristicKind* out) {
+  return parse_name(kHeuristicNames, name, out);
+}
 const char* heuristic_name(HeuristicKind k) { return name_of(kHeuristicNames, k); }
 bool parse_search(const std::string& name, SearchKind* out) { return parse_name(kSearchNames, name, out); }
 const char* search_name(SearchKind k) { return name_of(kSearchNames, k); }
