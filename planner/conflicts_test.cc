@@ -46,19 +46,8 @@ goal Clean(a)
 
 class Conflicts : public ::testing::Test {
  protected:
-  ir::FluentId fluent(const std::string& name) const {
-    const ir::Module& m = f.c.module();
-    for (size_t i = 0; i < m.fluents.size(); ++i) {
-      if (m.name(m.fluents[i].name) == name) return ir::FluentId(static_cast<uint32_t>(i));
-    }
-    ADD_FAILURE() << "no fluent " << name;
-    return ir::FluentId(0);
-  }
   uint64_t lit(const std::string& fl, const std::vector<std::string>& args, ValueId value = kTrue) {
-    std::vector<ValueId> vals;
-    vals.reserve(args.size());
-    for (const auto& a : args) vals.push_back(f.loaded.obj(a));
-    return Lit{f.task->atoms.intern(fluent(fl), vals), value}.packed();
+    return f.lit(fl, args, value).packed();
   }
   uint64_t num(const std::string& fl, const std::string& arg, int64_t n) {
     return lit(fl, {arg}, f.task->values.integer(n));

@@ -99,15 +99,7 @@ class Grounding : public ::testing::Test {
   // Flat levels: every precondition active.
   Grounded ground_of(const std::vector<uint64_t>& root) { return ground_of(f, root, f.levels()); }
   uint64_t lit(const std::string& fl, const std::vector<std::string>& args, ValueId value = kTrue) {
-    const ir::Module& m = f.c.module();
-    ir::FluentId id;
-    for (size_t i = 0; i < m.fluents.size(); ++i) {
-      if (m.name(m.fluents[i].name) == fl) id = ir::FluentId(static_cast<uint32_t>(i));
-    }
-    std::vector<ValueId> vals;
-    vals.reserve(args.size());
-    for (const auto& a : args) vals.push_back(f.loaded.obj(a));
-    return Lit{f.task->atoms.intern(id, vals), value}.packed();
+    return f.lit(fl, args, value).packed();
   }
   // "Clean(a) = true", with " (start)" for a fact that holds in the start state.
   static std::vector<std::string> facts(const Task& task, const GroundTask& t) {

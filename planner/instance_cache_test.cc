@@ -66,19 +66,9 @@ goal Clean(b)
 
 class Cache : public ::testing::Test {
  protected:
-  ir::FluentId fluent(const std::string& name) const {
-    const ir::Module& m = f.c.module();
-    for (size_t i = 0; i < m.fluents.size(); ++i) {
-      if (m.name(m.fluents[i].name) == name) return ir::FluentId(static_cast<uint32_t>(i));
-    }
-    ADD_FAILURE() << "no fluent " << name;
-    return ir::FluentId(0);
-  }
+  ir::FluentId fluent(const std::string& name) const { return f.fluent(name); }
   Lit lit(const std::string& fl, const std::vector<std::string>& args, ValueId value = kTrue) {
-    std::vector<ValueId> vals;
-    vals.reserve(args.size());
-    for (const auto& a : args) vals.push_back(f.loaded.obj(a));
-    return Lit{f.task->atoms.intern(fluent(fl), vals), value};
+    return f.lit(fl, args, value);
   }
   std::string op_name(ir::OperatorId op) const { return f.c.module().name(f.c.module().op(op).name); }
   // The instances of `op` regressing `l` in `g`, as the values of their slots.
@@ -201,17 +191,10 @@ TEST(SideEffects, LeastCostOfAStepThatMaySetALiteral) {
             "problem p for s\nobject a, b: Object\ninit Level() = 0, Shown(a) = 0, Shown(b) = 0\ngoal H()\n");
   Instantiator inst(*f.task, f.world, nullptr);
   InstanceCache cache(*f.task, inst);
-  const ir::Module& m = f.c.module();
   auto lit = [&](const std::string& fl, const std::vector<std::string>& args, ValueId value = kTrue) {
-    ir::FluentId id;
-    for (size_t i = 0; i < m.fluents.size(); ++i) {
-      if (m.name(m.fluents[i].name) == fl) id = ir::FluentId(static_cast<uint32_t>(i));
-    }
-    std::vector<ValueId> vals;
-    vals.reserve(args.size());
-    for (const auto& a : args) vals.push_back(f.loaded.obj(a));
-    return Lit{f.task->atoms.intern(id, vals), value};
+    return f.lit(fl, args, value);
   };
+
   ValueId seven = f.task->values.integer(7);
   EXPECT_EQ(cache.side_effect_cost(lit("Wet", {"b"})), 3);  // Rain, cheaper than Sprinkle; Hose's is Wet(a)
   EXPECT_EQ(cache.side_effect_cost(lit("Wet", {"a"})), 2);  // Hose, cheaper than Rain and Sprinkle

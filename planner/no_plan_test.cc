@@ -260,12 +260,7 @@ TEST(NoPlan, AForallEffectMatchesOneValueInEveryPlaceOfItsVariable) {
     RunResult r = run_hpn(*f.task, f.world, o);
     ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
     EXPECT_EQ(f.prims(r), std::vector<std::string>{"reset()"});
-    const ir::Module& m = f.c.module();
-    ir::FluentId link, owner;
-    for (size_t i = 0; i < m.fluents.size(); ++i) {
-      if (m.name(m.fluents[i].name) == "Link") link = ir::FluentId(uint32_t(i));
-      if (m.name(m.fluents[i].name) == "Owner") owner = ir::FluentId(uint32_t(i));
-    }
+    ir::FluentId link = f.fluent("Link"), owner = f.fluent("Owner");
     ValueId r1 = f.task->object_values[0], r2 = f.task->object_values[1];
     auto value = [&](ir::FluentId fl, std::vector<ValueId> args) {
       return f.task->stored_value(f.task->state.store, f.task->atoms.intern(fl, std::move(args)));

@@ -37,6 +37,22 @@ struct Fixture {
     a.flat = flat;
     return a;
   }
+  // The fluent named `name` (a test failure, and fluent 0, when none is).
+  ir::FluentId fluent(const std::string& name) const {
+    const ir::Module& m = c.module();
+    for (size_t i = 0; i < m.fluents.size(); ++i) {
+      if (m.name(m.fluents[i].name) == name) return ir::FluentId(static_cast<uint32_t>(i));
+    }
+    ADD_FAILURE() << "no fluent " << name;
+    return ir::FluentId(0);
+  }
+  // The literal FL(args) = value, its arguments the problem's objects by name.
+  Lit lit(const std::string& fl, const std::vector<std::string>& args, ValueId value = kTrue) {
+    std::vector<ValueId> vals;
+    vals.reserve(args.size());
+    for (const auto& a : args) vals.push_back(loaded.obj(a));
+    return Lit{task->atoms.intern(fluent(fl), vals), value};
+  }
   std::vector<std::string> prims(const RunResult& r) const {
     std::vector<std::string> out;
     for (const auto& s : r.steps) out.push_back(step_call(*task, s) + (s.ok ? "" : " [failed]"));
