@@ -2,7 +2,6 @@
 #include "planner/instantiate.h"
 
 #include <algorithm>
-#include <map>
 
 #include "planner/eval.h"
 
@@ -58,21 +57,19 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
   // A PDDL action is one operator per effect (`drive/1`, `drive/2`): its
   // lines are one, under the action's name.
   const bool pddl = m.effects_mirrored;
-  std::vector<std::pair<std::string, std::map<std::string, uint64_t>>> lines;  // in operator order
-  std::vector<std::vector<std::string>> order;  // each line's reasons, in the order first given
+  struct Line {
+    std::string name;
+    std::vector<std::pair<std::string, uint64_t>> reasons;  // in the order first given, with counts
+  };
+  std::vector<Line> lines;  // in operator order
   for (size_t op = 0; op < counts_.size(); ++op) {
     if (counts_[op].empty()) continue;
     auto reasons = counts_[op];
     std::sort(reasons.begin(), reasons.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::string name = m.name(m.operators[op].name);
     if (pddl && name.find('/') != std::string::npos) name = name.substr(0, name.rfind('/'));
-    auto at = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == name; });
-    if (at == lines.end()) {
-      lines.emplace_back(name, std::map<std::string, uint64_t>{});
-      order.emplace_back();
-      at = lines.end() - 1;
-    }
-    std::vector<std::string>& seen = order[static_cast<size_t>(at - lines.begin())];
+    auto line = std::find_if(lines.begin(), lines.end(), [&](const Line& l) { return l.name == name; });
+    if (line == lines.end()) line = lines.insert(lines.end(), Line{name, {}});
     for (const auto& [key, n] : reasons) {
       std::string why = key.code == kClobbers       ? "clobbers " + task.print_lit(Lit::unpack(key.lit))
                         : key.code == kInconsistent ? "its preimage is inconsistent"
@@ -81,19 +78,20 @@ std::vector<std::string> Rejections::describe(const Task& task) const {
                         : key.code == kNeverHolds
                             ? "needs " + task.print_lit(Lit::unpack(key.lit)) + ", which no operator changes"
                             : key.text;
-      if (!at->second.count(why)) seen.push_back(why);
-      at->second[why] += n;
+      auto same = std::find_if(line->reasons.begin(), line->reasons.end(),
+                               [&](const auto& r) { return r.first == why; });
+      if (same == line->reasons.end())
+        line->reasons.emplace_back(std::move(why), n);
+      else
+        same->second += n;
     }
   }
   std::vector<std::string> out;
-  for (size_t i = 0; i < lines.size(); ++i) {
-    std::string line = std::string(pddl ? "action " : "operator ") + lines[i].first + " rejected:";
-    bool first = true;
-    for (const std::string& why : order[i]) {
-      line += (first ? " " : "; ") + why + " (" + std::to_string(lines[i].second[why]) + "x)";
-      first = false;
-    }
-    out.push_back(line);
+  for (const Line& l : lines) {
+    std::string text = std::string(pddl ? "action " : "operator ") + l.name + " rejected:";
+    for (size_t i = 0; i < l.reasons.size(); ++i)
+      text += (i ? "; " : " ") + l.reasons[i].first + " (" + std::to_string(l.reasons[i].second) + "x)";
+    out.push_back(std::move(text));
   }
   return out;
 }
