@@ -8,12 +8,14 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/belief_json.h"
 #include "cli/output.h"
 #include "cli/solve_options.h"
 #include "cli/solve_run.h"
 #include "cli/viewer_page.h"
 #include "cli/viewer_record.h"
 #include "stdlib/extensions.h"
+#include "stdlib/geo_world.h"
 #include "stdlib/pipeline.h"
 
 namespace hpn::cli {
@@ -114,6 +116,14 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     recorder = std::make_unique<RunRecorder>(p.task(), p.geometric());
     ho.on_step = [&recorder](const planner::ExecutedStep& s) { recorder->on_step(s); };
   }
+  std::unique_ptr<BeliefRecorder> beliefs;
+  if (o.json && p.geometric() && p.geometric()->belief()) {
+    beliefs = std::make_unique<BeliefRecorder>(*p.geometric());
+    ho.on_step = [&recorder, &beliefs](const planner::ExecutedStep& s) {
+      if (recorder) recorder->on_step(s);
+      beliefs->on_step(s);
+    };
+  }
   planner::RunResult run = p.run(ho);
   if (shown) {
     std::fprintf(stderr, "\r\033[K");
@@ -127,6 +137,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
       add_bodies(*p.geometric(), &j);
       add_geometry(*p.geometric(), run, p.task(), &j);
     }
+    if (beliefs) j["belief"] = beliefs->document(run);
     r.out = j.dump(2) + "\n";
   } else {
     r.out = text_output(run, p.task(), o.tree);

@@ -100,10 +100,12 @@ ordered_json bodies_json(const stdlib::GeometricWorld& world) {
   const ir::Module& m = world.module();
   for (size_t o = 0; o < bodies.size(); ++o) {
     if (!bodies[o].present) continue;
+    // Where each body truly is (in a partially observed world, not where it is believed).
+    const geometry::Pose2& at = world.belief() ? world.truth()[o] : bodies[o].pose;
     out.push_back({{"name", m.name(m.problem.objects[o].name)},
-                   {"x", mm(bodies[o].pose.x)},
-                   {"y", mm(bodies[o].pose.y)},
-                   {"theta", mrad(bodies[o].pose.theta)},
+                   {"x", mm(at.x)},
+                   {"y", mm(at.y)},
+                   {"theta", mrad(at.theta)},
                    {"held", bodies[o].held}});
   }
   return out;

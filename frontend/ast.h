@@ -184,13 +184,38 @@ struct ShapeExpr {
   std::vector<PointExpr> points;
 };
 
+// One pose of a discrete prior, `POSE: P` (BELIEF.md section 1).
+struct PriorPose {
+  PoseExpr pose;
+  Number p;
+};
+
+// One statement of a world block. The uncertain forms of BELIEF.md: a body
+// `at POSE sigma S` (has_sigma) or `at {POSE: P, ...}` (prior non-empty);
+// `sensor` with its settings (`range`, `noise`, `miss`, each at most once),
+// `grasp tolerance T` and `confidence C` (one number each, in settings).
 struct WorldItem {
-  enum Kind : uint8_t { kWorkspace, kRobot, kHome, kRegion, kObstacle, kBody } kind = kWorkspace;
+  enum Kind : uint8_t {
+    kWorkspace,
+    kRobot,
+    kHome,
+    kRegion,
+    kObstacle,
+    kBody,
+    kSensor,
+    kGraspTolerance,
+    kConfidence
+  } kind = kWorkspace;
   Loc loc;
   std::string name;  // region name or body object
   Loc name_loc;
   ShapeExpr shape;
   PoseExpr pose;
+  bool has_sigma = false;
+  Number sigma;
+  Loc prior_loc;
+  std::vector<PriorPose> prior;
+  std::vector<std::pair<std::string, Number>> settings;
 };
 
 struct ObjectDecl {

@@ -34,7 +34,7 @@ bool is_world_starter(const Token& t) {
   if (t.kind == Tok::kHome) return true;
   if (t.kind != Tok::kIdent) return false;
   return t.text == "workspace" || t.text == "robot" || t.text == "region" || t.text == "obstacle" ||
-         t.text == "body";
+         t.text == "body" || t.text == "sensor" || t.text == "grasp" || t.text == "confidence";
 }
 
 // Tokens after which a '-' is unary.
@@ -146,7 +146,8 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
     } else if (block_depth > 0 && at_stmt_level && !in_world && is_clause_start(t.kind)) {
       newline(block_depth, blank);
     } else if (in_world && at_stmt_level && is_world_starter(t) &&
-               (prev->kind == Tok::kRParen || prev->kind == Tok::kLBrace)) {
+               (prev->kind == Tok::kRParen || prev->kind == Tok::kLBrace || prev->kind == Tok::kRBrace ||
+                prev->kind == Tok::kInt || prev->kind == Tok::kReal)) {
       newline(block_depth, blank);
     } else if (prev->kind == Tok::kLBrace && braces.size() && braces.back() == kBlock) {
       newline(block_depth, false);
@@ -160,7 +161,8 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
           t.kind == Tok::kQuestion || t.kind == Tok::kDot || prev_unary) {
         space = false;
       } else if (t.kind == Tok::kLParen) {
-        space = !((p == Tok::kIdent && prev->text != "at") || p == Tok::kObjects || p == Tok::kLParen);
+        space = !((p == Tok::kIdent && prev->text != "at") || p == Tok::kObjects || p == Tok::kLParen ||
+                  (p == Tok::kLBrace && !braces.empty() && braces.back() == kTight));
       } else if (t.kind == Tok::kLt && p == Tok::kIdent && (prev->text == "set" || prev->text == "seq")) {
         space = false;
       } else if (p == Tok::kLt && angle > 0) {
@@ -211,7 +213,9 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
           if (world_pending) in_world = true;
           block_pending = world_pending = false;
         } else {
-          braces.push_back(spaced_braces(toks, static_cast<size_t>(&t - toks.data())) ? kInline : kTight);
+          // A world's discrete prior is written tight, as BELIEF.md writes it.
+          braces.push_back(!in_world && spaced_braces(toks, static_cast<size_t>(&t - toks.data())) ? kInline
+                                                                                                   : kTight);
         }
         break;
       case Tok::kRBrace:

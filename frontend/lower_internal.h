@@ -58,6 +58,9 @@ class Lowerer {
   void bind_primitives(bool declared_only);
   void check_world_uses();
   void lower_world();
+  void lower_uncertainty(const ast::WorldItem& item,
+                         const std::function<ir::Pose(const ast::PoseExpr&)>& pose, ir::Body* b);
+  void lower_settings(const ast::WorldItem& item, ir::BeliefSpec* spec);
   ir::Polygon lower_area(const ast::ShapeExpr& s);
   void check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::string& what);
   void check_goal_consistency();

@@ -3,6 +3,8 @@
 // fluents that must be initialised (those with atoms: every parameter type
 // has a value in the problem), init set twice, inconsistent goals.
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -123,6 +125,7 @@ void Lowerer::lower_world() {
   w.present = p.has_world;
   w.loc = p.world_loc;
   std::map<uint32_t, ir::SourceLoc> bodies;
+  bool sensor = false, tolerance = false, confidence = false;
   auto pose = [&](const ast::PoseExpr& e) {
     for (double v : {e.x.value, e.y.value, e.theta.value}) {
       if (!(std::fabs(v) <= kMaxCoordinate)) {
@@ -170,13 +173,96 @@ void Lowerer::lower_world() {
           break;
         }
         bodies[g->index] = item.loc;
-        w.bodies.push_back(
-            ir::Body{ir::ObjectId(g->index), lower_area(item.shape), pose(item.pose), item.loc});
+        ir::Body b{ir::ObjectId(g->index), lower_area(item.shape), pose(item.pose), 0, {}, item.loc};
+        lower_uncertainty(item, pose, &b);
+        w.bodies.push_back(std::move(b));
         break;
       }
+      case ast::WorldItem::kSensor:
+        if (once(&sensor, item, "sensor")) lower_settings(item, &w.belief);
+        break;
+      case ast::WorldItem::kGraspTolerance:
+        if (once(&tolerance, item, "grasp tolerance")) lower_settings(item, &w.belief);
+        break;
+      case ast::WorldItem::kConfidence:
+        if (once(&confidence, item, "confidence")) lower_settings(item, &w.belief);
+        break;
     }
   }
   if (w.has_robot && !w.has_home) w.home = w.robot_pose;
+}
+
+// A body's `sigma S` or discrete prior (BELIEF.md section 1): a negative or
+// non-finite sigma, a probability outside [0, 1], or a prior that does not
+// sum to 1 within 1e-6 is reported where it is written.
+void Lowerer::lower_uncertainty(const ast::WorldItem& item,
+                                const std::function<ir::Pose(const ast::PoseExpr&)>& pose, ir::Body* b) {
+  if (item.has_sigma) {
+    double s = item.sigma.value;
+    if (!std::isfinite(s) || s < 0) {
+      diags_.report(DiagKind::BadBelief, item.sigma.loc,
+                    {"sigma must be a finite, non-negative number of metres"});
+    } else if (s > kMaxCoordinate) {
+      diags_.report(DiagKind::BadBelief, item.sigma.loc, {"sigma is larger than 1e6 m"});
+    } else {
+      b->sigma = s;
+    }
+  }
+  if (item.prior.empty()) return;
+  double sum = 0;
+  bool ok = true;
+  for (const auto& c : item.prior) {
+    double p = c.p.value;
+    if (!std::isfinite(p) || p < 0 || p > 1) {
+      diags_.report(DiagKind::BadBelief, c.p.loc, {"a prior probability must lie in [0, 1]"});
+      ok = false;
+      continue;
+    }
+    sum += p;
+    b->prior.push_back(ir::PriorPose{pose(c.pose), p, c.pose.loc});
+  }
+  if (ok && std::fabs(sum - 1) > 1e-6) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g", sum);
+    diags_.report(DiagKind::BadBelief, item.prior_loc,
+                  {std::string("the prior's probabilities sum to ") + buf + ", not 1"});
+    ok = false;
+  }
+  if (!ok) b->prior.clear();
+  if (!b->prior.empty()) b->pose = b->prior.front().pose;
+}
+
+// `sensor range R noise N miss M`, `grasp tolerance T`, `confidence C`.
+void Lowerer::lower_settings(const ast::WorldItem& item, ir::BeliefSpec* spec) {
+  for (const auto& [key, n] : item.settings) {
+    double v = n.value;
+    bool finite = std::isfinite(v);
+    if (key == "miss") {
+      if (!finite || v < 0 || v >= 1)
+        diags_.report(DiagKind::BadBelief, n.loc, {"the sensor's miss probability must lie in [0, 1)"});
+      else
+        spec->miss = v;
+    } else if (key == "confidence") {
+      if (!finite || v <= 0 || v > 1)
+        diags_.report(DiagKind::BadBelief, n.loc, {"confidence must lie in (0, 1]"});
+      else
+        spec->confidence = v;
+    } else {
+      const char* what = key == "range"   ? "the sensor's range"
+                         : key == "noise" ? "the sensor's noise"
+                                          : "the grasp tolerance";
+      if (!finite || v < 0 || v > kMaxCoordinate) {
+        diags_.report(DiagKind::BadBelief, n.loc,
+                      {std::string(what) + " must be a finite, non-negative number of metres (at most 1e6)"});
+      } else if (key == "range") {
+        spec->range = v;
+      } else if (key == "noise") {
+        spec->noise = v;
+      } else {
+        spec->grasp_tolerance = v;
+      }
+    }
+  }
 }
 
 void Lowerer::lower_problem() {

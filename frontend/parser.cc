@@ -890,7 +890,21 @@ class Parser {
       w.name_loc = l;
       w.shape = parse_shape(false);
       expect_at();
-      w.pose = parse_pose();
+      parse_body_pose(w);
+    } else if (at_ident("sensor")) {
+      advance();
+      w.kind = ast::WorldItem::kSensor;
+      parse_sensor(w);
+    } else if (at_ident("grasp")) {
+      advance();
+      w.kind = ast::WorldItem::kGraspTolerance;
+      if (!at_ident("tolerance")) error_expected("'tolerance'");
+      advance();
+      w.settings.emplace_back("tolerance", parse_number());
+    } else if (at_ident("confidence")) {
+      advance();
+      w.kind = ast::WorldItem::kConfidence;
+      w.settings.emplace_back("confidence", parse_number());
     } else if (at(Tok::kIdent)) {
       diags_.report(DiagKind::UnknownWorldItem, loc_of(cur()), {clip(cur().text)});
       throw SyntaxError{};
@@ -899,6 +913,46 @@ class Parser {
     }
     w.loc = span(w.loc);
     p.world.push_back(std::move(w));
+  }
+
+  // A body's pose: `POSE`, `POSE sigma S`, or a discrete prior `{POSE: P, ...}`.
+  void parse_body_pose(ast::WorldItem& w) {
+    if (!at(Tok::kLBrace)) {
+      w.pose = parse_pose();
+      if (at_ident("sigma")) {
+        advance();
+        w.has_sigma = true;
+        w.sigma = parse_number();
+      }
+      return;
+    }
+    ir::SourceLoc l = loc_of(cur());
+    open(Tok::kLBrace, advance());
+    do {
+      ast::PriorPose c;
+      c.pose = parse_pose();
+      expect(Tok::kColon);
+      c.p = parse_number();
+      w.prior.push_back(std::move(c));
+    } while (accept(Tok::kComma));
+    close(Tok::kRBrace);
+    w.prior_loc = span(l);
+    w.pose = w.prior.front().pose;
+  }
+
+  // `sensor` followed by any of `range R`, `noise N`, `miss M`, each once.
+  void parse_sensor(ast::WorldItem& w) {
+    while (at_ident("range") || at_ident("noise") || at_ident("miss")) {
+      std::string key = advance().text;
+      for (const auto& [k, v] : w.settings) {
+        if (k == key) {
+          diags_.report(DiagKind::DuplicateWorld, loc_of(toks_[pos_ - 1]),
+                        {"the sensor's '" + key + "' is given more than once"});
+        }
+      }
+      w.settings.emplace_back(key, parse_number());
+    }
+    if (w.settings.empty()) error_expected("'range', 'noise' or 'miss'");
   }
 
   uint32_t file_;

@@ -173,11 +173,30 @@ struct NamedRegion {
   Polygon area;
   SourceLoc loc;
 };
+// A prior pose of an uncertain body (BELIEF.md): where it may be, how likely.
+struct PriorPose {
+  Pose pose;
+  double p = 0;
+  SourceLoc loc;
+};
 struct Body {
   ObjectId object;
-  Polygon shape;  // around its own origin
-  Pose pose;
+  Polygon shape;                 // around its own origin
+  Pose pose;                     // known exactly; the mean of a Gaussian; a discrete prior's first pose
+  double sigma = 0;              // > 0: a Gaussian pose, this standard deviation in x and in y
+  std::vector<PriorPose> prior;  // non-empty: a discrete prior over these poses
   SourceLoc loc;
+  bool uncertain() const { return sigma > 0 || !prior.empty(); }
+};
+
+// The robot's sensor and what the goal must be believed with (BELIEF.md;
+// the defaults are its defaults).
+struct BeliefSpec {
+  double range = 2.0;
+  double noise = 0.01;
+  double miss = 0;
+  double grasp_tolerance = 0.02;
+  double confidence = 0.95;
 };
 
 struct WorldSpec {
@@ -193,6 +212,13 @@ struct WorldSpec {
   std::vector<NamedRegion> regions;  // indexed by RegionId
   std::vector<Polygon> obstacles;
   std::vector<Body> bodies;
+  BeliefSpec belief;
+  // Some body's pose is uncertain: the world keeps a belief beside the truth.
+  bool uncertain() const {
+    for (const auto& b : bodies)
+      if (b.uncertain()) return true;
+    return false;
+  }
 };
 
 struct Problem {

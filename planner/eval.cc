@@ -153,6 +153,7 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
       }
       CallResult r = task_.call(ir::BuiltinId(e.ref), args, world_);
       if (!r.ok) return fail(sig.name + ": " + r.error);
+      not_applicable_ = r.not_applicable && task_.values.get(r.value).elems.empty();
       if (!r.note.empty() && task_.values.get(r.value).elems.empty()) {
         std::string call = sig.name + "(";
         for (size_t i = 0; i < args.size(); ++i) call += (i ? ", " : "") + task_.print(args[i]);

@@ -27,6 +27,8 @@ class Evaluator {
   // The last built-in call that answered an empty sequence with a reason:
   // "suggest_placements(a, bin, start) returned nothing: ...", else "".
   const std::string& empty_note() const { return empty_note_; }
+  // The last empty answer was CallResult::not_applicable.
+  bool not_applicable() const { return not_applicable_; }
 
  private:
   ValueId fail(std::string why);
@@ -40,6 +42,7 @@ class Evaluator {
   bool flat_start_;
   std::string error_;
   std::string empty_note_;
+  bool not_applicable_ = false;
 };
 
 // The value of a constant expression of init or goal (objects, regions,

@@ -5,6 +5,7 @@
 #include "planner/hpn.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "planner/hpn_execute.h"
 #include "planner/hpn_plan.h"
@@ -75,10 +76,15 @@ class Hpn {
       result_.final_literals.push_back(l);
       result_.final_holds = result_.final_holds && task_.holds(l, world_);
     }
+    std::string unobserved;
+    if (world_.partially_observed()) unobserved = check_truth_and_belief();
     switch (r) {
       case Ret::kOk:
-        result_.status = result_.final_holds ? Outcome::kSolved : Outcome::kFailed;
-        if (!result_.final_holds) result_.explanation = "the goal does not hold in the world after execution";
+        result_.status = result_.final_holds && unobserved.empty() ? Outcome::kSolved : Outcome::kFailed;
+        if (!result_.final_holds)
+          result_.explanation = "the goal does not hold in the world after execution";
+        else if (!unobserved.empty())
+          result_.explanation = unobserved;
         break;
       case Ret::kNoPlan: result_.status = Outcome::kNoPlan; break;
       case Ret::kBudget: result_.status = Outcome::kFailed; break;
@@ -122,6 +128,36 @@ class Hpn {
   }
 
   bool holds(const Goal& g) { return task_.holds_all(g, world_); }
+
+  // In a partially observed world (BELIEF.md) a run is solved only when the
+  // goal holds in the true world and the belief gives it at least the
+  // confidence (the product of its literals' probabilities): "" when both
+  // hold, else which failed.
+  std::string check_truth_and_belief() {
+    std::vector<Lit> untrue;
+    double p = 1;
+    for (Lit l : task_.goal) {
+      const Atom& a = task_.atoms.get(l.atom);
+      const ir::Fluent& f = task_.module.fluent(a.fluent);
+      if (!f.computed) continue;
+      std::vector<ValueId> args = a.args;
+      ValueId v = world_.test_true(f.test, args);
+      if (v == kNoValue || !task_.values.equal(v, l.value)) untrue.push_back(l);
+      double q = world_.believed(f.test, args);
+      p *= l.value == kTrue ? q : 1 - q;
+    }
+    result_.believed = p;
+    if (!untrue.empty())
+      return "the goal is believed but does not hold in the true world: " +
+             join_lines(lits_text(task_, untrue));
+    if (p + 1e-9 < task_.module.problem.world.belief.confidence) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%.3f, below the confidence %.3g", p,
+                    task_.module.problem.world.belief.confidence);
+      return std::string("the goal holds in the true world but is believed only with probability ") + buf;
+    }
+    return "";
+  }
 
   std::vector<std::string> print_goal(const Goal& g) {
     std::vector<Lit> lits;

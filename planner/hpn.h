@@ -134,6 +134,9 @@ struct RunResult {
   bool final_holds = false;
   std::vector<Lit> final_literals;  // the top goal, in the order written
   bool peephole_enabled = false;    // HpnOptions::peephole, for the output
+  // A partially observed world: the probability the final belief gives the
+  // goal (BELIEF.md section 3); -1 in a world that knows its state.
+  double believed = -1;
 };
 
 RunResult run_hpn(Task& task, World& world, const HpnOptions& options);

@@ -195,6 +195,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       }
       env[c.slot.index()] = kNoValue;
       if (!any) {
+        if (ev.not_applicable()) return;
         const std::string& note = ev.empty_note();
         // A PDDL action's equalities are translated to `exists _eqN`.
         if (task_.module.effects_mirrored && var(c.slot).rfind("_eq", 0) == 0)

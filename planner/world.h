@@ -51,6 +51,10 @@ struct CallResult {
   ValueId value = kNothing;
   std::string error;  // why it could not be answered
   std::string note;   // for a suggester that answered nothing: why (may be empty)
+  // An empty answer that says the question does not arise (a look for a
+  // body whose pose is known): an operator left without candidates by it is
+  // not a rejection the explanation of a failed search lists.
+  bool not_applicable = false;
 };
 
 struct ExecResult {
@@ -83,6 +87,12 @@ class World {
   // and worlds from outside hpn, stdlib/extensions.h): the run's
   // explanation lists them.
   virtual std::vector<std::string> errors() const { return {}; }
+  // A world that does not know its own state exactly (BELIEF.md): test()
+  // answers what it believes with the run's confidence; test_true() what
+  // holds in the true world, believed() the probability it gives the test.
+  virtual bool partially_observed() const { return false; }
+  virtual ValueId test_true(ir::BuiltinId t, const std::vector<ValueId>& args) { return test(t, args); }
+  virtual double believed(ir::BuiltinId, const std::vector<ValueId>&) { return 1; }
 };
 
 }  // namespace hpn::planner

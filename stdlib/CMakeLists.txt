@@ -3,7 +3,7 @@
 add_library(hpn_signatures signatures.cc)
 target_link_libraries(hpn_signatures PUBLIC hpn_ir)
 
-add_library(hpn_stdlib world_factory.cc geo_world.cc geo_suggest.cc geo_place.cc geo_kept.cc geo_exec.cc geo_grip.cc)
+add_library(hpn_stdlib world_factory.cc geo_world.cc geo_suggest.cc geo_place.cc geo_kept.cc geo_exec.cc geo_grip.cc geo_look.cc geo_belief.cc)
 target_link_libraries(hpn_stdlib PUBLIC hpn_planner hpn_signatures PRIVATE hpn_geometry)
 # The pipeline every command, test and benchmark runs: compile, task, world.
 add_library(hpn_pipeline pipeline.cc extensions.cc plugin.cc)

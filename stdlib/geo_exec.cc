@@ -32,7 +32,8 @@ bool GeometricWorld::motion_clear(const Path2& path, int carried, int ignore_bod
     *why = owner == kBoundaryOwner ? "the motion leaves the workspace" : "the motion hits an obstacle";
     return false;
   }
-  if (!geometry::path_clear(movable_, fp, path, ignore, 0.005, 0.01, &owner)) {
+  if (!geometry::path_clear(true_scene(), fp, path, ignore, 0.005, 0.01, &owner)) {
+    last_hit_ = owner;
     *why = "the motion hits body '" + m_.name(m_.problem.objects[static_cast<size_t>(owner)].name) + "'";
     return false;
   }
@@ -46,17 +47,46 @@ ExecResult GeometricWorld::pick(int o, uint32_t at, uint32_t path) {
     return {false,
             "the robot already holds '" + m_.name(m_.problem.objects[static_cast<size_t>(held_)].name) + "'"};
   if (!b.present) return {false, "'" + name + "' has no body"};
-  if (!in_region(o, at)) return {false, "'" + name + "' is not where the step expects it"};
+  const bool uncertain = belief_ && beliefs_[static_cast<size_t>(o)].uncertain();
+  // Where the path leads: the footprint the step names, or where o is
+  // believed to be. The grasp closes on o's believed position near it.
+  const Pose2 planned = regions_[at].owner == o && uncertain ? regions_[at].pose : b.pose;
+  Pose2 aim = planned;
+  if (uncertain) {
+    Vec2 a = belief_->grasp_aim(beliefs_[static_cast<size_t>(o)], planned.position());
+    aim.x = a.x(), aim.y = a.y();
+  }
+  if (!uncertain && !in_region(o, at)) return {false, "'" + name + "' is not where the step expects it"};
   const PathRec& p = paths_[path];
-  if (p.object != o || !same_pose(p.path.poses.back(), grasp_pose(o, b.pose))) {
+  if (p.object != o || !same_pose(p.path.poses.back(), grasp_pose(o, planned))) {
     return {false, "the path does not lead to '" + name + "'"};
   }
   std::string why;
-  if (!motion_clear(p.path, -1, o, &why)) return {false, why + " on the way to '" + name + "'"};
-  if (!motion_clear(reversed(p.path), o, o, &why)) return {false, why + " carrying '" + name + "' back"};
+  if (!motion_clear(p.path, -1, o, &why)) {
+    observe_contact();
+    return {false, why + " on the way to '" + name + "'"};
+  }
+  if (belief_) {
+    const Pose2& t = truth_[static_cast<size_t>(o)];
+    if (std::hypot(t.x - aim.x, t.y - aim.y) > m_.problem.world.belief.grasp_tolerance + 1e-9) {
+      // The grasp closes on nothing; the robot has learnt that o is not there.
+      executed_.push_back({p.path, -1, true});
+      executed_.push_back({reversed(p.path), -1, true});
+      belief_->grasp_failed(&beliefs_[static_cast<size_t>(o)], aim.position());
+      sync_view(o);
+      ++version_;
+      return {false,
+              "the grasp missed '" + name + "': it is not within the grasp tolerance of where it was aimed"};
+    }
+  }
+  if (!motion_clear(reversed(p.path), o, o, &why)) {
+    observe_contact();
+    return {false, why + " carrying '" + name + "' back"};
+  }
   b.held = true;
   held_ = o;
   movable_.remove(o);
+  if (belief_) truth_scene_.remove(o);
   executed_.push_back({p.path, -1, true});
   executed_.push_back({reversed(p.path), o, true});
   ++version_;
@@ -75,12 +105,19 @@ ExecResult GeometricWorld::place(int o, uint32_t at, uint32_t path) {
     return {false, "the path does not lead to the placement"};
   }
   std::string why;
-  if (!motion_clear(p.path, o, -1, &why)) return {false, why + " carrying '" + name + "'"};
+  if (!motion_clear(p.path, o, -1, &why)) {
+    observe_contact();
+    return {false, why + " carrying '" + name + "'"};
+  }
   Footprint body_fp({b.shape});
   auto free_at = [&](const Pose2& pose) {
-    return !fixed_.collides(body_fp, pose) && !movable_.collides(body_fp, pose, {o});
+    return !fixed_.collides(body_fp, pose) && !true_scene().collides(body_fp, pose, {o});
   };
-  if (!free_at(r.pose)) return {false, "the placement of '" + name + "' is not free"};
+  if (!free_at(r.pose)) {
+    last_hit_ = true_scene().first_collision(body_fp, r.pose, {o});
+    observe_contact();
+    return {false, "the placement of '" + name + "' is not free"};
+  }
   Pose2 final_pose = r.pose;
   if (slip_ > 0) {
     // The body slips by up to slip_ metres in a random direction; a slip into
@@ -98,6 +135,15 @@ ExecResult GeometricWorld::place(int o, uint32_t at, uint32_t path) {
   b.pose = final_pose;
   b.held = false;
   held_ = -1;
+  if (belief_) {
+    // Where it came to rest is known to within the place's own accuracy:
+    // exactly without slips, else about the placement, half the slip wide.
+    truth_[static_cast<size_t>(o)] = final_pose;
+    truth_scene_.add(o, body_shape_at(static_cast<size_t>(o)));
+    beliefs_[static_cast<size_t>(o)] =
+        slip_ > 0 ? BodyBelief::at(r.pose.position(), slip_ / 2) : BodyBelief::at(final_pose.position());
+    b.pose = slip_ > 0 ? r.pose : final_pose;
+  }
   movable_.add(o, body_shape_at(static_cast<size_t>(o)));
   executed_.push_back({p.path, o, true});
   executed_.push_back({reversed(p.path), -1, true});
@@ -219,6 +265,11 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step) 
       if (r == UINT32_MAX) return {false, name + " needs a region"};
       return clean_room(r, name.c_str());
     }
+    case Builtin::kLook: {
+      uint32_t r = reg(0), p = path(1);
+      if (r == UINT32_MAX || p == UINT32_MAX) return {false, "look needs a region and a path"};
+      return look(r, p);
+    }
     // Not primitives: the linter rejects them after prim.
     case Builtin::kInRegion:
     case Builtin::kOverlaps:
@@ -237,6 +288,7 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step) 
     case Builtin::kSuggestPlacementsAvoiding:
     case Builtin::kSuggestSources:
     case Builtin::kSuggestPaths:
+    case Builtin::kSuggestLooks:
     case Builtin::kCount: break;
   }
   return {false, "the geometric world cannot execute '" + name + "'"};

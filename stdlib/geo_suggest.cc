@@ -314,7 +314,9 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
 
 std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   uint32_t target_region = to;
-  if (regions_[to].owner != o) {
+  if (regions_[to].owner != o && regions_[to].looks_for == o) {
+    target_region = footprint_handle(o, regions_[to].pose);  // a look for o stands where it would grasp it
+  } else if (regions_[to].owner != o) {
     std::vector<uint32_t> c = suggest_placements(o, to);
     if (c.empty()) return {};  // with suggest_placements' reason
     target_region = c.front();

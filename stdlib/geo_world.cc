@@ -79,6 +79,7 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     body.shape = to_polygon(b.shape);
     body.pose = to_pose(b.pose);
   }
+  if (!build_belief(options, issues)) return false;
   auto name_of = [&](size_t o) { return m_.name(m_.problem.objects[o].name); };
   for (const auto& b : ws.bodies) {
     size_t o = b.object.index();
@@ -90,7 +91,9 @@ bool GeometricWorld::build(const WorldOptions& options, std::vector<WorldIssue>*
     }
     for (const auto& other : ws.bodies) {
       size_t p = other.object.index();
-      if (p < o && fp.overlaps(footprint_region(static_cast<int>(p)))) {
+      // Uncertain bodies may share likely places; their true poses never meet.
+      if (p < o && !b.uncertain() && !other.uncertain() &&
+          fp.overlaps(footprint_region(static_cast<int>(p)))) {
         issues->push_back(
             {b.loc, "bodies '" + name_of(p) + "' and '" + name_of(o) + "' overlap at the start"});
       }
@@ -149,6 +152,14 @@ uint64_t GeometricWorld::fingerprint() const {
     mix(std::llround(geometry::wrap_angle(b.pose.theta) * 1e6));
   }
   mix(held_);
+  for (const BodyBelief& bb : beliefs_) {
+    for (const auto& m : bb.modes) {
+      mix(std::llround(m.mean.x() * 1e6));
+      mix(std::llround(m.mean.y() * 1e6));
+      mix(std::llround(m.sigma * 1e6));
+      mix(std::llround(m.w * 1e6));
+    }
+  }
   return h;
 }
 
@@ -229,15 +240,31 @@ const Region& GeometricWorld::grown(const RegionRec& r) const {
 bool GeometricWorld::in_region(int o, uint32_t region) const {
   const Body& b = bodies_[static_cast<size_t>(o)];
   if (!b.present || b.held) return false;
+  if (belief_ && !truth_mode_ && beliefs_[static_cast<size_t>(o)].uncertain()) {
+    // Inside a footprint of o: where a grasp aimed at it would find o.
+    double bar = regions_[region].owner == o ? belief_->grasp_confidence() : belief_->spec().confidence;
+    return probability(o, region, true) >= bar - 1e-12;
+  }
+  return in_region_at(o, b.pose, region);
+}
+
+bool GeometricWorld::in_region_at(int o, const Pose2& pose, uint32_t region) const {
   const RegionRec& r = regions_[region];
-  if (r.owner == o && r.pose.x == b.pose.x && r.pose.y == b.pose.y && r.pose.theta == b.pose.theta)
-    return true;
-  return grown(r).contains(footprint_region(o));
+  if (r.owner == o && r.pose.x == pose.x && r.pose.y == pose.y && r.pose.theta == pose.theta) return true;
+  return grown(r).contains(
+      Region::from_polygon(geometry::transformed(bodies_[static_cast<size_t>(o)].shape, pose)));
 }
 
 bool GeometricWorld::overlaps(int o, uint32_t region) const {
   const Body& b = bodies_[static_cast<size_t>(o)];
   if (!b.present || b.held) return false;
+  if (belief_ && !truth_mode_ && beliefs_[static_cast<size_t>(o)].uncertain())
+    return probability(o, region, false) > 1 - belief_->spec().confidence + 1e-12;
+  return overlaps_at(o, b.pose, region);
+}
+
+bool GeometricWorld::overlaps_at(int o, const Pose2& pose, uint32_t region) const {
+  const Polygon2 shape = geometry::transformed(bodies_[static_cast<size_t>(o)].shape, pose);
   // In doubles first, piece by piece against the region's triangles: a
   // separation or a penetration beyond 1e-9 m decides; only contacts within
   // it ask CGAL (the exact answer, where touching is not overlapping).
@@ -249,7 +276,7 @@ bool GeometricWorld::overlaps(int o, uint32_t region) const {
   }
   constexpr double kSure = 1e-9;
   bool unsure = false;
-  for (const auto& piece : geometry::convex_pieces(body_shape_at(static_cast<size_t>(o)))) {
+  for (const auto& piece : geometry::convex_pieces(shape)) {
     geometry::Box2 pb = geometry::bounds(piece);
     for (const auto& [t, tb] : *r.triangles) {
       if (tb.lo.x() > pb.hi.x() + kSure || pb.lo.x() > tb.hi.x() + kSure || tb.lo.y() > pb.hi.y() + kSure ||
@@ -261,7 +288,7 @@ bool GeometricWorld::overlaps(int o, uint32_t region) const {
       if (s <= kSure) unsure = true;
     }
   }
-  return unsure && footprint_region(o).overlaps(r.area);
+  return unsure && Region::from_polygon(shape).overlaps(r.area);
 }
 
 bool GeometricWorld::clear_except(uint32_t region, const std::vector<int>& except) const {
@@ -320,11 +347,13 @@ ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<Val
     case Builtin::kSuggestPlacementsAvoiding:
     case Builtin::kSuggestSources:
     case Builtin::kSuggestPaths:
+    case Builtin::kSuggestLooks:
     case Builtin::kPick:
     case Builtin::kPlace:
     case Builtin::kWash:
     case Builtin::kVacuum:
     case Builtin::kMop:
+    case Builtin::kLook:
     case Builtin::kCount: break;
   }
   return planner::kNoValue;
@@ -467,7 +496,17 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       r.value = seq(suggest_paths(o, to), true);
       break;
     }
+    case Builtin::kSuggestLooks: {
+      int o = object_of(args[0]);
+      uint32_t reg = region_of(args[1]);
+      if (!need_body(o)) return r;
+      if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+      r.value = seq(suggest_looks(o, reg), false);
+      r.not_applicable = !belief_ || !beliefs_[static_cast<size_t>(o)].uncertain();
+      break;
+    }
     // Tests and primitives are not called (test() and execute() take them).
+    case Builtin::kLook:
     case Builtin::kInRegion:
     case Builtin::kOverlaps:
     case Builtin::kClearExcept:

@@ -4,7 +4,11 @@
 // implementations: tests and functions in geo_world.cc, suggesters in
 // geo_suggest.cc and geo_place.cc, grips and the order of moving bodies in
 // geo_grip.cc, what a placement keeps clear in geo_kept.cc, primitives in
-// geo_exec.cc; drawing is in world_factory.cc.
+// geo_exec.cc; drawing is in world_factory.cc. A world whose problem leaves
+// some pose uncertain (BELIEF.md) keeps the truth beside the belief
+// (geo_look.cc, geo_belief.h): its bodies' poses are what the planner
+// believes (each body at its most likely mode), the primitives run against
+// the true poses.
 //
 // Modelling choices (docs/builtins.md): one grip per body, chosen from the
 // start state (the robot over the body where it stands clear there, else
@@ -26,6 +30,7 @@
 #include "ir/module.h"
 #include "planner/task.h"
 #include "planner/world.h"
+#include "stdlib/geo_belief.h"
 #include "stdlib/world_factory.h"
 
 namespace hpn::stdlib {
@@ -136,6 +141,17 @@ class GeometricWorld : public planner::World {
   // fixed obstacles, the workspace boundary and every body down but
   // `ignore_body`; on false `*why` says what it hits.
   bool motion_clear(const Path2& path, int carried, int ignore_body, std::string* why) const;
+  // The partially observed part (geo_look.cc); null belief() in a world
+  // whose poses are all known.
+  const Belief* belief() const { return belief_.get(); }
+  const std::vector<BodyBelief>& beliefs() const { return beliefs_; }
+  const std::vector<Pose2>& truth() const { return truth_; }
+  // What the last look reported.
+  const std::vector<Detection>& last_detections() const { return last_detections_; }
+  bool partially_observed() const override { return belief_ != nullptr; }
+  ValueId test_true(ir::BuiltinId test, const std::vector<ValueId>& args) override;
+  double believed(ir::BuiltinId test, const std::vector<ValueId>& args) override;
+
   // Forgets the kept Minkowski sums, disc spaces and per-body paths, so that
   // the next suggester call computes everything: for benchmarks only (a run
   // relies on keeping one path per body and target).
@@ -164,8 +180,9 @@ class GeometricWorld : public planner::World {
  private:
   struct RegionRec {
     Region area;
-    int owner = -1;  // object whose footprint this is, or -1
-    Pose2 pose;      // the footprint's pose
+    int owner = -1;      // object whose footprint this is, or -1
+    int looks_for = -1;  // a region suggest_looks made to look for this body at `pose`, or -1
+    Pose2 pose;          // the footprint's pose
     std::string name;
     mutable std::unique_ptr<Region> grown;  // area ⊕ 1e-6 square, for containment
     // area's triangles, counter-clockwise, with their boxes: for overlaps
@@ -313,6 +330,25 @@ class GeometricWorld : public planner::World {
   // the robot carries and however it turns, it covers that disc.
   bool disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int ignore) const;
 
+  // The belief (geo_look.cc): set up in build, the truth drawn; the view
+  // pose of body o (bodies_[o].pose) set to its most likely mode; the
+  // probability that body o's footprint lies inside (`inside`) or meets a
+  // region; the look primitive and the suggester of where to look.
+  bool build_belief(const WorldOptions& options, std::vector<WorldIssue>* issues);
+  void sync_view(int o);
+  size_t view_mode(int o) const;  // the mode of beliefs_[o] the planner assumes
+  double probability(int o, uint32_t region, bool inside) const;
+  bool in_region_at(int o, const Pose2& pose, uint32_t region) const;
+  bool overlaps_at(int o, const Pose2& pose, uint32_t region) const;
+  std::vector<uint32_t> suggest_looks(int o, uint32_t region);
+  planner::ExecResult look(uint32_t at, uint32_t path);
+  // A motion refused because it met body last_hit_'s true footprint tells
+  // where that body is: the belief takes it as a detection.
+  void observe_contact();
+  // The scene the primitives' motions are checked against: the bodies where
+  // they truly are.
+  const geometry::CollisionScene& true_scene() const { return belief_ ? truth_scene_ : movable_; }
+
   // Primitives (geo_exec.cc).
   planner::ExecResult pick(int o, uint32_t at, uint32_t path);
   planner::ExecResult place(int o, uint32_t at, uint32_t path);
@@ -378,6 +414,14 @@ class GeometricWorld : public planner::World {
     std::map<int, Region> free;  // ignored body -> room clear of the others too, at `version`
   };
   mutable std::unique_ptr<Disc> disc_;
+  // Partial observability (geo_look.cc): null and empty when every pose is known.
+  std::unique_ptr<Belief> belief_;
+  std::vector<BodyBelief> beliefs_;
+  std::vector<Pose2> truth_;
+  geometry::CollisionScene truth_scene_;
+  std::vector<Detection> last_detections_;
+  mutable int last_hit_ = -1;
+  bool truth_mode_ = false;  // test_true() at work: bodies_ hold the true poses, tests are plain
 };
 
 }  // namespace hpn::stdlib

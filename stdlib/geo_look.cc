@@ -1,0 +1,272 @@
+// The partially observed geometric world (BELIEF.md, docs/belief.md): the
+// truth drawn from the problem's priors, the belief kept beside it, the
+// believed tests (a body inside a region with the confidence), the `look`
+// primitive, and where to look (suggest_looks). What the planner sees of an
+// uncertain body is its most likely mode (bodies_[o].pose); the primitives
+// are checked against the true poses (truth_scene_).
+#include <algorithm>
+#include <cmath>
+
+#include "stdlib/geo_world.h"
+#include "stdlib/signatures.h"
+
+namespace hpn::stdlib {
+
+using planner::ExecResult;
+
+namespace {
+constexpr int kTruthDraws = 1000;  // redraws of a true pose that meets something, before giving up
+constexpr double kLookSpread = 3;  // a look region covers a mode's footprint grown by this many deviations
+}  // namespace
+
+bool GeometricWorld::build_belief(const WorldOptions& options, std::vector<WorldIssue>* issues) {
+  const ir::WorldSpec& ws = m_.problem.world;
+  truth_.assign(bodies_.size(), Pose2{});
+  for (size_t o = 0; o < bodies_.size(); ++o) truth_[o] = bodies_[o].pose;
+  if (!ws.uncertain()) return true;
+  belief_ = std::make_unique<Belief>(ws.belief, options.seed);
+  beliefs_.assign(bodies_.size(), BodyBelief{});
+  auto name_of = [&](size_t o) { return m_.name(m_.problem.objects[o].name); };
+  size_t before = issues->size();
+  for (const auto& b : ws.bodies) {
+    size_t o = b.object.index();
+    BodyBelief& bb = beliefs_[o];
+    if (b.prior.empty()) {
+      bb = BodyBelief::at(bodies_[o].pose.position(), b.sigma);
+      continue;
+    }
+    for (const auto& c : b.prior) {
+      bb.modes.push_back(BeliefMode{Vec2(c.pose.x, c.pose.y), 0, c.p});
+      Pose2 at{c.pose.x, c.pose.y, bodies_[o].pose.theta};
+      Region fp = Region::from_polygon(geometry::transformed(bodies_[o].shape, at));
+      if (!workspace_.contains(fp)) {
+        issues->push_back({c.loc, "a prior pose of body '" + name_of(o) + "' is not inside the workspace"});
+      } else if (fp.overlaps(obstacle_region_)) {
+        issues->push_back({c.loc, "a prior pose of body '" + name_of(o) + "' lies in a fixed obstacle"});
+      }
+    }
+    sync_view(static_cast<int>(o));
+  }
+  if (issues->size() != before) return false;
+  // The truth: known bodies where they are, then each uncertain one drawn
+  // (seeded), drawn again while it would meet an obstacle, the boundary or
+  // a body drawn before it.
+  for (const auto& b : ws.bodies) {
+    if (!b.uncertain()) truth_scene_.add(static_cast<int>(b.object.index()), body_shape_at(b.object.index()));
+  }
+  for (const auto& b : ws.bodies) {
+    if (!b.uncertain()) continue;
+    size_t o = b.object.index();
+    Footprint fp({bodies_[o].shape});
+    bool found = false;
+    for (int k = 0; k < kTruthDraws && !found; ++k) {
+      Pose2 p = bodies_[o].pose;
+      if (!b.prior.empty()) {
+        double u = belief_->uniform(), acc = 0;
+        size_t pick = b.prior.size() - 1;
+        for (size_t i = 0; i < b.prior.size(); ++i) {
+          acc += b.prior[i].p;
+          if (u < acc) {
+            pick = i;
+            break;
+          }
+        }
+        p.x = b.prior[pick].pose.x, p.y = b.prior[pick].pose.y;
+      } else {
+        p.x = b.pose.x + b.sigma * belief_->normal();
+        p.y = b.pose.y + b.sigma * belief_->normal();
+      }
+      if (fixed_.collides(fp, p) || truth_scene_.collides(fp, p)) continue;
+      truth_[o] = p;
+      found = true;
+    }
+    if (!found) {
+      issues->push_back(
+          {b.loc, "no pose drawn for body '" + name_of(o) + "' is clear of the obstacles and bodies"});
+      return false;
+    }
+    truth_scene_.add(static_cast<int>(o), geometry::transformed(bodies_[o].shape, truth_[o]));
+  }
+  return true;
+}
+
+size_t GeometricWorld::view_mode(int o) const {
+  const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
+  // The most likely mode; of equally likely ones, the nearest home.
+  size_t best = bb.most_likely();
+  for (size_t i = 0; i < bb.modes.size(); ++i) {
+    if (std::fabs(bb.modes[i].w - bb.modes[best].w) <= 1e-9 &&
+        (bb.modes[i].mean - home_.position()).norm() < (bb.modes[best].mean - home_.position()).norm() - 1e-9)
+      best = i;
+  }
+  return best;
+}
+
+void GeometricWorld::sync_view(int o) {
+  Body& b = bodies_[static_cast<size_t>(o)];
+  const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
+  if (bb.modes.empty()) return;
+  size_t best = view_mode(o);
+  Vec2 p = bb.modes[best].mean;
+  if (p.x() == b.pose.x && p.y() == b.pose.y) return;
+  b.pose.x = p.x();
+  b.pose.y = p.y();
+  // (While the world is built, before the bodies enter the scene, only the pose.)
+  if (!b.held && movable_.size() > 0) {
+    movable_.remove(o);
+    movable_.add(o, body_shape_at(static_cast<size_t>(o)));
+  }
+}
+
+double GeometricWorld::probability(int o, uint32_t region, bool inside) const {
+  const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
+  const RegionRec& r = regions_[region];
+  if (inside && r.owner == o) return belief_->grasp_probability(bb, r.pose.position());
+  double p = 0;
+  const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
+  for (const auto& m : bb.modes) {
+    // The mode counts when its footprint is inside (meets) the region at
+    // its mean and at eight points of its confidence circle.
+    double rho = belief_->radius(m.sigma);
+    bool all = true, any = false;
+    for (int k = 0; k < (rho > 0 ? 9 : 1); ++k) {
+      double a = (k - 1) * M_PI / 4;
+      Pose2 at{m.mean.x() + (k ? rho * std::cos(a) : 0), m.mean.y() + (k ? rho * std::sin(a) : 0), theta};
+      bool v = inside ? in_region_at(o, at, region) : overlaps_at(o, at, region);
+      all = all && v;
+      any = any || v;
+      if (inside ? !all : any) break;
+    }
+    if (inside ? all : any) p += m.w;
+  }
+  return p;
+}
+
+ValueId GeometricWorld::test_true(ir::BuiltinId test, const std::vector<ValueId>& args) {
+  if (!belief_) return this->test(test, args);
+  std::vector<Pose2> view(bodies_.size());
+  for (size_t o = 0; o < bodies_.size(); ++o) {
+    view[o] = bodies_[o].pose;
+    if (!bodies_[o].held) bodies_[o].pose = truth_[o];
+  }
+  truth_mode_ = true;
+  ValueId v = this->test(test, args);
+  truth_mode_ = false;
+  for (size_t o = 0; o < bodies_.size(); ++o) bodies_[o].pose = view[o];
+  return v;
+}
+
+double GeometricWorld::believed(ir::BuiltinId test, const std::vector<ValueId>& args) {
+  if (!belief_) return 1;
+  Builtin which = builtin_of(test);
+  if (which != Builtin::kInRegion && which != Builtin::kOverlaps) return 1;
+  int o = object_of(args[0]);
+  uint32_t r = region_of(args[1]);
+  if (o < 0 || r == UINT32_MAX || !beliefs_[static_cast<size_t>(o)].uncertain()) return 1;
+  if (bodies_[static_cast<size_t>(o)].held) return 1;
+  double p = probability(o, r, which == Builtin::kInRegion);
+  return which == Builtin::kInRegion ? p : 1 - p;
+}
+
+std::vector<uint32_t> GeometricWorld::suggest_looks(int o, uint32_t region) {
+  const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+  if (!belief_ || !beliefs_[static_cast<size_t>(o)].uncertain()) {
+    empty_reason_ = "the pose of '" + name + "' is known";
+    return {};
+  }
+  if (bodies_[static_cast<size_t>(o)].held) {
+    empty_reason_ = "'" + name + "' is held";
+    return {};
+  }
+  const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
+  const RegionRec& r = regions_[region];
+  const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
+  // A look is planned on the most likely observation: that o is where it
+  // is most likely to be. So the one mode a look may confirm is that one,
+  // when it lies inside the region (for a footprint of o: within the grasp
+  // tolerance of its pose).
+  std::vector<size_t> modes;
+  size_t i = view_mode(o);
+  const auto& m = bb.modes[i];
+  Pose2 at{m.mean.x(), m.mean.y(), theta};
+  bool fits = r.owner == o ? (m.mean - r.pose.position()).norm() <= belief_->spec().grasp_tolerance + 1e-9
+                           : in_region_at(o, at, region);
+  if (fits) modes.push_back(i);
+  std::vector<uint32_t> out;
+  for (size_t i : modes) {
+    const auto& m = bb.modes[i];
+    Pose2 at{m.mean.x(), m.mean.y(), theta};
+    double grow = kLookSpread * m.sigma + 1e-3;
+    Region area = Region::from_polygon(geometry::transformed(bodies_[static_cast<size_t>(o)].shape, at))
+                      .minkowski(tiny_square(grow));
+    uint32_t h = region_handle(std::move(area));
+    regions_[h].looks_for = o;
+    regions_[h].pose = at;
+    out.push_back(h);
+  }
+  if (out.empty()) empty_reason_ = "the most likely pose of '" + name + "' is not there";
+  return out;
+}
+
+void GeometricWorld::observe_contact() {
+  int q = last_hit_;
+  last_hit_ = -1;
+  if (!belief_ || q < 0 || q >= static_cast<int>(bodies_.size())) return;
+  BodyBelief& bb = beliefs_[static_cast<size_t>(q)];
+  if (!bb.uncertain()) return;
+  const double n = belief_->spec().noise;
+  Vec2 z = truth_[static_cast<size_t>(q)].position() + Vec2(n * belief_->normal(), n * belief_->normal());
+  belief_->detected(&bb, z);
+  sync_view(q);
+  ++version_;
+}
+
+ExecResult GeometricWorld::look(uint32_t at, uint32_t path) {
+  const PathRec& p = paths_[path];
+  std::string why;
+  Path2 back = p.path;
+  std::reverse(back.poses.begin(), back.poses.end());
+  // The robot stands where it would grasp the body it looks for, over it
+  // or beside it, as a pick's motion does.
+  if (!motion_clear(p.path, held_, p.object, &why) || !motion_clear(back, held_, p.object, &why)) {
+    observe_contact();
+    return {false, why + " on the way to look"};
+  }
+  executed_.push_back({p.path, held_, true});
+  executed_.push_back({back, held_, true});
+  last_detections_.clear();
+  const Vec2 from = p.path.poses.back().position();
+  const Region& seen = regions_[at].area;
+  const ir::BeliefSpec& spec = m_.problem.world.belief;
+  for (size_t q = 0; q < bodies_.size(); ++q) {
+    const Body& b = bodies_[q];
+    if (!b.present || b.held) continue;
+    bool there = (truth_[q].position() - from).norm() <= spec.range &&
+                 Region::from_polygon(geometry::transformed(b.shape, truth_[q])).overlaps(seen);
+    bool detected = false;
+    if (there && belief_ && belief_->uniform() >= spec.miss) {
+      detected = true;
+      Vec2 z = truth_[q].position() + Vec2(spec.noise * belief_->normal(), spec.noise * belief_->normal());
+      last_detections_.push_back({static_cast<int>(q), z});
+      if (beliefs_[q].uncertain()) belief_->detected(&beliefs_[q], z);
+    }
+    if (!belief_ || detected || !beliefs_[q].uncertain()) continue;
+    // Not seen: every mode that lay in view keeps the miss probability.
+    std::vector<size_t> looked;
+    for (size_t i = 0; i < beliefs_[q].modes.size(); ++i) {
+      const auto& m = beliefs_[q].modes[i];
+      Pose2 mp{m.mean.x(), m.mean.y(), b.pose.theta};
+      if ((m.mean - from).norm() <= spec.range &&
+          Region::from_polygon(geometry::transformed(b.shape, mp)).overlaps(seen))
+        looked.push_back(i);
+    }
+    if (!looked.empty()) belief_->missed(&beliefs_[q], looked);
+  }
+  for (size_t q = 0; q < bodies_.size(); ++q) {
+    if (belief_ && beliefs_[q].uncertain()) sync_view(static_cast<int>(q));
+  }
+  ++version_;
+  return {true, ""};
+}
+
+}  // namespace hpn::stdlib

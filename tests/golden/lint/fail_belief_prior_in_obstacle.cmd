@@ -1,0 +1,1 @@
+solve ../../../examples/wash/domain.hpn inputs/belief/in_obstacle.hpn
