@@ -14,7 +14,7 @@ configure_file(hpn_plugin.h ${PROJECT_BINARY_DIR}/include/hpn/plugin.h COPYONLY)
 
 if(BUILD_TESTING)
   add_library(hpn_bad_abi_plugin MODULE bad_abi_plugin.cc)
-  add_executable(stdlib_test geo_world_test.cc placement_test.cc grip_test.cc extensions_test.cc)
+  add_executable(stdlib_test belief_test.cc geo_world_test.cc placement_test.cc grip_test.cc extensions_test.cc)
   target_link_libraries(stdlib_test PRIVATE hpn_pipeline hpn_geometry GTest::gtest_main)
   add_dependencies(stdlib_test hpn_bad_abi_plugin hpn_roads_plugin)
   target_compile_definitions(stdlib_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -60,6 +60,7 @@ class Replay:
         self.fixed = Scene([(lbl, Polygon(p)) for lbl, p in w.obstacles])
         self.out = Scene([("the workspace boundary", outside(w.workspace))])
         self.workspace = Polygon(w.workspace)
+        self.unsure = set(w.uncertain)  # bodies whose pose the robot does not know exactly
 
     def footprint(self, name, pose=None):
         shape, _ = self.w.bodies[name]
@@ -147,7 +148,21 @@ class Replay:
         if self.held:
             raise Violation(f"picks '{o}' while the hand holds '{self.held}'")
         at, at_name = self.region(step, geo, 1)
-        if not inside(self.footprint(o), at):
+        if o in self.unsure:
+            # A body whose pose the robot does not know exactly (BELIEF.md): the
+            # grasp closes within the tolerance of the footprint the step names,
+            # on the body's believed position, and succeeds only when the body
+            # truly lies within the tolerance of that: so within twice the
+            # tolerance of the footprint. It is then held as if grasped there.
+            aim = next((tuple(r["pose"]) for r in geo.get("regions", []) if r["arg"] == 1 and "pose" in r), None)
+            if aim is None:
+                raise Violation(f"picks '{o}', whose pose is uncertain, at {at_name}, which is no footprint of it")
+            off = math.hypot(aim[0] - self.bodies[o][0], aim[1] - self.bodies[o][1])
+            if off > 2 * self.w.grasp_tolerance + POSE_TOL:
+                raise Violation(f"the grasp at {at_name} is {off:.4f} m from where '{o}' truly is "
+                                f"({fmt_pose(self.bodies[o])}), beyond twice the grasp tolerance")
+            self.bodies[o] = aim
+        elif not inside(self.footprint(o), at):
             raise Violation(f"'{o}' is not in {at_name}: it stands at {fmt_pose(self.bodies[o])}")
         ms = geo["motions"]
         if not ms:
@@ -183,6 +198,8 @@ class Replay:
             raise Violation(f"'{o}' comes to rest at {fmt_pose(rest)}, {moved:.4f} m from where it was released "
                             f"at {fmt_pose(released)} (slip allowed: {self.slip:g} m)")
         self.resting_clear(o, rest)
+        if self.slip == 0:
+            self.unsure.discard(o)  # put down where the robot knows it is
         self.bodies[o], self.held, self.grip = rest, None, None
         for k, m in enumerate(ms[1:], start=2):
             self.motion(k, m, {o})
@@ -198,8 +215,41 @@ class Replay:
             o = self.body_arg(step)
             if self.bodies[o] is None:
                 raise Violation(f"washes '{o}' while it is held")
+        excused = set()
+        if prim == "look":
+            # The robot stands where it would grasp the body it looks for.
+            seen, _ = self.region(step, geo, 0)
+            excused = {n for n, p in self.bodies.items() if p is not None and overlaps(seen, self.footprint(n))}
         for k, m in enumerate(geo["motions"], start=1):
-            self.motion(k, m, set())
+            self.motion(k, m, excused)
+
+
+def start_from_truth(w, r, doc):
+    """A partially observed run starts from the true poses hpn drew (its
+    JSON's belief.truth): each must be one of its prior's poses, or within
+    six deviations of its Gaussian's mean, inside the workspace and clear of
+    the obstacles and of the other bodies. "" when they are."""
+    truth = doc.get("belief", {}).get("truth")
+    if truth is None:
+        return "the problem leaves poses uncertain, but the JSON has no belief.truth"
+    for n, (kind, what) in sorted(w.uncertain.items()):
+        if n not in truth:
+            return f"belief.truth has no pose for '{n}'"
+        t = tuple(truth[n])
+        mean = w.bodies[n][1]
+        if kind == "prior":
+            if not any(math.hypot(t[0] - p[0], t[1] - p[1]) < 1e-5 for p, _ in what):
+                return f"the true pose of '{n}' {fmt_pose(t)} is none of its prior's poses"
+        elif math.hypot(t[0] - mean[0], t[1] - mean[1]) > 6 * what * math.sqrt(2):
+            return f"the true pose of '{n}' {fmt_pose(t)} is beyond six deviations of its mean"
+        r.bodies[n] = (t[0], t[1], mean[2])
+    for n in sorted(w.uncertain):
+        fp = r.footprint(n)
+        if not inside(fp, r.workspace):
+            return f"the true pose of '{n}' is not inside the workspace"
+        if r.fixed.first_hit(fp) or any(overlaps(r.footprint(m), fp) for m in r.bodies if m != n):
+            return f"the true pose of '{n}' meets an obstacle or another body"
+    return ""
 
 
 def _polygons(polys):
@@ -215,6 +265,10 @@ def check(problem_text, doc, slip=0.0):
     """(ok, message, steps checked)."""
     w = world_mod.parse(problem_text)
     r = Replay(w, slip)
+    if w.uncertain:
+        why = start_from_truth(w, r, doc)
+        if why:
+            return False, why, 0
     plan = doc.get("plan", [])
     done = [s for s in plan if s.get("ok")]
     if "geometry" not in doc:

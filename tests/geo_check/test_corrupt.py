@@ -35,6 +35,7 @@ RUNS = {
     "doorway": ("examples/doorway/domain.hpn", "examples/doorway/problem.hpn"),
     "carry": ("examples/swap/domain.hpn", "tests/geo_check/inputs/carry.hpn"),
     "lengthwise": ("examples/fits/domain.hpn", "examples/fits/lengthwise.hpn"),
+    "search": ("examples/belief/doorway.hpn", "examples/belief/doorway_search.hpn"),
 }
 POLE = ("examples/swap/domain.hpn", "tests/geo_check/inputs/pole.hpn")
 _docs = {}
@@ -220,6 +221,27 @@ class Corrupted(unittest.TestCase):
         self.assertRegex(msg, "^" + head(doc, 2) + re.escape(
             f"motion 1: the carried body 'plank' hits obstacle at line {line_of(text, pole)} ({pole}) between "
             "poses 1 and 2, at (") + r".*\)$")
+
+    def test_belief_truth_none_of_the_prior(self):
+        text, doc = run("search")
+        doc["belief"]["truth"]["key"] = [6.0, 4.0, 0.0]
+        self.rejects(text, doc, r"the true pose of 'key' \(6.0000, 4.0000, 0.0000\) is none of its prior's poses")
+
+    def test_belief_pick_where_the_body_truly_is_not(self):
+        # The key truly elsewhere than where the run picked it: the grasp is metres off.
+        text, doc = run("search")
+        picked = next(s for s in doc["plan"] if s["prim"] == "pick" and s["args"][0] == "key" and s["ok"])
+        aim = next(r["pose"] for r in geo(doc, picked["step"])["regions"] if r["arg"] == 1)
+        prior = [(6.5, 4.2), (7.2, 1.0), (5.5, 0.8)]
+        other = next(p for p in prior if math.hypot(p[0] - aim[0], p[1] - aim[1]) > 1)
+        doc["belief"]["truth"]["key"] = [other[0], other[1], 0.0]
+        self.rejects(text, doc, r"step \d+ pick\(key, .*\): the grasp at region#\d+ is \d+\.\d+ m from where "
+                                r"'key' truly is .*, beyond twice the grasp tolerance")
+
+    def test_belief_missing_truth(self):
+        text, doc = run("search")
+        del doc["belief"]
+        self.rejects(text, doc, r"the problem leaves poses uncertain, but the JSON has no belief.truth")
 
     def test_missing_geometry(self):
         text, doc = run("doorway")

@@ -51,6 +51,10 @@ class World:
         self.regions = {}          # name -> polygon
         self.obstacles = []        # (label, polygon)
         self.bodies = {}           # name -> (polygon around its origin, start pose)
+        # BELIEF.md: name -> ("sigma", s) or ("prior", [((x, y, theta), p), ...]) for each
+        # body whose pose is uncertain, and the grasp tolerance
+        self.uncertain = {}
+        self.grasp_tolerance = 0.02
         self.goal = []             # (fluent, [args], value) literals of every `goal`
 
 
@@ -154,7 +158,35 @@ class _Parser:
                 n = self.name()
                 shape = self.shape(False)
                 self.expect("at")
-                w.bodies[n] = (shape, self.pose())
+                if self.peek()[1] == "{":
+                    self.next()
+                    prior = []
+                    while True:
+                        pose = self.pose()
+                        self.expect(":")
+                        prior.append((pose, self.number()))
+                        if self.peek()[1] != ",":
+                            break
+                        self.next()
+                    self.expect("}")
+                    w.uncertain[n] = ("prior", prior)
+                    w.bodies[n] = (shape, prior[0][0])
+                else:
+                    w.bodies[n] = (shape, self.pose())
+                    if self.peek()[1] == "sigma":
+                        self.next()
+                        sigma = self.number()
+                        if sigma > 0:
+                            w.uncertain[n] = ("sigma", sigma)
+            elif word == "sensor":
+                while self.peek()[1] in ("range", "noise", "miss"):
+                    self.next()
+                    self.number()
+            elif word == "grasp":
+                self.expect("tolerance")
+                w.grasp_tolerance = self.number()
+            elif word == "confidence":
+                self.number()
             else:
                 raise ParseError(f"line {line}: unknown world statement '{word}'")
         self.expect("}")
