@@ -62,12 +62,16 @@ ExecResult GeometricWorld::pick(int o, uint32_t at, uint32_t path) {
     return {false, "the path does not lead to '" + name + "'"};
   }
   std::string why;
-  if (!motion_clear(p.path, -1, o, &why)) {
+  // The body is no obstacle on the way to it where it truly is near the
+  // aim; a body truly elsewhere is one like any other.
+  const Pose2& t = truth_.empty() ? b.pose : truth_[static_cast<size_t>(o)];
+  bool near = !uncertain || std::hypot(t.x - planned.x, t.y - planned.y) <=
+                                2 * m_.problem.world.belief.grasp_tolerance + 1e-9;
+  if (!motion_clear(p.path, -1, near ? o : -1, &why)) {
     observe_contact();
     return {false, why + " on the way to '" + name + "'"};
   }
   if (belief_) {
-    const Pose2& t = truth_[static_cast<size_t>(o)];
     if (std::hypot(t.x - aim.x, t.y - aim.y) > m_.problem.world.belief.grasp_tolerance + 1e-9) {
       // The grasp closes on nothing; the robot has learnt that o is not there.
       executed_.push_back({p.path, -1, true});
@@ -289,6 +293,7 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step) 
     case Builtin::kSuggestSources:
     case Builtin::kSuggestPaths:
     case Builtin::kSuggestLooks:
+    case Builtin::kSuggestLooksAway:
     case Builtin::kCount: break;
   }
   return {false, "the geometric world cannot execute '" + name + "'"};

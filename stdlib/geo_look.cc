@@ -192,6 +192,54 @@ std::vector<uint32_t> GeometricWorld::suggest_looks(int o, uint32_t region) {
   bool fits = r.owner == o ? (m.mean - r.pose.position()).norm() <= belief_->spec().grasp_tolerance + 1e-9
                            : in_region_at(o, at, region);
   if (fits) modes.push_back(i);
+  return look_regions(o, modes, "the most likely pose of '" + name + "' is not there");
+}
+
+std::vector<uint32_t> GeometricWorld::suggest_looks_away(int o, uint32_t region) {
+  const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+  if (!belief_ || !beliefs_[static_cast<size_t>(o)].uncertain()) {
+    empty_reason_ = "the pose of '" + name + "' is known";
+    return {};
+  }
+  if (bodies_[static_cast<size_t>(o)].held) {
+    empty_reason_ = "'" + name + "' is held";
+    return {};
+  }
+  // The modes that meet the region; a look at them is planned on its most
+  // likely observation, that o is not there, so only while they are
+  // together less likely than not.
+  const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
+  const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
+  std::vector<size_t> modes;
+  double w = 0;
+  for (size_t i = 0; i < bb.modes.size(); ++i) {
+    const auto& m = bb.modes[i];
+    double rho = belief_->radius(m.sigma);
+    bool meets = false;
+    for (int k = 0; k < (rho > 0 ? 9 : 1) && !meets; ++k) {
+      double a = (k - 1) * M_PI / 4;
+      Pose2 at{m.mean.x() + (k ? rho * std::cos(a) : 0), m.mean.y() + (k ? rho * std::sin(a) : 0), theta};
+      meets = overlaps_at(o, at, region);
+    }
+    if (meets) {
+      modes.push_back(i);
+      w += m.w;
+    }
+  }
+  if (w >= 0.5) {
+    empty_reason_ = "'" + name + "' is more likely there than not";
+    return {};
+  }
+  std::stable_sort(modes.begin(), modes.end(),
+                   [&](size_t a, size_t b) { return bb.modes[a].w > bb.modes[b].w + 1e-9; });
+  if (modes.size() > 3) modes.resize(3);
+  return look_regions(o, modes, "no likely pose of '" + name + "' meets it");
+}
+
+std::vector<uint32_t> GeometricWorld::look_regions(int o, const std::vector<size_t>& modes,
+                                                   const std::string& none) {
+  const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
+  const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
   std::vector<uint32_t> out;
   for (size_t i : modes) {
     const auto& m = bb.modes[i];
@@ -204,7 +252,7 @@ std::vector<uint32_t> GeometricWorld::suggest_looks(int o, uint32_t region) {
     regions_[h].pose = at;
     out.push_back(h);
   }
-  if (out.empty()) empty_reason_ = "the most likely pose of '" + name + "' is not there";
+  if (out.empty()) empty_reason_ = none;
   return out;
 }
 
@@ -227,8 +275,17 @@ ExecResult GeometricWorld::look(uint32_t at, uint32_t path) {
   Path2 back = p.path;
   std::reverse(back.poses.begin(), back.poses.end());
   // The robot stands where it would grasp the body it looks for, over it
-  // or beside it, as a pick's motion does.
-  if (!motion_clear(p.path, held_, p.object, &why) || !motion_clear(back, held_, p.object, &why)) {
+  // or beside it, as a pick's motion does: that body is no obstacle when it
+  // is truly there; elsewhere it is one like any other.
+  const Region& seen_area = regions_[at].area;
+  int excused = -1;
+  if (p.object >= 0 && p.object < static_cast<int>(bodies_.size()) &&
+      !bodies_[static_cast<size_t>(p.object)].held &&
+      Region::from_polygon(geometry::transformed(bodies_[static_cast<size_t>(p.object)].shape,
+                                                 truth_[static_cast<size_t>(p.object)]))
+          .overlaps(seen_area))
+    excused = p.object;
+  if (!motion_clear(p.path, held_, excused, &why) || !motion_clear(back, held_, excused, &why)) {
     observe_contact();
     return {false, why + " on the way to look"};
   }
@@ -262,9 +319,9 @@ ExecResult GeometricWorld::look(uint32_t at, uint32_t path) {
     }
     if (!looked.empty()) belief_->missed(&beliefs_[q], looked);
   }
-  for (size_t q = 0; q < bodies_.size(); ++q) {
-    if (belief_ && beliefs_[q].uncertain()) sync_view(static_cast<int>(q));
-  }
+  // Every body seen or missed moves to its most likely mode (one just
+  // found is no longer uncertain, and must move too).
+  for (size_t q = 0; q < bodies_.size() && belief_; ++q) sync_view(static_cast<int>(q));
   ++version_;
   return {true, ""};
 }

@@ -348,6 +348,7 @@ ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<Val
     case Builtin::kSuggestSources:
     case Builtin::kSuggestPaths:
     case Builtin::kSuggestLooks:
+    case Builtin::kSuggestLooksAway:
     case Builtin::kPick:
     case Builtin::kPlace:
     case Builtin::kWash:
@@ -502,6 +503,15 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       if (!need_body(o)) return r;
       if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
       r.value = seq(suggest_looks(o, reg), false);
+      r.not_applicable = !belief_ || !beliefs_[static_cast<size_t>(o)].uncertain();
+      break;
+    }
+    case Builtin::kSuggestLooksAway: {
+      int o = object_of(args[0]);
+      uint32_t reg = region_of(args[1]);
+      if (!need_body(o)) return r;
+      if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+      r.value = seq(suggest_looks_away(o, reg), false);
       r.not_applicable = !belief_ || !beliefs_[static_cast<size_t>(o)].uncertain();
       break;
     }

@@ -341,6 +341,10 @@ class GeometricWorld : public planner::World {
   bool in_region_at(int o, const Pose2& pose, uint32_t region) const;
   bool overlaps_at(int o, const Pose2& pose, uint32_t region) const;
   std::vector<uint32_t> suggest_looks(int o, uint32_t region);
+  std::vector<uint32_t> suggest_looks_away(int o, uint32_t region);
+  // One region per mode of o's belief, to look at it: its footprint at the
+  // mode grown by three deviations; `none` is the reason when there is none.
+  std::vector<uint32_t> look_regions(int o, const std::vector<size_t>& modes, const std::string& none);
   planner::ExecResult look(uint32_t at, uint32_t path);
   // A motion refused because it met body last_hit_'s true footprint tells
   // where that body is: the belief takes it as a detection.
