@@ -69,14 +69,41 @@ ordered_json rings(const geometry::Region& r, double tol = 0) {
   return out;
 }
 
+// Where body o truly is: in a partially observed world not where it is believed.
+const geometry::Pose2& true_pose(const stdlib::GeometricWorld& w, size_t o) {
+  return w.belief() ? w.truth()[o] : w.bodies()[o].pose;
+}
+
 }  // namespace
+
+// The belief of the bodies uncertain at the start: [[index, [[x, y, sigma,
+// weight], ...]], ...], millimetres and thousandths; no modes while held.
+ordered_json RunRecorder::belief_now() const {
+  ordered_json out = ordered_json::array();
+  for (int o : uncertain_) {
+    ordered_json modes = ordered_json::array();
+    if (!geo_->bodies()[static_cast<size_t>(o)].held) {
+      for (const auto& m : geo_->beliefs()[static_cast<size_t>(o)].modes)
+        modes.push_back({mm(m.mean.x()), mm(m.mean.y()), mm(m.sigma), std::lround(m.w * 1000)});
+    }
+    out.push_back({o, modes});
+  }
+  return out;
+}
 
 RunRecorder::RunRecorder(const planner::Task& task, const stdlib::GeometricWorld* world)
     : task_(task), geo_(world) {
   if (geo_) {
     motions_seen_ = geo_->executed().size();
-    for (const auto& b : geo_->bodies())
-      last_bodies_.push_back({mm(b.pose.x), mm(b.pose.y), mrad(b.pose.theta), b.held});
+    for (size_t o = 0; o < geo_->bodies().size(); ++o) {
+      const auto& p = true_pose(*geo_, o);
+      last_bodies_.push_back({mm(p.x), mm(p.y), mrad(p.theta), geo_->bodies()[o].held});
+    }
+    for (size_t o = 0; geo_->belief() && o < geo_->beliefs().size(); ++o) {
+      if (geo_->beliefs()[o].uncertain()) uncertain_.push_back(static_cast<int>(o));
+    }
+    if (geo_->belief()) initial_belief_ = belief_now();
+    if (geo_->belief()) initial_truth_ = geo_->truth();
   }
   initial_ = literals_now();
   last_ = initial_;
@@ -140,8 +167,8 @@ void RunRecorder::on_step(const planner::ExecutedStep& step) {
     ordered_json moved = ordered_json::array();
     const auto& bodies = geo_->bodies();
     for (size_t o = 0; o < bodies.size(); ++o) {
-      ordered_json now = {mm(bodies[o].pose.x), mm(bodies[o].pose.y), mrad(bodies[o].pose.theta),
-                          bodies[o].held};
+      const auto& p = true_pose(*geo_, o);
+      ordered_json now = {mm(p.x), mm(p.y), mrad(p.theta), bodies[o].held};
       if (o < last_bodies_.size() && last_bodies_[o] == now) continue;
       moved.push_back({o, now[0], now[1], now[2], now[3]});
       if (o >= last_bodies_.size()) last_bodies_.resize(o + 1);
@@ -151,6 +178,7 @@ void RunRecorder::on_step(const planner::ExecutedStep& step) {
     // Whatever its name, a step that put a body down (the world's record of it).
     bool placed = step.ok && !geo_->done().empty() && geo_->done().back().put_down >= 0;
     if (placed && geo_->last_slip() > 1e-9) f["slip"] = mm(geo_->last_slip());
+    if (geo_->belief()) f["belief"] = belief_now();
   }
   std::vector<std::string> now = literals_now();
   std::set<std::string> before(last_.begin(), last_.end()), after(now.begin(), now.end());
@@ -185,11 +213,12 @@ ordered_json RunRecorder::scene() const {
     bodies.push_back({{"name", m.name(m.problem.objects[o].name)},
                       {"present", b.present},
                       {"shape", points(b.shape)},
-                      {"pose", pose(b.pose)},
+                      {"pose", pose(geo_->belief() ? initial_truth_[o] : b.pose)},
                       {"held", b.held},
                       {"carry", pose(carry)}});
   }
   s["bodies"] = bodies;
+  if (geo_->belief()) s["belief"] = initial_belief_;
   const ir::Pose& h = ws.has_home ? ws.home : ws.robot_pose;
   s["robot"] = {{"shape", points(polygon(ws.robot_shape))},
                 {"home", pose(geometry::Pose2{h.x, h.y, h.theta})}};

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "geometry/types.h"
 #include "planner/hpn.h"
 #include "planner/task.h"
 #include "planner/world.h"
@@ -48,6 +49,12 @@ class RunRecorder {
   size_t motions_seen_ = 0;
   std::vector<std::string> initial_, last_;
   std::vector<nlohmann::ordered_json> last_bodies_;  // [x, y, theta, held] as last recorded
+  // A partially observed world (docs/belief.md): the bodies uncertain at the
+  // start, their belief then, and the true start poses.
+  nlohmann::ordered_json belief_now() const;
+  std::vector<int> uncertain_;
+  nlohmann::ordered_json initial_belief_;
+  std::vector<geometry::Pose2> initial_truth_;
   nlohmann::ordered_json frames_ = nlohmann::ordered_json::array();
 };
 

@@ -48,6 +48,13 @@ void Svg::polygon(const Polygon2& p, const Style& s) {
   items_.push_back("<polygon points=\"" + pts + "\"" + style_attr(s, scale_) + "/>");
 }
 
+void Svg::circle(const Vec2& centre, double radius, const Style& s) {
+  std::string c = xy(centre);
+  size_t comma = c.find(',');
+  items_.push_back("<circle cx=\"" + c.substr(0, comma) + "\" cy=\"" + c.substr(comma + 1) + "\" r=\"" +
+                   num(radius * scale_) + "\"" + style_attr(s, scale_) + "/>");
+}
+
 void Svg::region(const Region& r, const Style& s) {
   for (const auto& c : r.components()) {
     std::string d;

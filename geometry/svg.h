@@ -24,6 +24,7 @@ class Svg {
   void polygon(const Polygon2& p, const Style& s);
   void region(const Region& r, const Style& s);
   void path(const Path2& p, const Style& s);
+  void circle(const Vec2& centre, double radius, const Style& s);
   void label(const Vec2& at, const std::string& text, double size = 0.25, const std::string& color = "black");
   void title(const std::string& text);
   std::string str() const;

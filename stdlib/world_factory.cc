@@ -8,6 +8,30 @@
 
 namespace hpn::stdlib {
 
+namespace {
+// A partially observed world: the prior of each uncertain body (each pose a
+// footprint faded by its weight, a Gaussian's circle of two deviations),
+// and after a run its final belief, in another colour, where it is still
+// uncertain.
+void draw_belief(const ir::Module& m, const GeometricWorld& g, bool after_run, geometry::Svg* svg) {
+  using geometry::Style;
+  for (const auto& b : m.problem.world.bodies) {
+    if (!b.uncertain()) continue;
+    size_t o = b.object.index();
+    const auto& shape = g.initial_bodies()[o].shape;
+    auto mode = [&](double x, double y, double sigma, double w, const char* colour) {
+      svg->polygon(geometry::transformed(shape, Pose2{x, y, b.pose.theta}),
+                   Style{colour, colour, 0.012, 0.15 + 0.5 * w, true});
+      if (sigma > 0) svg->circle(geometry::Vec2(x, y), 2 * sigma, Style{"none", colour, 0.012, 0.9, true});
+    };
+    if (b.prior.empty()) mode(b.pose.x, b.pose.y, b.sigma, 1, "#8ecae6");
+    for (const auto& c : b.prior) mode(c.pose.x, c.pose.y, 0, c.p, "#8ecae6");
+    if (!after_run || g.bodies()[o].held || !g.beliefs()[o].uncertain()) continue;
+    for (const auto& md : g.beliefs()[o].modes) mode(md.mean.x(), md.mean.y(), md.sigma, md.w, "#9b5de5");
+  }
+}
+}  // namespace
+
 DrawResult draw_svg(const ir::Module& m, const GeometricWorld* g, const planner::RunResult* run,
                     const std::string& path) {
   if (!g) return DrawResult::kNoWorld;
@@ -39,14 +63,16 @@ DrawResult draw_svg(const ir::Module& m, const GeometricWorld* g, const planner:
   }
   const auto& start = g->initial_bodies();
   const auto& now = g->bodies();
+  if (g->belief()) draw_belief(m, *g, run != nullptr, &svg);
   for (size_t o = 0; o < now.size(); ++o) {
     if (!start[o].present) continue;
     std::string name = m.name(m.problem.objects[o].name);
-    if (run) {
+    if (run && !g->belief()) {
       svg.polygon(geometry::transformed(start[o].shape, start[o].pose), Style{"none", "#888", 0.02, 1, true});
     }
     if (now[o].held) continue;
-    auto shape = geometry::transformed(now[o].shape, now[o].pose);
+    // Where the body truly is (docs/belief.md: not where it is believed).
+    auto shape = geometry::transformed(now[o].shape, g->belief() ? g->truth()[o] : now[o].pose);
     svg.polygon(shape, Style{"#8ecae6", "#023047", 0.02, 1, false});
     svg.label(geometry::centroid(shape), name, 0.2, "#023047");
   }

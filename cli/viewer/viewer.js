@@ -83,7 +83,7 @@
   // ---- the world ----
   const svg = $("world");
   const bodyEls = [];
-  let robotEl = null, robotLabel = null, sweptEl = null, namedEl = null, pathEl = null;
+  let robotEl = null, robotLabel = null, sweptEl = null, namedEl = null, pathEl = null, beliefEl = null;
   if (!scene) {
     svg.classList.add("none");
     document.body.classList.add("symbolic");
@@ -108,6 +108,10 @@
       el("svg:text", {x: x, y: -(y - 0.12), "text-anchor": "middle", fill: "#333"}, svg, r.name);
     });
     el("svg:path", {d: ringsPath(scene.obstacles), fill: "#555", stroke: "#333", "stroke-width": 0.01, "fill-rule": "evenodd"}, svg);
+    // A partially observed run (docs/belief.md): the belief drawn under the
+    // true bodies, each mode a faded footprint (the likelier, the less
+    // faded) with a dashed circle of two deviations for a spread one.
+    beliefEl = el("svg:g", {class: "belief"}, svg);
     sweptEl = el("svg:path", {fill: "#f4a261", "fill-opacity": 0.3, stroke: "none", "fill-rule": "nonzero", class: "swept"}, svg);
     namedEl = el("svg:path", {fill: "none", stroke: "#6a4c93", "stroke-width": 0.025, "stroke-dasharray": "0.06 0.04", class: "named"}, svg);
     pathEl = el("svg:polyline", {fill: "none", stroke: "#264653", "stroke-width": 0.02, "stroke-opacity": 0.8, class: "path"}, svg);
@@ -165,6 +169,25 @@
   }
 
   let highlighted = -2;
+  // The belief before step k (after k - 1 steps): the scene's, then each frame's.
+  function beliefBefore(k) {
+    for (let j = Math.min(k, frames.length) - 1; j >= 0; j--) if (frames[j].belief) return frames[j].belief;
+    return scene.belief || [];
+  }
+  function drawBelief(k) {
+    if (!beliefEl) return;
+    while (beliefEl.firstChild) beliefEl.removeChild(beliefEl.firstChild);
+    for (const [i, modes] of beliefBefore(k)) {
+      const b = scene.bodies[i];
+      for (const [x, y, sigma, w] of modes) {
+        const g = el("svg:g", {class: "mode", "data-name": b.name, transform: transformAttr([x, y, b.pose[2]])}, beliefEl);
+        el("svg:polygon", {points: ptsAttr(b.shape), fill: "#8ecae6", "fill-opacity": 0.1 + 0.5 * w / 1000,
+                           stroke: "#023047", "stroke-width": 0.012, "stroke-dasharray": "0.04 0.03"}, g);
+        if (sigma > 0) el("svg:circle", {cx: 0, cy: 0, r: 2 * sigma, fill: "none", stroke: "#023047",
+                                         "stroke-width": 0.01, "stroke-dasharray": "0.03 0.02"}, g);
+      }
+    }
+  }
   function drawWorld(t) {
     if (!scene) return;
     const s = sceneAt(t);
@@ -178,6 +201,7 @@
     });
     if (s.step !== highlighted) {
       highlighted = s.step;
+      drawBelief(s.step < 0 ? N : s.step);
       const f = s.step >= 0 ? frames[s.step] || {} : {};
       let swept = "", pts = "";
       for (const m of f.motions || []) {

@@ -25,6 +25,8 @@ const cases = [
   { name: "wash_faults", args: ["solve", `${ex}/wash/domain.hpn`, `${ex}/wash/problem.hpn`, "--fail-rate", "0.2", "--slip", "0.05", "--seed", "2"] },
   { name: "doorway", args: ["solve", `${ex}/doorway/domain.hpn`, `${ex}/doorway/problem.hpn`] },
   { name: "blocks", args: ["solve", `${ex}/blocks/blocks_hier.hpn`, `${ex}/blocks/sussman_hier.hpn`, "--peephole", "off"] },
+  // A partially observed run: the key's three prior poses drawn at the start, its known pose at the end.
+  { name: "belief", args: ["solve", `${ex}/belief/doorway.hpn`, `${ex}/belief/doorway_search.hpn`], modes: [3, 1] },
   { name: "world", args: ["render", `${ex}/clean_house/domain.hpn`, `${ex}/clean_house/problem.hpn`], world: true },
 ];
 
@@ -125,6 +127,10 @@ try {
       }
     };
     await shot("first");
+    if (c.modes) {
+      const n = await page.locator("g.belief g.mode").count();
+      check(n === c.modes[0], `${c.name}: ${c.modes[0]} belief modes drawn at the start (${n})`);
+    }
 
     if (steps > 0) {
       await page.selectOption("#speed", "10");
@@ -146,6 +152,10 @@ try {
         const tr = await page.locator(`g.body[data-name="${b.name}"]`).getAttribute("transform");
         check(tr && tr.startsWith(`translate(${b.x},${-b.y})`), `${c.name}: ${b.name} drawn at its final pose (${tr})`);
       }
+    }
+    if (c.modes) {
+      const n = await page.locator("g.belief g.mode").count();
+      check(n === c.modes[1], `${c.name}: ${c.modes[1]} belief modes drawn at the end (${n})`);
     }
     await shot("last");
 
