@@ -227,7 +227,9 @@ ExecResult GeometricWorld::execute(const planner::StepInstance& step) {
     d.motions = executed_.size() - motions_before;
     if (held_before >= 0 && held_ < 0) {
       d.put_down = held_before;
-      d.rest = bodies_[static_cast<size_t>(held_before)].pose;
+      // Where it truly came to rest (in a partially observed world, a slip
+      // leaves it believed at the placement).
+      d.rest = belief_ ? truth_[static_cast<size_t>(held_before)] : bodies_[static_cast<size_t>(held_before)].pose;
     }
     done_.push_back(d);
   }

@@ -200,6 +200,8 @@ class Replay:
         self.resting_clear(o, rest)
         if self.slip == 0:
             self.unsure.discard(o)  # put down where the robot knows it is
+        elif self.w.uncertain:
+            self.unsure.add(o)  # in a partially observed world a slip leaves it believed at the placement
         self.bodies[o], self.held, self.grip = rest, None, None
         for k, m in enumerate(ms[1:], start=2):
             self.motion(k, m, {o})
