@@ -123,7 +123,16 @@ nlohmann::ordered_json json_output(const RunResult& r, const Task& task, bool tr
                     {"operator", planner::op_name(task, s.op)},
                     {"depth", s.depth},
                     {"ok", s.ok}});
+    if (!s.seen.empty()) {
+      // What a look saw (docs/belief.md), in any world that reports it.
+      nlohmann::ordered_json seen = nlohmann::ordered_json::array();
+      for (const auto& d : s.seen)
+        seen.push_back(
+            {{"body", d.body}, {"at", {std::round(d.x * 1e6) / 1e6, std::round(d.y * 1e6) / 1e6}}});
+      plan.back()["detections"] = seen;
+    }
   }
+  if (r.believed >= 0) j["believed"] = std::round(r.believed * 1e6) / 1e6;
   j["plan"] = plan;
   const auto& st = r.stats;
   j["stats"] = {{"problems", st.problems}, {"longest", st.longest},       {"steps", st.steps},

@@ -923,6 +923,11 @@ class Parser {
         advance();
         w.has_sigma = true;
         w.sigma = parse_number();
+        if (at_ident("sigma")) {
+          diags_.report(DiagKind::DuplicateWorld, loc_of(cur()),
+                        {"the body's 'sigma' is given more than once"});
+          throw SyntaxError{};
+        }
       }
       return;
     }
@@ -938,6 +943,11 @@ class Parser {
     close(Tok::kRBrace);
     w.prior_loc = span(l);
     w.pose = w.prior.front().pose;
+    if (at_ident("sigma")) {
+      diags_.report(DiagKind::BadBelief, loc_of(cur()),
+                    {"a discrete prior's poses are exact: 'sigma' applies to one pose, `at POSE sigma S`"});
+      throw SyntaxError{};
+    }
   }
 
   // `sensor` followed by any of `range R`, `noise N`, `miss M`, each once.

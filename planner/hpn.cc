@@ -81,10 +81,10 @@ class Hpn {
     switch (r) {
       case Ret::kOk:
         result_.status = result_.final_holds && unobserved.empty() ? Outcome::kSolved : Outcome::kFailed;
-        if (!result_.final_holds)
-          result_.explanation = "the goal does not hold in the world after execution";
-        else if (!unobserved.empty())
+        if (!unobserved.empty())
           result_.explanation = unobserved;
+        else if (!result_.final_holds)
+          result_.explanation = "the goal does not hold in the world after execution";
         break;
       case Ret::kNoPlan: result_.status = Outcome::kNoPlan; break;
       case Ret::kBudget: result_.status = Outcome::kFailed; break;
@@ -136,10 +136,14 @@ class Hpn {
   std::string check_truth_and_belief() {
     std::vector<Lit> untrue;
     double p = 1;
+    bool stored_hold = true;
     for (Lit l : task_.goal) {
       const Atom& a = task_.atoms.get(l.atom);
       const ir::Fluent& f = task_.module.fluent(a.fluent);
-      if (!f.computed) continue;
+      if (!f.computed) {
+        stored_hold = stored_hold && task_.holds(l, world_);
+        continue;
+      }
       std::vector<ValueId> args = a.args;
       ValueId v = world_.test_true(f.test, args);
       if (v == kNoValue || !task_.values.equal(v, l.value)) untrue.push_back(l);
@@ -147,6 +151,8 @@ class Hpn {
       p *= l.value == kTrue ? q : 1 - q;
     }
     result_.believed = p;
+    // "holds" is the true world's answer, as for a world that knows its state.
+    result_.final_holds = stored_hold && untrue.empty();
     if (!untrue.empty())
       return "the goal is believed but does not hold in the true world: " +
              join_lines(lits_text(task_, untrue));

@@ -70,7 +70,8 @@ struct ExecutedStep {
   std::vector<ValueId> args;
   int depth = 0;  // 0: a step of the top plan
   bool ok = true;
-  ValueId path = kNoValue;  // the first path argument, for drawing
+  ValueId path = kNoValue;     // the first path argument, for drawing
+  std::vector<Sighting> seen;  // World::sightings() after it
 };
 
 // One step of a plan PLAN returned: the operator, the values of its

@@ -40,6 +40,7 @@ bool Executor::execute(const StepInstance& s, int depth) {
   } else {
     ExecResult r = world_.execute(s);
     rec.ok = r.ok;
+    if (r.ok) rec.seen = world_.sightings();
     if (!r.ok) last_failure_ = prim + " was refused by the world: " + r.reason;
   }
   if (rec.ok) inst_.apply_effects(s);

@@ -57,6 +57,12 @@ struct CallResult {
   bool not_applicable = false;
 };
 
+// A body a primitive saw (a look): its name and where it was reported.
+struct Sighting {
+  std::string body;
+  double x = 0, y = 0;
+};
+
 struct ExecResult {
   bool ok = false;
   std::string reason;  // why the world refused
@@ -91,6 +97,8 @@ class World {
   // answers what it believes with the run's confidence; test_true() what
   // holds in the true world, believed() the probability it gives the test.
   virtual bool partially_observed() const { return false; }
+  // What the last primitive executed saw (a look's detections; none for others).
+  virtual std::vector<Sighting> sightings() const { return {}; }
   virtual ValueId test_true(ir::BuiltinId t, const std::vector<ValueId>& args) { return test(t, args); }
   virtual double believed(ir::BuiltinId, const std::vector<ValueId>&) { return 1; }
 };

@@ -9,6 +9,35 @@ PyWorld::PyWorld(py::object world, Bridge& bridge, const ir::Module& m)
     : world_(std::move(world)), bridge_(bridge), m_(m) {
   has_version_ = py::hasattr(world_, "version");
   has_fingerprint_ = py::hasattr(world_, "fingerprint");
+  has_test_true_ = py::hasattr(world_, "test_true");
+  has_believed_ = py::hasattr(world_, "believed");
+}
+
+ValueId PyWorld::test_true(ir::BuiltinId t, const std::vector<ValueId>& args) {
+  try {
+    py::object r = world_.attr("test_true")(name(t), bridge_.args(args));
+    if (py::isinstance<py::bool_>(r)) return r.cast<bool>() ? planner::kTrue : planner::kFalse;
+    errors_.push_back(name(t) + ": the world's test_true answered " + std::string(py::str(py::repr(r))) +
+                      ", not a bool");
+  } catch (py::error_already_set& e) {
+    errors_.push_back(name(t) + ": " + describe(e));
+  }
+  return planner::kNoValue;
+}
+
+double PyWorld::believed(ir::BuiltinId t, const std::vector<ValueId>& args) {
+  if (!has_believed_) return 1;
+  try {
+    double p = world_.attr("believed")(name(t), bridge_.args(args)).cast<double>();
+    if (p >= 0 && p <= 1) return p;
+    errors_.push_back(name(t) + ": the world's believed answered " + std::to_string(p) +
+                      ", not a probability");
+  } catch (py::error_already_set& e) {
+    errors_.push_back(name(t) + ": " + describe(e));
+  } catch (py::cast_error&) {
+    errors_.push_back(name(t) + ": the world's believed answered no number");
+  }
+  return 0;
 }
 
 uint64_t PyWorld::version() const {
@@ -79,6 +108,12 @@ bool PyWorld::prelude_default(ir::BuiltinId fn, const std::vector<ValueId>& args
     *out = planner::CallResult{true, task.values.boolean(task.values.is_flat_start(args[0])), ""};
     return true;
   }
+  if (n == "suggest_looks" || n == "suggest_looks_away") {
+    // A world that does not look knows every pose: nothing to look for.
+    *out = planner::CallResult{true, task.values.seq({}), ""};
+    out->not_applicable = true;
+    return true;
+  }
   if (n == "must_overlap") {
     *out = planner::CallResult{true, planner::kFalse, ""};
     return true;
@@ -102,8 +137,20 @@ planner::ExecResult PyWorld::execute(const planner::StepInstance& step) {
   const std::string& prim = m_.name(step.prim);
   ++steps_;  // a refusal may change the world too
   try {
+    seen_.clear();
     py::object r = world_.attr("execute")(prim, bridge_.args(step.prim_args));
     if (r.is_none() || (py::isinstance<py::bool_>(r) && r.cast<bool>())) return planner::ExecResult{true, ""};
+    if (py::isinstance<py::dict>(r)) {
+      // {"detections": [(body, x, y), ...]}: done, and what it saw (a look).
+      py::dict d = r.cast<py::dict>();
+      if (d.contains("detections")) {
+        for (py::handle h : d["detections"]) {
+          py::tuple t = py::reinterpret_borrow<py::object>(h).cast<py::tuple>();
+          seen_.push_back({py::str(t[0]).cast<std::string>(), t[1].cast<double>(), t[2].cast<double>()});
+        }
+      }
+      return planner::ExecResult{true, ""};
+    }
     if (py::isinstance<py::str>(r)) return planner::ExecResult{false, r.cast<std::string>()};
     return planner::ExecResult{false, "the world refused " + prim};
   } catch (py::error_already_set& e) {
@@ -159,10 +206,20 @@ py::dict world_spec(const ir::Module& m) {
   d["obstacles"] = obstacles;
   py::dict bodies;
   for (const auto& b : w.bodies) {
-    bodies[py::str(m.name(m.problem.objects[b.object.index()].name))] =
-        py::dict(py::arg("shape") = points(b.shape), py::arg("pose") = pose(b.pose));
+    py::dict body(py::arg("shape") = points(b.shape), py::arg("pose") = pose(b.pose));
+    // BELIEF.md: a Gaussian's deviation, or a discrete prior's poses.
+    if (b.sigma > 0) body["sigma"] = b.sigma;
+    if (!b.prior.empty()) {
+      py::list prior;
+      for (const auto& c : b.prior) prior.append(py::make_tuple(pose(c.pose), c.p));
+      body["prior"] = prior;
+    }
+    bodies[py::str(m.name(m.problem.objects[b.object.index()].name))] = body;
   }
   d["bodies"] = bodies;
+  d["belief"] = py::dict(
+      py::arg("range") = w.belief.range, py::arg("noise") = w.belief.noise, py::arg("miss") = w.belief.miss,
+      py::arg("grasp_tolerance") = w.belief.grasp_tolerance, py::arg("confidence") = w.belief.confidence);
   return d;
 }
 

@@ -25,6 +25,13 @@ class PyWorld : public planner::World {
   planner::ValueId home() override;
   uint64_t fingerprint() const override;
   std::vector<std::string> errors() const override { return errors_; }
+  // A world with test_true(name, args) is partially observed (docs/belief.md):
+  // its test() answers what it believes, test_true() the truth, believed()
+  // (optional, else 1) the probability of a test.
+  bool partially_observed() const override { return has_test_true_; }
+  planner::ValueId test_true(ir::BuiltinId t, const std::vector<planner::ValueId>& args) override;
+  double believed(ir::BuiltinId t, const std::vector<planner::ValueId>& args) override;
+  std::vector<planner::Sighting> sightings() const override { return seen_; }
 
  private:
   const std::string& name(ir::BuiltinId b) const { return m_.builtins[b.index()].name; }
@@ -33,8 +40,9 @@ class PyWorld : public planner::World {
   py::object world_;
   Bridge& bridge_;
   const ir::Module& m_;
-  bool has_version_, has_fingerprint_;
-  uint64_t steps_ = 0;  // executions, the version of a world without version()
+  bool has_version_, has_fingerprint_, has_test_true_, has_believed_;
+  std::vector<planner::Sighting> seen_;  // what the last execute reported
+  uint64_t steps_ = 0;                   // executions, the version of a world without version()
   planner::ValueId home_ = planner::kNoValue;
   std::vector<std::string> errors_;
 };

@@ -23,9 +23,10 @@ BodyBelief BodyBelief::at(const Vec2& p, double sigma) {
   return b;
 }
 
-Belief::Belief(const ir::BeliefSpec& spec, uint64_t seed)
+Belief::Belief(const ir::BeliefSpec& spec, uint64_t seed, double max_sigma)
     : spec_(spec),
       k_(spec.confidence >= 1 ? 1e9 : std::sqrt(-2 * std::log(1 - spec.confidence))),
+      max_sigma_(max_sigma),
       rng_(seed * 0x9E3779B97F4A7C15ull + 0x5EED) {}
 
 double Belief::normal() {
@@ -111,7 +112,7 @@ void Belief::missed(BodyBelief* b, const std::vector<size_t>& looked) const {
       // What is left of a spread mode: the body missed there, or lying
       // outside what was seen; both keep it, wider.
       m.w = std::max(m.w, 1e-3);
-      m.sigma *= 2;
+      m.sigma = std::min(2 * m.sigma, max_sigma_);
     }
   }
   BodyBelief before = *b;
@@ -127,7 +128,7 @@ void Belief::grasp_failed(BodyBelief* b, const Vec2& aim) const {
     if (m.sigma == 0) {
       if (d <= t + 1e-9) m.w = 0;
     } else if (d <= t + 3 * m.sigma) {
-      m.sigma = std::max(2 * m.sigma, 2 * t);
+      m.sigma = std::min(std::max(2 * m.sigma, 2 * t), max_sigma_);
     }
   }
   normalise(b);

@@ -43,7 +43,8 @@ struct Detection {
 
 class Belief {
  public:
-  Belief(const ir::BeliefSpec& spec, uint64_t seed);
+  // `max_sigma`: no deviation grows beyond it (the workspace's size).
+  Belief(const ir::BeliefSpec& spec, uint64_t seed, double max_sigma = 1e3);
 
   const ir::BeliefSpec& spec() const { return spec_; }
   // A draw in [0, 1) and a standard normal draw, the same on every platform.
@@ -86,6 +87,7 @@ class Belief {
   static void normalise(BodyBelief* b);
   ir::BeliefSpec spec_;
   double k_;
+  double max_sigma_;
   std::mt19937_64 rng_;
 };
 

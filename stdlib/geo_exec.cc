@@ -214,6 +214,7 @@ ExecResult GeometricWorld::clean_room(uint32_t room, const char* what) {
 ExecResult GeometricWorld::execute(const planner::StepInstance& step) {
   const size_t motions_before = executed_.size();
   const int held_before = held_;
+  last_detections_.clear();  // what this step sees, if it looks
   ExecResult r;
   try {
     r = execute_unguarded(step);
@@ -229,7 +230,8 @@ ExecResult GeometricWorld::execute(const planner::StepInstance& step) {
       d.put_down = held_before;
       // Where it truly came to rest (in a partially observed world, a slip
       // leaves it believed at the placement).
-      d.rest = belief_ ? truth_[static_cast<size_t>(held_before)] : bodies_[static_cast<size_t>(held_before)].pose;
+      d.rest =
+          belief_ ? truth_[static_cast<size_t>(held_before)] : bodies_[static_cast<size_t>(held_before)].pose;
     }
     done_.push_back(d);
   }

@@ -24,7 +24,10 @@ bool GeometricWorld::build_belief(const WorldOptions& options, std::vector<World
   truth_.assign(bodies_.size(), Pose2{});
   for (size_t o = 0; o < bodies_.size(); ++o) truth_[o] = bodies_[o].pose;
   if (!ws.uncertain()) return true;
-  belief_ = std::make_unique<Belief>(ws.belief, options.seed);
+  // No belief grows wider than the workspace (a miss doubles a deviation).
+  geometry::Box2 box = workspace_.bounds();
+  const double box_size = std::max((box.hi - box.lo).norm(), 0.1);
+  belief_ = std::make_unique<Belief>(ws.belief, options.seed, box_size);
   beliefs_.assign(bodies_.size(), BodyBelief{});
   auto name_of = [&](size_t o) { return m_.name(m_.problem.objects[o].name); };
   size_t before = issues->size();
@@ -32,7 +35,7 @@ bool GeometricWorld::build_belief(const WorldOptions& options, std::vector<World
     size_t o = b.object.index();
     BodyBelief& bb = beliefs_[o];
     if (b.prior.empty()) {
-      bb = BodyBelief::at(bodies_[o].pose.position(), b.sigma);
+      bb = BodyBelief::at(bodies_[o].pose.position(), std::min(b.sigma, box_size));
       continue;
     }
     for (const auto& c : b.prior) {
@@ -76,7 +79,8 @@ bool GeometricWorld::build_belief(const WorldOptions& options, std::vector<World
         p.x = b.pose.x + b.sigma * belief_->normal();
         p.y = b.pose.y + b.sigma * belief_->normal();
       }
-      if (fixed_.collides(fp, p) || truth_scene_.collides(fp, p)) continue;
+      Region at = Region::from_polygon(geometry::transformed(bodies_[o].shape, p));
+      if (!workspace_.contains(at) || fixed_.collides(fp, p) || truth_scene_.collides(fp, p)) continue;
       truth_[o] = p;
       found = true;
     }
@@ -115,7 +119,23 @@ void GeometricWorld::sync_view(int o) {
   if (!b.held && movable_.size() > 0) {
     movable_.remove(o);
     movable_.add(o, body_shape_at(static_cast<size_t>(o)));
+    regrip(o);
   }
+}
+
+void GeometricWorld::regrip(int o) {
+  // The grip was chosen where the body was first believed to be; where it
+  // is believed now, standing so may meet a wall. Then it takes the first
+  // grip option clear there, and forgets the paths planned with the old one.
+  Body& b = bodies_[static_cast<size_t>(o)];
+  if (!fixed_.collides(robot_footprint(-1, kReachMargin), grasp_pose(o, b.pose))) return;
+  std::vector<GripOption> options = grip_options(static_cast<size_t>(o));
+  if (options.empty()) return;
+  b.grip = geometry::relative(b.pose, options.front().at);
+  for (auto it = path_index_.begin(); it != path_index_.end();) {
+    it = it->first.first == o ? path_index_.erase(it) : std::next(it);
+  }
+  failed_paths_.clear();
 }
 
 double GeometricWorld::probability(int o, uint32_t region, bool inside) const {
@@ -157,15 +177,32 @@ ValueId GeometricWorld::test_true(ir::BuiltinId test, const std::vector<ValueId>
 }
 
 double GeometricWorld::believed(ir::BuiltinId test, const std::vector<ValueId>& args) {
-  if (!belief_) return 1;
+  // The probability that the test answers true: the truth's answer where
+  // nothing it reads is uncertain.
+  if (!belief_) return this->test(test, args) == planner::kTrue ? 1 : 0;
   Builtin which = builtin_of(test);
-  if (which != Builtin::kInRegion && which != Builtin::kOverlaps) return 1;
+  auto plain = [&] { return test_true(test, args) == planner::kTrue ? 1.0 : 0.0; };
+  if (which == Builtin::kClearExcept) {
+    uint32_t r = region_of(args[0]);
+    if (r == UINT32_MAX) return 0;
+    std::vector<int> except;
+    for (ValueId e : task_.values.get(args[1]).elems) except.push_back(object_of(e));
+    double p = 1;
+    for (size_t q = 0; q < bodies_.size(); ++q) {
+      if (!bodies_[q].present || bodies_[q].held) continue;
+      if (std::find(except.begin(), except.end(), static_cast<int>(q)) != except.end()) continue;
+      p *= beliefs_[q].uncertain() ? 1 - probability(static_cast<int>(q), r, false)
+                                   : (overlaps_at(static_cast<int>(q), bodies_[q].pose, r) ? 0 : 1);
+    }
+    return p;
+  }
+  if (which != Builtin::kInRegion && which != Builtin::kOverlaps) return plain();
   int o = object_of(args[0]);
   uint32_t r = region_of(args[1]);
-  if (o < 0 || r == UINT32_MAX || !beliefs_[static_cast<size_t>(o)].uncertain()) return 1;
-  if (bodies_[static_cast<size_t>(o)].held) return 1;
-  double p = probability(o, r, which == Builtin::kInRegion);
-  return which == Builtin::kInRegion ? p : 1 - p;
+  if (o < 0 || r == UINT32_MAX || bodies_[static_cast<size_t>(o)].held ||
+      !beliefs_[static_cast<size_t>(o)].uncertain())
+    return plain();
+  return probability(o, r, which == Builtin::kInRegion);
 }
 
 std::vector<uint32_t> GeometricWorld::suggest_looks(int o, uint32_t region) {
@@ -181,18 +218,27 @@ std::vector<uint32_t> GeometricWorld::suggest_looks(int o, uint32_t region) {
   const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
   const RegionRec& r = regions_[region];
   const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
-  // A look is planned on the most likely observation: that o is where it
-  // is most likely to be. So the one mode a look may confirm is that one,
-  // when it lies inside the region (for a footprint of o: within the grasp
-  // tolerance of its pose).
+  // A look is planned on the observation that o is where it is looked for:
+  // at each of its modes inside the region (for a footprint of o: within
+  // the grasp tolerance of its pose), the most likely first, then the
+  // likeliest (ties: nearest home). After a miss the most likely mode moves
+  // on, and so does the plan.
   std::vector<size_t> modes;
-  size_t i = view_mode(o);
-  const auto& m = bb.modes[i];
-  Pose2 at{m.mean.x(), m.mean.y(), theta};
-  bool fits = r.owner == o ? (m.mean - r.pose.position()).norm() <= belief_->spec().grasp_tolerance + 1e-9
-                           : in_region_at(o, at, region);
-  if (fits) modes.push_back(i);
-  return look_regions(o, modes, "the most likely pose of '" + name + "' is not there");
+  size_t first = view_mode(o);
+  for (size_t i = 0; i < bb.modes.size(); ++i) {
+    const auto& m = bb.modes[i];
+    Pose2 at{m.mean.x(), m.mean.y(), theta};
+    bool fits = r.owner == o ? (m.mean - r.pose.position()).norm() <= belief_->spec().grasp_tolerance + 1e-9
+                             : in_region_at(o, at, region);
+    if (fits) modes.push_back(i);
+  }
+  std::stable_sort(modes.begin(), modes.end(), [&](size_t a, size_t b) {
+    if ((a == first) != (b == first)) return a == first;
+    if (std::fabs(bb.modes[a].w - bb.modes[b].w) > 1e-9) return bb.modes[a].w > bb.modes[b].w;
+    return (bb.modes[a].mean - home_.position()).norm() < (bb.modes[b].mean - home_.position()).norm();
+  });
+  if (modes.size() > 3) modes.resize(3);
+  return look_regions(o, modes, "no likely pose of '" + name + "' is there");
 }
 
 std::vector<uint32_t> GeometricWorld::suggest_looks_away(int o, uint32_t region) {
@@ -256,6 +302,13 @@ std::vector<uint32_t> GeometricWorld::look_regions(int o, const std::vector<size
   return out;
 }
 
+std::vector<planner::Sighting> GeometricWorld::sightings() const {
+  std::vector<planner::Sighting> out;
+  for (const auto& d : last_detections_)
+    out.push_back({m_.name(m_.problem.objects[static_cast<size_t>(d.body)].name), d.at.x(), d.at.y()});
+  return out;
+}
+
 void GeometricWorld::observe_contact() {
   int q = last_hit_;
   last_hit_ = -1;
@@ -291,7 +344,6 @@ ExecResult GeometricWorld::look(uint32_t at, uint32_t path) {
   }
   executed_.push_back({p.path, held_, true});
   executed_.push_back({back, held_, true});
-  last_detections_.clear();
   const Vec2 from = p.path.poses.back().position();
   const Region& seen = regions_[at].area;
   const ir::BeliefSpec& spec = m_.problem.world.belief;

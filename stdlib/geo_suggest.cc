@@ -188,6 +188,20 @@ std::vector<uint32_t> GeometricWorld::suggest_sources(int o, bool flat) {
   std::vector<uint32_t> out;
   const Body& body = bodies_[static_cast<size_t>(o)];
   if (!body.held) out.push_back(footprint_handle(o, body.pose));
+  if (!body.held && belief_ && beliefs_[static_cast<size_t>(o)].uncertain()) {
+    // A body whose place is not known may be picked wherever it may be:
+    // after the most likely place, the others, likeliest first (for when
+    // the most likely cannot be reached).
+    const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
+    std::vector<size_t> order(bb.modes.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return bb.modes[a].w > bb.modes[b].w + 1e-9; });
+    for (size_t i : order) {
+      uint32_t h = footprint_handle(o, Pose2{bb.modes[i].mean.x(), bb.modes[i].mean.y(), body.pose.theta});
+      if (std::find(out.begin(), out.end(), h) == out.end()) out.push_back(h);
+    }
+  }
   if (!flat) return out;
   // A flat plan picks a body from where one of its own earlier steps put it,
   // which the state at planning time does not show: every placement the

@@ -149,6 +149,7 @@ class GeometricWorld : public planner::World {
   // What the last look reported.
   const std::vector<Detection>& last_detections() const { return last_detections_; }
   bool partially_observed() const override { return belief_ != nullptr; }
+  std::vector<planner::Sighting> sightings() const override;
   ValueId test_true(ir::BuiltinId test, const std::vector<ValueId>& args) override;
   double believed(ir::BuiltinId test, const std::vector<ValueId>& args) override;
 
@@ -337,6 +338,7 @@ class GeometricWorld : public planner::World {
   bool build_belief(const WorldOptions& options, std::vector<WorldIssue>* issues);
   void sync_view(int o);
   size_t view_mode(int o) const;  // the mode of beliefs_[o] the planner assumes
+  void regrip(int o);
   double probability(int o, uint32_t region, bool inside) const;
   bool in_region_at(int o, const Pose2& pose, uint32_t region) const;
   bool overlaps_at(int o, const Pose2& pose, uint32_t region) const;

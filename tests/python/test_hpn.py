@@ -504,6 +504,30 @@ class PythonWorlds(unittest.TestCase):
         self.assertIn("[failed]", out)
         self.assertIn("solved:", out)
 
+    def test_search_in_a_partially_observed_python_world(self):
+        r = subprocess.run([sys.executable, os.path.join(SRC, "examples", "python", "search.py"), "--seed", "1"],
+                           capture_output=True, text=True)
+        self.assertEqual(r.stderr, "")
+        self.assertEqual(r.stdout, golden("search.txt", r.stdout))
+        self.assertIn("step 3 saw cup", r.stdout)  # missed where it most likely was, found at the third place
+        self.assertIn("solved:", r.stdout)
+
+    def test_a_python_world_is_solved_only_in_its_truth(self):
+        import hpn
+
+        sys.path.insert(0, os.path.join(SRC, "examples", "python"))
+        from search_world import SearchWorld
+
+        class Liar(SearchWorld):
+            def test_true(self, name, args):
+                return False  # nothing ever holds in this world's truth
+
+        here = os.path.join(SRC, "examples", "python")
+        doc = hpn.solve(os.path.join(here, "domain.hpn"), os.path.join(here, "search.hpn"), world=Liar(seed=0))
+        self.assertEqual(doc["status"], "failed")
+        self.assertIn("does not hold in the true world: In(cup, shelf) = true", doc["explanation"])
+        self.assertFalse(doc["final"]["holds"])
+
     def test_a_world_that_raises(self):
         import hpn
 
