@@ -58,6 +58,41 @@ def one(hpn, tmp, k, seed, fault):
     return k, seed, path, opath, doc, odoc
 
 
+EXAMPLES = [("wash_uncertain", "wash.hpn"), ("doorway_search", "doorway.hpn"), ("two_rooms", "manipulation_only.hpn")]
+
+
+def examples_table(hpn, tmp, seeds, fault):
+    """Each example of examples/belief with `seeds` seeds and its oracles."""
+    rows, tally = [], Tally()
+    for name, dom in EXAMPLES:
+        d = os.path.join(ROOT, "examples", "belief", dom)
+        p = os.path.join(ROOT, "examples", "belief", name + ".hpn")
+        text = open(p).read()
+        solved, steps, osteps, secs = 0, [], [], []
+        for seed in range(seeds):
+            opts = ["--seed", str(seed), *fault]
+            doc = solve(hpn, d, p, opts)
+            tally.check(f"{name} --seed {seed}", p, doc, opts)
+            truth = (doc.get("belief") or {}).get("truth") or {}
+            op = os.path.join(tmp, f"{name}_oracle_{seed}.hpn")
+            with open(op, "w") as f:
+                f.write(oracle(text, truth))
+            odoc = solve(hpn, d, op, opts)
+            secs.append(doc["stats"]["seconds"])
+            if doc["status"] == "solved":
+                solved += 1
+                steps.append(doc["stats"]["steps"])
+                osteps.append(odoc["stats"]["steps"])
+        mean = lambda xs: sum(xs) / len(xs) if xs else 0  # noqa: E731
+        rows.append(f"| `examples/belief/{name}.hpn` | {solved}/{seeds} | {mean(steps):.1f} | {mean(osteps):.1f} | "
+                    f"{looks_total(steps, osteps)} | {max(secs):.2f} |")
+    return rows, tally
+
+
+def looks_total(steps, osteps):
+    return f"{sum(steps) / max(sum(osteps), 1):.2f}"
+
+
 def main():
     hpn = os.path.abspath(os.path.join(sys.argv[1], "cli", "hpn"))
     arg = lambda name, d: sys.argv[sys.argv.index(name) + 1] if name in sys.argv else d  # noqa: E731
@@ -115,6 +150,10 @@ def main():
            f"| planning seconds, median of the per-run ratio | {statistics.median(ratios) if ratios else 0:.2f} | 1 |",
            f"| planning seconds, largest | {max(secs) if secs else 0:.2f} | {max(osecs) if osecs else 0:.2f} |",
            "", tally.summary() + " (belief runs); " + otally.summary() + " (oracles).", ""]
+    rows, etally = examples_table(hpn, tmp, seeds, fault)
+    out += [f"The examples, each with seeds 0..{seeds - 1}:\n",
+            "| example | solved | mean steps | oracle's | ratio | largest seconds |", "| --- | --- | --- | --- | --- | --- |",
+            *rows, "", etally.summary() + ".", ""]
     if failures:
         out.append("Runs not solved: " + "; ".join(failures[:20]) + ("; ..." if len(failures) > 20 else "") + ".")
     out.append(f"<!-- {name}: end -->")

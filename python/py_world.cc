@@ -108,6 +108,10 @@ bool PyWorld::prelude_default(ir::BuiltinId fn, const std::vector<ValueId>& args
     *out = planner::CallResult{true, task.values.boolean(task.values.is_flat_start(args[0])), ""};
     return true;
   }
+  if (n == "look_cost" && args.size() == 1) {
+    *out = planner::CallResult{true, task.values.real(1), ""};
+    return true;
+  }
   if (n == "suggest_looks" || n == "suggest_looks_away") {
     // A world that does not look knows every pose: nothing to look for.
     *out = planner::CallResult{true, task.values.seq({}), ""};

@@ -158,9 +158,13 @@ TEST(BeliefWorld, KnownBodiesOfferNoLook) {
   EXPECT_TRUE(t.task->values.get(r.value).elems.empty());
 }
 
-TEST(BeliefWorld, APickAimedTooFarFromTheTruthFailsAndWidensTheBelief) {
-  // A Gaussian of 5 cm: some seed draws the truth beyond the 2 cm tolerance.
-  for (uint64_t seed = 0; seed < 20; ++seed) {
+TEST(BeliefWorld, APickAimedTooFarFromTheTruthFailsAndTellsTheBelief) {
+  // A Gaussian of 5 cm: seeds draw the truth within the 2 cm tolerance, a
+  // little beyond (the grasp closes on nothing, the belief widens) and far
+  // beyond twice it (the robot meets the body on the way: a contact, which
+  // the belief takes as a detection).
+  bool missed = false, touched = false;
+  for (uint64_t seed = 0; seed < 60 && !(missed && touched); ++seed) {
     std::string problem = std::string("problem p for t\nobject a: Object\nworld {\n") +
                           "workspace rect(0, 0, 6, 4)\nrobot box(0.4, 0.4) at (0.5, 0.5)\n"
                           "body a box(0.2, 0.2) at (3, 2) sigma 0.05\n}\ninit Holding() = nothing\n";
@@ -168,7 +172,7 @@ TEST(BeliefWorld, APickAimedTooFarFromTheTruthFailsAndWidensTheBelief) {
     GeometricWorld* w = l.p.geometric();
     ASSERT_NE(w, nullptr);
     double off = std::hypot(w->truth()[0].x - 3, w->truth()[0].y - 2);
-    if (off <= 0.02) continue;
+    if (off <= 0.02 || (off <= 0.04 && missed) || (off > 0.04 && touched)) continue;
     planner::Task& task = *l.task();
     ValueId a = l.obj("a");
     ValueId at = w->call(l.builtin("location"), {a, task.values.state(false)}).value;
@@ -182,12 +186,20 @@ TEST(BeliefWorld, APickAimedTooFarFromTheTruthFailsAndWidensTheBelief) {
     s.prim_args = {a, at, path};
     auto r = w->execute(s);
     EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.reason.find("grasp missed"), std::string::npos) << r.reason;
     EXPECT_EQ(w->held(), -1);
-    EXPECT_NEAR(w->beliefs()[0].modes[0].sigma, 0.1, 1e-12);
-    return;
+    if (off <= 0.04) {
+      missed = true;
+      EXPECT_NE(r.reason.find("grasp missed"), std::string::npos) << r.reason;
+      EXPECT_NEAR(w->beliefs()[0].modes[0].sigma, 0.1, 1e-12);
+    } else if (r.reason.find("hits body 'a'") != std::string::npos) {
+      touched = true;
+      EXPECT_LT(w->beliefs()[0].modes[0].sigma, 0.011);  // detected, with the sensor's noise
+      EXPECT_LT(std::hypot(w->bodies()[0].pose.x - w->truth()[0].x, w->bodies()[0].pose.y - w->truth()[0].y),
+                0.04);
+    }
   }
-  FAIL() << "no seed drew the truth beyond the tolerance";
+  EXPECT_TRUE(missed) << "no seed drew the truth just beyond the tolerance";
+  EXPECT_TRUE(touched) << "no seed drew the truth where the robot meets it";
 }
 
 }  // namespace

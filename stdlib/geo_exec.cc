@@ -298,6 +298,7 @@ ExecResult GeometricWorld::execute_unguarded(const planner::StepInstance& step) 
     case Builtin::kSuggestPaths:
     case Builtin::kSuggestLooks:
     case Builtin::kSuggestLooksAway:
+    case Builtin::kLookCost:
     case Builtin::kCount: break;
   }
   return {false, "the geometric world cannot execute '" + name + "'"};

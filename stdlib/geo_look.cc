@@ -279,11 +279,11 @@ std::vector<uint32_t> GeometricWorld::suggest_looks_away(int o, uint32_t region)
   std::stable_sort(modes.begin(), modes.end(),
                    [&](size_t a, size_t b) { return bb.modes[a].w > bb.modes[b].w + 1e-9; });
   if (modes.size() > 3) modes.resize(3);
-  return look_regions(o, modes, "no likely pose of '" + name + "' meets it");
+  return look_regions(o, modes, "no likely pose of '" + name + "' meets it", true);
 }
 
 std::vector<uint32_t> GeometricWorld::look_regions(int o, const std::vector<size_t>& modes,
-                                                   const std::string& none) {
+                                                   const std::string& none, bool away) {
   const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
   const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
   std::vector<uint32_t> out;
@@ -296,6 +296,7 @@ std::vector<uint32_t> GeometricWorld::look_regions(int o, const std::vector<size
     uint32_t h = region_handle(std::move(area));
     regions_[h].looks_for = o;
     regions_[h].pose = at;
+    regions_[h].look_p = away ? 1 - m.w : m.w;
     out.push_back(h);
   }
   if (out.empty()) empty_reason_ = none;

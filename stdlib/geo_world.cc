@@ -349,6 +349,7 @@ ValueId GeometricWorld::test_unguarded(ir::BuiltinId test, const std::vector<Val
     case Builtin::kSuggestPaths:
     case Builtin::kSuggestLooks:
     case Builtin::kSuggestLooksAway:
+    case Builtin::kLookCost:
     case Builtin::kPick:
     case Builtin::kPlace:
     case Builtin::kWash:
@@ -504,6 +505,13 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
       r.value = seq(suggest_looks(o, reg), false);
       r.not_applicable = !belief_ || !beliefs_[static_cast<size_t>(o)].uncertain();
+      break;
+    }
+    case Builtin::kLookCost: {
+      uint32_t reg = region_of(args[0]);
+      if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
+      double p = regions_[reg].look_p;
+      r.value = task_.values.real(p > 0.01 ? 1 / p : 100);
       break;
     }
     case Builtin::kSuggestLooksAway: {

@@ -183,6 +183,7 @@ class GeometricWorld : public planner::World {
     Region area;
     int owner = -1;      // object whose footprint this is, or -1
     int looks_for = -1;  // a region suggest_looks made to look for this body at `pose`, or -1
+    double look_p = 1;   // the probability of the observation a look there is planned on
     Pose2 pose;          // the footprint's pose
     std::string name;
     mutable std::unique_ptr<Region> grown;  // area ⊕ 1e-6 square, for containment
@@ -346,7 +347,9 @@ class GeometricWorld : public planner::World {
   std::vector<uint32_t> suggest_looks_away(int o, uint32_t region);
   // One region per mode of o's belief, to look at it: its footprint at the
   // mode grown by three deviations; `none` is the reason when there is none.
-  std::vector<uint32_t> look_regions(int o, const std::vector<size_t>& modes, const std::string& none);
+  // `away`: the look is planned on not seeing o there.
+  std::vector<uint32_t> look_regions(int o, const std::vector<size_t>& modes, const std::string& none,
+                                     bool away = false);
   planner::ExecResult look(uint32_t at, uint32_t path);
   // A motion refused because it met body last_hit_'s true footprint tells
   // where that body is: the belief takes it as a detection.
