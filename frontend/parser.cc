@@ -938,7 +938,7 @@ class Parser {
       c.pose = parse_pose();
       expect(Tok::kColon);
       c.p = parse_number();
-      w.prior.push_back(std::move(c));
+      w.prior.push_back(c);
     } while (accept(Tok::kComma));
     close(Tok::kRBrace);
     w.prior_loc = span(l);

@@ -22,9 +22,9 @@ ir::BeliefSpec spec(double noise = 0.01, double miss = 0.1, double tol = 0.02, d
   return s;
 }
 
-BodyBelief discrete(std::vector<std::pair<Vec2, double>> modes) {
+BodyBelief discrete(const std::vector<std::pair<Vec2, double>>& modes) {
   BodyBelief b;
-  for (auto& [p, w] : modes) b.modes.push_back(BeliefMode{p, 0, w});
+  for (const auto& [p, w] : modes) b.modes.push_back(BeliefMode{p, 0, w});
   return b;
 }
 
