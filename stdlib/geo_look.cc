@@ -123,6 +123,32 @@ void GeometricWorld::sync_view(int o) {
   }
 }
 
+Pose2 GeometricWorld::view_pose(int o, const Pose2& at) const {
+  const Pose2 grasp = grasp_pose(o, at);
+  auto radius = [](const Polygon2& p) {
+    double r = 0;
+    for (const auto& v : p.pts) r = std::max(r, v.norm());
+    return r;
+  };
+  const double body = radius(bodies_[static_cast<size_t>(o)].shape), robot = radius(robot_shape_);
+  Vec2 d = grasp.position() - at.position();
+  Vec2 away = d.norm() > 1e-6 ? Vec2(d / d.norm()) : Vec2(home_.position() - at.position());
+  if (away.norm() < 1e-9) return grasp;
+  away.normalize();
+  // Far enough that neither the robot nor the body it would carry meets the place.
+  const double back = (d.norm() > 1e-6 ? 2 * body : robot + 2 * body) + 0.05;
+  const Footprint carrying = robot_footprint(o, kPlanningMargin);
+  const double range = m_.problem.world.belief.range;
+  for (double turn : {0.0, M_PI / 4, -M_PI / 4, M_PI / 2, -M_PI / 2}) {
+    Vec2 u(away.x() * std::cos(turn) - away.y() * std::sin(turn),
+           away.x() * std::sin(turn) + away.y() * std::cos(turn));
+    Pose2 p{grasp.x + back * u.x(), grasp.y + back * u.y(), grasp.theta};
+    if ((p.position() - at.position()).norm() > range) continue;
+    if (!fixed_.collides(carrying, p)) return p;
+  }
+  return grasp;
+}
+
 void GeometricWorld::regrip(int o) {
   // The grip was chosen where the body was first believed to be; where it
   // is believed now, standing so may meet a wall. Then it takes the first

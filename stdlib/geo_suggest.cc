@@ -328,9 +328,10 @@ std::vector<uint32_t> GeometricWorld::suggest_parking(int o, const std::vector<u
 
 std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   uint32_t target_region = to;
-  if (regions_[to].owner != o && regions_[to].looks_for == o) {
-    target_region = footprint_handle(o, regions_[to].pose);  // a look for o stands where it would grasp it
-  } else if (regions_[to].owner != o) {
+  // A look for o (a region suggest_looks made) stands back from where it
+  // looks, so that what may be there does not stand in its way.
+  const bool look = regions_[to].owner != o && regions_[to].looks_for == o;
+  if (!look && regions_[to].owner != o) {
     std::vector<uint32_t> c = suggest_placements(o, to);
     if (c.empty()) return {};  // with suggest_placements' reason
     target_region = c.front();
@@ -356,7 +357,7 @@ std::vector<uint32_t> GeometricWorld::suggest_paths(int o, uint32_t to) {
   req.bounds = bounds_;
   req.footprint = robot_footprint(o, kPlanningMargin);
   req.from = home_;
-  req.to = grasp_pose(o, regions_[target_region].pose);
+  req.to = look ? view_pose(o, regions_[to].pose) : grasp_pose(o, regions_[target_region].pose);
   // Around the bodies that are down if that can be done (a path that stands
   // clear of them needs nothing moved), else through them; and when that
   // path crosses bodies after o in the order of moving them (Body::rank),

@@ -340,6 +340,10 @@ class GeometricWorld : public planner::World {
   void sync_view(int o);
   size_t view_mode(int o) const;  // the mode of beliefs_[o] the planner assumes
   void regrip(int o);
+  // Where the robot stands to look for o at `at`: back from where it would
+  // grasp it there, away from the place (clear of the fixed obstacles, in
+  // the sensor's range), else where it would grasp it.
+  Pose2 view_pose(int o, const Pose2& at) const;
   double probability(int o, uint32_t region, bool inside) const;
   bool in_region_at(int o, const Pose2& pose, uint32_t region) const;
   bool overlaps_at(int o, const Pose2& pose, uint32_t region) const;
