@@ -102,8 +102,10 @@ RunRecorder::RunRecorder(const planner::Task& task, const stdlib::GeometricWorld
     for (size_t o = 0; geo_->belief() && o < geo_->beliefs().size(); ++o) {
       if (geo_->beliefs()[o].uncertain()) uncertain_.push_back(static_cast<int>(o));
     }
-    if (geo_->belief()) initial_belief_ = belief_now();
-    if (geo_->belief()) initial_truth_ = geo_->truth();
+    if (geo_->belief()) {
+      initial_belief_ = belief_now();
+      initial_truth_ = geo_->truth();
+    }
   }
   initial_ = literals_now();
   last_ = initial_;

@@ -64,7 +64,7 @@ ExecResult GeometricWorld::pick(int o, uint32_t at, uint32_t path) {
   std::string why;
   // The body is no obstacle on the way to it where it truly is near the
   // aim; a body truly elsewhere is one like any other.
-  const Pose2& t = truth_.empty() ? b.pose : truth_[static_cast<size_t>(o)];
+  const Pose2& t = truth_[static_cast<size_t>(o)];  // read in a partially observed world only
   bool near = !uncertain || std::hypot(t.x - planned.x, t.y - planned.y) <=
                                 2 * m_.problem.world.belief.grasp_tolerance + 1e-9;
   if (!motion_clear(p.path, -1, near ? o : -1, &why)) {

@@ -169,23 +169,37 @@ double GeometricWorld::probability(int o, uint32_t region, bool inside) const {
   const RegionRec& r = regions_[region];
   if (inside && r.owner == o) return belief_->grasp_probability(bb, r.pose.position());
   double p = 0;
-  const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
   for (const auto& m : bb.modes) {
-    // The mode counts when its footprint is inside (meets) the region at
-    // its mean and at eight points of its confidence circle.
-    double rho = belief_->radius(m.sigma);
-    bool all = true, any = false;
-    for (int k = 0; k < (rho > 0 ? 9 : 1); ++k) {
-      double a = (k - 1) * M_PI / 4;
-      Pose2 at{m.mean.x() + (k ? rho * std::cos(a) : 0), m.mean.y() + (k ? rho * std::sin(a) : 0), theta};
-      bool v = inside ? in_region_at(o, at, region) : overlaps_at(o, at, region);
-      all = all && v;
-      any = any || v;
-      if (inside ? !all : any) break;
-    }
-    if (inside ? all : any) p += m.w;
+    if (mode_counts(o, m, region, inside)) p += m.w;
   }
   return p;
+}
+
+bool GeometricWorld::mode_counts(int o, const BeliefMode& m, uint32_t region, bool inside) const {
+  // At the mean and at eight points of the mode's confidence circle: all
+  // inside, or any meeting.
+  const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
+  const double rho = belief_->radius(m.sigma);
+  for (int k = 0; k < (rho > 0 ? 9 : 1); ++k) {
+    double a = (k - 1) * M_PI / 4;
+    Pose2 at{m.mean.x() + (k ? rho * std::cos(a) : 0), m.mean.y() + (k ? rho * std::sin(a) : 0), theta};
+    bool v = inside ? in_region_at(o, at, region) : overlaps_at(o, at, region);
+    if (v != inside) return !inside;
+  }
+  return inside;
+}
+
+bool GeometricWorld::may_look_for(int o) {
+  const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+  if (!belief_ || !beliefs_[static_cast<size_t>(o)].uncertain()) {
+    empty_reason_ = "the pose of '" + name + "' is known";
+    return false;
+  }
+  if (bodies_[static_cast<size_t>(o)].held) {
+    empty_reason_ = "'" + name + "' is held";
+    return false;
+  }
+  return true;
 }
 
 ValueId GeometricWorld::test_true(ir::BuiltinId test, const std::vector<ValueId>& args) {
@@ -232,15 +246,8 @@ double GeometricWorld::believed(ir::BuiltinId test, const std::vector<ValueId>& 
 }
 
 std::vector<uint32_t> GeometricWorld::suggest_looks(int o, uint32_t region) {
+  if (!may_look_for(o)) return {};
   const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
-  if (!belief_ || !beliefs_[static_cast<size_t>(o)].uncertain()) {
-    empty_reason_ = "the pose of '" + name + "' is known";
-    return {};
-  }
-  if (bodies_[static_cast<size_t>(o)].held) {
-    empty_reason_ = "'" + name + "' is held";
-    return {};
-  }
   const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
   const RegionRec& r = regions_[region];
   const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
@@ -268,34 +275,18 @@ std::vector<uint32_t> GeometricWorld::suggest_looks(int o, uint32_t region) {
 }
 
 std::vector<uint32_t> GeometricWorld::suggest_looks_away(int o, uint32_t region) {
+  if (!may_look_for(o)) return {};
   const std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
-  if (!belief_ || !beliefs_[static_cast<size_t>(o)].uncertain()) {
-    empty_reason_ = "the pose of '" + name + "' is known";
-    return {};
-  }
-  if (bodies_[static_cast<size_t>(o)].held) {
-    empty_reason_ = "'" + name + "' is held";
-    return {};
-  }
   // The modes that meet the region; a look at them is planned on its most
   // likely observation, that o is not there, so only while they are
   // together less likely than not.
   const BodyBelief& bb = beliefs_[static_cast<size_t>(o)];
-  const double theta = bodies_[static_cast<size_t>(o)].pose.theta;
   std::vector<size_t> modes;
   double w = 0;
   for (size_t i = 0; i < bb.modes.size(); ++i) {
-    const auto& m = bb.modes[i];
-    double rho = belief_->radius(m.sigma);
-    bool meets = false;
-    for (int k = 0; k < (rho > 0 ? 9 : 1) && !meets; ++k) {
-      double a = (k - 1) * M_PI / 4;
-      Pose2 at{m.mean.x() + (k ? rho * std::cos(a) : 0), m.mean.y() + (k ? rho * std::sin(a) : 0), theta};
-      meets = overlaps_at(o, at, region);
-    }
-    if (meets) {
+    if (mode_counts(o, bb.modes[i], region, false)) {
       modes.push_back(i);
-      w += m.w;
+      w += bb.modes[i].w;
     }
   }
   if (w >= 0.5) {

@@ -498,12 +498,15 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       r.value = seq(suggest_paths(o, to), true);
       break;
     }
-    case Builtin::kSuggestLooks: {
+    case Builtin::kSuggestLooks:
+    case Builtin::kSuggestLooksAway: {
       int o = object_of(args[0]);
       uint32_t reg = region_of(args[1]);
       if (!need_body(o)) return r;
       if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
-      r.value = seq(suggest_looks(o, reg), false);
+      r.value =
+          seq(builtin_of(fn) == Builtin::kSuggestLooks ? suggest_looks(o, reg) : suggest_looks_away(o, reg),
+              false);
       r.not_applicable = !belief_ || !beliefs_[static_cast<size_t>(o)].uncertain();
       break;
     }
@@ -512,15 +515,6 @@ planner::CallResult GeometricWorld::call_unguarded(ir::BuiltinId fn, const std::
       if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
       double p = regions_[reg].look_p;
       r.value = task_.values.real(p > 0.01 ? 1 / p : 100);
-      break;
-    }
-    case Builtin::kSuggestLooksAway: {
-      int o = object_of(args[0]);
-      uint32_t reg = region_of(args[1]);
-      if (!need_body(o)) return r;
-      if (reg == UINT32_MAX) return planner::CallResult{false, 0, "not a region"};
-      r.value = seq(suggest_looks_away(o, reg), false);
-      r.not_applicable = !belief_ || !beliefs_[static_cast<size_t>(o)].uncertain();
       break;
     }
     // Tests and primitives are not called (test() and execute() take them).

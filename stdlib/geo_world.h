@@ -345,6 +345,12 @@ class GeometricWorld : public planner::World {
   // the sensor's range), else where it would grasp it.
   Pose2 view_pose(int o, const Pose2& at) const;
   double probability(int o, uint32_t region, bool inside) const;
+  // Does mode m of body o count as inside (or as meeting) the region, all
+  // over its confidence circle (or anywhere on it)?
+  bool mode_counts(int o, const BeliefMode& m, uint32_t region, bool inside) const;
+  // Is body o uncertain and down, so that there is something to look for?
+  // Otherwise empty_reason_ says why not.
+  bool may_look_for(int o);
   bool in_region_at(int o, const Pose2& pose, uint32_t region) const;
   bool overlaps_at(int o, const Pose2& pose, uint32_t region) const;
   std::vector<uint32_t> suggest_looks(int o, uint32_t region);
