@@ -1,6 +1,8 @@
 // The token-stream formatter.
 #include "frontend/format.h"
 
+#include <cctype>
+#include <cstring>
 #include <vector>
 
 #include "frontend/lexer.h"
@@ -86,6 +88,17 @@ bool spaced_braces(const std::vector<Token>& toks, size_t open) {
     }
   }
   return false;
+}
+
+// Whether writing `next` right after `out` would lex as other tokens than
+// the two written apart: `<` then `=` reads as `<=`, `a` then `b` as `ab`.
+bool would_glue(const std::string& out, const std::string& next) {
+  if (out.empty() || next.empty()) return false;
+  char c = out.back(), d = next.front();
+  auto word = [](char x) { return std::isalnum(static_cast<unsigned char>(x)) || x == '_'; };
+  auto digit = [](char x) { return std::isdigit(static_cast<unsigned char>(x)) != 0; };
+  return (std::strchr("=!<>", c) && d == '=') || (word(c) && word(d)) || (digit(c) && d == '.') ||
+         (c == '.' && digit(d));
 }
 
 }  // namespace
@@ -176,6 +189,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
       } else if (t.kind == Tok::kRBrace && !braces.empty() && braces.back() == kTight) {
         space = false;
       }
+      if (!space && t.kind != Tok::kComment && would_glue(o, spelling(t))) space = true;
       if (space) o += " ";
     }
 

@@ -46,5 +46,15 @@ TEST(Format, KeepsCommentsAndIsIdempotent) {
   EXPECT_EQ(tokens(once), tokens(src));
 }
 
+// Found by the fuzzer: `set< =` written tight read back as `set <=`.
+TEST(Format, NeverGluesTwoTokensIntoOne) {
+  for (std::string src : {"domain d\nfluent F(): set< = x\n", "domain d\nfluent F(): set< == x\n",
+                          "domain d\nfluent F(): set<< = x\n", "domain d\nfluent F(): set<>= x\n"}) {
+    std::string once = fmt(src);
+    EXPECT_EQ(tokens(once), tokens(src)) << once;
+    EXPECT_EQ(fmt(once), once);
+  }
+}
+
 }  // namespace
 }  // namespace hpn::frontend
