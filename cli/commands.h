@@ -47,6 +47,7 @@ struct SolveOptions {
   uint64_t seed = 0;
   double fail_rate = 0, slip = 0;
   uint64_t max_expansions = planner::kDefaultMaxExpansions;
+  bool max_expansions_given = false;  // unsaid, PDDL has no cap: time and memory govern
   double timeout = planner::kDefaultTimeoutSeconds;
   uint64_t max_replans = planner::kDefaultMaxReplans;
   double weight = -1;  // < 0: the search's default

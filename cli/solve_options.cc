@@ -3,6 +3,7 @@
 #include "cli/solve_options.h"
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <sstream>
 #include <vector>
 
@@ -53,7 +54,8 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   add_number_option(app, "--fail-rate", o.fail_rate, 0, 1, "probability that a primitive fails (default 0)");
   add_number_option(app, "--slip", o.slip, 0, 1e6, "displace each placed body by up to D metres (default 0)");
   add_integer_option(app, "--max-expansions", o.max_expansions, 0, kMaxInteger,
-                     "expansions per PLAN call (default 200000)");
+                     "expansions per PLAN call (default 200000; none for PDDL)")
+      ->each([&o](const std::string&) { o.max_expansions_given = true; });
   add_number_option(app, "--timeout", o.timeout, 0, 1e9, "seconds for the whole run (default 300)");
   add_integer_option(app, "--max-replans", o.max_replans, 0, kMaxInteger,
                      "replans over the whole run (default 100)");
@@ -138,7 +140,9 @@ constexpr uint64_t kImproveWork = 30000000;
 
 planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geometric) {
   planner::HpnOptions ho;
-  ho.max_expansions = o.max_expansions;
+  // PDDL, as in Fast Downward: no expansion cap unless one is given; the
+  // time and memory limits govern.
+  ho.max_expansions = grounded && !o.max_expansions_given ? UINT64_MAX : o.max_expansions;
   ho.timeout_seconds = o.timeout;
   ho.max_replans = o.max_replans;
   ho.flat = o.flat;

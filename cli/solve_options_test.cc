@@ -110,6 +110,13 @@ TEST(SolveOptions, DefaultsCarriedOver) {
   EXPECT_EQ(h.memory_limit_mb, (planner::physical_memory_bytes() >> 20) / 2);
 }
 
+TEST(SolveOptions, PddlHasNoExpansionCapUnlessGiven) {
+  EXPECT_EQ(options_for("", Kind::kPddl).max_expansions, UINT64_MAX);
+  EXPECT_EQ(options_for("--max-expansions 12", Kind::kPddl).max_expansions, 12u);
+  EXPECT_EQ(options_for("--max-expansions 200000", Kind::kPddl).max_expansions, 200000u);
+  EXPECT_EQ(options_for("", Kind::kWorld).max_expansions, planner::kDefaultMaxExpansions);
+}
+
 TEST(SolveOptions, ValuesCarriedOver) {
   HpnOptions h = options_for(
       "--max-expansions 12 --timeout 2.5 --max-replans 4 --flat --fail-rate 0.5 --seed 9 --memory-limit 300",

@@ -1,5 +1,6 @@
 // PDDL in: a reader for the classical subset (:strips, :typing,
-// :negative-preconditions, :equality, :action-costs) with the same
+// :negative-preconditions, :equality, :action-costs with constant costs and
+// with functions of the objects) with the same
 // diagnostics as .hpn, and its translation into the .hpn AST, so that one
 // lowering produces the IR (docs/pddl.md):
 //   * each action becomes one operator per effect literal, that literal its
@@ -59,7 +60,8 @@ struct Action {
   std::vector<TypedName> params;
   std::vector<Literal> pre;
   std::vector<Literal> eff;
-  double cost = 0;
+  double cost = 0;               // the constant part of its (increase (total-cost) ...) effects
+  std::vector<Atom> cost_terms;  // and the functions it adds: (increase (total-cost) (f ?a))
   bool has_cost = false;
 };
 
@@ -70,7 +72,14 @@ struct Domain {
   std::vector<TypedName> constants;
   std::vector<Predicate> predicates;
   std::vector<Action> actions;
+  std::vector<Predicate> functions;  // numeric functions of objects, but total-cost
   bool action_costs = false;
+};
+
+// `(= (f a b) 5)` in :init.
+struct Assignment {
+  Atom atom;
+  double value = 0;
 };
 
 struct Problem {
@@ -78,6 +87,7 @@ struct Problem {
   ir::SourceLoc loc, name_loc, domain_loc;
   std::vector<TypedName> objects;
   std::vector<Atom> init;
+  std::vector<Assignment> values;
   std::vector<Literal> goal;
 };
 

@@ -3,6 +3,7 @@
 // interpretation of domains and problems.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <memory>
 
 #include "frontend/parser.h"
@@ -149,6 +150,38 @@ class Interpreter {
     return out;
   }
 
+  static bool is_total_cost(const Node& n) {
+    return n.list && n.kids.size() == 1 && !n.kids[0]->list && n.kids[0]->text == "total-cost";
+  }
+
+  double number(const Node& n) {
+    const std::string& w = word(n, "a non-negative number");
+    char* end = nullptr;
+    double v = std::strtod(w.c_str(), &end);
+    if (!end || *end || !(v >= 0) || !std::isfinite(v)) expected(n, "a non-negative number");
+    return v;
+  }
+
+  // (:functions (f ?a - t) - number ...): every function but total-cost.
+  void functions(const Node& sec, Domain* d) {
+    for (size_t j = 1; j < sec.kids.size(); ++j) {
+      const Node& k = *sec.kids[j];
+      if (!k.list && k.text == "-") {
+        if (j + 1 >= sec.kids.size()) expected(k, "a type after '-'");
+        const Node& t = *sec.kids[++j];
+        if (t.list || t.text != "number") {
+          d_.report(DiagKind::PddlUnsupported, t.loc, {"a function of another type than number"});
+          throw Failed{};
+        }
+        continue;
+      }
+      const Node& f = list(k, "(function ?args)");
+      if (f.kids.empty()) expected(f, "a function name");
+      const std::string& name = word(*f.kids[0], "a function name");
+      if (name != "total-cost") d->functions.push_back(Predicate{name, typed_list(f, 1, true), f.loc});
+    }
+  }
+
   Term term(const Node& n) {
     const std::string& w = word(n, "a term");
     return Term{w, w[0] == '?', n.loc};
@@ -179,11 +212,17 @@ class Interpreter {
       throw Failed{};
     }
     if (!head.list && effect && (head.text == "increase")) {
-      if (l.kids.size() != 3 || !l.kids[2] || l.kids[2]->list) expected(l, "(increase (total-cost) NUMBER)");
-      char* end = nullptr;
-      double v = std::strtod(l.kids[2]->text.c_str(), &end);
-      if (!end || *end || !(v >= 0)) expected(*l.kids[2], "a non-negative number");
-      act->cost += v;
+      if (l.kids.size() != 3) expected(l, "(increase (total-cost) COST)");
+      if (!is_total_cost(*l.kids[1])) {
+        d_.report(DiagKind::PddlUnsupported, l.kids[1]->loc,
+                  {"a numeric effect on another fluent than total-cost"});
+        throw Failed{};
+      }
+      if (l.kids[2]->list) {
+        act->cost_terms.push_back(atom(*l.kids[2]));
+      } else {
+        act->cost += number(*l.kids[2]);
+      }
       act->has_cost = true;
       return;
     }
@@ -241,7 +280,7 @@ class Interpreter {
               Predicate{word(*p.kids[0], "a predicate name"), typed_list(p, 1, true), p.loc});
         }
       } else if (key == ":functions") {
-        continue;  // (total-cost) - number: only action costs are read
+        functions(sec, d);
       } else if (key == ":action") {
         Action a;
         a.loc = sec.loc;
@@ -287,7 +326,12 @@ class Interpreter {
       } else if (key == ":init") {
         for (size_t j = 1; j < sec.kids.size(); ++j) {
           const Node& a = list(*sec.kids[j], "an atom");
-          if (!a.kids.empty() && !a.kids[0]->list && a.kids[0]->text == "=") continue;  // (= (total-cost) 0)
+          if (!a.kids.empty() && !a.kids[0]->list && a.kids[0]->text == "=") {
+            if (a.kids.size() != 3) expected(a, "(= (FUNCTION ARGS) NUMBER)");
+            if (is_total_cost(*a.kids[1])) continue;  // (= (total-cost) 0)
+            p->values.push_back(Assignment{atom(*a.kids[1]), number(*a.kids[2])});
+            continue;
+          }
           p->init.push_back(atom(a));
         }
       } else if (key == ":goal") {

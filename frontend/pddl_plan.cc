@@ -68,6 +68,8 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
   std::set<std::string> state;
   const std::map<std::string, std::string> none;
   for (const auto& a : p.init) state.insert(atom_text(a, none));
+  std::map<std::string, double> value;  // of each function term given in :init
+  for (const auto& v : p.values) value[atom_text(v.atom, none)] = v.value;
   *cost = 0;
   for (size_t i = 0; i < plan.size(); ++i) {
     const PlanStep& s = plan[i];
@@ -112,7 +114,13 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
     for (const auto& l : act->eff) {
       if (!l.negated) state.insert(atom_text(l.atom, b));
     }
-    *cost += d.action_costs ? act->cost : 1;
+    double step_cost = d.action_costs ? act->cost : 1;
+    for (const auto& t : d.action_costs ? act->cost_terms : std::vector<Atom>{}) {
+      auto it = value.find(atom_text(t, b));
+      if (it == value.end()) return illegal("its cost " + atom_text(t, b) + " has no value in :init");
+      step_cost += it->second;
+    }
+    *cost += step_cost;
   }
   for (const auto& l : p.goal) {
     std::string t = atom_text(l.atom, none);

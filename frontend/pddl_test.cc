@@ -58,7 +58,9 @@ TEST(PddlPlan, RejectsALineThatIsNotAStep) {
 
 struct Sim {
   Compilation c{""};
-  Sim() { EXPECT_TRUE(c.compile_text(kDomain, kProblem)); }
+  explicit Sim(const char* domain = kDomain, const char* problem = kProblem) {
+    EXPECT_TRUE(c.compile_text(domain, problem)) << c.diags().render_text(c.sources());
+  }
   // "" when the plan is valid, else the first diagnostic's text.
   std::string run(const std::string& plan_text, double* cost = nullptr) {
     uint32_t f = c.sources().add("plan.txt", plan_text);
@@ -88,6 +90,40 @@ TEST(PddlPlan, NamesTheFirstIllegalStepAndWhy) {
   EXPECT_EQ(s.run("(go x)\n"), "step 1 (go x): 'go' takes 2 arguments, not 1");
   EXPECT_EQ(s.run("(go x w)\n"), "step 1 (go x w): unknown object 'w'");
   EXPECT_EQ(s.run("(go x y)\n"), "the goal (at z) does not hold after 1 steps");
+}
+
+std::string compile_errors(const std::string& domain, const std::string& problem);
+
+const char* kRoads = R"((define (domain roads)
+  (:requirements :strips :action-costs)
+  (:predicates (at ?p) (road ?a ?b))
+  (:functions (total-cost) - number (len ?a ?b) - number (toll) - number)
+  (:action go :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b))
+   :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (len ?a ?b)) (increase (total-cost) 1)))
+  (:action fly :parameters (?a ?b) :precondition (at ?a)
+   :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (toll)))))
+)";
+const char* kRoadsProblem = R"((define (problem r) (:domain roads) (:objects x y z)
+  (:init (at x) (road x y) (road y z) (= (len x y) 2.5) (= (toll) 7) (= (total-cost) 0)) (:goal (at z)))
+)";
+
+TEST(PddlPlan, CostsAreFunctionsOfTheObjects) {
+  Sim s(kRoads, kRoadsProblem);
+  double cost = 0;
+  EXPECT_EQ(s.run("(go x y)\n(fly y z)\n", &cost), "");
+  EXPECT_EQ(cost, 2.5 + 1 + 7);
+  EXPECT_EQ(s.run("(go x y)\n(go y z)\n"), "step 2 (go y z): its cost (len y z) has no value in :init");
+}
+
+TEST(PddlTranslate, CostFunctionsAreChecked) {
+  std::string d = kRoads;
+  d.replace(d.find("(len ?a ?b))"), 11, "(lenn ?a ?b)");
+  EXPECT_NE(compile_errors(d, kRoadsProblem).find("unknown function 'lenn'; did you mean 'len'?"),
+            std::string::npos)
+      << compile_errors(d, kRoadsProblem);
+  d = kRoads;
+  d.replace(d.find("(len ?a ?b))"), 11, "(len ?a)");
+  EXPECT_NE(compile_errors(d, kRoadsProblem).find("error"), std::string::npos);
 }
 
 TEST(PddlWrite, AnHpnDomainRoundTripsThroughPddl) {

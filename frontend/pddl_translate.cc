@@ -89,6 +89,7 @@ class Translator {
  public:
   Translator(const Domain& d, DiagEngine& diags) : d_(d), diags_(diags) {
     for (size_t i = 0; i < d.predicates.size(); ++i) pred_index_[d.predicates[i].name] = i;
+    for (size_t i = 0; i < d.functions.size(); ++i) func_index_[d.functions[i].name] = i;
     static_.assign(d.predicates.size(), true);
     for (const auto& a : d.actions) {
       for (const auto& e : a.eff) {
@@ -98,15 +99,19 @@ class Translator {
     }
   }
 
-  bool check_atom(const Atom& a, const std::map<std::string, std::string>* vars) {
-    auto it = pred_index_.find(a.pred);
-    if (it == pred_index_.end()) {
+  // A predicate's atom (a function's, with `function`) whose variables are in `vars`.
+  bool check_atom(const Atom& a, const std::map<std::string, std::string>* vars, bool function = false) {
+    const auto& index = function ? func_index_ : pred_index_;
+    const auto& decls = function ? d_.functions : d_.predicates;
+    auto it = index.find(a.pred);
+    if (it == index.end()) {
       std::vector<std::string> names;
-      for (const auto& p : d_.predicates) names.push_back(p.name);
-      diags_.report(DiagKind::PddlUndefined, a.loc, {"predicate", a.pred, did_you_mean(a.pred, names)});
+      for (const auto& p : decls) names.push_back(p.name);
+      diags_.report(DiagKind::PddlUndefined, a.loc,
+                    {function ? "function" : "predicate", a.pred, did_you_mean(a.pred, names)});
       return false;
     }
-    const Predicate& p = d_.predicates[it->second];
+    const Predicate& p = decls[it->second];
     if (p.params.size() != a.args.size()) {
       diags_.report(DiagKind::PddlArity, a.loc,
                     {a.pred, std::to_string(p.params.size()), p.params.size() == 1 ? "" : "s",
@@ -136,19 +141,83 @@ class Translator {
       out->types.push_back(ast::TypeDecl{t.loc, t.name, t.type, t.loc});
     }
     for (const auto& p : d_.predicates) {
-      ast::FluentDecl f;
-      f.loc = p.loc;
-      f.name = p.name;
-      std::set<std::string> used;
-      for (const auto& a : p.params) {
-        std::string n = a.name;  // (in ?obj ?obj) is sloppy but common: number the repeats
-        for (int k = 2; !used.insert(n).second; ++k) n = a.name + "_" + std::to_string(k);
-        f.params.push_back(ast::ParamDecl{a.loc, n, named_type(a.type, a.where_type())});
-      }
+      ast::FluentDecl f = fluent_of(p);
       f.value = named_type("bool", p.loc);
       out->fluents.push_back(std::move(f));
     }
+    for (const auto& fn : d_.functions) out->fluents.push_back(function(fn));
     for (const auto& a : d_.actions) action(a, out);
+  }
+
+  // The fluent of a predicate or function, its value type still to set.
+  static ast::FluentDecl fluent_of(const Predicate& p) {
+    ast::FluentDecl f;
+    f.loc = p.loc;
+    f.name = p.name;
+    std::set<std::string> used;
+    for (const auto& a : p.params) {
+      std::string n = a.name;  // (in ?obj ?obj) is sloppy but common: number the repeats
+      for (int k = 2; !used.insert(n).second; ++k) n = a.name + "_" + std::to_string(k);
+      f.params.push_back(ast::ParamDecl{a.loc, n, named_type(a.type, a.where_type())});
+    }
+    return f;
+  }
+
+  // A numeric function of the objects: a stored fluent `f(args): real?`,
+  // `nothing` where the problem gives it no value.
+  static ast::FluentDecl function(const Predicate& fn) {
+    ast::FluentDecl f = fluent_of(fn);
+    f.value.kind = ast::TypeExpr::kOptional;
+    f.value.loc = fn.loc;
+    f.value.elem = std::make_unique<ast::TypeExpr>(named_type("real", fn.loc));
+    return f;
+  }
+
+  // The operator's cost: the action's constant part plus each function term,
+  // bound by `exists _costK in { _costKv for f(args) = _costKv in start }`
+  // (one candidate: the function's value; none where it has no value, which
+  // makes the instance inapplicable).
+  void cost(const Action& a, ast::OperatorDecl* o) {
+    auto sum = std::make_unique<ast::Expr>();
+    sum->kind = ast::ExprKind::kReal;
+    sum->rval = a.cost;
+    sum->loc = a.loc;
+    int k = 0;
+    for (const auto& t : a.cost_terms) {
+      std::string var = "_cost" + std::to_string(++k);
+      auto e = std::make_unique<ast::Expr>();
+      e->kind = ast::ExprKind::kCompr;
+      e->loc = t.loc;
+      e->name = t.pred;
+      e->name_loc = t.loc;
+      e->from_start = true;
+      e->elem = name_expr(var + "v", t.loc);
+      e->pattern_value = name_expr(var + "v", t.loc);
+      for (const auto& arg : t.args) e->pattern_args.push_back(name_expr(arg.name, arg.loc));
+      ast::Clause c;
+      c.kind = ast::ClauseKind::kExists;
+      c.loc = t.loc;
+      c.var = var;
+      c.var_loc = t.loc;
+      c.expr = std::move(e);
+      o->clauses.push_back(std::move(c));
+      if (k == 1 && a.cost == 0) {
+        sum = name_expr(var, t.loc);
+        continue;
+      }
+      auto plus = std::make_unique<ast::Expr>();
+      plus->kind = ast::ExprKind::kBinary;
+      plus->bin = ast::BinOp::kAdd;
+      plus->loc = t.loc;
+      plus->kids.push_back(std::move(sum));
+      plus->kids.push_back(name_expr(var, t.loc));
+      sum = std::move(plus);
+    }
+    ast::Clause c;
+    c.kind = ast::ClauseKind::kCost;
+    c.loc = a.loc;
+    c.expr = std::move(sum);
+    o->clauses.push_back(std::move(c));
   }
 
   void action(const Action& a, ast::Domain* out) {
@@ -168,6 +237,7 @@ class Translator {
       }
     }
     for (const auto& l : a.eff) ok = check_atom(l.atom, &vars) && ok;
+    for (const auto& t : a.cost_terms) ok = check_atom(t, &vars, true) && ok;
     if (!ok) return;
     int k = 0;
     for (size_t e = 0; e < a.eff.size(); ++e) {
@@ -208,17 +278,7 @@ class Translator {
       prim.prim_loc = a.loc;
       for (const auto& p : a.params) prim.args.push_back(name_expr(p.name, p.loc));
       o.clauses.push_back(std::move(prim));
-      if (d_.action_costs) {
-        ast::Clause cost;
-        cost.kind = ast::ClauseKind::kCost;
-        cost.loc = a.loc;
-        auto v = std::make_unique<ast::Expr>();
-        v->kind = ast::ExprKind::kReal;
-        v->rval = a.cost;
-        v->loc = a.loc;
-        cost.expr = std::move(v);
-        o.clauses.push_back(std::move(cost));
-      }
+      if (d_.action_costs) cost(a, &o);
       out->operators.push_back(std::move(o));
     }
   }
@@ -476,6 +536,15 @@ class Translator {
     for (const auto& a : p.init) {
       if (check_atom(a, nullptr)) out->init.push_back(to_literal(a, false));
     }
+    for (const auto& v : p.values) {
+      if (!check_atom(v.atom, nullptr, true)) continue;
+      ast::Literal l = to_literal(v.atom, false);
+      l.value = std::make_unique<ast::Expr>();
+      l.value->kind = ast::ExprKind::kReal;
+      l.value->rval = v.value;
+      l.value->loc = v.atom.loc;
+      out->init.push_back(std::move(l));
+    }
     for (const auto& l : p.goal) {
       if (l.equality) {
         diags_.report(DiagKind::PddlUnsupported, l.atom.loc, {"equality in a goal"});
@@ -489,6 +558,7 @@ class Translator {
   const Domain& d_;
   DiagEngine& diags_;
   std::map<std::string, size_t> pred_index_;
+  std::map<std::string, size_t> func_index_;
   std::vector<bool> static_;
 };
 

@@ -31,6 +31,16 @@ check() {  # domain problem [expected status]
 }
 
 check "$here/deliver-domain.pddl" "$here/deliver-p1.pddl"
+check "$here/roads-domain.pddl" "$here/roads-p1.pddl"
+# Costs that are functions: a drive on a road without a length is refused by both validators.
+printf '(drive car a c)\n(drive car c d)\n' > "$tmp/roads-bad"
+if "$hpn" validate "$here/roads-domain.pddl" "$here/roads-p1.pddl" "$tmp/roads-bad" 2> "$tmp/why"; then
+  fail=$((fail + 1)); echo "FAIL: a plan with an undefined cost was accepted"
+elif grep -q 'roads-bad:2:1: error: step 2 (drive car c d): its cost (road-length c d) has no value in :init' "$tmp/why"; then
+  pass=$((pass + 1))
+else fail=$((fail + 1)); echo "FAIL: undefined cost diagnosis: $(cat "$tmp/why")"; fi
+python3 "$here/validate.py" "$here/roads-domain.pddl" "$here/roads-p1.pddl" "$tmp/roads-bad" > /dev/null \
+  && { fail=$((fail + 1)); echo "FAIL: validate.py accepted an undefined cost"; } || pass=$((pass + 1))
 if [ -d "$ipc" ]; then
   for p in $ipc_cases; do
     check "$ipc/$(dirname $p)/domain.pddl" "$ipc/$p.pddl"

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """An independent PDDL plan validator for the tests (it shares no code with
-hpn): STRIPS with typing, negative preconditions, equality and action costs.
+hpn): STRIPS with typing, negative preconditions, equality and action costs
+(constants, and functions of the objects given in :init).
 
   validate.py DOMAIN PROBLEM PLAN     exit 0 when the plan is valid
 """
@@ -64,7 +65,7 @@ def main():
                 elif key == ":effect":
                     a["eff"] = conj(val)
             actions[sec[1]] = a
-    types, state, goal = {}, set(), []
+    types, state, goal, values = {}, set(), [], {}
     for sec in dom[2:]:
         if sec[0] == ":constants":
             types.update(dict(typed(sec[1:])))
@@ -73,6 +74,7 @@ def main():
             types.update(dict(typed(sec[1:])))
         elif sec[0] == ":init":
             state |= {tuple(a) for a in sec[1:] if a[0] != "="}
+            values.update({tuple(a[1]): float(a[2]) for a in sec[1:] if a[0] == "="})
         elif sec[0] == ":goal":
             goal = conj(sec[1])
 
@@ -114,7 +116,14 @@ def main():
         adds, dels = [], []
         for lit in a["eff"]:
             if lit[0] == "increase":
-                total += float(lit[2])
+                if isinstance(lit[2], list):
+                    term = ground(lit[2], b)
+                    if term not in values:
+                        print(f"step {n}: cost {term} has no value")
+                        return 1
+                    total += values[term]
+                else:
+                    total += float(lit[2])
             elif lit[0] == "not":
                 dels.append(ground(lit[1], b))
             else:

@@ -1,0 +1,1 @@
+ir ../../pddl/roads-domain.pddl ../../pddl/roads-p1.pddl
