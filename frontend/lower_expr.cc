@@ -399,7 +399,17 @@ ir::Expr Lowerer::lower_binary(const ast::Expr& e, Scope& s) {
                          tname(a.type) + " and " + tname(b.type)});
         }
         ir::TypeRef ea = elem_type(a.type);
-        out.type = m_.types.set_of(m_.types.kind(ea) == TypeKind::kUnknown ? elem_type(b.type) : ea);
+        if (m_.types.kind(ea) == TypeKind::kUnknown) ea = elem_type(b.type);
+        // A union of two entity types' sets holds their nearest common ancestor.
+        ir::TypeRef eb = elem_type(b.type);
+        if (add && m_.types.kind(ea) == TypeKind::kEntity && m_.types.kind(eb) == TypeKind::kEntity) {
+          ir::TypeId x = m_.types.node(ea).entity, y = m_.types.node(eb).entity;
+          for (int guard = 0; x.valid() && !th_.is_subtype(y, x) && guard < 100000; ++guard) {
+            x = x.index() < th_.parent.size() ? th_.parent[x.index()] : ir::TypeId();
+          }
+          if (x.valid()) ea = m_.types.entity(x);
+        }
+        out.type = m_.types.set_of(ea);
       } else {
         out.kind = add ? ExprKind::kAdd : ExprKind::kSub;
         need(a, t_real_, add ? "+" : "-");

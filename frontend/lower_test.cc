@@ -49,6 +49,22 @@ operator Pick(O: Object) achieves Holding() = O {
   EXPECT_EQ(r.messages(), "argument 3 ('p') of 'pick': expected path, found nothing\n");
 }
 
+TEST(Lower, AUnionOfSiblingTypesHoldsTheirParent) {
+  auto r = compile(kHeader + R"(
+type Cup < Object
+type Pot < Dish
+operator Wash(O: Dish) achieves Clean(O) {
+  define Mixed = objects(Pot) + objects(Cup)
+  define Dishes = objects(Pot) + objects(Dish)
+  prim scrub(O)
+}
+)");
+  ASSERT_TRUE(r.ok) << r.messages();
+  const ir::Operator& o = r.c->module().operators[0];
+  EXPECT_EQ(r.c->module().type_name(o.slots[1].type), "set<Object>");
+  EXPECT_EQ(r.c->module().type_name(o.slots[2].type), "set<Dish>");
+}
+
 TEST(Lower, SlotsAndLevels) {
   auto r = compile(kHeader + R"(
 operator Wash(O: Dish) achieves Clean(O) {

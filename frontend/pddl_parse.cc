@@ -8,6 +8,7 @@
 
 #include "frontend/parser.h"
 #include "frontend/pddl.h"
+#include "frontend/pddl_types.h"
 #include "ir/symbols.h"
 
 namespace hpn::frontend::pddl {
@@ -122,6 +123,15 @@ class Interpreter {
     return n;
   }
 
+  // (either a b ...), spelled as pddl_types.h says.
+  std::string either(const Node& t) {
+    if (t.kids.size() < 2 || t.kids[0]->list || t.kids[0]->text != "either")
+      expected(t, "a type or (either TYPE ...)");
+    std::vector<std::string> alts;
+    for (size_t k = 1; k < t.kids.size(); ++k) alts.push_back(word(*t.kids[k], "a type"));
+    return either_type(alts);
+  }
+
   // "a b - t c - u d" -> typed names (untyped ones are objects).
   std::vector<TypedName> typed_list(const Node& n, size_t from, bool vars) {
     std::vector<TypedName> out;
@@ -131,12 +141,9 @@ class Interpreter {
       if (!k.list && k.text == "-") {
         if (i + 1 >= n.kids.size()) expected(k, "a type after '-'");
         const Node& t = *n.kids[++i];
-        if (t.list) {
-          d_.report(DiagKind::PddlUnsupported, t.loc, {"'either' types"});
-          throw Failed{};
-        }
+        std::string type = t.list ? either(t) : t.text;
         for (size_t j = out.size() - pending; j < out.size(); ++j) {
-          out[j].type = t.text;
+          out[j].type = type;
           out[j].type_loc = t.loc;
         }
         pending = 0;

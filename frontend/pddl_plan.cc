@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "frontend/pddl.h"
+#include "frontend/pddl_types.h"
 #include "ir/symbols.h"
 
 namespace hpn::frontend::pddl {
@@ -53,18 +54,11 @@ bool parse_plan(const SourceManager& sm, uint32_t file, DiagEngine& diags, std::
 
 bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep>& plan, DiagEngine& diags,
                    double* cost) {
-  std::map<std::string, std::string> parent{{"object", ""}};
-  for (const auto& t : d.types) parent[t.name] = t.type;
+  const TypeTable types(d, {}, nullptr);
   std::map<std::string, std::string> type_of;
   for (const auto& o : d.constants) type_of[o.name] = o.type;
   for (const auto& o : p.objects) type_of[o.name] = o.type;
-  auto is_a = [&](std::string t, const std::string& want) {
-    for (int guard = 0; guard < 1000 && !t.empty(); ++guard) {
-      if (t == want) return true;
-      t = parent.count(t) ? parent[t] : "";
-    }
-    return want == "object";
-  };
+  auto is_a = [&](const std::string& t, const std::string& want) { return types.is_a(t, want); };
   std::set<std::string> state;
   const std::map<std::string, std::string> none;
   for (const auto& a : p.init) state.insert(atom_text(a, none));

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "frontend/pddl.h"
+#include "frontend/pddl_types.h"
 
 namespace hpn::frontend::pddl {
 namespace {
@@ -87,7 +88,8 @@ constexpr size_t kMaxElementsForFour = 30;
 
 class Translator {
  public:
-  Translator(const Domain& d, DiagEngine& diags) : d_(d), diags_(diags) {
+  Translator(const Domain& d, const Problem* p, DiagEngine& diags)
+      : d_(d), diags_(diags), types_(d, value_names(d, p), &diags) {
     for (size_t i = 0; i < d.predicates.size(); ++i) pred_index_[d.predicates[i].name] = i;
     for (size_t i = 0; i < d.functions.size(); ++i) func_index_[d.functions[i].name] = i;
     static_.assign(d.predicates.size(), true);
@@ -97,6 +99,47 @@ class Translator {
         if (it != pred_index_.end()) static_[it->second] = false;
       }
     }
+  }
+
+  static std::set<std::string> value_names(const Domain& d, const Problem* p) {
+    std::set<std::string> out;
+    for (const auto& c : d.constants) out.insert(c.name);
+    if (p) {
+      for (const auto& o : p->objects) out.insert(o.name);
+    }
+    return out;
+  }
+
+  // The hpn type of a parameter's PDDL type; an unknown alternative of an
+  // `either` is reported here (a plain unknown type by the lowering).
+  ast::TypeExpr type_of(const std::string& type, ir::SourceLoc loc) {
+    std::vector<std::string> alts = alternatives(type);
+    if (alts.size() > 1) {
+      for (const auto& a : alts) {
+        if (!types_.known(a)) diags_.report(DiagKind::PddlUndefined, loc, {"type", a, ""});
+      }
+    }
+    return named_type(types_.hpn_type(type), loc);
+  }
+
+  // objects(T), or objects(A) + objects(B) for (either A B).
+  ExprPtr objects_expr(const std::string& type, ir::SourceLoc loc) const {
+    ExprPtr out;
+    for (const auto& a : alternatives(type)) {
+      ExprPtr one = objects_of(types_.hpn_name(a), loc);
+      if (!out) {
+        out = std::move(one);
+        continue;
+      }
+      auto plus = std::make_unique<ast::Expr>();
+      plus->kind = ast::ExprKind::kBinary;
+      plus->bin = ast::BinOp::kAdd;
+      plus->loc = loc;
+      plus->kids.push_back(std::move(out));
+      plus->kids.push_back(std::move(one));
+      out = std::move(plus);
+    }
+    return out;
   }
 
   // A predicate's atom (a function's, with `function`) whose variables are in `vars`.
@@ -133,12 +176,14 @@ class Translator {
     out->name_loc = d_.name_loc;
     out->loc = d_.loc;
     out->types.push_back(ast::TypeDecl{d_.loc, "object", "", {}});
-    std::set<std::string> declared{"object"};
-    for (const auto& t : d_.types) declared.insert(t.name);
-    for (const auto& t : d_.types) {
-      if (t.name == "object") continue;
-      if (!declared.count(t.type)) diags_.report(DiagKind::PddlUndefined, t.loc, {"type", t.type, ""});
-      out->types.push_back(ast::TypeDecl{t.loc, t.name, t.type, t.loc});
+    for (const auto& [name, parent] : types_.tree()) {
+      ir::SourceLoc loc;
+      for (const auto& t : d_.types) {
+        if (t.name == name && !loc.valid) loc = t.loc;
+        if (t.type.rfind("(either", 0) == 0)
+          diags_.report(DiagKind::PddlUnsupported, t.where_type(), {"an 'either' type as a type's parent"});
+      }
+      out->types.push_back(ast::TypeDecl{loc, types_.hpn_name(name), types_.hpn_name(parent), loc});
     }
     for (const auto& p : d_.predicates) {
       ast::FluentDecl f = fluent_of(p);
@@ -150,7 +195,7 @@ class Translator {
   }
 
   // The fluent of a predicate or function, its value type still to set.
-  static ast::FluentDecl fluent_of(const Predicate& p) {
+  ast::FluentDecl fluent_of(const Predicate& p) {
     ast::FluentDecl f;
     f.loc = p.loc;
     f.name = p.name;
@@ -158,14 +203,14 @@ class Translator {
     for (const auto& a : p.params) {
       std::string n = a.name;  // (in ?obj ?obj) is sloppy but common: number the repeats
       for (int k = 2; !used.insert(n).second; ++k) n = a.name + "_" + std::to_string(k);
-      f.params.push_back(ast::ParamDecl{a.loc, n, named_type(a.type, a.where_type())});
+      f.params.push_back(ast::ParamDecl{a.loc, n, type_of(a.type, a.where_type())});
     }
     return f;
   }
 
   // A numeric function of the objects: a stored fluent `f(args): real?`,
   // `nothing` where the problem gives it no value.
-  static ast::FluentDecl function(const Predicate& fn) {
+  ast::FluentDecl function(const Predicate& fn) {
     ast::FluentDecl f = fluent_of(fn);
     f.value.kind = ast::TypeExpr::kOptional;
     f.value.loc = fn.loc;
@@ -250,7 +295,7 @@ class Translator {
       std::set<std::string> bound;
       for (const auto& t : target.atom.args) {
         if (t.var && bound.insert(t.name).second) {
-          o.params.push_back(ast::ParamDecl{t.loc, t.name, named_type(vars[t.name], t.loc)});
+          o.params.push_back(ast::ParamDecl{t.loc, t.name, type_of(vars[t.name], t.loc)});
         }
       }
       o.target = to_literal(target.atom, target.negated);
@@ -288,8 +333,26 @@ class Translator {
   // equality filters.
   void bind_rest(const Action& a, std::set<std::string>* bound, ast::OperatorDecl* o) {
     std::vector<const TypedName*> rest;
+    int n = 0;
     for (const auto& p : a.params) {
-      if (!bound->count(p.name)) rest.push_back(&p);
+      if (!bound->count(p.name)) {
+        rest.push_back(&p);
+      } else if (alternatives(p.type).size() > 1) {
+        // The target binds it with the alternatives' common type: keep the
+        // alternatives' objects, {?p} - ({?p} - (objects(A) + objects(B))).
+        ast::Clause c;
+        c.kind = ast::ClauseKind::kExists;
+        c.loc = p.loc;
+        c.var = "_type" + std::to_string(++n);
+        c.var_loc = p.loc;
+        std::vector<ExprPtr> one;
+        one.push_back(name_expr(p.name, p.loc));
+        std::vector<ExprPtr> again;
+        again.push_back(name_expr(p.name, p.loc));
+        c.expr = minus(set_of(std::move(one), p.loc),
+                       minus(set_of(std::move(again), p.loc), objects_expr(p.type, p.loc)));
+        o->clauses.push_back(std::move(c));
+      }
     }
     while (!rest.empty()) {
       size_t pick = 0;
@@ -341,18 +404,18 @@ class Translator {
           if (filter->args[i].name == p.name) ptype = sp.params[i].type;
         }
         if (ptype != p.type && p.type != "object") {
-          c.expr = minus(objects_of(p.type, p.loc), minus(objects_of(p.type, p.loc), candidates()));
+          c.expr = minus(objects_expr(p.type, p.loc), minus(objects_expr(p.type, p.loc), candidates()));
         } else {
           c.expr = candidates();
         }
       } else {
-        c.expr = objects_of(p.type, p.loc);
+        c.expr = objects_expr(p.type, p.loc);
       }
       o->clauses.push_back(std::move(c));
       bound->insert(p.name);
       rest.erase(rest.begin() + static_cast<long>(pick));
     }
-    int n = 0;
+    n = 0;
     for (const auto& l : a.pre) {
       if (!l.equality) continue;
       // (not (= x y)): {x} - {y} has one element exactly when they differ;
@@ -528,7 +591,9 @@ class Translator {
       ast::ObjectDecl d;
       d.loc = o.loc;
       d.names.emplace_back(o.name, o.loc);
-      d.type = named_type(o.type, o.where_type());
+      if (alternatives(o.type).size() > 1)
+        diags_.report(DiagKind::PddlUnsupported, o.where_type(), {"an 'either' type of an object"});
+      d.type = named_type(types_.hpn_name(o.type), o.where_type());
       out->objects.push_back(std::move(d));
     };
     for (const auto& c : d_.constants) add_object(c);
@@ -557,6 +622,7 @@ class Translator {
  private:
   const Domain& d_;
   DiagEngine& diags_;
+  TypeTable types_;
   std::map<std::string, size_t> pred_index_;
   std::map<std::string, size_t> func_index_;
   std::vector<bool> static_;
@@ -566,7 +632,7 @@ class Translator {
 
 void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::Problem* out_problem,
                DiagEngine& diags) {
-  Translator t(d, diags);
+  Translator t(d, p, diags);
   t.domain(out_domain);
   // An invariant is monotone by the actions and true at the start: without a
   // problem the second half cannot be checked, so a domain alone gets none.

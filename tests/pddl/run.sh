@@ -32,6 +32,7 @@ check() {  # domain problem [expected status]
 
 check "$here/deliver-domain.pddl" "$here/deliver-p1.pddl"
 check "$here/roads-domain.pddl" "$here/roads-p1.pddl"
+check "$here/kinds-domain.pddl" "$here/kinds-p1.pddl"
 # Costs that are functions: a drive on a road without a length is refused by both validators.
 printf '(drive car a c)\n(drive car c d)\n' > "$tmp/roads-bad"
 if "$hpn" validate "$here/roads-domain.pddl" "$here/roads-p1.pddl" "$tmp/roads-bad" 2> "$tmp/why"; then

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """An independent PDDL plan validator for the tests (it shares no code with
-hpn): STRIPS with typing, negative preconditions, equality and action costs
-(constants, and functions of the objects given in :init).
+hpn): STRIPS with typing (types with several parents, `either`), negative
+preconditions, equality and action costs (constants, and functions of the
+objects given in :init).
 
   validate.py DOMAIN PROBLEM PLAN     exit 0 when the plan is valid
 """
@@ -47,11 +48,11 @@ def conj(f):
 
 def main():
     dom, prob = sexpr(open(sys.argv[1]).read()), sexpr(open(sys.argv[2]).read())
-    parent, actions, costs = {"object": None}, {}, False
+    parents, actions, costs = {}, {}, False
     for sec in dom[2:]:
         if sec[0] == ":types":
             for n, t in typed(sec[1:]):
-                parent[n] = t
+                parents.setdefault(n, set()).add(t if isinstance(t, str) else tuple(t))
         elif sec[0] == ":requirements":
             costs = ":action-costs" in sec
         elif sec[0] == ":action":
@@ -79,10 +80,16 @@ def main():
             goal = conj(sec[1])
 
     def isa(t, want):
-        while t is not None:
-            if t == want:
+        if isinstance(want, list):  # (either a b ...)
+            return any(isa(t, w) for w in want[1:])
+        seen, todo = set(), [t]
+        while todo:
+            u = todo.pop()
+            if u == want:
                 return True
-            t = parent.get(t)
+            if u not in seen:
+                seen.add(u)
+                todo += parents.get(u, ())
         return want == "object"
 
     def ground(atom, b):

@@ -1,0 +1,6 @@
+(define (domain d)
+  (:requirements :strips :typing)
+  (:types tool toy - object
+          hammer - tool
+          hammer - toy)
+  (:predicates (held ?h - hammer)))
