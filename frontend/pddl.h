@@ -48,6 +48,26 @@ struct TypedName {
   const ir::SourceLoc& where_type() const { return type_loc.valid ? type_loc : loc; }
 };
 
+// A precondition or goal as PDDL writes it (ADL): literals under and, or,
+// not, imply, forall and exists.
+struct Formula {
+  enum Kind { kLit, kAnd, kOr, kNot, kImply, kForall, kExists } kind = kAnd;
+  Literal lit;                  // kLit
+  std::vector<Formula> kids;    // kAnd, kOr: any number; kNot, kForall, kExists: one; kImply: two
+  std::vector<TypedName> vars;  // kForall, kExists
+  ir::SourceLoc loc;
+};
+
+// `forall ?x L` (over the objects of ?x's type), or `forall ?x (imply (S
+// ?x ...) L)` with S static (over S's atoms in the start state): written as
+// `pre: forall X in SET. L` (pddl_formula.h).
+struct ForallLiteral {
+  TypedName var;
+  bool guarded = false;
+  Atom guard;
+  Literal body;
+};
+
 struct Predicate {
   std::string name;
   std::vector<TypedName> params;
@@ -58,7 +78,13 @@ struct Action {
   std::string name;
   ir::SourceLoc loc;
   std::vector<TypedName> params;
-  std::vector<Literal> pre;
+  Formula precondition;
+  bool adl = false;          // the precondition is more than a conjunction of literals
+  std::vector<Literal> pre;  // otherwise its literals
+  // Set by the translation for each conjunct of an ADL precondition.
+  std::vector<TypedName> locals;  // existential variables: bound, not printed
+  std::vector<ForallLiteral> foralls;
+  bool definitional = false;  // prim none: the translation's action for an ADL goal
   std::vector<Literal> eff;
   double cost = 0;               // the constant part of its (increase (total-cost) ...) effects
   std::vector<Atom> cost_terms;  // and the functions it adds: (increase (total-cost) (f ?a))
@@ -88,7 +114,9 @@ struct Problem {
   std::vector<TypedName> objects;
   std::vector<Atom> init;
   std::vector<Assignment> values;
-  std::vector<Literal> goal;
+  Formula goal_formula;
+  bool adl_goal = false;      // the goal is more than a conjunction of literals
+  std::vector<Literal> goal;  // otherwise its literals
 };
 
 struct File {

@@ -204,38 +204,11 @@ class Interpreter {
     return a;
   }
 
-  // A conjunction of literals (and equalities when allowed).
-  void conjunction(const Node& n, std::vector<Literal>* out, bool effect, Action* act) {
-    const Node& l = list(n, "a condition");
-    if (l.kids.empty()) return;  // ()
-    const Node& head = *l.kids[0];
-    if (!head.list && head.text == "and") {
-      for (size_t i = 1; i < l.kids.size(); ++i) conjunction(*l.kids[i], out, effect, act);
-      return;
-    }
-    if (!head.list && (head.text == "or" || head.text == "imply" || head.text == "exists" ||
-                       head.text == "forall" || head.text == "when")) {
-      d_.report(DiagKind::PddlUnsupported, head.loc, {"'" + head.text + "'"});
-      throw Failed{};
-    }
-    if (!head.list && effect && (head.text == "increase")) {
-      if (l.kids.size() != 3) expected(l, "(increase (total-cost) COST)");
-      if (!is_total_cost(*l.kids[1])) {
-        d_.report(DiagKind::PddlUnsupported, l.kids[1]->loc,
-                  {"a numeric effect on another fluent than total-cost"});
-        throw Failed{};
-      }
-      if (l.kids[2]->list) {
-        act->cost_terms.push_back(atom(*l.kids[2]));
-      } else {
-        act->cost += number(*l.kids[2]);
-      }
-      act->has_cost = true;
-      return;
-    }
+  // A literal: an atom, (not ATOM), (= a b) or (not (= a b)).
+  Literal literal(const Node& l, bool effect) {
     Literal lit;
     const Node* body = &l;
-    if (!head.list && head.text == "not") {
+    if (!l.kids.empty() && !l.kids[0]->list && l.kids[0]->text == "not") {
       if (l.kids.size() != 2) expected(l, "(not ATOM)");
       lit.negated = true;
       body = &list(*l.kids[1], "an atom");
@@ -253,7 +226,92 @@ class Interpreter {
     } else {
       lit.atom = atom(*body);
     }
-    out->push_back(std::move(lit));
+    return lit;
+  }
+
+  // A precondition or goal: and, or, not, imply, forall, exists over literals.
+  Formula condition(const Node& n) {
+    const Node& l = list(n, "a condition");
+    Formula f;
+    f.loc = l.loc;
+    if (l.kids.empty()) return f;  // (): true
+    const Node& head = *l.kids[0];
+    const std::string h = head.list ? "" : head.text;
+    auto kids = [&](size_t from) {
+      for (size_t i = from; i < l.kids.size(); ++i) f.kids.push_back(condition(*l.kids[i]));
+    };
+    if (h == "and" || h == "or") {
+      f.kind = h == "and" ? Formula::kAnd : Formula::kOr;
+      kids(1);
+    } else if (h == "imply") {
+      if (l.kids.size() != 3) expected(l, "(imply CONDITION CONDITION)");
+      f.kind = Formula::kImply;
+      kids(1);
+    } else if (h == "forall" || h == "exists") {
+      if (l.kids.size() != 3) expected(l, "(" + h + " (?VARIABLES) CONDITION)");
+      f.kind = h == "forall" ? Formula::kForall : Formula::kExists;
+      f.vars = typed_list(list(*l.kids[1], "a list of variables"), 0, true);
+      kids(2);
+    } else if (h == "not" && l.kids.size() == 2 && l.kids[1]->list && !l.kids[1]->kids.empty() &&
+               !l.kids[1]->kids[0]->list &&
+               (l.kids[1]->kids[0]->text == "and" || l.kids[1]->kids[0]->text == "or" ||
+                l.kids[1]->kids[0]->text == "not" || l.kids[1]->kids[0]->text == "imply" ||
+                l.kids[1]->kids[0]->text == "forall" || l.kids[1]->kids[0]->text == "exists")) {
+      f.kind = Formula::kNot;
+      kids(1);
+    } else if (h == "when") {
+      d_.report(DiagKind::PddlUnsupported, head.loc, {"'when' in a condition"});
+      throw Failed{};
+    } else {
+      f.kind = Formula::kLit;
+      f.lit = literal(l, false);
+    }
+    return f;
+  }
+
+  // The literals of a condition that is a conjunction of literals; false otherwise.
+  static bool flatten(const Formula& f, std::vector<Literal>* out) {
+    if (f.kind == Formula::kLit) {
+      out->push_back(f.lit);
+      return true;
+    }
+    if (f.kind != Formula::kAnd) return false;
+    for (const auto& k : f.kids) {
+      if (!flatten(k, out)) return false;
+    }
+    return true;
+  }
+
+  // An effect: a conjunction of literals and cost increases.
+  void effects(const Node& n, std::vector<Literal>* out, Action* act) {
+    const Node& l = list(n, "an effect");
+    if (l.kids.empty()) return;  // ()
+    const Node& head = *l.kids[0];
+    if (!head.list && head.text == "and") {
+      for (size_t i = 1; i < l.kids.size(); ++i) effects(*l.kids[i], out, act);
+      return;
+    }
+    if (!head.list && (head.text == "or" || head.text == "imply" || head.text == "exists" ||
+                       head.text == "forall" || head.text == "when")) {
+      d_.report(DiagKind::PddlUnsupported, head.loc, {"'" + head.text + "' in an effect"});
+      throw Failed{};
+    }
+    if (!head.list && (head.text == "increase")) {
+      if (l.kids.size() != 3) expected(l, "(increase (total-cost) COST)");
+      if (!is_total_cost(*l.kids[1])) {
+        d_.report(DiagKind::PddlUnsupported, l.kids[1]->loc,
+                  {"a numeric effect on another fluent than total-cost"});
+        throw Failed{};
+      }
+      if (l.kids[2]->list) {
+        act->cost_terms.push_back(atom(*l.kids[2]));
+      } else {
+        act->cost += number(*l.kids[2]);
+      }
+      act->has_cost = true;
+      return;
+    }
+    out->push_back(literal(l, true));
   }
 
   void domain(const Node& root, Domain* d) {
@@ -267,7 +325,11 @@ class Interpreter {
       if (key == ":requirements") {
         for (size_t j = 1; j < sec.kids.size(); ++j) {
           const std::string& r = word(*sec.kids[j], "a requirement");
-          if (r == ":strips" || r == ":typing" || r == ":negative-preconditions" || r == ":equality")
+          // :adl and :conditional-effects are read; `when` is refused where it stands.
+          if (r == ":strips" || r == ":typing" || r == ":negative-preconditions" || r == ":equality" ||
+              r == ":disjunctive-preconditions" || r == ":existential-preconditions" ||
+              r == ":universal-preconditions" || r == ":quantified-preconditions" || r == ":adl" ||
+              r == ":conditional-effects")
             continue;
           if (r == ":action-costs") {
             d->action_costs = true;
@@ -298,10 +360,12 @@ class Interpreter {
           const Node& v = *sec.kids[j + 1];
           if (k == ":parameters")
             a.params = typed_list(list(v, "a parameter list"), 0, true);
-          else if (k == ":precondition")
-            conjunction(v, &a.pre, false, &a);
-          else if (k == ":effect")
-            conjunction(v, &a.eff, true, &a);
+          else if (k == ":precondition") {
+            a.precondition = condition(v);
+            a.adl = !flatten(a.precondition, &a.pre);
+            if (a.adl) a.pre.clear();
+          } else if (k == ":effect")
+            effects(v, &a.eff, &a);
           else
             expected(*sec.kids[j], ":parameters, :precondition or :effect");
         }
@@ -343,7 +407,9 @@ class Interpreter {
         }
       } else if (key == ":goal") {
         if (sec.kids.size() != 2) expected(sec, "(:goal CONDITION)");
-        conjunction(*sec.kids[1], &p->goal, false, nullptr);
+        p->goal_formula = condition(*sec.kids[1]);
+        p->adl_goal = !flatten(p->goal_formula, &p->goal);
+        if (p->adl_goal) p->goal.clear();
       } else if (key == ":metric" || key == ":requirements") {
         continue;
       } else {

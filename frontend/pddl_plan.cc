@@ -12,11 +12,96 @@
 namespace hpn::frontend::pddl {
 namespace {
 
-std::string atom_text(const Atom& a, const std::map<std::string, std::string>& b) {
+using Bindings = std::map<std::string, std::string>;
+
+std::string atom_text(const Atom& a, const Bindings& b) {
   std::string s = "(" + a.pred;
-  for (const auto& t : a.args) s += " " + (t.var ? b.at(t.name) : t.name);
+  for (const auto& t : a.args) {
+    auto it = t.var ? b.find(t.name) : b.end();
+    s += " " + (it != b.end() ? it->second : t.name);
+  }
   return s + ")";
 }
+
+// A condition's text, its bound variables replaced by their values.
+std::string render(const Formula& f, const Bindings& b) {
+  static const char* names[] = {"", "and", "or", "not", "imply", "forall", "exists"};
+  if (f.kind == Formula::kLit) {
+    std::string t = f.lit.equality ? "(= " + atom_text(f.lit.atom, b).substr(3) : atom_text(f.lit.atom, b);
+    return f.lit.negated ? "(not " + t + ")" : t;
+  }
+  std::string s = std::string("(") + names[f.kind];
+  if (!f.vars.empty()) {
+    s += " (";
+    for (size_t i = 0; i < f.vars.size(); ++i) s += (i ? " " : "") + f.vars[i].name + " - " + f.vars[i].type;
+    s += ")";
+  }
+  for (const auto& k : f.kids) s += " " + render(k, b);
+  return s + ")";
+}
+
+// Evaluates conditions in a state, quantifiers over the objects.
+struct Evaluator {
+  const std::set<std::string>& state;
+  const std::map<std::string, std::string>& type_of;
+  const TypeTable& types;
+
+  bool holds(const Formula& f, const Bindings& b) const {
+    switch (f.kind) {
+      case Formula::kLit: {
+        bool v;
+        if (f.lit.equality) {
+          auto val = [&](const Term& t) {
+            auto it = t.var ? b.find(t.name) : b.end();
+            return it != b.end() ? it->second : t.name;
+          };
+          v = val(f.lit.atom.args[0]) == val(f.lit.atom.args[1]);
+        } else {
+          v = state.count(atom_text(f.lit.atom, b)) > 0;
+        }
+        return v != f.lit.negated;
+      }
+      case Formula::kAnd:
+        for (const auto& k : f.kids) {
+          if (!holds(k, b)) return false;
+        }
+        return true;
+      case Formula::kOr:
+        for (const auto& k : f.kids) {
+          if (holds(k, b)) return true;
+        }
+        return false;
+      case Formula::kNot: return !holds(f.kids[0], b);
+      case Formula::kImply: return !holds(f.kids[0], b) || holds(f.kids[1], b);
+      case Formula::kForall:
+      case Formula::kExists: return quantified(f, 0, b);
+    }
+    return false;
+  }
+
+  bool quantified(const Formula& f, size_t var, const Bindings& b) const {
+    bool all = f.kind == Formula::kForall;
+    if (var == f.vars.size()) return holds(f.kids[0], b);
+    for (const auto& [name, type] : type_of) {
+      if (!types.is_a(type, f.vars[var].type)) continue;
+      Bindings nb = b;
+      nb[f.vars[var].name] = name;
+      if (quantified(f, var + 1, nb) != all) return !all;
+    }
+    return all;
+  }
+
+  // The first conjunct of a condition that does not hold (the condition itself if not a conjunction).
+  const Formula* failing(const Formula& f, const Bindings& b) const {
+    if (f.kind == Formula::kAnd) {
+      for (const auto& k : f.kids) {
+        if (const Formula* x = failing(k, b)) return x;
+      }
+      return nullptr;
+    }
+    return holds(f, b) ? nullptr : &f;
+  }
+};
 
 }  // namespace
 
@@ -60,6 +145,7 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
   for (const auto& o : p.objects) type_of[o.name] = o.type;
   auto is_a = [&](const std::string& t, const std::string& want) { return types.is_a(t, want); };
   std::set<std::string> state;
+  const Evaluator eval{state, type_of, types};
   const std::map<std::string, std::string> none;
   for (const auto& a : p.init) state.insert(atom_text(a, none));
   std::map<std::string, double> value;  // of each function term given in :init
@@ -88,20 +174,8 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
         return illegal("'" + s.args[k] + "' is not a " + act->params[k].type);
       b[act->params[k].name] = s.args[k];
     }
-    for (const auto& l : act->pre) {
-      if (l.equality) {
-        auto val = [&](const Term& t) { return t.var ? b.at(t.name) : t.name; };
-        bool eq = val(l.atom.args[0]) == val(l.atom.args[1]);
-        if (eq == l.negated) {
-          std::string pre = "(= " + val(l.atom.args[0]) + " " + val(l.atom.args[1]) + ")";
-          return illegal("precondition " + (l.negated ? "(not " + pre + ")" : pre) + " does not hold");
-        }
-        continue;
-      }
-      std::string t = atom_text(l.atom, b);
-      if (state.count(t) == static_cast<size_t>(l.negated))
-        return illegal("precondition " + (l.negated ? "(not " + t + ")" : t) + " does not hold");
-    }
+    if (const Formula* f = eval.failing(act->precondition, b))
+      return illegal("precondition " + render(*f, b) + " does not hold");
     for (const auto& l : act->eff) {
       if (l.negated) state.erase(atom_text(l.atom, b));
     }
@@ -116,14 +190,11 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
     }
     *cost += step_cost;
   }
-  for (const auto& l : p.goal) {
-    std::string t = atom_text(l.atom, none);
-    if (state.count(t) == static_cast<size_t>(l.negated)) {
-      diags.report(DiagKind::PlanInvalid, ir::SourceLoc::nowhere(),
-                   {"the goal " + (l.negated ? "(not " + t + ")" : t) + " does not hold after " +
-                    std::to_string(plan.size()) + " steps"});
-      return false;
-    }
+  if (const Formula* f = eval.failing(p.goal_formula, none)) {
+    diags.report(
+        DiagKind::PlanInvalid, ir::SourceLoc::nowhere(),
+        {"the goal " + render(*f, none) + " does not hold after " + std::to_string(plan.size()) + " steps"});
+    return false;
   }
   return true;
 }

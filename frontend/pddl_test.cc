@@ -229,5 +229,93 @@ TEST(PddlTranslate, AGoalAgainstAnInvariantIsNoInputError) {
   EXPECT_EQ(compile_errors(d, p), "");
 }
 
+// ---- ADL conditions (pddl_formula.h).
+
+struct Adl {
+  mutable Compilation c{""};
+  bool ok;
+  Adl(const std::string& pre, const std::string& goal = "(done)", int objects = 2) {
+    std::string d =
+        "(define (domain adl) (:requirements :adl) (:types t)"
+        " (:predicates (p ?x - t) (q ?x - t) (s ?x - t) (done) (stat))"
+        " (:action make :parameters (?x - t) :effect (p ?x))"
+        " (:action make2 :parameters (?x - t) :effect (q ?x))"
+        " (:action a :parameters () :precondition " +
+        pre + " :effect (done)))";
+    std::string objs;
+    for (int i = 0; i < objects; ++i) objs += " o" + std::to_string(i);
+    std::string p = "(define (problem q) (:domain adl) (:objects" + objs +
+                    " - t) (:init (stat) (s o0)) (:goal " + goal + "))";
+    ok = c.compile_text(d, p);
+  }
+  std::vector<std::string> operators() const {
+    std::vector<std::string> out;
+    for (const auto& o : c.module().operators) out.push_back(c.module().name(o.name));
+    return out;
+  }
+  std::string errors() const { return c.diags().render_text(c.sources()); }
+};
+
+TEST(PddlAdl, DisjunctsBecomeOperatorsAndNegationIsPushedIn) {
+  Adl a("(or (p o0) (q o1))");
+  ASSERT_TRUE(a.ok) << a.errors();
+  EXPECT_EQ(a.operators(), (std::vector<std::string>{"make", "make2", "a/or1", "a/or2"}));
+  Adl b("(not (and (p o0) (imply (q o0) (p o1))))");  // (not p0) or (q0 and not p1)
+  ASSERT_TRUE(b.ok) << b.errors();
+  EXPECT_EQ(b.operators(), (std::vector<std::string>{"make", "make2", "a/or1", "a/or2"}));
+}
+
+TEST(PddlAdl, AStaticallyTrueDisjunctMakesItTrue) {
+  Adl a("(or (stat) (q o1))");
+  ASSERT_TRUE(a.ok) << a.errors();
+  EXPECT_EQ(a.operators(), (std::vector<std::string>{"make", "make2", "a"}));
+  Adl never("(and (not (stat)) (or (p o0) (q o0)))");
+  ASSERT_TRUE(never.ok) << never.errors();
+  EXPECT_EQ(never.operators(), (std::vector<std::string>{"make", "make2"}));
+}
+
+TEST(PddlAdl, AGuardedForallStaysOneQuantifiedPrecondition) {
+  Adl a("(forall (?x - t) (imply (s ?x) (p ?x)))", "(done)", 12);
+  ASSERT_TRUE(a.ok) << a.errors();
+  ASSERT_EQ(a.operators(), (std::vector<std::string>{"make", "make2", "a"}));
+  const ir::Operator& op = a.c.module().operators[2];
+  size_t pres = 0, foralls = 0;
+  for (const auto& c : op.clauses) {
+    pres += c.kind == ir::ClauseKind::kPre;
+    foralls += c.kind == ir::ClauseKind::kPreForall;
+  }
+  EXPECT_EQ(pres, 0u);
+  EXPECT_EQ(foralls, 1u);
+}
+
+TEST(PddlAdl, AnyOtherForallIsExpandedUpToALimit) {
+  // Over a fluent guard: 2^n conjuncts for n objects.
+  Adl three("(forall (?x - t) (or (p ?x) (q ?x)))", "(done)", 3);
+  ASSERT_TRUE(three.ok) << three.errors();
+  EXPECT_EQ(three.operators().size(), 2u + 8u);
+  Adl nine("(forall (?x - t) (or (p ?x) (q ?x)))", "(done)", 9);
+  EXPECT_FALSE(nine.ok);
+  EXPECT_NE(nine.errors().find("a precondition of more than 256 disjuncts is not supported"),
+            std::string::npos)
+      << nine.errors();
+}
+
+TEST(PddlAdl, ExistsBindsVariablesThatAreNotPrinted) {
+  Adl a("(exists (?y - t) (and (p ?y) (not (q ?y))))");
+  ASSERT_TRUE(a.ok) << a.errors();
+  const ir::Operator& op = a.c.module().operators[2];
+  EXPECT_EQ(op.num_params, 0u);
+  for (const auto& c : op.clauses) {
+    if (c.kind == ir::ClauseKind::kPrim) EXPECT_TRUE(c.args.empty());
+  }
+}
+
+TEST(PddlAdl, AGoalBeyondLiteralsIsReachedByADefinitionalAction) {
+  Adl a("()", "(or (done) (exists (?x - t) (q ?x)))");
+  ASSERT_TRUE(a.ok) << a.errors();
+  EXPECT_EQ(a.operators(), (std::vector<std::string>{"make", "make2", "a", "_goal/or1", "_goal/or2"}));
+  EXPECT_FALSE(a.c.module().operators[3].has_prim);
+}
+
 }  // namespace
 }  // namespace hpn::frontend::pddl

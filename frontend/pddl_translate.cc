@@ -6,6 +6,7 @@
 #include <set>
 
 #include "frontend/pddl.h"
+#include "frontend/pddl_formula.h"
 #include "frontend/pddl_types.h"
 
 namespace hpn::frontend::pddl {
@@ -92,6 +93,12 @@ class Translator {
       : d_(d), diags_(diags), types_(d, value_names(d, p), &diags) {
     for (size_t i = 0; i < d.predicates.size(); ++i) pred_index_[d.predicates[i].name] = i;
     for (size_t i = 0; i < d.functions.size(); ++i) func_index_[d.functions[i].name] = i;
+    for (const auto& c : d.constants) objects_.emplace(c.name, c.type);
+    if (p) {
+      has_problem_ = true;
+      for (const auto& o : p->objects) objects_.emplace(o.name, o.type);
+      for (const auto& a : p->init) init_.insert(ground_text(a));
+    }
     static_.assign(d.predicates.size(), true);
     for (const auto& a : d.actions) {
       for (const auto& e : a.eff) {
@@ -265,10 +272,53 @@ class Translator {
     o->clauses.push_back(std::move(c));
   }
 
+  bool is_static(const std::string& pred) const {
+    auto it = pred_index_.find(pred);
+    return it != pred_index_.end() && static_[it->second];
+  }
+
+  ExpansionContext expansion() const {
+    ExpansionContext x;
+    x.types = &types_;
+    x.is_static = [this](const std::string& pred) { return is_static(pred); };
+    x.objects = &objects_;
+    x.init = has_problem_ ? &init_ : nullptr;
+    return x;
+  }
+
+  // An action; one whose precondition is more than a conjunction of
+  // literals as one action per conjunct of its disjunctive normal form.
   void action(const Action& a, ast::Domain* out) {
+    if (!a.adl) return emit(a, a.name, out);
+    ExpansionContext x = expansion();
+    for (const auto& p : a.params) x.taken.insert(p.name);
+    std::vector<Conjunct> dnf;
+    if (!disjunctive_form(a.precondition, x, &dnf)) {
+      diags_.report(DiagKind::PddlUnsupported, a.precondition.loc,
+                    {"a precondition of more than " + std::to_string(kMaxConjuncts) + " disjuncts"});
+      return;
+    }
+    for (size_t v = 0; v < dnf.size(); ++v) {
+      Action b = a;
+      b.pre = std::move(dnf[v].lits);
+      b.locals = std::move(dnf[v].locals);
+      b.foralls = std::move(dnf[v].foralls);
+      emit(b, dnf.size() > 1 ? a.name + "/or" + std::to_string(v + 1) : a.name, out);
+    }
+  }
+
+  // The operators of one action (of one conjunct of its precondition).
+  void emit(const Action& a, const std::string& base, ast::Domain* out) {
     std::map<std::string, std::string> vars;
     for (const auto& p : a.params) vars[p.name] = p.type;
+    for (const auto& p : a.locals) vars[p.name] = p.type;
     bool ok = true;
+    for (const auto& f : a.foralls) {
+      auto with = vars;
+      with[f.var.name] = f.var.type;
+      if (f.guarded) ok = check_atom(f.guard, &with) && ok;
+      ok = check_atom(f.body.atom, &with) && ok;
+    }
     for (const auto& l : a.pre) {
       if (l.equality) {
         for (const auto& t : l.atom.args) {
@@ -281,7 +331,7 @@ class Translator {
         ok = check_atom(l.atom, &vars) && ok;
       }
     }
-    for (const auto& l : a.eff) ok = check_atom(l.atom, &vars) && ok;
+    for (const auto& l : a.eff) ok = (a.definitional || check_atom(l.atom, &vars)) && ok;
     for (const auto& t : a.cost_terms) ok = check_atom(t, &vars, true) && ok;
     if (!ok) return;
     int k = 0;
@@ -290,7 +340,7 @@ class Translator {
       const Literal& target = a.eff[e];
       ast::OperatorDecl o;
       o.loc = a.loc;
-      o.name = a.eff.size() > 1 ? a.name + "/" + std::to_string(k) : a.name;
+      o.name = a.eff.size() > 1 ? base + "/" + std::to_string(k) : base;
       o.name_loc = a.loc;
       std::set<std::string> bound;
       for (const auto& t : target.atom.args) {
@@ -308,6 +358,7 @@ class Translator {
         c.lit = to_literal(l.atom, l.negated);
         o.clauses.push_back(std::move(c));
       }
+      for (const auto& f : a.foralls) o.clauses.push_back(forall_pre(f));
       for (size_t j = 0; j < a.eff.size(); ++j) {
         if (j == e) continue;
         ast::Clause c;
@@ -319,13 +370,54 @@ class Translator {
       ast::Clause prim;
       prim.kind = ast::ClauseKind::kPrim;
       prim.loc = a.loc;
-      prim.prim = a.name;
+      prim.prim = a.definitional ? "" : a.name;
       prim.prim_loc = a.loc;
       for (const auto& p : a.params) prim.args.push_back(name_expr(p.name, p.loc));
       o.clauses.push_back(std::move(prim));
-      if (d_.action_costs) cost(a, &o);
+      if (d_.action_costs || a.definitional) cost(a, &o);
       out->operators.push_back(std::move(o));
     }
+  }
+
+  // { ?x for S(args) in start }: the values of `var` among a static predicate's atoms.
+  static ExprPtr atoms_of(const Atom& filter, const std::string& var, ir::SourceLoc loc) {
+    auto e = std::make_unique<ast::Expr>();
+    e->kind = ast::ExprKind::kCompr;
+    e->loc = filter.loc;
+    e->name = filter.pred;
+    e->name_loc = filter.loc;
+    e->from_start = true;
+    e->elem = name_expr(var, loc);
+    for (const auto& t : filter.args) e->pattern_args.push_back(name_expr(t.name, t.loc));
+    return e;
+  }
+
+  // The values of a variable of type `type` among a static filter's atoms,
+  // kept to the type where the predicate's position is wider.
+  ExprPtr filtered(const Atom& filter, const TypedName& p) {
+    const Predicate& sp = d_.predicates[pred_index_.at(filter.pred)];
+    std::string ptype;
+    for (size_t i = 0; i < filter.args.size(); ++i) {
+      if (filter.args[i].name == p.name) ptype = sp.params[i].type;
+    }
+    if (ptype != p.type && p.type != "object") {
+      return minus(objects_expr(p.type, p.loc),
+                   minus(objects_expr(p.type, p.loc), atoms_of(filter, p.name, p.loc)));
+    }
+    return atoms_of(filter, p.name, p.loc);
+  }
+
+  // pre: forall X in SET. L
+  ast::Clause forall_pre(const ForallLiteral& f) {
+    ast::Clause c;
+    c.kind = ast::ClauseKind::kPre;
+    c.loc = f.body.atom.loc;
+    c.forall = true;
+    c.var = f.var.name;
+    c.var_loc = f.var.loc;
+    c.expr = f.guarded ? filtered(f.guard, f.var) : objects_expr(f.var.type, f.var.loc);
+    c.lit = to_literal(f.body.atom, f.body.negated);
+    return c;
   }
 
   // Parameters the target leaves free: over a static predicate's atoms in the
@@ -334,6 +426,7 @@ class Translator {
   void bind_rest(const Action& a, std::set<std::string>* bound, ast::OperatorDecl* o) {
     std::vector<const TypedName*> rest;
     int n = 0;
+    for (const auto& p : a.locals) rest.push_back(&p);
     for (const auto& p : a.params) {
       if (!bound->count(p.name)) {
         rest.push_back(&p);
@@ -384,30 +477,7 @@ class Translator {
       c.var = p.name;
       c.var_loc = p.loc;
       if (filter) {
-        // { ?p for S(args) in start }: the parameter's values among the static atoms.
-        auto candidates = [&] {
-          auto e = std::make_unique<ast::Expr>();
-          e->kind = ast::ExprKind::kCompr;
-          e->loc = filter->loc;
-          e->name = filter->pred;
-          e->name_loc = filter->loc;
-          e->from_start = true;
-          e->elem = name_expr(p.name, p.loc);
-          for (const auto& t : filter->args) e->pattern_args.push_back(name_expr(t.name, t.loc));
-          return e;
-        };
-        // Keep the parameter's own type: atoms ∩ objects(type) = objects(type) - (objects(type) -
-        // atoms), whose elements are of the type (an `exists` takes its variable's type from them).
-        const Predicate& sp = d_.predicates[pred_index_.at(filter->pred)];
-        std::string ptype;
-        for (size_t i = 0; i < filter->args.size(); ++i) {
-          if (filter->args[i].name == p.name) ptype = sp.params[i].type;
-        }
-        if (ptype != p.type && p.type != "object") {
-          c.expr = minus(objects_expr(p.type, p.loc), minus(objects_expr(p.type, p.loc), candidates()));
-        } else {
-          c.expr = candidates();
-        }
+        c.expr = filtered(*filter, p);
       } else {
         c.expr = objects_expr(p.type, p.loc);
       }
@@ -579,7 +649,7 @@ class Translator {
     }
   }
 
-  void problem(const Problem& p, ast::Problem* out) {
+  void problem(const Problem& p, ast::Domain* out_domain, ast::Problem* out) {
     out->loc = p.loc;
     out->name = p.name;
     out->name_loc = p.name_loc;
@@ -610,19 +680,45 @@ class Translator {
       l.value->loc = v.atom.loc;
       out->init.push_back(std::move(l));
     }
+    bool equality = false;
+    for (const auto& l : p.goal) equality = equality || l.equality;
+    if (p.adl_goal || equality) return goal_action(p, out_domain, out);
     for (const auto& l : p.goal) {
-      if (l.equality) {
-        diags_.report(DiagKind::PddlUnsupported, l.atom.loc, {"equality in a goal"});
-        continue;
-      }
       if (check_atom(l.atom, nullptr)) out->goal.push_back(to_literal(l.atom, l.negated));
     }
+  }
+
+  // A goal that is more than a conjunction of literals, as Fast Downward's
+  // translator takes it: a definitional action (prim none, cost 0) whose
+  // precondition is the goal achieves `_goal()`, and `_goal()` is the goal.
+  // (A PDDL name starts with a letter: `_goal` is no domain's.)
+  void goal_action(const Problem& p, ast::Domain* out_domain, ast::Problem* out) {
+    Action g;
+    g.name = "_goal";
+    g.loc = p.loc;
+    g.precondition = p.goal_formula;
+    g.adl = true;
+    g.definitional = true;
+    Literal reached;
+    reached.atom.pred = "_goal";
+    reached.atom.loc = p.loc;
+    g.eff = {reached};
+    ast::FluentDecl f;
+    f.loc = p.loc;
+    f.name = "_goal";
+    f.value = named_type("bool", p.loc);
+    out_domain->fluents.push_back(std::move(f));
+    action(g, out_domain);
+    out->goal.push_back(to_literal(reached.atom, false));
   }
 
  private:
   const Domain& d_;
   DiagEngine& diags_;
   TypeTable types_;
+  std::map<std::string, std::string> objects_;  // constants and the problem's objects, with their types
+  std::set<std::string> init_;                  // the problem's initial atoms, "(p a b)"
+  bool has_problem_ = false;
   std::map<std::string, size_t> pred_index_;
   std::map<std::string, size_t> func_index_;
   std::vector<bool> static_;
@@ -644,7 +740,7 @@ void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::
       if (t.holds_in(g, p->init)) kept.push_back(std::move(g));
     }
     groups = Translator::maximal(kept);
-    t.problem(*p, out_problem);
+    t.problem(*p, out_domain, out_problem);
   }
   t.conflicts(groups, out_domain);
 }

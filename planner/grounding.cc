@@ -32,15 +32,21 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
     Lit lit = Lit::unpack(t.facts[next]);
     for (ir::OperatorId op : instances.achievers(task.atoms.fluent(lit.atom))) {
       instances.instances(op, lit, root, [&](StepInstance& s) {
-        // The sibling operators of one PDDL action give the same action.
-        key.assign(1, s.has_prim ? s.prim.value : UINT32_MAX - op.value);
-        key.insert(key.end(), s.prim_args.begin(), s.prim_args.end());
-        if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
-        if (!seen.emplace(key, true).second) return;
         GroundAction a;
         for (const auto& [level, p] : s.pres) {
           if (levels.active(op, level)) a.pre.push_back(fact(p.packed()));
         }
+        std::sort(a.pre.begin(), a.pre.end());
+        a.pre.erase(std::unique(a.pre.begin(), a.pre.end()), a.pre.end());
+        // The sibling operators of one PDDL action give the same action: one
+        // primitive, arguments and preconditions (the conjuncts of an ADL
+        // precondition, or its existential variables' values, give others).
+        key.assign(1, s.has_prim ? s.prim.value : UINT32_MAX - op.value);
+        key.insert(key.end(), s.prim_args.begin(), s.prim_args.end());
+        if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
+        key.push_back(UINT32_MAX);
+        key.insert(key.end(), a.pre.begin(), a.pre.end());
+        if (!seen.emplace(key, true).second) return;
         a.add.push_back(fact(s.target.packed()));
         for (const auto& e : s.effects) {
           for (ValueId v : e.args) ok = ok && v != kNoValue;  // a quantified effect: not handled
@@ -48,8 +54,6 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
           AtomId atom = task.atoms.intern(e.fluent, e.args);
           a.add.push_back(fact(Lit{atom, e.value}.packed()));
         }
-        std::sort(a.pre.begin(), a.pre.end());
-        a.pre.erase(std::unique(a.pre.begin(), a.pre.end()), a.pre.end());
         std::sort(a.add.begin(), a.add.end());
         a.add.erase(std::unique(a.add.begin(), a.add.end()), a.add.end());
         a.inst = s;

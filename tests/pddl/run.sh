@@ -33,6 +33,24 @@ check() {  # domain problem [expected status]
 check "$here/deliver-domain.pddl" "$here/deliver-p1.pddl"
 check "$here/roads-domain.pddl" "$here/roads-p1.pddl"
 check "$here/kinds-domain.pddl" "$here/kinds-p1.pddl"
+check "$here/adl-domain.pddl" "$here/adl-p1.pddl"
+check "$here/choice-domain.pddl" "$here/choice-p1.pddl"
+# ADL: a plan without its first step fails at step 3 (someone is in the hall),
+# one without its last fails the quantified goal; both validators say so.
+"$hpn" solve "$here/adl-domain.pddl" "$here/adl-p1.pddl" --plan-out "$tmp/adl" > /dev/null
+sed '1d' "$tmp/adl" > "$tmp/adl-bad"
+if "$hpn" validate "$here/adl-domain.pddl" "$here/adl-p1.pddl" "$tmp/adl-bad" 2> "$tmp/why"; then
+  fail=$((fail + 1)); echo "FAIL: an ADL plan without its first step was accepted"
+elif grep -q 'adl-bad:3:1: error: step 3 (open-door ann hall): precondition (not (exists (?b - agent) (in ?b hall))) does not hold' "$tmp/why"; then
+  pass=$((pass + 1))
+else fail=$((fail + 1)); echo "FAIL: ADL precondition diagnosis: $(cat "$tmp/why")"; fi
+sed '$d' "$tmp/adl" > "$tmp/adl-short"
+"$hpn" validate "$here/adl-domain.pddl" "$here/adl-p1.pddl" "$tmp/adl-short" 2> "$tmp/why" \
+  && { fail=$((fail + 1)); echo "FAIL: an ADL plan short of its goal was accepted"; } || pass=$((pass + 1))
+for bad in adl-bad adl-short; do
+  python3 "$here/validate.py" "$here/adl-domain.pddl" "$here/adl-p1.pddl" "$tmp/$bad" > /dev/null \
+    && { fail=$((fail + 1)); echo "FAIL: validate.py accepted $bad"; } || pass=$((pass + 1))
+done
 # Costs that are functions: a drive on a road without a length is refused by both validators.
 printf '(drive car a c)\n(drive car c d)\n' > "$tmp/roads-bad"
 if "$hpn" validate "$here/roads-domain.pddl" "$here/roads-p1.pddl" "$tmp/roads-bad" 2> "$tmp/why"; then

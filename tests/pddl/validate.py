@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """An independent PDDL plan validator for the tests (it shares no code with
-hpn): STRIPS with typing (types with several parents, `either`), negative
-preconditions, equality and action costs (constants, and functions of the
-objects given in :init).
+hpn): typing (types with several parents, `either`), ADL preconditions and
+goals (and, or, not, imply, forall, exists, equality), and action costs
+(constants, and functions of the objects given in :init).
 
   validate.py DOMAIN PROBLEM PLAN     exit 0 when the plan is valid
 """
@@ -95,6 +95,29 @@ def main():
     def ground(atom, b):
         return tuple(b.get(x, x) for x in atom)
 
+    def holds(f, b):
+        """Evaluates a condition (ADL: and, or, not, imply, forall, exists, =)."""
+        if not f:
+            return True
+        head = f[0]
+        if head == "and":
+            return all(holds(g, b) for g in f[1:])
+        if head == "or":
+            return any(holds(g, b) for g in f[1:])
+        if head == "not":
+            return not holds(f[1], b)
+        if head == "imply":
+            return not holds(f[1], b) or holds(f[2], b)
+        if head in ("forall", "exists"):
+            combos = [dict(b)]
+            for v, t in typed(f[1]):
+                combos = [dict(c, **{v: o}) for c in combos for o in types if isa(types[o], t)]
+            results = (holds(f[2], c) for c in combos)
+            return all(results) if head == "forall" else any(results)
+        if head == "=":
+            return b.get(f[1], f[1]) == b.get(f[2], f[2])
+        return ground(f, b) in state
+
     total = 0
     steps = [l.split(";")[0].strip() for l in open(sys.argv[3])]
     steps = [s for s in steps if s]
@@ -111,13 +134,7 @@ def main():
                 return 1
             b[v] = o
         for lit in a["pre"]:
-            neg = lit[0] == "not"
-            atom = lit[1] if neg else lit
-            if atom[0] == "=":
-                holds = b.get(atom[1], atom[1]) == b.get(atom[2], atom[2])
-            else:
-                holds = ground(atom, b) in state
-            if holds == neg:
+            if not holds(lit, b):
                 print(f"step {n}: precondition {lit} fails")
                 return 1
         adds, dels = [], []
@@ -140,9 +157,7 @@ def main():
         if not costs:
             total += 1
     for lit in goal:
-        neg = lit[0] == "not"
-        atom = tuple(lit[1] if neg else lit)
-        if (atom in state) == neg:
+        if not holds(lit, {}):
             print(f"goal {lit} fails")
             return 1
     print(f"valid: {len(steps)} steps, cost {total:g}")

@@ -1,4 +1,4 @@
 (define (domain d)
-  (:requirements :strips :conditional-effects)
+  (:requirements :strips :durative-actions)
   (:predicates (p ?x))
   (:action a :parameters (?x) :precondition (p ?x) :effect (not (p ?x))))

@@ -1,6 +1,6 @@
 (define (domain d)
-  (:requirements :strips)
+  (:requirements :adl)
   (:predicates (p ?x) (q ?x))
   (:action a :parameters (?x)
     :precondition (or (p ?x) (q ?x))
-    :effect (not (p ?x))))
+    :effect (when (p ?x) (not (q ?x)))))

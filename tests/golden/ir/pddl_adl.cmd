@@ -1,0 +1,1 @@
+ir ../../pddl/adl-domain.pddl ../../pddl/adl-p1.pddl

@@ -1,0 +1,1 @@
+(define (problem choice-p1) (:domain choice) (:init (r)) (:goal (done)))
