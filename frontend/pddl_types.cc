@@ -67,9 +67,12 @@ TypeTable::TypeTable(const Domain& d, const std::set<std::string>& values, DiagE
                     {"a cycle of types through '" + n + "'"});
     parent_[n] = "object";
   }
+  // hpn's own value types, which a PDDL type may be named (flashfill's `string`).
+  static const std::set<std::string> builtin = {"bool", "int",  "real",  "string", "region",
+                                                "pose", "path", "state", "entity"};
   for (const auto& n : names) {
     order_.emplace_back(n, parent_[n]);
-    if (!values.count(n)) continue;
+    if (!values.count(n) && !builtin.count(n)) continue;
     std::string fresh = n + "-type";
     for (int k = 2; values.count(fresh) || parent_.count(fresh); ++k) fresh = n + "-type" + std::to_string(k);
     rename_[n] = fresh;

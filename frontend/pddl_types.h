@@ -1,8 +1,9 @@
 // PDDL's types as hpn's tree of types: a type declared with several parents
 // (`area - object` and `area - surface`) keeps the most specific one when
 // they are nested, `(either a b)` stands for the union of its alternatives,
-// and a type named like an object or constant is renamed (tidybot's `cart -
-// cart`), since in hpn one name is a type or a value, not both.
+// and a type named like an object or constant (tidybot's `cart - cart`) or
+// like one of hpn's value types (`string`) is renamed, since in hpn one name
+// is a type or a value, not both.
 #pragma once
 #include <map>
 #include <set>

@@ -59,6 +59,9 @@ TEST(PddlTypes, ATypeNamedLikeAValueIsRenamed) {
   TypeTable t(with_types({{"cart", "object"}, {"cart-type", "object"}}), {"cart"}, nullptr);
   EXPECT_EQ(t.hpn_name("cart"), "cart-type2");
   EXPECT_EQ(t.hpn_name("cart-type"), "cart-type");
+  // flashfill: a type `string`, which is one of hpn's value types.
+  TypeTable u(with_types({{"string", "object"}}), {}, nullptr);
+  EXPECT_EQ(u.hpn_name("string"), "string-type");
 }
 
 }  // namespace
