@@ -28,10 +28,12 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
   std::vector<ValueId> key;
   bool ok = true;
   for (size_t next = 0; next < t.facts.size() && ok; ++next) {
-    if (t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions) return false;
+    if (task.state.timed_out || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions)
+      return false;
     Lit lit = Lit::unpack(t.facts[next]);
     for (ir::OperatorId op : instances.achievers(task.atoms.fluent(lit.atom))) {
       instances.instances(op, lit, root, [&](StepInstance& s) {
+        if (task.state.timed_out) return;
         GroundAction a;
         for (const auto& [level, p] : s.pres) {
           if (levels.active(op, level)) a.pre.push_back(fact(p.packed()));
@@ -61,7 +63,8 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
       });
     }
   }
-  if (!ok || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions) return false;
+  if (!ok || task.state.timed_out || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions)
+    return false;
   // Which facts each action changes: every value of the atoms it sets.
   std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;
   for (uint32_t f = 0; f < t.facts.size(); ++f) by_atom[Lit::unpack(t.facts[f]).atom].push_back(f);

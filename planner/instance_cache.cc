@@ -82,6 +82,11 @@ bool InstanceCache::instances(ir::OperatorId op, Lit lit, const Goal& g,
   Entry& entry = it->second;
   if (fresh) {
     entry.unified = inst_.instances(op, lit, g, [&](StepInstance& s) { entry.instances.push_back(s); });
+    if (task_.state.timed_out) {  // cut short: neither kept nor given
+      bool unified = entry.unified;
+      cache_.erase(it);
+      return unified;
+    }
   }
   for (auto& s : entry.instances) yield(s);
   return entry.unified;

@@ -155,6 +155,11 @@ bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const
 
 void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
                         const std::function<void(StepInstance&)>& yield) {
+  if (task_.state.timed_out) return;
+  if ((++walked_ & 1023) == 0 && std::chrono::steady_clock::now() > task_.state.deadline) {
+    task_.state.timed_out = true;
+    return;
+  }
   if (ci == o.clauses.size()) {
     StepInstance settled;
     switch (settle_effects(inst, &settled)) {

@@ -98,11 +98,29 @@ void say_how_searched(PlanResult* r) {
   r->explanation.push_back(line);
 }
 
+// Instantiation reads the call's deadline (Task::RunState).
+void set_deadline(Task& task, Clock::time_point deadline) {
+  task.state.deadline = deadline;
+  if (Clock::now() <= deadline) task.state.timed_out = false;
+}
+
+// A search that found no plan after instantiation ran out of time saw only
+// some instances: that is the time limit, not "no plan".
+void timed_out_is_no_verdict(const Task& task, PlanResult* r) {
+  if (!task.state.timed_out || r->status != PlanStatus::kNoPlan) return;
+  r->status = PlanStatus::kTimeout;
+  r->explanation.push_back("the time limit was reached while instantiating operators");
+}
+
 }  // namespace
 
 PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
                 const SearchLimits& limits) {
+  const auto previous = task.state.deadline;
+  set_deadline(task, std::min(previous, limits.deadline));
   PlanResult r = plan_once(task, world, root, levels, limits);
+  task.state.deadline = previous;
+  timed_out_is_no_verdict(task, &r);
   if (r.status != PlanStatus::kNoPlan || !r.judged) {
     say_how_searched(&r);
     return r;
@@ -111,7 +129,10 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
   // "no plan" is reported only if a search without it finds none either.
   SearchLimits exact = limits;
   exact.dead_ends = false;
+  set_deadline(task, std::min(previous, limits.deadline));
   PlanResult c = plan_once(task, world, root, levels, exact);
+  task.state.deadline = previous;
+  timed_out_is_no_verdict(task, &c);
   c.expansions += r.expansions;
   c.generated += r.generated;
   const char* note = c.status == PlanStatus::kNoPlan

@@ -11,6 +11,7 @@
 // Memo tables of computed fluents and built-in calls (keyed by the world's
 // version) are private caches.
 #pragma once
+#include <chrono>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -61,6 +62,12 @@ class Task {
   // The run's mutable state.
   struct RunState {
     Store store;
+    // The run's time limit, which operator instantiation checks too (an
+    // enumeration of one operator's instances can outlast any budget); once
+    // it has passed, `timed_out` is set and instantiation yields nothing, so
+    // a search that found nothing must say `limit`, not "no plan".
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    bool timed_out = false;
     std::mt19937_64 rng{0};  // faults, slips, sampling
     // A uniform draw in [0, 1) from `rng`, the same on every platform.
     double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

@@ -78,6 +78,31 @@ else
   echo "SKIP the corrupted plan: no $ipc"
   skip=$((skip + 2))
 fi
+# --timeout holds while operators are instantiated: an action of 8
+# parameters over 12 objects has 12^8 instances (hours of enumeration);
+# --timeout 1 must end with `limit` (exit 5) long before.
+python3 - "$tmp" <<'PY'
+import sys
+n, k = 8, 12
+params = " ".join(f"?x{i}" for i in range(n))
+pres = " ".join(f"(p ?x{i})" for i in range(n))
+objs = " ".join(f"o{i}" for i in range(k))
+open(sys.argv[1] + "/wide-d.pddl", "w").write(
+    "(define (domain wide) (:requirements :strips :typing) (:types t)"
+    " (:predicates (p ?x - t) (q ?x - t) (goal))"
+    " (:action flip :parameters (?x - t) :precondition (q ?x) :effect (and (p ?x) (not (q ?x))))"
+    f" (:action all :parameters ({params} - t) :precondition (and {pres}) :effect (goal)))")
+init = " ".join(f"(q o{i})" for i in range(k))
+open(sys.argv[1] + "/wide-p.pddl", "w").write(
+    f"(define (problem wide1) (:domain wide) (:objects {objs} - t) (:init {init}) (:goal (goal)))")
+PY
+start=$(date +%s%N)
+"$hpn" solve "$tmp/wide-d.pddl" "$tmp/wide-p.pddl" --timeout 1 > "$tmp/wout" 2> "$tmp/werr"
+code=$?
+ms=$(( ($(date +%s%N) - start) / 1000000 ))
+if [ "$code" -eq 5 ] && [ "$ms" -lt 10000 ] && grep -q "the time limit was reached" "$tmp/werr"; then pass=$((pass + 1));
+else fail=$((fail + 1)); echo "FAIL: --timeout 1 during instantiation: exit $code after $ms ms: $(tail -1 "$tmp/werr")"; fi
+
 # Round trip: export an .hpn example, solve the PDDL, validate in the original.
 for pair in blocks/domain.hpn:blocks/problem.hpn blocks/domain.hpn:blocks/tower4.hpn blocks/blocks_hier.hpn:blocks/undo_hier.hpn \
             swap_symbolic/domain.hpn:swap_symbolic/problem.hpn swap_symbolic/domain.hpn:swap_symbolic/three.hpn; do
