@@ -420,6 +420,24 @@ class Translator {
     return c;
   }
 
+  // A parameter of an `either` type that the target binds with the
+  // alternatives' common type keeps to their objects:
+  // exists _typeN in {?p} - ({?p} - (objects(A) + objects(B))).
+  ExprPtr singleton(const TypedName& p) const {
+    std::vector<ExprPtr> one;
+    one.push_back(name_expr(p.name, p.loc));
+    return set_of(std::move(one), p.loc);
+  }
+  ast::Clause either_filter(const TypedName& p, int n) const {
+    ast::Clause c;
+    c.kind = ast::ClauseKind::kExists;
+    c.loc = p.loc;
+    c.var = "_type" + std::to_string(n);
+    c.var_loc = p.loc;
+    c.expr = minus(singleton(p), minus(singleton(p), objects_expr(p.type, p.loc)));
+    return c;
+  }
+
   // Parameters the target leaves free: over a static predicate's atoms in the
   // start state when a precondition allows, else over their type; then the
   // equality filters.
@@ -431,20 +449,7 @@ class Translator {
       if (!bound->count(p.name)) {
         rest.push_back(&p);
       } else if (alternatives(p.type).size() > 1) {
-        // The target binds it with the alternatives' common type: keep the
-        // alternatives' objects, {?p} - ({?p} - (objects(A) + objects(B))).
-        ast::Clause c;
-        c.kind = ast::ClauseKind::kExists;
-        c.loc = p.loc;
-        c.var = "_type" + std::to_string(++n);
-        c.var_loc = p.loc;
-        std::vector<ExprPtr> one;
-        one.push_back(name_expr(p.name, p.loc));
-        std::vector<ExprPtr> again;
-        again.push_back(name_expr(p.name, p.loc));
-        c.expr = minus(set_of(std::move(one), p.loc),
-                       minus(set_of(std::move(again), p.loc), objects_expr(p.type, p.loc)));
-        o->clauses.push_back(std::move(c));
+        o->clauses.push_back(either_filter(p, ++n));
       }
     }
     while (!rest.empty()) {
