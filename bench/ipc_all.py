@@ -9,7 +9,7 @@ writes one TSV file. Run the jobs with GNU parallel (Debian's `parallel`) or
 as a Slurm job array, then merge:
 
   bench/ipc_all.py plan --benchmarks DIR [--per-domain 3] [--domains a,b] -o JOBS
-  bench/ipc_all.py run JOBS --hpn build/cli/hpn --fd DOWNWARD_DIR [--jobs 2] [--timeout 30]
+  bench/ipc_all.py run JOBS --hpn build/cli/hpn [--fd DOWNWARD_DIR] [--jobs 2] [--timeout 30]
   bench/ipc_all.py slurm JOBS --hpn ... --fd ... > sweep.sbatch; sbatch sweep.sbatch
   bench/ipc_all.py job JOBS INDEX --hpn ... --fd ...    (what each job runs)
   bench/ipc_all.py merge JOBS [--write] [--timeout S] [--parallel N]  (totals; --write: docs/results.md)
@@ -21,7 +21,9 @@ does not read, error), the whole process's wall time, the plan's length and
 cost, and whether the plan is valid (both planners' plans checked by
 tests/pddl/validate.py, which shares no code with hpn, and hpn's also by
 `hpn validate`). A "no-plan" from hpn where lama-first found a plan is a
-false no-plan: `merge` lists every one.
+false no-plan: `merge` lists every one. Without `--fd` the jobs run hpn
+alone, and `merge --write` fills the section `ipc_read` (what hpn reads and
+solves) instead of `ipc_all`.
 """
 import argparse
 import csv
@@ -145,7 +147,7 @@ def cmd_job(a):
     out_dir = a.jobs + ".out"
     os.makedirs(out_dir, exist_ok=True)
     tmp = tempfile.mkdtemp(prefix="ipc-all-")
-    order = [("hpn", run_hpn, a.hpn), ("lama-first", run_fd, a.fd)]
+    order = [("hpn", run_hpn, a.hpn)] + ([("lama-first", run_fd, a.fd)] if a.fd else [])
     if a.index % 2:
         order.reverse()  # alternate which planner meets a warm cache first
     rows = []
@@ -162,7 +164,8 @@ def cmd_job(a):
 
 
 def job_args(a):
-    return f"--hpn {os.path.abspath(a.hpn)} --fd {os.path.abspath(a.fd)} --timeout {a.timeout}"
+    fd = f" --fd {os.path.abspath(a.fd)}" if a.fd else ""
+    return f"--hpn {os.path.abspath(a.hpn)}{fd} --timeout {a.timeout}"
 
 
 def cmd_run(a):
@@ -243,14 +246,31 @@ def cmd_merge(a):
             refused[why] = refused.get(why, 0) + 1
         elif h.get("status") not in ("solved", None):
             stopped[h["status"]] = stopped.get(h["status"], 0) + 1
-    summary += (" Not read: " + "; ".join(f"{n} {why}" for why, n in sorted(refused.items(), key=lambda x: -x[1]))
-                + "." if refused else "")
-    summary += (" Of those read and not solved: " + ", ".join(f"{n} {s}" for s, n in sorted(stopped.items()))
-                + "." if stopped else "")
+    why = (" Not read: " + "; ".join(f"{n} {why}" for why, n in sorted(refused.items(), key=lambda x: -x[1]))
+           + "." if refused else "")
+    why += (" Of those read and not solved: " + ", ".join(f"{n} {s}" for s, n in sorted(stopped.items()))
+            + "." if stopped else "")
+    alone = not any("lama-first" in v for v in by.values())
+    if alone:
+        summary = (f"{tot['n']} instances from {len(domains)} folders: hpn read {tot['read']}, solved "
+                   f"{tot['hpn']} ({tot['invalid']} plans invalid); median wall of a solved run "
+                   f"{med([float(v['hpn']['wall_s']) for v in by.values() if v['hpn']['status'] == 'solved'])} s.")
+    summary += why
     print(summary)
     for d, p, note in false:
         print(f"false no-plan: {d}/{p}: {note}")
-    if a.write:
+    if a.write and alone:
+        from results_md import write_section
+
+        text = ["<!-- ipc_read: begin -->", "## The public IPC collection: what hpn reads and solves\n",
+                f"`bench/ipc_all.py` (plan --per-domain {a.per_domain}, run --timeout {a.timeout:g} --jobs "
+                f"{a.parallel} without --fd, merge --write) over aibasel/downward-benchmarks, hpn alone (for "
+                "lama-first beside it see the section below, measured on an earlier build).\n",
+                summary + "\n", "| folder | instances | read | hpn solved |", "| --- | --- | --- | --- |"]
+        text += ["| " + " | ".join(line.strip("| ").split(" | ")[:4]) + " |" for line in lines]
+        text += ["<!-- ipc_read: end -->"]
+        write_section("ipc_read", "\n".join(text) + "\n")
+    elif a.write:
         from results_md import write_section
 
         text = ["<!-- ipc_all: begin -->", "## The public IPC collection beside lama-first\n",
@@ -277,7 +297,7 @@ def main():
         if name == "job":
             q.add_argument("index", type=int)
         q.add_argument("--hpn", required=True)
-        q.add_argument("--fd", required=True)
+        q.add_argument("--fd", help="Fast Downward's checkout (built); without it, hpn alone")
         q.add_argument("--timeout", type=float, default=30)
         if name == "run":
             q.add_argument("--jobs", dest="jobs_n", type=int, default=2)

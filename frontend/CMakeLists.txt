@@ -3,7 +3,7 @@
 add_library(hpn_frontend
   source.cc diagnostics.cc lexer.cc parser.cc
   lower.cc lower_builtins.cc lower_expr.cc lower_problem.cc conflict_match.cc
-  compile.cc lint.cc format.cc pddl_parse.cc pddl_translate.cc pddl_types.cc pddl_formula.cc pddl_plan.cc pddl_write.cc)
+  compile.cc lint.cc format.cc pddl_parse.cc pddl_translate.cc pddl_types.cc pddl_formula.cc pddl_invariants.cc pddl_plan.cc pddl_write.cc)
 target_link_libraries(hpn_frontend PUBLIC hpn_ir hpn_signatures PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(hpn_frontend PRIVATE HPN_SOURCE_STDLIB="${HPN_SOURCE_STDLIB}")
 
