@@ -340,6 +340,8 @@ void Lowerer::check_initialisation(const std::set<uint32_t>& named_in_init, bool
   for (size_t i = 0; i < m_.fluents.size(); ++i) {
     const auto& f = m_.fluents[i];
     if (f.computed || m_.types.kind(f.value) == TypeKind::kBool || named_in_init.count(i)) continue;
+    // A PDDL function (`T?`) is `nothing` where the problem gives no value.
+    if (!in_.builtins && m_.types.kind(f.value) == TypeKind::kOptional) continue;
     // A type in error is reported where it is written.
     bool known = !mentions_unknown(f.value);
     bool has_atoms = true;

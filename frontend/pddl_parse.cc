@@ -262,6 +262,10 @@ class Interpreter {
     } else if (h == "when") {
       d_.report(DiagKind::PddlUnsupported, head.loc, {"'when' in a condition"});
       throw Failed{};
+    } else if (h == "<" || h == ">" || h == "<=" || h == ">=" ||
+               (h == "=" && l.kids.size() == 3 && (l.kids[1]->list || l.kids[2]->list))) {
+      d_.report(DiagKind::PddlUnsupported, head.loc, {"a numeric condition ('" + h + "')"});
+      throw Failed{};
     } else {
       f.kind = Formula::kLit;
       f.lit = literal(l, false);
@@ -296,6 +300,11 @@ class Interpreter {
       d_.report(DiagKind::PddlUnsupported, head.loc, {"'" + head.text + "' in an effect"});
       throw Failed{};
     }
+    if (!head.list && (head.text == "decrease" || head.text == "assign" || head.text == "scale-up" ||
+                       head.text == "scale-down")) {
+      d_.report(DiagKind::PddlUnsupported, head.loc, {"the numeric effect '" + head.text + "'"});
+      throw Failed{};
+    }
     if (!head.list && (head.text == "increase")) {
       if (l.kids.size() != 3) expected(l, "(increase (total-cost) COST)");
       if (!is_total_cost(*l.kids[1])) {
@@ -304,7 +313,17 @@ class Interpreter {
         throw Failed{};
       }
       if (l.kids[2]->list) {
-        act->cost_terms.push_back(atom(*l.kids[2]));
+        const Node& c = *l.kids[2];
+        bool arithmetic = !c.kids.empty() && !c.kids[0]->list &&
+                          (c.kids[0]->text == "+" || c.kids[0]->text == "-" || c.kids[0]->text == "*" ||
+                           c.kids[0]->text == "/");
+        for (size_t k = arithmetic ? 0 : 1; k < c.kids.size(); ++k) {
+          if (arithmetic || c.kids[k]->list) {
+            d_.report(DiagKind::PddlUnsupported, c.loc, {"a cost other than a number or a function's value"});
+            throw Failed{};
+          }
+        }
+        act->cost_terms.push_back(atom(c));
       } else {
         act->cost += number(*l.kids[2]);
       }

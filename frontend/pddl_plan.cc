@@ -191,8 +191,9 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
     *cost += step_cost;
   }
   if (const Formula* f = eval.failing(p.goal_formula, none)) {
+    // At the plan's last step (nowhere for an empty plan).
     diags.report(
-        DiagKind::PlanInvalid, ir::SourceLoc::nowhere(),
+        DiagKind::PlanInvalid, plan.empty() ? ir::SourceLoc::nowhere() : plan.back().loc,
         {"the goal " + render(*f, none) + " does not hold after " + std::to_string(plan.size()) + " steps"});
     return false;
   }

@@ -115,6 +115,15 @@ TEST(PddlPlan, CostsAreFunctionsOfTheObjects) {
   EXPECT_EQ(s.run("(go x y)\n(go y z)\n"), "step 2 (go y z): its cost (len y z) has no value in :init");
 }
 
+TEST(PddlTranslate, AFunctionWithoutValuesIsNoError) {
+  // Declared, never given a value (nor used): `nothing` everywhere.
+  std::string d = kRoads;
+  d.replace(d.find("(toll) - number)"), 16, "(toll) - number (fuel ?a) - number)");
+  std::string p = kRoadsProblem;
+  p.replace(p.find(" (= (toll) 7)"), 13, "");
+  EXPECT_EQ(compile_errors(d, p), "");
+}
+
 TEST(PddlTranslate, CostFunctionsAreChecked) {
   std::string d = kRoads;
   d.replace(d.find("(len ?a ?b))"), 11, "(lenn ?a ?b)");

@@ -28,12 +28,12 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
   std::vector<ValueId> key;
   bool ok = true;
   for (size_t next = 0; next < t.facts.size() && ok; ++next) {
-    if (task.state.timed_out || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions)
+    if (task.state.cut_short() || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions)
       return false;
     Lit lit = Lit::unpack(t.facts[next]);
     for (ir::OperatorId op : instances.achievers(task.atoms.fluent(lit.atom))) {
       instances.instances(op, lit, root, [&](StepInstance& s) {
-        if (task.state.timed_out) return;
+        if (task.state.cut_short()) return;
         GroundAction a;
         for (const auto& [level, p] : s.pres) {
           if (levels.active(op, level)) a.pre.push_back(fact(p.packed()));
@@ -63,7 +63,8 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
       });
     }
   }
-  if (!ok || task.state.timed_out || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions)
+  if (!ok || task.state.cut_short() || t.facts.size() > kGroundMaxFacts ||
+      t.actions.size() > kGroundMaxActions)
     return false;
   // Which facts each action changes: every value of the atoms it sets.
   std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;

@@ -82,7 +82,7 @@ bool InstanceCache::instances(ir::OperatorId op, Lit lit, const Goal& g,
   Entry& entry = it->second;
   if (fresh) {
     entry.unified = inst_.instances(op, lit, g, [&](StepInstance& s) { entry.instances.push_back(s); });
-    if (task_.state.timed_out) {  // cut short: neither kept nor given
+    if (task_.state.cut_short()) {  // cut short: neither kept nor given
       bool unified = entry.unified;
       cache_.erase(it);
       return unified;

@@ -4,6 +4,7 @@
 // computed once per (operator, literal) and kept; the others are computed
 // for the goal they are asked for, every time.
 #pragma once
+#include <deque>
 #include <functional>
 #include <limits>
 #include <unordered_map>
@@ -50,7 +51,9 @@ class InstanceCache {
   };
   struct Entry {
     bool unified = false;
-    std::vector<StepInstance> instances;
+    // A deque: growing never moves the instances already there (a vector's
+    // reallocation of millions of them outlasted --timeout).
+    std::deque<StepInstance> instances;
   };
 
   Task& task_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "planner/eval.h"
+#include "planner/memory.h"
 
 namespace hpn::planner {
 
@@ -155,9 +156,14 @@ bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const
 
 void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
                         const std::function<void(StepInstance&)>& yield) {
-  if (task_.state.timed_out) return;
-  if ((++walked_ & 1023) == 0 && std::chrono::steady_clock::now() > task_.state.deadline) {
-    task_.state.timed_out = true;
+  if (task_.state.cut_short()) return;
+  if ((++walked_ & 255) == 0 && std::chrono::steady_clock::now() > task_.state.deadline) {
+    task_.state.cut = Task::RunState::Cut::kTime;
+    return;
+  }
+  if ((walked_ & 16383) == 0 && task_.state.memory_limit_mb &&
+      (resident_bytes() >> 20) > task_.state.memory_limit_mb) {
+    task_.state.cut = Task::RunState::Cut::kMemory;
     return;
   }
   if (ci == o.clauses.size()) {

@@ -92,7 +92,7 @@ class Instantiator {
   std::string describe_effect(const EffectPattern& e) const;
 
  private:
-  uint64_t walked_ = 0;  // walk() calls: the clock is read every 1024
+  uint64_t walked_ = 0;  // walk() calls: the clock is read every 256, the memory every 16384
   bool unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& env);
   void walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
             const std::function<void(StepInstance&)>& yield);

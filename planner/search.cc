@@ -98,18 +98,22 @@ void say_how_searched(PlanResult* r) {
   r->explanation.push_back(line);
 }
 
-// Instantiation reads the call's deadline (Task::RunState).
-void set_deadline(Task& task, Clock::time_point deadline) {
+// Instantiation reads the call's deadline and memory limit (Task::RunState).
+void set_limits(Task& task, Clock::time_point deadline, uint64_t memory_limit_mb) {
   task.state.deadline = deadline;
-  if (Clock::now() <= deadline) task.state.timed_out = false;
+  task.state.memory_limit_mb = memory_limit_mb;
+  if (Clock::now() <= deadline) task.state.cut = Task::RunState::Cut::kNone;
 }
 
 // A search that found no plan after instantiation ran out of time saw only
 // some instances: that is the time limit, not "no plan".
 void timed_out_is_no_verdict(const Task& task, PlanResult* r) {
-  if (!task.state.timed_out || r->status != PlanStatus::kNoPlan) return;
-  r->status = PlanStatus::kTimeout;
-  r->explanation.push_back("the time limit was reached while instantiating operators");
+  if (!task.state.cut_short() || r->status != PlanStatus::kNoPlan) return;
+  bool time = task.state.cut == Task::RunState::Cut::kTime;
+  r->status = time ? PlanStatus::kTimeout : PlanStatus::kMemoryLimit;
+  r->explanation.push_back(time ? "the time limit was reached while instantiating operators"
+                                : "the memory limit of " + std::to_string(task.state.memory_limit_mb) +
+                                      " MB was reached while instantiating operators");
 }
 
 }  // namespace
@@ -117,7 +121,7 @@ void timed_out_is_no_verdict(const Task& task, PlanResult* r) {
 PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
                 const SearchLimits& limits) {
   const auto previous = task.state.deadline;
-  set_deadline(task, std::min(previous, limits.deadline));
+  set_limits(task, std::min(previous, limits.deadline), limits.memory_limit_mb);
   PlanResult r = plan_once(task, world, root, levels, limits);
   task.state.deadline = previous;
   timed_out_is_no_verdict(task, &r);
@@ -129,7 +133,7 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
   // "no plan" is reported only if a search without it finds none either.
   SearchLimits exact = limits;
   exact.dead_ends = false;
-  set_deadline(task, std::min(previous, limits.deadline));
+  set_limits(task, std::min(previous, limits.deadline), limits.memory_limit_mb);
   PlanResult c = plan_once(task, world, root, levels, exact);
   task.state.deadline = previous;
   timed_out_is_no_verdict(task, &c);

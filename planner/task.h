@@ -62,12 +62,14 @@ class Task {
   // The run's mutable state.
   struct RunState {
     Store store;
-    // The run's time limit, which operator instantiation checks too (an
-    // enumeration of one operator's instances can outlast any budget); once
-    // it has passed, `timed_out` is set and instantiation yields nothing, so
-    // a search that found nothing must say `limit`, not "no plan".
+    // The call's time and memory limits, which operator instantiation checks
+    // too (an enumeration of one operator's instances can outlast any
+    // budget); once one is passed, `cut` says which and instantiation yields
+    // nothing, so a search that found nothing must say `limit`, not "no plan".
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
-    bool timed_out = false;
+    uint64_t memory_limit_mb = 0;  // 0: none
+    enum class Cut { kNone, kTime, kMemory } cut = Cut::kNone;
+    bool cut_short() const { return cut != Cut::kNone; }
     std::mt19937_64 rng{0};  // faults, slips, sampling
     // A uniform draw in [0, 1) from `rng`, the same on every platform.
     double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

@@ -1,0 +1,7 @@
+(define (domain d)
+  (:requirements :strips :numeric-fluents)
+  (:predicates (p ?x))
+  (:functions (w ?x))
+  (:action a :parameters (?x)
+    :precondition (and (p ?x) (> (w ?x) 3))
+    :effect (not (p ?x))))
