@@ -315,7 +315,9 @@ TEST(PddlAdl, ExistsBindsVariablesThatAreNotPrinted) {
   const ir::Operator& op = a.c.module().operators[2];
   EXPECT_EQ(op.num_params, 0u);
   for (const auto& c : op.clauses) {
-    if (c.kind == ir::ClauseKind::kPrim) EXPECT_TRUE(c.args.empty());
+    if (c.kind == ir::ClauseKind::kPrim) {
+      EXPECT_TRUE(c.args.empty());
+    }
   }
 }
 
