@@ -164,7 +164,7 @@ class Normalizer {
   }
 
   // forall ?x L, or forall ?x ((not S) or L) with S static naming ?x once.
-  bool quantified(const std::string& var, const Formula& body, ForallLiteral proto, Conjunct* c) {
+  bool quantified(const std::string& var, const Formula& body, const ForallLiteral& proto, Conjunct* c) {
     std::vector<Literal> lits;
     if (literals_of(body, &lits)) {
       for (auto& l : lits) c->foralls.push_back(ForallLiteral{proto.var, false, {}, l});

@@ -86,6 +86,7 @@ class Translator {
     auto it = index.find(a.pred);
     if (it == index.end()) {
       std::vector<std::string> names;
+      names.reserve(decls.size());
       for (const auto& p : decls) names.push_back(p.name);
       diags_.report(DiagKind::PddlUndefined, a.loc,
                     {function ? "function" : "predicate", a.pred, did_you_mean(a.pred, names)});

@@ -54,9 +54,16 @@ TypeTable::TypeTable(const Domain& d, const std::set<std::string>& values, DiagE
       if (below(p, parent_[n])) {
         parent_[n] = p;
       } else if (diags) {
-        diags->report(DiagKind::PddlUnsupported, t->where_type(),
-                      {"a type with two unrelated parents ('" + n + " - " + parent_[n] + "' and '" + n +
-                       " - " + p + "')"});
+        std::string what = "a type with two unrelated parents ('";
+        what += n;
+        what += " - ";
+        what += parent_[n];
+        what += "' and '";
+        what += n;
+        what += " - ";
+        what += p;
+        what += "')";
+        diags->report(DiagKind::PddlUnsupported, t->where_type(), {what});
       }
     }
   }
