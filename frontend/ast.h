@@ -131,6 +131,10 @@ struct Clause {
   std::string prim;  // empty: prim none
   Loc prim_loc;
   std::vector<ExprPtr> args;
+  // Only from PDDL's `when` (no .hpn syntax): an effect's conditions, and a
+  // precondition that is a condition of the target (ir::Clause).
+  std::vector<Literal> when;
+  bool when_target = false;
 };
 
 struct OperatorDecl {

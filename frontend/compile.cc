@@ -310,6 +310,10 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
   // effects as its side effects: every side effect is some sibling's target.
   module_->effects_mirrored = d->pddl >= 0;
   module_->adds_win = d->pddl >= 0;
+  for (const auto& o : module_->operators) {
+    for (const auto& c : o.clauses)
+      module_->conditional = module_->conditional || c.when_target || !c.when.empty();
+  }
   if (!diags_.has_errors()) {
     for (const auto& e : ir::verify_module(*module_)) {
       diags_.report(DiagKind::Internal, module_->domain_loc, {e});

@@ -169,7 +169,8 @@ struct Linter {
     std::map<std::string, const ir::Literal*> by_atom;
     std::set<std::string> seen;
     for (const auto& c : o.clauses) {
-      if (c.kind != ClauseKind::kPre) continue;
+      // (A condition of a conditional target is not the step's.)
+      if (c.kind != ClauseKind::kPre || c.when_target) continue;
       std::string text = ir::literal_to_string(m, c.lit, slots);
       if (!seen.insert(text).second) {
         d.report(DiagKind::DuplicatePre, c.lit.loc, {lit_text(c.lit, slots)});

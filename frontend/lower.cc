@@ -417,6 +417,7 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
       if (!c.forall) {
         out.kind = ir::ClauseKind::kPre;
         out.lit = lower_literal(c.lit, s);
+        out.when_target = c.when_target;
         break;
       }
       out.kind = ir::ClauseKind::kPreForall;
@@ -434,6 +435,7 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
       if (!c.forall) {
         out.kind = ir::ClauseKind::kEffect;
         out.lit = lower_literal(c.lit, s);
+        for (const auto& w : c.when) out.when.push_back(lower_literal(w, s));
         break;
       }
       out.kind = ir::ClauseKind::kEffectForall;

@@ -1,6 +1,6 @@
 // PDDL in: a reader for the classical subset (:strips, :typing,
-// :negative-preconditions, :equality, :action-costs with constant costs and
-// with functions of the objects) with the same
+// :negative-preconditions, :equality, ADL conditions, conditional effects,
+// :action-costs with constant costs and with functions of the objects) with the same
 // diagnostics as .hpn, and its translation into the .hpn AST, so that one
 // lowering produces the IR (docs/pddl.md):
 //   * each action becomes one operator per effect literal, that literal its
@@ -74,6 +74,14 @@ struct Predicate {
   ir::SourceLoc loc;
 };
 
+// An effect literal under `forall` or `when`: it happens, for each value of
+// its variables, when every condition holds in the state before the action.
+struct ConditionalEffect {
+  std::vector<TypedName> vars;  // of the foralls around it, outermost first
+  std::vector<Formula> when;    // of the whens around it
+  Literal eff;
+};
+
 struct Action {
   std::string name;
   ir::SourceLoc loc;
@@ -86,8 +94,9 @@ struct Action {
   std::vector<ForallLiteral> foralls;
   bool definitional = false;  // prim none: the translation's action for an ADL goal
   std::vector<Literal> eff;
-  double cost = 0;               // the constant part of its (increase (total-cost) ...) effects
-  std::vector<Atom> cost_terms;  // and the functions it adds: (increase (total-cost) (f ?a))
+  std::vector<ConditionalEffect> cond_eff;  // as written; the translation grounds their variables
+  double cost = 0;                          // the constant part of its (increase (total-cost) ...) effects
+  std::vector<Atom> cost_terms;             // and the functions it adds: (increase (total-cost) (f ?a))
   bool has_cost = false;
 };
 

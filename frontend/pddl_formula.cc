@@ -37,16 +37,6 @@ Formula nnf(const Formula& f, bool neg) {
   return out;
 }
 
-void substitute(Formula* f, const std::map<std::string, Term>& by) {
-  for (auto& t : f->lit.atom.args) {
-    auto it = by.find(t.name);
-    if (t.var && it != by.end()) t = Term{it->second.name, it->second.var, t.loc};
-  }
-  std::map<std::string, Term> inner = by;  // a quantifier's own variables shadow
-  for (const auto& v : f->vars) inner.erase(v.name);
-  for (auto& k : f->kids) substitute(&k, f->vars.empty() ? by : inner);
-}
-
 class Normalizer {
  public:
   explicit Normalizer(ExpansionContext& x) : x_(x) {}
@@ -72,6 +62,7 @@ class Normalizer {
         return acc;
       }
       case Formula::kExists: {
+        if (x_.ground_quantifiers) return dnf(expanded(f, Formula::kOr));
         Formula body = f.kids[0];
         std::vector<TypedName> locals = rename(f.vars, &body);
         Dnf out = dnf(body);
@@ -186,15 +177,21 @@ class Normalizer {
 
   Dnf forall(const Formula& f) {
     Formula body = f.kids[0];
-    if (f.vars.size() == 1) {
+    if (f.vars.size() == 1 && !x_.ground_quantifiers) {
       Formula renamed = body;
       std::vector<TypedName> var = rename(f.vars, &renamed);
       Conjunct c;
       if (quantified(var[0].name, renamed, ForallLiteral{var[0], false, {}, {}}, &c)) return {c};
     }
-    // Expanded over the objects: the conjunction of its instances.
+    return dnf(expanded(f, Formula::kAnd));
+  }
+
+  // A quantified formula over the objects: the conjunction (`forall`) or
+  // disjunction (`exists`) of its instances.
+  Formula expanded(const Formula& f, Formula::Kind kind) {
+    const Formula& body = f.kids[0];
     Formula all;
-    all.kind = Formula::kAnd;
+    all.kind = kind;
     all.loc = f.loc;
     std::vector<std::map<std::string, Term>> bindings{{}};
     for (const auto& v : f.vars) {
@@ -211,20 +208,30 @@ class Normalizer {
         }
       }
       bindings = std::move(next);
-      if (overflow) return {};
+      if (overflow) return all;
     }
     for (const auto& b : bindings) {
       Formula inst = body;
       substitute(&inst, b);
       all.kids.push_back(std::move(inst));
     }
-    return dnf(all);
+    return all;
   }
 
   ExpansionContext& x_;
 };
 
 }  // namespace
+
+void substitute(Formula* f, const std::map<std::string, Term>& by) {
+  for (auto& t : f->lit.atom.args) {
+    auto it = by.find(t.name);
+    if (t.var && it != by.end()) t = Term{it->second.name, it->second.var, t.loc};
+  }
+  std::map<std::string, Term> inner = by;  // a quantifier's own variables shadow
+  for (const auto& v : f->vars) inner.erase(v.name);
+  for (auto& k : f->kids) substitute(&k, f->vars.empty() ? by : inner);
+}
 
 std::string ground_text(const Atom& a) {
   std::string s = "(" + a.pred;

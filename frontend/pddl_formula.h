@@ -37,7 +37,13 @@ struct ExpansionContext {
   const std::map<std::string, std::string>* objects = nullptr;
   const std::set<std::string>* init = nullptr;
   std::set<std::string> taken;  // variable names in use (fresh ones avoid them)
+  // Expand every quantifier over the objects (`exists` as a disjunction), so
+  // that each conjunct is literals alone: for the condition of an effect.
+  bool ground_quantifiers = false;
 };
+
+// Replaces variables by terms (a quantifier's own variables shadow).
+void substitute(Formula* f, const std::map<std::string, Term>& by);
 
 // At most this many conjuncts; a larger normal form is refused.
 constexpr size_t kMaxConjuncts = 256;

@@ -9,16 +9,27 @@
 
 namespace hpn::frontend::pddl {
 
-Invariants::Invariants(const Domain& d) : d_(d) {
-  for (size_t i = 0; i < d.predicates.size(); ++i) pred_index_[d.predicates[i].name] = i;
-  static_.assign(d.predicates.size(), true);
-  for (const auto& a : d.actions) {
-    for (const auto& e : a.eff) {
-      auto it = pred_index_.find(e.atom.pred);
-      if (it != pred_index_.end()) static_[it->second] = false;
-    }
-  }
+std::map<std::string, size_t> predicate_index(const Domain& d) {
+  std::map<std::string, size_t> out;
+  for (size_t i = 0; i < d.predicates.size(); ++i) out[d.predicates[i].name] = i;
+  return out;
 }
+
+std::vector<bool> static_predicates(const Domain& d, const std::map<std::string, size_t>& index) {
+  std::vector<bool> out(d.predicates.size(), true);
+  auto changes = [&](const Atom& a) {
+    auto it = index.find(a.pred);
+    if (it != index.end()) out[it->second] = false;
+  };
+  for (const auto& a : d.actions) {
+    for (const auto& e : a.eff) changes(e.atom);
+    for (const auto& c : a.cond_eff) changes(c.eff.atom);
+  }
+  return out;
+}
+
+Invariants::Invariants(const Domain& d)
+    : d_(d), pred_index_(predicate_index(d)), static_(static_predicates(d, pred_index_)) {}
 
 std::string Invariants::key_type(const Element& e) const {
   return e.key < 0 ? "" : d_.predicates[e.pred].params[static_cast<size_t>(e.key)].type;
@@ -40,6 +51,10 @@ std::string Invariants::key_of(const Element& e, const Atom& a) const {
 
 bool Invariants::monotone(const Group& g) const {
   for (const auto& a : d_.actions) {
+    // A conditional add is not balanced by this simple analysis.
+    for (const auto& c : a.cond_eff) {
+      if (!c.eff.negated && member(g, c.eff.atom)) return false;
+    }
     std::set<std::string> added_keys;
     for (const auto& add : a.eff) {
       if (add.negated) continue;

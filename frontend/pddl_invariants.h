@@ -30,6 +30,10 @@ struct Element {
 };
 using Group = std::vector<Element>;
 
+// The index of each predicate by name, and which predicates no action changes.
+std::map<std::string, size_t> predicate_index(const Domain& d);
+std::vector<bool> static_predicates(const Domain& d, const std::map<std::string, size_t>& index);
+
 // Candidate elements up to which groups of four are tried (C(30, 4) = 27,405).
 inline constexpr size_t kMaxElementsForFour = 30;
 

@@ -286,18 +286,34 @@ class Interpreter {
     return true;
   }
 
-  // An effect: a conjunction of literals and cost increases.
-  void effects(const Node& n, std::vector<Literal>* out, Action* act) {
+  // An effect: a conjunction of literals, cost increases, and (in `scope`)
+  // literals under `forall` and `when`.
+  void effects(const Node& n, std::vector<Literal>* out, Action* act,
+               const ConditionalEffect* scope = nullptr) {
     const Node& l = list(n, "an effect");
     if (l.kids.empty()) return;  // ()
     const Node& head = *l.kids[0];
     if (!head.list && head.text == "and") {
-      for (size_t i = 1; i < l.kids.size(); ++i) effects(*l.kids[i], out, act);
+      for (size_t i = 1; i < l.kids.size(); ++i) effects(*l.kids[i], out, act, scope);
       return;
     }
-    if (!head.list && (head.text == "or" || head.text == "imply" || head.text == "exists" ||
-                       head.text == "forall" || head.text == "when")) {
+    if (!head.list && (head.text == "forall" || head.text == "when")) {
+      ConditionalEffect inner = scope ? *scope : ConditionalEffect{};
+      if (head.text == "forall") {
+        if (l.kids.size() != 3) expected(l, "(forall (?VARIABLES) EFFECT)");
+        for (auto& v : typed_list(list(*l.kids[1], "a list of variables"), 0, true)) inner.vars.push_back(v);
+      } else {
+        if (l.kids.size() != 3) expected(l, "(when CONDITION EFFECT)");
+        inner.when.push_back(condition(*l.kids[1]));
+      }
+      return effects(*l.kids[2], out, act, &inner);
+    }
+    if (!head.list && (head.text == "or" || head.text == "imply" || head.text == "exists")) {
       d_.report(DiagKind::PddlUnsupported, head.loc, {"'" + head.text + "' in an effect"});
+      throw Failed{};
+    }
+    if (scope && !head.list && head.text == "increase") {
+      d_.report(DiagKind::PddlUnsupported, head.loc, {"a cost under 'forall' or 'when'"});
       throw Failed{};
     }
     if (!head.list && (head.text == "decrease" || head.text == "assign" || head.text == "scale-up" ||
@@ -330,7 +346,10 @@ class Interpreter {
       act->has_cost = true;
       return;
     }
-    out->push_back(literal(l, true));
+    if (!scope) return out->push_back(literal(l, true));
+    ConditionalEffect c = *scope;
+    c.eff = literal(l, true);
+    act->cond_eff.push_back(std::move(c));
   }
 
   void domain(const Node& root, Domain* d) {
@@ -344,7 +363,6 @@ class Interpreter {
       if (key == ":requirements") {
         for (size_t j = 1; j < sec.kids.size(); ++j) {
           const std::string& r = word(*sec.kids[j], "a requirement");
-          // :adl and :conditional-effects are read; `when` is refused where it stands.
           if (r == ":strips" || r == ":typing" || r == ":negative-preconditions" || r == ":equality" ||
               r == ":disjunctive-preconditions" || r == ":existential-preconditions" ||
               r == ":universal-preconditions" || r == ":quantified-preconditions" || r == ":adl" ||

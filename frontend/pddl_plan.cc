@@ -91,6 +91,25 @@ struct Evaluator {
     return all;
   }
 
+  // The atoms a conditional effect adds or deletes, for each value of its
+  // variables (from `var` on) where its conditions hold.
+  void conditional(const ConditionalEffect& c, size_t var, const Bindings& b,
+                   std::vector<std::pair<bool, std::string>>* out) const {
+    if (var == c.vars.size()) {
+      for (const auto& w : c.when) {
+        if (!holds(w, b)) return;
+      }
+      out->emplace_back(!c.eff.negated, atom_text(c.eff.atom, b));
+      return;
+    }
+    for (const auto& [name, type] : type_of) {
+      if (!types.is_a(type, c.vars[var].type)) continue;
+      Bindings nb = b;
+      nb[c.vars[var].name] = name;
+      conditional(c, var + 1, nb, out);
+    }
+  }
+
   // The first conjunct of a condition that does not hold (the condition itself if not a conjunction).
   const Formula* failing(const Formula& f, const Bindings& b) const {
     if (f.kind == Formula::kAnd) {
@@ -176,11 +195,16 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
     }
     if (const Formula* f = eval.failing(act->precondition, b))
       return illegal("precondition " + render(*f, b) + " does not hold");
-    for (const auto& l : act->eff) {
-      if (l.negated) state.erase(atom_text(l.atom, b));
+    // Every effect that happens is read in the state before the step, and
+    // deletes are applied before adds.
+    std::vector<std::pair<bool, std::string>> happen;  // (add, atom)
+    for (const auto& l : act->eff) happen.emplace_back(!l.negated, atom_text(l.atom, b));
+    for (const auto& c : act->cond_eff) eval.conditional(c, 0, b, &happen);
+    for (const auto& [add, atom] : happen) {
+      if (!add) state.erase(atom);
     }
-    for (const auto& l : act->eff) {
-      if (!l.negated) state.insert(atom_text(l.atom, b));
+    for (const auto& [add, atom] : happen) {
+      if (add) state.insert(atom);
     }
     double step_cost = d.action_costs ? act->cost : 1;
     for (const auto& t : d.action_costs ? act->cost_terms : std::vector<Atom>{}) {

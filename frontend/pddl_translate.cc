@@ -17,24 +17,25 @@ namespace {
 
 using ast::ExprPtr;
 
+// At most this many instances of an action's `forall` effects.
+constexpr size_t kMaxEffectInstances = 20000;
+// At most this many effect clauses in all the operators of a domain.
+constexpr size_t kMaxEffectClauses = 2000000;
+
 class Translator {
  public:
   Translator(const Domain& d, const Problem* p, DiagEngine& diags)
-      : d_(d), diags_(diags), types_(d, value_names(d, p), &diags) {
-    for (size_t i = 0; i < d.predicates.size(); ++i) pred_index_[d.predicates[i].name] = i;
+      : d_(d),
+        diags_(diags),
+        types_(d, value_names(d, p), &diags),
+        pred_index_(predicate_index(d)),
+        static_(static_predicates(d, pred_index_)) {
     for (size_t i = 0; i < d.functions.size(); ++i) func_index_[d.functions[i].name] = i;
     for (const auto& c : d.constants) objects_.emplace(c.name, c.type);
     if (p) {
       has_problem_ = true;
       for (const auto& o : p->objects) objects_.emplace(o.name, o.type);
       for (const auto& a : p->init) init_.insert(ground_text(a));
-    }
-    static_.assign(d.predicates.size(), true);
-    for (const auto& a : d.actions) {
-      for (const auto& e : a.eff) {
-        auto it = pred_index_.find(e.atom.pred);
-        if (it != pred_index_.end()) static_[it->second] = false;
-      }
     }
   }
 
@@ -130,6 +131,15 @@ class Translator {
     }
     for (const auto& fn : d_.functions) out->fluents.push_back(function(fn));
     for (const auto& a : d_.actions) action(a, out);
+    if (uses_eq_) {
+      ast::FluentDecl f;
+      f.loc = d_.loc;
+      f.name = "_eq";
+      for (const char* n : {"a", "b"})
+        f.params.push_back(ast::ParamDecl{d_.loc, n, named_type("object", d_.loc)});
+      f.value = named_type("bool", d_.loc);
+      out->fluents.push_back(std::move(f));
+    }
   }
 
   // The fluent of a predicate or function, its value type still to set.
@@ -217,10 +227,97 @@ class Translator {
     return x;
   }
 
+  // An effect literal that happens when its condition (literals) holds.
+  struct WhenEffect {
+    std::vector<Literal> when;
+    Literal eff;
+  };
+  using WhenEffects = std::vector<WhenEffect>;
+
+  // The objects of a type (with `either`), sorted by name.
+  std::vector<std::string> objects_of_type(const std::string& type) const {
+    std::vector<std::string> out;
+    for (const auto& [name, t] : objects_) {
+      if (types_.is_a(t, type)) out.push_back(name);
+    }
+    return out;
+  }
+
+  // An action's effects under `forall` and `when`, grounded in their forall
+  // variables over the objects and with each condition in disjunctive normal
+  // form (a disjunct each); one whose condition always holds joins the
+  // unconditional effects. False (reported) beyond the limits.
+  bool expand_effects(const Action& a, std::vector<Literal>* plain, WhenEffects* out) {
+    std::set<std::string> seen;
+    for (const auto& l : *plain) seen.insert((l.negated ? "-" : "+") + ground_text(l.atom));
+    size_t made = 0;
+    for (const auto& ce : a.cond_eff) {
+      std::vector<std::map<std::string, Term>> bindings{{}};
+      for (const auto& v : ce.vars) {
+        std::vector<std::map<std::string, Term>> next;
+        for (const auto& b : bindings) {
+          for (const auto& o : objects_of_type(v.type)) {
+            auto nb = b;
+            nb[v.name] = Term{o, false, v.loc};
+            next.push_back(std::move(nb));
+          }
+        }
+        bindings = std::move(next);
+      }
+      made += bindings.size();
+      if (made > kMaxEffectInstances) {
+        diags_.report(DiagKind::PddlUnsupported, ce.eff.atom.loc,
+                      {"effects with more than " + std::to_string(kMaxEffectInstances) + " instances"});
+        return false;
+      }
+      for (const auto& b : bindings) {
+        Literal eff = ce.eff;
+        for (auto& t : eff.atom.args) {
+          auto it = b.find(t.name);
+          if (t.var && it != b.end()) t = Term{it->second.name, false, t.loc};
+        }
+        Formula cond;
+        cond.kind = Formula::kAnd;
+        cond.loc = ce.eff.atom.loc;
+        cond.kids = ce.when;
+        substitute(&cond, b);
+        ExpansionContext x = expansion();
+        x.ground_quantifiers = true;
+        std::vector<Conjunct> dnf;
+        if (!disjunctive_form(cond, x, &dnf)) {
+          diags_.report(
+              DiagKind::PddlUnsupported, ce.when.empty() ? ce.eff.atom.loc : ce.when[0].loc,
+              {"a condition of an effect of more than " + std::to_string(kMaxConjuncts) + " disjuncts"});
+          return false;
+        }
+        for (auto& c : dnf) {
+          // An equality in a condition is an atom of the static `_eq`, which
+          // holds of each object with itself (a PDDL name starts with a
+          // letter: `_eq` is no domain's).
+          for (auto& l : c.lits) {
+            if (!l.equality) continue;
+            l.equality = false;
+            l.atom.pred = "_eq";
+            uses_eq_ = true;
+          }
+          if (c.lits.empty()) {
+            if (seen.insert((eff.negated ? "-" : "+") + ground_text(eff.atom)).second) plain->push_back(eff);
+          } else {
+            out->push_back(WhenEffect{std::move(c.lits), eff});
+          }
+        }
+      }
+    }
+    return true;
+  }
+
   // An action; one whose precondition is more than a conjunction of
   // literals as one action per conjunct of its disjunctive normal form.
   void action(const Action& a, ast::Domain* out) {
-    if (!a.adl) return emit(a, a.name, out);
+    WhenEffects when;
+    Action with = a;
+    if (!a.cond_eff.empty() && !expand_effects(a, &with.eff, &when)) return;
+    if (!a.adl) return emit(with, a.name, when, out);
     ExpansionContext x = expansion();
     for (const auto& p : a.params) x.taken.insert(p.name);
     std::vector<Conjunct> dnf;
@@ -230,16 +327,26 @@ class Translator {
       return;
     }
     for (size_t v = 0; v < dnf.size(); ++v) {
-      Action b = a;
+      Action b = with;
       b.pre = std::move(dnf[v].lits);
       b.locals = std::move(dnf[v].locals);
       b.foralls = std::move(dnf[v].foralls);
-      emit(b, dnf.size() > 1 ? a.name + "/or" + std::to_string(v + 1) : a.name, out);
+      emit(b, dnf.size() > 1 ? a.name + "/or" + std::to_string(v + 1) : a.name, when, out);
     }
   }
 
-  // The operators of one action (of one conjunct of its precondition).
-  void emit(const Action& a, const std::string& base, ast::Domain* out) {
+  // A precondition or effect clause of a literal.
+  static ast::Clause literal_clause(ast::ClauseKind kind, const Literal& l) {
+    ast::Clause c;
+    c.kind = kind;
+    c.loc = l.atom.loc;
+    c.lit = to_literal(l.atom, l.negated);
+    return c;
+  }
+
+  // The operators of one action (of one conjunct of its precondition): one
+  // per effect, the unconditional ones first.
+  void emit(const Action& a, const std::string& base, const WhenEffects& when, ast::Domain* out) {
     std::map<std::string, std::string> vars;
     for (const auto& p : a.params) vars[p.name] = p.type;
     for (const auto& p : a.locals) vars[p.name] = p.type;
@@ -263,15 +370,30 @@ class Translator {
       }
     }
     for (const auto& l : a.eff) ok = (a.definitional || check_atom(l.atom, &vars)) && ok;
+    for (const auto& w : when) {
+      ok = check_atom(w.eff.atom, &vars) && ok;
+      for (const auto& l : w.when) ok = (l.atom.pred == "_eq" || check_atom(l.atom, &vars)) && ok;
+    }
     for (const auto& t : a.cost_terms) ok = check_atom(t, &vars, true) && ok;
     if (!ok) return;
-    int k = 0;
-    for (size_t e = 0; e < a.eff.size(); ++e) {
-      ++k;
-      const Literal& target = a.eff[e];
+    const size_t n = a.eff.size() + when.size();
+    // One operator per effect, the others its side effects: n^2 clauses.
+    effect_clauses_ += n * n;
+    if (effect_clauses_ > kMaxEffectClauses) {
+      if (!too_many_effects_)
+        diags_.report(DiagKind::PddlUnsupported, a.loc,
+                      {"action '" + a.name + "' with its " + std::to_string(n) +
+                       " effects (hpn writes one operator per effect, with the others as its side effects; " +
+                       "at most " + std::to_string(kMaxEffectClauses) + " such clauses in a domain)"});
+      too_many_effects_ = true;
+      return;
+    }
+    for (size_t e = 0; e < n; ++e) {
+      const bool conditional = e >= a.eff.size();
+      const Literal& target = conditional ? when[e - a.eff.size()].eff : a.eff[e];
       ast::OperatorDecl o;
       o.loc = a.loc;
-      o.name = a.eff.size() > 1 ? base + "/" + std::to_string(k) : base;
+      o.name = n > 1 ? base + "/" + std::to_string(e + 1) : base;
       o.name_loc = a.loc;
       std::set<std::string> bound;
       for (const auto& t : target.atom.args) {
@@ -282,21 +404,24 @@ class Translator {
       o.target = to_literal(target.atom, target.negated);
       bind_rest(a, &bound, &o);
       for (const auto& l : a.pre) {
-        if (l.equality) continue;
-        ast::Clause c;
-        c.kind = ast::ClauseKind::kPre;
-        c.loc = l.atom.loc;
-        c.lit = to_literal(l.atom, l.negated);
-        o.clauses.push_back(std::move(c));
+        if (!l.equality) o.clauses.push_back(literal_clause(ast::ClauseKind::kPre, l));
       }
       for (const auto& f : a.foralls) o.clauses.push_back(forall_pre(f));
-      for (size_t j = 0; j < a.eff.size(); ++j) {
+      if (conditional) {
+        for (const auto& l : when[e - a.eff.size()].when) {
+          o.clauses.push_back(literal_clause(ast::ClauseKind::kPre, l));
+          o.clauses.back().when_target = true;
+        }
+      }
+      for (size_t j = 0; j < n; ++j) {
         if (j == e) continue;
-        ast::Clause c;
-        c.kind = ast::ClauseKind::kEffect;
-        c.loc = a.eff[j].atom.loc;
-        c.lit = to_literal(a.eff[j].atom, a.eff[j].negated);
-        o.clauses.push_back(std::move(c));
+        if (j < a.eff.size()) {
+          o.clauses.push_back(literal_clause(ast::ClauseKind::kEffect, a.eff[j]));
+          continue;
+        }
+        const WhenEffect& w = when[j - a.eff.size()];
+        o.clauses.push_back(literal_clause(ast::ClauseKind::kEffect, w.eff));
+        for (const auto& l : w.when) o.clauses.back().when.push_back(to_literal(l.atom, l.negated));
       }
       ast::Clause prim;
       prim.kind = ast::ClauseKind::kPrim;
@@ -465,6 +590,12 @@ class Translator {
     for (const auto& a : p.init) {
       if (check_atom(a, nullptr)) out->init.push_back(to_literal(a, false));
     }
+    if (uses_eq_) {
+      for (const auto& [name, type] : objects_) {
+        Atom same{"_eq", {Term{name, false, p.loc}, Term{name, false, p.loc}}, p.loc};
+        out->init.push_back(to_literal(same, false));
+      }
+    }
     for (const auto& v : p.values) {
       if (!check_atom(v.atom, nullptr, true)) continue;
       ast::Literal l = to_literal(v.atom, false);
@@ -513,9 +644,12 @@ class Translator {
   std::map<std::string, std::string> objects_;  // constants and the problem's objects, with their types
   std::set<std::string> init_;                  // the problem's initial atoms, "(p a b)"
   bool has_problem_ = false;
+  size_t effect_clauses_ = 0;  // written so far, against kMaxEffectClauses
+  bool too_many_effects_ = false;
+  bool uses_eq_ = false;  // a condition of an effect has an equality: `_eq` is declared
   std::map<std::string, size_t> pred_index_;
-  std::map<std::string, size_t> func_index_;
   std::vector<bool> static_;
+  std::map<std::string, size_t> func_index_;
 };
 
 }  // namespace

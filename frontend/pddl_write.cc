@@ -103,6 +103,10 @@ struct Exporter {
     }
     for (const auto& c : o.clauses) {
       bool neg = false;
+      if (c.when_target || !c.when.empty()) {
+        error = what + ": a conditional effect is not written in PDDL yet";
+        return false;
+      }
       switch (c.kind) {
         case ir::ClauseKind::kPre: {
           std::string a = atom(c.lit, vars, &neg, what);

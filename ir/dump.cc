@@ -205,12 +205,19 @@ std::string dump_module(const Module& m) {
         case ClauseKind::kExists:
           os << "  exists $" << c.slot.index() << " in " << p.expr(c.expr) << "\n";
           break;
-        case ClauseKind::kPre: os << "  pre " << c.level << ": " << p.literal(c.lit) << "\n"; break;
+        case ClauseKind::kPre:
+          os << "  pre " << c.level << (c.when_target ? " (of the target)" : "") << ": " << p.literal(c.lit)
+             << "\n";
+          break;
         case ClauseKind::kPreForall:
           os << "  pre " << c.level << ": forall $" << c.slot.index() << " in " << p.expr(c.expr) << ". "
              << p.literal(c.lit) << "\n";
           break;
-        case ClauseKind::kEffect: os << "  effect " << p.literal(c.lit) << "\n"; break;
+        case ClauseKind::kEffect:
+          os << "  effect " << p.literal(c.lit);
+          for (size_t w = 0; w < c.when.size(); ++w) os << (w ? ", " : " when ") << p.literal(c.when[w]);
+          os << "\n";
+          break;
         case ClauseKind::kEffectForall:
           os << "  effect forall $" << c.slot.index() << ". " << p.literal(c.lit) << "\n";
           break;

@@ -92,7 +92,7 @@ enum class ClauseKind : uint8_t {
   kExists,        // slot in expr (branching)
   kPre,           // level: lit
   kPreForall,     // level: forall slot in expr. lit
-  kEffect,        // lit
+  kEffect,        // lit, when `when` holds (empty: always)
   kEffectForall,  // forall slot: slot's type. lit
   kPrim,          // prim name(args); prim_builtin valid when registered
   kCost,          // expr
@@ -109,6 +109,13 @@ struct Clause {
   SourceLoc prim_loc;      // the primitive's name
   BuiltinId prim_builtin;  // bound only for a problem with a world
   std::vector<Expr> args;
+  // kEffect: a conditional effect (PDDL's `when`), which happens when these
+  // literals hold in the state the step is applied in.
+  std::vector<Literal> when;
+  // kPre: a condition of the target's conditional effect rather than of the
+  // step (the step achieves its target only where it holds). These come after
+  // every other precondition of the operator.
+  bool when_target = false;
 };
 
 struct Operator {
@@ -252,6 +259,9 @@ struct Module {
   // afterwards: an add wins over a delete) rather than the .hpn rule (the
   // target wins, then the later side effect), docs/language.md section 6.
   bool adds_win = false;
+  // Some operator has a conditional effect (ir::Clause::when), which the
+  // regression search handles soundly but not completely (docs/pddl.md).
+  bool conditional = false;
 
   const std::string& name(SymbolId s) const { return symbols.name(s); }
   TypeHierarchy hierarchy() const;

@@ -81,7 +81,10 @@ struct Verifier {
     for (size_t i = 1; i < o.levels.size(); ++i) {
       if (o.levels[i - 1] >= o.levels[i]) fail("levels not strictly ascending");
     }
+    bool after_when = false;  // a condition of the target was seen: only such preconditions follow
     for (const auto& c : o.clauses) {
+      if (after_when && (c.kind == ClauseKind::kPreForall || (c.kind == ClauseKind::kPre && !c.when_target)))
+        fail("a precondition after a condition of the target");
       switch (c.kind) {
         case ClauseKind::kDefine:
         case ClauseKind::kExists:
@@ -91,7 +94,10 @@ struct Verifier {
           else
             bound[c.slot.index()] = true;
           break;
-        case ClauseKind::kPre: literal(c.lit, bound, n); break;
+        case ClauseKind::kPre:
+          literal(c.lit, bound, n);
+          if (c.when_target) after_when = true;
+          break;
         case ClauseKind::kPreForall:
         case ClauseKind::kEffectForall: {
           if (c.kind == ClauseKind::kPreForall) expr(c.expr, bound, n);
@@ -104,7 +110,10 @@ struct Verifier {
           literal(c.lit, inner, n);
           break;
         }
-        case ClauseKind::kEffect: literal(c.lit, bound, n); break;
+        case ClauseKind::kEffect:
+          literal(c.lit, bound, n);
+          for (const auto& w : c.when) literal(w, bound, n);
+          break;
         case ClauseKind::kPrim:
           for (const auto& a : c.args) expr(a, bound, n);
           break;

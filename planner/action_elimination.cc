@@ -18,7 +18,7 @@ class Simulator {
       if (removed[i]) continue;
       const StepInstance& s = steps[i].inst;
       bool ok = true;
-      for (const auto& [level, p] : s.pres) ok = ok && holds(p);
+      for (size_t p = 0; p < s.step_pres(); ++p) ok = ok && holds(s.pres[p].second);
       if (!ok) {
         if (i < cascade_from) return false;
         removed[i] = true;
@@ -79,7 +79,7 @@ size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, con
   if (dropped == 0) return 0;
   // g_i anew: the top goal regressed through the steps from the last.
   Instantiator inst(task, world, nullptr);
-  if (!regress_step_goals(inst, goal, levels, steps)) {
+  if (!regress_step_goals(inst, goal, levels, steps, &task.state.store)) {
     *steps = std::move(original);  // cannot happen for a plan that simulates; keep what PLAN found
     return 0;
   }

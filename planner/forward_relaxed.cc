@@ -11,25 +11,44 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
       cost_(task.facts.size()),
       best_(task.facts.size()),
       done_(task.facts.size()),
-      pending_(task.actions.size()),
-      marked_(task.actions.size(), false),
+      marked_action_(task.actions.size(), false),
       is_goal_(task.facts.size(), false) {
   for (uint32_t g : task.goal) is_goal_[g] = true;
   for (const auto& a : task.actions) {
     double c = a.inst.cost;
     integral_ = integral_ && c >= 0 && c < 1e6 && c == static_cast<double>(static_cast<int64_t>(c));
   }
+  // The relaxed units: each action with its unconditional adds, and each of
+  // its conditional effects as one more, needing its condition too.
   std::vector<std::vector<uint32_t>> watchers(task.facts.size());
   add_begin_.push_back(0);
-  for (uint32_t a = 0; a < task.actions.size(); ++a) {
-    const auto& pre = task.actions[a].pre;
-    if (pre.empty()) no_pre_.push_back(a);
-    for (uint32_t f : pre) watchers[f].push_back(a);
+  pre_begin_.push_back(0);
+  auto unit = [&](uint32_t a, const std::vector<uint32_t>& pre, const uint32_t* add, size_t adds) {
+    auto u = static_cast<uint32_t>(owner_.size());
+    owner_.push_back(a);
+    if (pre.empty()) no_pre_.push_back(u);
+    for (uint32_t f : pre) watchers[f].push_back(u);
     pre_count_.push_back(static_cast<uint32_t>(pre.size()));
+    pres_.insert(pres_.end(), pre.begin(), pre.end());
+    pre_begin_.push_back(static_cast<uint32_t>(pres_.size()));
     action_cost_.push_back(task.actions[a].inst.cost);
-    adds_.insert(adds_.end(), task.actions[a].add.begin(), task.actions[a].add.end());
+    adds_.insert(adds_.end(), add, add + adds);
     add_begin_.push_back(static_cast<uint32_t>(adds_.size()));
+  };
+  std::vector<uint32_t> pre;
+  for (uint32_t a = 0; a < task.actions.size(); ++a) {
+    const GroundAction& act = task.actions[a];
+    unit(a, act.pre, act.add.data(), act.add.size());
+    for (const auto& c : act.cond) {
+      pre = act.pre;
+      pre.insert(pre.end(), c.when.begin(), c.when.end());
+      std::sort(pre.begin(), pre.end());
+      pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
+      unit(a, pre, &c.add, 1);
+    }
   }
+  pending_.resize(owner_.size());
+  marked_.assign(owner_.size(), false);
   watch_begin_.push_back(0);
   for (const auto& w : watchers) {
     watch_.insert(watch_.end(), w.begin(), w.end());
@@ -45,7 +64,7 @@ bool ForwardRelaxed::explore(const uint64_t* state) {
   std::fill(done_.begin(), done_.end(), false);
   for (size_t a = 0; a < pending_.size(); ++a) pending_[a] = Pending{0.0, pre_count_[a]};
   for (auto& b : buckets_) b.clear();
-  work_ += t_.facts.size() + t_.actions.size();
+  work_ += t_.facts.size() + owner_.size();
   size_t queued = 0;
   auto enqueue = [&](double c, uint32_t f) {
     ++queued;
@@ -136,15 +155,20 @@ double ForwardRelaxed::relaxed_plan(const uint64_t* state, std::vector<uint32_t>
     stack_.pop_back();
     int32_t best = best_[f];
     if (has(state, f) || best < 0) continue;
-    uint32_t a = static_cast<uint32_t>(best);
-    if (marked_[a]) continue;
-    marked_[a] = true;
-    plan_.push_back(a);
-    h += action_cost_[a];
-    for (uint32_t p : t_.actions[a].pre) stack_.push_back(p);
+    auto u = static_cast<uint32_t>(best);
+    if (marked_[u]) continue;
+    marked_[u] = true;
+    plan_.push_back(u);
+    // An action counts once, however many of its effects the plan uses.
+    if (!marked_action_[owner_[u]]) h += action_cost_[u];
+    marked_action_[owner_[u]] = true;
+    for (uint32_t i = pre_begin_[u]; i < pre_begin_[u + 1]; ++i) stack_.push_back(pres_[i]);
   }
-  for (uint32_t a : plan_) {
-    marked_[a] = false;
+  for (uint32_t u : plan_) {
+    marked_[u] = false;
+    uint32_t a = owner_[u];
+    if (!marked_action_[a]) continue;
+    marked_action_[a] = false;
     if (!preferred) continue;
     const auto& pre = t_.actions[a].pre;
     if (std::all_of(pre.begin(), pre.end(), [&](uint32_t p) { return has(state, p); }))

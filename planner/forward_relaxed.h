@@ -39,24 +39,27 @@ class ForwardRelaxed {
 
   const GroundTask& t_;
   HeuristicKind kind_;
-  // The task in flat arrays: by fact, the actions needing it (watch_ from
-  // watch_begin_[f] to watch_begin_[f + 1]); by action, its adds likewise,
-  // its precondition count and its cost.
-  std::vector<uint32_t> watch_, watch_begin_, adds_, add_begin_, pre_count_;
+  // The task in flat arrays of relaxed units (an action, or one of its
+  // conditional effects: owner_ gives the action): by fact, the units
+  // needing it (watch_ from watch_begin_[f] to watch_begin_[f + 1]); by
+  // unit, its adds and preconditions likewise, its precondition count and
+  // its action's cost.
+  std::vector<uint32_t> watch_, watch_begin_, adds_, add_begin_, pres_, pre_begin_, pre_count_, owner_;
   std::vector<double> action_cost_;
-  std::vector<uint32_t> no_pre_;  // actions without preconditions
+  std::vector<uint32_t> no_pre_;  // units without preconditions
   std::vector<double> cost_;      // by fact
-  std::vector<int32_t> best_;     // by fact: its cheapest achiever
+  std::vector<int32_t> best_;     // by fact: its cheapest achiever (a unit)
   std::vector<bool> done_;        // by fact: priced for good
   struct Pending {
     double value = 0;    // the sum or max of its priced preconditions' prices
     uint32_t unsat = 0;  // its preconditions not priced yet
   };
-  std::vector<Pending> pending_;  // by action
-  std::vector<uint32_t> stack_;   // scratch of relaxed_plan()
-  std::vector<bool> marked_;      // by action: in the relaxed plan
-  std::vector<uint32_t> plan_;    // the marked actions
-  std::vector<bool> is_goal_;     // by fact
+  std::vector<Pending> pending_;     // by unit
+  std::vector<uint32_t> stack_;      // scratch of relaxed_plan()
+  std::vector<bool> marked_;         // by unit: in the relaxed plan
+  std::vector<bool> marked_action_;  // by action: priced in the relaxed plan
+  std::vector<uint32_t> plan_;       // the marked units
+  std::vector<bool> is_goal_;        // by fact
   uint64_t work_ = 0;
   bool integral_ = true;                        // every action costs a whole number
   std::vector<std::vector<uint32_t>> buckets_;  // facts queued, by integer price

@@ -223,8 +223,12 @@ class ForwardSearch {
       const GroundAction& act = t_.actions[a];
       const uint64_t* s = state(id);
       std::copy(s, s + words_, scratch_.begin());
-      for (uint32_t c : act.changed) scratch_[c / 64] &= ~(uint64_t{1} << (c % 64));
-      for (uint32_t e : act.add) scratch_[e / 64] |= uint64_t{1} << (e % 64);
+      if (act.cond.empty()) {
+        for (uint32_t c : act.changed) scratch_[c / 64] &= ~(uint64_t{1} << (c % 64));
+        for (uint32_t e : act.add) scratch_[e / 64] |= uint64_t{1} << (e % 64);
+      } else {
+        apply_conditional(act, s);
+      }
       double g = nodes_[id].g + act.inst.cost;
       if (limits_.penalties) g += limits_.penalties->of(act.inst);
       if (nodes_[id].parent == kRoot && limits_.first_penalties) g += limits_.first_penalties->of(act.inst);
@@ -258,6 +262,50 @@ class ForwardSearch {
     }
   }
 
+  // Into scratch_ (a copy of s): PDDL's rule, the conditions read in s and
+  // every delete applied before every add.
+  void apply_conditional(const GroundAction& act, const uint64_t* s) {
+    auto clear = [&](const std::vector<uint32_t>& facts) {
+      for (uint32_t c : facts) scratch_[c / 64] &= ~(uint64_t{1} << (c % 64));
+    };
+    auto set = [&](uint32_t e) { scratch_[e / 64] |= uint64_t{1} << (e % 64); };
+    auto deletes = [&](uint32_t e) { return Lit::unpack(t_.facts[e]).value == kFalse; };
+    fired_.clear();
+    for (uint32_t i = 0; i < act.cond.size(); ++i) {
+      const auto& w = act.cond[i].when;
+      if (std::all_of(w.begin(), w.end(), [&](uint32_t f) { return has(s, f); })) fired_.push_back(i);
+    }
+    clear(act.changed);
+    for (uint32_t e : act.add) {
+      if (deletes(e)) set(e);
+    }
+    for (uint32_t i : fired_) {
+      if (!act.cond[i].deletes) continue;
+      clear(act.cond[i].changed);
+      set(act.cond[i].add);
+    }
+    for (uint32_t e : act.add) {
+      if (deletes(e)) continue;
+      clear(facts_of_atom(act, e));  // a conditional delete's among them
+      set(e);
+    }
+    for (uint32_t i : fired_) {
+      if (act.cond[i].deletes) continue;
+      clear(act.cond[i].changed);
+      set(act.cond[i].add);
+    }
+  }
+
+  // The action's `changed` facts of e's atom.
+  std::vector<uint32_t>& facts_of_atom(const GroundAction& act, uint32_t e) {
+    atom_facts_.clear();
+    AtomId atom = Lit::unpack(t_.facts[e]).atom;
+    for (uint32_t c : act.changed) {
+      if (Lit::unpack(t_.facts[c]).atom == atom) atom_facts_.push_back(c);
+    }
+    return atom_facts_;
+  }
+
   // The actions applicable in s, ascending: those without preconditions,
   // and those whose first precondition holds and then the rest.
   void applicable(const uint64_t* s, std::vector<uint32_t>* out) {
@@ -286,7 +334,7 @@ class ForwardSearch {
     std::reverse(actions.begin(), actions.end());
     result_.steps.resize(actions.size());
     for (size_t i = 0; i < actions.size(); ++i) result_.steps[i].inst = t_.actions[actions[i]].inst;
-    if (!regress_step_goals(inst_, root_, levels_, &result_.steps)) {
+    if (!regress_step_goals(inst_, root_, levels_, &result_.steps, &task_.state.store)) {
       result_.steps.clear();
       result_.explanation.push_back("internal error: a forward plan's step goals could not be regressed");
       result_.status = PlanStatus::kNoPlan;
@@ -310,6 +358,8 @@ class ForwardSearch {
   // first_begin_[f] to first_begin_[f + 1]); those without any.
   std::vector<uint32_t> first_, first_begin_, no_pre_;
   std::vector<uint32_t> applicable_;  // scratch of expand()
+  std::vector<uint32_t> fired_;       // scratch of apply_conditional(): the conditional effects that happen
+  std::vector<uint32_t> atom_facts_;  // scratch of facts_of_atom()
   size_t words_;
   ForwardRelaxed heuristic_;
   std::vector<Node> nodes_;

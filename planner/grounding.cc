@@ -5,6 +5,14 @@
 #include <map>
 
 namespace hpn::planner {
+namespace {
+
+void sort_unique(std::vector<uint32_t>* v) {
+  std::sort(v->begin(), v->end());
+  v->erase(std::unique(v->begin(), v->end()), v->end());
+}
+
+}  // namespace
 
 bool groundable(const Task& /*task*/, const World& world) { return !world.geometric(); }
 
@@ -35,11 +43,10 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
       instances.instances(op, lit, root, [&](StepInstance& s) {
         if (task.state.cut_short()) return;
         GroundAction a;
-        for (const auto& [level, p] : s.pres) {
-          if (levels.active(op, level)) a.pre.push_back(fact(p.packed()));
+        for (size_t i = 0; i < s.step_pres(); ++i) {
+          if (levels.active(op, s.pres[i].first)) a.pre.push_back(fact(s.pres[i].second.packed()));
         }
-        std::sort(a.pre.begin(), a.pre.end());
-        a.pre.erase(std::unique(a.pre.begin(), a.pre.end()), a.pre.end());
+        sort_unique(&a.pre);
         // The sibling operators of one PDDL action give the same action: one
         // primitive, arguments and preconditions (the conjuncts of an ADL
         // precondition, or its existential variables' values, give others).
@@ -49,15 +56,27 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
         key.push_back(UINT32_MAX);
         key.insert(key.end(), a.pre.begin(), a.pre.end());
         if (!seen.emplace(key, true).second) return;
-        a.add.push_back(fact(s.target.packed()));
+        // The sibling that targets a conditional effect has its condition
+        // among its preconditions: here it is the effect's again.
+        auto effect = [&](Lit l, const std::vector<Lit>& when) {
+          if (when.empty()) return a.add.push_back(fact(l.packed()));
+          ConditionalEffect c;
+          for (Lit w : when) c.when.push_back(fact(w.packed()));
+          sort_unique(&c.when);
+          c.add = fact(l.packed());
+          c.deletes = l.value == kFalse;
+          a.cond.push_back(std::move(c));
+        };
+        std::vector<Lit> target_when;
+        for (size_t i = s.step_pres(); i < s.pres.size(); ++i) target_when.push_back(s.pres[i].second);
+        effect(s.target, target_when);
         for (const auto& e : s.effects) {
           for (ValueId v : e.args) ok = ok && v != kNoValue;  // a quantified effect: not handled
           if (!ok) return;
-          AtomId atom = task.atoms.intern(e.fluent, e.args);
-          a.add.push_back(fact(Lit{atom, e.value}.packed()));
+          effect(Lit{task.atoms.intern(e.fluent, e.args), e.value}, e.when);
         }
-        std::sort(a.add.begin(), a.add.end());
-        a.add.erase(std::unique(a.add.begin(), a.add.end()), a.add.end());
+        sort_unique(&a.add);
+        t.conditional = t.conditional || !a.cond.empty();
         a.inst = s;
         t.actions.push_back(std::move(a));
       });
@@ -74,8 +93,8 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
       const auto& same = by_atom[Lit::unpack(t.facts[e]).atom];
       a.changed.insert(a.changed.end(), same.begin(), same.end());
     }
-    std::sort(a.changed.begin(), a.changed.end());
-    a.changed.erase(std::unique(a.changed.begin(), a.changed.end()), a.changed.end());
+    sort_unique(&a.changed);
+    for (auto& c : a.cond) c.changed = by_atom[Lit::unpack(t.facts[c.add]).atom];
   }
   return true;
 }

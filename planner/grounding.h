@@ -19,11 +19,21 @@ namespace hpn::planner {
 constexpr size_t kGroundMaxActions = 60000;
 constexpr size_t kGroundMaxFacts = 12000;
 
+// An effect that happens when its condition holds in the state the action is
+// applied in (PDDL's `when`).
+struct ConditionalEffect {
+  std::vector<uint32_t> when;     // facts
+  uint32_t add = 0;               // the fact it makes hold
+  std::vector<uint32_t> changed;  // every fact of its atom (add among them)
+  bool deletes = false;           // its value is false: applied before the adds
+};
+
 struct GroundAction {
   std::vector<uint32_t> pre;      // facts, active at the call's levels
   std::vector<uint32_t> add;      // facts it makes hold: its target's, then its side effects'
   std::vector<uint32_t> changed;  // every fact of the atoms it sets (add among them)
-  StepInstance inst;              // the first of the sibling instances that give it
+  std::vector<ConditionalEffect> cond;
+  StepInstance inst;  // the first of the sibling instances that give it
 };
 
 struct GroundTask {
@@ -32,6 +42,7 @@ struct GroundTask {
   std::vector<GroundAction> actions;
   std::unordered_map<uint64_t, uint32_t> index;  // literal -> fact
   std::vector<uint32_t> goal;                    // the root's facts
+  bool conditional = false;                      // some action has a conditional effect
 
   int32_t id(uint64_t lit) const {
     auto it = index.find(lit);

@@ -11,8 +11,8 @@ Executor::Executor(Task& task, World& world, const HpnOptions& opt, RunResult& r
 void Executor::start() { seen_[state_fingerprint()].push_back(0); }
 
 bool Executor::all_pres_hold(const StepInstance& s) {
-  for (const auto& [level, p] : s.pres) {
-    if (!task_.holds(p, world_)) return false;
+  for (size_t i = 0; i < s.step_pres(); ++i) {
+    if (!task_.holds(s.pres[i].second, world_)) return false;
   }
   return true;
 }

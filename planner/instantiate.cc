@@ -224,7 +224,9 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
         return walk(o, ci + 1, inst, g, fixed, yield);
       }
       inst.pres.emplace_back(c.level, l);
+      inst.target_when += c.when_target;
       walk(o, ci + 1, inst, g, fixed, yield);
+      inst.target_when -= c.when_target;
       inst.pres.pop_back();
       return;
     }
@@ -278,6 +280,15 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
         e.value = ev.eval(c.lit.value, env);
         if (e.value == kNoValue) return reject(o, "a side effect's value could not be evaluated");
       }
+      for (const auto& w : c.when) {
+        Lit l;
+        if (!ground(w, env, g, &l)) return reject(o, "a side effect's condition could not be evaluated");
+        if (!task_.is_static(l.atom)) {
+          e.when.push_back(l);
+        } else if (!task_.holds(l, world_)) {
+          return walk(o, ci + 1, inst, g, fixed, yield);  // a condition that never holds: no effect
+        }
+      }
 
       inst.effects.push_back(std::move(e));
       walk(o, ci + 1, inst, g, fixed, yield);
@@ -330,12 +341,20 @@ Instantiator::Settled Instantiator::settle_effects(const StepInstance& inst, Ste
   const auto& fx = inst.effects;
   const Atom& target = task_.atoms.get(inst.target.atom);
   const bool adds_win = task_.module.adds_win;
+  // Only what always happens settles: a conditional target loses nothing
+  // (where its condition fails the other effect stands), and two conditional
+  // effects, or one and an unconditional one, are ordered when applied
+  // (apply_effects), except that the target keeps its value where it is
+  // unconditional.
   auto loses = [&](size_t i) {
     const EffectPattern& e = fx[i];
     if (!ground_effect(e)) return false;
-    if (same_atom(e, target.fluent, target.args) && e.value != inst.target.value) return true;
+    if (inst.target_when == 0 && same_atom(e, target.fluent, target.args) && e.value != inst.target.value)
+      return true;
+    if (!e.when.empty()) return false;
     for (size_t j = 0; j < fx.size(); ++j) {
-      if (j == i || !ground_effect(fx[j]) || !same_atom(fx[j], e.fluent, e.args) || fx[j].value == e.value)
+      if (j == i || !ground_effect(fx[j]) || !fx[j].when.empty() || !same_atom(fx[j], e.fluent, e.args) ||
+          fx[j].value == e.value)
         continue;
       if (adds_win ? e.value == kFalse : j > i) return true;
     }
@@ -346,7 +365,8 @@ Instantiator::Settled Instantiator::settle_effects(const StepInstance& inst, Ste
   for (size_t i = 0; i < fx.size(); ++i) {
     lost[i] = loses(i);
     any = any || lost[i];
-    // PDDL: a delete target with an add of its own atom does not achieve it.
+    // PDDL: a delete target with an add of its own atom does not achieve it
+    // (a conditional add: not for sure, which regression cannot use).
     if (lost[i] && adds_win && inst.target.value == kFalse && fx[i].value == kTrue &&
         same_atom(fx[i], target.fluent, target.args)) {
       return Settled::kUndone;
@@ -426,7 +446,7 @@ ValueId Instantiator::effect_value(const StepInstance& inst, AtomId atom) const 
   ir::FluentId f = task_.atoms.fluent(atom);
   ValueId v = kNoValue;
   for (const auto& e : inst.effects) {
-    if (e.fluent != f || !effect_matches(e, atom)) continue;
+    if (e.fluent != f || !e.when.empty() || !effect_matches(e, atom)) continue;
     // Applied in order, the later wins; under PDDL's rule a true one does.
     if (!task_.module.adds_win || v != kTrue) v = effect_value_at(e, atom);
   }
@@ -449,9 +469,11 @@ bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, co
       return false;
     }
   }
-  // ... merged with the active preconditions, sorted on their own.
+  // ... merged with the active preconditions, sorted on their own, and
+  // with what keeps a conditional effect that would undo one of them off.
   std::vector<uint64_t>& pres = scratch_pres_;
   pres.clear();
+  if (inst.conditional() && !guard_conditionals(inst, lit, g, &pres, clobbered)) return false;
   for (const auto& [level, p] : inst.pres) {
     if (levels.active(inst.op, level)) pres.push_back(p.packed());
   }
@@ -460,10 +482,116 @@ bool Instantiator::preimage(const StepInstance& inst, Lit lit, const Goal& g, co
   return true;
 }
 
+bool Instantiator::guard_conditionals(const StepInstance& inst, Lit lit, const Goal& g,
+                                      std::vector<uint64_t>* pres, Lit* clobbered) const {
+  for (const auto& e : inst.effects) {
+    if (e.when.empty()) continue;
+    for (size_t i = 0; i < g.size(); ++i) {
+      Lit x = g.at(i);
+      if (x == lit || !effect_matches(e, x.atom) || task_.values.equal(effect_value_at(e, x.atom), x.value))
+        continue;
+      // It must not happen: exactly when its one condition fails (a bool's
+      // other value). With several conditions that is a disjunction, which a
+      // goal cannot hold: the step is not used for this goal.
+      const Lit c = e.when[0];
+      if (e.when.size() != 1 || (c.value != kTrue && c.value != kFalse)) {
+        *clobbered = x;
+        return false;
+      }
+      pres->push_back(Lit{c.atom, c.value == kTrue ? kFalse : kTrue}.packed());
+    }
+  }
+  return true;
+}
+
+bool Instantiator::preimage_in(const StepInstance& inst, const Goal& g, const Levels& levels,
+                               const Store& before, Goal* out) {
+  // What the step does where it is applied in `before`: its effects whose
+  // conditions hold there (the target's too), adds winning.
+  struct Effect {
+    AtomId atom;
+    ValueId value;
+    const std::vector<Lit>* when;
+    bool fires;
+  };
+  std::vector<Effect> fx;
+  for (const auto& e : inst.effects) {
+    if (task_.module.fluent(e.fluent).computed) continue;
+    fx.push_back({task_.atoms.intern(e.fluent, e.args), e.value, &e.when, when_holds(e.when, before)});
+  }
+  std::vector<Lit> target_when;
+  for (size_t i = inst.step_pres(); i < inst.pres.size(); ++i) target_when.push_back(inst.pres[i].second);
+  fx.push_back({inst.target.atom, inst.target.value, &target_when, when_holds(target_when, before)});
+  std::vector<uint64_t>& kept = scratch_;
+  std::vector<uint64_t>& pres = scratch_pres_;
+  kept.clear();
+  pres.clear();
+  auto need = [&](const std::vector<Lit>& when) {
+    for (Lit l : when) pres.push_back(l.packed());
+  };
+  for (size_t i = 0; i < g.size(); ++i) {
+    Lit x = g.at(i);
+    const Effect* sets = nullptr;  // the firing effect that decides x's atom
+    for (const auto& e : fx) {
+      if (e.atom == x.atom && e.fires && (!sets || e.value == kTrue)) sets = &e;
+    }
+    if (sets && !task_.values.equal(sets->value, x.value)) return false;  // the step undoes x
+    if (sets) {
+      need(*sets->when);
+    } else {
+      kept.push_back(x.packed());
+    }
+    // Each effect that would undo x and did not happen must not happen: one
+    // of its conditions, false in `before`, stays false.
+    for (const auto& e : fx) {
+      if (e.atom != x.atom || e.fires || task_.values.equal(e.value, x.value)) continue;
+      if (sets && sets->value == kTrue) continue;  // an add that happens wins anyway
+      for (Lit c : *e.when) {
+        if (when_holds({c}, before)) continue;
+        if (c.value != kTrue && c.value != kFalse) return false;
+        pres.push_back(Lit{c.atom, c.value == kTrue ? kFalse : kTrue}.packed());
+        break;
+      }
+    }
+  }
+  for (size_t i = 0; i < inst.step_pres(); ++i) {
+    if (levels.active(inst.op, inst.pres[i].first)) pres.push_back(inst.pres[i].second.packed());
+  }
+  std::sort(kept.begin(), kept.end());
+  std::sort(pres.begin(), pres.end());
+  pres.erase(std::unique(pres.begin(), pres.end()), pres.end());
+  out->assign_merged(kept, pres);
+  return true;
+}
+
+bool Instantiator::when_holds(const std::vector<Lit>& when, const Store& store) const {
+  for (Lit l : when) {
+    ValueId v = task_.stored_value(store, l.atom);
+    if (v == kNoValue || !task_.values.equal(v, l.value)) return false;
+  }
+  return true;
+}
+
+void Instantiator::apply_conditional(const StepInstance& inst, Store& store) {
+  // PDDL's rule: what happens is read from the state before the step, and
+  // deletes are applied before adds.
+  std::vector<Lit> when_target;
+  for (size_t i = inst.step_pres(); i < inst.pres.size(); ++i) when_target.push_back(inst.pres[i].second);
+  std::vector<std::pair<AtomId, ValueId>> happen;
+  for (const auto& e : inst.effects) {
+    if (task_.module.fluent(e.fluent).computed || !when_holds(e.when, store)) continue;
+    happen.emplace_back(task_.atoms.intern(e.fluent, e.args), e.value);
+  }
+  if (when_holds(when_target, store)) happen.emplace_back(inst.target.atom, inst.target.value);
+  std::stable_partition(happen.begin(), happen.end(), [](const auto& h) { return h.second == kFalse; });
+  for (const auto& [atom, value] : happen) store.set(atom, value);
+}
+
 void Instantiator::apply_effects(const StepInstance& inst) { apply_effects(inst, task_.state.store); }
 
 void Instantiator::apply_effects(const StepInstance& inst, Store& store) {
   const ir::Module& m = task_.module;
+  if (inst.conditional()) return apply_conditional(inst, store);
   for (const auto& e : inst.effects) {
     if (m.fluent(e.fluent).computed) continue;
     bool wild = false;

@@ -80,6 +80,14 @@ class Instantiator {
   bool preimage(const StepInstance& inst, Lit lit, const Goal& g, const Levels& levels, Goal* out,
                 Lit* clobbered);
 
+  // The preimage of `g` through a step with conditional effects applied in
+  // the state `before` (a forward plan's): what happens there is known, so
+  // each literal the step gives its value is replaced by the condition that
+  // made it happen, and an effect that would undo one is kept off by one of
+  // its conditions that fails in `before`. False when the step undoes `g`.
+  bool preimage_in(const StepInstance& inst, const Goal& g, const Levels& levels, const Store& before,
+                   Goal* out);
+
   // Stored side effects and the target, applied after a successful execution
   // (to the task's store, or to `store`: a simulation's copy).
   void apply_effects(const StepInstance& inst);
@@ -105,6 +113,14 @@ class Instantiator {
   // The value a side effect pattern leaves an atom when several match it
   // (kNoValue: none matches).
   ValueId effect_value(const StepInstance& inst, AtomId atom) const;
+  // Regression through a step with conditional effects: each one that would
+  // give a literal of `g` another value is kept off by the negation of its
+  // condition, added to `pres`; false (with the literal) where it cannot be.
+  bool guard_conditionals(const StepInstance& inst, Lit lit, const Goal& g, std::vector<uint64_t>* pres,
+                          Lit* clobbered) const;
+  bool when_holds(const std::vector<Lit>& when, const Store& store) const;
+  // apply_effects for a step with conditional effects (PDDL's; ground).
+  void apply_conditional(const StepInstance& inst, Store& store);
   void reject(const ir::Operator& o, const std::string& why);
   void reject_never(const ir::Operator& o, Lit static_pre);  // a static precondition that does not hold
 

@@ -9,6 +9,9 @@ MutexPairs::MutexPairs(Task& task, World& world, const Levels& levels, const Goa
                        InstanceCache& instances, bool enable) {
   if (!enable || !grounds_completely(task, world)) return;
   if (!ground(task, world, levels, root, instances, &t_)) return;
+  // The fixpoint below reads an action's adds as certain: not so for
+  // conditional effects, so such a task gets no pairs (nothing is pruned).
+  if (t_.conditional) return;
   fixpoint();
   enabled_ = true;
 }

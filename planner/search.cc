@@ -3,6 +3,8 @@
 // eager_search.cc (regression) and forward_search.cc (progression).
 #include "planner/search.h"
 
+#include <algorithm>
+
 #include "planner/conflicts.h"
 #include "planner/memory.h"
 
@@ -23,13 +25,29 @@ double Penalties::of(const StepInstance& s) const {
 }
 
 bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& levels,
-                        std::vector<PlanStep>* steps) {
+                        std::vector<PlanStep>* steps, const Store* start) {
+  // Steps with conditional effects are regressed through what they do in
+  // the states the plan passes, simulated from `start`.
+  std::vector<Store> before;
+  if (start &&
+      std::any_of(steps->begin(), steps->end(), [](const PlanStep& s) { return s.inst.conditional(); })) {
+    Store s = *start;
+    for (const auto& st : *steps) {
+      before.push_back(s);
+      inst.apply_effects(st.inst, s);
+    }
+  }
   Goal g = goal;
   for (size_t k = steps->size(); k-- > 0;) {
     (*steps)[k].goal = g;
     Goal pre;
     Lit clobbered;
-    if (!inst.preimage((*steps)[k].inst, (*steps)[k].inst.target, g, levels, &pre, &clobbered)) return false;
+    const StepInstance& s = (*steps)[k].inst;
+    if (!before.empty() && s.conditional()) {
+      if (!inst.preimage_in(s, g, levels, before[k], &pre)) return false;
+    } else if (!inst.preimage(s, s.target, g, levels, &pre, &clobbered)) {
+      return false;
+    }
     g = pre;
   }
   return true;
@@ -82,7 +100,28 @@ PlanResult plan_once(Task& task, World& world, const Goal& root, const Levels& l
       return r;
     }
   }
-  return regression_plan(task, world, root, levels, limits);
+  PlanResult r = regression_plan(task, world, root, levels, limits);
+  // Regression through conditional effects misses some plans (an effect it
+  // cannot keep off is a clobber): its "no plan" is decided forward, over
+  // the ground task, on the budget left.
+  if (r.status == PlanStatus::kNoPlan && task.module.conditional &&
+      limits.direction == Direction::kRegression && groundable(task, world)) {
+    PlanResult f;
+    SearchLimits forward = limits;
+    forward.direction = Direction::kProgression;
+    if (progression_plan(task, world, root, levels, forward, &f)) {
+      f.expansions += r.expansions;
+      f.explanation.insert(
+          f.explanation.begin(),
+          "regression through conditional effects found no plan; the forward search decided:");
+      return f;
+    }
+    r.status = PlanStatus::kExpansionLimit;  // no verdict
+    r.explanation.insert(
+        r.explanation.begin(),
+        "regression through conditional effects is incomplete, and the task did not ground:");
+  }
+  return r;
 }
 
 // The last line of a "no plan": whether the search saw everything it could

@@ -150,8 +150,11 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
 // Sets each step's g_i: `goal` regressed through the steps after it, from
 // the last (Instantiator::preimage). False, leaving some g_i unset, when a
 // step clobbers what a later one needs: then `steps` is no plan for `goal`.
+// With `start` (the state the plan starts in), steps with conditional
+// effects are regressed through what they do on the way
+// (Instantiator::preimage_in).
 bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& levels,
-                        std::vector<PlanStep>* steps);
+                        std::vector<PlanStep>* steps, const Store* start = nullptr);
 
 // Whether a budget of `limits` is spent after `expansions` and `world_calls`
 // missed built-in calls; if so, says which in r's status and explanation.

@@ -6,7 +6,8 @@
 namespace hpn::planner {
 
 ExecResult check_preconditions(Task& task, const StepInstance& step, World& world) {
-  for (const auto& [level, p] : step.pres) {
+  for (size_t i = 0; i < step.step_pres(); ++i) {
+    const auto& [level, p] = step.pres[i];
     if (!task.holds(p, world)) {
       return ExecResult{false, "precondition " + task.print_lit(p) + " (level " + std::to_string(level) +
                                    ") does not hold"};

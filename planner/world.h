@@ -28,6 +28,7 @@ struct EffectPattern {
   std::vector<ir::TypeRef> wild_types;  // per argument; meaningful where args[i] == kNoValue
   ValueId value = kNoValue;             // kNoValue where value_is_var
   bool value_is_var = false;            // the value is the quantified variable's
+  std::vector<Lit> when;                // a conditional effect: it happens where these hold before the step
 };
 
 // One ground operator instance: what regression chose and execution runs.
@@ -36,12 +37,26 @@ struct StepInstance {
   std::vector<ValueId> env;  // every slot's value (kNoValue: unbound)
   Lit target;
   std::vector<std::pair<uint32_t, Lit>> pres;  // (level, literal), every level
+  // The last `target_when` of `pres` are the conditions of a conditional
+  // target (ir::Clause::when_target): regression needs them, but the step
+  // is applicable without them (it then leaves the target alone).
+  uint32_t target_when = 0;
   std::vector<EffectPattern> effects;
   bool has_prim = false;
   ir::SymbolId prim;
   ir::BuiltinId prim_builtin;  // valid for registered primitives
   std::vector<ValueId> prim_args;
   double cost = 1;
+
+  // The preconditions of the step itself: all but the target's conditions.
+  size_t step_pres() const { return pres.size() - target_when; }
+  bool conditional() const {  // some effect, or the target, is conditional
+    if (target_when) return true;
+    for (const auto& e : effects) {
+      if (!e.when.empty()) return true;
+    }
+    return false;
+  }
 };
 
 struct CallResult {

@@ -30,11 +30,30 @@ check() {  # domain problem [expected status]
   else fail=$((fail + 1)); echo "FAIL validate.py $name: $(cat "$tmp/vout")"; fi
 }
 
+# A plan both validators must refuse; hpn validate's diagnostic matches `want` (grep -E).
+rejected() {  # domain problem plan want what
+  local d=$1 p=$2 plan=$3 want=$4 what=$5
+  if "$hpn" validate "$d" "$p" "$plan" 2> "$tmp/why"; then
+    fail=$((fail + 1)); echo "FAIL: $what was accepted"
+  elif grep -qE "$want" "$tmp/why"; then pass=$((pass + 1));
+  else fail=$((fail + 1)); echo "FAIL: $what: $(cat "$tmp/why")"; fi
+  python3 "$here/validate.py" "$d" "$p" "$plan" > /dev/null \
+    && { fail=$((fail + 1)); echo "FAIL: validate.py accepted $what"; } || pass=$((pass + 1))
+}
+
 check "$here/deliver-domain.pddl" "$here/deliver-p1.pddl"
 check "$here/roads-domain.pddl" "$here/roads-p1.pddl"
 check "$here/kinds-domain.pddl" "$here/kinds-p1.pddl"
 check "$here/adl-domain.pddl" "$here/adl-p1.pddl"
 check "$here/choice-domain.pddl" "$here/choice-p1.pddl"
+check "$here/when-domain.pddl" "$here/when-p1.pddl"
+check "$src/tests/golden/ir/inputs/toggle-domain.pddl" "$src/tests/golden/ir/inputs/toggle-p1.pddl"
+# Conditional effects: without the steps that pick i2 up and put it down, the robot's moves
+# leave it where it was, and both validators say the goal fails.
+"$hpn" solve "$here/when-domain.pddl" "$here/when-p1.pddl" --plan-out "$tmp/when" > /dev/null
+grep -v -e '^(grab i2' -e '^(drop i2' "$tmp/when" > "$tmp/when-bad"
+rejected "$here/when-domain.pddl" "$here/when-p1.pddl" "$tmp/when-bad" \
+  'the goal \(at i2 c\) does not hold' "a plan that leaves i2 behind"
 # ADL: a plan without its first step fails at step 3 (someone is in the hall),
 # one without its last fails the quantified goal; both validators say so.
 "$hpn" solve "$here/adl-domain.pddl" "$here/adl-p1.pddl" --plan-out "$tmp/adl" > /dev/null
@@ -53,13 +72,9 @@ for bad in adl-bad adl-short; do
 done
 # Costs that are functions: a drive on a road without a length is refused by both validators.
 printf '(drive car a c)\n(drive car c d)\n' > "$tmp/roads-bad"
-if "$hpn" validate "$here/roads-domain.pddl" "$here/roads-p1.pddl" "$tmp/roads-bad" 2> "$tmp/why"; then
-  fail=$((fail + 1)); echo "FAIL: a plan with an undefined cost was accepted"
-elif grep -q 'roads-bad:2:1: error: step 2 (drive car c d): its cost (road-length c d) has no value in :init' "$tmp/why"; then
-  pass=$((pass + 1))
-else fail=$((fail + 1)); echo "FAIL: undefined cost diagnosis: $(cat "$tmp/why")"; fi
-python3 "$here/validate.py" "$here/roads-domain.pddl" "$here/roads-p1.pddl" "$tmp/roads-bad" > /dev/null \
-  && { fail=$((fail + 1)); echo "FAIL: validate.py accepted an undefined cost"; } || pass=$((pass + 1))
+rejected "$here/roads-domain.pddl" "$here/roads-p1.pddl" "$tmp/roads-bad" \
+  'roads-bad:2:1: error: step 2 \(drive car c d\): its cost \(road-length c d\) has no value in :init' \
+  "a plan with an undefined cost"
 if [ -d "$ipc" ]; then
   for p in $ipc_cases; do
     check "$ipc/$(dirname $p)/domain.pddl" "$ipc/$p.pddl"
@@ -67,12 +82,8 @@ if [ -d "$ipc" ]; then
   # A corrupted plan: the fourth step removed.
   "$hpn" solve "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" --plan-out "$tmp/good" > /dev/null
   sed '4d' "$tmp/good" > "$tmp/bad"
-  if "$hpn" validate "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" "$tmp/bad" 2> "$tmp/why"; then
-    fail=$((fail + 1)); echo "FAIL: a corrupted plan was accepted"
-  elif grep -qE '^.*bad:4:1: error: step 4 .*: precondition .* does not hold$' "$tmp/why"; then pass=$((pass + 1));
-  else fail=$((fail + 1)); echo "FAIL: corrupted plan diagnosis: $(cat "$tmp/why")"; fi
-  python3 "$here/validate.py" "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" "$tmp/bad" > /dev/null \
-    && { fail=$((fail + 1)); echo "FAIL: validate.py accepted a corrupted plan"; } || pass=$((pass + 1))
+  rejected "$ipc/blocks/domain.pddl" "$ipc/blocks/probBLOCKS-6-0.pddl" "$tmp/bad" \
+    '^.*bad:4:1: error: step 4 .*: precondition .* does not hold$' "a corrupted plan"
 else
   for p in $ipc_cases; do echo "SKIP $p: no $ipc"; skip=$((skip + 2)); done  # hpn validate, validate.py
   echo "SKIP the corrupted plan: no $ipc"

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """An independent PDDL plan validator for the tests (it shares no code with
 hpn): typing (types with several parents, `either`), ADL preconditions and
-goals (and, or, not, imply, forall, exists, equality), and action costs
+goals (and, or, not, imply, forall, exists, equality), conditional effects
+(forall and when in an effect), and action costs
 (constants, and functions of the objects given in :init).
 
   validate.py DOMAIN PROBLEM PLAN     exit 0 when the plan is valid
@@ -36,6 +37,10 @@ def typed(items):
             pending.append(items[i])
             i += 1
     return out + [(n, "object") for n in pending]
+
+
+class Invalid(Exception):
+    pass
 
 
 def conj(f):
@@ -138,13 +143,29 @@ def main():
                 print(f"step {n}: precondition {lit} fails")
                 return 1
         adds, dels = [], []
-        for lit in a["eff"]:
-            if lit[0] == "increase":
+
+        def effect(lit, b):
+            """Collects what an effect does, read in the state before the step."""
+            nonlocal total
+            if not lit:
+                return
+            if lit[0] == "and":
+                for e in lit[1:]:
+                    effect(e, b)
+            elif lit[0] == "forall":
+                combos = [dict(b)]
+                for v, t in typed(lit[1]):
+                    combos = [dict(c, **{v: o}) for c in combos for o in types if isa(types[o], t)]
+                for c in combos:
+                    effect(lit[2], c)
+            elif lit[0] == "when":
+                if holds(lit[1], b):
+                    effect(lit[2], b)
+            elif lit[0] == "increase":
                 if isinstance(lit[2], list):
                     term = ground(lit[2], b)
                     if term not in values:
-                        print(f"step {n}: cost {term} has no value")
-                        return 1
+                        raise Invalid(f"step {n}: cost {term} has no value")
                     total += values[term]
                 else:
                     total += float(lit[2])
@@ -152,6 +173,13 @@ def main():
                 dels.append(ground(lit[1], b))
             else:
                 adds.append(ground(lit, b))
+
+        try:
+            for lit in a["eff"]:
+                effect(lit, b)
+        except Invalid as e:
+            print(e)
+            return 1
         state -= set(dels)
         state |= set(adds)
         if not costs:

@@ -1,0 +1,5 @@
+(define (problem toggle1)
+  (:domain toggle)
+  (:objects l1 - lamp c1 c2 - cell)
+  (:init (on l1) (marked c1) (marked c2) (here c1))
+  (:goal (and (not (on l1)) (not (marked c2)) (marked c1))))

@@ -1,0 +1,1 @@
+ir inputs/toggle-domain.pddl inputs/toggle-p1.pddl

@@ -1,0 +1,6 @@
+(define (problem carry1)
+  (:domain carry)
+  (:objects a b c d - place i1 i2 i3 - item)
+  (:init (robot-at a) (lit a) (dark c) (at i1 a) (at i2 b) (at i3 d))
+  (:goal (and (at i1 c) (at i2 c) (at i3 b) (not (held i1)) (not (held i2)) (not (held i3))
+              (robot-at a) (not (lit b)))))
