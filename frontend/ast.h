@@ -93,6 +93,7 @@ struct FluentDecl {
   TypeExpr value;
   std::string test;  // empty: stored
   Loc test_loc;
+  bool derived = false;  // only from PDDL's :derived (no .hpn syntax): by the problem's axioms
 };
 
 // `builtin KIND NAME(params): RESULT`: an external built-in's signature
@@ -228,6 +229,15 @@ struct ObjectDecl {
   TypeExpr type;
 };
 
+// A ground rule of a derived predicate (PDDL's :derived; no .hpn syntax):
+// `head` holds where every literal of `body` does, computed stratum by stratum.
+struct Axiom {
+  Loc loc;
+  Literal head;
+  std::vector<Literal> body;
+  uint32_t stratum = 0;
+};
+
 struct Problem {
   Loc loc;
   std::string name;
@@ -240,6 +250,7 @@ struct Problem {
   std::vector<WorldItem> world;
   std::vector<Literal> init;
   std::vector<Literal> goal;
+  std::vector<Axiom> axioms;
 };
 
 struct File {

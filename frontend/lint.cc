@@ -91,6 +91,9 @@ struct Linter {
         }
       }
     }
+    for (size_t f = 0; f < m.fluents.size(); ++f) {
+      if (m.fluents[f].derived) achieved.insert(static_cast<uint32_t>(f));  // by its rules
+    }
     for (const auto& l : m.problem.init) initialised.insert(l.fluent.index());
     // The siblings of one PDDL action share its preconditions: check them once.
     std::set<std::string> checked;
@@ -238,6 +241,10 @@ struct Linter {
             changed = true;
           }
         }
+      }
+      for (const auto& a : m.problem.axioms) {  // what a needed derived fluent's rules read
+        if (!needed.count(a.head.fluent.index())) continue;
+        for (const auto& b : a.body) changed = needed.insert(b.fluent.index()).second || changed;
       }
     }
     if (!pddl()) {

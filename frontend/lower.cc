@@ -197,6 +197,7 @@ void Lowerer::collect_fluents() {
         out.params.push_back(ir::Param{m_.symbols.intern(p.name), lower_type(p.type)});
       }
       out.value = lower_type(f.value);
+      out.derived = f.derived;
       if (!f.test.empty()) {
         out.computed = true;
         const GlobalName* t = global(f.test);

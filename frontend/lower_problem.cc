@@ -301,6 +301,13 @@ void Lowerer::lower_problem() {
     ir::Literal lit = lower_literal(l, s);
     if (lit.fluent.valid() && diags_.error_count() == before) m_.problem.goal.push_back(std::move(lit));
   }
+  for (const auto& a : p.axioms) {
+    ir::Axiom out;
+    out.head = lower_literal(a.head, s);
+    for (const auto& l : a.body) out.body.push_back(lower_literal(l, s));
+    out.stratum = a.stratum;
+    m_.problem.axioms.push_back(std::move(out));
+  }
   check_initialisation(named_in_init, init_names_unknown);
   // A PDDL goal at odds with itself or with an invariant the translation
   // found is a problem without a plan (the planner says so, exit 3), not an

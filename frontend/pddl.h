@@ -100,6 +100,16 @@ struct Action {
   bool has_cost = false;
 };
 
+// `(:derived (p ?x - t) CONDITION)`: p holds of the values for which the
+// condition holds, as the least fixpoint of the rules, stratum by stratum
+// (negation only of predicates of lower strata).
+struct DerivedRule {
+  Atom head;                      // its arguments the parameters, in order
+  std::vector<TypedName> params;  // typed as in the head
+  Formula body;
+  ir::SourceLoc loc;
+};
+
 struct Domain {
   std::string name;
   ir::SourceLoc loc, name_loc;
@@ -108,6 +118,7 @@ struct Domain {
   std::vector<Predicate> predicates;
   std::vector<Action> actions;
   std::vector<Predicate> functions;  // numeric functions of objects, but total-cost
+  std::vector<DerivedRule> derived;
   bool action_costs = false;
 };
 

@@ -25,6 +25,7 @@ std::vector<bool> static_predicates(const Domain& d, const std::map<std::string,
     for (const auto& e : a.eff) changes(e.atom);
     for (const auto& c : a.cond_eff) changes(c.eff.atom);
   }
+  for (const auto& r : d.derived) changes(r.head);  // its atoms follow the others
   return out;
 }
 
@@ -80,8 +81,10 @@ bool Invariants::monotone(const Group& g) const {
 // Every monotone group (maximality is decided after the init check).
 std::vector<Group> Invariants::monotone_groups() const {
   std::vector<Element> elems;
+  std::set<std::string> derived;  // no effect bounds a derived predicate's atoms
+  for (const auto& r : d_.derived) derived.insert(r.head.pred);
   for (size_t p = 0; p < d_.predicates.size(); ++p) {
-    if (static_[p]) continue;
+    if (static_[p] || derived.count(d_.predicates[p].name)) continue;
     int arity = static_cast<int>(d_.predicates[p].params.size());
     elems.push_back(Element{p, -1});
     for (int k = 0; k < arity; ++k) elems.push_back(Element{p, k});

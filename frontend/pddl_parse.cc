@@ -366,7 +366,7 @@ class Interpreter {
           if (r == ":strips" || r == ":typing" || r == ":negative-preconditions" || r == ":equality" ||
               r == ":disjunctive-preconditions" || r == ":existential-preconditions" ||
               r == ":universal-preconditions" || r == ":quantified-preconditions" || r == ":adl" ||
-              r == ":conditional-effects")
+              r == ":conditional-effects" || r == ":derived-predicates")
             continue;
           if (r == ":action-costs") {
             d->action_costs = true;
@@ -409,7 +409,19 @@ class Interpreter {
         if ((sec.kids.size() - 2) % 2 != 0)
           expected(*sec.kids.back(), "a value after " + sec.kids.back()->text);
         d->actions.push_back(std::move(a));
-      } else if (key == ":derived" || key == ":durative-action" || key == ":constraints") {
+      } else if (key == ":derived") {
+        if (sec.kids.size() != 3) expected(sec, "(:derived (PREDICATE ?ARGS) CONDITION)");
+        const Node& h = list(*sec.kids[1], "(PREDICATE ?ARGS)");
+        if (h.kids.empty()) expected(h, "a predicate name");
+        DerivedRule r;
+        r.loc = sec.loc;
+        r.head.pred = word(*h.kids[0], "a predicate name");
+        r.head.loc = h.loc;
+        r.params = typed_list(h, 1, true);
+        for (const auto& p : r.params) r.head.args.push_back(Term{p.name, true, p.loc});
+        r.body = condition(*sec.kids[2]);
+        d->derived.push_back(std::move(r));
+      } else if (key == ":durative-action" || key == ":constraints") {
         d_.report(DiagKind::PddlUnsupported, sec.kids[0]->loc, {"'" + key + "'"});
       } else {
         expected(*sec.kids[0], "a domain section (:requirements, :types, :constants, :predicates, :action)");

@@ -1,6 +1,8 @@
 // Plans in the IPC format: reading them (one `(name arg ...)` per line, `;`
 // comments) and simulating them on a PDDL problem as PDDL says, for
 // `hpn validate` (pddl.h).
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -122,6 +124,70 @@ struct Evaluator {
   }
 };
 
+// The stratum of each derived predicate: the least numbering where a rule's
+// head is at least as high as each derived predicate it uses, and higher
+// than each it negates (the translation refuses domains without one).
+std::map<std::string, int> strata_of(const Domain& d) {
+  std::map<std::string, int> out;
+  for (const auto& r : d.derived) out[r.head.pred] = 0;
+  std::function<void(const Formula&, bool, std::vector<std::pair<std::string, bool>>*)> uses =
+      [&](const Formula& f, bool neg, std::vector<std::pair<std::string, bool>>* u) {
+        if (f.kind == Formula::kLit) {
+          if (out.count(f.lit.atom.pred)) u->emplace_back(f.lit.atom.pred, neg != f.lit.negated);
+          return;
+        }
+        for (size_t i = 0; i < f.kids.size(); ++i)
+          uses(f.kids[i], neg != (f.kind == Formula::kNot || (f.kind == Formula::kImply && i == 0)), u);
+      };
+  for (size_t round = 0; round <= d.derived.size(); ++round) {
+    for (const auto& r : d.derived) {
+      std::vector<std::pair<std::string, bool>> u;
+      uses(r.body, false, &u);
+      for (const auto& [p, negated] : u)
+        out[r.head.pred] = std::max(out[r.head.pred], out[p] + (negated ? 1 : 0));
+    }
+  }
+  return out;
+}
+
+// Recomputes the derived atoms of `state`: each stratum's rules, for every
+// value of their parameters, until nothing more holds.
+void derive(const Domain& d, const std::map<std::string, int>& strata, const Evaluator& eval,
+            std::set<std::string>* state) {
+  if (d.derived.empty()) return;
+  for (auto it = state->begin(); it != state->end();) {
+    std::string pred = it->substr(1, it->find_first_of(" )") - 1);
+    it = strata.count(pred) ? state->erase(it) : std::next(it);
+  }
+  int top = 0;
+  for (const auto& [p, k] : strata) top = std::max(top, k);
+  for (int k = 0; k <= top; ++k) {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const auto& r : d.derived) {
+        if (strata.at(r.head.pred) != k) continue;
+        std::vector<Bindings> all{{}};
+        for (const auto& v : r.params) {
+          std::vector<Bindings> next;
+          for (const auto& b : all) {
+            for (const auto& [name, type] : eval.type_of) {
+              if (!eval.types.is_a(type, v.type)) continue;
+              Bindings nb = b;
+              nb[v.name] = name;
+              next.push_back(std::move(nb));
+            }
+          }
+          all = std::move(next);
+        }
+        for (const auto& b : all) {
+          std::string atom = atom_text(r.head, b);
+          if (!state->count(atom) && eval.holds(r.body, b)) changed = state->insert(atom).second || changed;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool parse_plan(const SourceManager& sm, uint32_t file, DiagEngine& diags, std::vector<PlanStep>* out) {
@@ -167,6 +233,8 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
   const Evaluator eval{state, type_of, types};
   const std::map<std::string, std::string> none;
   for (const auto& a : p.init) state.insert(atom_text(a, none));
+  const std::map<std::string, int> strata = strata_of(d);
+  derive(d, strata, eval, &state);
   std::map<std::string, double> value;  // of each function term given in :init
   for (const auto& v : p.values) value[atom_text(v.atom, none)] = v.value;
   *cost = 0;
@@ -206,6 +274,7 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
     for (const auto& [add, atom] : happen) {
       if (add) state.insert(atom);
     }
+    derive(d, strata, eval, &state);
     double step_cost = d.action_costs ? act->cost : 1;
     for (const auto& t : d.action_costs ? act->cost_terms : std::vector<Atom>{}) {
       auto it = value.find(atom_text(t, b));

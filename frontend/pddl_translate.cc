@@ -3,6 +3,7 @@
 // static-predicate filters for the parameters a target does not bind,
 // equality filters, costs; the invariants come from pddl_invariants.cc.
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -19,6 +20,8 @@ using ast::ExprPtr;
 
 // At most this many instances of an action's `forall` effects.
 constexpr size_t kMaxEffectInstances = 20000;
+// At most this many ground rules of derived predicates.
+constexpr size_t kMaxAxioms = 200000;
 // At most this many effect clauses in all the operators of a domain.
 constexpr size_t kMaxEffectClauses = 2000000;
 
@@ -124,9 +127,17 @@ class Translator {
       }
       out->types.push_back(ast::TypeDecl{loc, types_.hpn_name(name), types_.hpn_name(parent), loc});
     }
+    std::set<std::string> derived;
+    for (const auto& r : d_.derived) {
+      derived.insert(r.head.pred);
+      std::map<std::string, std::string> vars;
+      for (const auto& p : r.params) vars[p.name] = p.type;
+      if (check_atom(r.head, &vars)) check_formula(r.body, vars);
+    }
     for (const auto& p : d_.predicates) {
       ast::FluentDecl f = fluent_of(p);
       f.value = named_type("bool", p.loc);
+      f.derived = derived.count(p.name) > 0;
       out->fluents.push_back(std::move(f));
     }
     for (const auto& fn : d_.functions) out->fluents.push_back(function(fn));
@@ -225,6 +236,128 @@ class Translator {
     x.objects = &objects_;
     x.init = has_problem_ ? &init_ : nullptr;
     return x;
+  }
+
+  // The atoms of a condition, with its variables (and its quantifiers') in `vars`.
+  bool check_formula(const Formula& f, std::map<std::string, std::string> vars) {
+    if (f.kind == Formula::kLit) {
+      if (!f.lit.equality) return check_atom(f.lit.atom, &vars);
+      bool ok = true;
+      for (const auto& t : f.lit.atom.args) {
+        if (t.var && !vars.count(t.name)) {
+          diags_.report(DiagKind::PddlUndefined, t.loc, {"variable", t.name, ""});
+          ok = false;
+        }
+      }
+      return ok;
+    }
+    for (const auto& v : f.vars) vars[v.name] = v.type;
+    bool ok = true;
+    for (const auto& k : f.kids) ok = check_formula(k, vars) && ok;
+    return ok;
+  }
+
+  // Each derived predicate's stratum: at least that of every derived
+  // predicate its rules use, and above that of every one they negate.
+  // False (reported) when no such numbering exists.
+  bool strata(std::map<std::string, uint32_t>* out) {
+    struct Use {
+      std::string head, used;
+      bool negated;
+      ir::SourceLoc loc;
+    };
+    std::vector<Use> uses;
+    std::set<std::string> derived;
+    for (const auto& r : d_.derived) derived.insert(r.head.pred);
+    std::function<void(const Formula&, const std::string&, bool)> walk =
+        [&](const Formula& f, const std::string& head, bool neg) {
+          if (f.kind == Formula::kLit) {
+            if (!f.lit.equality && derived.count(f.lit.atom.pred))
+              uses.push_back({head, f.lit.atom.pred, neg != f.lit.negated, f.lit.atom.loc});
+            return;
+          }
+          for (size_t i = 0; i < f.kids.size(); ++i) {
+            bool flip = f.kind == Formula::kNot || (f.kind == Formula::kImply && i == 0);
+            walk(f.kids[i], head, neg != flip);
+          }
+        };
+    for (const auto& r : d_.derived) walk(r.body, r.head.pred, false);
+    for (const auto& p : derived) (*out)[p] = 0;
+    for (size_t round = 0; round <= derived.size(); ++round) {
+      bool changed = false;
+      for (const auto& u : uses) {
+        uint32_t need = (*out)[u.used] + (u.negated ? 1 : 0);
+        if ((*out)[u.head] < need) {
+          (*out)[u.head] = need;
+          changed = true;
+        }
+      }
+      if (!changed) return true;
+    }
+    for (const auto& u : uses) {
+      if (u.negated && (*out)[u.head] <= (*out)[u.used]) {
+        diags_.report(DiagKind::PddlUnsupported, u.loc,
+                      {"a derived predicate that depends on its own negation"});
+        return false;
+      }
+    }
+    diags_.report(DiagKind::PddlUnsupported, d_.derived[0].loc,
+                  {"derived predicates that are not stratified"});
+    return false;
+  }
+
+  // The ground rules of the derived predicates: each rule for each value of
+  // its parameters, its condition in disjunctive normal form with every
+  // quantifier expanded, one rule per disjunct.
+  void axioms(ast::Problem* out) {
+    std::map<std::string, uint32_t> stratum;
+    if (d_.derived.empty() || !strata(&stratum)) return;
+    for (const auto& r : d_.derived) {
+      auto known = pred_index_.find(r.head.pred);
+      if (known == pred_index_.end() || d_.predicates[known->second].params.size() != r.params.size())
+        continue;  // reported by domain()
+      std::vector<std::map<std::string, Term>> bindings{{}};
+      const Predicate& decl = d_.predicates[known->second];
+      for (size_t i = 0; i < r.params.size(); ++i) {
+        const TypedName& v = r.params[i];
+        // An untyped parameter has the predicate's type there.
+        const std::string& type = v.type == "object" && i < decl.params.size() ? decl.params[i].type : v.type;
+        std::vector<std::map<std::string, Term>> next;
+        for (const auto& b : bindings) {
+          for (const auto& o : objects_of_type(type)) {
+            auto nb = b;
+            nb[v.name] = Term{o, false, v.loc};
+            next.push_back(std::move(nb));
+          }
+        }
+        bindings = std::move(next);
+      }
+      for (const auto& b : bindings) {
+        Formula body = r.body;
+        substitute(&body, b);
+        Atom head = r.head;
+        for (auto& t : head.args) t = b.at(t.name);
+        ExpansionContext x = expansion();
+        x.ground_quantifiers = true;
+        std::vector<Conjunct> dnf;
+        if (!disjunctive_form(body, x, &dnf) || out->axioms.size() + dnf.size() > kMaxAxioms) {
+          diags_.report(DiagKind::PddlUnsupported, r.loc,
+                        {"a derived predicate of more than " + std::to_string(kMaxConjuncts) +
+                         " disjuncts, or more than " + std::to_string(kMaxAxioms) + " ground rules in all"});
+          return;
+        }
+        for (const auto& c : dnf) {
+          ast::Axiom a;
+          a.loc = r.loc;
+          a.head = to_literal(head, false);
+          for (const auto& l : c.lits) a.body.push_back(to_literal(l.atom, l.negated));
+          a.stratum = stratum[r.head.pred];
+          out->axioms.push_back(std::move(a));
+        }
+      }
+    }
+    std::stable_sort(out->axioms.begin(), out->axioms.end(),
+                     [](const ast::Axiom& a, const ast::Axiom& b) { return a.stratum < b.stratum; });
   }
 
   // An effect literal that happens when its condition (literals) holds.
@@ -605,6 +738,7 @@ class Translator {
       l.value->loc = v.atom.loc;
       out->init.push_back(std::move(l));
     }
+    axioms(out);
     bool equality = false;
     for (const auto& l : p.goal) equality = equality || l.equality;
     if (p.adl_goal || equality) return goal_action(p, out_domain, out);

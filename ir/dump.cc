@@ -176,6 +176,7 @@ std::string dump_module(const Module& m) {
     }
     os << "): " << m.type_name(f.value);
     if (f.computed) os << " = test " << m.builtins[f.test.index()].name;
+    if (f.derived) os << " derived";
     os << "\n";
   }
   for (const auto& c : m.conflicts) {
@@ -251,6 +252,11 @@ std::string dump_module(const Module& m) {
   }
   for (const auto& l : pr.init) os << "init " << p.literal(l) << "\n";
   for (const auto& l : pr.goal) os << "goal " << p.literal(l) << "\n";
+  for (const auto& a : pr.axioms) {
+    os << "axiom " << a.stratum << ": " << p.literal(a.head) << (a.body.empty() ? " always" : " when");
+    for (size_t i = 0; i < a.body.size(); ++i) os << (i ? ", " : " ") << p.literal(a.body[i]);
+    os << "\n";
+  }
   return os.str();
 }
 

@@ -143,6 +143,16 @@ struct Fluent {
   bool computed = false;
   BuiltinId test;
   SourceLoc loc;
+  bool derived = false;  // its atoms hold by the problem's axioms, not by effects or init
+};
+
+// A ground rule of a derived fluent (PDDL's :derived): `head` holds where
+// every literal of `body` does; the rules are applied to a fixpoint stratum
+// by stratum, ascending (a body negates only fluents of lower strata).
+struct Axiom {
+  Literal head;
+  std::vector<Literal> body;
+  uint32_t stratum = 0;
 };
 
 struct Conflict {
@@ -237,6 +247,7 @@ struct Problem {
   WorldSpec world;
   std::vector<Literal> init;  // ground
   std::vector<Literal> goal;  // ground, in the order written
+  std::vector<Axiom> axioms;  // ground, ascending by stratum
 };
 
 struct Module {
@@ -262,6 +273,9 @@ struct Module {
   // Some operator has a conditional effect (ir::Clause::when), which the
   // regression search handles soundly but not completely (docs/pddl.md).
   bool conditional = false;
+  // Regression cannot achieve a derived fluent, nor always keep a
+  // conditional effect off: its "no plan" is decided forward.
+  bool regression_incomplete() const { return conditional || !problem.axioms.empty(); }
 
   const std::string& name(SymbolId s) const { return symbols.name(s); }
   TypeHierarchy hierarchy() const;

@@ -31,7 +31,7 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
     pre_count_.push_back(static_cast<uint32_t>(pre.size()));
     pres_.insert(pres_.end(), pre.begin(), pre.end());
     pre_begin_.push_back(static_cast<uint32_t>(pres_.size()));
-    action_cost_.push_back(task.actions[a].inst.cost);
+    action_cost_.push_back(a == kNoAction ? 0 : task.actions[a].inst.cost);
     adds_.insert(adds_.end(), add, add + adds);
     add_begin_.push_back(static_cast<uint32_t>(adds_.size()));
   };
@@ -46,6 +46,17 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
       pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
       unit(a, pre, &c.add, 1);
     }
+  }
+  // The rules of derived fluents: units of no cost and no action. A derived
+  // fact for false is free (priced 0): what makes a rule fail is not
+  // relaxed, and a free fact never makes a state a dead end it is not.
+  free_.assign(task.facts.size(), false);
+  for (const auto& r : task.rules) {
+    unit(kNoAction, r.body, &r.head, 1);
+    action_cost_.back() = 0;
+  }
+  for (const auto& d : task.derived) {
+    if (d.fails >= 0) free_[static_cast<uint32_t>(d.fails)] = true;
   }
   pending_.resize(owner_.size());
   marked_.assign(owner_.size(), false);
@@ -90,7 +101,7 @@ bool ForwardRelaxed::explore(const uint64_t* state) {
     }
   };
   for (uint32_t f = 0; f < t_.facts.size(); ++f) {
-    if (has(state, f)) {
+    if (has(state, f) || free_[f]) {
       cost_[f] = 0;
       enqueue(0, f);
     }
@@ -160,14 +171,17 @@ double ForwardRelaxed::relaxed_plan(const uint64_t* state, std::vector<uint32_t>
     marked_[u] = true;
     plan_.push_back(u);
     // An action counts once, however many of its effects the plan uses.
-    if (!marked_action_[owner_[u]]) h += action_cost_[u];
-    marked_action_[owner_[u]] = true;
+    const uint32_t a = owner_[u];
+    if (a != kNoAction && !marked_action_[a]) {
+      h += action_cost_[u];
+      marked_action_[a] = true;
+    }
     for (uint32_t i = pre_begin_[u]; i < pre_begin_[u + 1]; ++i) stack_.push_back(pres_[i]);
   }
   for (uint32_t u : plan_) {
     marked_[u] = false;
     uint32_t a = owner_[u];
-    if (!marked_action_[a]) continue;
+    if (a == kNoAction || !marked_action_[a]) continue;
     marked_action_[a] = false;
     if (!preferred) continue;
     const auto& pre = t_.actions[a].pre;

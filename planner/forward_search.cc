@@ -229,6 +229,7 @@ class ForwardSearch {
       } else {
         apply_conditional(act, s);
       }
+      if (!t_.rules.empty()) derive_facts(t_, scratch_.data());
       double g = nodes_[id].g + act.inst.cost;
       if (limits_.penalties) g += limits_.penalties->of(act.inst);
       if (nodes_[id].parent == kRoot && limits_.first_penalties) g += limits_.first_penalties->of(act.inst);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 namespace hpn::planner {
 namespace {
@@ -13,6 +14,43 @@ void sort_unique(std::vector<uint32_t>* v) {
 }
 
 }  // namespace
+
+void derive_facts(const GroundTask& t, uint64_t* state) {
+  auto has = [&](uint32_t f) { return (state[f / 64] >> (f % 64)) & 1; };
+  auto set = [&](int32_t f, bool on) {
+    if (f < 0) return;
+    auto u = static_cast<uint32_t>(f);
+    if (on)
+      state[u / 64] |= uint64_t{1} << (u % 64);
+    else
+      state[u / 64] &= ~(uint64_t{1} << (u % 64));
+  };
+  for (const auto& d : t.derived) {
+    set(d.holds, false);
+    set(d.fails, false);
+  }
+  size_t next = 0;  // of t.derived: the first whose stratum is not done
+  for (size_t begin = 0; begin < t.rules.size();) {
+    size_t end = begin;
+    const uint32_t stratum = t.rules[begin].stratum;
+    while (end < t.rules.size() && t.rules[end].stratum == stratum) ++end;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t r = begin; r < end; ++r) {
+        const GroundRule& g = t.rules[r];
+        if (has(g.head) || !std::all_of(g.body.begin(), g.body.end(), has)) continue;
+        set(static_cast<int32_t>(g.head), true);
+        changed = true;
+      }
+    }
+    // What this stratum did not derive is false, for the strata above.
+    for (; next < t.derived.size() && t.derived[next].stratum <= stratum; ++next) {
+      const DerivedAtom& d = t.derived[next];
+      if (d.holds < 0 || !has(static_cast<uint32_t>(d.holds))) set(d.fails, true);
+    }
+    begin = end;
+  }
+}
 
 bool groundable(const Task& /*task*/, const World& world) { return !world.geometric(); }
 
@@ -33,12 +71,28 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
   };
   for (uint64_t l : root.lits()) t.goal.push_back(fact(l));
   std::map<std::vector<ValueId>, bool> seen;  // (primitive, arguments) of the actions kept
+  std::set<AtomId> derived_seen;
+  std::vector<AtomId> derived_atoms;
   std::vector<ValueId> key;
   bool ok = true;
   for (size_t next = 0; next < t.facts.size() && ok; ++next) {
     if (task.state.cut_short() || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions)
       return false;
     Lit lit = Lit::unpack(t.facts[next]);
+    if (task.axioms.derived(lit.atom)) {
+      // Its rules: what they need is relevant too.
+      if (!derived_seen.insert(lit.atom).second) continue;
+      derived_atoms.push_back(lit.atom);
+      for (uint32_t r : task.axioms.of(lit.atom)) {
+        const GroundAxiom& a = task.axioms.rules()[r];
+        GroundRule g;
+        g.head = fact(Lit{a.head, kTrue}.packed());
+        for (Lit b : a.body) g.body.push_back(fact(b.packed()));
+        g.stratum = a.stratum;
+        t.rules.push_back(std::move(g));
+      }
+      continue;
+    }
     for (ir::OperatorId op : instances.achievers(task.atoms.fluent(lit.atom))) {
       instances.instances(op, lit, root, [&](StepInstance& s) {
         if (task.state.cut_short()) return;
@@ -96,6 +150,17 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
     sort_unique(&a.changed);
     for (auto& c : a.cond) c.changed = by_atom[Lit::unpack(t.facts[c.add]).atom];
   }
+  std::stable_sort(t.rules.begin(), t.rules.end(),
+                   [](const GroundRule& a, const GroundRule& b) { return a.stratum < b.stratum; });
+  for (AtomId atom : derived_atoms) {
+    DerivedAtom d;
+    d.holds = t.id(Lit{atom, kTrue}.packed());
+    d.fails = t.id(Lit{atom, kFalse}.packed());
+    d.stratum = task.axioms.rules()[task.axioms.of(atom)[0]].stratum;
+    t.derived.push_back(d);
+  }
+  std::stable_sort(t.derived.begin(), t.derived.end(),
+                   [](const DerivedAtom& a, const DerivedAtom& b) { return a.stratum < b.stratum; });
   return true;
 }
 

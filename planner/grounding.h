@@ -36,6 +36,20 @@ struct GroundAction {
   StepInstance inst;  // the first of the sibling instances that give it
 };
 
+// A rule of a derived fluent over facts: `head` (a derived atom's fact for
+// true) holds where every fact of `body` does (Axioms, axioms.h).
+struct GroundRule {
+  uint32_t head = 0;
+  std::vector<uint32_t> body;
+  uint32_t stratum = 0;
+};
+
+// A derived atom's facts for true and for false (-1: not in the task).
+struct DerivedAtom {
+  int32_t holds = -1, fails = -1;
+  uint32_t stratum = 0;
+};
+
 struct GroundTask {
   std::vector<uint64_t> facts;  // the literal of each fact
   std::vector<bool> initial;    // holds in the start state
@@ -43,6 +57,8 @@ struct GroundTask {
   std::unordered_map<uint64_t, uint32_t> index;  // literal -> fact
   std::vector<uint32_t> goal;                    // the root's facts
   bool conditional = false;                      // some action has a conditional effect
+  std::vector<GroundRule> rules;                 // ascending by stratum
+  std::vector<DerivedAtom> derived;              // ascending by stratum
 
   int32_t id(uint64_t lit) const {
     auto it = index.find(lit);
@@ -57,6 +73,10 @@ struct GroundTask {
 // plan" proves nothing.
 bool groundable(const Task& task, const World& world);
 bool grounds_completely(const Task& task, const World& world);
+
+// Recomputes the derived facts of a state (a bitset over t's facts) from
+// the others: t's rules to a fixpoint, stratum by stratum.
+void derive_facts(const GroundTask& t, uint64_t* state);
 
 // Grounds the closure of `root`; false when it is incomplete (a quantified
 // side effect) or larger than the limits above.

@@ -590,8 +590,15 @@ void Instantiator::apply_conditional(const StepInstance& inst, Store& store) {
 void Instantiator::apply_effects(const StepInstance& inst) { apply_effects(inst, task_.state.store); }
 
 void Instantiator::apply_effects(const StepInstance& inst, Store& store) {
+  if (inst.conditional())
+    apply_conditional(inst, store);
+  else
+    apply_plain(inst, store);
+  if (!task_.axioms.empty()) task_.axioms.derive(store);
+}
+
+void Instantiator::apply_plain(const StepInstance& inst, Store& store) {
   const ir::Module& m = task_.module;
-  if (inst.conditional()) return apply_conditional(inst, store);
   for (const auto& e : inst.effects) {
     if (m.fluent(e.fluent).computed) continue;
     bool wild = false;

@@ -93,6 +93,8 @@ class Instantiator {
   void apply_effects(const StepInstance& inst);
   void apply_effects(const StepInstance& inst, Store& store);
 
+  Task& task() const { return task_; }
+
   bool effect_matches(const EffectPattern& e, AtomId atom) const;
   // The value a matching pattern gives `atom` (its own argument, for a
   // pattern whose value is the quantified variable).
@@ -119,8 +121,9 @@ class Instantiator {
   bool guard_conditionals(const StepInstance& inst, Lit lit, const Goal& g, std::vector<uint64_t>* pres,
                           Lit* clobbered) const;
   bool when_holds(const std::vector<Lit>& when, const Store& store) const;
-  // apply_effects for a step with conditional effects (PDDL's; ground).
+  // apply_effects for a step with conditional effects (PDDL's; ground), and for any other.
   void apply_conditional(const StepInstance& inst, Store& store);
+  void apply_plain(const StepInstance& inst, Store& store);
   void reject(const ir::Operator& o, const std::string& why);
   void reject_never(const ir::Operator& o, Lit static_pre);  // a static precondition that does not hold
 

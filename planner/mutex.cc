@@ -11,7 +11,7 @@ MutexPairs::MutexPairs(Task& task, World& world, const Levels& levels, const Goa
   if (!ground(task, world, levels, root, instances, &t_)) return;
   // The fixpoint below reads an action's adds as certain: not so for
   // conditional effects, so such a task gets no pairs (nothing is pruned).
-  if (t_.conditional) return;
+  if (t_.conditional || !t_.rules.empty()) return;  // (nor derived facts)
   fixpoint();
   enabled_ = true;
 }

@@ -24,22 +24,51 @@ double Penalties::of(const StepInstance& s) const {
   return it == counts_.end() ? 0.0 : per * it->second;
 }
 
+namespace {
+
+// `g` with each derived literal replaced by literals of other fluents that
+// make it hold in `s` (where g holds).
+Goal explained(const Axioms& axioms, const Goal& g, const Store& s) {
+  std::vector<Lit> out;
+  bool any = false;
+  for (uint64_t x : g.lits()) {
+    Lit l = Lit::unpack(x);
+    if (!axioms.derived(l.atom)) {
+      out.push_back(l);
+      continue;
+    }
+    any = true;
+    axioms.explain(l, s, &out);
+  }
+  if (!any) return g;
+  std::vector<uint64_t> packed;
+  packed.reserve(out.size());
+  for (Lit l : out) packed.push_back(l.packed());
+  return Goal(std::move(packed));
+}
+
+}  // namespace
+
 bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& levels,
                         std::vector<PlanStep>* steps, const Store* start) {
   // Steps with conditional effects are regressed through what they do in
-  // the states the plan passes, simulated from `start`.
+  // the states the plan passes, simulated from `start`; derived literals
+  // through what makes them hold there.
+  const Axioms& axioms = inst.task().axioms;
   std::vector<Store> before;
-  if (start &&
-      std::any_of(steps->begin(), steps->end(), [](const PlanStep& s) { return s.inst.conditional(); })) {
+  if (start && (!axioms.empty() || std::any_of(steps->begin(), steps->end(),
+                                               [](const PlanStep& s) { return s.inst.conditional(); }))) {
     Store s = *start;
     for (const auto& st : *steps) {
       before.push_back(s);
       inst.apply_effects(st.inst, s);
     }
+    before.push_back(s);  // the end
   }
   Goal g = goal;
   for (size_t k = steps->size(); k-- > 0;) {
     (*steps)[k].goal = g;
+    if (!axioms.empty() && !before.empty()) g = explained(axioms, g, before[k + 1]);
     Goal pre;
     Lit clobbered;
     const StepInstance& s = (*steps)[k].inst;
@@ -102,9 +131,9 @@ PlanResult plan_once(Task& task, World& world, const Goal& root, const Levels& l
   }
   PlanResult r = regression_plan(task, world, root, levels, limits);
   // Regression through conditional effects misses some plans (an effect it
-  // cannot keep off is a clobber): its "no plan" is decided forward, over
-  // the ground task, on the budget left.
-  if (r.status == PlanStatus::kNoPlan && task.module.conditional &&
+  // cannot keep off is a clobber), and it cannot achieve a derived fluent:
+  // its "no plan" is decided forward, over the ground task, on the budget left.
+  if (r.status == PlanStatus::kNoPlan && task.module.regression_incomplete() &&
       limits.direction == Direction::kRegression && groundable(task, world)) {
     PlanResult f;
     SearchLimits forward = limits;
@@ -113,13 +142,15 @@ PlanResult plan_once(Task& task, World& world, const Goal& root, const Levels& l
       f.expansions += r.expansions;
       f.explanation.insert(
           f.explanation.begin(),
-          "regression through conditional effects found no plan; the forward search decided:");
+          "regression through conditional effects or derived fluents found no plan; the forward "
+          "search decided:");
       return f;
     }
     r.status = PlanStatus::kExpansionLimit;  // no verdict
     r.explanation.insert(
         r.explanation.begin(),
-        "regression through conditional effects is incomplete, and the task did not ground:");
+        "regression through conditional effects or derived fluents is incomplete, and the task "
+        "did not ground:");
   }
   return r;
 }

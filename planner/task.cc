@@ -29,7 +29,7 @@ Task::Task(const ir::Module& m) : hierarchy_(m.hierarchy()), module(m) {
   }
   static_.assign(m.fluents.size(), true);
   writers_.resize(m.fluents.size());
-  for (size_t f = 0; f < m.fluents.size(); ++f) static_[f] = !m.fluents[f].computed;
+  for (size_t f = 0; f < m.fluents.size(); ++f) static_[f] = !m.fluents[f].computed && !m.fluents[f].derived;
   for (const auto& o : m.operators) {
     static_[o.target.fluent.index()] = false;
     writers_[o.target.fluent.index()].emplace_back(&o, &o.target);
@@ -66,6 +66,24 @@ Task::Task(const ir::Module& m) : hierarchy_(m.hierarchy()), module(m) {
     else
       init_errors_.push_back({l.loc, "cannot evaluate this goal literal"});
   }
+  for (const auto& a : m.problem.axioms) {
+    GroundAxiom g;
+    Lit head;
+    bool ok = ground(a.head, &head);
+    for (const auto& b : a.body) {
+      Lit l;
+      ok = ok && ground(b, &l);
+      g.body.push_back(l);
+    }
+    if (!ok) {
+      init_errors_.push_back({a.head.loc, "cannot evaluate this derived rule"});
+      continue;
+    }
+    g.head = head.atom;
+    g.stratum = a.stratum;
+    axioms_.add(std::move(g));
+  }
+  if (!axioms_.empty()) axioms_.derive(state.store);
 }
 
 bool Task::is_bool(ir::FluentId f) const {
@@ -112,7 +130,7 @@ ValueId Task::stored_value(const Store& s, AtomId atom) const {
 bool Task::is_static(AtomId atom) {
   ir::FluentId f = atoms.fluent(atom);
   if (static_[f.index()]) return true;
-  if (module.fluent(f).computed) return false;
+  if (module.fluent(f).computed || module.fluent(f).derived) return false;
   if (atom >= atom_static_.size()) atom_static_.resize(atoms.size(), -1);
   int8_t& memo = atom_static_[atom];
   if (memo >= 0) return memo == 1;

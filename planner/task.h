@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ir/module.h"
+#include "planner/axioms.h"
 #include "planner/state.h"
 #include "planner/values.h"
 #include "planner/world.h"
@@ -44,6 +45,7 @@ class Task {
   std::vector<std::string> object_names_;
   std::vector<Lit> goal_;
   std::vector<InitError> init_errors_;
+  Axioms axioms_;
 
  public:
   // The problem, read-only.
@@ -54,6 +56,9 @@ class Task {
   const std::vector<std::string>& object_names = object_names_;
   const std::vector<Lit>& goal = goal_;  // the top goal, in the order written
   const std::vector<InitError>& init_errors = init_errors_;
+  // The problem's ground rules of derived fluents: the store always holds
+  // what they derive (recomputed after every change, Instantiator::apply_effects).
+  const Axioms& axioms = axioms_;
 
   // The interning tables: they only grow.
   ValueTable values;

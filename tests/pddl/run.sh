@@ -47,6 +47,7 @@ check "$here/kinds-domain.pddl" "$here/kinds-p1.pddl"
 check "$here/adl-domain.pddl" "$here/adl-p1.pddl"
 check "$here/choice-domain.pddl" "$here/choice-p1.pddl"
 check "$here/when-domain.pddl" "$here/when-p1.pddl"
+check "$here/derived-domain.pddl" "$here/derived-p1.pddl"
 check "$src/tests/golden/ir/inputs/toggle-domain.pddl" "$src/tests/golden/ir/inputs/toggle-p1.pddl"
 # Conditional effects: without the steps that pick i2 up and put it down, the robot's moves
 # leave it where it was, and both validators say the goal fails.
@@ -54,6 +55,12 @@ check "$src/tests/golden/ir/inputs/toggle-domain.pddl" "$src/tests/golden/ir/inp
 grep -v -e '^(grab i2' -e '^(drop i2' "$tmp/when" > "$tmp/when-bad"
 rejected "$here/when-domain.pddl" "$here/when-p1.pddl" "$tmp/when-bad" \
   'the goal \(at i2 c\) does not hold' "a plan that leaves i2 behind"
+# Derived predicates: without closing the door the robot came through, r3
+# is still reachable, so not cut off.
+"$hpn" solve "$here/derived-domain.pddl" "$here/derived-p1.pddl" --plan-out "$tmp/derived" > /dev/null
+grep -v '^(close-door' "$tmp/derived" > "$tmp/derived-bad"
+rejected "$here/derived-domain.pddl" "$here/derived-p1.pddl" "$tmp/derived-bad" \
+  'the goal \(cut-off r3\) does not hold' "a plan that leaves r3 reachable"
 # ADL: a plan without its first step fails at step 3 (someone is in the hall),
 # one without its last fails the quantified goal; both validators say so.
 "$hpn" solve "$here/adl-domain.pddl" "$here/adl-p1.pddl" --plan-out "$tmp/adl" > /dev/null

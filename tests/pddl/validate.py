@@ -2,7 +2,7 @@
 """An independent PDDL plan validator for the tests (it shares no code with
 hpn): typing (types with several parents, `either`), ADL preconditions and
 goals (and, or, not, imply, forall, exists, equality), conditional effects
-(forall and when in an effect), and action costs
+(forall and when in an effect), derived predicates (stratified), and action costs
 (constants, and functions of the objects given in :init).
 
   validate.py DOMAIN PROBLEM PLAN     exit 0 when the plan is valid
@@ -53,13 +53,15 @@ def conj(f):
 
 def main():
     dom, prob = sexpr(open(sys.argv[1]).read()), sexpr(open(sys.argv[2]).read())
-    parents, actions, costs = {}, {}, False
+    parents, actions, costs, derived = {}, {}, False, []
     for sec in dom[2:]:
         if sec[0] == ":types":
             for n, t in typed(sec[1:]):
                 parents.setdefault(n, set()).add(t if isinstance(t, str) else tuple(t))
         elif sec[0] == ":requirements":
             costs = ":action-costs" in sec
+        elif sec[0] == ":derived":
+            derived.append((sec[1][0], typed(sec[1][1:]), sec[2]))
         elif sec[0] == ":action":
             a = {"params": [], "pre": [], "eff": []}
             for k in range(2, len(sec), 2):
@@ -123,6 +125,54 @@ def main():
             return b.get(f[1], f[1]) == b.get(f[2], f[2])
         return ground(f, b) in state
 
+    def used(f, neg, out):
+        """The derived predicates a condition uses, with whether negated."""
+        if not f or not isinstance(f, list):
+            return
+        head = f[0]
+        if head in ("and", "or"):
+            for g in f[1:]:
+                used(g, neg, out)
+        elif head == "not":
+            used(f[1], not neg, out)
+        elif head == "imply":
+            used(f[1], not neg, out)
+            used(f[2], neg, out)
+        elif head in ("forall", "exists"):
+            used(f[2], neg, out)
+        elif head in names:
+            out.append((head, neg))
+
+    names = {d[0] for d in derived}
+    level = {n: 0 for n in names}
+    for _ in range(len(derived) + 1):  # each predicate above what it negates
+        for head, _, body in derived:
+            uses = []
+            used(body, False, uses)
+            for q, neg in uses:
+                level[head] = max(level[head], level[q] + (1 if neg else 0))
+
+    def derive():
+        """Recomputes the derived atoms of the state, stratum by stratum."""
+        nonlocal state
+        state = {a for a in state if a[0] not in names}
+        for k in sorted(set(level.values())):
+            changed = True
+            while changed:
+                changed = False
+                for head, params, body in derived:
+                    if level[head] != k:
+                        continue
+                    combos = [{}]
+                    for v, t in params:
+                        combos = [dict(c, **{v: o}) for c in combos for o in types if isa(types[o], t)]
+                    for c in combos:
+                        atom = (head,) + tuple(c[v] for v, _ in params)
+                        if atom not in state and holds(body, c):
+                            state.add(atom)
+                            changed = True
+
+    derive()
     total = 0
     steps = [l.split(";")[0].strip() for l in open(sys.argv[3])]
     steps = [s for s in steps if s]
@@ -182,6 +232,7 @@ def main():
             return 1
         state -= set(dels)
         state |= set(adds)
+        derive()
         if not costs:
             total += 1
     for lit in goal:

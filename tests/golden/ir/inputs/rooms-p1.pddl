@@ -1,0 +1,5 @@
+(define (problem rooms0)
+  (:domain rooms)
+  (:objects r1 r2 - room k - key)
+  (:init (start r1) (door r1 r2) (at k r2))
+  (:goal (and (have k) (cut-off r2))))

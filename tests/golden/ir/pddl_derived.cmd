@@ -1,0 +1,1 @@
+ir inputs/rooms-domain.pddl inputs/rooms-p1.pddl

@@ -1,0 +1,5 @@
+(define (problem rooms1)
+  (:domain rooms)
+  (:objects r1 r2 r3 r4 - room k - key)
+  (:init (start r1) (door r1 r2) (door r2 r3) (door r3 r4) (door r2 r4) (open r2 r3) (at k r4))
+  (:goal (and (have k) (cut-off r3) (cut-off r4))))
