@@ -5,6 +5,7 @@
 
 #include "frontend/compile.h"
 #include "frontend/pddl.h"
+#include "frontend/pddl_testing.h"
 
 namespace hpn::frontend::pddl {
 namespace {
@@ -28,14 +29,7 @@ struct Derived {
     ok = c.compile_text(d, p);
   }
   std::string errors() const { return c.diags().render_text(c.sources()); }
-  std::string run(const std::string& plan_text) {
-    uint32_t f = c.sources().add("plan.txt", plan_text);
-    std::vector<PlanStep> plan;
-    if (!parse_plan(c.sources(), f, c.diags(), &plan)) return "syntax";
-    double k = 0;
-    if (simulate_plan(*c.pddl_domain(), *c.pddl_problem(), plan, c.diags(), &k)) return "";
-    return c.diags().diagnostics().back().message;
-  }
+  std::string run(const std::string& plan_text) { return simulate(c, plan_text); }
 };
 
 // A cell is lit when it is on, or when the cell before it is lit; dark when not lit.

@@ -223,6 +223,8 @@ class Normalizer {
 
 }  // namespace
 
+Formula negation_normal_form(const Formula& f, bool negated) { return nnf(f, negated); }
+
 void substitute(Formula* f, const std::map<std::string, Term>& by) {
   for (auto& t : f->lit.atom.args) {
     auto it = by.find(t.name);

@@ -45,6 +45,9 @@ struct ExpansionContext {
 // Replaces variables by terms (a quantifier's own variables shadow).
 void substitute(Formula* f, const std::map<std::string, Term>& by);
 
+// `f` (negated: `not f`) with `not` on literals only and no `imply`.
+Formula negation_normal_form(const Formula& f, bool negated = false);
+
 // At most this many conjuncts; a larger normal form is refused.
 constexpr size_t kMaxConjuncts = 256;
 

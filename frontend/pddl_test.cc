@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "frontend/compile.h"
+#include "frontend/pddl_testing.h"
 
 namespace hpn::frontend::pddl {
 namespace {
@@ -63,15 +64,7 @@ struct Sim {
   }
   // "" when the plan is valid, else the first diagnostic's text.
   std::string run(const std::string& plan_text, double* cost = nullptr) {
-    uint32_t f = c.sources().add("plan.txt", plan_text);
-    std::vector<PlanStep> plan;
-    if (!parse_plan(c.sources(), f, c.diags(), &plan)) return "syntax";
-    double k = 0;
-    if (simulate_plan(*c.pddl_domain(), *c.pddl_problem(), plan, c.diags(), &k)) {
-      if (cost) *cost = k;
-      return "";
-    }
-    return c.diags().diagnostics().back().message;
+    return simulate(c, plan_text, cost);
   }
 };
 
@@ -297,16 +290,21 @@ TEST(PddlAdl, AGuardedForallStaysOneQuantifiedPrecondition) {
   EXPECT_EQ(foralls, 1u);
 }
 
-TEST(PddlAdl, AnyOtherForallIsExpandedUpToALimit) {
+TEST(PddlAdl, AnyOtherForallIsExpandedUpToALimitThenLifted) {
   // Over a fluent guard: 2^n conjuncts for n objects.
   Adl three("(forall (?x - t) (or (p ?x) (q ?x)))", "(done)", 3);
   ASSERT_TRUE(three.ok) << three.errors();
   EXPECT_EQ(three.operators().size(), 2u + 8u);
+  // 2^9 > 256: one action whose precondition is an atom of a fresh derived
+  // predicate, the conjunction of one per object, each the disjunction.
   Adl nine("(forall (?x - t) (or (p ?x) (q ?x)))", "(done)", 9);
-  EXPECT_FALSE(nine.ok);
-  EXPECT_NE(nine.errors().find("a precondition of more than 256 disjuncts is not supported"),
-            std::string::npos)
-      << nine.errors();
+  ASSERT_TRUE(nine.ok) << nine.errors();
+  EXPECT_EQ(nine.operators(), (std::vector<std::string>{"make", "make2", "a"}));
+  const auto& axioms = nine.c.module().problem.axioms;
+  EXPECT_EQ(axioms.size(), 1u + 9u * 2u);  // _cond1() and, per object, _cond2(o) by p or by q
+  size_t derived = 0;
+  for (const auto& f : nine.c.module().fluents) derived += f.derived;
+  EXPECT_EQ(derived, 2u);
 }
 
 TEST(PddlAdl, ExistsBindsVariablesThatAreNotPrinted) {

@@ -142,6 +142,12 @@ class Translator {
     }
     for (const auto& fn : d_.functions) out->fluents.push_back(function(fn));
     for (const auto& a : d_.actions) action(a, out);
+    for (const auto& p : lifted_preds_) {
+      ast::FluentDecl f = fluent_of(p);
+      f.value = named_type("bool", p.loc);
+      f.derived = true;
+      out->fluents.push_back(std::move(f));
+    }
     if (uses_eq_) {
       ast::FluentDecl f;
       f.loc = d_.loc;
@@ -224,6 +230,9 @@ class Translator {
     o->clauses.push_back(std::move(c));
   }
 
+  // A fresh derived predicate of a lifted condition (a PDDL name starts with a letter).
+  static bool lifted(const std::string& pred) { return pred.rfind("_cond", 0) == 0; }
+
   bool is_static(const std::string& pred) const {
     auto it = pred_index_.find(pred);
     return it != pred_index_.end() && static_[it->second];
@@ -257,6 +266,14 @@ class Translator {
     return ok;
   }
 
+  // The domain's derived rules, then those of lifted conditions.
+  std::vector<const DerivedRule*> all_rules() const {
+    std::vector<const DerivedRule*> out;
+    for (const auto& r : d_.derived) out.push_back(&r);
+    for (const auto& r : lifted_rules_) out.push_back(&r);
+    return out;
+  }
+
   // Each derived predicate's stratum: at least that of every derived
   // predicate its rules use, and above that of every one they negate.
   // False (reported) when no such numbering exists.
@@ -268,7 +285,7 @@ class Translator {
     };
     std::vector<Use> uses;
     std::set<std::string> derived;
-    for (const auto& r : d_.derived) derived.insert(r.head.pred);
+    for (const DerivedRule* r : all_rules()) derived.insert(r->head.pred);
     std::function<void(const Formula&, const std::string&, bool)> walk =
         [&](const Formula& f, const std::string& head, bool neg) {
           if (f.kind == Formula::kLit) {
@@ -281,7 +298,7 @@ class Translator {
             walk(f.kids[i], head, neg != flip);
           }
         };
-    for (const auto& r : d_.derived) walk(r.body, r.head.pred, false);
+    for (const DerivedRule* r : all_rules()) walk(r->body, r->head.pred, false);
     for (const auto& p : derived) (*out)[p] = 0;
     for (size_t round = 0; round <= derived.size(); ++round) {
       bool changed = false;
@@ -301,7 +318,7 @@ class Translator {
         return false;
       }
     }
-    diags_.report(DiagKind::PddlUnsupported, d_.derived[0].loc,
+    diags_.report(DiagKind::PddlUnsupported, all_rules()[0]->loc,
                   {"derived predicates that are not stratified"});
     return false;
   }
@@ -311,17 +328,18 @@ class Translator {
   // quantifier expanded, one rule per disjunct.
   void axioms(ast::Problem* out) {
     std::map<std::string, uint32_t> stratum;
-    if (d_.derived.empty() || !strata(&stratum)) return;
-    for (const auto& r : d_.derived) {
+    if (all_rules().empty() || !strata(&stratum)) return;
+    for (const DerivedRule* rule : all_rules()) {
+      const DerivedRule& r = *rule;
       auto known = pred_index_.find(r.head.pred);
-      if (known == pred_index_.end() || d_.predicates[known->second].params.size() != r.params.size())
+      const Predicate* decl = known == pred_index_.end() ? nullptr : &d_.predicates[known->second];
+      if (!lifted(r.head.pred) && (!decl || decl->params.size() != r.params.size()))
         continue;  // reported by domain()
       std::vector<std::map<std::string, Term>> bindings{{}};
-      const Predicate& decl = d_.predicates[known->second];
       for (size_t i = 0; i < r.params.size(); ++i) {
         const TypedName& v = r.params[i];
         // An untyped parameter has the predicate's type there.
-        const std::string& type = v.type == "object" && i < decl.params.size() ? decl.params[i].type : v.type;
+        const std::string& type = v.type == "object" && decl ? decl->params[i].type : v.type;
         std::vector<std::map<std::string, Term>> next;
         for (const auto& b : bindings) {
           for (const auto& o : objects_of_type(type)) {
@@ -358,6 +376,101 @@ class Translator {
     }
     std::stable_sort(out->axioms.begin(), out->axioms.end(),
                      [](const ast::Axiom& a, const ast::Axiom& b) { return a.stratum < b.stratum; });
+  }
+
+  // ---- Conditions too large for their disjunctive normal form, as Fast
+  // Downward's translator takes them: each disjunction, `forall` and
+  // `exists` under a conjunction becomes an atom of a fresh derived
+  // predicate over the variables it uses, so the condition is one
+  // conjunction and each rule's condition is small (a `forall`'s rule is the
+  // conjunction of its instances, each disjunction in them an atom again).
+
+  // The variables of `f` that it does not bind itself, in order of use.
+  static void free_vars(const Formula& f, std::set<std::string> bound, std::vector<std::string>* out) {
+    for (const auto& t : f.lit.atom.args) {
+      if (f.kind == Formula::kLit && t.var && !bound.count(t.name) &&
+          std::find(out->begin(), out->end(), t.name) == out->end())
+        out->push_back(t.name);
+    }
+    for (const auto& v : f.vars) bound.insert(v.name);
+    for (const auto& k : f.kids) free_vars(k, bound, out);
+  }
+
+  // A fresh derived predicate over f's free variables, with `body` its rule:
+  // its atom.
+  Literal lifted_atom(const Formula& f, Formula body, const std::map<std::string, std::string>& vars) {
+    std::vector<std::string> free;
+    free_vars(f, {}, &free);
+    Predicate p;
+    p.name = "_cond" + std::to_string(lifted_preds_.size() + 1);
+    p.loc = f.loc;
+    DerivedRule r;
+    r.loc = f.loc;
+    r.head.pred = p.name;
+    r.head.loc = f.loc;
+    for (const auto& v : free) {
+      auto it = vars.find(v);
+      TypedName t{v, it == vars.end() ? "object" : it->second, f.loc, {}};
+      p.params.push_back(t);
+      r.params.push_back(t);
+      r.head.args.push_back(Term{v, true, f.loc});
+    }
+    r.body = std::move(body);
+    lifted_preds_.push_back(p);
+    lifted_rules_.push_back(std::move(r));
+    Literal l;
+    l.atom = lifted_rules_.back().head;
+    return l;
+  }
+
+  // An NNF condition as a conjunction of literals, some of fresh derived predicates.
+  Formula lift_conjunction(const Formula& f, const std::map<std::string, std::string>& vars) {
+    Formula out;
+    out.kind = Formula::kAnd;
+    out.loc = f.loc;
+    if (f.kind != Formula::kAnd) {
+      out.kids.push_back(lift_part(f, vars));
+      return out;
+    }
+    for (const auto& k : f.kids) out.kids.push_back(lift_part(k, vars));
+    return out;
+  }
+
+  Formula lift_part(const Formula& f, const std::map<std::string, std::string>& vars) {
+    if (f.kind == Formula::kLit) return f;
+    if (f.kind == Formula::kAnd) return lift_conjunction(f, vars);
+    Formula body;
+    body.loc = f.loc;
+    Formula atom;
+    atom.kind = Formula::kLit;
+    atom.loc = f.loc;
+    auto inner = vars;
+    for (const auto& v : f.vars) inner[v.name] = v.type;
+    if (f.kind == Formula::kOr) {
+      body.kind = Formula::kOr;
+      for (const auto& k : f.kids) body.kids.push_back(lift_conjunction(k, vars));
+      atom.lit = lifted_atom(f, std::move(body), vars);
+    } else if (f.kind == Formula::kExists) {
+      body.kind = Formula::kExists;
+      body.vars = f.vars;
+      body.kids.push_back(lift_conjunction(f.kids[0], inner));
+      atom.lit = lifted_atom(f, std::move(body), vars);
+    } else {  // kForall: its instances' conjunction, each lifted to one atom (an `or` is)
+      body.kind = Formula::kForall;
+      body.vars = f.vars;
+      body.kids.push_back(lift_conjunction(f.kids[0], inner));
+      atom.lit = lifted_atom(f, std::move(body), vars);
+    }
+    return atom;
+  }
+
+  // The disjunctive normal form of a condition, lifted into derived
+  // predicates when it has more than kMaxConjuncts disjuncts.
+  bool condition_form(const Formula& f, const std::map<std::string, std::string>& vars, ExpansionContext& x,
+                      std::vector<Conjunct>* dnf) {
+    if (disjunctive_form(f, x, dnf)) return true;
+    Formula lifted = lift_conjunction(negation_normal_form(f), vars);
+    return disjunctive_form(lifted, x, dnf);
   }
 
   // An effect literal that happens when its condition (literals) holds.
@@ -417,7 +530,9 @@ class Translator {
         ExpansionContext x = expansion();
         x.ground_quantifiers = true;
         std::vector<Conjunct> dnf;
-        if (!disjunctive_form(cond, x, &dnf)) {
+        std::map<std::string, std::string> vars;
+        for (const auto& p : a.params) vars[p.name] = p.type;
+        if (!condition_form(cond, vars, x, &dnf)) {
           diags_.report(
               DiagKind::PddlUnsupported, ce.when.empty() ? ce.eff.atom.loc : ce.when[0].loc,
               {"a condition of an effect of more than " + std::to_string(kMaxConjuncts) + " disjuncts"});
@@ -452,9 +567,13 @@ class Translator {
     if (!a.cond_eff.empty() && !expand_effects(a, &with.eff, &when)) return;
     if (!a.adl) return emit(with, a.name, when, out);
     ExpansionContext x = expansion();
-    for (const auto& p : a.params) x.taken.insert(p.name);
+    std::map<std::string, std::string> vars;
+    for (const auto& p : a.params) {
+      x.taken.insert(p.name);
+      vars[p.name] = p.type;
+    }
     std::vector<Conjunct> dnf;
-    if (!disjunctive_form(a.precondition, x, &dnf)) {
+    if (!condition_form(a.precondition, vars, x, &dnf)) {
       diags_.report(DiagKind::PddlUnsupported, a.precondition.loc,
                     {"a precondition of more than " + std::to_string(kMaxConjuncts) + " disjuncts"});
       return;
@@ -498,14 +617,15 @@ class Translator {
             ok = false;
           }
         }
-      } else {
+      } else if (!lifted(l.atom.pred)) {
         ok = check_atom(l.atom, &vars) && ok;
       }
     }
     for (const auto& l : a.eff) ok = (a.definitional || check_atom(l.atom, &vars)) && ok;
     for (const auto& w : when) {
       ok = check_atom(w.eff.atom, &vars) && ok;
-      for (const auto& l : w.when) ok = (l.atom.pred == "_eq" || check_atom(l.atom, &vars)) && ok;
+      for (const auto& l : w.when)
+        ok = (l.atom.pred == "_eq" || lifted(l.atom.pred) || check_atom(l.atom, &vars)) && ok;
     }
     for (const auto& t : a.cost_terms) ok = check_atom(t, &vars, true) && ok;
     if (!ok) return;
@@ -646,7 +766,7 @@ class Translator {
       const Atom* filter = nullptr;
       for (size_t r = 0; r < rest.size() && !filter; ++r) {
         for (const auto& l : a.pre) {
-          if (l.negated || l.equality || !static_[pred_index_.at(l.atom.pred)]) continue;
+          if (l.negated || l.equality || !is_static(l.atom.pred)) continue;
           // The parameter once (a pattern binds it once), every other
           // variable bound already.
           int has = 0;
@@ -780,7 +900,9 @@ class Translator {
   bool has_problem_ = false;
   size_t effect_clauses_ = 0;  // written so far, against kMaxEffectClauses
   bool too_many_effects_ = false;
-  bool uses_eq_ = false;  // a condition of an effect has an equality: `_eq` is declared
+  bool uses_eq_ = false;
+  std::vector<Predicate> lifted_preds_;    // fresh derived predicates of conditions too large (`_condN`)
+  std::vector<DerivedRule> lifted_rules_;  // a condition of an effect has an equality: `_eq` is declared
   std::map<std::string, size_t> pred_index_;
   std::vector<bool> static_;
   std::map<std::string, size_t> func_index_;

@@ -4,6 +4,7 @@
 
 #include "frontend/compile.h"
 #include "frontend/pddl.h"
+#include "frontend/pddl_testing.h"
 
 namespace hpn::frontend::pddl {
 namespace {
@@ -35,14 +36,7 @@ struct When {
   const ir::Operator& op(size_t i) const { return c.module().operators[i]; }
   std::string errors() const { return c.diags().render_text(c.sources()); }
   // "" when the plan is valid, else the first diagnostic's text.
-  std::string run(const std::string& plan_text) {
-    uint32_t f = c.sources().add("plan.txt", plan_text);
-    std::vector<PlanStep> plan;
-    if (!parse_plan(c.sources(), f, c.diags(), &plan)) return "syntax";
-    double k = 0;
-    if (simulate_plan(*c.pddl_domain(), *c.pddl_problem(), plan, c.diags(), &k)) return "";
-    return c.diags().diagnostics().back().message;
-  }
+  std::string run(const std::string& plan_text) { return simulate(c, plan_text); }
 };
 
 size_t count(const ir::Operator& o, bool (*pred)(const ir::Clause&)) {

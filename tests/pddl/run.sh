@@ -48,6 +48,7 @@ check "$here/adl-domain.pddl" "$here/adl-p1.pddl"
 check "$here/choice-domain.pddl" "$here/choice-p1.pddl"
 check "$here/when-domain.pddl" "$here/when-p1.pddl"
 check "$here/derived-domain.pddl" "$here/derived-p1.pddl"
+check "$here/lift-domain.pddl" "$here/lift-p1.pddl"
 check "$src/tests/golden/ir/inputs/toggle-domain.pddl" "$src/tests/golden/ir/inputs/toggle-p1.pddl"
 # Conditional effects: without the steps that pick i2 up and put it down, the robot's moves
 # leave it where it was, and both validators say the goal fails.

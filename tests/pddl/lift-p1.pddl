@@ -1,0 +1,5 @@
+(define (problem lift1)
+  (:domain lift)
+  (:objects o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 - t)
+  (:init (blocked o1) (blocked o2) (p o3) (p o4) (q o5))
+  (:goal (done)))
