@@ -360,6 +360,29 @@ Instantiator::Settled Instantiator::settle_effects(const StepInstance& inst, Ste
     }
     return false;
   };
+  // PDDL: a conditional delete target that an add of its atom (which wins
+  // where it happens) overrides: never, if the add is unconditional; where
+  // the add's one condition holds, which the target's conditions then rule
+  // out (unless they contradict it already). With several conditions it
+  // stays as it is: regression may then plan a step that execution shows
+  // does not achieve its target, and replans.
+  std::vector<Lit> also_when;
+  if (adds_win && inst.target_when > 0 && inst.target.value == kFalse) {
+    auto contradicts = [&](Lit c) {
+      for (size_t k = inst.step_pres(); k < inst.pres.size(); ++k) {
+        if (inst.pres[k].second.atom == c.atom && inst.pres[k].second.value != c.value) return true;
+      }
+      return false;
+    };
+    for (const auto& e : fx) {
+      if (!ground_effect(e) || !same_atom(e, target.fluent, target.args) || e.value != kTrue) continue;
+      if (e.when.empty()) return Settled::kUndone;
+      if (std::any_of(e.when.begin(), e.when.end(), contradicts)) continue;
+      const Lit d = e.when[0];
+      if (e.when.size() == 1 && (d.value == kTrue || d.value == kFalse))
+        also_when.push_back(Lit{d.atom, d.value == kTrue ? kFalse : kTrue});
+    }
+  }
   std::vector<bool> lost(fx.size(), false);
   bool any = false;
   for (size_t i = 0; i < fx.size(); ++i) {
@@ -372,12 +395,14 @@ Instantiator::Settled Instantiator::settle_effects(const StepInstance& inst, Ste
       return Settled::kUndone;
     }
   }
-  if (!any) return Settled::kAsIs;
+  if (!any && also_when.empty()) return Settled::kAsIs;
   *settled = inst;
   settled->effects.clear();
   for (size_t i = 0; i < fx.size(); ++i) {
     if (!lost[i]) settled->effects.push_back(fx[i]);
   }
+  for (Lit l : also_when) settled->pres.emplace_back(0, l);  // the target's conditions come last
+  settled->target_when += static_cast<uint32_t>(also_when.size());
   return Settled::kChanged;
 }
 
