@@ -55,6 +55,14 @@ TEST(PddlDerived, ANegationCycleIsRefusedWhereItStands) {
   EXPECT_NE(d.errors().find("a derived predicate that depends on its own negation is not supported"),
             std::string::npos)
       << d.errors();
+  // A domain alone is checked too.
+  Compilation alone{""};
+  EXPECT_FALSE(
+      alone.compile_text("(define (domain s) (:requirements :derived-predicates) (:predicates (p) (q))"
+                         " (:derived (p) (and (q) (not (p)))))",
+                         ""));
+  EXPECT_NE(alone.diags().render_text(alone.sources()).find("depends on its own negation"),
+            std::string::npos);
   Derived undeclared("(:derived (glow ?c - cell) (on ?c))");
   EXPECT_FALSE(undeclared.ok);
   EXPECT_NE(undeclared.errors().find("glow"), std::string::npos) << undeclared.errors();

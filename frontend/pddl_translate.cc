@@ -142,6 +142,8 @@ class Translator {
     }
     for (const auto& fn : d_.functions) out->fluents.push_back(function(fn));
     for (const auto& a : d_.actions) action(a, out);
+    // The strata, with or without a problem (the lifted rules' included).
+    strata_ok_ = strata(&strata_);
     for (const auto& p : lifted_preds_) {
       ast::FluentDecl f = fluent_of(p);
       f.value = named_type("bool", p.loc);
@@ -327,8 +329,8 @@ class Translator {
   // its parameters, its condition in disjunctive normal form with every
   // quantifier expanded, one rule per disjunct.
   void axioms(ast::Problem* out) {
-    std::map<std::string, uint32_t> stratum;
-    if (all_rules().empty() || !strata(&stratum)) return;
+    if (all_rules().empty() || !strata_ok_) return;
+    const std::map<std::string, uint32_t>& stratum = strata_;
     for (const DerivedRule* rule : all_rules()) {
       const DerivedRule& r = *rule;
       auto known = pred_index_.find(r.head.pred);
@@ -369,7 +371,7 @@ class Translator {
           a.loc = r.loc;
           a.head = to_literal(head, false);
           for (const auto& l : c.lits) a.body.push_back(to_literal(l.atom, l.negated));
-          a.stratum = stratum[r.head.pred];
+          a.stratum = stratum.at(r.head.pred);
           out->axioms.push_back(std::move(a));
         }
       }
@@ -498,6 +500,13 @@ class Translator {
     for (const auto& l : *plain) seen.insert((l.negated ? "-" : "+") + ground_text(l.atom));
     size_t made = 0;
     for (const auto& ce : a.cond_eff) {
+      // Checked as written: an instance dropped below is no excuse.
+      std::map<std::string, std::string> scope;
+      for (const auto& p : a.params) scope[p.name] = p.type;
+      for (const auto& v : ce.vars) scope[v.name] = v.type;
+      bool ok = check_atom(ce.eff.atom, &scope);
+      for (const auto& w : ce.when) ok = check_formula(w, scope) && ok;
+      if (!ok) return false;
       std::vector<std::map<std::string, Term>> bindings{{}};
       for (const auto& v : ce.vars) {
         std::vector<std::map<std::string, Term>> next;
@@ -901,8 +910,10 @@ class Translator {
   size_t effect_clauses_ = 0;  // written so far, against kMaxEffectClauses
   bool too_many_effects_ = false;
   bool uses_eq_ = false;
-  std::vector<Predicate> lifted_preds_;    // fresh derived predicates of conditions too large (`_condN`)
-  std::vector<DerivedRule> lifted_rules_;  // a condition of an effect has an equality: `_eq` is declared
+  std::vector<Predicate> lifted_preds_;  // fresh derived predicates of conditions too large (`_condN`)
+  std::vector<DerivedRule> lifted_rules_;
+  std::map<std::string, uint32_t> strata_;  // of every derived predicate, by domain()
+  bool strata_ok_ = false;                  // a condition of an effect has an equality: `_eq` is declared
   std::map<std::string, size_t> pred_index_;
   std::vector<bool> static_;
   std::map<std::string, size_t> func_index_;

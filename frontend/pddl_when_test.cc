@@ -92,6 +92,16 @@ TEST(PddlWhen, LimitsAreLocatedDiagnostics) {
   EXPECT_NE(many.errors().find("effects with more than 20000 instances"), std::string::npos) << many.errors();
 }
 
+TEST(PddlWhen, AnUnknownPredicateIsReportedWhereNoInstanceIsLeft) {
+  // Under a condition that never holds, and under a forall with no objects.
+  When never("(and (done) (when (not (stat)) (r ?y)))");
+  EXPECT_FALSE(never.ok);
+  EXPECT_NE(never.errors().find("unknown predicate 'r'"), std::string::npos) << never.errors();
+  When none("(and (done) (forall (?x - t) (r ?x)))", 0);
+  EXPECT_FALSE(none.ok);
+  EXPECT_NE(none.errors().find("unknown predicate 'r'"), std::string::npos) << none.errors();
+}
+
 TEST(PddlWhen, ValidationReadsConditionsBeforeTheStep) {
   // A toggle: both conditions are read in the state before the step, so
   // (p o0) flips once (applied one after the other, it would flip back).

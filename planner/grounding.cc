@@ -8,6 +8,13 @@
 namespace hpn::planner {
 namespace {
 
+// A bool literal's other value (any other literal as it is).
+Lit negation(Lit l) {
+  if (l.value == kTrue) return Lit{l.atom, kFalse};
+  if (l.value == kFalse) return Lit{l.atom, kTrue};
+  return l;
+}
+
 void sort_unique(std::vector<uint32_t>* v) {
   std::sort(v->begin(), v->end());
   v->erase(std::unique(v->begin(), v->end()), v->end());
@@ -87,7 +94,10 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
         const GroundAxiom& a = task.axioms.rules()[r];
         GroundRule g;
         g.head = fact(Lit{a.head, kTrue}.packed());
-        for (Lit b : a.body) g.body.push_back(fact(b.packed()));
+        for (Lit b : a.body) {
+          g.body.push_back(fact(b.packed()));
+          fact(negation(b).packed());  // what makes the rule fail is relevant too
+        }
         g.stratum = a.stratum;
         t.rules.push_back(std::move(g));
       }
@@ -115,7 +125,10 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
         auto effect = [&](Lit l, const std::vector<Lit>& when) {
           if (when.empty()) return a.add.push_back(fact(l.packed()));
           ConditionalEffect c;
-          for (Lit w : when) c.when.push_back(fact(w.packed()));
+          for (Lit w : when) {
+            c.when.push_back(fact(w.packed()));
+            fact(negation(w).packed());  // what keeps the effect off is relevant too
+          }
           sort_unique(&c.when);
           c.add = fact(l.packed());
           c.deletes = l.value == kFalse;
