@@ -265,7 +265,7 @@ def cmd_merge(a):
         text = ["<!-- ipc_read: begin -->", "## The public IPC collection: what hpn reads and solves\n",
                 f"`bench/ipc_all.py` (plan --per-domain {a.per_domain}, run --timeout {a.timeout:g} --jobs "
                 f"{a.parallel} without --fd, merge --write) over aibasel/downward-benchmarks, hpn alone (for "
-                "lama-first beside it see the section above, measured on an earlier build, with --timeout 20).\n",
+                "lama-first beside it: the section `ipc_all`, from a run with --fd).\n",
                 summary + "\n", "| folder | instances | read | hpn solved |", "| --- | --- | --- | --- |"]
         text += ["| " + " | ".join(line.strip("| ").split(" | ")[:4]) + " |" for line in lines]
         text += ["<!-- ipc_read: end -->"]
