@@ -56,7 +56,8 @@ struct SolveOptions {
   std::optional<planner::HeuristicKind> heuristic;
   std::optional<planner::Direction> direction;
   // The on/off switches, each unset unless the command line names it.
-  std::optional<bool> preferred, peephole, serialize, partial, dead_ends, mutexes, eliminate, lazy, improve;
+  std::optional<bool> preferred, peephole, serialize, partial, dead_ends, mutexes, eliminate, lazy, improve,
+      landmarks;
   uint64_t memory_limit_mb = 0;  // 0: half the machine's memory
   std::string svg, tree_dot, plan_out, html;
   std::vector<std::string> plugins;  // --plugin: shared libraries of built-ins (docs/extending.md)

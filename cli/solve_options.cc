@@ -104,6 +104,9 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
   add_switch(app, "--improve", o.improve,
              "on or off: with progression, once a plan is found early, spend what is left of a small budget "
              "on weighted A* for a shorter one (default: on, but for astar)");
+  add_switch(app, "--landmarks", o.landmarks,
+             "on or off: with progression's greedy search, a second pair of open lists ordered by the "
+             "landmark count, served in turn (as LAMA's; default: on for PDDL forward, else off)");
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--svg", o.svg, "draw the world and the executed plan to this SVG file");
   app.add_option("--html", o.html,
@@ -187,6 +190,7 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   // Measured (docs/planner.md): preferred actions pay forward (LAMA's
   // boost), not for regression's helpful operators.
   ho.preferred = o.preferred.value_or(pddl_default && forward);
+  ho.landmarks = o.landmarks.value_or(pddl_default && forward);
   ho.peephole = o.peephole.value_or(!geometric);
   ho.serialize = o.serialize.value_or(geometric);
   // Measured (docs/results.md): on .hpn problems the literals that hold now

@@ -60,16 +60,18 @@ std::string switches_of(const HpnOptions& h) {
   auto on = [](bool b) { return b ? "on" : "off"; };
   return std::string(h.direction == Direction::kProgression ? "progression" : "regression") +
          " preferred=" + on(h.preferred) + " lazy=" + on(h.lazy_evaluation) +
-         " improve=" + on(h.improve_work != 0) + " peephole=" + on(h.peephole) +
-         " serialize=" + on(h.serialize) + " partial=" + on(h.partial_expansion) +
-         " dead-ends=" + on(h.dead_ends) + " mutexes=" + on(h.mutexes) + " eliminate=" + on(h.eliminate);
+         " landmarks=" + on(h.landmarks) + " improve=" + on(h.improve_work != 0) +
+         " peephole=" + on(h.peephole) + " serialize=" + on(h.serialize) +
+         " partial=" + on(h.partial_expansion) + " dead-ends=" + on(h.dead_ends) +
+         " mutexes=" + on(h.mutexes) + " eliminate=" + on(h.eliminate);
 }
 
 TEST(SolveOptions, DefaultsForPddl) {
   HpnOptions h = options_for("", Kind::kPddl);
   EXPECT_EQ(search_of(h), "gbfs hff w=1");
   EXPECT_EQ(switches_of(h),
-            "progression preferred=on lazy=on improve=on peephole=on serialize=off partial=off dead-ends=on "
+            "progression preferred=on lazy=on landmarks=on improve=on peephole=on serialize=off partial=off "
+            "dead-ends=on "
             "mutexes=on eliminate=on");
   EXPECT_EQ(h.improve_work, 30000000u);
 }
@@ -78,7 +80,8 @@ TEST(SolveOptions, DefaultsForPddlBackward) {
   HpnOptions h = options_for("--direction regression", Kind::kPddl);
   EXPECT_EQ(search_of(h), "wastar hff w=1.5");
   EXPECT_EQ(switches_of(h),
-            "regression preferred=off lazy=on improve=on peephole=on serialize=off partial=off dead-ends=on "
+            "regression preferred=off lazy=on landmarks=off improve=on peephole=on serialize=off partial=off "
+            "dead-ends=on "
             "mutexes=on eliminate=on");
 }
 
@@ -86,7 +89,8 @@ TEST(SolveOptions, DefaultsForHpnWithoutAWorld) {
   HpnOptions h = options_for("", Kind::kSymbolic);
   EXPECT_EQ(search_of(h), "astar goal-count w=1, after 200: wastar hadd w=3");
   EXPECT_EQ(switches_of(h),
-            "regression preferred=off lazy=off improve=off peephole=on serialize=off partial=on dead-ends=on "
+            "regression preferred=off lazy=off landmarks=off improve=off peephole=on serialize=off "
+            "partial=on dead-ends=on "
             "mutexes=on eliminate=on");
 }
 
@@ -95,7 +99,8 @@ TEST(SolveOptions, DefaultsForHpnInAWorld) {
   EXPECT_EQ(search_of(h),
             "astar goal-count w=1, after 200: wastar hadd w=3, flat after 5000: wastar hff w=3");
   EXPECT_EQ(switches_of(h),
-            "regression preferred=off lazy=off improve=off peephole=off serialize=on partial=on dead-ends=on "
+            "regression preferred=off lazy=off landmarks=off improve=off peephole=off serialize=on "
+            "partial=on dead-ends=on "
             "mutexes=on eliminate=on");
 }
 
@@ -147,12 +152,13 @@ TEST(SolveOptions, SearchAndHeuristicChosen) {
 }
 
 TEST(SolveOptions, AstarTurnsOffLazyAndImprove) {
-  EXPECT_EQ(
-      switches_of(options_for("--search astar", Kind::kPddl)),
-      "progression preferred=off lazy=off improve=off peephole=on serialize=off partial=off dead-ends=on "
-      "mutexes=on eliminate=on");
+  EXPECT_EQ(switches_of(options_for("--search astar", Kind::kPddl)),
+            "progression preferred=off lazy=off landmarks=off improve=off peephole=on serialize=off "
+            "partial=off dead-ends=on "
+            "mutexes=on eliminate=on");
   EXPECT_EQ(switches_of(options_for("--search gbfs", Kind::kSymbolic)),
-            "regression preferred=off lazy=on improve=on peephole=on serialize=off partial=on dead-ends=on "
+            "regression preferred=off lazy=on landmarks=off improve=on peephole=on serialize=off partial=on "
+            "dead-ends=on "
             "mutexes=on eliminate=on");
 }
 
@@ -164,41 +170,58 @@ TEST(SolveOptions, EverySwitchBothWays) {
   };
   const Case cases[] = {
       {"--direction progression", Kind::kSymbolic,
-       "progression preferred=off lazy=off improve=off peephole=on serialize=off partial=on dead-ends=on "
+       "progression preferred=off lazy=off landmarks=off improve=off peephole=on serialize=off partial=on "
+       "dead-ends=on "
        "mutexes=on eliminate=on"},
       {"--preferred off", Kind::kPddl,
-       "progression preferred=off lazy=on improve=on peephole=on serialize=off partial=off dead-ends=on "
+       "progression preferred=off lazy=on landmarks=on improve=on peephole=on serialize=off partial=off "
+       "dead-ends=on "
        "mutexes=on "
        "eliminate=on"},
       {"--preferred on", Kind::kSymbolic,
-       "regression preferred=on lazy=off improve=off peephole=on serialize=off partial=on dead-ends=on "
+       "regression preferred=on lazy=off landmarks=off improve=off peephole=on serialize=off partial=on "
+       "dead-ends=on "
        "mutexes=on "
        "eliminate=on"},
       {"--lazy off --improve off", Kind::kPddl,
-       "progression preferred=on lazy=off improve=off peephole=on serialize=off partial=off dead-ends=on "
+       "progression preferred=on lazy=off landmarks=on improve=off peephole=on serialize=off partial=off "
+       "dead-ends=on "
        "mutexes=on eliminate=on"},
       {"--lazy on --improve on", Kind::kSymbolic,
-       "regression preferred=off lazy=on improve=on peephole=on serialize=off partial=on dead-ends=on "
+       "regression preferred=off lazy=on landmarks=off improve=on peephole=on serialize=off partial=on "
+       "dead-ends=on "
        "mutexes=on "
        "eliminate=on"},
       {"--peephole off --serialize on", Kind::kSymbolic,
-       "regression preferred=off lazy=off improve=off peephole=off serialize=on partial=on dead-ends=on "
+       "regression preferred=off lazy=off landmarks=off improve=off peephole=off serialize=on partial=on "
+       "dead-ends=on "
        "mutexes=on eliminate=on"},
       {"--peephole on --serialize off", Kind::kWorld,
-       "regression preferred=off lazy=off improve=off peephole=on serialize=off partial=on dead-ends=on "
+       "regression preferred=off lazy=off landmarks=off improve=off peephole=on serialize=off partial=on "
+       "dead-ends=on "
        "mutexes=on eliminate=on"},
       {"--partial off", Kind::kSymbolic,
-       "regression preferred=off lazy=off improve=off peephole=on serialize=off partial=off dead-ends=on "
+       "regression preferred=off lazy=off landmarks=off improve=off peephole=on serialize=off partial=off "
+       "dead-ends=on "
        "mutexes=on eliminate=on"},
       {"--partial on", Kind::kPddl,
-       "progression preferred=on lazy=on improve=on peephole=on serialize=off partial=on dead-ends=on "
+       "progression preferred=on lazy=on landmarks=on improve=on peephole=on serialize=off partial=on "
+       "dead-ends=on "
        "mutexes=on "
        "eliminate=on"},
       {"--dead-ends off --mutexes off --eliminate off", Kind::kPddl,
-       "progression preferred=on lazy=on improve=on peephole=on serialize=off partial=off dead-ends=off "
+       "progression preferred=on lazy=on landmarks=on improve=on peephole=on serialize=off partial=off "
+       "dead-ends=off "
        "mutexes=off eliminate=off"},
+      {"--landmarks off", Kind::kPddl,
+       "progression preferred=on lazy=on landmarks=off improve=on peephole=on serialize=off partial=off "
+       "dead-ends=on mutexes=on eliminate=on"},
+      {"--landmarks on", Kind::kSymbolic,
+       "regression preferred=off lazy=off landmarks=on improve=off peephole=on serialize=off partial=on "
+       "dead-ends=on mutexes=on eliminate=on"},
       {"--dead-ends on --mutexes on --eliminate on", Kind::kWorld,
-       "regression preferred=off lazy=off improve=off peephole=off serialize=on partial=on dead-ends=on "
+       "regression preferred=off lazy=off landmarks=off improve=off peephole=off serialize=on partial=on "
+       "dead-ends=on "
        "mutexes=on eliminate=on"},
   };
   for (const auto& c : cases) EXPECT_EQ(switches_of(options_for(c.words, c.kind)), c.switches) << c.words;
@@ -233,7 +256,7 @@ TEST(SolveOptions, WordsStored) {
       "p.txt "
       "--plugin a.so --plugin b.so --search gbfs --heuristic hadd --direction progression --preferred on "
       "--peephole off --serialize on --partial off --dead-ends off --mutexes off --eliminate off --lazy on "
-      "--improve off",
+      "--improve off --landmarks on",
       &o, &error))
       << error;
   EXPECT_TRUE(o.json && o.tree && o.flat && o.quiet && o.peak_memory);
@@ -254,6 +277,7 @@ TEST(SolveOptions, WordsStored) {
   EXPECT_EQ(o.eliminate, false);
   EXPECT_EQ(o.lazy, true);
   EXPECT_EQ(o.improve, false);
+  EXPECT_EQ(o.landmarks, true);
 }
 
 TEST(SolveOptions, NothingSaidNothingStored) {
@@ -263,7 +287,7 @@ TEST(SolveOptions, NothingSaidNothingStored) {
   EXPECT_FALSE(o.json || o.tree || o.flat || o.quiet || o.peak_memory);
   EXPECT_FALSE(o.search || o.heuristic || o.direction);
   for (const std::optional<bool>* b : {&o.preferred, &o.peephole, &o.serialize, &o.partial, &o.dead_ends,
-                                       &o.mutexes, &o.eliminate, &o.lazy, &o.improve})
+                                       &o.mutexes, &o.eliminate, &o.lazy, &o.improve, &o.landmarks})
     EXPECT_FALSE(b->has_value());
   for (const std::string* s : {&o.svg, &o.html, &o.tree_dot, &o.plan_out}) EXPECT_EQ(*s, "");
   EXPECT_EQ(o.weight, -1);
@@ -285,7 +309,7 @@ TEST(SolveOptions, UsageErrors) {
   EXPECT_EQ(parse_error("--heuristic lmcut"), "--heuristic: lmcut not in {goal-count,hmax,hadd,hff}");
   EXPECT_EQ(parse_error("--direction sideways"), "--direction: sideways not in {regression,progression}");
   for (const char* name : {"--preferred", "--peephole", "--serialize", "--partial", "--dead-ends",
-                           "--mutexes", "--eliminate", "--lazy", "--improve"}) {
+                           "--mutexes", "--eliminate", "--lazy", "--improve", "--landmarks"}) {
     EXPECT_EQ(parse_error(std::string(name) + " yes"), std::string(name) + ": yes not in {on,off}");
   }
   EXPECT_EQ(parse_error("--peephole ON"), "--peephole: ON not in {on,off}");  // the words are lower case

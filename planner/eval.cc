@@ -61,6 +61,21 @@ bool Evaluator::match(const ir::Expr& pat, ValueId v, std::vector<ValueId>& env,
   return p != kNoValue && task_.values.equal(p, v);
 }
 
+// The value of a comprehension's argument pattern i before any matching:
+// an object, or a variable none of the comprehension's patterns binds,
+// not a number; kNoValue otherwise.
+ValueId Evaluator::known_arg(const ir::Expr& e, size_t i, const std::vector<ValueId>& env) const {
+  const ir::Expr& p = e.kids[1 + i];
+  if (p.kind == ExprKind::kObject) return task_.object_values[p.ref];
+  if (p.kind != ExprKind::kVar || p.ref >= env.size()) return kNoValue;
+  size_t n = task_.module.fluent(ir::FluentId(e.ref)).params.size();
+  for (size_t j = 1; j <= n + 1; ++j) {
+    if (e.kids[j].kind == ExprKind::kBind && e.kids[j].ref == p.ref) return kNoValue;
+  }
+  // A number may equal another number of another kind: not by its id.
+  return env[p.ref] == kNoValue || task_.values.is_numeric(env[p.ref]) ? kNoValue : env[p.ref];
+}
+
 ValueId Evaluator::compr(const ir::Expr& e, std::vector<ValueId>& env) {
   ir::FluentId f(e.ref);
   size_t n = task_.module.fluent(f).params.size();
@@ -92,9 +107,19 @@ ValueId Evaluator::compr(const ir::Expr& e, std::vector<ValueId>& env) {
       if (!visit(goal_->at(i))) return kNoValue;
     }
   } else {
-    // Stored literals that hold at the start: every atom of the fluent with a value.
-    std::vector<AtomId> atoms = task_.atoms.of_fluent(f);
-    for (AtomId a : atoms) {
+    // Stored literals that hold at the start: every atom of the fluent with
+    // a value, or only those with an argument known before matching (an
+    // object, or a variable bound outside the comprehension). The lists are
+    // read by index: visiting may intern atoms.
+    const std::vector<AtomId>* atoms = &task_.atoms.of_fluent(f);
+    for (size_t i = 0; i < n && i < AtomTable::kIndexedArgs; ++i) {
+      ValueId v = known_arg(e, i, env);
+      if (v == kNoValue) continue;
+      atoms = &task_.atoms.with_arg(f, i, v);
+      break;
+    }
+    for (size_t k = 0, count = atoms->size(); k < count; ++k) {
+      AtomId a = (*atoms)[k];
       ValueId v = task_.state.store.get(a);
       if (v == kNoValue) continue;
       if (!visit(Lit{a, v})) return kNoValue;

@@ -33,6 +33,7 @@ class Evaluator {
  private:
   ValueId fail(std::string why);
   ValueId compr(const ir::Expr& e, std::vector<ValueId>& env);
+  ValueId known_arg(const ir::Expr& e, size_t i, const std::vector<ValueId>& env) const;
   ValueId arith(const ir::Expr& e, ValueId a, ValueId b);
   bool match(const ir::Expr& pat, ValueId v, std::vector<ValueId>& env, std::vector<uint32_t>* bound);
 

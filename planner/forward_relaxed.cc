@@ -16,7 +16,11 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
   for (uint32_t g : task.goal) is_goal_[g] = true;
   for (const auto& a : task.actions) {
     double c = a.inst.cost;
-    integral_ = integral_ && c >= 0 && c < 1e6 && c == static_cast<double>(static_cast<int64_t>(c));
+    // Buckets by price are scanned one by one: only for small prices (an IPC
+    // parcprinter instance's costs in the hundreds of thousands spent 98% of
+    // its time skipping empty buckets).
+    integral_ =
+        integral_ && c >= 0 && c <= kMaxBucketCost && c == static_cast<double>(static_cast<int64_t>(c));
   }
   // The relaxed units: each action with its unconditional adds, and each of
   // its conditional effects as one more, needing its condition too.
@@ -68,7 +72,8 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
 }
 
 // Facts are priced in order of price: from buckets by integer price when
-// every action's cost is a whole number (PDDL's unit costs), else from a heap.
+// every action's cost is a small whole number (PDDL's unit costs), else
+// from a heap.
 bool ForwardRelaxed::explore(const uint64_t* state) {
   std::fill(cost_.begin(), cost_.end(), kInfiniteCost);
   std::fill(best_.begin(), best_.end(), -1);

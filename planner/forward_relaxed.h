@@ -63,7 +63,8 @@ class ForwardRelaxed {
   std::vector<uint32_t> plan_;       // the marked units
   std::vector<bool> is_goal_;        // by fact
   uint64_t work_ = 0;
-  bool integral_ = true;                        // every action costs a whole number
+  static constexpr double kMaxBucketCost = 100;
+  bool integral_ = true;                        // every action costs a whole number up to that
   std::vector<std::vector<uint32_t>> buckets_;  // facts queued, by integer price
   size_t head_ = 0;                             // the next of the bucket being priced
   using Entry = std::pair<double, uint32_t>;

@@ -6,11 +6,15 @@
 // facts kept in chunked storage; the best node of each state is found
 // through an open-addressed table; the open lists (open_lists.h) are binary
 // heaps of (f, h, id), the second for successors through the relaxed plan's
-// applicable actions (preferred, as LAMA's).
+// applicable actions (preferred, as LAMA's). With landmarks, a second
+// pair of lists ordered by the landmark count, each node's reached
+// landmarks kept beside its state, and the pairs popped in turn.
 #include <algorithm>
+#include <memory>
 #include <string>
 
 #include "planner/forward_relaxed.h"
+#include "planner/landmarks.h"
 #include "planner/open_lists.h"
 #include "planner/search.h"
 
@@ -19,11 +23,24 @@ namespace {
 
 constexpr uint32_t kRoot = UINT32_MAX;
 constexpr uint64_t kImproveRatio = 20;
+// The landmarks' label entries computed at most (about 0.2 s here).
+constexpr uint64_t kLandmarkWork = 50000000;
+// The work (ForwardSearch::work) after which the landmarks join the search:
+// about two seconds here. Measured: with them from the start, 5 of the 37
+// shared IPC instances (docs/results.md) got plans over 1.1x lama-first's
+// (gripper-20: 167 steps against 125), none of which needs a tenth of this;
+// the public collection's folders they solve (docs/planner.md) need them
+// after that.
+constexpr uint64_t kLandmarksAfter = 200000000;
 
 class ForwardSearch {
  public:
+  // Landmarks (limits.landmarks, greedy search only) from the start when
+  // `landmarks_from_start`, else a stop for a restart with them once the
+  // work passes kLandmarksAfter.
   ForwardSearch(Task& task, Instantiator& inst, const Goal& root, const Levels& levels,
-                const SearchLimits& limits, const GroundTask& ground, double cost_bound, uint64_t max_work)
+                const SearchLimits& limits, const GroundTask& ground, double cost_bound, uint64_t max_work,
+                bool landmarks_from_start = false)
       : task_(task),
         inst_(inst),
         root_(root),
@@ -36,7 +53,16 @@ class ForwardSearch {
         heuristic_(t_, limits.heuristic),
         slots_(size_t{1} << bits_, kEmpty),
         open_(limits.preferred),
+        lm_open_(limits.preferred),
         scratch_(words_, 0) {
+    if (limits.landmarks && limits.search == SearchKind::kGbfs) {
+      if (landmarks_from_start) {
+        lm_ = std::make_unique<Landmarks>(t_, kLandmarkWork);
+        if (lm_->size() == 0) lm_.reset();
+      } else {
+        landmarks_after_ = kLandmarksAfter;
+      }
+    }
     std::vector<std::vector<uint32_t>> by_first(t_.facts.size());
     for (uint32_t a = 0; a < t_.actions.size(); ++a) {
       if (t_.actions[a].pre.empty()) {
@@ -57,6 +83,10 @@ class ForwardSearch {
     if (!initialize()) return std::move(result_);
     uint32_t id;
     while (next_node(&id)) {
+      if (landmarks_after_ != UINT64_MAX && work() > landmarks_after_) {
+        restart_ = true;  // with landmarks from the start (progression_plan)
+        return std::move(result_);
+      }
       if (goal_holds(state(id))) {
         extract(id);
         return std::move(result_);
@@ -83,11 +113,14 @@ class ForwardSearch {
   }
 
   uint64_t work() const { return heuristic_.work() + scans_; }
+  // Whether the search stopped to be restarted with landmarks.
+  bool restart() const { return restart_; }
 
  private:
   struct Node {
     double g;
     double h;         // its estimate; with lazy evaluation, its parent's until it is popped
+    double hl;        // its landmark count (with landmarks)
     uint32_t parent;  // kRoot for the start state
     uint32_t action;  // the ground action from the parent
     bool expanded;
@@ -139,10 +172,26 @@ class ForwardSearch {
 
   uint32_t add_node(const uint64_t* s, double g, double h, uint32_t parent, uint32_t action) {
     uint32_t id = static_cast<uint32_t>(nodes_.size());
-    nodes_.push_back(Node{g, h, parent, action, false, !limits_.lazy_evaluation});
+    nodes_.push_back(Node{g, h, 0, parent, action, false, !limits_.lazy_evaluation});
     if (id % kChunkStates == 0) states_.emplace_back(kChunkStates * words_);
     std::copy(s, s + words_, &states_.back()[static_cast<size_t>(id % kChunkStates) * words_]);
+    if (lm_) add_reached(id, s, parent);
     return id;
+  }
+
+  // The node's reached landmarks (its parent's, and what holds in s) and
+  // its landmark count.
+  uint64_t* reached(uint32_t id) {
+    return &reached_[id / kChunkStates][static_cast<size_t>(id % kChunkStates) * lm_->words()];
+  }
+  void add_reached(uint32_t id, const uint64_t* s, uint32_t parent) {
+    if (id % kChunkStates == 0) reached_.emplace_back(kChunkStates * lm_->words());
+    if (parent == kRoot) {
+      lm_->initial(s, reached(id));
+    } else {
+      lm_->progress(reached(parent), s, reached(id));
+    }
+    nodes_[id].hl = lm_->estimate(s, reached(id));
   }
 
   void push(uint32_t id, bool preferred) {
@@ -150,6 +199,19 @@ class ForwardSearch {
     OpenEntry e{f_of(n.g, n.h), n.h, id};
     open_.push(e, preferred);
     if (n.evaluated) open_.seen_h(n.h);
+    if (!lm_) return;
+    lm_open_.push(OpenEntry{n.hl, n.h, id}, preferred);
+    lm_open_.seen_h(n.hl);
+  }
+
+  // The next entry, from the landmarks' lists and h's in turn (when both
+  // have one); `from_lm` says which.
+  bool pop(OpenEntry* e, bool* from_lm) {
+    lm_turn_ = lm_ && !lm_turn_;
+    *from_lm = lm_turn_;
+    if (*from_lm ? lm_open_.pop(e) : open_.pop(e)) return true;
+    *from_lm = !*from_lm && lm_;
+    return *from_lm ? lm_open_.pop(e) : open_.pop(e);
   }
 
   // The start state's node; false (with the explanation) when even the
@@ -182,9 +244,10 @@ class ForwardSearch {
   // false when both are empty.
   bool next_node(uint32_t* id) {
     OpenEntry e;
-    while (open_.pop(&e)) {
+    bool from_lm = false;
+    while (pop(&e, &from_lm)) {
       Node& n = nodes_[e.id];
-      if (n.expanded || e.f != f_of(n.g, n.h)) continue;  // done, or reached more cheaply since
+      if (n.expanded || (!from_lm && e.f != f_of(n.g, n.h))) continue;  // done, or reached more cheaply since
       n.expanded = true;
       if (n.evaluated || evaluate(e.id)) {  // a dead end found now is dropped
         *id = e.id;
@@ -371,10 +434,18 @@ class ForwardSearch {
   unsigned bits_ = 12;
   std::vector<uint32_t> slots_;  // node ids by state hash, linear probing
   size_t count_ = 0;
-  OpenLists<OpenEntry> open_;        // every node; the successors through preferred actions
-  std::vector<uint64_t> scratch_;    // a successor's state
-  std::vector<uint32_t> preferred_;  // the expanded state's preferred actions
-  bool have_preferred_ = false;      // computed by evaluate() for the node popped
+  OpenLists<OpenEntry> open_;  // every node; the successors through preferred actions
+  // The work after which the search stops for a restart with landmarks
+  // (UINT64_MAX: never); null without landmarks, or where there are none.
+  uint64_t landmarks_after_ = UINT64_MAX;
+  bool restart_ = false;
+  std::unique_ptr<Landmarks> lm_;
+  OpenLists<OpenEntry> lm_open_;                // the same, by landmark count
+  bool lm_turn_ = false;                        // the landmarks' lists were popped last
+  std::vector<std::vector<uint64_t>> reached_;  // by node, as states_: its reached landmarks
+  std::vector<uint64_t> scratch_;               // a successor's state
+  std::vector<uint32_t> preferred_;             // the expanded state's preferred actions
+  bool have_preferred_ = false;                 // computed by evaluate() for the node popped
   uint64_t dead_ends_ = 0;
   uint64_t calls0_ = 0;
 };
@@ -385,11 +456,21 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
                       const SearchLimits& limits, PlanResult* out) {
   Rejections rejections;
   Instantiator inst(task, world, &rejections, levels.flat);
-  InstanceCache cache(task, inst);
+  InstanceCache cache(task, inst, /*keep=*/false);  // each (operator, literal) is asked once
   GroundTask ground_task;
-  if (!ground(task, world, levels, root, cache, &ground_task)) return false;
-  ForwardSearch first(task, inst, root, levels, limits, ground_task, kInfiniteCost, UINT64_MAX);
-  *out = first.run();
+  if (!ground(task, world, levels, root, cache, &ground_task, kForwardGroundLimits)) return false;
+  ForwardSearch plain(task, inst, root, levels, limits, ground_task, kInfiniteCost, UINT64_MAX);
+  *out = plain.run();
+  std::unique_ptr<ForwardSearch> restarted;
+  if (plain.restart()) {
+    restarted = std::make_unique<ForwardSearch>(task, inst, root, levels, limits, ground_task, kInfiniteCost,
+                                                UINT64_MAX, /*landmarks_from_start=*/true);
+    uint64_t before = out->expansions, generated = out->generated;
+    *out = restarted->run();
+    out->expansions += before;
+    out->generated += generated;
+  }
+  ForwardSearch& first = restarted ? *restarted : plain;
   if (out->status == PlanStatus::kNoPlan) {
     // Why grounding dropped instances: a static precondition false, say.
     for (auto& line : rejections.describe(task)) out->explanation.push_back(std::move(line));
@@ -405,6 +486,7 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
   SearchLimits better = limits;
   better.search = SearchKind::kWastar;
   better.weight = kImproveWeight;
+  better.landmarks = false;
   ForwardSearch second(task, inst, root, levels, better, ground_task, out->cost, budget - first.work());
   PlanResult q = second.run();
   q.expansions += out->expansions;

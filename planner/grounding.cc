@@ -2,8 +2,8 @@
 #include "planner/grounding.h"
 
 #include <algorithm>
-#include <map>
 #include <set>
+#include <unordered_set>
 
 namespace hpn::planner {
 namespace {
@@ -66,7 +66,7 @@ bool grounds_completely(const Task& task, const World& world) {
 }
 
 bool ground(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,
-            GroundTask* out) {
+            GroundTask* out, const GroundLimits& limits) {
   GroundTask& t = *out;
   auto fact = [&](uint64_t lit) {
     auto [it, fresh] = t.index.try_emplace(lit, static_cast<uint32_t>(t.facts.size()));
@@ -77,13 +77,20 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
     return it->second;
   };
   for (uint64_t l : root.lits()) t.goal.push_back(fact(l));
-  std::map<std::vector<ValueId>, bool> seen;  // (primitive, arguments) of the actions kept
+  struct KeyHash {
+    size_t operator()(const std::vector<ValueId>& k) const {
+      size_t h = 0x9E3779B97F4A7C15ull;
+      for (ValueId v : k) h = (h ^ v) * 0xBF58476D1CE4E5B9ull;
+      return h ^ (h >> 31);
+    }
+  };
+  std::unordered_set<std::vector<ValueId>, KeyHash> seen;  // (primitive, arguments) of the actions kept
   std::set<AtomId> derived_seen;
   std::vector<AtomId> derived_atoms;
   std::vector<ValueId> key;
   bool ok = true;
   for (size_t next = 0; next < t.facts.size() && ok; ++next) {
-    if (task.state.cut_short() || t.facts.size() > kGroundMaxFacts || t.actions.size() > kGroundMaxActions)
+    if (task.state.cut_short() || t.facts.size() > limits.max_facts || t.actions.size() > limits.max_actions)
       return false;
     Lit lit = Lit::unpack(t.facts[next]);
     if (task.axioms.derived(lit.atom)) {
@@ -119,7 +126,7 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
         if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
         key.push_back(UINT32_MAX);
         key.insert(key.end(), a.pre.begin(), a.pre.end());
-        if (!seen.emplace(key, true).second) return;
+        if (!seen.insert(key).second) return;
         // The sibling that targets a conditional effect has its condition
         // among its preconditions: here it is the effect's again.
         auto effect = [&](Lit l, const std::vector<Lit>& when) {
@@ -149,8 +156,8 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
       });
     }
   }
-  if (!ok || task.state.cut_short() || t.facts.size() > kGroundMaxFacts ||
-      t.actions.size() > kGroundMaxActions)
+  if (!ok || task.state.cut_short() || t.facts.size() > limits.max_facts ||
+      t.actions.size() > limits.max_actions)
     return false;
   // Which facts each action changes: every value of the atoms it sets.
   std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;

@@ -16,8 +16,16 @@
 namespace hpn::planner {
 
 // At most this many actions or facts; a larger closure is not grounded.
-constexpr size_t kGroundMaxActions = 60000;
-constexpr size_t kGroundMaxFacts = 12000;
+struct GroundLimits {
+  size_t max_actions, max_facts;
+};
+// For h^2 mutexes (mutex.h), whose table is quadratic in the facts.
+inline constexpr GroundLimits kGroundLimits{60000, 12000};
+// For the forward search (forward_search.cc), where time and memory govern
+// (Task::cut_short) and these only bound a state's size (a bit per fact).
+inline constexpr GroundLimits kForwardGroundLimits{4000000, 250000};
+constexpr size_t kGroundMaxActions = kGroundLimits.max_actions;
+constexpr size_t kGroundMaxFacts = kGroundLimits.max_facts;
 
 // An effect that happens when its condition holds in the state the action is
 // applied in (PDDL's `when`).
@@ -81,6 +89,6 @@ void derive_facts(const GroundTask& t, uint64_t* state);
 // Grounds the closure of `root`; false when it is incomplete (a quantified
 // side effect) or larger than the limits above.
 bool ground(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,
-            GroundTask* out);
+            GroundTask* out, const GroundLimits& limits = kGroundLimits);
 
 }  // namespace hpn::planner

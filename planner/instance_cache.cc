@@ -38,7 +38,8 @@ bool goal_independent(const ir::Operator& o) {
 
 }  // namespace
 
-InstanceCache::InstanceCache(Task& task, Instantiator& inst) : task_(task), inst_(inst) {
+InstanceCache::InstanceCache(Task& task, Instantiator& inst, bool keep)
+    : task_(task), inst_(inst), keep_(keep) {
   const ir::Module& m = task.module;
   by_fluent_.resize(m.fluents.size());
   sides_by_fluent_.resize(m.fluents.size());
@@ -77,7 +78,7 @@ double InstanceCache::side_effect_cost(Lit lit) {
 
 bool InstanceCache::instances(ir::OperatorId op, Lit lit, const Goal& g,
                               const std::function<void(StepInstance&)>& yield) {
-  if (!cacheable_[op.index()]) return inst_.instances(op, lit, g, yield);
+  if (!keep_ || !cacheable_[op.index()]) return inst_.instances(op, lit, g, yield);
   auto [it, fresh] = cache_.try_emplace(Key{op.value, lit.packed()});
   Entry& entry = it->second;
   if (fresh) {

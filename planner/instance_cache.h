@@ -16,7 +16,10 @@ namespace hpn::planner {
 
 class InstanceCache {
  public:
-  InstanceCache(Task& task, Instantiator& inst);
+  // With `keep` false, nothing is kept: for a caller that asks for each
+  // (operator, literal) once (grounding, where keeping them all took 2 GB
+  // on an IPC snake instance).
+  InstanceCache(Task& task, Instantiator& inst, bool keep = true);
 
   // Calls `yield` with each instance of `op` regressing `lit` in goal `g`;
   // false when the target does not unify with `lit`.
@@ -58,6 +61,7 @@ class InstanceCache {
 
   Task& task_;
   Instantiator& inst_;
+  bool keep_;
   std::vector<bool> cacheable_;
   struct SideEffect {
     const ir::Clause* clause;

@@ -92,6 +92,9 @@ struct SearchConfig {
   // (ForwardRelaxed::work) is still below this, weighted A* (w =
   // kImproveWeight) seeks a cheaper one with the rest. 0: never.
   uint64_t improve_work = 0;
+  // Progression's greedy search only: a second pair of open lists ordered
+  // by the landmark count (landmarks.h), served in turn with h's (LAMA).
+  bool landmarks = false;
 };
 
 // One PLAN call: its configuration, its budgets and the run's penalties.

@@ -27,7 +27,16 @@ AtomId AtomTable::intern(ir::FluentId f, std::vector<ValueId> args) {
   fluents_.push_back(f);
   if (f.index() >= by_fluent_.size()) by_fluent_.resize(f.index() + 1);
   by_fluent_[f.index()].push_back(id);
+  const auto& a = atoms_.back().args;
+  for (size_t pos = 0; pos < a.size() && pos < kIndexedArgs; ++pos)
+    by_arg_[arg_key(f, pos, a[pos])].push_back(id);
   return id;
+}
+
+const std::vector<AtomId>& AtomTable::with_arg(ir::FluentId f, size_t pos, ValueId v) const {
+  static const std::vector<AtomId> kEmpty;
+  auto it = by_arg_.find(arg_key(f, pos, v));
+  return it == by_arg_.end() ? kEmpty : it->second;
 }
 
 const std::vector<AtomId>& AtomTable::of_fluent(ir::FluentId f) const {

@@ -55,12 +55,19 @@ class AtomTable {
   size_t size() const { return atoms_.size(); }
   // Atoms of one fluent, in interning order.
   const std::vector<AtomId>& of_fluent(ir::FluentId f) const;
+  // Those whose argument `pos` is v (for pos < kIndexedArgs), likewise.
+  static constexpr size_t kIndexedArgs = 255;
+  const std::vector<AtomId>& with_arg(ir::FluentId f, size_t pos, ValueId v) const;
 
  private:
   std::vector<Atom> atoms_;
   std::vector<ir::FluentId> fluents_;
   std::unordered_map<Atom, AtomId, AtomHash, AtomEq> index_;
   std::vector<std::vector<AtomId>> by_fluent_;
+  std::unordered_map<uint64_t, std::vector<AtomId>> by_arg_;  // by (fluent, pos, value)
+  static uint64_t arg_key(ir::FluentId f, size_t pos, ValueId v) {
+    return (static_cast<uint64_t>(f.index()) << 40) | (static_cast<uint64_t>(pos) << 32) | v;
+  }
 };
 
 struct Lit {
