@@ -105,8 +105,9 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
              "on or off: with progression, once a plan is found early, spend what is left of a small budget "
              "on weighted A* for a shorter one (default: on, but for astar)");
   add_switch(app, "--landmarks", o.landmarks,
-             "on or off: with progression's greedy search, a second pair of open lists ordered by the "
-             "landmark count, served in turn (as LAMA's; default: on for PDDL forward, else off)");
+             "on or off: with progression's greedy search, when about 2 s have found no plan, start again "
+             "with a second pair of open lists ordered by the landmark count, served in turn (as LAMA's; "
+             "default: on for PDDL forward, else off)");
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--svg", o.svg, "draw the world and the executed plan to this SVG file");
   app.add_option("--html", o.html,
