@@ -25,19 +25,19 @@ constexpr uint32_t kRoot = UINT32_MAX;
 constexpr uint64_t kImproveRatio = 20;
 // The landmarks' label entries computed at most (about 0.2 s here).
 constexpr uint64_t kLandmarkWork = 50000000;
-// The work (ForwardSearch::work) after which the landmarks join the search:
-// about two seconds here. Measured: with them from the start, 5 of the 37
-// shared IPC instances (docs/results.md) got plans over 1.1x lama-first's
-// (gripper-20: 167 steps against 125), none of which needs a tenth of this;
-// the public collection's folders they solve (docs/planner.md) need them
-// after that.
-constexpr uint64_t kLandmarksAfter = 200000000;
+// SearchConfig::landmarks_after, the work after which a greedy search
+// restarts with landmarks, is about two seconds here. Measured: with them
+// from the start, 5 of the 37 shared IPC instances (docs/results.md) got
+// plans over 1.1x lama-first's (gripper-20: 167 steps against 125), none of
+// which needs a tenth of that; adding them to the running search instead
+// left an IPC parcprinter instance unsolved in 30 s that they solve in 1 s
+// from the start.
 
 class ForwardSearch {
  public:
   // Landmarks (limits.landmarks, greedy search only) from the start when
   // `landmarks_from_start`, else a stop for a restart with them once the
-  // work passes kLandmarksAfter.
+  // work passes limits.landmarks_after.
   ForwardSearch(Task& task, Instantiator& inst, const Goal& root, const Levels& levels,
                 const SearchLimits& limits, const GroundTask& ground, double cost_bound, uint64_t max_work,
                 bool landmarks_from_start = false)
@@ -60,7 +60,7 @@ class ForwardSearch {
         lm_ = std::make_unique<Landmarks>(t_, kLandmarkWork);
         if (lm_->size() == 0) lm_.reset();
       } else {
-        landmarks_after_ = kLandmarksAfter;
+        landmarks_after_ = limits.landmarks_after;
       }
     }
     std::vector<std::vector<uint32_t>> by_first(t_.facts.size());
@@ -83,12 +83,12 @@ class ForwardSearch {
     if (!initialize()) return std::move(result_);
     uint32_t id;
     while (next_node(&id)) {
-      if (landmarks_after_ != UINT64_MAX && work() > landmarks_after_) {
-        restart_ = true;  // with landmarks from the start (progression_plan)
-        return std::move(result_);
-      }
       if (goal_holds(state(id))) {
         extract(id);
+        return std::move(result_);
+      }
+      if (landmarks_after_ != UINT64_MAX && work() > landmarks_after_) {
+        restart_ = true;  // with landmarks from the start (progression_plan)
         return std::move(result_);
       }
       if (limits_.progress) (*limits_.progress)(result_.expansions);
@@ -115,6 +115,11 @@ class ForwardSearch {
   uint64_t work() const { return heuristic_.work() + scans_; }
   // Whether the search stopped to be restarted with landmarks.
   bool restart() const { return restart_; }
+  // Counts on from an earlier search's expansions and successors.
+  void count_from(const PlanResult& earlier) {
+    result_.expansions = earlier.expansions;
+    result_.generated = earlier.generated;
+  }
 
  private:
   struct Node {
@@ -459,18 +464,16 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
   InstanceCache cache(task, inst, /*keep=*/false);  // each (operator, literal) is asked once
   GroundTask ground_task;
   if (!ground(task, world, levels, root, cache, &ground_task, kForwardGroundLimits)) return false;
-  ForwardSearch plain(task, inst, root, levels, limits, ground_task, kInfiniteCost, UINT64_MAX);
-  *out = plain.run();
-  std::unique_ptr<ForwardSearch> restarted;
-  if (plain.restart()) {
-    restarted = std::make_unique<ForwardSearch>(task, inst, root, levels, limits, ground_task, kInfiniteCost,
-                                                UINT64_MAX, /*landmarks_from_start=*/true);
-    uint64_t before = out->expansions, generated = out->generated;
-    *out = restarted->run();
-    out->expansions += before;
-    out->generated += generated;
+  auto first = std::make_unique<ForwardSearch>(task, inst, root, levels, limits, ground_task, kInfiniteCost,
+                                               UINT64_MAX);
+  *out = first->run();
+  if (first->restart()) {
+    first.reset();  // its nodes go before the new search's come
+    first = std::make_unique<ForwardSearch>(task, inst, root, levels, limits, ground_task, kInfiniteCost,
+                                            UINT64_MAX, /*landmarks_from_start=*/true);
+    first->count_from(*out);  // so --max-expansions bounds both
+    *out = first->run();
   }
-  ForwardSearch& first = restarted ? *restarted : plain;
   if (out->status == PlanStatus::kNoPlan) {
     // Why grounding dropped instances: a static precondition false, say.
     for (auto& line : rejections.describe(task)) out->explanation.push_back(std::move(line));
@@ -480,14 +483,14 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
   // The improvement's budget: at most improve_work in all, and at most
   // kImproveRatio times what the first plan cost, so a plan found at once
   // is not followed by a long search for one that may not exist.
-  uint64_t budget = std::min(limits.improve_work, kImproveRatio * first.work());
-  if (out->status != PlanStatus::kFound || first.work() >= budget) return true;
+  uint64_t budget = std::min(limits.improve_work, kImproveRatio * first->work());
+  if (out->status != PlanStatus::kFound || first->work() >= budget) return true;
   // A cheaper plan, sought on what is left of the improvement's budget.
   SearchLimits better = limits;
   better.search = SearchKind::kWastar;
   better.weight = kImproveWeight;
   better.landmarks = false;
-  ForwardSearch second(task, inst, root, levels, better, ground_task, out->cost, budget - first.work());
+  ForwardSearch second(task, inst, root, levels, better, ground_task, out->cost, budget - first->work());
   PlanResult q = second.run();
   q.expansions += out->expansions;
   q.generated += out->generated;

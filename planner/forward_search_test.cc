@@ -95,6 +95,47 @@ TEST(Progression, ImprovementNeverLengthensAPlan) {
   EXPECT_GT(better.expansions, first.expansions);      // the improvement's are counted
 }
 
+// Landmarks from the start (the restart at once) and after a restart:
+// plans the world executes; a restart's expansions count with the first
+// search's, so --max-expansions bounds both.
+TEST(Progression, LandmarksRestartExecutesAndCountsBothSearches) {
+  SearchLimits greedy = forward(SearchKind::kGbfs, HeuristicKind::kHff);
+  greedy.lazy_evaluation = true;
+  greedy.preferred = true;
+  greedy.landmarks = true;
+  Fixture plain_fx(kGripperDomain, problem(6));
+  SearchLimits plain_limits = greedy;
+  plain_limits.landmarks = false;
+  PlanResult plain = plan(*plain_fx.task, plain_fx.world, plain_fx.top(), plain_fx.levels(), plain_limits);
+  ASSERT_EQ(plain.status, PlanStatus::kFound);
+  uint64_t from_start = 0;
+  for (uint64_t after : {uint64_t{0}, uint64_t{3000}}) {  // 3000: after 10 expansions
+    Fixture f(kGripperDomain, problem(6));
+    greedy.landmarks_after = after;
+    PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), greedy);
+    ASSERT_EQ(p.status, PlanStatus::kFound) << after;
+    // The same search after the restart, plus the first's expansions.
+    if (after == 0) from_start = p.expansions;
+    if (after > 0) EXPECT_GT(p.expansions, from_start);
+    HpnOptions o;
+    static_cast<SearchConfig&>(o) = greedy;
+    RunResult r = run_hpn(*f.task, f.world, o);
+    EXPECT_EQ(r.status, Outcome::kSolved) << after;
+    EXPECT_EQ(r.stats.replans, 0u);
+  }
+  // Restarted after some expansions (E1), the second search solves in E2
+  // more: a cap of E1 + E2 - 1 ends it, counted from the first's.
+  Fixture f(kGripperDomain, problem(6));
+  greedy.landmarks_after = 3000;
+  PlanResult whole = plan(*f.task, f.world, f.top(), f.levels(), greedy);
+  ASSERT_EQ(whole.status, PlanStatus::kFound);
+  greedy.max_expansions = whole.expansions - 1;
+  Fixture g(kGripperDomain, problem(6));
+  PlanResult capped = plan(*g.task, g.world, g.top(), g.levels(), greedy);
+  EXPECT_EQ(capped.status, PlanStatus::kExpansionLimit);
+  EXPECT_EQ(capped.expansions, whole.expansions - 1);
+}
+
 TEST(Progression, UnreachableGoalIsExplained) {
   Fixture f(kGripperDomain, problem(2, " (at-robby roomc)"));  // roomc is no room: no move goes there
   PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), forward(SearchKind::kGbfs, HeuristicKind::kHff));

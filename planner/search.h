@@ -92,9 +92,12 @@ struct SearchConfig {
   // (ForwardRelaxed::work) is still below this, weighted A* (w =
   // kImproveWeight) seeks a cheaper one with the rest. 0: never.
   uint64_t improve_work = 0;
-  // Progression's greedy search only: a second pair of open lists ordered
-  // by the landmark count (landmarks.h), served in turn with h's (LAMA).
+  // Progression's greedy search only: after `landmarks_after` units of
+  // work (ForwardRelaxed::work) without a plan, a restart with a second
+  // pair of open lists ordered by the landmark count (landmarks.h), served
+  // in turn with h's (LAMA's; forward_search.cc says why not at once).
   bool landmarks = false;
+  uint64_t landmarks_after = 200000000;
 };
 
 // One PLAN call: its configuration, its budgets and the run's penalties.
