@@ -14,5 +14,6 @@
     :effect (and (not (free ?c)) (holding ?b) (not (on ?b ?s)) (clear ?s)))
   (:action drop
     :parameters (?c - cart ?b - box ?s - (either shelf box))
-    :precondition (and (holding ?b) (clear ?s) (near ?c ?s))
+    ; (near?c ...) as IPC's zenotravel writes (aircraft?a): a ? starts a word
+    :precondition (and (holding ?b) (clear ?s) (near?c ?s))
     :effect (and (free ?c) (not (holding ?b)) (on ?b ?s) (not (clear ?s)))))

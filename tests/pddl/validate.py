@@ -11,7 +11,9 @@ import re, sys
 
 
 def sexpr(text):
-    text = re.sub(r";[^\n]*", "", text).lower()
+    # A "?" starts a word wherever it stands, as Fast Downward's reader has
+    # it: zenotravel writes (aircraft?a).
+    text = re.sub(r";[^\n]*", "", text).lower().replace("?", " ?")
     tokens = re.findall(r"[()]|[^\s()]+", text)
     stack = [[]]
     for t in tokens:
