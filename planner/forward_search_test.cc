@@ -115,8 +115,11 @@ TEST(Progression, LandmarksRestartExecutesAndCountsBothSearches) {
     PlanResult p = plan(*f.task, f.world, f.top(), f.levels(), greedy);
     ASSERT_EQ(p.status, PlanStatus::kFound) << after;
     // The same search after the restart, plus the first's expansions.
-    if (after == 0) from_start = p.expansions;
-    if (after > 0) EXPECT_GT(p.expansions, from_start);
+    if (after == 0) {
+      from_start = p.expansions;
+    } else {
+      EXPECT_GT(p.expansions, from_start);
+    }
     HpnOptions o;
     static_cast<SearchConfig&>(o) = greedy;
     RunResult r = run_hpn(*f.task, f.world, o);
