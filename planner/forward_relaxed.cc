@@ -22,43 +22,27 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
     integral_ =
         integral_ && c >= 0 && c <= kMaxBucketCost && c == static_cast<double>(static_cast<int64_t>(c));
   }
-  // The relaxed units: each action with its unconditional adds, and each of
-  // its conditional effects as one more, needing its condition too.
+  // The relaxed units (grounding.h). The rules of derived fluents are
+  // units of no cost and no action. A derived fact for false is free
+  // (priced 0): what makes a rule fail is not relaxed, and a free fact never
+  // makes a state a dead end it is not.
   std::vector<std::vector<uint32_t>> watchers(task.facts.size());
   add_begin_.push_back(0);
   pre_begin_.push_back(0);
-  auto unit = [&](uint32_t a, const std::vector<uint32_t>& pre, const uint32_t* add, size_t adds) {
-    auto u = static_cast<uint32_t>(owner_.size());
-    owner_.push_back(a);
-    if (pre.empty()) no_pre_.push_back(u);
-    for (uint32_t f : pre) watchers[f].push_back(u);
-    pre_count_.push_back(static_cast<uint32_t>(pre.size()));
-    pres_.insert(pres_.end(), pre.begin(), pre.end());
-    pre_begin_.push_back(static_cast<uint32_t>(pres_.size()));
-    action_cost_.push_back(a == kNoAction ? 0 : task.actions[a].inst.cost);
-    adds_.insert(adds_.end(), add, add + adds);
-    add_begin_.push_back(static_cast<uint32_t>(adds_.size()));
-  };
-  std::vector<uint32_t> pre;
-  for (uint32_t a = 0; a < task.actions.size(); ++a) {
-    const GroundAction& act = task.actions[a];
-    unit(a, act.pre, act.add.data(), act.add.size());
-    for (const auto& c : act.cond) {
-      pre = act.pre;
-      pre.insert(pre.end(), c.when.begin(), c.when.end());
-      std::sort(pre.begin(), pre.end());
-      pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
-      unit(a, pre, &c.add, 1);
-    }
-  }
-  // The rules of derived fluents: units of no cost and no action. A derived
-  // fact for false is free (priced 0): what makes a rule fail is not
-  // relaxed, and a free fact never makes a state a dead end it is not.
+  for_each_relaxed_unit(task,
+                        [&](uint32_t a, const std::vector<uint32_t>& pre, const uint32_t* add, size_t adds) {
+                          auto u = static_cast<uint32_t>(owner_.size());
+                          owner_.push_back(a);
+                          if (pre.empty()) no_pre_.push_back(u);
+                          for (uint32_t f : pre) watchers[f].push_back(u);
+                          pre_count_.push_back(static_cast<uint32_t>(pre.size()));
+                          pres_.insert(pres_.end(), pre.begin(), pre.end());
+                          pre_begin_.push_back(static_cast<uint32_t>(pres_.size()));
+                          action_cost_.push_back(a == kNoAction ? 0 : task.actions[a].inst.cost);
+                          adds_.insert(adds_.end(), add, add + adds);
+                          add_begin_.push_back(static_cast<uint32_t>(adds_.size()));
+                        });
   free_.assign(task.facts.size(), false);
-  for (const auto& r : task.rules) {
-    unit(kNoAction, r.body, &r.head, 1);
-    action_cost_.back() = 0;
-  }
   for (const auto& d : task.derived) {
     if (d.fails >= 0) free_[static_cast<uint32_t>(d.fails)] = true;
   }

@@ -46,12 +46,12 @@ class ForwardRelaxed {
   // its action's cost.
   std::vector<uint32_t> watch_, watch_begin_, adds_, add_begin_, pres_, pre_begin_, pre_count_, owner_;
   std::vector<double> action_cost_;
-  std::vector<uint32_t> no_pre_;                     // units without preconditions
-  static constexpr uint32_t kNoAction = UINT32_MAX;  // the owner of a derived fluent's rule
-  std::vector<bool> free_;                           // by fact: priced 0 in every state
-  std::vector<double> cost_;                         // by fact
-  std::vector<int32_t> best_;                        // by fact: its cheapest achiever (a unit)
-  std::vector<bool> done_;                           // by fact: priced for good
+  std::vector<uint32_t> no_pre_;                    // units without preconditions
+  static constexpr uint32_t kNoAction = kRuleUnit;  // the owner of a derived fluent's rule
+  std::vector<bool> free_;                          // by fact: priced 0 in every state
+  std::vector<double> cost_;                        // by fact
+  std::vector<int32_t> best_;                       // by fact: its cheapest achiever (a unit)
+  std::vector<bool> done_;                          // by fact: priced for good
   struct Pending {
     double value = 0;    // the sum or max of its priced preconditions' prices
     uint32_t unsat = 0;  // its preconditions not priced yet

@@ -2,8 +2,8 @@
 #include "planner/grounding.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
-#include <unordered_set>
 
 namespace hpn::planner {
 namespace {
@@ -61,6 +61,23 @@ void derive_facts(const GroundTask& t, uint64_t* state) {
 
 bool groundable(const Task& /*task*/, const World& world) { return !world.geometric(); }
 
+void for_each_relaxed_unit(const GroundTask& t,
+                           const std::function<void(uint32_t action, const std::vector<uint32_t>& pre,
+                                                    const uint32_t* add, size_t adds)>& unit) {
+  std::vector<uint32_t> pre;
+  for (uint32_t a = 0; a < t.actions.size(); ++a) {
+    const GroundAction& act = t.actions[a];
+    unit(a, act.pre, act.add.data(), act.add.size());
+    for (const auto& c : act.cond) {
+      pre = act.pre;
+      pre.insert(pre.end(), c.when.begin(), c.when.end());
+      sort_unique(&pre);
+      unit(a, pre, &c.add, 1);
+    }
+  }
+  for (const auto& r : t.rules) unit(kRuleUnit, r.body, &r.head, 1);
+}
+
 bool grounds_completely(const Task& task, const World& world) {
   return task.module.effects_mirrored && groundable(task, world);
 }
@@ -77,14 +94,7 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
     return it->second;
   };
   for (uint64_t l : root.lits()) t.goal.push_back(fact(l));
-  struct KeyHash {
-    size_t operator()(const std::vector<ValueId>& k) const {
-      size_t h = 0x9E3779B97F4A7C15ull;
-      for (ValueId v : k) h = (h ^ v) * 0xBF58476D1CE4E5B9ull;
-      return h ^ (h >> 31);
-    }
-  };
-  std::unordered_set<std::vector<ValueId>, KeyHash> seen;  // (primitive, arguments) of the actions kept
+  std::map<std::vector<ValueId>, bool> seen;  // (primitive, arguments) of the actions kept
   std::set<AtomId> derived_seen;
   std::vector<AtomId> derived_atoms;
   std::vector<ValueId> key;
@@ -126,7 +136,7 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
         if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
         key.push_back(UINT32_MAX);
         key.insert(key.end(), a.pre.begin(), a.pre.end());
-        if (!seen.insert(key).second) return;
+        if (!seen.emplace(key, true).second) return;
         // The sibling that targets a conditional effect has its condition
         // among its preconditions: here it is the effect's again.
         auto effect = [&](Lit l, const std::vector<Lit>& when) {

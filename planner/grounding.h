@@ -8,6 +8,7 @@
 // forward_search.cc searches it from the start state.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -24,8 +25,6 @@ inline constexpr GroundLimits kGroundLimits{60000, 12000};
 // For the forward search (forward_search.cc), where time and memory govern
 // (Task::cut_short) and these only bound a state's size (a bit per fact).
 inline constexpr GroundLimits kForwardGroundLimits{4000000, 250000};
-constexpr size_t kGroundMaxActions = kGroundLimits.max_actions;
-constexpr size_t kGroundMaxFacts = kGroundLimits.max_facts;
 
 // An effect that happens when its condition holds in the state the action is
 // applied in (PDDL's `when`).
@@ -81,6 +80,17 @@ struct GroundTask {
 // plan" proves nothing.
 bool groundable(const Task& task, const World& world);
 bool grounds_completely(const Task& task, const World& world);
+
+// The relaxed task's units, in this order: each action with its
+// unconditional adds, right after it each of its conditional effects (the
+// action's preconditions and the condition, sorted, with its one add), then
+// each rule of a derived fluent (its body and head, `action` kRuleUnit).
+// h_FF (forward_relaxed.cc) and the landmarks (landmarks.cc) relax the
+// same units.
+inline constexpr uint32_t kRuleUnit = UINT32_MAX;
+void for_each_relaxed_unit(const GroundTask& t,
+                           const std::function<void(uint32_t action, const std::vector<uint32_t>& pre,
+                                                    const uint32_t* add, size_t adds)>& unit);
 
 // Recomputes the derived facts of a state (a bitset over t's facts) from
 // the others: t's rules to a fixpoint, stratum by stratum.

@@ -292,11 +292,11 @@ Grounded ground_chain(Fixture& fx, int64_t k, bool flag = false) {
 
 TEST(GroundingLimits, Facts) {
   Fixture f(kChain, chain_problem(1));
-  Grounded at = ground_chain(f, static_cast<int64_t>(kGroundMaxFacts) - 1);
+  Grounded at = ground_chain(f, static_cast<int64_t>(kGroundLimits.max_facts) - 1);
   EXPECT_TRUE(at.ok);
-  EXPECT_EQ(at.t.facts.size(), kGroundMaxFacts);
-  EXPECT_EQ(at.t.actions.size(), kGroundMaxFacts);  // Up(1..11999) and one Base
-  Grounded over = ground_chain(f, static_cast<int64_t>(kGroundMaxFacts));
+  EXPECT_EQ(at.t.facts.size(), kGroundLimits.max_facts);
+  EXPECT_EQ(at.t.actions.size(), kGroundLimits.max_facts);  // Up(1..11999) and one Base
+  Grounded over = ground_chain(f, static_cast<int64_t>(kGroundLimits.max_facts));
   EXPECT_FALSE(over.ok);
 }
 
@@ -314,12 +314,12 @@ TEST(GroundingLimits, Actions) {
 }
 
 // The limits hold after the last fact is expanded too: its actions may not
-// take the closure past kGroundMaxActions.
+// take the closure past kGroundLimits.max_actions.
 TEST(GroundingLimits, ActionsPastTheLimitOnTheLastFact) {
   Fixture big(kChain, chain_problem(245));
   Grounded g = ground_chain(big, 0);
   EXPECT_EQ(g.t.actions.size(), 60025u);
-  EXPECT_GT(g.t.actions.size(), kGroundMaxActions);
+  EXPECT_GT(g.t.actions.size(), kGroundLimits.max_actions);
   EXPECT_FALSE(g.ok);
 }
 

@@ -12,30 +12,17 @@ namespace {
 // they hold, whatever came before.
 constexpr size_t kMaxOrderings = 4000000;
 
-// The relaxed task in units: an action's preconditions and adds, one of its
-// conditional effects (the action's preconditions and the condition), or a
-// derived fluent's rule.
+// The relaxed task's units (grounding.h), with the units needing each fact.
 struct Units {
   std::vector<std::vector<uint32_t>> pre, add;
   std::vector<std::vector<uint32_t>> watchers;  // by fact: the units needing it
 
   explicit Units(const GroundTask& t) : watchers(t.facts.size()) {
-    auto unit = [&](std::vector<uint32_t> p, std::vector<uint32_t> a) {
-      std::sort(p.begin(), p.end());
-      p.erase(std::unique(p.begin(), p.end()), p.end());
+    for_each_relaxed_unit(t, [&](uint32_t, const std::vector<uint32_t>& p, const uint32_t* a, size_t n) {
       for (uint32_t f : p) watchers[f].push_back(static_cast<uint32_t>(pre.size()));
-      pre.push_back(std::move(p));
-      add.push_back(std::move(a));
-    };
-    for (const auto& act : t.actions) {
-      unit(act.pre, act.add);
-      for (const auto& c : act.cond) {
-        std::vector<uint32_t> p = act.pre;
-        p.insert(p.end(), c.when.begin(), c.when.end());
-        unit(std::move(p), {c.add});
-      }
-    }
-    for (const auto& r : t.rules) unit(r.body, {r.head});
+      pre.push_back(p);
+      add.emplace_back(a, a + n);
+    });
   }
 };
 
