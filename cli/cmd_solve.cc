@@ -69,6 +69,7 @@ bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* e
 }
 
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks) {
+  const auto began = planner::Clock::now();  // --timeout counts from here (docs/cli.md)
   SolveOutput r;
   stdlib::Extensions own;
   const stdlib::Extensions* ext = hooks.extensions;
@@ -109,6 +110,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     return r;
   }
   planner::HpnOptions ho = hpn_options(o, m);
+  ho.started = began;
   bool shown = false;
   if (!o.quiet && isatty(STDERR_FILENO)) ho.progress = progress_line(&shown);
   std::unique_ptr<RunRecorder> recorder;

@@ -145,6 +145,7 @@ struct OperatorDecl {
   std::vector<ParamDecl> params;
   Literal target;
   std::vector<Clause> clauses;
+  bool wide = false;  // PDDL only: ir::Operator::wide
 };
 
 struct Import {

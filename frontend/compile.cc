@@ -311,6 +311,7 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
   module_->effects_mirrored = d->pddl >= 0;
   module_->adds_win = d->pddl >= 0;
   for (const auto& o : module_->operators) {
+    module_->wide = module_->wide || o.wide;
     for (const auto& c : o.clauses)
       module_->conditional = module_->conditional || c.when_target || !c.when.empty();
   }

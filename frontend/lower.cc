@@ -313,6 +313,7 @@ void Lowerer::lower_operator(const ast::OperatorDecl& od) {
   ir::Operator op;
   op.name = m_.symbols.intern(od.name);
   op.loc = od.name_loc;
+  op.wide = od.wide;
   Scope s;
   s.slots = &op.slots;
   for (const auto& p : od.params) {

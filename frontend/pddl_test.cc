@@ -327,4 +327,22 @@ TEST(PddlAdl, AGoalBeyondLiteralsIsReachedByADefinitionalAction) {
 }
 
 }  // namespace
+// An action of more than 256 effects is one operator achieving one of its
+// adds (planner/wide_test.cc); one with only deletes has none to achieve.
+TEST(PddlTranslate, AWideActionNeedsAnAdd) {
+  const std::string d =
+      R"((define (domain wipe) (:types cell) (:predicates (mark ?c - cell) (dirty ?c - cell))
+    (:action wipe :parameters () :effect (forall (?c - cell) (and (not (mark ?c)) (not (dirty ?c)))))))";
+  std::string objects;
+  for (int i = 0; i < 130; ++i) objects += " c" + std::to_string(i);
+  const std::string p = "(define (problem p) (:domain wipe) (:objects" + objects +
+                        " - cell) (:init (mark c1)) (:goal (not (mark c1))))";
+  EXPECT_NE(compile_errors(d, p).find("action 'wipe' with its 260 effects, none of them an add"),
+            std::string::npos)
+      << compile_errors(d, p);
+  std::string with_add = d;
+  with_add.replace(with_add.find("(not (dirty ?c))"), 16, "(dirty ?c)");
+  EXPECT_EQ(compile_errors(with_add, p), "");
+}
+
 }  // namespace hpn::frontend::pddl

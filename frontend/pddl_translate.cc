@@ -24,6 +24,8 @@ constexpr size_t kMaxEffectInstances = 20000;
 constexpr size_t kMaxAxioms = 200000;
 // At most this many effect clauses in all the operators of a domain.
 constexpr size_t kMaxEffectClauses = 2000000;
+// An action of more effects is one operator, not one per effect (emit_wide).
+constexpr size_t kWideEffects = 256;
 
 class Translator {
  public:
@@ -639,6 +641,7 @@ class Translator {
     for (const auto& t : a.cost_terms) ok = check_atom(t, &vars, true) && ok;
     if (!ok) return;
     const size_t n = a.eff.size() + when.size();
+    if (n > kWideEffects) return emit_wide(a, base, when, out);
     // One operator per effect, the others its side effects: n^2 clauses.
     effect_clauses_ += n * n;
     if (effect_clauses_ > kMaxEffectClauses) {
@@ -651,50 +654,92 @@ class Translator {
       return;
     }
     for (size_t e = 0; e < n; ++e) {
-      const bool conditional = e >= a.eff.size();
-      const Literal& target = conditional ? when[e - a.eff.size()].eff : a.eff[e];
-      ast::OperatorDecl o;
-      o.loc = a.loc;
-      o.name = n > 1 ? base + "/" + std::to_string(e + 1) : base;
-      o.name_loc = a.loc;
-      std::set<std::string> bound;
-      for (const auto& t : target.atom.args) {
-        if (t.var && bound.insert(t.name).second) {
-          o.params.push_back(ast::ParamDecl{t.loc, t.name, type_of(vars[t.name], t.loc)});
-        }
-      }
-      o.target = to_literal(target.atom, target.negated);
-      bind_rest(a, &bound, &o);
-      for (const auto& l : a.pre) {
-        if (!l.equality) o.clauses.push_back(literal_clause(ast::ClauseKind::kPre, l));
-      }
-      for (const auto& f : a.foralls) o.clauses.push_back(forall_pre(f));
-      if (conditional) {
-        for (const auto& l : when[e - a.eff.size()].when) {
-          o.clauses.push_back(literal_clause(ast::ClauseKind::kPre, l));
-          o.clauses.back().when_target = true;
-        }
-      }
-      for (size_t j = 0; j < n; ++j) {
-        if (j == e) continue;
-        if (j < a.eff.size()) {
-          o.clauses.push_back(literal_clause(ast::ClauseKind::kEffect, a.eff[j]));
-          continue;
-        }
-        const WhenEffect& w = when[j - a.eff.size()];
-        o.clauses.push_back(literal_clause(ast::ClauseKind::kEffect, w.eff));
-        for (const auto& l : w.when) o.clauses.back().when.push_back(to_literal(l.atom, l.negated));
-      }
-      ast::Clause prim;
-      prim.kind = ast::ClauseKind::kPrim;
-      prim.loc = a.loc;
-      prim.prim = a.definitional ? "" : a.name;
-      prim.prim_loc = a.loc;
-      for (const auto& p : a.params) prim.args.push_back(name_expr(p.name, p.loc));
-      o.clauses.push_back(std::move(prim));
-      if (d_.action_costs || a.definitional) cost(a, &o);
-      out->operators.push_back(std::move(o));
+      out->operators.push_back(
+          effect_operator(a, n > 1 ? base + "/" + std::to_string(e + 1) : base, when, e));
     }
+  }
+
+  // An action of more than kWideEffects effects (rubiks-cube's 2,016, under
+  // `forall` and `when`) as one operator: its target an add that always
+  // happens where the action does (unconditional, or under a condition of
+  // fluents only), every other effect a side effect, marked `wide` so that
+  // grounding finds it for any of its effects. Regression finds it for its
+  // target only, so its "no plan" is decided forward.
+  void emit_wide(const Action& a, const std::string& base, const WhenEffects& when, ast::Domain* out) {
+    size_t pick = SIZE_MAX;
+    for (size_t e = 0; e < a.eff.size() && pick == SIZE_MAX; ++e) {
+      if (!a.eff[e].negated) pick = e;
+    }
+    for (size_t w = 0; w < when.size() && pick == SIZE_MAX; ++w) {
+      bool fluents = !when[w].eff.negated;
+      for (const auto& l : when[w].when) fluents = fluents && l.atom.pred != "_eq" && !is_static(l.atom.pred);
+      if (fluents) pick = a.eff.size() + w;
+    }
+    if (pick == SIZE_MAX) {
+      diags_.report(
+          DiagKind::PddlUnsupported, a.loc,
+          {"action '" + a.name + "' with its " + std::to_string(a.eff.size() + when.size()) +
+           " effects, none of them an add whose condition names only fluents (hpn writes an action of "
+           "more than " +
+           std::to_string(kWideEffects) + " effects as one operator that achieves such an add)"});
+      return;
+    }
+    ast::OperatorDecl o = effect_operator(a, base, when, pick);
+    o.wide = true;
+    out->operators.push_back(std::move(o));
+  }
+
+  // The operator of effect `e` of an action (a.eff, then `when`), its other
+  // effects its side effects.
+  ast::OperatorDecl effect_operator(const Action& a, const std::string& name, const WhenEffects& when,
+                                    size_t e) {
+    std::map<std::string, std::string> vars;
+    for (const auto& p : a.params) vars[p.name] = p.type;
+    for (const auto& p : a.locals) vars[p.name] = p.type;
+    const size_t n = a.eff.size() + when.size();
+    const bool conditional = e >= a.eff.size();
+    const Literal& target = conditional ? when[e - a.eff.size()].eff : a.eff[e];
+    ast::OperatorDecl o;
+    o.loc = a.loc;
+    o.name = name;
+    o.name_loc = a.loc;
+    std::set<std::string> bound;
+    for (const auto& t : target.atom.args) {
+      if (t.var && bound.insert(t.name).second) {
+        o.params.push_back(ast::ParamDecl{t.loc, t.name, type_of(vars[t.name], t.loc)});
+      }
+    }
+    o.target = to_literal(target.atom, target.negated);
+    bind_rest(a, &bound, &o);
+    for (const auto& l : a.pre) {
+      if (!l.equality) o.clauses.push_back(literal_clause(ast::ClauseKind::kPre, l));
+    }
+    for (const auto& f : a.foralls) o.clauses.push_back(forall_pre(f));
+    if (conditional) {
+      for (const auto& l : when[e - a.eff.size()].when) {
+        o.clauses.push_back(literal_clause(ast::ClauseKind::kPre, l));
+        o.clauses.back().when_target = true;
+      }
+    }
+    for (size_t j = 0; j < n; ++j) {
+      if (j == e) continue;
+      if (j < a.eff.size()) {
+        o.clauses.push_back(literal_clause(ast::ClauseKind::kEffect, a.eff[j]));
+        continue;
+      }
+      const WhenEffect& w = when[j - a.eff.size()];
+      o.clauses.push_back(literal_clause(ast::ClauseKind::kEffect, w.eff));
+      for (const auto& l : w.when) o.clauses.back().when.push_back(to_literal(l.atom, l.negated));
+    }
+    ast::Clause prim;
+    prim.kind = ast::ClauseKind::kPrim;
+    prim.loc = a.loc;
+    prim.prim = a.definitional ? "" : a.name;
+    prim.prim_loc = a.loc;
+    for (const auto& p : a.params) prim.args.push_back(name_expr(p.name, p.loc));
+    o.clauses.push_back(std::move(prim));
+    if (d_.action_costs || a.definitional) cost(a, &o);
+    return o;
   }
 
   // { ?x for S(args) in start }: the values of `var` among a static predicate's atoms.

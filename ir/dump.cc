@@ -196,7 +196,8 @@ std::string dump_module(const Module& m) {
     os << ")\n  achieves " << p.literal(o.target) << "\n  levels";
     if (o.levels.empty()) os << " none";
     for (auto l : o.levels) os << " " << l;
-    os << (o.has_prim ? "" : "\n  definitional") << "\n";
+    os << (o.has_prim ? "" : "\n  definitional") << (o.wide ? "\n  wide (found for any of its effects)" : "")
+       << "\n";
     dump_slots(os, m, o.slots);
     for (const auto& c : o.clauses) {
       switch (c.kind) {

@@ -127,6 +127,11 @@ struct Operator {
   std::vector<Clause> clauses;
   std::vector<uint32_t> levels;  // distinct precondition levels, ascending
   bool has_prim = false;         // false: definitional (prim none)
+  // A PDDL action of too many effects for one operator per effect
+  // (frontend/pddl_translate.cc, emit_wide): its side effects have no
+  // sibling that targets them, so grounding finds it for any of its effects
+  // (Instantiator::instances_by_effect) and regression for its target only.
+  bool wide = false;
 
   uint32_t max_level() const { return levels.empty() ? 0 : levels.back(); }
 };
@@ -262,7 +267,8 @@ struct Module {
   std::vector<BuiltinSig> builtins;  // the registry, indexed by BuiltinId
   Problem problem;
   // Every side effect of an operator is also the target of an operator with
-  // the same preconditions (true of PDDL translations). Then regression
+  // the same preconditions (true of PDDL translations, but for the side
+  // effects of a wide operator, Operator::wide). Then regression
   // through targets alone reaches every literal that side effects could, and
   // relaxed reachability and mutexes computed over target achievers are sound.
   bool effects_mirrored = false;
@@ -275,7 +281,10 @@ struct Module {
   bool conditional = false;
   // Regression cannot achieve a derived fluent, nor always keep a
   // conditional effect off: its "no plan" is decided forward.
-  bool regression_incomplete() const { return conditional || !problem.axioms.empty(); }
+  // So is one with a wide operator (Operator::wide), whose side effects
+  // regression cannot achieve.
+  bool wide = false;
+  bool regression_incomplete() const { return conditional || wide || !problem.axioms.empty(); }
 
   const std::string& name(SymbolId s) const { return symbols.name(s); }
   TypeHierarchy hierarchy() const;

@@ -98,6 +98,7 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
   std::set<AtomId> derived_seen;
   std::vector<AtomId> derived_atoms;
   std::vector<ValueId> key;
+  std::map<ir::OperatorId, std::set<std::vector<ValueId>>> wide_walked;  // bindings instantiated
   bool ok = true;
   for (size_t next = 0; next < t.facts.size() && ok; ++next) {
     if (task.state.cut_short() || t.facts.size() > limits.max_facts || t.actions.size() > limits.max_actions)
@@ -120,50 +121,56 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
       }
       continue;
     }
-    for (ir::OperatorId op : instances.achievers(task.atoms.fluent(lit.atom))) {
-      instances.instances(op, lit, root, [&](StepInstance& s) {
-        if (task.state.cut_short()) return;
-        GroundAction a;
-        for (size_t i = 0; i < s.step_pres(); ++i) {
-          if (levels.active(op, s.pres[i].first)) a.pre.push_back(fact(s.pres[i].second.packed()));
+    auto add_action = [&](ir::OperatorId op, StepInstance& s) {
+      if (task.state.cut_short()) return;
+      GroundAction a;
+      for (size_t i = 0; i < s.step_pres(); ++i) {
+        if (levels.active(op, s.pres[i].first)) a.pre.push_back(fact(s.pres[i].second.packed()));
+      }
+      sort_unique(&a.pre);
+      // The sibling operators of one PDDL action give the same action: one
+      // primitive, arguments and preconditions (the conjuncts of an ADL
+      // precondition, or its existential variables' values, give others).
+      key.assign(1, s.has_prim ? s.prim.value : UINT32_MAX - op.value);
+      key.insert(key.end(), s.prim_args.begin(), s.prim_args.end());
+      if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
+      key.push_back(UINT32_MAX);
+      key.insert(key.end(), a.pre.begin(), a.pre.end());
+      if (!seen.emplace(key, true).second) return;
+      // The sibling that targets a conditional effect has its condition
+      // among its preconditions: here it is the effect's again.
+      auto effect = [&](Lit l, const std::vector<Lit>& when) {
+        if (when.empty()) return a.add.push_back(fact(l.packed()));
+        ConditionalEffect c;
+        for (Lit w : when) {
+          c.when.push_back(fact(w.packed()));
+          fact(negation(w).packed());  // what keeps the effect off is relevant too
         }
-        sort_unique(&a.pre);
-        // The sibling operators of one PDDL action give the same action: one
-        // primitive, arguments and preconditions (the conjuncts of an ADL
-        // precondition, or its existential variables' values, give others).
-        key.assign(1, s.has_prim ? s.prim.value : UINT32_MAX - op.value);
-        key.insert(key.end(), s.prim_args.begin(), s.prim_args.end());
-        if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
-        key.push_back(UINT32_MAX);
-        key.insert(key.end(), a.pre.begin(), a.pre.end());
-        if (!seen.emplace(key, true).second) return;
-        // The sibling that targets a conditional effect has its condition
-        // among its preconditions: here it is the effect's again.
-        auto effect = [&](Lit l, const std::vector<Lit>& when) {
-          if (when.empty()) return a.add.push_back(fact(l.packed()));
-          ConditionalEffect c;
-          for (Lit w : when) {
-            c.when.push_back(fact(w.packed()));
-            fact(negation(w).packed());  // what keeps the effect off is relevant too
-          }
-          sort_unique(&c.when);
-          c.add = fact(l.packed());
-          c.deletes = l.value == kFalse;
-          a.cond.push_back(std::move(c));
-        };
-        std::vector<Lit> target_when;
-        for (size_t i = s.step_pres(); i < s.pres.size(); ++i) target_when.push_back(s.pres[i].second);
-        effect(s.target, target_when);
-        for (const auto& e : s.effects) {
-          for (ValueId v : e.args) ok = ok && v != kNoValue;  // a quantified effect: not handled
-          if (!ok) return;
-          effect(Lit{task.atoms.intern(e.fluent, e.args), e.value}, e.when);
-        }
-        sort_unique(&a.add);
-        t.conditional = t.conditional || !a.cond.empty();
-        a.inst = s;
-        t.actions.push_back(std::move(a));
-      });
+        sort_unique(&c.when);
+        c.add = fact(l.packed());
+        c.deletes = l.value == kFalse;
+        a.cond.push_back(std::move(c));
+      };
+      std::vector<Lit> target_when;
+      for (size_t i = s.step_pres(); i < s.pres.size(); ++i) target_when.push_back(s.pres[i].second);
+      effect(s.target, target_when);
+      for (const auto& e : s.effects) {
+        for (ValueId v : e.args) ok = ok && v != kNoValue;  // a quantified effect: not handled
+        if (!ok) return;
+        effect(Lit{task.atoms.intern(e.fluent, e.args), e.value}, e.when);
+      }
+      sort_unique(&a.add);
+      t.conditional = t.conditional || !a.cond.empty();
+      a.inst = s;
+      t.actions.push_back(std::move(a));
+    };
+    const ir::FluentId fluent = task.atoms.fluent(lit.atom);
+    for (ir::OperatorId op : instances.achievers(fluent)) {
+      instances.instances(op, lit, root, [&](StepInstance& s) { add_action(op, s); });
+    }
+    for (ir::OperatorId op : instances.wide_achievers(fluent)) {
+      instances.instantiator().instances_by_effect(op, lit, root, &wide_walked[op],
+                                                   [&](StepInstance& s) { add_action(op, s); });
     }
   }
   if (!ok || task.state.cut_short() || t.facts.size() > limits.max_facts ||

@@ -59,7 +59,8 @@ class Hpn {
     for (const auto& o : task_.module.operators) first_penalties_.params_of.push_back(o.num_params);
     start_ = Clock::now();
     double t = std::min(opt.timeout_seconds, 1e7);
-    deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t));
+    deadline_ = (opt.started == Clock::time_point{} ? start_ : opt.started) +
+                std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t));
   }
 
   RunResult run() {

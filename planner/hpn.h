@@ -22,6 +22,10 @@ struct ExecutedStep;
 struct HpnOptions : SearchConfig {
   HpnOptions() { dead_ends = true; }  // for flat PLAN calls (hpn_plan.cc)
   double timeout_seconds = kDefaultTimeoutSeconds;
+  // Where the timeout counts from: `hpn solve` sets when the command began,
+  // so reading, translating and grounding the input spend it too; the
+  // default (the epoch) is when the run begins.
+  Clock::time_point started{};
   uint64_t max_replans = kDefaultMaxReplans;
   bool flat = false;
   bool eliminate = true;  // action elimination of concrete plans

@@ -43,6 +43,7 @@ InstanceCache::InstanceCache(Task& task, Instantiator& inst, bool keep)
   const ir::Module& m = task.module;
   by_fluent_.resize(m.fluents.size());
   sides_by_fluent_.resize(m.fluents.size());
+  wide_by_fluent_.resize(m.fluents.size());
   for (size_t o = 0; o < m.operators.size(); ++o) {
     by_fluent_[m.operators[o].target.fluent.index()].push_back(ir::OperatorId(static_cast<uint32_t>(o)));
     cacheable_.push_back(goal_independent(m.operators[o]));
@@ -55,6 +56,10 @@ InstanceCache::InstanceCache(Task& task, Instantiator& inst, bool keep)
     for (const auto& c : m.operators[o].clauses) {
       if (c.kind == ir::ClauseKind::kEffect || c.kind == ir::ClauseKind::kEffectForall)
         sides_by_fluent_[c.lit.fluent.index()].push_back(SideEffect{&c, cost});
+      auto& wide = wide_by_fluent_[c.lit.fluent.index()];
+      if (m.operators[o].wide && c.kind == ir::ClauseKind::kEffect &&
+          (wide.empty() || wide.back().index() != o))
+        wide.push_back(ir::OperatorId(static_cast<uint32_t>(o)));
     }
   }
 }

@@ -28,6 +28,11 @@ class InstanceCache {
   bool cacheable(ir::OperatorId op) const { return cacheable_[op.index()]; }
   // Operators by target fluent, in declaration order.
   const std::vector<ir::OperatorId>& achievers(ir::FluentId f) const { return by_fluent_[f.index()]; }
+  // Wide operators (ir::Operator::wide) with a side effect on `f`, in
+  // declaration order: grounding's achievers beside achievers(f).
+  const std::vector<ir::OperatorId>& wide_achievers(ir::FluentId f) const {
+    return wide_by_fluent_[f.index()];
+  }
   // Whether some operator's side effect may give `lit`'s atom its value: it
   // names the fluent, and the constants of its pattern agree with `lit`.
   // Regression can then achieve `lit` through a step taken for another
@@ -70,6 +75,7 @@ class InstanceCache {
   std::vector<std::vector<SideEffect>> sides_by_fluent_;
   std::unordered_map<uint64_t, double> side_cost_;  // by literal
   std::vector<std::vector<ir::OperatorId>> by_fluent_;
+  std::vector<std::vector<ir::OperatorId>> wide_by_fluent_;
   std::unordered_map<Key, Entry, KeyHash> cache_;
 };
 

@@ -109,9 +109,10 @@ void Instantiator::reject_never(const ir::Operator& o, Lit l) {
   }
 }
 
-bool Instantiator::unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& env) {
+bool Instantiator::unify(const ir::Operator& o, const ir::Literal& pattern, Lit lit,
+                         std::vector<ValueId>& env) {
   const Atom& atom = task_.atoms.get(lit.atom);
-  if (atom.fluent != o.target.fluent) return false;
+  if (atom.fluent != pattern.fluent) return false;
   auto bind = [&](const ir::Expr& e, ValueId v) {
     if (e.kind != ExprKind::kVar) return true;
     uint32_t s = e.ref;
@@ -124,9 +125,9 @@ bool Instantiator::unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& e
   };
   std::vector<ValueId> args = atom.args;  // copy: evaluation may intern atoms
   for (size_t i = 0; i < args.size(); ++i) {
-    if (!bind(o.target.args[i], args[i])) return false;
+    if (!bind(pattern.args[i], args[i])) return false;
   }
-  if (!bind(o.target.value, lit.value)) return false;
+  if (!bind(pattern.value, lit.value)) return false;
   Evaluator ev(task_, world_, nullptr, flat_start_);
   auto check = [&](const ir::Expr& e, ValueId v) {
     if (e.kind == ExprKind::kVar) return true;
@@ -134,9 +135,9 @@ bool Instantiator::unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& e
     return x != kNoValue && task_.values.equal(x, v);
   };
   for (size_t i = 0; i < args.size(); ++i) {
-    if (!check(o.target.args[i], args[i])) return false;
+    if (!check(pattern.args[i], args[i])) return false;
   }
-  return check(o.target.value, lit.value);
+  return check(pattern.value, lit.value);
 }
 
 bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out) {
@@ -152,6 +153,48 @@ bool Instantiator::ground(const ir::Literal& l, std::vector<ValueId>& env, const
   if (v == kNoValue) return false;
   *out = Lit{task_.atoms.intern(l.fluent, a, l.args.size()), v};
   return true;
+}
+
+// The pattern of side effect `c` under `env`, appended to `out` (nothing
+// when its condition can never hold); the reason when it cannot be evaluated.
+const char* Instantiator::effect_pattern(const ir::Operator& o, const ir::Clause& c,
+                                         std::vector<ValueId>& env, const Goal& g,
+                                         std::vector<EffectPattern>* out) {
+  EffectPattern e;
+  e.fluent = c.lit.fluent;
+  Evaluator ev(task_, world_, &g, flat_start_);
+  uint32_t q = c.kind == ClauseKind::kEffectForall ? c.slot.index() : UINT32_MAX;
+  for (const auto& a : c.lit.args) {
+    if (a.kind == ExprKind::kVar && a.ref == q) {
+      e.args.push_back(kNoValue);
+      e.wild_types.push_back(o.slots[q].type);
+      continue;
+    }
+    ValueId v = ev.eval(a, env);
+    if (v == kNoValue) {
+      effect_error_ = "a side effect could not be evaluated: " + ev.error();
+      return effect_error_.c_str();
+    }
+    e.args.push_back(v);
+    e.wild_types.push_back(task_.module.types.unknown());
+  }
+  if (c.lit.value.kind == ExprKind::kVar && c.lit.value.ref == q) {
+    e.value_is_var = true;  // the lowering made sure the variable names an argument too
+  } else {
+    e.value = ev.eval(c.lit.value, env);
+    if (e.value == kNoValue) return "a side effect's value could not be evaluated";
+  }
+  for (const auto& w : c.when) {
+    Lit l;
+    if (!ground(w, env, g, &l)) return "a side effect's condition could not be evaluated";
+    if (!task_.is_static(l.atom)) {
+      e.when.push_back(l);
+    } else if (!task_.holds(l, world_)) {
+      return nullptr;  // a condition that never holds: no effect
+    }
+  }
+  out->push_back(std::move(e));
+  return nullptr;
 }
 
 void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
@@ -259,40 +302,21 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
     }
     case ClauseKind::kEffect:
     case ClauseKind::kEffectForall: {
-      EffectPattern e;
-      e.fluent = c.lit.fluent;
-      Evaluator ev(task_, world_, &g, flat_start_);
-      uint32_t q = c.kind == ClauseKind::kEffectForall ? c.slot.index() : UINT32_MAX;
-      for (const auto& a : c.lit.args) {
-        if (a.kind == ExprKind::kVar && a.ref == q) {
-          e.args.push_back(kNoValue);
-          e.wild_types.push_back(o.slots[q].type);
-          continue;
-        }
-        ValueId v = ev.eval(a, env);
-        if (v == kNoValue) return reject(o, "a side effect could not be evaluated: " + ev.error());
-        e.args.push_back(v);
-        e.wild_types.push_back(task_.module.types.unknown());
-      }
-      if (c.lit.value.kind == ExprKind::kVar && c.lit.value.ref == q) {
-        e.value_is_var = true;  // the lowering made sure the variable names an argument too
-      } else {
-        e.value = ev.eval(c.lit.value, env);
-        if (e.value == kNoValue) return reject(o, "a side effect's value could not be evaluated");
-      }
-      for (const auto& w : c.when) {
-        Lit l;
-        if (!ground(w, env, g, &l)) return reject(o, "a side effect's condition could not be evaluated");
-        if (!task_.is_static(l.atom)) {
-          e.when.push_back(l);
-        } else if (!task_.holds(l, world_)) {
-          return walk(o, ci + 1, inst, g, fixed, yield);  // a condition that never holds: no effect
+      // A run of side effects in one frame, not one each: they never
+      // branch, and a wide operator has thousands (ir::Operator::wide).
+      const size_t mark = inst.effects.size();
+      size_t cj = ci;
+      for (; cj < o.clauses.size() &&
+             (o.clauses[cj].kind == ClauseKind::kEffect || o.clauses[cj].kind == ClauseKind::kEffectForall);
+           ++cj) {
+        const char* why = effect_pattern(o, o.clauses[cj], env, g, &inst.effects);
+        if (why) {
+          inst.effects.resize(mark);
+          return reject(o, why);
         }
       }
-
-      inst.effects.push_back(std::move(e));
-      walk(o, ci + 1, inst, g, fixed, yield);
-      inst.effects.pop_back();
+      walk(o, cj, inst, g, fixed, yield);
+      inst.effects.resize(mark);
       return;
     }
     case ClauseKind::kPrim: {
@@ -412,10 +436,46 @@ bool Instantiator::instances(ir::OperatorId op, Lit lit, const Goal& g,
   StepInstance inst;
   inst.op = op;
   inst.env.assign(o.slots.size(), kNoValue);
-  if (!unify(o, lit, inst.env)) return false;
+  if (!unify(o, o.target, lit, inst.env)) return false;
   inst.target = lit;
   walk(o, 0, inst, g, false, yield);
   return true;
+}
+
+void Instantiator::instances_by_effect(ir::OperatorId op, Lit lit, const Goal& g,
+                                       std::set<std::vector<ValueId>>* walked,
+                                       const std::function<void(StepInstance&)>& yield) {
+  const ir::Operator& o = task_.module.op(op);
+  const ir::FluentId fluent = task_.atoms.fluent(lit.atom);
+  if (o.slots.empty() && !walked->empty()) return;  // its one instance, given already
+  for (const auto& c : o.clauses) {
+    if (c.kind != ClauseKind::kEffect || c.lit.fluent != fluent || task_.state.cut_short()) continue;
+    StepInstance inst;
+    inst.op = op;
+    inst.env.assign(o.slots.size(), kNoValue);
+    if (!unify(o, c.lit, lit, inst.env)) continue;
+    // The parameters the effect leaves free range over their types.
+    std::function<void(uint32_t)> bind = [&](uint32_t s) {
+      if (s == o.num_params) {
+        Lit target;
+        if (!walked->insert(inst.env).second || !ground(o.target, inst.env, g, &target)) return;
+        inst.target = target;
+        return walk(o, 0, inst, g, false, yield);
+      }
+      if (inst.env[s] != kNoValue) return bind(s + 1);
+      const ir::TypeRef t = o.slots[s].type;
+      const ir::TypeNode& node = task_.module.types.node(t);
+      if (node.kind != ir::TypeKind::kEntity) return;
+      std::vector<ValueId> cands =
+          task_.values.get(task_.objects_of(node.entity)).elems;  // copy: values may grow
+      for (ValueId v : cands) {
+        inst.env[s] = v;
+        bind(s + 1);
+      }
+      inst.env[s] = kNoValue;
+    };
+    bind(0);
+  }
 }
 
 bool Instantiator::rebuild(ir::OperatorId op, const std::vector<ValueId>& env, const Goal& g,

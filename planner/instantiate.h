@@ -4,6 +4,7 @@
 #pragma once
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,13 @@ class Instantiator {
   // Calls `yield` with each instance of `op` whose target unifies with `lit`,
   // evaluated against goal `g`. Returns false when the target does not unify.
   bool instances(ir::OperatorId op, Lit lit, const Goal& g, const std::function<void(StepInstance&)>& yield);
+  // For a wide operator (ir::Operator::wide): calls `yield` with each
+  // instance of `op` that one of its side effects (conditional or not)
+  // gives `lit` (its parameters that effect leaves free over their types).
+  // For grounding, which takes every effect of an instance alike; the
+  // bindings in `walked` (each op's own set) are not walked again.
+  void instances_by_effect(ir::OperatorId op, Lit lit, const Goal& g, std::set<std::vector<ValueId>>* walked,
+                           const std::function<void(StepInstance&)>& yield);
   // Rebuilds one instance from its complete slot binding (exists fixed).
   bool rebuild(ir::OperatorId op, const std::vector<ValueId>& env, const Goal& g, StepInstance* out);
 
@@ -103,10 +111,14 @@ class Instantiator {
 
  private:
   uint64_t walked_ = 0;  // walk() calls: the clock is read every 256, the memory every 16384
-  bool unify(const ir::Operator& o, Lit lit, std::vector<ValueId>& env);
+  // Binds the slots of `pattern` (o's target or one of its effects) to `lit`.
+  bool unify(const ir::Operator& o, const ir::Literal& pattern, Lit lit, std::vector<ValueId>& env);
   void walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
             const std::function<void(StepInstance&)>& yield);
   bool ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out);
+  const char* effect_pattern(const ir::Operator& o, const ir::Clause& c, std::vector<ValueId>& env,
+                             const Goal& g, std::vector<EffectPattern>* out);
+  std::string effect_error_;  // effect_pattern's reason, when it has an evaluator's error
   // An instance whose effects give one atom two values keeps only the effect
   // whose value holds after execution (into `settled`, kChanged); kUndone
   // when that undoes its target, kAsIs when nothing clashes (no copy made).

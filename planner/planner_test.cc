@@ -459,5 +459,21 @@ TEST(Search, APddlNoPlanNamesActionsAsWritten) {
   EXPECT_EQ(all.find("_eq"), std::string::npos) << all;
 }
 
+// --timeout counts from HpnOptions::started (`hpn solve` sets when the
+// command began): time spent before the run, reading and translating, is
+// spent from it.
+TEST(Hpn, TheTimeoutCountsFromWhenTheCommandBegan) {
+  Fixture f(kBlocks, kSussman);
+  HpnOptions o;
+  o.timeout_seconds = 5;
+  o.started = Clock::now() - std::chrono::seconds(6);
+  RunResult r = run_hpn(*f.task, f.world, o);
+  EXPECT_EQ(r.status, Outcome::kLimit) << r.explanation;
+  EXPECT_NE(r.explanation.find("time limit"), std::string::npos) << r.explanation;
+  Fixture g(kBlocks, kSussman);
+  o.started = Clock::now() - std::chrono::seconds(1);
+  EXPECT_EQ(run_hpn(*g.task, g.world, o).status, Outcome::kSolved);
+}
+
 }  // namespace
 }  // namespace hpn::planner

@@ -21,7 +21,7 @@ class RelaxedHeuristic : public Heuristic {
         levels_(levels),
         root_(root),
         cache_(instances),
-        use_sides_(!task.module.effects_mirrored),
+        use_sides_(!task.module.effects_mirrored || task.module.wide),
         side_index_(task.module.fluents.size()),
         facts_of_fluent_(task.module.fluents.size()) {}
 

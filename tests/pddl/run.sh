@@ -18,10 +18,10 @@ fail=0
 skip=0
 ipc_cases="blocks/probBLOCKS-4-0 blocks/probBLOCKS-6-0 blocks/probBLOCKS-8-0 gripper/prob01 gripper/prob02 miconic/s1-0"
 
-check() {  # domain problem [expected status]
+check() {  # domain problem [solve options...]
   local d=$1 p=$2 name
   name=$(basename "$(dirname "$p")")/$(basename "$p")
-  if ! "$hpn" solve "$d" "$p" --timeout 60 --plan-out "$tmp/plan" > "$tmp/out" 2> "$tmp/err"; then
+  if ! "$hpn" solve "$d" "$p" --timeout 60 "${@:3}" --plan-out "$tmp/plan" > "$tmp/out" 2> "$tmp/err"; then
     fail=$((fail + 1)); echo "FAIL solve $name: $(tail -1 "$tmp/out")"; return
   fi
   if "$hpn" validate "$d" "$p" "$tmp/plan" > /dev/null 2> "$tmp/verr"; then pass=$((pass + 1));
@@ -49,6 +49,8 @@ check "$here/choice-domain.pddl" "$here/choice-p1.pddl"
 check "$here/when-domain.pddl" "$here/when-p1.pddl"
 check "$here/derived-domain.pddl" "$here/derived-p1.pddl"
 check "$here/lift-domain.pddl" "$here/lift-p1.pddl"
+check "$here/wide-domain.pddl" "$here/wide-p1.pddl"
+check "$here/wide-domain.pddl" "$here/wide-p1.pddl" --direction regression
 check "$src/tests/golden/ir/inputs/toggle-domain.pddl" "$src/tests/golden/ir/inputs/toggle-p1.pddl"
 # Conditional effects: without the steps that pick i2 up and put it down, the robot's moves
 # leave it where it was, and both validators say the goal fails.
