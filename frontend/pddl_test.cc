@@ -327,7 +327,7 @@ TEST(PddlAdl, AGoalBeyondLiteralsIsReachedByADefinitionalAction) {
 }
 
 }  // namespace
-// An action of more than 256 effects is one operator achieving one of its
+// An action of more than 64 effects is one operator achieving one of its
 // adds (planner/wide_test.cc); one with only deletes has none to achieve.
 TEST(PddlTranslate, AWideActionNeedsAnAdd) {
   const std::string d =

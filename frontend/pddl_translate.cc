@@ -25,7 +25,7 @@ constexpr size_t kMaxAxioms = 200000;
 // At most this many effect clauses in all the operators of a domain.
 constexpr size_t kMaxEffectClauses = 2000000;
 // An action of more effects is one operator, not one per effect (emit_wide).
-constexpr size_t kWideEffects = 256;
+constexpr size_t kWideEffects = 64;
 
 class Translator {
  public:
