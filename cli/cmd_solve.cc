@@ -2,6 +2,7 @@
 // then the run printed and written as the options ask.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -44,6 +45,13 @@ bool write_file(const std::string& path, const std::string& text) {
   return static_cast<bool>(out);
 }
 
+bool timed_out(const frontend::DiagEngine& diags) {
+  for (const auto& d : diags.diagnostics()) {
+    if (d.kind == frontend::DiagKind::TimeLimit) return true;
+  }
+  return false;
+}
+
 int exit_code(planner::Outcome o) {
   switch (o) {
     case planner::Outcome::kSolved: return kExitOk;
@@ -82,6 +90,8 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
   }
   stdlib::Pipeline p(ctx.stdlib_dir);
   p.set_extensions(ext);
+  p.compilation().set_deadline(began + std::chrono::duration_cast<planner::Clock::duration>(
+                                           std::chrono::duration<double>(std::min(o.timeout, 1e7))));
   if (hooks.world) p.set_world_factory(hooks.world);
   if (hooks.on_task) p.set_on_task(hooks.on_task);
   stdlib::WorldOptions wo;
@@ -95,6 +105,20 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     r.err = p.errors();
     fill_diagnostics();
     r.code = kExitInputError;
+    if (timed_out(p.diags())) {
+      // --timeout ended the run while the input was read: a limit, as in a search.
+      r.code = kExitLimit;
+      const nlohmann::ordered_json stats = {{"problems", 0}, {"longest", 0},    {"steps", 0},
+                                            {"replans", 0},  {"expansions", 0}, {"seconds", 0.0}};
+      r.out =
+          o.json ? nlohmann::ordered_json{{"status", "limit"},
+                                          {"plan", nlohmann::ordered_json::array()},
+                                          {"stats", stats}}
+                           .dump(2) +
+                       "\n"
+                 : "limit: problems=0 longest=0 steps=0 replans=0 expansions=0 seconds=" + format_seconds(0) +
+                       "\n";
+    }
     return r;
   }
   const ir::Module& m = p.module();

@@ -290,9 +290,12 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
     ast::File* tp = p ? &fresh(*p) : nullptr;
     const pddl::Problem* pp = p ? &pddl_files_[static_cast<size_t>(p->pddl)].problem : nullptr;
     pddl::translate(pddl_files_[static_cast<size_t>(d->pddl)].domain, pp, &td.domain,
-                    tp ? &tp->problem : nullptr, diags_);
+                    tp ? &tp->problem : nullptr, diags_, deadline_);
     d = domain_ast_ = &td;
     if (p) p = problem_ast_ = tp;
+    for (const auto& diag : diags_.diagnostics()) {
+      if (diag.kind == DiagKind::TimeLimit) return false;  // what was translated is incomplete
+    }
   }
   LowerInput in;
   std::vector<std::string> stack;
@@ -301,6 +304,7 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
   in.problem = p ? &p->problem : nullptr;
   in.sources = &sources_;
   in.builtins = d->pddl < 0;
+  in.deadline = deadline_;
   for (const auto* r : registered_) {
     if (r->kind == ast::File::kDomain) in.registered.push_back(&r->domain);
   }

@@ -2,6 +2,7 @@
 // parses, lowers and verifies, collecting every diagnostic in one engine.
 // Used by every `hpn` command that reads .hpn files.
 #pragma once
+#include <chrono>
 #include <deque>
 #include <memory>
 #include <string>
@@ -48,6 +49,10 @@ class Compilation {
   // declaration of the same name takes precedence.
   void add_registered(const std::string& origin, const std::string& builtin_lines);
 
+  // Past `t` (hpn solve's --timeout, counted from when it began) the
+  // translation of PDDL and the lowering stop with E0811. Call before compile().
+  void set_deadline(std::chrono::steady_clock::time_point t) { deadline_ = t; }
+
   SourceManager& sources() { return sources_; }
   const SourceManager& sources() const { return sources_; }
   DiagEngine& diags() { return diags_; }
@@ -91,6 +96,7 @@ class Compilation {
   const ast::File* problem_ast_ = nullptr;
   std::unique_ptr<ir::Module> module_ = std::make_unique<ir::Module>();
   std::vector<const ast::File*> registered_;  // from add_registered
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 };
 
 }  // namespace hpn::frontend

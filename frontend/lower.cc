@@ -293,7 +293,13 @@ void Lowerer::lower_conflicts() {
 
 void Lowerer::lower_operators() {
   for (const auto* d : in_.domain_parts) {
-    for (const auto& o : d->operators) lower_operator(o);
+    for (const auto& o : d->operators) {
+      if (std::chrono::steady_clock::now() > in_.deadline) {
+        diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"compiling the domain's operators"});
+        return;
+      }
+      lower_operator(o);
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 // operators, problem contents). Errors are reported and lowering carries on,
 // substituting `unknown` types so that one mistake does not cascade.
 #pragma once
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct LowerInput {
   // `builtin` declarations registered from outside (a plugin, Python): used
   // for the names the domain does not declare itself.
   std::vector<const ast::Domain*> registered;
+  // Past it (hpn solve's --timeout), lowering stops between operators (E0811).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 // A name that is a variable where nothing declares it: a capital first letter or '?'.

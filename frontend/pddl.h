@@ -13,6 +13,7 @@
 // (pddl_plan.cc), and the symbolic part of a module written as PDDL
 // (pddl_write.cc).
 #pragma once
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -152,8 +153,10 @@ File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags);
 
 // The .hpn AST of a PDDL domain (and problem: constants become objects, and
 // invariants the initial state breaks are dropped).
+// Past `deadline` (hpn solve's --timeout) it stops between actions with E0811.
 void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::Problem* out_problem,
-               DiagEngine& diags);
+               DiagEngine& diags,
+               std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 // One step of a plan in the IPC format, `(name arg ...)`, lower-cased.
 struct PlanStep {

@@ -29,9 +29,11 @@ constexpr size_t kWideEffects = 64;
 
 class Translator {
  public:
-  Translator(const Domain& d, const Problem* p, DiagEngine& diags)
+  Translator(const Domain& d, const Problem* p, DiagEngine& diags,
+             std::chrono::steady_clock::time_point deadline)
       : d_(d),
         diags_(diags),
+        deadline_(deadline),
         types_(d, value_names(d, p), &diags),
         pred_index_(predicate_index(d)),
         static_(static_predicates(d, pred_index_)) {
@@ -143,7 +145,10 @@ class Translator {
       out->fluents.push_back(std::move(f));
     }
     for (const auto& fn : d_.functions) out->fluents.push_back(function(fn));
-    for (const auto& a : d_.actions) action(a, out);
+    for (const auto& a : d_.actions) {
+      if (out_of_time("translating the PDDL domain's actions")) break;
+      action(a, out);
+    }
     // The strata, with or without a problem (the lifted rules' included).
     strata_ok_ = strata(&strata_);
     for (const auto& p : lifted_preds_) {
@@ -355,6 +360,7 @@ class Translator {
         bindings = std::move(next);
       }
       for (const auto& b : bindings) {
+        if (out_of_time("grounding the derived predicates' rules")) return;
         Formula body = r.body;
         substitute(&body, b);
         Atom head = r.head;
@@ -660,28 +666,26 @@ class Translator {
   }
 
   // An action of more than kWideEffects effects (rubiks-cube's 2,016, under
-  // `forall` and `when`) as one operator: its target an add that always
-  // happens where the action does (unconditional, or under a condition of
-  // fluents only), every other effect a side effect, marked `wide` so that
-  // grounding finds it for any of its effects. Regression finds it for its
-  // target only, so its "no plan" is decided forward.
+  // `forall` and `when`) as one operator: its target an add (an
+  // unconditional one if there is one), every other effect a side effect,
+  // marked `wide` so that grounding finds it for any of its effects; an
+  // instance where the target's static condition fails stands for the
+  // others (Instantiator::walk). Regression finds it for its target only, so
+  // its "no plan" is decided forward.
   void emit_wide(const Action& a, const std::string& base, const WhenEffects& when, ast::Domain* out) {
     size_t pick = SIZE_MAX;
     for (size_t e = 0; e < a.eff.size() && pick == SIZE_MAX; ++e) {
       if (!a.eff[e].negated) pick = e;
     }
     for (size_t w = 0; w < when.size() && pick == SIZE_MAX; ++w) {
-      bool fluents = !when[w].eff.negated;
-      for (const auto& l : when[w].when) fluents = fluents && l.atom.pred != "_eq" && !is_static(l.atom.pred);
-      if (fluents) pick = a.eff.size() + w;
+      if (!when[w].eff.negated) pick = a.eff.size() + w;
     }
     if (pick == SIZE_MAX) {
       diags_.report(
           DiagKind::PddlUnsupported, a.loc,
           {"action '" + a.name + "' with its " + std::to_string(a.eff.size() + when.size()) +
-           " effects, none of them an add whose condition names only fluents (hpn writes an action of "
-           "more than " +
-           std::to_string(kWideEffects) + " effects as one operator that achieves such an add)"});
+           " effects, none of them an add (hpn writes an action of more than " +
+           std::to_string(kWideEffects) + " effects as one operator that achieves one of its adds)"});
       return;
     }
     ast::OperatorDecl o = effect_operator(a, base, when, pick);
@@ -948,11 +952,21 @@ class Translator {
  private:
   const Domain& d_;
   DiagEngine& diags_;
+  std::chrono::steady_clock::time_point deadline_;
   TypeTable types_;
   std::map<std::string, std::string> objects_;  // constants and the problem's objects, with their types
   std::set<std::string> init_;                  // the problem's initial atoms, "(p a b)"
   bool has_problem_ = false;
   size_t effect_clauses_ = 0;  // written so far, against kMaxEffectClauses
+  bool out_of_time_ = false;
+  // Past the deadline: reported once (E0811), and the translation stops.
+  bool out_of_time(const char* what) {
+    if (!out_of_time_ && std::chrono::steady_clock::now() > deadline_) {
+      diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {what});
+      out_of_time_ = true;
+    }
+    return out_of_time_;
+  }
   bool too_many_effects_ = false;
   bool uses_eq_ = false;
   std::vector<Predicate> lifted_preds_;  // fresh derived predicates of conditions too large (`_condN`)
@@ -967,8 +981,8 @@ class Translator {
 }  // namespace
 
 void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::Problem* out_problem,
-               DiagEngine& diags) {
-  Translator t(d, p, diags);
+               DiagEngine& diags, std::chrono::steady_clock::time_point deadline) {
+  Translator t(d, p, diags, deadline);
   t.domain(out_domain);
   // An invariant is monotone by the actions and true at the start: without a
   // problem the second half cannot be checked, so a domain alone gets none.

@@ -5,7 +5,7 @@
 
 namespace hpn::planner {
 
-ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
+ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind, bool unit_costs)
     : t_(task),
       kind_(kind),
       cost_(task.facts.size()),
@@ -15,7 +15,7 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
       is_goal_(task.facts.size(), false) {
   for (uint32_t g : task.goal) is_goal_[g] = true;
   for (const auto& a : task.actions) {
-    double c = a.inst.cost;
+    double c = unit_costs ? 1 : a.inst.cost;
     // Buckets by price are scanned one by one: only for small prices (an IPC
     // parcprinter instance's costs in the hundreds of thousands spent 98% of
     // its time skipping empty buckets).
@@ -29,19 +29,19 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind)
   std::vector<std::vector<uint32_t>> watchers(task.facts.size());
   add_begin_.push_back(0);
   pre_begin_.push_back(0);
-  for_each_relaxed_unit(task,
-                        [&](uint32_t a, const std::vector<uint32_t>& pre, const uint32_t* add, size_t adds) {
-                          auto u = static_cast<uint32_t>(owner_.size());
-                          owner_.push_back(a);
-                          if (pre.empty()) no_pre_.push_back(u);
-                          for (uint32_t f : pre) watchers[f].push_back(u);
-                          pre_count_.push_back(static_cast<uint32_t>(pre.size()));
-                          pres_.insert(pres_.end(), pre.begin(), pre.end());
-                          pre_begin_.push_back(static_cast<uint32_t>(pres_.size()));
-                          action_cost_.push_back(a == kNoAction ? 0 : task.actions[a].inst.cost);
-                          adds_.insert(adds_.end(), add, add + adds);
-                          add_begin_.push_back(static_cast<uint32_t>(adds_.size()));
-                        });
+  for_each_relaxed_unit(
+      task, [&](uint32_t a, const std::vector<uint32_t>& pre, const uint32_t* add, size_t adds) {
+        auto u = static_cast<uint32_t>(owner_.size());
+        owner_.push_back(a);
+        if (pre.empty()) no_pre_.push_back(u);
+        for (uint32_t f : pre) watchers[f].push_back(u);
+        pre_count_.push_back(static_cast<uint32_t>(pre.size()));
+        pres_.insert(pres_.end(), pre.begin(), pre.end());
+        pre_begin_.push_back(static_cast<uint32_t>(pres_.size()));
+        action_cost_.push_back(a == kNoAction ? 0 : unit_costs ? 1 : task.actions[a].inst.cost);
+        adds_.insert(adds_.end(), add, add + adds);
+        add_begin_.push_back(static_cast<uint32_t>(adds_.size()));
+      });
   free_.assign(task.facts.size(), false);
   for (const auto& d : task.derived) {
     if (d.fails >= 0) free_[static_cast<uint32_t>(d.fails)] = true;

@@ -17,7 +17,9 @@ namespace hpn::planner {
 
 class ForwardRelaxed {
  public:
-  ForwardRelaxed(const GroundTask& task, HeuristicKind kind);
+  // With `unit_costs`, every action is priced 1, whatever it costs (for a
+  // greedy search, as lama-first's heuristics are: docs/planner.md).
+  ForwardRelaxed(const GroundTask& task, HeuristicKind kind, bool unit_costs = false);
 
   // The estimate for the state (a bitset over the task's facts):
   // kInfiniteCost when the goal is unreachable even ignoring what actions

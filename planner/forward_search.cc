@@ -50,7 +50,9 @@ class ForwardSearch {
         cost_bound_(cost_bound),
         max_work_(max_work),
         words_((t_.facts.size() + 63) / 64 + 1),  // at least one word, so a state has an address
-        heuristic_(t_, limits.heuristic),
+        // A greedy search's estimates count actions, not their costs, as
+        // lama-first's do (measured: flashfill, docs/planner.md).
+        heuristic_(t_, limits.heuristic, limits.search == SearchKind::kGbfs),
         slots_(size_t{1} << bits_, kEmpty),
         open_(limits.preferred),
         lm_open_(limits.preferred),

@@ -5,6 +5,7 @@
 // and symbolic .hpn tasks ground too.
 #include <gtest/gtest.h>
 
+#include "planner/forward_relaxed.h"
 #include "planner/hpn.h"
 #include "planner/search.h"
 #include "planner/testing.h"
@@ -166,6 +167,29 @@ TEST(Progression, SymbolicHpnTasksGroundToo) {
   RunResult r = run_hpn(*f.task, f.world, o);
   EXPECT_EQ(r.status, Outcome::kSolved);
   EXPECT_EQ(r.stats.steps, 6u);
+}
+
+// With unit costs (a greedy search's, as lama-first's), the estimate counts
+// the relaxed plan's actions; without, it sums their costs.
+TEST(Progression, AGreedySearchsEstimatesCountActions) {
+  GroundTask t;
+  t.facts = {1, 2, 3};  // start, middle, goal: only their number matters here
+  t.initial = {true, false, false};
+  GroundAction a, b;
+  a.pre = {0};
+  a.add = {1};
+  a.inst.cost = 10;
+  b.pre = {1};
+  b.add = {2};
+  b.inst.cost = 5;
+  t.actions = {a, b};
+  t.goal = {2};
+  const uint64_t state[2] = {1, 0};  // the start fact
+  for (auto h : {HeuristicKind::kHadd, HeuristicKind::kHff, HeuristicKind::kHmax}) {
+    ForwardRelaxed costs(t, h), unit(t, h, /*unit_costs=*/true);
+    EXPECT_EQ(costs.estimate(state, nullptr), 15) << heuristic_name(h);
+    EXPECT_EQ(unit.estimate(state, nullptr), 2) << heuristic_name(h);
+  }
 }
 
 }  // namespace

@@ -240,15 +240,19 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       ValueId v = ev.eval(c.expr, env);
       if (v == kNoValue) return reject(o, "exists " + var(c.slot) + ": " + ev.error());
       std::vector<ValueId> cands = task_.values.get(v).elems;  // copy: values may grow
+      // Bound already only by unifying a wide operator's side effect
+      // (instances_by_effect): then that candidate alone.
+      const ValueId bound = env[c.slot.index()];
       bool any = false;
       for (ValueId x : cands) {
         if (x == kNothing || !task_.has_type(x, o.slots[c.slot.index()].type)) continue;
+        if (bound != kNoValue && !task_.values.equal(x, bound)) continue;
         any = true;
         env[c.slot.index()] = x;
         walk(o, ci + 1, inst, g, fixed, yield);
       }
-      env[c.slot.index()] = kNoValue;
-      if (!any) {
+      env[c.slot.index()] = bound;
+      if (!any && bound == kNoValue) {
         if (ev.not_applicable()) return;
         const std::string& note = ev.empty_note();
         // A PDDL action's equalities are translated to `exists _eqN`.
@@ -263,8 +267,19 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       if (!ground(c.lit, env, g, &l)) return reject(o, "a precondition could not be evaluated");
       if (task_.is_static(l.atom)) {
         // Constant for the whole run: it holds now and always, or never.
-        if (!task_.holds(l, world_)) return reject_never(o, l);
-        return walk(o, ci + 1, inst, g, fixed, yield);
+        if (task_.holds(l, world_)) return walk(o, ci + 1, inst, g, fixed, yield);
+        if (!o.wide || !c.when_target) return reject_never(o, l);
+        // A wide operator's target that never happens in this instance,
+        // which stands for the action's other effects: the target's
+        // condition becomes one that never holds (the target and its negation).
+        const Lit off{inst.target.atom, inst.target.value == kTrue ? kFalse : kTrue};
+        inst.pres.emplace_back(c.level, inst.target);
+        inst.pres.emplace_back(c.level, off);
+        inst.target_when += 2;
+        walk(o, ci + 1, inst, g, fixed, yield);
+        inst.target_when -= 2;
+        inst.pres.resize(inst.pres.size() - 2);
+        return;
       }
       inst.pres.emplace_back(c.level, l);
       inst.target_when += c.when_target;
@@ -454,11 +469,16 @@ void Instantiator::instances_by_effect(ir::OperatorId op, Lit lit, const Goal& g
     inst.op = op;
     inst.env.assign(o.slots.size(), kNoValue);
     if (!unify(o, c.lit, lit, inst.env)) continue;
+    // What this binding enumerates was enumerated before: every binding
+    // of the parameters it leaves free is in `walked` already.
+    if (!walked->insert(inst.env).second) continue;
+    bool free = false;
+    for (uint32_t s = 0; s < o.num_params; ++s) free = free || inst.env[s] == kNoValue;
     // The parameters the effect leaves free range over their types.
     std::function<void(uint32_t)> bind = [&](uint32_t s) {
       if (s == o.num_params) {
         Lit target;
-        if (!walked->insert(inst.env).second || !ground(o.target, inst.env, g, &target)) return;
+        if ((free && !walked->insert(inst.env).second) || !ground(o.target, inst.env, g, &target)) return;
         inst.target = target;
         return walk(o, 0, inst, g, false, yield);
       }

@@ -255,9 +255,7 @@ goal Done() = true and Link(r1, r2) = true
 TEST(NoPlan, AForallEffectMatchesOneValueInEveryPlaceOfItsVariable) {
   for (Direction d : {Direction::kProgression, Direction::kRegression}) {
     Fixture f(kForall, kForallProblem);
-    HpnOptions o;
-    o.direction = d;
-    RunResult r = run_hpn(*f.task, f.world, o);
+    RunResult r = f.run(d);
     ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
     EXPECT_EQ(f.prims(r), std::vector<std::string>{"reset()"});
     ir::FluentId link = f.fluent("Link"), owner = f.fluent("Owner");

@@ -58,6 +58,12 @@ struct Fixture {
     for (const auto& s : r.steps) out.push_back(step_call(*task, s) + (s.ok ? "" : " [failed]"));
     return out;
   }
+  // A run with the default options but the search's direction.
+  RunResult run(Direction d) {
+    HpnOptions o;
+    o.direction = d;
+    return run_hpn(*task, world, o);
+  }
 };
 
 // STRIPS gripper (IPC 1998), for the tests on ground PDDL tasks.

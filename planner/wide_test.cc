@@ -84,5 +84,28 @@ TEST(Wide, AClosedBoxGivesNoPlan) {
   EXPECT_EQ(r.status, Outcome::kNoPlan) << r.explanation;
 }
 
+// `visit ?d` finishes the planes scheduled that day: 70 adds under a static
+// condition and a delete, 71 effects. Its target, done(p1), happens on d1
+// only; visit(d2) stands for its other effects (without that, the instance
+// was rejected and the goal had no plan).
+const char* kVisits = R"((define (domain visits) (:requirements :adl) (:types day plane)
+  (:predicates (today ?d - day) (sched ?p - plane ?d - day) (done ?p - plane))
+  (:action visit :parameters (?d - day) :precondition (today ?d)
+    :effect (and (not (today ?d)) (forall (?p - plane) (when (sched ?p ?d) (done ?p)))))))";
+
+TEST(Wide, AnInstanceWhoseTargetNeverHappensStandsForTheOthers) {
+  std::string objects, init;
+  for (int i = 1; i <= 70; ++i) objects += " p" + std::to_string(i);
+  const std::string p =
+      "(define (problem v) (:domain visits) (:objects d1 d2 - day" + objects +
+      " - plane) (:init (today d1) (today d2) (sched p1 d1) (sched p2 d2)) (:goal (done p2)))";
+  for (auto d : {Direction::kProgression, Direction::kRegression}) {
+    Fixture f(kVisits, p);
+    RunResult r = f.run(d);
+    ASSERT_EQ(r.status, Outcome::kSolved) << r.explanation;
+    EXPECT_EQ(f.prims(r), (std::vector<std::string>{"visit(d2)"}));
+  }
+}
+
 }  // namespace
 }  // namespace hpn::planner

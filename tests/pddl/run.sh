@@ -123,6 +123,13 @@ code=$?
 ms=$(( ($(date +%s%N) - start) / 1000000 ))
 if [ "$code" -eq 5 ] && [ "$ms" -lt 10000 ] && grep -q "the time limit was reached" "$tmp/werr"; then pass=$((pass + 1));
 else fail=$((fail + 1)); echo "FAIL: --timeout 1 during instantiation: exit $code after $ms ms: $(tail -1 "$tmp/werr")"; fi
+# --timeout counts from when the command began: with none left, the run ends
+# while the input is translated, as a `limit` (exit 5) that says so (E0811).
+"$hpn" solve "$here/wide-domain.pddl" "$here/wide-p1.pddl" --timeout 0 > "$tmp/tout" 2> "$tmp/terr"
+code=$?
+if [ "$code" -eq 5 ] && grep -q "^limit: .*expansions=0" "$tmp/tout" &&
+   grep -q "time limit (--timeout) was reached while translating" "$tmp/terr"; then pass=$((pass + 1));
+else fail=$((fail + 1)); echo "FAIL: --timeout 0 while translating: exit $code: $(cat "$tmp/tout" "$tmp/terr")"; fi
 
 # Round trip: export an .hpn example, solve the PDDL, validate in the original.
 for pair in blocks/domain.hpn:blocks/problem.hpn blocks/domain.hpn:blocks/tower4.hpn blocks/blocks_hier.hpn:blocks/undo_hier.hpn \
