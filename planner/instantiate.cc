@@ -472,13 +472,13 @@ void Instantiator::instances_by_effect(ir::OperatorId op, Lit lit, const Goal& g
     // What this binding enumerates was enumerated before: every binding
     // of the parameters it leaves free is in `walked` already.
     if (!walked->insert(inst.env).second) continue;
-    bool free = false;
-    for (uint32_t s = 0; s < o.num_params; ++s) free = free || inst.env[s] == kNoValue;
+    bool any_free = false;
+    for (uint32_t s = 0; s < o.num_params; ++s) any_free = any_free || inst.env[s] == kNoValue;
     // The parameters the effect leaves free range over their types.
     std::function<void(uint32_t)> bind = [&](uint32_t s) {
       if (s == o.num_params) {
         Lit target;
-        if ((free && !walked->insert(inst.env).second) || !ground(o.target, inst.env, g, &target)) return;
+        if ((any_free && !walked->insert(inst.env).second) || !ground(o.target, inst.env, g, &target)) return;
         inst.target = target;
         return walk(o, 0, inst, g, false, yield);
       }
