@@ -85,6 +85,15 @@ bool grounds_completely(const Task& task, const World& world) {
 bool ground(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,
             GroundTask* out, const GroundLimits& limits) {
   GroundTask& t = *out;
+  // Instances are kept as PDDL applies them, also where regression could
+  // not use them (Instantiator::set_grounding), for the whole call.
+  struct Grounding {
+    Instantiator& inst;
+    explicit Grounding(Instantiator& i) : inst(i) { inst.set_grounding(true); }
+    ~Grounding() { inst.set_grounding(false); }
+    Grounding(const Grounding&) = delete;
+    Grounding& operator=(const Grounding&) = delete;
+  } grounding(instances.instantiator());
   auto fact = [&](uint64_t lit) {
     auto [it, fresh] = t.index.try_emplace(lit, static_cast<uint32_t>(t.facts.size()));
     if (fresh) {

@@ -425,10 +425,25 @@ Instantiator::Settled Instantiator::settle_effects(const StepInstance& inst, Ste
   std::vector<bool> lost(fx.size(), false);
   bool any = false;
   for (size_t i = 0; i < fx.size(); ++i) {
+    // PDDL: a delete target that always happens, with a conditional add of
+    // its own atom, happens where the add's condition fails: with one
+    // literal, the target is conditional on its negation; with more, the
+    // ground task applies PDDL's rule as it is (grounding), and regression
+    // cannot use the step for the target.
+    if (adds_win && inst.target_when == 0 && inst.target.value == kFalse && fx[i].value == kTrue &&
+        !fx[i].when.empty() && ground_effect(fx[i]) && same_atom(fx[i], target.fluent, target.args)) {
+      const Lit d = fx[i].when[0];
+      if (fx[i].when.size() == 1 && (d.value == kTrue || d.value == kFalse)) {
+        also_when.push_back(Lit{d.atom, d.value == kTrue ? kFalse : kTrue});
+        continue;
+      }
+      if (grounding_) continue;
+      return Settled::kUndone;
+    }
     lost[i] = loses(i);
     any = any || lost[i];
-    // PDDL: a delete target with an add of its own atom does not achieve it
-    // (a conditional add: not for sure, which regression cannot use).
+    // PDDL: a delete target with an unconditional add of its own atom does
+    // not achieve it.
     if (lost[i] && adds_win && inst.target.value == kFalse && fx[i].value == kTrue &&
         same_atom(fx[i], target.fluent, target.args)) {
       return Settled::kUndone;

@@ -102,6 +102,9 @@ class Instantiator {
   void apply_effects(const StepInstance& inst, Store& store);
 
   Task& task() const { return task_; }
+  // While grounding (grounding.h), an instance whose effects the ground task
+  // applies by PDDL's rule is kept as it is where regression could not use it.
+  void set_grounding(bool on) { grounding_ = on; }
 
   bool effect_matches(const EffectPattern& e, AtomId atom) const;
   // The value a matching pattern gives `atom` (its own argument, for a
@@ -146,6 +149,7 @@ class Instantiator {
   // (planner/eval.h), which tells suggesters that the plan chooses every
   // step now, for states it has not seen.
   bool flat_start_;
+  bool grounding_ = false;
   std::vector<uint64_t> scratch_, scratch_pres_;  // preimage literals, reused
 };
 

@@ -302,5 +302,40 @@ TEST(NoPlan, ProgressionReportsARootGoalAgainstAConflict) {
   EXPECT_NE(all.find("the goal is inconsistent"), std::string::npos) << all;
 }
 
+// A delete that always happens beside a conditional add of its own atom:
+// the delete holds afterwards where the add's condition fails (PDDL: adds
+// win). Once a false no-plan: the step was rejected as one whose add keeps
+// its target from holding, in grounding too.
+std::string reset_domain(const std::string& condition) {
+  return "(define (domain condadd) (:requirements :strips :typing :conditional-effects) (:types item)"
+         " (:constants a - item) (:predicates (lit ?x - item) (ready ?x - item) (other ?x - item))"
+         " (:action reset :parameters () :effect (and (not (lit a)) (when " +
+         condition +
+         " (lit a))))"
+         " (:action prepare :parameters (?x - item) :effect (and (ready ?x) (other ?x))))";
+}
+
+TEST(NoPlan, ADeleteHappensWhereAConditionalAddOfItsAtomDoesNot) {
+  const std::string p =
+      "(define (problem p1) (:domain condadd) (:objects b - item) (:init (lit a))"
+      " (:goal (not (lit a))))";
+  for (const char* condition : {"(ready a)", "(and (ready a) (other a))"}) {
+    for (Direction d : {Direction::kProgression, Direction::kRegression}) {
+      Fixture f(reset_domain(condition), p);
+      RunResult r = f.run(d);
+      ASSERT_EQ(r.status, Outcome::kSolved) << condition << ": " << r.explanation;
+      EXPECT_EQ(f.prims(r), std::vector<std::string>{"reset()"}) << condition;
+    }
+  }
+  // Ready from the start, and nothing undoes it: the add always wins.
+  const std::string ready =
+      "(define (problem p2) (:domain condadd) (:objects b - item)"
+      " (:init (lit a) (ready a) (other a)) (:goal (not (lit a))))";
+  for (Direction d : {Direction::kProgression, Direction::kRegression}) {
+    Fixture f(reset_domain("(ready a)"), ready);
+    EXPECT_EQ(f.run(d).status, Outcome::kNoPlan);
+  }
+}
+
 }  // namespace
 }  // namespace hpn::planner
