@@ -45,13 +45,6 @@ bool write_file(const std::string& path, const std::string& text) {
   return static_cast<bool>(out);
 }
 
-bool timed_out(const frontend::DiagEngine& diags) {
-  for (const auto& d : diags.diagnostics()) {
-    if (d.kind == frontend::DiagKind::TimeLimit) return true;
-  }
-  return false;
-}
-
 int exit_code(planner::Outcome o) {
   switch (o) {
     case planner::Outcome::kSolved: return kExitOk;
@@ -76,6 +69,10 @@ bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* e
   return false;
 }
 
+// What a run leaves for the system to reclaim (SolveHooks::keep_at_exit),
+// held by a global so leak checkers see it reachable.
+stdlib::Pipeline* kept_at_exit = nullptr;
+
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks) {
   const auto began = planner::Clock::now();  // --timeout counts from here (docs/cli.md)
   SolveOutput r;
@@ -88,7 +85,15 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     }
     ext = &own;
   }
-  stdlib::Pipeline p(ctx.stdlib_dir);
+  auto owned = std::make_unique<stdlib::Pipeline>(ctx.stdlib_dir);
+  stdlib::Pipeline& p = *owned;
+  struct Keep {
+    std::unique_ptr<stdlib::Pipeline>& owned;
+    bool keep;
+    ~Keep() {
+      if (keep) kept_at_exit = owned.release();
+    }
+  } keep{owned, hooks.keep_at_exit};
   p.set_extensions(ext);
   p.compilation().set_deadline(began + std::chrono::duration_cast<planner::Clock::duration>(
                                            std::chrono::duration<double>(std::min(o.timeout, 1e7))));
@@ -105,7 +110,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     r.err = p.errors();
     fill_diagnostics();
     r.code = kExitInputError;
-    if (timed_out(p.diags())) {
+    if (p.diags().has(frontend::DiagKind::TimeLimit)) {
       // --timeout ended the run while the input was read: a limit, as in a search.
       r.code = kExitLimit;
       const nlohmann::ordered_json stats = {{"problems", 0}, {"longest", 0},    {"steps", 0},
@@ -186,7 +191,9 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
 }
 
 int run_solve(const Context& ctx, const SolveOptions& o) {
-  SolveOutput r = solve_to_strings(ctx, o);
+  SolveHooks hooks;
+  hooks.keep_at_exit = true;
+  SolveOutput r = solve_to_strings(ctx, o, hooks);
   std::cout << r.out;
   std::cerr << r.err;
   return r.code;

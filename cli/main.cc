@@ -2,6 +2,9 @@
 // the subcommands of docs/cli.md. Usage errors exit 2.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "cli/commands.h"
 #include "cli/numeric_option.h"
@@ -144,6 +147,12 @@ int run(int argc, char** argv) {
 // Anything thrown past the commands (out of memory, a library's exception)
 // is reported as an internal error, never an abort.
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // No fastbins: what a large grounding frees is merged as it is freed, not
+  // all at once by a later allocation (0.3 s for a 1 GB grounding, past
+  // --timeout); searches measured as fast either way (docs/results.md).
+  mallopt(M_MXFAST, 0);
+#endif
   try {
     return run(argc, argv);
   } catch (const std::bad_alloc&) {

@@ -23,6 +23,10 @@ struct SolveHooks {
   stdlib::WorldFactory world;                      // empty: hpn's own worlds
   bool texts = false;                              // o.domain and o.problem are source text, not paths
   std::function<void(const ir::Module&, planner::Task&)> on_task;  // once the task is made
+  // The process ends right after: what the run built is left for the
+  // system to reclaim, not freed piece by piece (which takes a tenth of a
+  // large grounding's time, past --timeout), as clang leaves its ASTs.
+  bool keep_at_exit = false;
 };
 
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks = {});

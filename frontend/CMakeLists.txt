@@ -9,7 +9,7 @@ target_compile_definitions(hpn_frontend PRIVATE HPN_SOURCE_STDLIB="${HPN_SOURCE_
 
 if(BUILD_TESTING)
   add_executable(frontend_test lexer_test.cc parser_test.cc lower_test.cc format_test.cc pddl_test.cc pddl_types_test.cc
-    pddl_when_test.cc pddl_derived_test.cc)
+    pddl_when_test.cc pddl_derived_test.cc deadline_test.cc)
   target_link_libraries(frontend_test PRIVATE hpn_frontend GTest::gtest_main)
   gtest_discover_tests(frontend_test DISCOVERY_TIMEOUT 60)
 endif()

@@ -147,8 +147,9 @@ const ast::File* Compilation::load(const std::string& path, ir::SourceLoc from) 
 }
 
 ast::File Compilation::parse_any(uint32_t index) {
-  if (!pddl::looks_like_pddl(sources_.file(index).text)) return parse_file(sources_, index, diags_);
-  pddl_files_.push_back(pddl::parse(sources_, index, diags_));
+  if (!pddl::looks_like_pddl(sources_.file(index).text))
+    return parse_file(sources_, index, diags_, deadline_);
+  pddl_files_.push_back(pddl::parse(sources_, index, diags_, deadline_));
   ast::File f;
   f.file = index;
   f.pddl = static_cast<int>(pddl_files_.size() - 1);
@@ -243,6 +244,7 @@ ir::SourceLoc Compilation::header_loc(const ast::File& f) const {
 
 bool Compilation::compile_files(const ast::File* d, const ast::File* p, const std::string& domain_path,
                                 const std::string& problem_path) {
+  if (diags_.has(DiagKind::TimeLimit)) return false;  // a file was not read to its end
   if (d && d->kind == ast::File::kProblem) {
     diags_.report(DiagKind::WrongFileKind, header_loc(*d), {"domain", domain_path, "problem"});
     d = nullptr;
@@ -293,9 +295,7 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
                     tp ? &tp->problem : nullptr, diags_, deadline_);
     d = domain_ast_ = &td;
     if (p) p = problem_ast_ = tp;
-    for (const auto& diag : diags_.diagnostics()) {
-      if (diag.kind == DiagKind::TimeLimit) return false;  // what was translated is incomplete
-    }
+    if (diags_.has(DiagKind::TimeLimit)) return false;  // what was translated is incomplete
   }
   LowerInput in;
   std::vector<std::string> stack;

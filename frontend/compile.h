@@ -49,9 +49,10 @@ class Compilation {
   // declaration of the same name takes precedence.
   void add_registered(const std::string& origin, const std::string& builtin_lines);
 
-  // Past `t` (hpn solve's --timeout, counted from when it began) the
-  // translation of PDDL and the lowering stop with E0811. Call before compile().
+  // Past `t` (hpn solve's --timeout, counted from when it began) reading
+  // PDDL, its translation and the lowering stop with E0811. Call before compile().
   void set_deadline(std::chrono::steady_clock::time_point t) { deadline_ = t; }
+  std::chrono::steady_clock::time_point deadline() const { return deadline_; }
 
   SourceManager& sources() { return sources_; }
   const SourceManager& sources() const { return sources_; }

@@ -74,6 +74,10 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
   return s.empty() ? "" : "; did you mean '" + s + "'?";
 }
 
+bool DiagEngine::has(DiagKind kind) const {
+  return std::any_of(diags_.begin(), diags_.end(), [&](const Diagnostic& d) { return d.kind == kind; });
+}
+
 void DiagEngine::report(DiagKind kind, ir::SourceLoc loc, const std::vector<std::string>& args) {
   const DiagInfo& info = diag_info(kind);
   if (loc.is_nowhere()) {

@@ -48,6 +48,7 @@ class DiagEngine {
   int error_count() const { return errors_; }
   int warning_count() const { return warnings_; }
   bool has_errors() const { return errors_ > 0; }
+  bool has(DiagKind kind) const;  // was one of this kind reported?
   // True once the file has hit the cap; parsers use it to stop early.
   bool file_saturated(uint32_t file) const;
   // Sort by file, then position, and drop exact duplicates.

@@ -116,7 +116,8 @@ const char* tok_spelling(Tok t) {
   return "token";
 }
 
-std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments) {
+std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments,
+                       ir::Deadline* deadline) {
   const std::string& src = sm.file(file).text;
   const auto* bytes = reinterpret_cast<const unsigned char*>(src.data());
   const auto* end = bytes + src.size();
@@ -149,6 +150,10 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags
   }
 
   while (i < src.size() && !diags.file_saturated(file)) {
+    if (deadline && deadline->passed()) {
+      diags.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + sm.file(file).path});
+      break;
+    }
     char c = src[i];
     if (c == '\n') {
       ++newlines;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "frontend/diagnostics.h"
+#include "ir/deadline.h"
 
 namespace hpn::frontend {
 
@@ -87,6 +88,8 @@ struct Token {
 };
 
 // Lexes `file` (an index into `sm`). Comments are kept only if `keep_comments`.
-std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments = false);
+// Past `deadline` (hpn solve's --timeout) it stops with E0811.
+std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments = false,
+                       ir::Deadline* deadline = nullptr);
 
 }  // namespace hpn::frontend

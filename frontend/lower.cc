@@ -16,7 +16,7 @@ using ir::ExprKind;
 using ir::TypeKind;
 
 Lowerer::Lowerer(const LowerInput& in, DiagEngine& diags, ir::Module& m)
-    : in_(in), diags_(diags), m_(m), sm_(in.sources) {
+    : in_(in), diags_(diags), m_(m), deadline_(in.deadline), sm_(in.sources) {
   t_unknown_ = m_.types.unknown();
   t_bool_ = m_.types.get(TypeKind::kBool);
   t_int_ = m_.types.get(TypeKind::kInt);
@@ -67,7 +67,7 @@ bool Lowerer::run() {
   collect_problem_names();
   lower_conflicts();
   lower_operators();
-  if (has_problem_) lower_problem();
+  if (has_problem_ && !out_of_time_) lower_problem();
   // The pass that needs the world.
   if (has_problem_ && in_.problem->has_world) bind_primitives(/*declared_only=*/false);
   if (has_problem_ && !in_.problem->has_world) {
@@ -294,13 +294,18 @@ void Lowerer::lower_conflicts() {
 void Lowerer::lower_operators() {
   for (const auto* d : in_.domain_parts) {
     for (const auto& o : d->operators) {
-      if (std::chrono::steady_clock::now() > in_.deadline) {
-        diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"compiling the domain's operators"});
-        return;
-      }
+      if (out_of_time("compiling the domain's operators")) return;
       lower_operator(o);
     }
   }
+}
+
+bool Lowerer::out_of_time(const char* what, bool often) {
+  if (!out_of_time_ && (often ? deadline_.passed() : deadline_.passed_now())) {
+    diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {what});
+    out_of_time_ = true;
+  }
+  return out_of_time_;
 }
 
 namespace {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "frontend/lower.h"
+#include "ir/deadline.h"
 
 namespace hpn::frontend {
 
@@ -86,11 +87,16 @@ class Lowerer {
   std::string tname(ir::TypeRef t) const { return m_.type_name(t); }
   const GlobalName* global(const std::string& name) const;
   uint32_t line_of(ir::SourceLoc l) const;
+  // Past in_.deadline: reported once (E0811); lowering stops. `often`: in a
+  // loop over small items, where the clock is read now and then.
+  bool out_of_time(const char* what, bool often = false);
 
  public:
   const LowerInput& in_;
   DiagEngine& diags_;
   ir::Module& m_;
+  ir::Deadline deadline_;
+  bool out_of_time_ = false;
   ir::TypeHierarchy th_;
   // Entity types whose ancestry is in error (an unknown parent, a cycle): they
   // lower to `unknown`, so uses of them are not checked against a guess.

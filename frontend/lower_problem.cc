@@ -283,6 +283,7 @@ void Lowerer::lower_problem() {
   std::set<uint32_t> named_in_init;
   bool init_names_unknown = false;
   for (const auto& l : p.init) {
+    if (out_of_time("compiling the problem's init", true)) return;
     const GlobalName* g = global(l.fluent);
     if (g && g->kind == GlobalName::kFluent)
       named_in_init.insert(g->index);
@@ -302,12 +303,14 @@ void Lowerer::lower_problem() {
     if (lit.fluent.valid() && diags_.error_count() == before) m_.problem.goal.push_back(std::move(lit));
   }
   for (const auto& a : p.axioms) {
+    if (out_of_time("compiling the derived predicates' rules", true)) return;
     ir::Axiom out;
     out.head = lower_literal(a.head, s);
     for (const auto& l : a.body) out.body.push_back(lower_literal(l, s));
     out.stratum = a.stratum;
     m_.problem.axioms.push_back(std::move(out));
   }
+  if (out_of_time("compiling the problem")) return;
   check_initialisation(named_in_init, init_names_unknown);
   // A PDDL goal at odds with itself or with an invariant the translation
   // found is a problem without a plan (the planner says so, exit 3), not an

@@ -9,12 +9,17 @@ struct Abort {};        // nesting limit: stop parsing the file
 
 class Parser {
  public:
-  Parser(const SourceManager& sm, uint32_t file, DiagEngine& diags)
-      : file_(file), diags_(diags), toks_(lex(sm, file, diags)) {}
+  Parser(const SourceManager& sm, uint32_t file, DiagEngine& diags, ir::Deadline deadline)
+      : file_(file),
+        path_(sm.file(file).path),
+        diags_(diags),
+        deadline_(deadline),
+        toks_(lex(sm, file, diags, false, &deadline_)) {}
 
   ast::File run() {
     ast::File f;
     f.file = file_;
+    if (diags_.has(DiagKind::TimeLimit)) return f;  // lexing stopped
     try {
       if (at(Tok::kEof)) {
         if (!diags_.has_errors()) diags_.report(DiagKind::EmptyFile, loc_of(cur()));
@@ -735,6 +740,10 @@ class Parser {
 
   void parse_literal_list(std::vector<ast::Literal>& out) {
     do {
+      if (deadline_.passed()) {
+        diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
+        throw Abort{};
+      }
       out.push_back(parse_literal());
     } while (accept(Tok::kComma) || accept(Tok::kAnd));
   }
@@ -966,7 +975,9 @@ class Parser {
   }
 
   uint32_t file_;
+  const std::string& path_;
   DiagEngine& diags_;
+  ir::Deadline deadline_;
   std::vector<Token> toks_;
   size_t pos_ = 0;
   int depth_ = 0;
@@ -975,8 +986,9 @@ class Parser {
 
 }  // namespace
 
-ast::File parse_file(const SourceManager& sm, uint32_t file, DiagEngine& diags) {
-  Parser p(sm, file, diags);
+ast::File parse_file(const SourceManager& sm, uint32_t file, DiagEngine& diags,
+                     std::chrono::steady_clock::time_point deadline) {
+  Parser p(sm, file, diags, ir::Deadline(deadline));
   return p.run();
 }
 

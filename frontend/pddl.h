@@ -149,7 +149,9 @@ struct File {
 // Does this text look like PDDL (its first token is '(')?
 bool looks_like_pddl(const std::string& text);
 
-File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags);
+// Past `deadline` (hpn solve's --timeout) it stops with E0811.
+File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags,
+           std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 // The .hpn AST of a PDDL domain (and problem: constants become objects, and
 // invariants the initial state breaks are dropped).

@@ -9,6 +9,7 @@
 #include "frontend/parser.h"
 #include "frontend/pddl.h"
 #include "frontend/pddl_types.h"
+#include "ir/deadline.h"
 #include "ir/symbols.h"
 
 namespace hpn::frontend::pddl {
@@ -25,8 +26,8 @@ struct Failed {};
 
 class Reader {
  public:
-  Reader(const SourceManager& sm, uint32_t file, DiagEngine& d)
-      : src_(sm.file(file).text), file_(file), d_(d) {}
+  Reader(const SourceManager& sm, uint32_t file, DiagEngine& d, ir::Deadline* deadline)
+      : src_(sm.file(file).text), path_(sm.file(file).path), file_(file), d_(d), deadline_(*deadline) {}
 
   std::unique_ptr<Node> read() {
     auto root = std::make_unique<Node>();
@@ -35,6 +36,10 @@ class Reader {
     while (true) {
       skip();
       if (i_ >= src_.size()) break;
+      if (deadline_.passed()) {
+        d_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
+        throw Failed{};
+      }
       char c = src_[i_];
       if (c == '(') {
         if (stack.size() > static_cast<size_t>(kMaxNesting)) {
@@ -101,14 +106,17 @@ class Reader {
                                static_cast<uint32_t>(std::max<size_t>(1, len)));
   }
   const std::string& src_;
+  const std::string& path_;
   uint32_t file_;
   DiagEngine& d_;
+  ir::Deadline& deadline_;
   size_t i_ = 0;
 };
 
 class Interpreter {
  public:
-  explicit Interpreter(DiagEngine& d) : d_(d) {}
+  Interpreter(DiagEngine& d, ir::Deadline* deadline, const std::string& path)
+      : d_(d), deadline_(*deadline), path_(path) {}
 
   [[noreturn]] void expected(const Node& at, const std::string& what) {
     d_.report(DiagKind::Expected, at.loc, {what, at.list ? "a list" : "'" + at.text + "'"});
@@ -445,6 +453,10 @@ class Interpreter {
         for (auto& o : typed_list(sec, 1, false)) p->objects.push_back(o);
       } else if (key == ":init") {
         for (size_t j = 1; j < sec.kids.size(); ++j) {
+          if (deadline_.passed()) {
+            d_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
+            throw Failed{};
+          }
           const Node& a = list(*sec.kids[j], "an atom");
           if (!a.kids.empty() && !a.kids[0]->list && a.kids[0]->text == "=") {
             if (a.kids.size() != 3) expected(a, "(= (FUNCTION ARGS) NUMBER)");
@@ -469,6 +481,8 @@ class Interpreter {
 
  private:
   DiagEngine& d_;
+  ir::Deadline& deadline_;
+  const std::string& path_;
 };
 
 }  // namespace
@@ -486,16 +500,18 @@ bool looks_like_pddl(const std::string& text) {
   return false;
 }
 
-File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags) {
+File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags,
+           std::chrono::steady_clock::time_point deadline) {
   File f;
+  ir::Deadline limit(deadline);
   try {
-    auto root = Reader(sm, file, diags).read();
+    auto root = Reader(sm, file, diags, &limit).read();
     if (root->kids.empty()) {
       diags.report(DiagKind::EmptyFile, ir::SourceLoc::make(file, 0, 1));
       return f;
     }
     const Node& def = *root->kids[0];
-    Interpreter in(diags);
+    Interpreter in(diags, &limit, sm.file(file).path);
     if (!def.list || def.kids.size() < 2 || def.kids[0]->list || def.kids[0]->text != "define" ||
         !def.kids[1]->list || def.kids[1]->kids.size() != 2) {
       in.expected(def, "(define (domain NAME) ...) or (define (problem NAME) ...)");

@@ -12,6 +12,7 @@
 #include "frontend/pddl_formula.h"
 #include "frontend/pddl_invariants.h"
 #include "frontend/pddl_types.h"
+#include "ir/deadline.h"
 
 namespace hpn::frontend::pddl {
 namespace {
@@ -42,7 +43,10 @@ class Translator {
     if (p) {
       has_problem_ = true;
       for (const auto& o : p->objects) objects_.emplace(o.name, o.type);
-      for (const auto& a : p->init) init_.insert(ground_text(a));
+      for (const auto& a : p->init) {
+        if (out_of_time("translating the PDDL problem's init", true)) break;
+        init_.insert(ground_text(a));
+      }
     }
   }
 
@@ -899,6 +903,7 @@ class Translator {
     for (const auto& c : d_.constants) add_object(c);
     for (const auto& o : p.objects) add_object(o);
     for (const auto& a : p.init) {
+      if (out_of_time("translating the PDDL problem's init", true)) return;
       if (check_atom(a, nullptr)) out->init.push_back(to_literal(a, false));
     }
     if (uses_eq_) {
@@ -949,24 +954,26 @@ class Translator {
     out->goal.push_back(to_literal(reached.atom, false));
   }
 
+  // Past the deadline: reported once (E0811), and the translation stops.
+  // `often`: in a loop over small items, where the clock is read now and then.
+  bool out_of_time(const char* what, bool often = false) {
+    if (!out_of_time_ && (often ? deadline_.passed() : deadline_.passed_now())) {
+      diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {what});
+      out_of_time_ = true;
+    }
+    return out_of_time_;
+  }
+
  private:
   const Domain& d_;
   DiagEngine& diags_;
-  std::chrono::steady_clock::time_point deadline_;
+  ir::Deadline deadline_;
   TypeTable types_;
   std::map<std::string, std::string> objects_;  // constants and the problem's objects, with their types
   std::set<std::string> init_;                  // the problem's initial atoms, "(p a b)"
   bool has_problem_ = false;
   size_t effect_clauses_ = 0;  // written so far, against kMaxEffectClauses
   bool out_of_time_ = false;
-  // Past the deadline: reported once (E0811), and the translation stops.
-  bool out_of_time(const char* what) {
-    if (!out_of_time_ && std::chrono::steady_clock::now() > deadline_) {
-      diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {what});
-      out_of_time_ = true;
-    }
-    return out_of_time_;
-  }
   bool too_many_effects_ = false;
   bool uses_eq_ = false;
   std::vector<Predicate> lifted_preds_;  // fresh derived predicates of conditions too large (`_condN`)
@@ -990,9 +997,11 @@ void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::
   Invariants inv(d);
   std::vector<Group> groups;
   for (auto& g : inv.monotone_groups()) {
+    if (t.out_of_time("checking the invariants in the PDDL problem's init")) return;
     if (inv.holds_in(g, p->init)) groups.push_back(std::move(g));
   }
   t.problem(*p, out_domain, out_problem);
+  if (t.out_of_time("translating the PDDL problem")) return;
   inv.conflicts(Invariants::maximal(groups), out_domain);
 }
 

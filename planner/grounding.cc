@@ -2,6 +2,7 @@
 #include "planner/grounding.h"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <set>
 
@@ -94,6 +95,21 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
     Grounding(const Grounding&) = delete;
     Grounding& operator=(const Grounding&) = delete;
   } grounding(instances.instantiator());
+  // What grounding builds, it frees again when cut short, and freeing takes
+  // up to a tenth of the time building took: it stops that much earlier, so
+  // the call still ends by its deadline (docs/planner.md, Limits).
+  struct Margin {
+    Task& task;
+    std::chrono::steady_clock::time_point deadline;
+    explicit Margin(Task& tk) : task(tk), deadline(tk.state.deadline) {
+      auto now = std::chrono::steady_clock::now();
+      if (deadline > now && deadline != std::chrono::steady_clock::time_point::max())
+        task.state.deadline = now + (deadline - now) * 10 / 11;
+    }
+    ~Margin() { task.state.deadline = deadline; }
+    Margin(const Margin&) = delete;
+    Margin& operator=(const Margin&) = delete;
+  } margin(task);
   auto fact = [&](uint64_t lit) {
     auto [it, fresh] = t.index.try_emplace(lit, static_cast<uint32_t>(t.facts.size()));
     if (fresh) {

@@ -475,5 +475,16 @@ TEST(Hpn, TheTimeoutCountsFromWhenTheCommandBegan) {
   EXPECT_EQ(run_hpn(*g.task, g.world, o).status, Outcome::kSolved);
 }
 
+// Past its deadline a task stops reading the problem's init and says so:
+// the pipeline reports E0811 rather than planning from part of a state.
+TEST(Hpn, ATaskBuiltPastItsDeadlineIsIncomplete) {
+  Fixture f(kBlocks, kSussman);
+  Task late(f.c.module(), Clock::now() - std::chrono::seconds(1));
+  EXPECT_TRUE(late.incomplete);
+  Task in_time(f.c.module(), Clock::now() + std::chrono::seconds(60));
+  EXPECT_FALSE(in_time.incomplete);
+  EXPECT_FALSE(f.task->incomplete);
+}
+
 }  // namespace
 }  // namespace hpn::planner

@@ -128,6 +128,12 @@ PlanResult plan_once(Task& task, World& world, const Goal& root, const Levels& l
         (r.status != PlanStatus::kNoPlan || grounds_completely(task, world))) {
       return r;
     }
+    // Grounding ran out of time: no time is left to regress in.
+    if (task.state.cut == Task::RunState::Cut::kTime) {
+      r = PlanResult{};
+      r.status = PlanStatus::kNoPlan;  // made a limit by timed_out_is_no_verdict
+      return r;
+    }
   }
   PlanResult r = regression_plan(task, world, root, levels, limits);
   // Regression through conditional effects misses some plans (an effect it

@@ -1,11 +1,14 @@
 // Building the run-time task from a module, and the queries on it.
 #include "planner/task.h"
 
+#include "ir/deadline.h"
 #include "planner/eval.h"
 
 namespace hpn::planner {
 
-Task::Task(const ir::Module& m) : hierarchy_(m.hierarchy()), module(m) {
+Task::Task(const ir::Module& m, std::chrono::steady_clock::time_point deadline)
+    : hierarchy_(m.hierarchy()), module(m) {
+  ir::Deadline limit(deadline);
   for (size_t i = 0; i < m.problem.objects.size(); ++i) {
     Value v = Value::of(VKind::kEntity);
     v.i = static_cast<int64_t>(i);
@@ -53,6 +56,10 @@ Task::Task(const ir::Module& m) : hierarchy_(m.hierarchy()), module(m) {
     return true;
   };
   for (const auto& l : m.problem.init) {
+    if (limit.passed()) {
+      incomplete_ = true;
+      return;
+    }
     Lit lit;
     if (ground(l, &lit))
       state.store.set(lit.atom, lit.value);
@@ -67,6 +74,10 @@ Task::Task(const ir::Module& m) : hierarchy_(m.hierarchy()), module(m) {
       init_errors_.push_back({l.loc, "cannot evaluate this goal literal"});
   }
   for (const auto& a : m.problem.axioms) {
+    if (limit.passed()) {
+      incomplete_ = true;
+      return;
+    }
     GroundAxiom g;
     Lit head;
     bool ok = ground(a.head, &head);
@@ -82,6 +93,10 @@ Task::Task(const ir::Module& m) : hierarchy_(m.hierarchy()), module(m) {
     g.head = head.atom;
     g.stratum = a.stratum;
     axioms_.add(std::move(g));
+  }
+  if (limit.passed_now()) {
+    incomplete_ = true;
+    return;
   }
   if (!axioms_.empty()) axioms_.derive(state.store);
 }

@@ -27,7 +27,10 @@ namespace hpn::planner {
 
 class Task {
  public:
-  explicit Task(const ir::Module& m);
+  // Past `deadline` (hpn solve's --timeout) it stops reading the problem's
+  // init: `incomplete` says so, and the task is not to be planned with.
+  explicit Task(const ir::Module& m, std::chrono::steady_clock::time_point deadline =
+                                         std::chrono::steady_clock::time_point::max());
 
   Task(const Task&) = delete;
   Task& operator=(const Task&) = delete;
@@ -46,6 +49,7 @@ class Task {
   std::vector<Lit> goal_;
   std::vector<InitError> init_errors_;
   Axioms axioms_;
+  bool incomplete_ = false;
 
  public:
   // The problem, read-only.
@@ -56,6 +60,7 @@ class Task {
   const std::vector<std::string>& object_names = object_names_;
   const std::vector<Lit>& goal = goal_;  // the top goal, in the order written
   const std::vector<InitError>& init_errors = init_errors_;
+  const bool& incomplete = incomplete_;
   // The problem's ground rules of derived fluents: the store always holds
   // what they derive (recomputed after every change, Instantiator::apply_effects).
   const Axioms& axioms = axioms_;

@@ -46,7 +46,11 @@ bool Pipeline::load_text(const std::string& domain_text, const std::string& prob
 
 bool Pipeline::build(const WorldOptions& wo) {
   const ir::Module& m = module();
-  task_ = std::make_unique<planner::Task>(m);
+  task_ = std::make_unique<planner::Task>(m, compilation_.deadline());
+  if (task_->incomplete) {
+    diags().report(frontend::DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"building the initial state"});
+    return false;
+  }
   for (const auto& e : task_->init_errors) diags().report(frontend::DiagKind::Internal, e.loc, {e.message});
   if (!task_->init_errors.empty()) return false;
   if (on_task_) on_task_(m, *task_);
