@@ -65,6 +65,7 @@ bool Lowerer::run() {
   collect_builtins();
   collect_fluents();
   collect_problem_names();
+  if (out_of_time_) return false;
   lower_conflicts();
   lower_operators();
   if (has_problem_ && !out_of_time_) lower_problem();
@@ -247,6 +248,7 @@ void Lowerer::collect_problem_names() {
       diags_.report(DiagKind::TypeMismatch, d.type.loc, {"object type", "an entity type", tname(t)});
     }
     for (const auto& [name, loc] : d.names) {
+      if (out_of_time("compiling the problem's objects", true)) return;
       GlobalName g{GlobalName::kObject, static_cast<uint32_t>(m_.problem.objects.size()), loc};
       if (globals_.count(name)) {
         declare(name, g);

@@ -334,6 +334,7 @@ bool Lowerer::has_values(ir::TypeRef t) const {
 void Lowerer::check_initialisation(const std::set<uint32_t>& named_in_init, bool init_names_unknown) {
   std::map<std::string, const ir::Literal*> seen;
   for (const auto& l : m_.problem.init) {
+    if (out_of_time("checking the problem's init", true)) return;
     std::string key = atom_key(m_, l);
     auto [it, inserted] = seen.emplace(key, &l);
     if (!inserted) {

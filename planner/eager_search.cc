@@ -250,8 +250,13 @@ class EagerSearch {
         bool asked = task_.world_calls() != calls_seen_;
         if ((asked || (++clock_tick_ & 15) == 0) && Clock::now() > limits_.deadline) return;
         calls_seen_ = task_.world_calls();
-        bool unified =
-            cache_.instances(op, lit, current_, [&](StepInstance& s) { generate(id, lit, op, s); });
+        // Each instance costs a conflict check against the goal: the clock is
+        // read every 64 of them too, and past the deadline the rest are skipped.
+        bool unified = cache_.instances(op, lit, current_, [&](StepInstance& s) {
+          if (late_ || ((++clock_tick_ & 63) == 0 && (late_ = Clock::now() > limits_.deadline))) return;
+          generate(id, lit, op, s);
+        });
+        if (late_) return;
         if (unified && id == 0) root_unified_[li] = true;
       }
     }
@@ -449,6 +454,7 @@ class EagerSearch {
   OpenLists<OpenEntry> open_;  // every node; the successors through helpful operators
   std::vector<bool> root_unified_;
   uint64_t clock_tick_ = 0, calls_seen_;
+  bool late_ = false;  // the deadline passed inside an expansion
   uint64_t dead_ends_ = 0;
   uint64_t judged_dead_ends_ = 0;  // of them, those decided by goal-reading operators
   bool judged_ = false;            // dead_end's verdict looked at one

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -124,9 +125,15 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
   std::vector<AtomId> derived_atoms;
   std::vector<ValueId> key;
   std::map<ir::OperatorId, std::set<std::vector<ValueId>>> wide_walked;  // bindings instantiated
+  // The actions as they are found, in chunks: one growing array would move
+  // all of them each time it grows (up to a second for millions, a pause
+  // --timeout could not interrupt). Moved into t.actions at the end.
+  constexpr size_t kChunk = 1 << 15;
+  std::vector<std::vector<GroundAction>> chunks;
+  size_t actions = 0;
   bool ok = true;
   for (size_t next = 0; next < t.facts.size() && ok; ++next) {
-    if (task.state.cut_short() || t.facts.size() > limits.max_facts || t.actions.size() > limits.max_actions)
+    if (task.state.cut_short() || t.facts.size() > limits.max_facts || actions > limits.max_actions)
       return false;
     Lit lit = Lit::unpack(t.facts[next]);
     if (task.axioms.derived(lit.atom)) {
@@ -187,7 +194,9 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
       sort_unique(&a.add);
       t.conditional = t.conditional || !a.cond.empty();
       a.inst = s;
-      t.actions.push_back(std::move(a));
+      if (chunks.empty() || chunks.back().size() == kChunk) chunks.emplace_back().reserve(kChunk);
+      chunks.back().push_back(std::move(a));
+      ++actions;
     };
     const ir::FluentId fluent = task.atoms.fluent(lit.atom);
     for (ir::OperatorId op : instances.achievers(fluent)) {
@@ -198,9 +207,13 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
                                                    [&](StepInstance& s) { add_action(op, s); });
     }
   }
-  if (!ok || task.state.cut_short() || t.facts.size() > limits.max_facts ||
-      t.actions.size() > limits.max_actions)
+  if (!ok || task.state.cut_short() || t.facts.size() > limits.max_facts || actions > limits.max_actions)
     return false;
+  t.actions.reserve(actions);
+  for (auto& chunk : chunks) {
+    std::move(chunk.begin(), chunk.end(), std::back_inserter(t.actions));
+    std::vector<GroundAction>().swap(chunk);
+  }
   // Which facts each action changes: every value of the atoms it sets.
   std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;
   for (uint32_t f = 0; f < t.facts.size(); ++f) by_atom[Lit::unpack(t.facts[f]).atom].push_back(f);

@@ -306,11 +306,18 @@ TEST(GroundingLimits, Actions) {
   EXPECT_TRUE(g.ok);
   EXPECT_EQ(g.t.facts.size(), 4u);                  // Reached(2), Flag(), Reached(1), Reached(0)
   EXPECT_EQ(g.t.actions.size(), 2u + 32 * 32 + 1);  // Up(2), Up(1), Base, Raise
-  // 245 x 245 = 60025 Base actions, then a fact more to expand.
+  // 245 x 245 = 60025 Base actions, then a fact more to expand: the actions,
+  // not the facts, pass the limit (a failed grounding keeps no actions).
   Fixture big(kChain, chain_problem(245));
   Grounded over = ground_chain(big, 0, true);
-  EXPECT_EQ(over.t.actions.size(), 60025u);
+  EXPECT_LT(over.t.facts.size(), kGroundLimits.max_facts);
+  EXPECT_TRUE(over.t.actions.empty());
   EXPECT_FALSE(over.ok);
+  // 244 x 244 = 59536: within it.
+  Fixture within(kChain, chain_problem(244));
+  Grounded in = ground_chain(within, 0, true);
+  EXPECT_TRUE(in.ok);
+  EXPECT_EQ(in.t.actions.size(), 59536u + 1);  // and Raise
 }
 
 // The limits hold after the last fact is expanded too: its actions may not
@@ -318,9 +325,10 @@ TEST(GroundingLimits, Actions) {
 TEST(GroundingLimits, ActionsPastTheLimitOnTheLastFact) {
   Fixture big(kChain, chain_problem(245));
   Grounded g = ground_chain(big, 0);
-  EXPECT_EQ(g.t.actions.size(), 60025u);
-  EXPECT_GT(g.t.actions.size(), kGroundLimits.max_actions);
+  EXPECT_LT(g.t.facts.size(), kGroundLimits.max_facts);
   EXPECT_FALSE(g.ok);
+  Fixture within(kChain, chain_problem(244));
+  EXPECT_TRUE(ground_chain(within, 0).ok);
 }
 
 }  // namespace

@@ -10,6 +10,10 @@ Task::Task(const ir::Module& m, std::chrono::steady_clock::time_point deadline)
     : hierarchy_(m.hierarchy()), module(m) {
   ir::Deadline limit(deadline);
   for (size_t i = 0; i < m.problem.objects.size(); ++i) {
+    if (limit.passed()) {
+      incomplete_ = true;
+      return;
+    }
     Value v = Value::of(VKind::kEntity);
     v.i = static_cast<int64_t>(i);
     object_values_.push_back(values.intern(v));
