@@ -113,16 +113,14 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     if (p.diags().has(frontend::DiagKind::TimeLimit)) {
       // --timeout ended the run while the input was read: a limit, as in a search.
       r.code = kExitLimit;
-      const nlohmann::ordered_json stats = {{"problems", 0}, {"longest", 0},    {"steps", 0},
-                                            {"replans", 0},  {"expansions", 0}, {"seconds", 0.0}};
-      r.out =
-          o.json ? nlohmann::ordered_json{{"status", "limit"},
-                                          {"plan", nlohmann::ordered_json::array()},
-                                          {"stats", stats}}
-                           .dump(2) +
-                       "\n"
-                 : "limit: problems=0 longest=0 steps=0 replans=0 expansions=0 seconds=" + format_seconds(0) +
-                       "\n";
+      planner::RunStats none;
+      none.peak_memory_mb = -1;
+      r.out = o.json ? nlohmann::ordered_json{{"status", planner::outcome_name(planner::Outcome::kLimit)},
+                                              {"plan", nlohmann::ordered_json::array()},
+                                              {"stats", stats_json(none)}}
+                               .dump(2) +
+                           "\n"
+                     : summary_line(planner::Outcome::kLimit, none);
     }
     return r;
   }

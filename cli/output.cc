@@ -99,13 +99,24 @@ std::string text_output(const RunResult& r, const Task& task, bool tree) {
   for (const auto& s : r.steps) {
     out += std::to_string(n++) + ". " + planner::step_call(task, s) + (s.ok ? "" : " [failed]") + "\n";
   }
-  const auto& st = r.stats;
-  out += std::string(planner::outcome_name(r.status)) + ": problems=" + std::to_string(st.problems) +
-         " longest=" + std::to_string(st.longest) + " steps=" + std::to_string(st.steps) +
-         " replans=" + std::to_string(st.replans) + " expansions=" + std::to_string(st.expansions) +
-         " seconds=" + format_seconds(st.seconds);
+  return out + summary_line(r.status, r.stats);
+}
+
+std::string summary_line(planner::Outcome status, const planner::RunStats& st) {
+  std::string out = std::string(planner::outcome_name(status)) + ": problems=" + std::to_string(st.problems) +
+                    " longest=" + std::to_string(st.longest) + " steps=" + std::to_string(st.steps) +
+                    " replans=" + std::to_string(st.replans) +
+                    " expansions=" + std::to_string(st.expansions) + " seconds=" + format_seconds(st.seconds);
   if (st.peak_memory_mb >= 0) out += " peak_memory_mb=" + std::to_string(std::lround(st.peak_memory_mb));
   return out + "\n";
+}
+
+nlohmann::ordered_json stats_json(const planner::RunStats& st) {
+  nlohmann::ordered_json j = {{"problems", st.problems},     {"longest", st.longest},
+                              {"steps", st.steps},           {"replans", st.replans},
+                              {"expansions", st.expansions}, {"seconds", st.seconds}};
+  if (st.peak_memory_mb >= 0) j["peak_memory_mb"] = std::round(st.peak_memory_mb * 10) / 10;
+  return j;
 }
 
 nlohmann::ordered_json json_output(const RunResult& r, const Task& task, bool tree) {
@@ -135,9 +146,7 @@ nlohmann::ordered_json json_output(const RunResult& r, const Task& task, bool tr
   if (r.believed >= 0) j["believed"] = std::round(r.believed * 1e6) / 1e6;
   j["plan"] = plan;
   const auto& st = r.stats;
-  j["stats"] = {{"problems", st.problems}, {"longest", st.longest},       {"steps", st.steps},
-                {"replans", st.replans},   {"expansions", st.expansions}, {"seconds", st.seconds}};
-  if (st.peak_memory_mb >= 0) j["stats"]["peak_memory_mb"] = std::round(st.peak_memory_mb * 10) / 10;
+  j["stats"] = stats_json(st);
   j["final"] = {{"holds", r.final_holds}, {"literals", planner::lits_text(task, r.final_literals)}};
   if (r.peephole_enabled) {
     // Beside "stats", whose keys docs/cli.md fixes: the peephole's share of them.

@@ -15,6 +15,11 @@ class GeometricWorld;
 namespace hpn::cli {
 
 std::string format_seconds(double s);
+// The last line of the text form, `STATUS: problems=… seconds=…` (with its
+// newline), and the JSON form's "stats": also for a run the time limit ended
+// before it began (RunStats all zero).
+std::string summary_line(planner::Outcome status, const planner::RunStats& st);
+nlohmann::ordered_json stats_json(const planner::RunStats& st);
 // Each prints the run's data with the names and values of `task`, the task
 // the run was made on.
 std::string text_output(const planner::RunResult& r, const planner::Task& task, bool tree);

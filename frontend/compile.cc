@@ -11,6 +11,7 @@
 #include "frontend/lexer.h"
 #include "frontend/lower.h"
 #include "frontend/parser.h"
+#include "ir/symbols.h"
 #include "ir/verify.h"
 
 #ifndef HPN_SOURCE_STDLIB
@@ -73,9 +74,10 @@ FileKind sniff_kind_text(const std::string& text) {
 FileKind sniff_kind(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return FileKind::kUnknown;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return sniff_kind_text(text.str());
+  std::string head(1 << 16, '\0');  // its start decides: a large file is not read whole
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return sniff_kind_text(head);
 }
 
 std::string Compilation::find_domain_for(const std::string& problem_path, const std::string& given,
@@ -147,7 +149,16 @@ const ast::File* Compilation::load(const std::string& path, ir::SourceLoc from) 
 }
 
 ast::File Compilation::parse_any(uint32_t index) {
-  if (!pddl::looks_like_pddl(sources_.file(index).text))
+  if (diags_.has(DiagKind::TimeLimit)) {  // out of time reading an earlier file
+    ast::File none;
+    none.file = index;
+    return none;
+  }
+  // A .pddl file is read as PDDL even where it does not start with '(': an
+  // empty or comment-only one is then "empty", not a .hpn grammar error.
+  const std::string& path = sources_.file(index).path;
+  bool named_pddl = path.size() >= 5 && ir::ascii_lower(path.substr(path.size() - 5)) == ".pddl";
+  if (!named_pddl && !pddl::looks_like_pddl(sources_.file(index).text))
     return parse_file(sources_, index, diags_, deadline_);
   pddl_files_.push_back(pddl::parse(sources_, index, diags_, deadline_));
   ast::File f;

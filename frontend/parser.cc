@@ -22,7 +22,8 @@ class Parser {
     if (diags_.has(DiagKind::TimeLimit)) return f;  // lexing stopped
     try {
       if (at(Tok::kEof)) {
-        if (!diags_.has_errors()) diags_.report(DiagKind::EmptyFile, loc_of(cur()));
+        if (!diags_.has_errors())
+          diags_.report(DiagKind::EmptyFile, loc_of(cur()), {"'domain NAME' or 'problem NAME for DOMAIN'"});
         return f;
       }
       if (at(Tok::kDomain)) {

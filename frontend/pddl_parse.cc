@@ -365,6 +365,10 @@ class Interpreter {
     d->name_loc = root.kids[1]->loc;
     d->name = word(*list(*root.kids[1], "(domain NAME)").kids.back(), "the domain's name");
     for (size_t i = 2; i < root.kids.size(); ++i) {
+      if (deadline_.passed()) {
+        d_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
+        throw Failed{};
+      }
       const Node& sec = list(*root.kids[i], "a domain section");
       if (sec.kids.empty()) expected(sec, "a section keyword");
       const std::string& key = word(*sec.kids[0], "a section keyword");
@@ -507,7 +511,8 @@ File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags,
   try {
     auto root = Reader(sm, file, diags, &limit).read();
     if (root->kids.empty()) {
-      diags.report(DiagKind::EmptyFile, ir::SourceLoc::make(file, 0, 1));
+      diags.report(DiagKind::EmptyFile, ir::SourceLoc::make(file, 0, 1),
+                   {"(define (domain NAME) ...) or (define (problem NAME) ...)"});
       return f;
     }
     const Node& def = *root->kids[0];

@@ -52,6 +52,23 @@ bool SourceManager::load(const std::string& path, uint32_t* index, std::string* 
       return true;
     }
   }
+  if (!readable(path, error)) return false;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) {
+    *error = "read error";
+    return false;
+  }
+  *index = add(path, ss.str());
+  return true;
+}
+
+bool SourceManager::readable(const std::string& path, std::string* error) const {
+  if (overlay_) {
+    std::error_code ec;
+    if (overlay_->count(std::filesystem::absolute(path, ec).lexically_normal().string())) return true;
+  }
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) {
     *error = "no such file";
@@ -66,13 +83,6 @@ bool SourceManager::load(const std::string& path, uint32_t* index, std::string* 
     *error = "cannot be opened for reading";
     return false;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    *error = "read error";
-    return false;
-  }
-  *index = add(path, ss.str());
   return true;
 }
 

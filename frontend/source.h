@@ -28,6 +28,8 @@ class SourceManager {
   // Reads a file from disk, or from the overlay when it holds the path.
   // Returns false (and leaves `error` set) when it cannot be read.
   bool load(const std::string& path, uint32_t* index, std::string* error);
+  // Could load() read it (it exists, is no folder, opens)? Reads nothing.
+  bool readable(const std::string& path, std::string* error) const;
   // Texts that stand for files (an editor's unsaved buffers), by absolute,
   // lexically normal path; load() reads them instead of the disk.
   using Overlay = std::map<std::string, std::string>;

@@ -46,7 +46,8 @@ class Simulator {
 }  // namespace
 
 size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, const Levels& levels,
-                                 const std::vector<bool>& concrete, std::vector<PlanStep>* steps) {
+                                 const std::vector<bool>& concrete, std::vector<PlanStep>* steps,
+                                 std::chrono::steady_clock::time_point deadline) {
   if (world.geometric() || steps->size() < 2) return 0;
   for (const auto& st : *steps) {
     if (!concrete[st.inst.op.index()] ||
@@ -63,6 +64,9 @@ size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, con
   std::vector<PlanStep> original = *steps;
   size_t dropped = 0;
   for (size_t i = 0; i < steps->size();) {
+    // Each trial simulates the whole plan: past the deadline the plan keeps
+    // what was dropped so far (every accepted trial is a plan).
+    if ((i & 15) == 0 && std::chrono::steady_clock::now() > deadline) break;
     std::vector<bool> trial(steps->size(), false);
     trial[i] = true;
     if (!sim.run(*steps, trial, i + 1, goal)) {

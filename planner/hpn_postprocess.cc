@@ -19,7 +19,8 @@ Levels PostProcessor::run(const Goal& goal, const Levels& planned, const SearchL
   std::vector<bool> concrete_ops(m.operators.size());
   for (size_t o = 0; o < concrete_ops.size(); ++o)
     concrete_ops[o] = concrete(m, used, ir::OperatorId(static_cast<uint32_t>(o)));
-  if (opt_.eliminate) eliminate_redundant_steps(task_, world_, goal, used, concrete_ops, &p.steps);
+  if (opt_.eliminate)
+    eliminate_redundant_steps(task_, world_, goal, used, concrete_ops, &p.steps, limits.deadline);
   if (opt_.serialize && !used.flat && std::any_of(p.steps.begin(), p.steps.end(), [&](const PlanStep& st) {
         return !concrete_ops[st.inst.op.index()];
       }))

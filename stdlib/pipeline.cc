@@ -20,10 +20,9 @@ void Pipeline::register_declarations() {
 bool inputs_readable(const std::vector<std::string>& paths, frontend::DiagEngine& diags) {
   bool ok = true;
   for (const auto& path : paths) {
-    frontend::SourceManager probe;  // read the way the front end reads, for its reasons
-    uint32_t index = 0;
+    frontend::SourceManager probe;  // judged the way the front end reads, for its reasons
     std::string why;
-    if (path.empty() || probe.load(path, &index, &why)) continue;
+    if (path.empty() || probe.readable(path, &why)) continue;
     diags.report(frontend::DiagKind::CannotRead, ir::SourceLoc::nowhere(), {path, why});
     ok = false;
   }

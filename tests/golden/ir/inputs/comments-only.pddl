@@ -1,0 +1,1 @@
+; a PDDL file with nothing but a comment
