@@ -387,6 +387,10 @@ class EagerSearch {
       std::vector<ValueId> env(child.env, child.env + child.n_env);
       if (!inst_.rebuild(child.op, env, parent_goal, &step.inst)) {
         result_.steps.clear();
+        if (task_.state.cut_short()) {           // instantiation stopped at the time or memory limit
+          result_.status = PlanStatus::kNoPlan;  // made a limit by plan() (timed_out_is_no_verdict)
+          return;
+        }
         result_.explanation.push_back("internal error: a plan step could not be rebuilt");
         result_.status = PlanStatus::kNoPlan;
         return;

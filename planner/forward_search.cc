@@ -59,7 +59,7 @@ class ForwardSearch {
         scratch_(words_, 0) {
     if (limits.landmarks && limits.search == SearchKind::kGbfs) {
       if (landmarks_from_start) {
-        lm_ = std::make_unique<Landmarks>(t_, kLandmarkWork);
+        lm_ = std::make_unique<Landmarks>(t_, kLandmarkWork, limits.deadline);
         if (lm_->size() == 0) lm_.reset();
       } else {
         landmarks_after_ = limits.landmarks_after;

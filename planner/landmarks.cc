@@ -31,8 +31,9 @@ struct Units {
 // Labels shrink from "every fact" (not labelled yet) to a fixpoint, the
 // same whatever the order: a unit is (re)evaluated whenever all its
 // preconditions are labelled and one of their labels has changed.
-void Landmarks::propagate(const GroundTask& t, uint64_t max_work, std::vector<std::vector<uint32_t>>* label,
-                          std::vector<bool>* labelled) {
+void Landmarks::propagate(const GroundTask& t, uint64_t max_work,
+                          std::chrono::steady_clock::time_point deadline,
+                          std::vector<std::vector<uint32_t>>* label, std::vector<bool>* labelled) {
   Units units(t);
   const size_t n = units.pre.size();
   std::vector<uint32_t> unsat(n);
@@ -68,6 +69,7 @@ void Landmarks::propagate(const GroundTask& t, uint64_t max_work, std::vector<st
   }
   std::vector<uint32_t> stamp(t.facts.size(), 0), together;
   uint32_t now = 0;
+  uint64_t units_done = 0;
   while (!queue.empty()) {
     uint32_t u = queue.front();
     queue.pop_front();
@@ -84,7 +86,7 @@ void Landmarks::propagate(const GroundTask& t, uint64_t max_work, std::vector<st
         }
       }
     }
-    if (work_ > max_work) {
+    if (work_ > max_work || ((units_done++ & 1023) == 0 && std::chrono::steady_clock::now() > deadline)) {
       label->clear();
       return;
     }
@@ -116,10 +118,10 @@ void Landmarks::propagate(const GroundTask& t, uint64_t max_work, std::vector<st
   }
 }
 
-Landmarks::Landmarks(const GroundTask& t, uint64_t max_work) {
+Landmarks::Landmarks(const GroundTask& t, uint64_t max_work, std::chrono::steady_clock::time_point deadline) {
   std::vector<std::vector<uint32_t>> label(t.facts.size());
   std::vector<bool> labelled(t.facts.size(), false);
-  propagate(t, max_work, &label, &labelled);
+  propagate(t, max_work, deadline, &label, &labelled);
   if (label.empty()) return;
   std::vector<uint32_t> facts;
   for (uint32_t g : t.goal) {

@@ -9,6 +9,7 @@
 // the goal's reached ones that do not hold now. Only an estimate for the
 // search's order: it never declares a dead end.
 #pragma once
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -19,9 +20,10 @@ namespace hpn::planner {
 class Landmarks {
  public:
   // The landmarks of t's goal from its start state; none when the goal is
-  // relaxed-unreachable or the propagation would take more than `max_work`
-  // label entries (then estimate() is 0 everywhere).
-  Landmarks(const GroundTask& t, uint64_t max_work);
+  // relaxed-unreachable, the propagation would take more than `max_work`
+  // label entries, or it runs past `deadline` (then estimate() is 0 everywhere).
+  Landmarks(const GroundTask& t, uint64_t max_work,
+            std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
   size_t size() const { return fact_.size(); }
   // Words of a reached set (at least one).
@@ -37,8 +39,8 @@ class Landmarks {
 
  private:
   static bool has(const uint64_t* bits, uint32_t i) { return (bits[i / 64] >> (i % 64)) & 1; }
-  void propagate(const GroundTask& t, uint64_t max_work, std::vector<std::vector<uint32_t>>* label,
-                 std::vector<bool>* labelled);
+  void propagate(const GroundTask& t, uint64_t max_work, std::chrono::steady_clock::time_point deadline,
+                 std::vector<std::vector<uint32_t>>* label, std::vector<bool>* labelled);
 
   std::vector<uint32_t> fact_;                 // by landmark: its fact
   std::vector<bool> goal_;                     // by landmark: a fact of the goal

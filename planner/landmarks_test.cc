@@ -113,6 +113,9 @@ TEST(Landmarks, NoneWhenUnreachableOrOverBudget) {
   EXPECT_EQ(Landmarks(unreachable, 1000000).size(), 0u);
   GroundTask chain = task_of(4, {0}, {3}, {{{0}, {1}}, {{1}, {2}}, {{2}, {3}}});
   EXPECT_EQ(Landmarks(chain, 2).size(), 0u);
+  // Past the deadline (--timeout): none either.
+  EXPECT_EQ(Landmarks(chain, 1000000, std::chrono::steady_clock::now() - std::chrono::seconds(1)).size(), 0u);
+  EXPECT_EQ(Landmarks(chain, 1000000).size(), 4u);
 }
 
 }  // namespace

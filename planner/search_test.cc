@@ -245,6 +245,11 @@ operator Paint achieves Painted() {
   Lit on = lit(f, "Light", {}), off = lit(f, "Light", {}, false), painted = lit(f, "Painted", {});
   std::vector<PlanStep> plan{step(0, on), step(1, off), step(0, on), step(2, painted)};
   std::vector<bool> concrete(3, true);
+  // Past the deadline (--timeout) nothing is tried.
+  EXPECT_EQ(eliminate_redundant_steps(*f.task, f.world, g, f.levels(), concrete, &plan,
+                                      std::chrono::steady_clock::now() - std::chrono::seconds(1)),
+            0u);
+  EXPECT_EQ(plan.size(), 4u);
   EXPECT_EQ(eliminate_redundant_steps(*f.task, f.world, g, f.levels(), concrete, &plan), 2u);
   ASSERT_EQ(plan.size(), 2u);
   EXPECT_EQ(plan[0].inst.op, ir::OperatorId(0));
