@@ -6,7 +6,12 @@ several limits and measures the whole process's wall time:
   reading    a 300x300 grid in PDDL (8.8 MB: reading, translating, lowering
              and building the start state each take a few tenths of a second);
   hpn        a blocks problem of 400,000 init literals in .hpn (11 MB) and
-             200 goals.
+             200 goals;
+  steps      a .hpn chain of 10,000 operators, one plan step each (action
+             elimination is quadratic in the plan's length);
+  path       a PDDL path of 30,000 places (the greedy search restarts with
+             landmarks after about two seconds);
+  actions    a PDDL domain of 60,000 actions (reading and translating it).
 Writes the `timeout` section of docs/results.md (with --write).
 
   python3 bench/timeout_bench.py --hpn build/cli/hpn [--write]
@@ -22,7 +27,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from results_md import table_section  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-LIMITS = [0.5, 1, 2, 5, 10]
+LIMITS = [0.3, 0.5, 1, 2, 3, 5, 10]
 
 
 def grounding_inputs(d):
@@ -70,6 +75,39 @@ def hpn_inputs(d):
     return write(d, "blocks", dom, prob, "hpn")
 
 
+def steps_inputs(d):
+    n = 10000
+    dom = ["domain relay\n\ntype Token\n\n"] + [f"fluent Stage{i}(t: Token): bool\n" for i in range(n + 1)]
+    for i in range(n):
+        dom.append(f"\noperator Pass{i}(T: Token)\n  achieves Stage{i + 1}(T)\n{{\n  pre: Stage{i}(T)\n"
+                   f"  effect Stage{i}(T) = false\n  prim pass{i}(T)\n}}\n")
+    prob = f"problem run for relay\n\nobject t: Token\n\ninit Stage0(t)\ngoal Stage{n}(t)\n"
+    return write(d, "relay", "".join(dom), prob, "hpn")
+
+
+def path_inputs(d):
+    n = 30000
+    dom = """(define (domain path) (:requirements :strips)
+ (:predicates (here ?p) (next ?p ?q))
+ (:action go :parameters (?p ?q) :precondition (and (here ?p) (next ?p ?q))
+   :effect (and (not (here ?p)) (here ?q))))
+"""
+    places = " ".join(f"p{i}" for i in range(n + 1))
+    nexts = " ".join(f"(next p{i} p{i + 1})" for i in range(n))
+    prob = f"(define (problem walk) (:domain path) (:objects {places})\n (:init (here p0) {nexts})\n (:goal (here p{n})))\n"
+    return write(d, "path", dom, prob, "pddl")
+
+
+def actions_inputs(d):
+    n = 60000
+    preds = " ".join(f"(s{i} ?x)" for i in range(n + 1))
+    acts = "\n".join(f" (:action move{i} :parameters (?x ?y) :precondition (and (s{i} ?x) (s{i} ?y))"
+                     f" :effect (and (s{i + 1} ?x) (not (s{i} ?y))))" for i in range(n))
+    dom = f"(define (domain ladder) (:requirements :strips)\n (:predicates {preds})\n{acts})\n"
+    prob = f"(define (problem up) (:domain ladder) (:objects a b c) (:init (s0 a) (s0 b)) (:goal (s{n} a)))\n"
+    return write(d, "ladder", dom, prob, "pddl")
+
+
 def write(d, name, dom, prob, ext):
     dp, pp = os.path.join(d, f"{name}-domain.{ext}"), os.path.join(d, f"{name}-p.{ext}")
     open(dp, "w").write(dom)
@@ -79,7 +117,11 @@ def write(d, name, dom, prob, ext):
 
 def run(hpn, dp, pp, limit):
     t = time.monotonic()
-    r = subprocess.run([hpn, "solve", dp, pp, "--timeout", str(limit)], capture_output=True, text=True)
+    try:
+        r = subprocess.run([hpn, "solve", dp, pp, "--timeout", str(limit)], capture_output=True, text=True,
+                           timeout=limit * 3 + 30)
+    except subprocess.TimeoutExpired:
+        return time.monotonic() - t, "killed", ""
     wall = time.monotonic() - t
     phase = ""
     for line in r.stderr.splitlines():
@@ -95,7 +137,9 @@ def main():
     a = ap.parse_args()
     rows, worst = [], 0.0
     with tempfile.TemporaryDirectory() as d:
-        for what, make in (("grounding", grounding_inputs), ("reading", reading_inputs), ("hpn", hpn_inputs)):
+        inputs = (("grounding", grounding_inputs), ("reading", reading_inputs), ("hpn", hpn_inputs),
+                  ("steps", steps_inputs), ("path", path_inputs), ("actions", actions_inputs))
+        for what, make in inputs:
             dp, pp = make(d)
             cells = []
             for limit in LIMITS:

@@ -54,13 +54,17 @@ bool SourceManager::load(const std::string& path, uint32_t* index, std::string* 
   }
   if (!readable(path, error)) return false;
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  std::string text;
+  std::error_code ec;
+  auto size = std::filesystem::file_size(path, ec);
+  if (!ec) text.reserve(static_cast<size_t>(size));
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) text.append(buf, static_cast<size_t>(in.gcount()));
   if (in.bad()) {
     *error = "read error";
     return false;
   }
-  *index = add(path, ss.str());
+  *index = add(path, std::move(text));
   return true;
 }
 

@@ -34,6 +34,9 @@ enum class Ret { kOk, kNoPlan, kBudget, kLimit };
 // from the state the world is really in (a slipped body, say).
 constexpr int kLocalReplans = 2;
 
+// How many literals of a goal an explanation names (the rest are counted).
+constexpr size_t kNamedLiterals = 16;
+
 std::string join(const std::vector<std::string>& xs) {
   std::string s;
   for (size_t i = 0; i < xs.size(); ++i) s += (i ? ", " : "") + xs[i];
@@ -241,8 +244,14 @@ class Hpn {
 
   // Whether PLAN found a plan; else how the frame ends, in `*r`.
   bool found(Frame& f, const PlanResult& p, Ret* r) {
-    std::string where =
-        (f.depth == 0 ? "the top goal {" : "the subgoal {") + join(lits_text(task_, f.node.goal)) + "}";
+    // A goal of thousands of literals is named by its first ones.
+    std::vector<std::string> lits = lits_text(task_, f.node.goal);
+    if (lits.size() > kNamedLiterals) {
+      size_t more = lits.size() - kNamedLiterals;
+      lits.resize(kNamedLiterals);
+      lits.push_back("... (" + std::to_string(more) + " more)");
+    }
+    std::string where = (f.depth == 0 ? "the top goal {" : "the subgoal {") + join(lits) + "}";
     if (p.status == PlanStatus::kExpansionLimit || p.status == PlanStatus::kTimeout ||
         p.status == PlanStatus::kMemoryLimit) {
       *r = f.ends(Ret::kLimit, NodeOutcome::kLimit,

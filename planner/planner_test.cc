@@ -475,6 +475,24 @@ TEST(Hpn, TheTimeoutCountsFromWhenTheCommandBegan) {
   EXPECT_EQ(run_hpn(*g.task, g.world, o).status, Outcome::kSolved);
 }
 
+// An explanation names a goal by its first 16 literals and counts the rest.
+TEST(Hpn, ALongGoalIsNamedByItsFirstLiterals) {
+  std::string objects, goal;
+  for (int i = 0; i < 20; ++i) {
+    objects += std::string(i ? ", " : "") + "o" + std::to_string(i);
+    goal += std::string(i ? " and " : "") + "Lit(o" + std::to_string(i) + ")";
+  }
+  Fixture f(
+      "domain d\ntype Lamp\nfluent Lit(l: Lamp): bool\nfluent Wired(l: Lamp): bool\n"
+      "operator Switch(L: Lamp)\n  achieves Lit(L)\n{\n  pre: Wired(L)\n  prim switch(L)\n}\n",
+      "problem p for d\nobject " + objects + ": Lamp\ngoal " + goal + "\n");
+  HpnOptions o;
+  RunResult r = run_hpn(*f.task, f.world, o);
+  EXPECT_EQ(r.status, Outcome::kNoPlan) << r.explanation;
+  EXPECT_NE(r.explanation.find("Lit(o15) = true, ... (4 more)}"), std::string::npos) << r.explanation;
+  EXPECT_EQ(r.explanation.find("Lit(o16)"), std::string::npos) << r.explanation;
+}
+
 // Past its deadline a task stops reading the problem's init and says so:
 // the pipeline reports E0811 rather than planning from part of a state.
 TEST(Hpn, ATaskBuiltPastItsDeadlineIsIncomplete) {
