@@ -45,7 +45,11 @@ ConflictChecker::ConflictChecker(Task& task, World& world, bool flat_start)
     when_ne_.emplace_back(ne ? w.kids[0].ref : UINT32_MAX, ne ? w.kids[1].ref : UINT32_MAX);
   }
   size_t nf = m.fluents.size();
-  pair_fluents_.assign(nf * nf, false);
+  fluents_ = nf;
+  if (nf <= kDensePairFluents)
+    pair_fluents_.assign(nf * nf, false);
+  else
+    partners_.resize(nf);
   for (size_t c = 0; c < m.conflicts.size(); ++c) {
     bool pair = m.conflicts[c].lits.size() == 2;
     is_pair_.push_back(pair);
@@ -55,7 +59,16 @@ ConflictChecker::ConflictChecker(Task& task, World& world, bool flat_start)
     }
     pair_list_.push_back(c);
     size_t fa = m.conflicts[c].lits[0].fluent.index(), fb = m.conflicts[c].lits[1].fluent.index();
-    pair_fluents_[fa * nf + fb] = pair_fluents_[fb * nf + fa] = true;
+    if (partners_.empty()) {
+      pair_fluents_[fa * nf + fb] = pair_fluents_[fb * nf + fa] = true;
+    } else {
+      partners_[fa].push_back(static_cast<uint32_t>(fb));
+      partners_[fb].push_back(static_cast<uint32_t>(fa));
+    }
+  }
+  for (auto& p : partners_) {
+    std::sort(p.begin(), p.end());
+    p.erase(std::unique(p.begin(), p.end()), p.end());
   }
   by_fluent_.resize(task.module.fluents.size());
   buckets_.resize(task.module.fluents.size());
@@ -174,14 +187,12 @@ bool ConflictChecker::pair_conflicts_dense(uint32_t i, uint32_t j) {
 // literal against every other literal whose fluent a pair conflict joins to
 // its own (two fresh literals are checked once).
 bool ConflictChecker::pairs_inconsistent(const std::vector<uint64_t>& fresh) {
-  size_t nf = task_.module.fluents.size();
   lit_dense_.clear();
   for (const Lit& l : lits_) lit_dense_.push_back(dense_id(l));
   for (size_t i = 0; i < lits_.size(); ++i) {
     if (!std::binary_search(fresh.begin(), fresh.end(), lits_[i].packed())) continue;
-    const size_t row = lit_fluent_[i] * nf;
     for (size_t j = 0; j < lits_.size(); ++j) {
-      if (j == i || !pair_fluents_[row + lit_fluent_[j]]) continue;
+      if (j == i || !joined(lit_fluent_[i], lit_fluent_[j])) continue;
       if (j < i && std::binary_search(fresh.begin(), fresh.end(), lits_[j].packed())) continue;
       bool conflict = lit_dense_[i] != kNoDense && lit_dense_[j] != kNoDense
                           ? pair_conflicts_dense(lit_dense_[i], lit_dense_[j])

@@ -6,6 +6,7 @@
 // kind, are decided per pair of literals and remembered for the checker's
 // life (one PLAN call, in which the world does not change).
 #pragma once
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -57,10 +58,20 @@ class ConflictChecker {
   std::vector<std::vector<Pattern>> patterns_;  // by conflict, by literal
   // `when A != B` on two variables, by conflict: the slots, checked without the evaluator.
   std::vector<std::pair<uint32_t, uint32_t>> when_ne_;
-  std::vector<bool> is_pair_;       // by conflict: exactly two literals
-  std::vector<size_t> pair_list_;   // those conflicts
-  bool has_general_ = false;        // some conflict is not a pair
-  std::vector<bool> pair_fluents_;  // [fa * fluents + fb]: a pair conflict joins them
+  std::vector<bool> is_pair_;      // by conflict: exactly two literals
+  std::vector<size_t> pair_list_;  // those conflicts
+  bool has_general_ = false;       // some conflict is not a pair
+  // Does a pair conflict join fluents fa and fb? A matrix [fa * fluents + fb]
+  // up to kDensePairFluents fluents, else each fluent's sorted partners (a
+  // matrix of 40,000 fluents is 200 MB, cleared on every search).
+  static constexpr size_t kDensePairFluents = 4096;
+  bool joined(uint32_t fa, uint32_t fb) const {
+    return partners_.empty() ? pair_fluents_[fa * fluents_ + fb]
+                             : std::binary_search(partners_[fa].begin(), partners_[fa].end(), fb);
+  }
+  size_t fluents_ = 0;
+  std::vector<bool> pair_fluents_;
+  std::vector<std::vector<uint32_t>> partners_;
   // Pairs already decided. Literals get dense ids (per atom, a chain of
   // values), and a matrix over them holds each pair's answer; past
   // kMaxDense literals, a direct-mapped table keyed by the pair takes over.

@@ -220,5 +220,28 @@ TEST_F(Conflicts, AnswersStayRightPastTheDenseTable) {
   }
 }
 
+// Past kDensePairFluents fluents, which fluents a pair conflict joins is
+// kept per fluent, not in a matrix: the same answers.
+TEST(ConflictsManyFluents, PairsAreFoundWithoutTheMatrix) {
+  std::string dom = "domain d\ntype T\n";
+  for (int i = 0; i < 5000; ++i) dom += "fluent F" + std::to_string(i) + "(t: T): bool\n";
+  dom += "conflict F10(X), F4990(X)\nconflict F4990(X), F7(X)\n";
+  Fixture g(dom, "problem p for d\nobject x, y: T\ngoal F10(x)\n");
+  ConflictChecker c(*g.task, g.world);
+  auto fl = [&](int i, const char* o) {
+    return Lit{g.task->atoms.intern(ir::FluentId(static_cast<uint32_t>(i)), {g.loaded.obj(o)}), kTrue}
+        .packed();
+  };
+  auto conflict = [&](std::vector<uint64_t> lits) {
+    std::vector<uint64_t> fresh = lits;
+    std::sort(fresh.begin(), fresh.end());
+    return c.inconsistent(Goal(lits), &fresh, nullptr);
+  };
+  EXPECT_TRUE(conflict({fl(10, "x"), fl(4990, "x")}));
+  EXPECT_TRUE(conflict({fl(7, "x"), fl(4990, "x")}));
+  EXPECT_FALSE(conflict({fl(10, "x"), fl(4990, "y")}));
+  EXPECT_FALSE(conflict({fl(10, "x"), fl(7, "x")}));
+}
+
 }  // namespace
 }  // namespace hpn::planner

@@ -273,13 +273,13 @@ class Hpn {
     result_.stats.longest = std::max<uint64_t>(result_.stats.longest, p.steps.size());
     node.plan.clear();
     node.levels.clear();
+    std::vector<bool> seen(task_.module.operators.size(), false);  // each operator once, in plan order
     for (const auto& st : p.steps) {
       const ir::Operator& o = task_.module.op(st.inst.op);
       node.plan.push_back(planned_step(st.inst, !concrete(task_.module, used, st.inst.op)));
       uint32_t level = used.flat ? o.max_level() : alpha.of[st.inst.op.index()];
-      bool seen = false;
-      for (const auto& [op, l] : node.levels) seen = seen || op == st.inst.op;
-      if (!seen) node.levels.emplace_back(st.inst.op, level);
+      if (!seen[st.inst.op.index()]) node.levels.emplace_back(st.inst.op, level);
+      seen[st.inst.op.index()] = true;
     }
   }
 
