@@ -70,7 +70,7 @@ bool expects_operand(Tok k) {
 
 // A braced list is written `{ a, b }` (spaced) when it has several elements or
 // is a comprehension, and `{a}` otherwise.
-bool spaced_braces(const std::vector<Token>& toks, size_t open) {
+bool spaced_braces(const Tokens& toks, size_t open) {
   int depth = 0;
   for (size_t i = open + 1; i < toks.size(); ++i) {
     Tok k = toks[i].kind;
@@ -105,7 +105,7 @@ bool would_glue(const std::string& out, const std::string& next) {
 
 bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, std::string* out) {
   int before = diags.error_count();
-  std::vector<Token> toks = lex(sm, file, diags, /*keep_comments=*/true);
+  Tokens toks = lex(sm, file, diags, /*keep_comments=*/true);
   if (diags.error_count() != before) return false;
   const std::string& src = sm.file(file).text;
 
@@ -125,7 +125,8 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
   };
   auto spelling = [&](const Token& t) { return src.substr(t.offset, t.length); };
 
-  for (const Token& t : toks) {
+  for (size_t at = 0; at < toks.size(); ++at) {
+    const Token& t = toks[at];
     if (t.kind == Tok::kEof) break;
     bool inline_open = !braces.empty() && braces.back() != kBlock;
     bool at_stmt_level = paren == 0 && !inline_open;
@@ -228,8 +229,7 @@ bool format_source(const SourceManager& sm, uint32_t file, DiagEngine& diags, st
           block_pending = world_pending = false;
         } else {
           // A world's discrete prior is written tight, as BELIEF.md writes it.
-          braces.push_back(!in_world && spaced_braces(toks, static_cast<size_t>(&t - toks.data())) ? kInline
-                                                                                                   : kTight);
+          braces.push_back(!in_world && spaced_braces(toks, at) ? kInline : kTight);
         }
         break;
       case Tok::kRBrace:

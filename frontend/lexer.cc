@@ -116,13 +116,12 @@ const char* tok_spelling(Tok t) {
   return "token";
 }
 
-std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments,
-                       ir::Deadline* deadline) {
+Tokens lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments,
+           ir::Deadline* deadline) {
   const std::string& src = sm.file(file).text;
   const auto* bytes = reinterpret_cast<const unsigned char*>(src.data());
   const auto* end = bytes + src.size();
-  std::vector<Token> out;
-  out.reserve(src.size() / 4 + 16);  // about one token per four bytes: no regrowth on large files
+  Tokens out;
   uint32_t newlines = 0;
   bool in_garbage = false;
   size_t i = 0;

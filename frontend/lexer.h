@@ -4,6 +4,7 @@
 // breaks precede it and, when asked, comments are kept as tokens for `fmt`.
 #pragma once
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -89,7 +90,10 @@ struct Token {
 
 // Lexes `file` (an index into `sm`). Comments are kept only if `keep_comments`.
 // Past `deadline` (hpn solve's --timeout) it stops with E0811.
-std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments = false,
-                       ir::Deadline* deadline = nullptr);
+// In a deque: a large file's millions of tokens are never copied to grow
+// one array (a pause of a quarter second that --timeout could not cut).
+using Tokens = std::deque<Token>;
+Tokens lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_comments = false,
+           ir::Deadline* deadline = nullptr);
 
 }  // namespace hpn::frontend

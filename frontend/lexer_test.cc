@@ -9,7 +9,7 @@ namespace {
 struct Lexed {
   SourceManager sm;
   DiagEngine diags;
-  std::vector<Token> toks;
+  Tokens toks;
   std::string messages() const {
     std::string s;
     for (const auto& d : diags.diagnostics()) s += d.message + "\n";

@@ -979,7 +979,7 @@ class Parser {
   const std::string& path_;
   DiagEngine& diags_;
   ir::Deadline deadline_;
-  std::vector<Token> toks_;
+  Tokens toks_;
   size_t pos_ = 0;
   int depth_ = 0;
   std::vector<std::pair<Tok, ir::SourceLoc>> open_;  // unclosed brackets, for EOF errors

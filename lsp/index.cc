@@ -54,14 +54,14 @@ bool top_keyword(Tok k) {
 }
 
 // Index of the token starting at `offset` (or the first after it).
-size_t token_at(const std::vector<frontend::Token>& toks, uint32_t offset) {
+size_t token_at(const frontend::Tokens& toks, uint32_t offset) {
   auto it = std::lower_bound(toks.begin(), toks.end(), offset,
                              [](const frontend::Token& t, uint32_t o) { return t.offset < o; });
   return static_cast<size_t>(it - toks.begin());
 }
 
 // The comment lines right above token i (no blank line between), '#' stripped.
-std::string doc_above(const std::vector<frontend::Token>& toks, size_t i) {
+std::string doc_above(const frontend::Tokens& toks, size_t i) {
   std::vector<std::string> lines;
   size_t j = i;
   while (j > 0 && toks[j - 1].kind == Tok::kComment && toks[j].newlines_before == 1) {
@@ -79,7 +79,7 @@ std::string doc_above(const std::vector<frontend::Token>& toks, size_t i) {
 
 // The end of the declaration starting at token i: the last token before the
 // next top-level keyword outside braces (comments excluded).
-uint32_t extent_end(const std::vector<frontend::Token>& toks, size_t i) {
+uint32_t extent_end(const frontend::Tokens& toks, size_t i) {
   int depth = 0;
   uint32_t end = i < toks.size() ? toks[i].offset + toks[i].length : 0;
   for (size_t j = i + 1; j < toks.size() && toks[j].kind != Tok::kEof; ++j) {
@@ -421,8 +421,8 @@ int Index::file_of(const std::string& path) const {
   return -1;
 }
 
-const std::vector<frontend::Token>& Index::tokens(uint32_t file) const {
-  static const std::vector<frontend::Token> none;
+const frontend::Tokens& Index::tokens(uint32_t file) const {
+  static const frontend::Tokens none;
   return file < files_.size() ? files_[file].tokens : none;
 }
 

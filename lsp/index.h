@@ -74,7 +74,7 @@ class Index {
   int operator_named(const std::string& name) const;
   // Index of the file at `path` in the compilation's SourceManager, or -1.
   int file_of(const std::string& path) const;
-  const std::vector<frontend::Token>& tokens(uint32_t file) const;
+  const frontend::Tokens& tokens(uint32_t file) const;
   // Variables visible at `offset` in the file: those of the operator or conflict around it.
   std::vector<int> variables_at(uint32_t file, uint32_t offset) const;
   // Symbol (operator or conflict) whose extent contains offset, or -1.
@@ -84,7 +84,7 @@ class Index {
  private:
   struct FileInfo {
     std::string path;
-    std::vector<frontend::Token> tokens;      // with comments
+    frontend::Tokens tokens;      // with comments
     std::vector<int> top;                     // top-level symbols
     std::vector<int> containers;              // operators and conflicts, by extent
     std::unordered_map<uint32_t, int> decls;  // name offset -> symbol

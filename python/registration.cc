@@ -25,7 +25,7 @@ std::string name_error(const std::string& name) {
   frontend::SourceManager sm;
   frontend::DiagEngine diags;
   uint32_t file = sm.add("name", name);
-  std::vector<frontend::Token> toks = frontend::lex(sm, file, diags);
+  frontend::Tokens toks = frontend::lex(sm, file, diags);
   bool one = toks.size() == 2 && toks[0].offset == 0 && toks[0].length == name.size() && !diags.has_errors();
   if (one && toks[0].kind == frontend::Tok::kIdent) return "";
   if (one && frontend::is_reserved(toks[0].kind))
