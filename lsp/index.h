@@ -84,7 +84,7 @@ class Index {
  private:
   struct FileInfo {
     std::string path;
-    frontend::Tokens tokens;      // with comments
+    frontend::Tokens tokens;                  // with comments
     std::vector<int> top;                     // top-level symbols
     std::vector<int> containers;              // operators and conflicts, by extent
     std::unordered_map<uint32_t, int> decls;  // name offset -> symbol

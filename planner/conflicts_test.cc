@@ -232,7 +232,7 @@ TEST(ConflictsManyFluents, PairsAreFoundWithoutTheMatrix) {
     return Lit{g.task->atoms.intern(ir::FluentId(static_cast<uint32_t>(i)), {g.loaded.obj(o)}), kTrue}
         .packed();
   };
-  auto conflict = [&](std::vector<uint64_t> lits) {
+  auto conflict = [&](const std::vector<uint64_t>& lits) {
     std::vector<uint64_t> fresh = lits;
     std::sort(fresh.begin(), fresh.end());
     return c.inconsistent(Goal(lits), &fresh, nullptr);

@@ -68,7 +68,9 @@ bool ForwardRelaxed::explore(const uint64_t* state) {
   size_t queued = 0;
   auto enqueue = [&](double c, uint32_t f) {
     ++queued;
-    if (!integral_) {
+    // h_add's sums can double with every layer (2^28 on 28 layers): a price
+    // past the buckets goes to the heap, after every bucket.
+    if (!integral_ || c >= kMaxBuckets) {
       heap_.emplace(c, f);
       return;
     }
@@ -104,10 +106,12 @@ bool ForwardRelaxed::explore(const uint64_t* state) {
   while (queued > 0 && goal_left > 0) {
     uint32_t f;
     if (integral_) {
-      while (head_ == buckets_[bucket].size()) {
+      while (bucket < buckets_.size() && head_ == buckets_[bucket].size()) {
         ++bucket;
         head_ = 0;
       }
+    }
+    if (integral_ && bucket < buckets_.size()) {
       f = buckets_[bucket][head_++];
     } else {
       f = heap_.top().second;

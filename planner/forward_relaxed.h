@@ -66,9 +66,10 @@ class ForwardRelaxed {
   std::vector<bool> is_goal_;        // by fact
   uint64_t work_ = 0;
   static constexpr double kMaxBucketCost = 100;
-  bool integral_ = true;                        // every action costs a whole number up to that
-  std::vector<std::vector<uint32_t>> buckets_;  // facts queued, by integer price
-  size_t head_ = 0;                             // the next of the bucket being priced
+  static constexpr double kMaxBuckets = 1 << 16;  // integral prices queued by bucket below it
+  bool integral_ = true;                          // every action costs a whole number up to that
+  std::vector<std::vector<uint32_t>> buckets_;    // facts queued, by integer price
+  size_t head_ = 0;                               // the next of the bucket being priced
   using Entry = std::pair<double, uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  // otherwise
 };
