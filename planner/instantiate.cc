@@ -324,6 +324,12 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
       for (; cj < o.clauses.size() &&
              (o.clauses[cj].kind == ClauseKind::kEffect || o.clauses[cj].kind == ClauseKind::kEffectForall);
            ++cj) {
+        // An instance of thousands of effects reads the clock every 256 of them too.
+        if (((cj - ci) & 255) == 255 && std::chrono::steady_clock::now() > task_.state.deadline) {
+          task_.state.cut = Task::RunState::Cut::kTime;
+          inst.effects.resize(mark);
+          return;
+        }
         const char* why = effect_pattern(o, o.clauses[cj], env, g, &inst.effects);
         if (why) {
           inst.effects.resize(mark);
