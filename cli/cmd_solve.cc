@@ -74,7 +74,7 @@ bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* e
 stdlib::Pipeline* kept_at_exit = nullptr;
 
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks) {
-  const auto began = planner::Clock::now();  // --timeout counts from here (docs/cli.md)
+  const auto began = hooks.started.value_or(planner::Clock::now());  // --timeout counts from here
   SolveOutput r;
   stdlib::Extensions own;
   const stdlib::Extensions* ext = hooks.extensions;
@@ -191,6 +191,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
 int run_solve(const Context& ctx, const SolveOptions& o) {
   SolveHooks hooks;
   hooks.keep_at_exit = true;
+  hooks.started = ctx.started;  // the whole process's time, as docs/cli.md says
   SolveOutput r = solve_to_strings(ctx, o, hooks);
   std::cout << r.out;
   std::cerr << r.err;

@@ -2,6 +2,7 @@
 // process exit code of docs/cli.md (0 ok, 1 input errors, 2 usage, 3 no-plan,
 // 4 failed, 5 limit).
 #pragma once
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@ constexpr int kExitLimit = 5;
 struct Context {
   std::string argv0;
   std::string stdlib_dir;
+  // When main() began: `hpn solve`'s --timeout counts from here.
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 
 struct LintOptions {

@@ -1,6 +1,7 @@
 // Running `solve` into strings, so that `hpn solve` prints them and
 // `hpn test` compares them with golden files in-process.
 #pragma once
+#include <optional>
 #include <string>
 
 #include "cli/commands.h"
@@ -27,6 +28,8 @@ struct SolveHooks {
   // system to reclaim, not freed piece by piece (which takes a tenth of a
   // large grounding's time, past --timeout), as clang leaves its ASTs.
   bool keep_at_exit = false;
+  // Where --timeout counts from; unset: the start of the call.
+  std::optional<std::chrono::steady_clock::time_point> started;
 };
 
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks = {});

@@ -739,12 +739,16 @@ class Parser {
     }
   }
 
+  // The limit reached in a long list: E0811, and the file is given up.
+  void check_deadline() {
+    if (!deadline_.passed()) return;
+    diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
+    throw Abort{};
+  }
+
   void parse_literal_list(std::vector<ast::Literal>& out) {
     do {
-      if (deadline_.passed()) {
-        diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
-        throw Abort{};
-      }
+      check_deadline();
       out.push_back(parse_literal());
     } while (accept(Tok::kComma) || accept(Tok::kAnd));
   }
@@ -760,6 +764,7 @@ class Parser {
         advance();
         continue;
       }
+      check_deadline();  // 200,000 names take a tenth of a second
       auto [n, l] = expect_name("an object name");
       d.names.emplace_back(n, l);
     } while (accept(Tok::kComma));

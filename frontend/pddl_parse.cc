@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cmath>
 #include <memory>
+#include <span>
+#include <string_view>
 
 #include "frontend/parser.h"
 #include "frontend/pddl.h"
@@ -15,52 +17,110 @@
 namespace hpn::frontend::pddl {
 namespace {
 
+// A node of the s-expression tree. Nodes, their children's arrays and their
+// text live in the Tree that read them and are freed with it at once (a 9 MB
+// problem is 3 million nodes: allocating and freeing each one took most of
+// the reading, and freeing them ran past --timeout).
 struct Node {
   bool list = false;
-  std::string text;  // atom, lower case
+  std::string_view text;  // atom, lower case
   ir::SourceLoc loc;
-  std::vector<std::unique_ptr<Node>> kids;
+  std::span<Node* const> kids;
+};
+
+class Tree {
+ public:
+  explicit Tree(const std::string& src) : lowered_(ir::ascii_lower(src)) {}
+  Tree(const Tree&) = delete;
+  Tree& operator=(const Tree&) = delete;
+
+  Node* node() {
+    if (nodes_.empty() || used_ == kNodeChunk) {
+      nodes_.push_back(std::make_unique<Node[]>(kNodeChunk));
+      used_ = 0;
+    }
+    return &nodes_.back()[used_++];
+  }
+  // A stable copy of [first, first + n), a list's children.
+  std::span<Node* const> kids(Node* const* first, size_t n) {
+    if (n == 0) return {};
+    if (kids_.empty() || kid_room_ < n) {
+      size_t size = std::max(kKidChunk, n);
+      kids_.push_back(std::make_unique<Node*[]>(size));
+      kid_next_ = kids_.back().get();
+      kid_room_ = size;
+    }
+    Node** out = kid_next_;
+    std::copy(first, first + n, out);
+    kid_next_ += n;
+    kid_room_ -= n;
+    return {out, n};
+  }
+  std::string_view text(size_t offset, size_t length) const {
+    return std::string_view(lowered_).substr(offset, length);
+  }
+
+ private:
+  static constexpr size_t kNodeChunk = 4096;
+  static constexpr size_t kKidChunk = 1 << 16;
+  std::string lowered_;
+  std::vector<std::unique_ptr<Node[]>> nodes_;
+  size_t used_ = 0;
+  std::vector<std::unique_ptr<Node*[]>> kids_;
+  Node** kid_next_ = nullptr;
+  size_t kid_room_ = 0;
 };
 
 struct Failed {};
 
+// The limit reached while reading `path`: E0811, and the file is given up.
+[[noreturn]] void out_of_time(DiagEngine& d, const std::string& path) {
+  d.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path});
+  throw Failed{};
+}
+
 class Reader {
  public:
-  Reader(const SourceManager& sm, uint32_t file, DiagEngine& d, ir::Deadline* deadline)
-      : src_(sm.file(file).text), path_(sm.file(file).path), file_(file), d_(d), deadline_(*deadline) {}
+  Reader(const SourceManager& sm, uint32_t file, DiagEngine& d, ir::Deadline* deadline, Tree* tree)
+      : src_(sm.file(file).text),
+        path_(sm.file(file).path),
+        file_(file),
+        d_(d),
+        deadline_(*deadline),
+        tree_(*tree) {}
 
-  std::unique_ptr<Node> read() {
-    auto root = std::make_unique<Node>();
+  // The root: a list of the file's top-level expressions.
+  const Node* read() {
+    Node* root = tree_.node();
     root->list = true;
-    std::vector<Node*> stack{root.get()};
+    std::vector<Node*> open{root};  // the lists not yet closed
+    std::vector<size_t> first{0};   // where each one's children start in `kids`
+    std::vector<Node*> kids;        // the open lists' children so far
     while (true) {
       skip();
       if (i_ >= src_.size()) break;
-      if (deadline_.passed()) {
-        d_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
-        throw Failed{};
-      }
+      if (deadline_.passed()) out_of_time(d_, path_);
       char c = src_[i_];
       if (c == '(') {
-        if (stack.size() > static_cast<size_t>(kMaxNesting)) {
+        if (open.size() > static_cast<size_t>(kMaxNesting)) {
           d_.report(DiagKind::NestingTooDeep, loc(i_, 1));
           throw Failed{};
         }
-        auto n = std::make_unique<Node>();
+        Node* n = tree_.node();
         n->list = true;
         n->loc = loc(i_, 1);
-        Node* raw = n.get();
-        stack.back()->kids.push_back(std::move(n));
-        stack.push_back(raw);
+        kids.push_back(n);
+        open.push_back(n);
+        first.push_back(kids.size());
         ++i_;
       } else if (c == ')') {
-        if (stack.size() == 1) {
+        if (open.size() == 1) {
           d_.report(DiagKind::Expected, loc(i_, 1), {"'(' or end of file", "')'"});
           throw Failed{};
         }
-        Node* n = stack.back();
-        n->loc.length = static_cast<uint32_t>(i_ + 1 - n->loc.offset);
-        stack.pop_back();
+        close(open.back(), &kids, first.back());
+        open.pop_back();
+        first.pop_back();
         ++i_;
       } else {
         size_t start = i_;
@@ -76,21 +136,27 @@ class Reader {
           }
           ++i_;
         }
-        auto n = std::make_unique<Node>();
-        n->text = src_.substr(start, i_ - start);
-        n->text = ir::ascii_lower(std::move(n->text));
+        Node* n = tree_.node();
+        n->text = tree_.text(start, i_ - start);
         n->loc = loc(start, i_ - start);
-        stack.back()->kids.push_back(std::move(n));
+        kids.push_back(n);
       }
     }
-    if (stack.size() > 1) {
-      d_.report(DiagKind::Unclosed, stack.back()->loc, {"("});
+    if (open.size() > 1) {
+      d_.report(DiagKind::Unclosed, open.back()->loc, {"("});
       throw Failed{};
     }
+    root->kids = tree_.kids(kids.data(), kids.size());
     return root;
   }
 
  private:
+  // At a list's ')': its children move from `kids` into the tree.
+  void close(Node* n, std::vector<Node*>* kids, size_t from) {
+    n->loc.length = static_cast<uint32_t>(i_ + 1 - n->loc.offset);
+    n->kids = tree_.kids(kids->data() + from, kids->size() - from);
+    kids->resize(from);
+  }
   void skip() {
     while (i_ < src_.size()) {
       if (std::isspace(static_cast<unsigned char>(src_[i_])))
@@ -110,6 +176,7 @@ class Reader {
   uint32_t file_;
   DiagEngine& d_;
   ir::Deadline& deadline_;
+  Tree& tree_;
   size_t i_ = 0;
 };
 
@@ -119,12 +186,12 @@ class Interpreter {
       : d_(d), deadline_(*deadline), path_(path) {}
 
   [[noreturn]] void expected(const Node& at, const std::string& what) {
-    d_.report(DiagKind::Expected, at.loc, {what, at.list ? "a list" : "'" + at.text + "'"});
+    d_.report(DiagKind::Expected, at.loc, {what, at.list ? "a list" : "'" + std::string(at.text) + "'"});
     throw Failed{};
   }
-  const std::string& word(const Node& n, const std::string& what) {
+  std::string word(const Node& n, const std::string& what) {
     if (n.list || n.text.empty()) expected(n, what);
-    return n.text;
+    return std::string(n.text);
   }
   const Node& list(const Node& n, const std::string& what) {
     if (!n.list) expected(n, what);
@@ -145,11 +212,12 @@ class Interpreter {
     std::vector<TypedName> out;
     size_t pending = 0;
     for (size_t i = from; i < n.kids.size(); ++i) {
+      if (deadline_.passed()) out_of_time(d_, path_);  // 90,000 objects take 0.1 s
       const Node& k = *n.kids[i];
       if (!k.list && k.text == "-") {
         if (i + 1 >= n.kids.size()) expected(k, "a type after '-'");
         const Node& t = *n.kids[++i];
-        std::string type = t.list ? either(t) : t.text;
+        std::string type = t.list ? either(t) : std::string(t.text);
         for (size_t j = out.size() - pending; j < out.size(); ++j) {
           out[j].type = type;
           out[j].type_loc = t.loc;
@@ -244,7 +312,7 @@ class Interpreter {
     f.loc = l.loc;
     if (l.kids.empty()) return f;  // (): true
     const Node& head = *l.kids[0];
-    const std::string h = head.list ? "" : head.text;
+    const std::string h(head.list ? "" : head.text);
     auto kids = [&](size_t from) {
       for (size_t i = from; i < l.kids.size(); ++i) f.kids.push_back(condition(*l.kids[i]));
     };
@@ -317,7 +385,7 @@ class Interpreter {
       return effects(*l.kids[2], out, act, &inner);
     }
     if (!head.list && (head.text == "or" || head.text == "imply" || head.text == "exists")) {
-      d_.report(DiagKind::PddlUnsupported, head.loc, {"'" + head.text + "' in an effect"});
+      d_.report(DiagKind::PddlUnsupported, head.loc, {"'" + std::string(head.text) + "' in an effect"});
       throw Failed{};
     }
     if (scope && !head.list && head.text == "increase") {
@@ -326,7 +394,7 @@ class Interpreter {
     }
     if (!head.list && (head.text == "decrease" || head.text == "assign" || head.text == "scale-up" ||
                        head.text == "scale-down")) {
-      d_.report(DiagKind::PddlUnsupported, head.loc, {"the numeric effect '" + head.text + "'"});
+      d_.report(DiagKind::PddlUnsupported, head.loc, {"the numeric effect '" + std::string(head.text) + "'"});
       throw Failed{};
     }
     if (!head.list && (head.text == "increase")) {
@@ -365,10 +433,7 @@ class Interpreter {
     d->name_loc = root.kids[1]->loc;
     d->name = word(*list(*root.kids[1], "(domain NAME)").kids.back(), "the domain's name");
     for (size_t i = 2; i < root.kids.size(); ++i) {
-      if (deadline_.passed()) {
-        d_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
-        throw Failed{};
-      }
+      if (deadline_.passed()) out_of_time(d_, path_);
       const Node& sec = list(*root.kids[i], "a domain section");
       if (sec.kids.empty()) expected(sec, "a section keyword");
       const std::string& key = word(*sec.kids[0], "a section keyword");
@@ -419,7 +484,7 @@ class Interpreter {
             expected(*sec.kids[j], ":parameters, :precondition or :effect");
         }
         if ((sec.kids.size() - 2) % 2 != 0)
-          expected(*sec.kids.back(), "a value after " + sec.kids.back()->text);
+          expected(*sec.kids.back(), "a value after " + std::string(sec.kids.back()->text));
         d->actions.push_back(std::move(a));
       } else if (key == ":derived") {
         if (sec.kids.size() != 3) expected(sec, "(:derived (PREDICATE ?ARGS) CONDITION)");
@@ -457,10 +522,7 @@ class Interpreter {
         for (auto& o : typed_list(sec, 1, false)) p->objects.push_back(o);
       } else if (key == ":init") {
         for (size_t j = 1; j < sec.kids.size(); ++j) {
-          if (deadline_.passed()) {
-            d_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
-            throw Failed{};
-          }
+          if (deadline_.passed()) out_of_time(d_, path_);
           const Node& a = list(*sec.kids[j], "an atom");
           if (!a.kids.empty() && !a.kids[0]->list && a.kids[0]->text == "=") {
             if (a.kids.size() != 3) expected(a, "(= (FUNCTION ARGS) NUMBER)");
@@ -509,7 +571,8 @@ File parse(const SourceManager& sm, uint32_t file, DiagEngine& diags,
   File f;
   ir::Deadline limit(deadline);
   try {
-    auto root = Reader(sm, file, diags, &limit).read();
+    Tree tree(sm.file(file).text);
+    const Node* root = Reader(sm, file, diags, &limit, &tree).read();
     if (root->kids.empty()) {
       diags.report(DiagKind::EmptyFile, ir::SourceLoc::make(file, 0, 1),
                    {"(define (domain NAME) ...) or (define (problem NAME) ...)"});

@@ -991,6 +991,7 @@ void translate(const Domain& d, const Problem* p, ast::Domain* out_domain, ast::
                DiagEngine& diags, std::chrono::steady_clock::time_point deadline) {
   Translator t(d, p, diags, deadline);
   t.domain(out_domain);
+  if (t.out_of_time("translating the PDDL domain")) return;
   // An invariant is monotone by the actions and true at the start: without a
   // problem the second half cannot be checked, so a domain alone gets none.
   if (!p) return;

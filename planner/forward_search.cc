@@ -180,7 +180,8 @@ class ForwardSearch {
   uint32_t add_node(const uint64_t* s, double g, double h, uint32_t parent, uint32_t action) {
     uint32_t id = static_cast<uint32_t>(nodes_.size());
     nodes_.push_back(Node{g, h, 0, parent, action, false, !limits_.lazy_evaluation});
-    if (id % kChunkStates == 0) states_.emplace_back(kChunkStates * words_);
+    if (id % kChunkStates == 0)
+      states_.push_back(std::make_unique_for_overwrite<uint64_t[]>(kChunkStates * words_));
     std::copy(s, s + words_, &states_.back()[static_cast<size_t>(id % kChunkStates) * words_]);
     if (lm_) add_reached(id, s, parent);
     return id;
@@ -192,7 +193,8 @@ class ForwardSearch {
     return &reached_[id / kChunkStates][static_cast<size_t>(id % kChunkStates) * lm_->words()];
   }
   void add_reached(uint32_t id, const uint64_t* s, uint32_t parent) {
-    if (id % kChunkStates == 0) reached_.emplace_back(kChunkStates * lm_->words());
+    if (id % kChunkStates == 0)
+      reached_.push_back(std::make_unique_for_overwrite<uint64_t[]>(kChunkStates * lm_->words()));
     if (parent == kRoot) {
       lm_->initial(s, reached(id));
     } else {
@@ -435,9 +437,11 @@ class ForwardSearch {
   ForwardRelaxed heuristic_;
   std::vector<Node> nodes_;
   // words_ per node, in chunks of kChunkStates: never moved once written
-  // (a growing vector's copies took a quarter of depot p10's time).
+  // (a growing vector's copies took a quarter of depot p10's time), and left
+  // uninitialised, so a page is touched when a state is stored in it
+  // (zeroing one chunk of 60,000-fact states took 40 ms).
   static constexpr uint32_t kChunkStates = 4096;
-  std::vector<std::vector<uint64_t>> states_;
+  std::vector<std::unique_ptr<uint64_t[]>> states_;
   unsigned bits_ = 12;
   std::vector<uint32_t> slots_;  // node ids by state hash, linear probing
   size_t count_ = 0;
@@ -447,12 +451,12 @@ class ForwardSearch {
   uint64_t landmarks_after_ = UINT64_MAX;
   bool restart_ = false;
   std::unique_ptr<Landmarks> lm_;
-  OpenLists<OpenEntry> lm_open_;                // the same, by landmark count
-  bool lm_turn_ = false;                        // the landmarks' lists were popped last
-  std::vector<std::vector<uint64_t>> reached_;  // by node, as states_: its reached landmarks
-  std::vector<uint64_t> scratch_;               // a successor's state
-  std::vector<uint32_t> preferred_;             // the expanded state's preferred actions
-  bool have_preferred_ = false;                 // computed by evaluate() for the node popped
+  OpenLists<OpenEntry> lm_open_;                      // the same, by landmark count
+  bool lm_turn_ = false;                              // the landmarks' lists were popped last
+  std::vector<std::unique_ptr<uint64_t[]>> reached_;  // by node, as states_: its reached landmarks
+  std::vector<uint64_t> scratch_;                     // a successor's state
+  std::vector<uint32_t> preferred_;                   // the expanded state's preferred actions
+  bool have_preferred_ = false;                       // computed by evaluate() for the node popped
   uint64_t dead_ends_ = 0;
   uint64_t calls0_ = 0;
 };

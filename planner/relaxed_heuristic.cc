@@ -112,6 +112,8 @@ class RelaxedHeuristic : public Heuristic {
   // settles the prices.
   void extend() {
     for (size_t next = 0; next < pending_.size(); ++next) {
+      // Past the limit instantiation yields nothing: the search ends with it.
+      if (task_.state.cut_short()) break;
       uint32_t f = pending_[next];
       if (insts_.size() >= kRelaxedInstanceBudget) {
         relax(f, 1, -1);  // not expanded: priced as goal count does
