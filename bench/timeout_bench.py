@@ -12,7 +12,8 @@ several limits and measures the whole process's wall time:
   path       a PDDL path of 30,000 places (the greedy search restarts with
              landmarks after about two seconds);
   actions    a PDDL domain of 60,000 actions (reading and translating it).
-Writes the `timeout` section of docs/results.md (with --write).
+Each cell is the median of three runs. Writes the `timeout` section of
+docs/results.md (with --write).
 
   python3 bench/timeout_bench.py --hpn build/cli/hpn [--write]
 """
@@ -27,7 +28,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from results_md import table_section  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-LIMITS = [0.3, 0.5, 1, 2, 3, 5, 10]
+LIMITS = [0, 0.3, 0.5, 1, 2, 3, 5, 10]
+RUNS = 3  # a cell is the median of this many runs
 
 
 def grounding_inputs(d):
@@ -143,16 +145,21 @@ def main():
             dp, pp = make(d)
             cells = []
             for limit in LIMITS:
-                wall, code, phase = run(a.hpn, dp, pp, limit)
+                wall, code, phase = sorted((run(a.hpn, dp, pp, limit) for _ in range(RUNS)), key=lambda r: r[0])[RUNS // 2]
+                if limit == 0:  # what starting, reading the files and exiting take
+                    cells.append(f"{wall:.3f} s, exit {code}")
+                    print(what, limit, cells[-1], flush=True)
+                    continue
                 over = (wall - limit) / limit * 100
                 if code == 5:
                     worst = max(worst, over)
                 cells.append(f"{wall:.2f} s ({over:+.0f}%), exit {code}" + (f", {phase}" if phase else ""))
                 print(what, limit, cells[-1], flush=True)
             rows.append(f"| {what} | " + " | ".join(cells) + " |")
-    intro = ("`python3 bench/timeout_bench.py --write`: the whole process's wall time under `--timeout T` "
-             "(exit 5 is `limit`; the phase is the one E0811 names, none where the search or grounding "
-             f"hit the limit). Worst overshoot of a `limit`: {worst:+.0f}%.")
+    intro = (f"`python3 bench/timeout_bench.py --write`: the whole process's wall time under `--timeout T`, the "
+             f"median of {RUNS} runs (exit 5 is `limit`; the phase is the one E0811 names, none where the search "
+             "or grounding hit the limit). T = 0 is the floor: starting the process, reading the files and "
+             f"exiting. Worst overshoot of a `limit`: {worst:+.0f}%.")
     if a.write:
         table_section("timeout", "## --timeout: where the limit falls", intro,
                       ["input"] + [f"T = {t} s" for t in LIMITS], rows, after="ipc_all")

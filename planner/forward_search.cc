@@ -82,7 +82,9 @@ class ForwardSearch {
 
   PlanResult run() {
     calls0_ = task_.world_calls();
-    if (!initialize()) return std::move(result_);
+    // Grounding may have spent the time: the first estimate alone walks the
+    // whole relaxed task (30,000 layers of a path took 20 ms past the limit).
+    if (time_spent(limits_, &result_) || !initialize()) return std::move(result_);
     uint32_t id;
     while (next_node(&id)) {
       if (goal_holds(state(id))) {

@@ -82,6 +82,13 @@ bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& leve
   return true;
 }
 
+bool time_spent(const SearchLimits& limits, PlanResult* r) {
+  if (Clock::now() <= limits.deadline) return false;
+  r->status = PlanStatus::kTimeout;
+  r->explanation.push_back("the time limit was reached");
+  return true;
+}
+
 bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t world_calls, PlanResult* r) {
   if (expansions >= limits.max_expansions) {
     r->status = PlanStatus::kExpansionLimit;
@@ -95,11 +102,7 @@ bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t worl
                              " built-in calls was reached");
     return true;
   }
-  if (Clock::now() > limits.deadline) {  // cheap next to an expansion
-    r->status = PlanStatus::kTimeout;
-    r->explanation.push_back("the time limit was reached");
-    return true;
-  }
+  if (time_spent(limits, r)) return true;  // cheap next to an expansion
   if (limits.memory_limit_mb && (expansions & 1023) == 0) {
     uint64_t mb = resident_bytes() >> 20;
     if (mb > limits.memory_limit_mb) {
