@@ -5,15 +5,15 @@
 
 #include <cstdio>
 
+#include "driver/pipeline.h"
 #include "stdlib/geo_world.h"
-#include "stdlib/pipeline.h"
 
 namespace {
 
 using namespace hpn;
 
 struct Fixture {
-  stdlib::Pipeline p{HPN_SOURCE_DIR "/stdlib/prelude"};
+  driver::Pipeline p{HPN_SOURCE_DIR "/stdlib/prelude"};
   planner::Task* task = nullptr;
   stdlib::GeometricWorld* w = nullptr;
   Fixture() {

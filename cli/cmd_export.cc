@@ -6,13 +6,13 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "driver/pipeline.h"
 #include "frontend/pddl.h"
-#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 
 int run_export(const Context& ctx, const ExportOptions& o) {
-  stdlib::Pipeline p(ctx.stdlib_dir);
+  driver::Pipeline p(ctx.stdlib_dir);
   if (!p.load(o.domain, o.problem)) {
     std::cerr << p.errors();
     return kExitInputError;

@@ -6,12 +6,12 @@
 
 #include "cli/commands.h"
 #include "cli/solve_run.h"
+#include "driver/extensions.h"
+#include "driver/pipeline.h"
 #include "frontend/compile.h"
 #include "frontend/format.h"
 #include "frontend/lint.h"
 #include "ir/dump.h"
-#include "stdlib/extensions.h"
-#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 namespace {
@@ -54,7 +54,7 @@ std::vector<Unit> plan_units(const std::vector<std::string>& files) {
 // Compiles a unit; a file that cannot be read is an error with no place, a
 // problem without a findable domain gets its own diagnostic.
 bool compile_unit(frontend::Compilation& c, const Unit& u) {
-  if (!stdlib::inputs_readable({u.domain, u.problem}, c.diags())) return false;
+  if (!driver::inputs_readable({u.domain, u.problem}, c.diags())) return false;
   if (u.domain.empty()) {
     uint32_t idx = 0;
     std::string err;
@@ -74,7 +74,7 @@ bool compile_unit(frontend::Compilation& c, const Unit& u) {
 }  // namespace
 
 std::vector<frontend::DiagView> lint_files(const Context& ctx, const std::vector<std::string>& files,
-                                           const stdlib::Extensions& ext, std::string* text, int* errors,
+                                           const driver::Extensions& ext, std::string* text, int* errors,
                                            int* warnings) {
   std::set<std::string> seen;
   std::vector<frontend::DiagView> all;
@@ -103,7 +103,7 @@ std::vector<frontend::DiagView> lint_files(const Context& ctx, const std::vector
 int run_lint(const Context& ctx, const LintOptions& o) {
   std::string text;
   int errors = 0, warnings = 0;
-  stdlib::Extensions ext;
+  driver::Extensions ext;
   if (!load_plugins(o.plugins, &ext, &text)) {
     std::cerr << text;
     return kExitInputError;

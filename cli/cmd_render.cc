@@ -8,12 +8,12 @@
 #include "cli/solve_options.h"
 #include "cli/viewer_page.h"
 #include "cli/viewer_record.h"
-#include "stdlib/pipeline.h"
+#include "driver/pipeline.h"
 
 namespace hpn::cli {
 
 int run_render(const Context& ctx, const RenderOptions& o) {
-  stdlib::Pipeline p(ctx.stdlib_dir);
+  driver::Pipeline p(ctx.stdlib_dir);
   if (o.out.empty() && o.html.empty()) {
     p.diags().report(frontend::DiagKind::Usage, ir::SourceLoc::nowhere(),
                      {"render needs -o FILE.svg, --html FILE.html or both"});

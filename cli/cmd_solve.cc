@@ -1,4 +1,4 @@
-// `hpn solve`: the pipeline (stdlib/pipeline.h) from the files to a run,
+// `hpn solve`: the pipeline (driver/pipeline.h) from the files to a run,
 // then the run printed and written as the options ask.
 #include <unistd.h>
 
@@ -15,9 +15,9 @@
 #include "cli/solve_run.h"
 #include "cli/viewer_page.h"
 #include "cli/viewer_record.h"
-#include "stdlib/extensions.h"
+#include "driver/extensions.h"
+#include "driver/pipeline.h"
 #include "stdlib/geo_world.h"
-#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 namespace {
@@ -57,7 +57,7 @@ int exit_code(planner::Outcome o) {
 
 }  // namespace
 
-bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* ext, std::string* err) {
+bool load_plugins(const std::vector<std::string>& plugins, driver::Extensions* ext, std::string* err) {
   frontend::DiagEngine diags;
   for (const auto& path : plugins) {
     std::string why;
@@ -71,13 +71,13 @@ bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* e
 
 // What a run leaves for the system to reclaim (SolveHooks::keep_at_exit),
 // held by a global so leak checkers see it reachable.
-stdlib::Pipeline* kept_at_exit = nullptr;
+driver::Pipeline* kept_at_exit = nullptr;
 
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks) {
   const auto began = hooks.started.value_or(planner::Clock::now());  // --timeout counts from here
   SolveOutput r;
-  stdlib::Extensions own;
-  const stdlib::Extensions* ext = hooks.extensions;
+  driver::Extensions own;
+  const driver::Extensions* ext = hooks.extensions;
   if (!ext && !o.plugins.empty()) {
     if (!load_plugins(o.plugins, &own, &r.err)) {
       r.code = kExitInputError;
@@ -85,10 +85,10 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     }
     ext = &own;
   }
-  auto owned = std::make_unique<stdlib::Pipeline>(ctx.stdlib_dir);
-  stdlib::Pipeline& p = *owned;
+  auto owned = std::make_unique<driver::Pipeline>(ctx.stdlib_dir);
+  driver::Pipeline& p = *owned;
   struct Keep {
-    std::unique_ptr<stdlib::Pipeline>& owned;
+    std::unique_ptr<driver::Pipeline>& owned;
     bool keep;
     ~Keep() {
       if (keep) kept_at_exit = owned.release();

@@ -8,14 +8,14 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "driver/pipeline.h"
 #include "frontend/pddl.h"
 #include "planner/replay.h"
-#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 namespace {
 
-bool validate_hpn(stdlib::Pipeline& p, const std::vector<frontend::pddl::PlanStep>& plan) {
+bool validate_hpn(driver::Pipeline& p, const std::vector<frontend::pddl::PlanStep>& plan) {
   std::vector<planner::PrimitiveStep> steps;
   steps.reserve(plan.size());
   for (const auto& s : plan) steps.push_back({s.name, s.args});
@@ -40,7 +40,7 @@ bool validate_hpn(stdlib::Pipeline& p, const std::vector<frontend::pddl::PlanSte
 }  // namespace
 
 int run_validate(const Context& ctx, const ValidateOptions& o) {
-  stdlib::Pipeline p(ctx.stdlib_dir);
+  driver::Pipeline p(ctx.stdlib_dir);
   if (!p.load(o.domain, o.problem)) {
     std::cerr << p.errors();
     return kExitInputError;

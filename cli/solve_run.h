@@ -5,8 +5,8 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "driver/pipeline.h"
 #include "frontend/diagnostics.h"
-#include "stdlib/pipeline.h"
 
 namespace hpn::cli {
 
@@ -20,8 +20,8 @@ struct SolveOutput {
 // What a caller outside the command line adds to a solve (the Python
 // module): built-ins and a world of its own.
 struct SolveHooks {
-  const stdlib::Extensions* extensions = nullptr;  // used instead of loading o.plugins
-  stdlib::WorldFactory world;                      // empty: hpn's own worlds
+  const driver::Extensions* extensions = nullptr;  // used instead of loading o.plugins
+  driver::WorldFactory world;                      // empty: hpn's own worlds
   bool texts = false;                              // o.domain and o.problem are source text, not paths
   std::function<void(const ir::Module&, planner::Task&)> on_task;  // once the task is made
   // The process ends right after: what the run built is left for the
@@ -37,10 +37,10 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
 // `hpn lint`'s diagnostics of the files (each printed once) with the
 // registrations' signatures of `ext` visible; counts errors and warnings.
 std::vector<frontend::DiagView> lint_files(const Context& ctx, const std::vector<std::string>& files,
-                                           const stdlib::Extensions& ext, std::string* text, int* errors,
+                                           const driver::Extensions& ext, std::string* text, int* errors,
                                            int* warnings);
 
 // Loads o.plugins into `ext`; false with the diagnostics in *err.
-bool load_plugins(const std::vector<std::string>& plugins, stdlib::Extensions* ext, std::string* err);
+bool load_plugins(const std::vector<std::string>& plugins, driver::Extensions* ext, std::string* err);
 
 }  // namespace hpn::cli

@@ -8,7 +8,7 @@
 
 #include "frontend/lower_internal.h"
 #include "ir/dump.h"
-#include "stdlib/signatures.h"
+#include "ir/stdlib_signatures.h"
 
 namespace hpn::frontend {
 

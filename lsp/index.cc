@@ -6,8 +6,8 @@
 #include <set>
 
 #include "frontend/lower.h"
+#include "ir/stdlib_signatures.h"
 #include "lsp/protocol.h"
-#include "stdlib/signatures.h"
 
 namespace hpn::lsp {
 

@@ -8,8 +8,8 @@
 
 #include "frontend/format.h"
 #include "frontend/lower.h"
+#include "ir/stdlib_signatures.h"
 #include "lsp/server.h"
-#include "stdlib/signatures.h"
 
 namespace hpn::lsp {
 

@@ -105,7 +105,7 @@ class World {
   // when a run returns to a state it has left (planner/hpn.cc). 0: none.
   virtual uint64_t fingerprint() const { return 0; }
   // Messages of the failures the world's own code raised so far (built-ins
-  // and worlds from outside hpn, stdlib/extensions.h): the run's
+  // and worlds from outside hpn, driver/extensions.h): the run's
   // explanation lists them.
   virtual std::vector<std::string> errors() const { return {}; }
   // A world that does not know its own state exactly (BELIEF.md): test()

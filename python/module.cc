@@ -13,25 +13,25 @@
 
 #include "cli/solve_options.h"
 #include "cli/solve_run.h"
+#include "driver/extensions.h"
 #include "frontend/compile.h"
 #include "python/bridge.h"
 #include "python/py_world.h"
 #include "python/registration.h"
-#include "stdlib/extensions.h"
 
 namespace hpn::python {
 namespace {
 
 // Python built-ins, registered by name for the whole process.
-stdlib::Extensions& registry() {
-  static auto* ext = new stdlib::Extensions();  // never destroyed: it holds Python objects
+driver::Extensions& registry() {
+  static auto* ext = new driver::Extensions();  // never destroyed: it holds Python objects
   return *ext;
 }
 
 // The bridge of the solve running now (solves do not nest: one GIL, one planner).
 Bridge* current_bridge = nullptr;
 
-planner::CallResult call_python(const py::object& fn, const stdlib::ExternalCall& c) {
+planner::CallResult call_python(const py::object& fn, const driver::ExternalCall& c) {
   if (!current_bridge) return planner::CallResult{false, planner::kNothing, "called outside hpn.solve"};
   Bridge& b = *current_bridge;
   try {
@@ -65,12 +65,12 @@ void register_builtin(const std::string& name, const std::string& kind, const st
   if (!PyCallable_Check(fn.ptr()))
     throw py::type_error("the implementation of built-in '" + name + "' must be callable, not " +
                          std::string(py::str(py::type::of(fn).attr("__name__"))));
-  stdlib::ExternalBuiltin b;
+  driver::ExternalBuiltin b;
   b.name = name;
   ir::builtin_kind_of(kind, &b.kind);
   b.signature = signature;
   b.origin = "python";
-  b.fn = [fn](const stdlib::ExternalCall& c) { return call_python(fn, c); };
+  b.fn = [fn](const driver::ExternalCall& c) { return call_python(fn, c); };
   registry().add(std::move(b));
 }
 
@@ -145,13 +145,13 @@ py::tuple solve(const std::string& domain, const std::string& problem, bool text
   o.quiet = true;
   cli::SolveHooks hooks;
   hooks.texts = texts;
-  stdlib::Extensions plugin_ext;
+  driver::Extensions plugin_ext;
   std::string err;
   if (!cli::load_plugins(plugins, &plugin_ext, &err))
     return py::make_tuple(cli::kExitInputError, "", err, plugin_diagnostics(err));
   // Python's registrations and the plugins', together.
-  stdlib::Extensions merged;
-  auto copy = [&](const stdlib::Extensions& from) {
+  driver::Extensions merged;
+  auto copy = [&](const driver::Extensions& from) {
     for (const auto& name : from.names()) merged.add(*from.find(name));
   };
   copy(plugin_ext);
@@ -185,7 +185,7 @@ py::tuple solve(const std::string& domain, const std::string& problem, bool text
 }
 
 py::tuple lint(const std::vector<std::string>& files, const std::vector<std::string>& plugins) {
-  stdlib::Extensions merged;
+  driver::Extensions merged;
   std::string err;
   if (!cli::load_plugins(plugins, &merged, &err)) throw py::value_error(err);
   for (const auto& name : registry().names()) merged.add(*registry().find(name));
@@ -200,7 +200,7 @@ py::tuple lint(const std::vector<std::string>& files, const std::vector<std::str
 // conversion), past the memo, on the task of a compiled problem.
 double time_calls(const std::string& domain, const std::string& problem, const std::string& name,
                   const std::vector<std::string>& entity_args, int n) {
-  stdlib::Pipeline p(frontend::find_stdlib_dir("hpn"));
+  driver::Pipeline p(frontend::find_stdlib_dir("hpn"));
   p.set_extensions(&registry());
   std::unique_ptr<Bridge> bridge;
   p.set_on_task([&](const ir::Module&, planner::Task& task) {

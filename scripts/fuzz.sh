@@ -13,8 +13,8 @@ for p in clang libclang-rt-14-dev nlohmann-json3-dev; do
 done
 out=build-fuzz
 mkdir -p "$out/corpus"
-# The front end's sources (not its tests), the IR, and the signature registry.
-sources="$(ls frontend/*.cc ir/*.cc | grep -v '_test\.cc$') stdlib/signatures.cc"
+# The front end's sources (not its tests) and the IR's, with the signature registry.
+sources="$(ls frontend/*.cc ir/*.cc | grep -v '_test\.cc$')"
 if [ ! -x "$out/fuzz_frontend" ] || [ -n "$(find $sources -newer "$out/fuzz_frontend" 2>/dev/null)" ]; then
   clang++ -std=c++20 -O1 -g -I. -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
     $sources -o "$out/fuzz_frontend"

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "geometry/motion.h"
+#include "ir/stdlib_signatures.h"
 #include "stdlib/geo_world.h"
-#include "stdlib/signatures.h"
 
 namespace hpn::stdlib {
 

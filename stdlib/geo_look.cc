@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ir/stdlib_signatures.h"
 #include "stdlib/geo_world.h"
-#include "stdlib/signatures.h"
 
 namespace hpn::stdlib {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "geometry/motion.h"
-#include "stdlib/signatures.h"
+#include "ir/stdlib_signatures.h"
 
 namespace hpn::stdlib {
 

@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "geometry/motion.h"
+#include "ir/stdlib_signatures.h"
 #include "planner/task.h"
-#include "stdlib/signatures.h"
 #include "stdlib/testing.h"
 
 namespace hpn::stdlib {

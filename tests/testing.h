@@ -1,5 +1,5 @@
 // The tests' one shared fixture: a domain and a problem compiled from text
-// through the pipeline every command runs (stdlib/pipeline.h), failures
+// through the pipeline every command runs (driver/pipeline.h), failures
 // reported to GoogleTest, and the helpers every suite needs (reading a file,
 // finding a built-in, an object or a region by name). planner/testing.h and
 // stdlib/testing.h add what their suites need on top. Included by tests only.
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "driver/pipeline.h"
 #include "planner/symbolic_world.h"
-#include "stdlib/pipeline.h"
 
 namespace hpn::testing {
 
@@ -24,7 +24,7 @@ inline std::string read(const std::string& path) {
 }
 
 struct Loaded {
-  stdlib::Pipeline p{""};
+  driver::Pipeline p{""};
   bool ok = false;
 
   // `expect_ok`: a compile or build error is a test failure (else the test

@@ -378,7 +378,7 @@ expect_code solve-svg-symbolic 1 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" -
 expect_grep solve-svg-symbolic-why "$tmp/err" "^hpn: error: cannot write '$tmp/x.svg': --svg draws a world, and the problem has no \`world \{ \}\` block$"
 if [ -s "$tmp/out" ] || [ -e "$tmp/x.svg" ] || [ "$(wc -l < "$tmp/err")" -ne 1 ]; then
   fail=$((fail + 1)); echo "FAIL solve-svg-symbolic: solved first, wrote a file or said more"; else pass=$((pass + 1)); fi
-# A plugin wraps the geometric world (stdlib/extensions.h): the drawing and
+# A plugin wraps the geometric world (driver/extensions.h): the drawing and
 # the viewer still find it, so the SVG has the bodies and the page the scene.
 roads="$(dirname "$hpn")/../lib/hpn/plugins/roads.so"
 if [ -f "$roads" ]; then

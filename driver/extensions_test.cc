@@ -3,15 +3,15 @@
 // suggested candidates, costs, refusals and replanning, memoisation,
 // failures in the explanation), the checks before planning (E0416, E0415),
 // and the plugin loader's refusals.
-#include "stdlib/extensions.h"
+#include "driver/extensions.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
-#include "stdlib/pipeline.h"
+#include "driver/pipeline.h"
 
-namespace hpn::stdlib {
+namespace hpn::driver {
 namespace {
 
 using planner::CallResult;
@@ -186,4 +186,4 @@ TEST(Extensions, PluginsThatCannotBeUsedAreRefused) {
 }
 
 }  // namespace
-}  // namespace hpn::stdlib
+}  // namespace hpn::driver

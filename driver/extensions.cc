@@ -1,6 +1,6 @@
 // The registry of external built-ins and the world that routes to them
 // (extensions.h). Plugins are loaded in plugin.cc.
-#include "stdlib/extensions.h"
+#include "driver/extensions.h"
 
 #include <dlfcn.h>
 
@@ -8,7 +8,7 @@
 
 #include "planner/symbolic_world.h"
 
-namespace hpn::stdlib {
+namespace hpn::driver {
 
 using planner::CallResult;
 using planner::ValueId;
@@ -133,4 +133,4 @@ std::vector<std::string> ExtendedWorld::errors() const {
   return all;
 }
 
-}  // namespace hpn::stdlib
+}  // namespace hpn::driver

@@ -7,8 +7,8 @@
 #include <deque>
 #include <filesystem>
 
-#include "stdlib/extensions.h"
-#include "stdlib/hpn_plugin.h"
+#include "driver/extensions.h"
+#include "driver/hpn_plugin.h"
 
 // The answer a plugin builds through the host's functions.
 struct hpn_answer {
@@ -20,7 +20,7 @@ struct hpn_answer {
   std::string why;
 };
 
-namespace hpn::stdlib {
+namespace hpn::driver {
 namespace {
 
 using planner::ValueId;
@@ -208,4 +208,4 @@ bool Extensions::load_plugin(const std::string& path, std::string* error) {
   return true;
 }
 
-}  // namespace hpn::stdlib
+}  // namespace hpn::driver

@@ -4,6 +4,9 @@
 // (geo_world.cc for tests and functions, geo_suggest.cc and geo_place.cc for
 // suggesters, geo_exec.cc for primitives) switch on the Builtin enum of the
 // same rows; docs/builtins.md is checked against it by a test.
+//
+// It lives in ir/, below the front end, so that no folder depends on one
+// above it; its namespace stays the stdlib's, whose built-ins it names.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -17,7 +20,7 @@ namespace hpn::stdlib {
 // BuiltinId indexes the same table (the lowering copies it whole).
 enum class Builtin : uint16_t {
 #define HPN_BUILTIN(id, ...) id,
-#include "stdlib/builtins.def"
+#include "ir/builtins.def"
 #undef HPN_BUILTIN
   kCount
 };

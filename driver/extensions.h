@@ -15,7 +15,7 @@
 #include "planner/task.h"
 #include "planner/world.h"
 
-namespace hpn::stdlib {
+namespace hpn::driver {
 
 // One call of an external built-in: its signature, its arguments and the
 // task they are values of.
@@ -99,4 +99,4 @@ class ExtendedWorld : public planner::World {
   std::vector<std::string> errors_;
 };
 
-}  // namespace hpn::stdlib
+}  // namespace hpn::driver

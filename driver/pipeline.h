@@ -17,8 +17,11 @@
 #include "stdlib/world_factory.h"
 
 namespace hpn::stdlib {
-
 class GeometricWorld;
+}
+
+namespace hpn::driver {
+
 class Extensions;
 
 // A world from outside hpn (Python's world=): made for the compiled problem
@@ -55,10 +58,11 @@ class Pipeline {
   // problem, builds its task and world. False when anything failed; errors()
   // then says what (a file that cannot be read: inputs_readable()). The
   // compiled module stays available after a build error.
-  bool load(const std::string& domain_path, const std::string& problem_path, const WorldOptions& wo = {});
+  bool load(const std::string& domain_path, const std::string& problem_path,
+            const stdlib::WorldOptions& wo = {});
   // The same from source text (files named domain.hpn and problem.hpn).
   bool load_text(const std::string& domain_text, const std::string& problem_text,
-                 const WorldOptions& wo = {});
+                 const stdlib::WorldOptions& wo = {});
 
   // Runs HPN on the task and world that load() built.
   planner::RunResult run(const planner::HpnOptions& options);
@@ -69,24 +73,24 @@ class Pipeline {
   planner::Task& task() { return *task_; }
   planner::World& world() { return *world_; }
   // The geometric world, or null for a symbolic problem.
-  GeometricWorld* geometric() { return geometric_; }
+  stdlib::GeometricWorld* geometric() { return geometric_; }
   frontend::Compilation& compilation() { return compilation_; }
   frontend::DiagEngine& diags() { return compilation_.diags(); }
   // Every diagnostic so far, sorted, as `file:line:col: error: ...` text.
   std::string errors();
 
  private:
-  bool build(const WorldOptions& wo);
+  bool build(const stdlib::WorldOptions& wo);
   void register_declarations();
   bool check_implemented(bool external_world);
 
   frontend::Compilation compilation_;
   std::unique_ptr<planner::Task> task_;
   std::unique_ptr<planner::World> world_;
-  GeometricWorld* geometric_ = nullptr;
+  stdlib::GeometricWorld* geometric_ = nullptr;
   const Extensions* ext_ = nullptr;
   WorldFactory world_factory_;
   std::function<void(const ir::Module&, planner::Task&)> on_task_;
 };
 
-}  // namespace hpn::stdlib
+}  // namespace hpn::driver

@@ -1,6 +1,6 @@
 // A plugin built for another ABI version, for extensions_test.cc: hpn must
 // refuse it before calling anything in it.
-#include "stdlib/hpn_plugin.h"
+#include "driver/hpn_plugin.h"
 
 namespace {
 const hpn_plugin kPlugin = {HPN_PLUGIN_ABI + 1, "from the future", 0, nullptr};

@@ -1,13 +1,13 @@
 // The pipeline: compile, task, world, run (pipeline.h).
-#include "stdlib/pipeline.h"
+#include "driver/pipeline.h"
 
 #include <algorithm>
 
+#include "driver/extensions.h"
 #include "planner/symbolic_world.h"
-#include "stdlib/extensions.h"
 #include "stdlib/geo_world.h"
 
-namespace hpn::stdlib {
+namespace hpn::driver {
 
 Pipeline::Pipeline(std::string stdlib_dir) : compilation_(std::move(stdlib_dir)) {}
 Pipeline::~Pipeline() = default;
@@ -29,7 +29,8 @@ bool inputs_readable(const std::vector<std::string>& paths, frontend::DiagEngine
   return ok;
 }
 
-bool Pipeline::load(const std::string& domain_path, const std::string& problem_path, const WorldOptions& wo) {
+bool Pipeline::load(const std::string& domain_path, const std::string& problem_path,
+                    const stdlib::WorldOptions& wo) {
   if (!inputs_readable({domain_path, problem_path}, diags())) return false;
   register_declarations();
   if (!compilation_.compile(domain_path, problem_path)) return false;
@@ -37,13 +38,13 @@ bool Pipeline::load(const std::string& domain_path, const std::string& problem_p
 }
 
 bool Pipeline::load_text(const std::string& domain_text, const std::string& problem_text,
-                         const WorldOptions& wo) {
+                         const stdlib::WorldOptions& wo) {
   register_declarations();
   if (!compilation_.compile_text(domain_text, problem_text)) return false;
   return problem_text.empty() || build(wo);
 }
 
-bool Pipeline::build(const WorldOptions& wo) {
+bool Pipeline::build(const stdlib::WorldOptions& wo) {
   const ir::Module& m = module();
   task_ = std::make_unique<planner::Task>(m, compilation_.deadline());
   if (task_->incomplete) {
@@ -72,8 +73,8 @@ bool Pipeline::build(const WorldOptions& wo) {
   } else if (!m.problem.world.present) {
     world_ = std::make_unique<planner::SymbolicWorld>(*task_);
   } else {
-    std::vector<WorldIssue> issues;
-    std::unique_ptr<GeometricWorld> g = GeometricWorld::create(m, *task_, wo, &issues);
+    std::vector<stdlib::WorldIssue> issues;
+    std::unique_ptr<stdlib::GeometricWorld> g = stdlib::GeometricWorld::create(m, *task_, wo, &issues);
     if (!g) {
       for (const auto& i : issues) diags().report(frontend::DiagKind::BadGeometry, i.loc, {i.message});
       return false;
@@ -133,4 +134,4 @@ std::string Pipeline::errors() {
   return diags().render_text(compilation_.sources());
 }
 
-}  // namespace hpn::stdlib
+}  // namespace hpn::driver
