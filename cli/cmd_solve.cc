@@ -73,6 +73,78 @@ bool load_plugins(const std::vector<std::string>& plugins, driver::Extensions* e
 // held by a global so leak checkers see it reachable.
 driver::Pipeline* kept_at_exit = nullptr;
 
+namespace {
+
+// The output of a run that --timeout ended while its input was read: a
+// `limit` line (or JSON) with no statistics, as a search's limit has.
+std::string front_end_limit(const SolveOptions& o) {
+  planner::RunStats none;
+  none.peak_memory_mb = -1;
+  if (!o.json) return summary_line(planner::Outcome::kLimit, none);
+  return nlohmann::ordered_json{{"status", planner::outcome_name(planner::Outcome::kLimit)},
+                                {"plan", nlohmann::ordered_json::array()},
+                                {"stats", stats_json(none)}}
+             .dump(2) +
+         "\n";
+}
+
+// What watches a run's executed steps: the viewer's snapshots (--html) and
+// a partially observed world's beliefs (--json).
+struct StepRecorders {
+  std::unique_ptr<RunRecorder> viewer;
+  std::unique_ptr<BeliefRecorder> beliefs;
+};
+
+void attach_recorders(const SolveOptions& o, driver::Pipeline& p, StepRecorders* rec,
+                      planner::HpnOptions* ho) {
+  if (!o.html.empty()) {
+    rec->viewer = std::make_unique<RunRecorder>(p.task(), p.geometric());
+    ho->on_step = [rec](const planner::ExecutedStep& s) { rec->viewer->on_step(s); };
+  }
+  if (o.json && p.geometric() && p.geometric()->belief()) {
+    rec->beliefs = std::make_unique<BeliefRecorder>(*p.geometric());
+    ho->on_step = [rec](const planner::ExecutedStep& s) {
+      if (rec->viewer) rec->viewer->on_step(s);
+      rec->beliefs->on_step(s);
+    };
+  }
+}
+
+// The run on stdout (text or JSON) and, in text, its explanation on stderr.
+void render_run(const SolveOptions& o, driver::Pipeline& p, const planner::RunResult& run,
+                const StepRecorders& rec, SolveOutput* r) {
+  if (o.json) {
+    nlohmann::ordered_json j = json_output(run, p.task(), o.tree);
+    if (p.geometric()) {
+      add_bodies(*p.geometric(), &j);
+      add_geometry(*p.geometric(), run, p.task(), &j);
+    }
+    if (rec.beliefs) j["belief"] = rec.beliefs->document(run);
+    r->out = j.dump(2) + "\n";
+  } else {
+    r->out = text_output(run, p.task(), o.tree);
+    if (run.status != planner::Outcome::kSolved) r->err = run.explanation + "\n";
+  }
+}
+
+// The files the options ask for (--tree-dot, --plan-out, --html, --svg); one
+// that cannot be written is an error in p's diagnostics.
+void write_requested_files(const SolveOptions& o, driver::Pipeline& p, const planner::RunResult& run,
+                           const StepRecorders& rec) {
+  auto& diags = p.diags();
+  auto cannot_write = [&](const std::string& path) {
+    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {path, ""});
+  };
+  if (!o.tree_dot.empty() && !write_file(o.tree_dot, tree_dot(run.tree, p.task()))) cannot_write(o.tree_dot);
+  if (!o.plan_out.empty() && !write_file(o.plan_out, ipc_plan(run, p.task()))) cannot_write(o.plan_out);
+  if (rec.viewer && !write_file(o.html, viewer_page(viewer_document(&run, p.task(), *rec.viewer))))
+    cannot_write(o.html);
+  if (!o.svg.empty() && stdlib::draw_svg(p.module(), p.geometric(), &run, o.svg) != stdlib::DrawResult::kOk)
+    cannot_write(o.svg);
+}
+
+}  // namespace
+
 SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const SolveHooks& hooks) {
   const auto began = hooks.started.value_or(planner::Clock::now());  // --timeout counts from here
   SolveOutput r;
@@ -111,20 +183,11 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     fill_diagnostics();
     r.code = kExitInputError;
     if (p.diags().has(frontend::DiagKind::TimeLimit)) {
-      // --timeout ended the run while the input was read: a limit, as in a search.
-      r.code = kExitLimit;
-      planner::RunStats none;
-      none.peak_memory_mb = -1;
-      r.out = o.json ? nlohmann::ordered_json{{"status", planner::outcome_name(planner::Outcome::kLimit)},
-                                              {"plan", nlohmann::ordered_json::array()},
-                                              {"stats", stats_json(none)}}
-                               .dump(2) +
-                           "\n"
-                     : summary_line(planner::Outcome::kLimit, none);
+      r.code = kExitLimit;  // --timeout ended the run while the input was read: a limit, as in a search
+      r.out = front_end_limit(o);
     }
     return r;
   }
-  const ir::Module& m = p.module();
   // A drawing it cannot make is refused before the run, not after it.
   if (!o.svg.empty() && !p.geometric()) {
     p.diags().report(
@@ -136,55 +199,24 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     r.code = kExitInputError;
     return r;
   }
-  planner::HpnOptions ho = hpn_options(o, m);
+  planner::HpnOptions ho = hpn_options(o, p.module());
   ho.started = began;
   bool shown = false;
   if (!o.quiet && isatty(STDERR_FILENO)) ho.progress = progress_line(&shown);
-  std::unique_ptr<RunRecorder> recorder;
-  if (!o.html.empty()) {
-    recorder = std::make_unique<RunRecorder>(p.task(), p.geometric());
-    ho.on_step = [&recorder](const planner::ExecutedStep& s) { recorder->on_step(s); };
-  }
-  std::unique_ptr<BeliefRecorder> beliefs;
-  if (o.json && p.geometric() && p.geometric()->belief()) {
-    beliefs = std::make_unique<BeliefRecorder>(*p.geometric());
-    ho.on_step = [&recorder, &beliefs](const planner::ExecutedStep& s) {
-      if (recorder) recorder->on_step(s);
-      beliefs->on_step(s);
-    };
-  }
+  StepRecorders rec;
+  attach_recorders(o, p, &rec, &ho);
   planner::RunResult run = p.run(ho);
   if (shown) {
     std::fprintf(stderr, "\r\033[K");
     std::fflush(stderr);
   }
   if (!o.peak_memory) run.stats.peak_memory_mb = -1;  // it varies from run to run: only when asked
-
-  if (o.json) {
-    nlohmann::ordered_json j = json_output(run, p.task(), o.tree);
-    if (p.geometric()) {
-      add_bodies(*p.geometric(), &j);
-      add_geometry(*p.geometric(), run, p.task(), &j);
-    }
-    if (beliefs) j["belief"] = beliefs->document(run);
-    r.out = j.dump(2) + "\n";
-  } else {
-    r.out = text_output(run, p.task(), o.tree);
-    if (run.status != planner::Outcome::kSolved) r.err = run.explanation + "\n";
-  }
-  auto& diags = p.diags();
-  if (!o.tree_dot.empty() && !write_file(o.tree_dot, tree_dot(run.tree, p.task())))
-    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.tree_dot, ""});
-  if (!o.plan_out.empty() && !write_file(o.plan_out, ipc_plan(run, p.task())))
-    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.plan_out, ""});
-  if (recorder && !write_file(o.html, viewer_page(viewer_document(&run, p.task(), *recorder))))
-    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.html, ""});
-  if (!o.svg.empty() && stdlib::draw_svg(m, p.geometric(), &run, o.svg) != stdlib::DrawResult::kOk)
-    diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {o.svg, ""});
+  render_run(o, p, run, rec, &r);
+  write_requested_files(o, p, run, rec);
   r.err += p.errors();
   fill_diagnostics();
   // The run's outcome, unless a file it was asked to write is missing.
-  r.code = diags.has_errors() ? kExitInputError : exit_code(run.status);
+  r.code = p.diags().has_errors() ? kExitInputError : exit_code(run.status);
   return r;
 }
 
