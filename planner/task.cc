@@ -6,99 +6,135 @@
 
 namespace hpn::planner {
 
-Task::Task(const ir::Module& m, std::chrono::steady_clock::time_point deadline)
-    : hierarchy_(m.hierarchy()), module(m) {
-  ir::Deadline limit(deadline);
-  for (size_t i = 0; i < m.problem.objects.size(); ++i) {
-    if (limit.passed()) {
-      incomplete_ = true;
-      return;
+// The constructor's steps, in order; those over the problem's lists return
+// false when the deadline passed (the task is then incomplete).
+struct Task::Builder {
+  Task& t;
+  const ir::Module& m;
+  ir::Deadline& limit;
+
+  bool objects() {
+    for (size_t i = 0; i < m.problem.objects.size(); ++i) {
+      if (limit.passed()) return false;
+      Value v = Value::of(VKind::kEntity);
+      v.i = static_cast<int64_t>(i);
+      t.object_values_.push_back(t.values.intern(v));
+      t.object_names_.push_back(m.name(m.problem.objects[i].name));
     }
-    Value v = Value::of(VKind::kEntity);
-    v.i = static_cast<int64_t>(i);
-    object_values_.push_back(values.intern(v));
-    object_names_.push_back(m.name(m.problem.objects[i].name));
+    return true;
   }
-  entity_type_.assign(values.size(), ir::TypeId());
-  for (size_t i = 0; i < object_values.size(); ++i)
-    entity_type_[object_values[i]] = m.problem.objects[i].type;
-  size_t nt = m.entity_types.size();
-  subtype_.assign(nt * nt, false);
-  for (size_t a = 0; a < nt; ++a) {
-    for (size_t b = 0; b < nt; ++b) {
-      subtype_[a * nt + b] =
-          hierarchy.is_subtype(ir::TypeId(static_cast<uint32_t>(a)), ir::TypeId(static_cast<uint32_t>(b)));
+
+  // Each entity's type and the subtype relation (for has_type), and the regions.
+  void types() {
+    t.entity_type_.assign(t.values.size(), ir::TypeId());
+    for (size_t i = 0; i < t.object_values.size(); ++i)
+      t.entity_type_[t.object_values[i]] = m.problem.objects[i].type;
+    size_t nt = m.entity_types.size();
+    t.subtype_.assign(nt * nt, false);
+    for (size_t a = 0; a < nt; ++a) {
+      for (size_t b = 0; b < nt; ++b) {
+        t.subtype_[a * nt + b] = t.hierarchy.is_subtype(ir::TypeId(static_cast<uint32_t>(a)),
+                                                        ir::TypeId(static_cast<uint32_t>(b)));
+      }
+    }
+    for (size_t i = 0; i < m.problem.world.regions.size(); ++i) {
+      t.region_values_.push_back(
+          t.values.named_region(static_cast<uint32_t>(i), m.name(m.problem.world.regions[i].name)));
     }
   }
-  for (size_t i = 0; i < m.problem.world.regions.size(); ++i) {
-    region_values_.push_back(
-        values.named_region(static_cast<uint32_t>(i), m.name(m.problem.world.regions[i].name)));
-  }
-  static_.assign(m.fluents.size(), true);
-  writers_.resize(m.fluents.size());
-  for (size_t f = 0; f < m.fluents.size(); ++f) static_[f] = !m.fluents[f].computed && !m.fluents[f].derived;
-  for (const auto& o : m.operators) {
-    static_[o.target.fluent.index()] = false;
-    writers_[o.target.fluent.index()].emplace_back(&o, &o.target);
-    for (const auto& c : o.clauses) {
-      if (c.kind == ir::ClauseKind::kEffect || c.kind == ir::ClauseKind::kEffectForall) {
-        static_[c.lit.fluent.index()] = false;
-        writers_[c.lit.fluent.index()].emplace_back(&o, &c.lit);
+
+  // Which fluents no operator writes, and every operator's writes by fluent.
+  void writers() {
+    t.static_.assign(m.fluents.size(), true);
+    t.writers_.resize(m.fluents.size());
+    for (size_t f = 0; f < m.fluents.size(); ++f)
+      t.static_[f] = !m.fluents[f].computed && !m.fluents[f].derived;
+    for (const auto& o : m.operators) {
+      t.static_[o.target.fluent.index()] = false;
+      t.writers_[o.target.fluent.index()].emplace_back(&o, &o.target);
+      for (const auto& c : o.clauses) {
+        if (c.kind == ir::ClauseKind::kEffect || c.kind == ir::ClauseKind::kEffectForall) {
+          t.static_[c.lit.fluent.index()] = false;
+          t.writers_[c.lit.fluent.index()].emplace_back(&o, &c.lit);
+        }
       }
     }
   }
-  auto ground = [&](const ir::Literal& l, Lit* out) {
+
+  bool ground(const ir::Literal& l, Lit* out) {
     std::vector<ValueId> args;
     for (const auto& a : l.args) {
-      ValueId v = constant_value(*this, a);
+      ValueId v = constant_value(t, a);
       if (v == kNoValue) return false;
       args.push_back(v);
     }
-    ValueId v = constant_value(*this, l.value);
+    ValueId v = constant_value(t, l.value);
     if (v == kNoValue) return false;
-    *out = Lit{atoms.intern(l.fluent, std::move(args)), v};
+    *out = Lit{t.atoms.intern(l.fluent, std::move(args)), v};
     return true;
-  };
-  for (const auto& l : m.problem.init) {
-    if (limit.passed()) {
-      incomplete_ = true;
-      return;
-    }
-    Lit lit;
-    if (ground(l, &lit))
-      state.store.set(lit.atom, lit.value);
-    else
-      init_errors_.push_back({l.loc, "cannot evaluate this init literal"});
   }
-  for (const auto& l : m.problem.goal) {
-    Lit lit;
-    if (ground(l, &lit))
-      goal_.push_back(lit);
-    else
-      init_errors_.push_back({l.loc, "cannot evaluate this goal literal"});
+
+  bool init() {
+    for (const auto& l : m.problem.init) {
+      if (limit.passed()) return false;
+      Lit lit;
+      if (ground(l, &lit))
+        t.state.store.set(lit.atom, lit.value);
+      else
+        t.init_errors_.push_back({l.loc, "cannot evaluate this init literal"});
+    }
+    return true;
   }
-  for (const auto& a : m.problem.axioms) {
-    if (limit.passed()) {
-      incomplete_ = true;
-      return;
+
+  void goal() {
+    for (const auto& l : m.problem.goal) {
+      Lit lit;
+      if (ground(l, &lit))
+        t.goal_.push_back(lit);
+      else
+        t.init_errors_.push_back({l.loc, "cannot evaluate this goal literal"});
     }
-    GroundAxiom g;
-    Lit head;
-    bool ok = ground(a.head, &head);
-    for (const auto& b : a.body) {
-      Lit l;
-      ok = ok && ground(b, &l);
-      g.body.push_back(l);
-    }
-    if (!ok) {
-      init_errors_.push_back({a.head.loc, "cannot evaluate this derived rule"});
-      continue;
-    }
-    g.head = head.atom;
-    g.stratum = a.stratum;
-    axioms_.add(std::move(g));
   }
-  if (limit.passed_now()) {
+
+  bool rules() {
+    for (const auto& a : m.problem.axioms) {
+      if (limit.passed()) return false;
+      GroundAxiom g;
+      Lit head;
+      bool ok = ground(a.head, &head);
+      for (const auto& b : a.body) {
+        Lit l;
+        ok = ok && ground(b, &l);
+        g.body.push_back(l);
+      }
+      if (!ok) {
+        t.init_errors_.push_back({a.head.loc, "cannot evaluate this derived rule"});
+        continue;
+      }
+      g.head = head.atom;
+      g.stratum = a.stratum;
+      t.axioms_.add(std::move(g));
+    }
+    return true;
+  }
+};
+
+Task::Task(const ir::Module& m, std::chrono::steady_clock::time_point deadline)
+    : hierarchy_(m.hierarchy()), module(m) {
+  ir::Deadline limit(deadline);
+  Builder b{*this, m, limit};
+  if (!b.objects()) {
+    incomplete_ = true;
+    return;
+  }
+  b.types();
+  b.writers();
+  if (!b.init()) {
+    incomplete_ = true;
+    return;
+  }
+  b.goal();
+  if (!b.rules() || limit.passed_now()) {
     incomplete_ = true;
     return;
   }

@@ -118,6 +118,7 @@ class Task {
   ValueId entity(ir::ObjectId o) const { return object_values[o.index()]; }
 
  private:
+  struct Builder;  // the constructor's steps (task.cc)
   struct CallKey {
     uint32_t builtin;
     uint64_t version;
