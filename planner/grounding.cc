@@ -84,9 +84,173 @@ bool grounds_completely(const Task& task, const World& world) {
   return task.module.effects_mirrored && groundable(task, world);
 }
 
+namespace {
+
+// One grounding: the facts relevant to the goal, numbered as they are found,
+// and the actions and derived rules that set them.
+class Grounder {
+ public:
+  Grounder(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,
+           GroundTask* out)
+      : task_(task), world_(world), levels_(levels), root_(root), instances_(instances), t_(*out) {}
+
+  // The closure from the goal; false when a limit or a quantified effect
+  // stopped it.
+  bool close(const GroundLimits& limits) {
+    for (uint64_t l : root_.lits()) t_.goal.push_back(fact(l));
+    for (size_t next = 0; next < t_.facts.size() && ok_; ++next) {
+      if (over(limits)) return false;
+      Lit lit = Lit::unpack(t_.facts[next]);
+      if (task_.axioms.derived(lit.atom)) {
+        add_rules(lit.atom);
+        continue;
+      }
+      const ir::FluentId fluent = task_.atoms.fluent(lit.atom);
+      for (ir::OperatorId op : instances_.achievers(fluent)) {
+        instances_.instances(op, lit, root_, [&](StepInstance& s) { add_action(op, s); });
+      }
+      for (ir::OperatorId op : instances_.wide_achievers(fluent)) {
+        instances_.instantiator().instances_by_effect(op, lit, root_, &wide_walked_[op],
+                                                      [&](StepInstance& s) { add_action(op, s); });
+      }
+    }
+    return ok_ && !over(limits);
+  }
+
+  // The actions into t.actions, what each changes, the rules and derived
+  // atoms by stratum.
+  void finish() {
+    t_.actions.reserve(actions_);
+    for (auto& chunk : chunks_) {
+      std::move(chunk.begin(), chunk.end(), std::back_inserter(t_.actions));
+      std::vector<GroundAction>().swap(chunk);
+    }
+    // Which facts each action changes: every value of the atoms it sets.
+    std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;
+    for (uint32_t f = 0; f < t_.facts.size(); ++f) by_atom[Lit::unpack(t_.facts[f]).atom].push_back(f);
+    for (auto& a : t_.actions) {
+      for (uint32_t e : a.add) {
+        const auto& same = by_atom[Lit::unpack(t_.facts[e]).atom];
+        a.changed.insert(a.changed.end(), same.begin(), same.end());
+      }
+      sort_unique(&a.changed);
+      for (auto& c : a.cond) c.changed = by_atom[Lit::unpack(t_.facts[c.add]).atom];
+    }
+    std::stable_sort(t_.rules.begin(), t_.rules.end(),
+                     [](const GroundRule& a, const GroundRule& b) { return a.stratum < b.stratum; });
+    for (AtomId atom : derived_atoms_) {
+      DerivedAtom d;
+      d.holds = t_.id(Lit{atom, kTrue}.packed());
+      d.fails = t_.id(Lit{atom, kFalse}.packed());
+      d.stratum = task_.axioms.rules()[task_.axioms.of(atom)[0]].stratum;
+      t_.derived.push_back(d);
+    }
+    std::stable_sort(t_.derived.begin(), t_.derived.end(),
+                     [](const DerivedAtom& a, const DerivedAtom& b) { return a.stratum < b.stratum; });
+  }
+
+ private:
+  bool over(const GroundLimits& limits) const {
+    return task_.state.cut_short() || t_.facts.size() > limits.max_facts || actions_ > limits.max_actions;
+  }
+
+  uint32_t fact(uint64_t lit) {
+    auto [it, fresh] = t_.index.try_emplace(lit, static_cast<uint32_t>(t_.facts.size()));
+    if (fresh) {
+      t_.facts.push_back(lit);
+      t_.initial.push_back(task_.holds(Lit::unpack(lit), world_));
+    }
+    return it->second;
+  }
+
+  // A derived atom's rules: what they need is relevant too.
+  void add_rules(AtomId atom) {
+    if (!derived_seen_.insert(atom).second) return;
+    derived_atoms_.push_back(atom);
+    for (uint32_t r : task_.axioms.of(atom)) {
+      const GroundAxiom& a = task_.axioms.rules()[r];
+      GroundRule g;
+      g.head = fact(Lit{a.head, kTrue}.packed());
+      for (Lit b : a.body) {
+        g.body.push_back(fact(b.packed()));
+        fact(negation(b).packed());  // what makes the rule fail is relevant too
+      }
+      g.stratum = a.stratum;
+      t_.rules.push_back(std::move(g));
+    }
+  }
+
+  void add_action(ir::OperatorId op, StepInstance& s) {
+    if (task_.state.cut_short()) return;
+    GroundAction a;
+    for (size_t i = 0; i < s.step_pres(); ++i) {
+      if (levels_.active(op, s.pres[i].first)) a.pre.push_back(fact(s.pres[i].second.packed()));
+    }
+    sort_unique(&a.pre);
+    // The sibling operators of one PDDL action give the same action: one
+    // primitive, arguments and preconditions (the conjuncts of an ADL
+    // precondition, or its existential variables' values, give others).
+    key_.assign(1, s.has_prim ? s.prim.value : UINT32_MAX - op.value);
+    key_.insert(key_.end(), s.prim_args.begin(), s.prim_args.end());
+    if (!s.has_prim) key_.insert(key_.end(), s.env.begin(), s.env.end());
+    key_.push_back(UINT32_MAX);
+    key_.insert(key_.end(), a.pre.begin(), a.pre.end());
+    if (!seen_.emplace(key_, true).second) return;
+    // The sibling that targets a conditional effect has its condition
+    // among its preconditions: here it is the effect's again.
+    std::vector<Lit> target_when;
+    for (size_t i = s.step_pres(); i < s.pres.size(); ++i) target_when.push_back(s.pres[i].second);
+    effect(&a, s.target, target_when);
+    for (const auto& e : s.effects) {
+      for (ValueId v : e.args) ok_ = ok_ && v != kNoValue;  // a quantified effect: not handled
+      if (!ok_) return;
+      effect(&a, Lit{task_.atoms.intern(e.fluent, e.args), e.value}, e.when);
+    }
+    sort_unique(&a.add);
+    t_.conditional = t_.conditional || !a.cond.empty();
+    a.inst = s;
+    if (chunks_.empty() || chunks_.back().size() == kChunk) chunks_.emplace_back().reserve(kChunk);
+    chunks_.back().push_back(std::move(a));
+    ++actions_;
+  }
+
+  void effect(GroundAction* a, Lit l, const std::vector<Lit>& when) {
+    if (when.empty()) return a->add.push_back(fact(l.packed()));
+    ConditionalEffect c;
+    for (Lit w : when) {
+      c.when.push_back(fact(w.packed()));
+      fact(negation(w).packed());  // what keeps the effect off is relevant too
+    }
+    sort_unique(&c.when);
+    c.add = fact(l.packed());
+    c.deletes = l.value == kFalse;
+    a->cond.push_back(std::move(c));
+  }
+
+  Task& task_;
+  World& world_;
+  const Levels& levels_;
+  const Goal& root_;
+  InstanceCache& instances_;
+  GroundTask& t_;
+  std::map<std::vector<ValueId>, bool> seen_;  // (primitive, arguments) of the actions kept
+  std::set<AtomId> derived_seen_;
+  std::vector<AtomId> derived_atoms_;
+  std::vector<ValueId> key_;
+  std::map<ir::OperatorId, std::set<std::vector<ValueId>>> wide_walked_;  // bindings instantiated
+  // The actions as they are found, in chunks: one growing array would move
+  // all of them each time it grows (up to a second for millions, a pause
+  // --timeout could not interrupt). Moved into t.actions by finish().
+  static constexpr size_t kChunk = 1 << 15;
+  std::vector<std::vector<GroundAction>> chunks_;
+  size_t actions_ = 0;
+  bool ok_ = true;
+};
+
+}  // namespace
+
 bool ground(Task& task, World& world, const Levels& levels, const Goal& root, InstanceCache& instances,
             GroundTask* out, const GroundLimits& limits) {
-  GroundTask& t = *out;
   // Instances are kept as PDDL applies them, also where regression could
   // not use them (Instantiator::set_grounding), for the whole call.
   struct Grounding {
@@ -111,131 +275,9 @@ bool ground(Task& task, World& world, const Levels& levels, const Goal& root, In
     Margin(const Margin&) = delete;
     Margin& operator=(const Margin&) = delete;
   } margin(task);
-  auto fact = [&](uint64_t lit) {
-    auto [it, fresh] = t.index.try_emplace(lit, static_cast<uint32_t>(t.facts.size()));
-    if (fresh) {
-      t.facts.push_back(lit);
-      t.initial.push_back(task.holds(Lit::unpack(lit), world));
-    }
-    return it->second;
-  };
-  for (uint64_t l : root.lits()) t.goal.push_back(fact(l));
-  std::map<std::vector<ValueId>, bool> seen;  // (primitive, arguments) of the actions kept
-  std::set<AtomId> derived_seen;
-  std::vector<AtomId> derived_atoms;
-  std::vector<ValueId> key;
-  std::map<ir::OperatorId, std::set<std::vector<ValueId>>> wide_walked;  // bindings instantiated
-  // The actions as they are found, in chunks: one growing array would move
-  // all of them each time it grows (up to a second for millions, a pause
-  // --timeout could not interrupt). Moved into t.actions at the end.
-  constexpr size_t kChunk = 1 << 15;
-  std::vector<std::vector<GroundAction>> chunks;
-  size_t actions = 0;
-  bool ok = true;
-  for (size_t next = 0; next < t.facts.size() && ok; ++next) {
-    if (task.state.cut_short() || t.facts.size() > limits.max_facts || actions > limits.max_actions)
-      return false;
-    Lit lit = Lit::unpack(t.facts[next]);
-    if (task.axioms.derived(lit.atom)) {
-      // Its rules: what they need is relevant too.
-      if (!derived_seen.insert(lit.atom).second) continue;
-      derived_atoms.push_back(lit.atom);
-      for (uint32_t r : task.axioms.of(lit.atom)) {
-        const GroundAxiom& a = task.axioms.rules()[r];
-        GroundRule g;
-        g.head = fact(Lit{a.head, kTrue}.packed());
-        for (Lit b : a.body) {
-          g.body.push_back(fact(b.packed()));
-          fact(negation(b).packed());  // what makes the rule fail is relevant too
-        }
-        g.stratum = a.stratum;
-        t.rules.push_back(std::move(g));
-      }
-      continue;
-    }
-    auto add_action = [&](ir::OperatorId op, StepInstance& s) {
-      if (task.state.cut_short()) return;
-      GroundAction a;
-      for (size_t i = 0; i < s.step_pres(); ++i) {
-        if (levels.active(op, s.pres[i].first)) a.pre.push_back(fact(s.pres[i].second.packed()));
-      }
-      sort_unique(&a.pre);
-      // The sibling operators of one PDDL action give the same action: one
-      // primitive, arguments and preconditions (the conjuncts of an ADL
-      // precondition, or its existential variables' values, give others).
-      key.assign(1, s.has_prim ? s.prim.value : UINT32_MAX - op.value);
-      key.insert(key.end(), s.prim_args.begin(), s.prim_args.end());
-      if (!s.has_prim) key.insert(key.end(), s.env.begin(), s.env.end());
-      key.push_back(UINT32_MAX);
-      key.insert(key.end(), a.pre.begin(), a.pre.end());
-      if (!seen.emplace(key, true).second) return;
-      // The sibling that targets a conditional effect has its condition
-      // among its preconditions: here it is the effect's again.
-      auto effect = [&](Lit l, const std::vector<Lit>& when) {
-        if (when.empty()) return a.add.push_back(fact(l.packed()));
-        ConditionalEffect c;
-        for (Lit w : when) {
-          c.when.push_back(fact(w.packed()));
-          fact(negation(w).packed());  // what keeps the effect off is relevant too
-        }
-        sort_unique(&c.when);
-        c.add = fact(l.packed());
-        c.deletes = l.value == kFalse;
-        a.cond.push_back(std::move(c));
-      };
-      std::vector<Lit> target_when;
-      for (size_t i = s.step_pres(); i < s.pres.size(); ++i) target_when.push_back(s.pres[i].second);
-      effect(s.target, target_when);
-      for (const auto& e : s.effects) {
-        for (ValueId v : e.args) ok = ok && v != kNoValue;  // a quantified effect: not handled
-        if (!ok) return;
-        effect(Lit{task.atoms.intern(e.fluent, e.args), e.value}, e.when);
-      }
-      sort_unique(&a.add);
-      t.conditional = t.conditional || !a.cond.empty();
-      a.inst = s;
-      if (chunks.empty() || chunks.back().size() == kChunk) chunks.emplace_back().reserve(kChunk);
-      chunks.back().push_back(std::move(a));
-      ++actions;
-    };
-    const ir::FluentId fluent = task.atoms.fluent(lit.atom);
-    for (ir::OperatorId op : instances.achievers(fluent)) {
-      instances.instances(op, lit, root, [&](StepInstance& s) { add_action(op, s); });
-    }
-    for (ir::OperatorId op : instances.wide_achievers(fluent)) {
-      instances.instantiator().instances_by_effect(op, lit, root, &wide_walked[op],
-                                                   [&](StepInstance& s) { add_action(op, s); });
-    }
-  }
-  if (!ok || task.state.cut_short() || t.facts.size() > limits.max_facts || actions > limits.max_actions)
-    return false;
-  t.actions.reserve(actions);
-  for (auto& chunk : chunks) {
-    std::move(chunk.begin(), chunk.end(), std::back_inserter(t.actions));
-    std::vector<GroundAction>().swap(chunk);
-  }
-  // Which facts each action changes: every value of the atoms it sets.
-  std::unordered_map<AtomId, std::vector<uint32_t>> by_atom;
-  for (uint32_t f = 0; f < t.facts.size(); ++f) by_atom[Lit::unpack(t.facts[f]).atom].push_back(f);
-  for (auto& a : t.actions) {
-    for (uint32_t e : a.add) {
-      const auto& same = by_atom[Lit::unpack(t.facts[e]).atom];
-      a.changed.insert(a.changed.end(), same.begin(), same.end());
-    }
-    sort_unique(&a.changed);
-    for (auto& c : a.cond) c.changed = by_atom[Lit::unpack(t.facts[c.add]).atom];
-  }
-  std::stable_sort(t.rules.begin(), t.rules.end(),
-                   [](const GroundRule& a, const GroundRule& b) { return a.stratum < b.stratum; });
-  for (AtomId atom : derived_atoms) {
-    DerivedAtom d;
-    d.holds = t.id(Lit{atom, kTrue}.packed());
-    d.fails = t.id(Lit{atom, kFalse}.packed());
-    d.stratum = task.axioms.rules()[task.axioms.of(atom)[0]].stratum;
-    t.derived.push_back(d);
-  }
-  std::stable_sort(t.derived.begin(), t.derived.end(),
-                   [](const DerivedAtom& a, const DerivedAtom& b) { return a.stratum < b.stratum; });
+  Grounder g(task, world, levels, root, instances, out);
+  if (!g.close(limits)) return false;
+  g.finish();
   return true;
 }
 
