@@ -1,6 +1,7 @@
 // The `hpn` executable: parses the command line with CLI11 and dispatches to
 // the subcommands of docs/cli.md. Usage errors exit 2.
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <iostream>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -33,41 +34,48 @@ int usage_error(const std::string& what) {
   return hpn::cli::kExitUsage;
 }
 
-int run(int argc, char** argv) {
-  using namespace hpn::cli;
-  Context ctx;
-  ctx.argv0 = argc > 0 ? argv[0] : "hpn";
-  ctx.stdlib_dir = hpn::frontend::find_stdlib_dir(ctx.argv0);
+using namespace hpn::cli;
 
-  CLI::App app{kOverview, "hpn"};
-  app.set_version_flag("--version", std::string("hpn ") + HPN_VERSION);
-  app.require_subcommand(0, 1);
+// Every command's options, filled by the parse.
+struct Options {
+  SolveOptions solve;
+  LintOptions lint;
+  IrOptions ir;
+  FmtOptions fmt;
+  RenderOptions render;
+  ValidateOptions validate;
+  ExportOptions exp;
+  TestOptions test;
+  bool lsp_stdio = false;
+  std::string help_topic;
+};
 
-  SolveOptions so;
+// A command on the line and what runs it.
+struct Command {
+  CLI::App* sub;
+  std::function<int(const Context&)> run;
+};
+
+CLI::App* add_solve(CLI::App& app, SolveOptions& so) {
   auto* solve =
       app.add_subcommand("solve", "compile a domain and a problem, run HPN, print the executed primitives");
   solve->add_option("domain", so.domain, "the domain file")->required();
   solve->add_option("problem", so.problem, "the problem file")->required();
   add_solve_options(*solve, so);
+  return solve;
+}
 
-  LintOptions lo;
+CLI::App* add_lint(CLI::App& app, LintOptions& lo) {
   auto* lint = app.add_subcommand("lint", "parse, resolve and type-check files, plus authoring checks");
   lint->add_option("files", lo.files, "domain and problem files")->required();
   lint->add_flag("--json", lo.json, "print the diagnostics as a JSON array on stdout");
   lint->add_flag("--werror", lo.werror, "treat warnings as errors");
   lint->add_option("--plugin", lo.plugins, "load built-ins' signatures from this shared library (repeatable)")
       ->allow_extra_args(false);
+  return lint;
+}
 
-  IrOptions io;
-  auto* irc = app.add_subcommand("ir", "print the compiled IR in a stable text form");
-  irc->add_option("files", io.files, "domain and problem files")->required();
-
-  FmtOptions fo;
-  auto* fmt = app.add_subcommand("fmt", "rewrite files in canonical layout");
-  fmt->add_option("files", fo.files, "files to format")->required();
-  fmt->add_flag("--check", fo.check, "change nothing; exit 1 if any file would change");
-
-  RenderOptions ro;
+CLI::App* add_render(CLI::App& app, RenderOptions& ro) {
   auto* render = app.add_subcommand("render", "draw the world as SVG or as an HTML page");
   render->add_option("domain", ro.domain, "the domain file")->required();
   render->add_option("problem", ro.problem, "the problem file")->required();
@@ -75,34 +83,82 @@ int run(int argc, char** argv) {
   render->add_option("--html", ro.html, "the HTML page to write (docs/viewer.md)");
   render->add_flag("--plan", ro.plan, "solve first and draw the executed paths and the final state");
   add_integer_option(*render, "--seed", ro.seed, 0, kMaxInteger, "seed for --plan (default 0)");
+  return render;
+}
 
-  auto* lsp = app.add_subcommand("lsp", "run the language server on stdin and stdout (docs/editors.md)");
-  bool lsp_stdio = false;
-  lsp->add_flag("--stdio", lsp_stdio,
-                "talk over stdin and stdout (the only way; accepted for editors that pass it)");
-
-  ValidateOptions vo;
+CLI::App* add_validate(CLI::App& app, ValidateOptions& vo) {
   auto* validate = app.add_subcommand(
       "validate", "check a plan in the IPC format against a PDDL or symbolic .hpn problem");
   validate->add_option("domain", vo.domain, "the domain file")->required();
   validate->add_option("problem", vo.problem, "the problem file")->required();
   validate->add_option("plan", vo.plan, "the plan: one (action arg ...) per line, ; comments")->required();
+  return validate;
+}
 
-  ExportOptions eo;
+CLI::App* add_export(CLI::App& app, ExportOptions& eo) {
   auto* exp =
       app.add_subcommand("export-pddl", "write the symbolic part of an .hpn domain and problem as PDDL");
   exp->add_option("domain", eo.domain, "the domain file")->required();
   exp->add_option("problem", eo.problem, "the problem file")->required();
   exp->add_option("-o,--output", eo.dir, "the folder to write domain.pddl and PROBLEM.pddl into (default .)");
+  return exp;
+}
 
-  TestOptions to;
+// Every command but `help`, in the order `hpn --help` lists them.
+std::vector<Command> add_commands(CLI::App& app, Options& o) {
+  std::vector<Command> c;
+  c.push_back({add_solve(app, o.solve), [&o](const Context& ctx) { return run_solve(ctx, o.solve); }});
+  c.push_back({add_lint(app, o.lint), [&o](const Context& ctx) { return run_lint(ctx, o.lint); }});
+  auto* irc = app.add_subcommand("ir", "print the compiled IR in a stable text form");
+  irc->add_option("files", o.ir.files, "domain and problem files")->required();
+  c.push_back({irc, [&o](const Context& ctx) { return run_ir(ctx, o.ir); }});
+  auto* fmt = app.add_subcommand("fmt", "rewrite files in canonical layout");
+  fmt->add_option("files", o.fmt.files, "files to format")->required();
+  fmt->add_flag("--check", o.fmt.check, "change nothing; exit 1 if any file would change");
+  c.push_back({fmt, [&o](const Context& ctx) { return run_fmt(ctx, o.fmt); }});
+  c.push_back({add_render(app, o.render), [&o](const Context& ctx) { return run_render(ctx, o.render); }});
+  auto* lsp = app.add_subcommand("lsp", "run the language server on stdin and stdout (docs/editors.md)");
+  lsp->add_flag("--stdio", o.lsp_stdio,
+                "talk over stdin and stdout (the only way; accepted for editors that pass it)");
+  c.push_back({lsp, [](const Context& ctx) { return run_lsp(ctx); }});
+  c.push_back(
+      {add_validate(app, o.validate), [&o](const Context& ctx) { return run_validate(ctx, o.validate); }});
+  c.push_back({add_export(app, o.exp), [&o](const Context& ctx) { return run_export(ctx, o.exp); }});
   auto* test = app.add_subcommand("test", "run golden-output tests (P.hpn beside P.expected)");
-  test->add_option("paths", to.paths, "files and folders to search (default .)");
-  test->add_flag("--update", to.update, "rewrite the expected files instead of comparing");
+  test->add_option("paths", o.test.paths, "files and folders to search (default .)");
+  test->add_flag("--update", o.test.update, "rewrite the expected files instead of comparing");
+  c.push_back({test, [&o](const Context& ctx) { return run_test(ctx, o.test); }});
+  return c;
+}
 
-  std::string help_topic;
+// `hpn help [COMMAND]`, as `hpn --help` and `hpn COMMAND --help` print them.
+// (app.help() would print the help of the subcommand parsed, `help` itself.)
+int print_help(CLI::App& app, const std::string& topic) {
+  if (topic.empty()) {
+    std::cout << app.get_formatter()->make_help(&app, "hpn", CLI::AppFormatMode::Normal);
+    return kExitOk;
+  }
+  for (auto* sub : app.get_subcommands({})) {
+    if (sub->get_name() == topic) {
+      std::cout << sub->help("hpn");
+      return kExitOk;
+    }
+  }
+  return usage_error("unknown command '" + topic + "'");
+}
+
+int run(int argc, char** argv) {
+  Context ctx;
+  ctx.argv0 = argc > 0 ? argv[0] : "hpn";
+  ctx.stdlib_dir = hpn::frontend::find_stdlib_dir(ctx.argv0);
+
+  CLI::App app{kOverview, "hpn"};
+  app.set_version_flag("--version", std::string("hpn ") + HPN_VERSION);
+  app.require_subcommand(0, 1);
+  Options o;
+  std::vector<Command> commands = add_commands(app, o);
   auto* help = app.add_subcommand("help", "show help for hpn or for one command");
-  help->add_option("command", help_topic, "the command");
+  help->add_option("command", o.help_topic, "the command");
 
   try {
     app.parse(argc, argv);
@@ -113,31 +169,10 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return usage_error(e.what());
   }
-
-  if (app.got_subcommand(help)) {
-    // As `hpn --help` and `hpn COMMAND --help` print them. (app.help() would
-    // print the help of the subcommand parsed, `help` itself.)
-    if (help_topic.empty()) {
-      std::cout << app.get_formatter()->make_help(&app, "hpn", CLI::AppFormatMode::Normal);
-      return kExitOk;
-    }
-    for (auto* sub : app.get_subcommands({})) {
-      if (sub->get_name() == help_topic) {
-        std::cout << sub->help("hpn");
-        return kExitOk;
-      }
-    }
-    return usage_error("unknown command '" + help_topic + "'");
+  if (app.got_subcommand(help)) return print_help(app, o.help_topic);
+  for (const Command& c : commands) {
+    if (app.got_subcommand(c.sub)) return c.run(ctx);
   }
-  if (app.got_subcommand(solve)) return run_solve(ctx, so);
-  if (app.got_subcommand(lint)) return run_lint(ctx, lo);
-  if (app.got_subcommand(irc)) return run_ir(ctx, io);
-  if (app.got_subcommand(fmt)) return run_fmt(ctx, fo);
-  if (app.got_subcommand(render)) return run_render(ctx, ro);
-  if (app.got_subcommand(test)) return run_test(ctx, to);
-  if (app.got_subcommand(validate)) return run_validate(ctx, vo);
-  if (app.got_subcommand(exp)) return run_export(ctx, eo);
-  if (app.got_subcommand(lsp)) return run_lsp(ctx);
   std::cout << app.help();
   return kExitUsage;
 }
