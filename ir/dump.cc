@@ -153,9 +153,9 @@ std::string literal_to_string(const Module& m, const Literal& l, const std::vect
   return Printer{m, slots}.literal(l);
 }
 
-std::string dump_module(const Module& m) {
-  std::ostringstream os;
-  os << "domain " << m.name(m.domain_name) << "\n";
+namespace {
+
+void dump_declarations(std::ostringstream& os, const Module& m) {
   for (const auto& t : m.entity_types) {
     os << "type " << m.name(t.name);
     if (t.parent.valid()) os << " < " << m.name(m.entity_types[t.parent.index()].name);
@@ -186,6 +186,37 @@ std::string dump_module(const Module& m) {
     if (c.has_when) os << " when " << p.expr(c.when);
     os << "\n";
   }
+}
+
+void dump_clause(std::ostringstream& os, const Module& m, const Printer& p, const Clause& c) {
+  switch (c.kind) {
+    case ClauseKind::kDefine: os << "  define $" << c.slot.index() << " = " << p.expr(c.expr) << "\n"; break;
+    case ClauseKind::kExists: os << "  exists $" << c.slot.index() << " in " << p.expr(c.expr) << "\n"; break;
+    case ClauseKind::kPre:
+      os << "  pre " << c.level << (c.when_target ? " (of the target)" : "") << ": " << p.literal(c.lit)
+         << "\n";
+      break;
+    case ClauseKind::kPreForall:
+      os << "  pre " << c.level << ": forall $" << c.slot.index() << " in " << p.expr(c.expr) << ". "
+         << p.literal(c.lit) << "\n";
+      break;
+    case ClauseKind::kEffect:
+      os << "  effect " << p.literal(c.lit);
+      for (size_t w = 0; w < c.when.size(); ++w) os << (w ? ", " : " when ") << p.literal(c.when[w]);
+      os << "\n";
+      break;
+    case ClauseKind::kEffectForall:
+      os << "  effect forall $" << c.slot.index() << ". " << p.literal(c.lit) << "\n";
+      break;
+    case ClauseKind::kPrim:
+      os << "  prim " << m.name(c.prim) << "(" << p.list(c.args, 0, c.args.size()) << ")"
+         << (c.prim_builtin.valid() ? " builtin" : " label") << "\n";
+      break;
+    case ClauseKind::kCost: os << "  cost " << p.expr(c.expr) << "\n"; break;
+  }
+}
+
+void dump_operators(std::ostringstream& os, const Module& m) {
   for (const auto& o : m.operators) {
     Printer p{m, &o.slots};
     os << "operator " << m.name(o.name) << "(";
@@ -199,45 +230,12 @@ std::string dump_module(const Module& m) {
     os << (o.has_prim ? "" : "\n  definitional") << (o.wide ? "\n  wide (found for any of its effects)" : "")
        << "\n";
     dump_slots(os, m, o.slots);
-    for (const auto& c : o.clauses) {
-      switch (c.kind) {
-        case ClauseKind::kDefine:
-          os << "  define $" << c.slot.index() << " = " << p.expr(c.expr) << "\n";
-          break;
-        case ClauseKind::kExists:
-          os << "  exists $" << c.slot.index() << " in " << p.expr(c.expr) << "\n";
-          break;
-        case ClauseKind::kPre:
-          os << "  pre " << c.level << (c.when_target ? " (of the target)" : "") << ": " << p.literal(c.lit)
-             << "\n";
-          break;
-        case ClauseKind::kPreForall:
-          os << "  pre " << c.level << ": forall $" << c.slot.index() << " in " << p.expr(c.expr) << ". "
-             << p.literal(c.lit) << "\n";
-          break;
-        case ClauseKind::kEffect:
-          os << "  effect " << p.literal(c.lit);
-          for (size_t w = 0; w < c.when.size(); ++w) os << (w ? ", " : " when ") << p.literal(c.when[w]);
-          os << "\n";
-          break;
-        case ClauseKind::kEffectForall:
-          os << "  effect forall $" << c.slot.index() << ". " << p.literal(c.lit) << "\n";
-          break;
-        case ClauseKind::kPrim:
-          os << "  prim " << m.name(c.prim) << "(" << p.list(c.args, 0, c.args.size()) << ")"
-             << (c.prim_builtin.valid() ? " builtin" : " label") << "\n";
-          break;
-        case ClauseKind::kCost: os << "  cost " << p.expr(c.expr) << "\n"; break;
-      }
-    }
+    for (const auto& c : o.clauses) dump_clause(os, m, p, c);
   }
+}
+
+void dump_world(std::ostringstream& os, const Module& m) {
   const Problem& pr = m.problem;
-  if (!pr.present) return os.str();
-  Printer p{m, nullptr};
-  os << "problem " << m.name(pr.name) << " for " << m.name(pr.domain) << "\n";
-  for (const auto& o : pr.objects) {
-    os << "object " << m.name(o.name) << ": " << m.name(m.entity_types[o.type.index()].name) << "\n";
-  }
   const WorldSpec& w = pr.world;
   if (w.present) {
     os << "world\n";
@@ -251,6 +249,17 @@ std::string dump_module(const Module& m) {
          << pose(b.pose) << "\n";
     }
   }
+}
+
+void dump_problem(std::ostringstream& os, const Module& m) {
+  const Problem& pr = m.problem;
+  if (!pr.present) return;
+  Printer p{m, nullptr};
+  os << "problem " << m.name(pr.name) << " for " << m.name(pr.domain) << "\n";
+  for (const auto& o : pr.objects) {
+    os << "object " << m.name(o.name) << ": " << m.name(m.entity_types[o.type.index()].name) << "\n";
+  }
+  dump_world(os, m);
   for (const auto& l : pr.init) os << "init " << p.literal(l) << "\n";
   for (const auto& l : pr.goal) os << "goal " << p.literal(l) << "\n";
   for (const auto& a : pr.axioms) {
@@ -258,6 +267,16 @@ std::string dump_module(const Module& m) {
     for (size_t i = 0; i < a.body.size(); ++i) os << (i ? ", " : " ") << p.literal(a.body[i]);
     os << "\n";
   }
+}
+
+}  // namespace
+
+std::string dump_module(const Module& m) {
+  std::ostringstream os;
+  os << "domain " << m.name(m.domain_name) << "\n";
+  dump_declarations(os, m);
+  dump_operators(os, m);
+  dump_problem(os, m);
   return os.str();
 }
 
