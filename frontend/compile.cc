@@ -256,6 +256,18 @@ ir::SourceLoc Compilation::header_loc(const ast::File& f) const {
 bool Compilation::compile_files(const ast::File* d, const ast::File* p, const std::string& domain_path,
                                 const std::string& problem_path) {
   if (diags_.has(DiagKind::TimeLimit)) return false;  // a file was not read to its end
+  if (!check_files(&d, &p, domain_path, problem_path)) return false;
+  if (d->pddl >= 0 && !translate_pddl(&d, &p)) return false;
+  return lower_files(d, p);
+}
+
+// The files are a domain and a problem (or a domain alone) of one language,
+// the problem for this domain (else it is dropped, and the domain checked
+// alone); false when there is nothing to compile.
+bool Compilation::check_files(const ast::File** dp, const ast::File** pp, const std::string& domain_path,
+                              const std::string& problem_path) {
+  const ast::File*& d = *dp;
+  const ast::File*& p = *pp;
   if (d && d->kind == ast::File::kProblem) {
     diags_.report(DiagKind::WrongFileKind, header_loc(*d), {"domain", domain_path, "problem"});
     d = nullptr;
@@ -279,35 +291,42 @@ bool Compilation::compile_files(const ast::File* d, const ast::File* p, const st
   // domain is then checked alone.
   if (p) {
     bool is_pddl = p->pddl >= 0;
-    const auto* pp = is_pddl ? &pddl_files_[static_cast<size_t>(p->pddl)].problem : nullptr;
-    const std::string& for_domain = is_pddl ? pp->domain : p->problem.domain;
+    const auto* pddl_problem = is_pddl ? &pddl_files_[static_cast<size_t>(p->pddl)].problem : nullptr;
+    const std::string& for_domain = is_pddl ? pddl_problem->domain : p->problem.domain;
     const std::string& domain_name =
         is_pddl ? pddl_files_[static_cast<size_t>(d->pddl)].domain.name : d->domain.name;
     if (for_domain != domain_name) {
-      diags_.report(DiagKind::DomainMismatch, is_pddl ? pp->domain_loc : p->problem.domain_loc,
-                    {is_pddl ? pp->name : p->problem.name, for_domain, domain_name});
+      diags_.report(DiagKind::DomainMismatch, is_pddl ? pddl_problem->domain_loc : p->problem.domain_loc,
+                    {is_pddl ? pddl_problem->name : p->problem.name, for_domain, domain_name});
       p = nullptr;
     }
   }
-  if (d->pddl >= 0) {
-    // Translate PDDL into fresh .hpn ASTs (the files as read stay as they
-    // are); from here on they are compiled like any domain.
-    auto fresh = [&](const ast::File& from) -> ast::File& {
-      ast::File& f = translated_.emplace_back();
-      f.kind = from.kind;
-      f.file = from.file;
-      f.pddl = from.pddl;
-      return f;
-    };
-    ast::File& td = fresh(*d);
-    ast::File* tp = p ? &fresh(*p) : nullptr;
-    const pddl::Problem* pp = p ? &pddl_files_[static_cast<size_t>(p->pddl)].problem : nullptr;
-    pddl::translate(pddl_files_[static_cast<size_t>(d->pddl)].domain, pp, &td.domain,
-                    tp ? &tp->problem : nullptr, diags_, deadline_);
-    d = domain_ast_ = &td;
-    if (p) p = problem_ast_ = tp;
-    if (diags_.has(DiagKind::TimeLimit)) return false;  // what was translated is incomplete
-  }
+  return true;
+}
+
+// PDDL into fresh .hpn ASTs (the files as read stay as they are), which
+// *d and *p then are; from here on they are compiled like any domain. False
+// when the time limit cut the translation short.
+bool Compilation::translate_pddl(const ast::File** d, const ast::File** p) {
+  auto fresh = [&](const ast::File& from) -> ast::File& {
+    ast::File& f = translated_.emplace_back();
+    f.kind = from.kind;
+    f.file = from.file;
+    f.pddl = from.pddl;
+    return f;
+  };
+  ast::File& td = fresh(**d);
+  ast::File* tp = *p ? &fresh(**p) : nullptr;
+  const pddl::Problem* pp = *p ? &pddl_files_[static_cast<size_t>((*p)->pddl)].problem : nullptr;
+  pddl::translate(pddl_files_[static_cast<size_t>((*d)->pddl)].domain, pp, &td.domain,
+                  tp ? &tp->problem : nullptr, diags_, deadline_);
+  *d = domain_ast_ = &td;
+  if (*p) *p = problem_ast_ = tp;
+  return !diags_.has(DiagKind::TimeLimit);  // else what was translated is incomplete
+}
+
+// The lowering to the module, and the verifier on a module without errors.
+bool Compilation::lower_files(const ast::File* d, const ast::File* p) {
   LowerInput in;
   std::vector<std::string> stack;
   collect_imports(*d, &in.domain_parts, &stack);

@@ -80,6 +80,11 @@ class Compilation {
   const ast::File* add_text(const std::string& path, const std::string& text);
   bool compile_files(const ast::File* d, const ast::File* p, const std::string& domain_path,
                      const std::string& problem_path);
+  // compile_files' steps.
+  bool check_files(const ast::File** d, const ast::File** p, const std::string& domain_path,
+                   const std::string& problem_path);
+  bool translate_pddl(const ast::File** d, const ast::File** p);
+  bool lower_files(const ast::File* d, const ast::File* p);
   ir::SourceLoc header_loc(const ast::File& f) const;
   void collect_imports(const ast::File& f, std::vector<const ast::Domain*>* parts,
                        std::vector<std::string>* stack);
