@@ -85,76 +85,96 @@ struct Exporter {
     if (!prim) return false;  // definitional: no action
     std::map<uint32_t, std::string> vars;
     out->name = pname(m.name(prim->prim));
-    for (size_t i = 0; i < prim->args.size(); ++i) {
-      const ir::Expr& a = prim->args[i];
-      if (a.kind != ir::ExprKind::kVar || vars.count(a.ref)) {
-        error = what + ": primitive arguments must be distinct variables";
-        return false;
-      }
-      vars[a.ref] = "?a" + std::to_string(i);
-      out->params.emplace_back(vars[a.ref], type_name(o.slots[a.ref].type));
-    }
-    for (uint32_t s = 0; s < o.slots.size(); ++s) {
-      if (o.slots[s].kind != ir::SlotKind::kPattern && o.slots[s].kind != ir::SlotKind::kQuantifier &&
-          !vars.count(s)) {
-        error = what + ": variable '" + m.name(o.slots[s].name) + "' is not an argument of its primitive";
-        return false;
-      }
-    }
+    if (!parameters_of(o, *prim, &vars, out, what)) return false;
     for (const auto& c : o.clauses) {
-      bool neg = false;
-      if (c.when_target || !c.when.empty()) {
-        error = what + ": a conditional effect is not written in PDDL yet";
-        return false;
-      }
-      switch (c.kind) {
-        case ir::ClauseKind::kPre: {
-          std::string a = atom(c.lit, vars, &neg, what);
-          out->pre.insert(neg ? "(not " + a + ")" : a);
-          break;
-        }
-        case ir::ClauseKind::kEffect: {
-          std::string a = atom(c.lit, vars, &neg, what);
-          (neg ? out->del : out->add).insert(a);
-          break;
-        }
-        case ir::ClauseKind::kExists: {
-          // objects(T) and objects(T) - {X, ...} (inequalities) are expressible.
-          const ir::Expr* e = &c.expr;
-          std::vector<const ir::Expr*> minus;
-          while (e->kind == ir::ExprKind::kDiff && e->kids[1].kind == ir::ExprKind::kSetLit) {
-            for (const auto& k : e->kids[1].kids) minus.push_back(&k);
-            e = &e->kids[0];
-          }
-          if (e->kind != ir::ExprKind::kObjects) {
-            error = what + ": 'exists " + m.name(o.slots[c.slot.index()].name) +
-                    "' ranges over more than objects(TYPE)";
-            return false;
-          }
-          for (const auto* k : minus) {
-            out->inequalities.push_back("(not (= " + vars[c.slot.index()] + " " + term(*k, vars, what) +
-                                        "))");
-          }
-          break;
-        }
-        case ir::ClauseKind::kCost:
-          if (c.expr.kind != ir::ExprKind::kInt || c.expr.i != 1) {
-            error = what + ": only unit costs are exported";
-            return false;
-          }
-          break;
-        case ir::ClauseKind::kPrim: break;
-        default:
-          error = what + ": its '" + std::string(c.kind == ir::ClauseKind::kDefine ? "define" : "forall") +
-                  "' clauses have no PDDL form";
-          return false;
-      }
+      if (!clause_into(o, c, vars, out, what)) return false;
     }
     bool neg = false;
     std::string t = atom(o.target, vars, &neg, what);
     (neg ? out->del : out->add).insert(t);
-    // A non-bool stored fluent set to a new value loses its old one: the
-    // precondition names it (F(args) = old), so delete that atom.
+    delete_old_values(o, vars, out, what);
+    for (const auto& a : out->add) out->del.erase(a);
+    return error.empty();
+  }
+
+  // The primitive's arguments as the action's parameters: distinct
+  // variables, and every variable of the operator among them.
+  bool parameters_of(const ir::Operator& o, const ir::Clause& prim, std::map<uint32_t, std::string>* vars,
+                     Action* out, const std::string& what) {
+    for (size_t i = 0; i < prim.args.size(); ++i) {
+      const ir::Expr& a = prim.args[i];
+      if (a.kind != ir::ExprKind::kVar || vars->count(a.ref)) {
+        error = what + ": primitive arguments must be distinct variables";
+        return false;
+      }
+      (*vars)[a.ref] = "?a" + std::to_string(i);
+      out->params.emplace_back((*vars)[a.ref], type_name(o.slots[a.ref].type));
+    }
+    for (uint32_t s = 0; s < o.slots.size(); ++s) {
+      if (o.slots[s].kind != ir::SlotKind::kPattern && o.slots[s].kind != ir::SlotKind::kQuantifier &&
+          !vars->count(s)) {
+        error = what + ": variable '" + m.name(o.slots[s].name) + "' is not an argument of its primitive";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // One clause into the action; false (with `error`) where PDDL has no form for it.
+  bool clause_into(const ir::Operator& o, const ir::Clause& c, std::map<uint32_t, std::string>& vars,
+                   Action* out, const std::string& what) {
+    bool neg = false;
+    if (c.when_target || !c.when.empty()) {
+      error = what + ": a conditional effect is not written in PDDL yet";
+      return false;
+    }
+    switch (c.kind) {
+      case ir::ClauseKind::kPre: {
+        std::string a = atom(c.lit, vars, &neg, what);
+        out->pre.insert(neg ? "(not " + a + ")" : a);
+        return true;
+      }
+      case ir::ClauseKind::kEffect: {
+        std::string a = atom(c.lit, vars, &neg, what);
+        (neg ? out->del : out->add).insert(a);
+        return true;
+      }
+      case ir::ClauseKind::kExists: {
+        // objects(T) and objects(T) - {X, ...} (inequalities) are expressible.
+        const ir::Expr* e = &c.expr;
+        std::vector<const ir::Expr*> minus;
+        while (e->kind == ir::ExprKind::kDiff && e->kids[1].kind == ir::ExprKind::kSetLit) {
+          for (const auto& k : e->kids[1].kids) minus.push_back(&k);
+          e = &e->kids[0];
+        }
+        if (e->kind != ir::ExprKind::kObjects) {
+          error = what + ": 'exists " + m.name(o.slots[c.slot.index()].name) +
+                  "' ranges over more than objects(TYPE)";
+          return false;
+        }
+        for (const auto* k : minus) {
+          out->inequalities.push_back("(not (= " + vars[c.slot.index()] + " " + term(*k, vars, what) + "))");
+        }
+        return true;
+      }
+      case ir::ClauseKind::kCost:
+        if (c.expr.kind != ir::ExprKind::kInt || c.expr.i != 1) {
+          error = what + ": only unit costs are exported";
+          return false;
+        }
+        return true;
+      case ir::ClauseKind::kPrim: return true;
+      default:
+        error = what + ": its '" + std::string(c.kind == ir::ClauseKind::kDefine ? "define" : "forall") +
+                "' clauses have no PDDL form";
+        return false;
+    }
+  }
+
+  // A non-bool stored fluent set to a new value loses its old one: the
+  // precondition names it (F(args) = old), so delete that atom.
+  void delete_old_values(const ir::Operator& o, std::map<uint32_t, std::string>& vars, Action* out,
+                         const std::string& what) {
     for (const auto& c : o.clauses) {
       if (c.kind != ir::ClauseKind::kPre) continue;
       const ir::Fluent& f = m.fluent(c.lit.fluent);
@@ -173,8 +193,6 @@ struct Exporter {
       bool n2 = false;
       if (changed) out->del.insert(atom(c.lit, vars, &n2, what));
     }
-    for (const auto& a : out->add) out->del.erase(a);
-    return error.empty();
   }
 
   std::string domain_text() {
