@@ -393,6 +393,48 @@ void Lowerer::check_forall_effect(const ast::Clause& c, const ir::Clause& out) {
   if (wrong) diags_.report(DiagKind::ForallEffectUse, c.var_loc, {c.var});
 }
 
+// `pre N: LIT` or `pre N: forall X in E. LIT`.
+void Lowerer::lower_pre(const ast::Clause& c, ir::Operator& op, Scope& s, ir::Clause* out) {
+  if (c.level < 0 || c.level > 1000000) {
+    diags_.report(DiagKind::BadLevel, c.level_loc, {std::to_string(c.level)});
+  }
+  out->level = static_cast<uint32_t>(std::clamp<int64_t>(c.level, 0, 1000000));
+  op.levels.push_back(out->level);
+  if (!c.forall) {
+    out->kind = ir::ClauseKind::kPre;
+    out->lit = lower_literal(c.lit, s);
+    out->when_target = c.when_target;
+    return;
+  }
+  out->kind = ir::ClauseKind::kPreForall;
+  out->expr = lower_expr(*c.expr, s);
+  ir::TypeRef t = t_unknown_;
+  if (!ir::is_collection(m_.types, out->expr.type)) {
+    diags_.report(DiagKind::NotCollection, out->expr.loc, {"'forall'", tname(out->expr.type)});
+  } else {
+    t = elem_type(out->expr.type);
+  }
+  lower_quantified(c, t, s, out);
+}
+
+// `prim NAME(ARGS)`; false for `prim none` (a definitional operator: no clause).
+bool Lowerer::lower_prim(const ast::Clause& c, ir::Operator& op, Scope& s, ir::Clause* out) {
+  out->kind = ir::ClauseKind::kPrim;
+  for (const auto& a : c.args) out->args.push_back(lower_expr(*a, s));
+  if (c.prim.empty()) return false;
+  out->prim = m_.symbols.intern(c.prim);
+  out->prim_loc = c.prim_loc;
+  if (const GlobalName* g = global(c.prim); g && g->kind == GlobalName::kBuiltin) {
+    const auto& sig = m_.builtins[g->index];
+    if (sig.kind != ir::BuiltinKind::kPrimitive) {
+      diags_.report(DiagKind::WrongBuiltinKind, c.prim_loc,
+                    {c.prim, ir::builtin_kind_name(sig.kind), "'prim' needs a primitive"});
+    }
+  }
+  op.has_prim = true;
+  return true;
+}
+
 void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim,
                            bool* seen_cost) {
   ir::Clause out;
@@ -423,29 +465,7 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
       bind(t, ir::SlotKind::kExists);
       break;
     }
-    case ast::ClauseKind::kPre: {
-      if (c.level < 0 || c.level > 1000000) {
-        diags_.report(DiagKind::BadLevel, c.level_loc, {std::to_string(c.level)});
-      }
-      out.level = static_cast<uint32_t>(std::clamp<int64_t>(c.level, 0, 1000000));
-      op.levels.push_back(out.level);
-      if (!c.forall) {
-        out.kind = ir::ClauseKind::kPre;
-        out.lit = lower_literal(c.lit, s);
-        out.when_target = c.when_target;
-        break;
-      }
-      out.kind = ir::ClauseKind::kPreForall;
-      out.expr = lower_expr(*c.expr, s);
-      ir::TypeRef t = t_unknown_;
-      if (!ir::is_collection(m_.types, out.expr.type)) {
-        diags_.report(DiagKind::NotCollection, out.expr.loc, {"'forall'", tname(out.expr.type)});
-      } else {
-        t = elem_type(out.expr.type);
-      }
-      lower_quantified(c, t, s, &out);
-      break;
-    }
+    case ast::ClauseKind::kPre: lower_pre(c, op, s, &out); break;
     case ast::ClauseKind::kEffect: {
       if (!c.forall) {
         out.kind = ir::ClauseKind::kEffect;
@@ -459,24 +479,11 @@ void Lowerer::lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, boo
       check_forall_effect(c, out);
       break;
     }
-    case ast::ClauseKind::kPrim: {
-      out.kind = ir::ClauseKind::kPrim;
+    case ast::ClauseKind::kPrim:
       if (*seen_prim) diags_.report(DiagKind::DuplicateClause, c.loc, {opname, "prim"});
       *seen_prim = true;
-      for (const auto& a : c.args) out.args.push_back(lower_expr(*a, s));
-      if (c.prim.empty()) return;  // prim none: definitional
-      out.prim = m_.symbols.intern(c.prim);
-      out.prim_loc = c.prim_loc;
-      if (const GlobalName* g = global(c.prim); g && g->kind == GlobalName::kBuiltin) {
-        const auto& sig = m_.builtins[g->index];
-        if (sig.kind != ir::BuiltinKind::kPrimitive) {
-          diags_.report(DiagKind::WrongBuiltinKind, c.prim_loc,
-                        {c.prim, ir::builtin_kind_name(sig.kind), "'prim' needs a primitive"});
-        }
-      }
-      op.has_prim = true;
+      if (!lower_prim(c, op, s, &out)) return;  // prim none: definitional
       break;
-    }
     case ast::ClauseKind::kCost:
       out.kind = ir::ClauseKind::kCost;
       if (*seen_cost) diags_.report(DiagKind::DuplicateClause, c.loc, {opname, "cost"});

@@ -54,6 +54,8 @@ class Lowerer {
   void lower_operators();
   void lower_operator(const ast::OperatorDecl& od);
   void lower_clause(const ast::Clause& c, ir::Operator& op, Scope& s, bool* seen_prim, bool* seen_cost);
+  void lower_pre(const ast::Clause& c, ir::Operator& op, Scope& s, ir::Clause* out);
+  bool lower_prim(const ast::Clause& c, ir::Operator& op, Scope& s, ir::Clause* out);
   void lower_quantified(const ast::Clause& c, ir::TypeRef type, Scope& s, ir::Clause* out);
   void lower_problem();
   void bind_primitives(bool declared_only);
