@@ -26,6 +26,58 @@ struct Units {
   }
 };
 
+// The units waiting to be (re)evaluated: a unit is queued once all its
+// preconditions are labelled, and again when one of their labels changes.
+struct UnitQueue {
+  const Units& units;
+  std::vector<uint32_t> unsat;  // by unit: preconditions not labelled yet
+  std::vector<bool> queued;
+  std::deque<uint32_t> queue;
+
+  explicit UnitQueue(const Units& u) : units(u), unsat(u.pre.size()), queued(u.pre.size(), false) {
+    for (size_t i = 0; i < u.pre.size(); ++i) unsat[i] = static_cast<uint32_t>(u.pre[i].size());
+  }
+  void enqueue(uint32_t u) {
+    if (!queued[u]) {
+      queued[u] = true;
+      queue.push_back(u);
+    }
+  }
+  // f is labelled for the first time.
+  void first_label(uint32_t f, std::vector<bool>* labelled) {
+    (*labelled)[f] = true;
+    for (uint32_t w : units.watchers[f]) {
+      if (--unsat[w] == 0) enqueue(w);
+    }
+  }
+  // f's label changed.
+  void changed(uint32_t f) {
+    for (uint32_t w : units.watchers[f]) {
+      if (unsat[w] == 0) enqueue(w);
+    }
+  }
+  bool pop(uint32_t* u) {
+    if (queue.empty()) return false;
+    *u = queue.front();
+    queue.pop_front();
+    queued[*u] = false;
+    return true;
+  }
+};
+
+// The facts whose label is themselves for good: the start's, and a derived
+// atom's failing value (free, as in h_FF).
+std::vector<bool> fixed_facts(const GroundTask& t) {
+  std::vector<bool> fixed(t.facts.size(), false);
+  for (uint32_t f = 0; f < t.facts.size(); ++f) {
+    if (t.initial[f]) fixed[f] = true;
+  }
+  for (const auto& d : t.derived) {
+    if (d.fails >= 0) fixed[static_cast<uint32_t>(d.fails)] = true;
+  }
+  return fixed;
+}
+
 }  // namespace
 
 // Labels shrink from "every fact" (not labelled yet) to a fixpoint, the
@@ -36,44 +88,21 @@ void Landmarks::propagate(const GroundTask& t, uint64_t max_work,
                           std::vector<std::vector<uint32_t>>* label, std::vector<bool>* labelled) {
   Units units(t);
   const size_t n = units.pre.size();
-  std::vector<uint32_t> unsat(n);
-  for (size_t u = 0; u < n; ++u) unsat[u] = static_cast<uint32_t>(units.pre[u].size());
-  std::vector<bool> queued(n, false);
-  std::deque<uint32_t> queue;
-  auto enqueue = [&](uint32_t u) {
-    if (!queued[u]) {
-      queued[u] = true;
-      queue.push_back(u);
-    }
-  };
-  std::vector<bool> fixed(t.facts.size(), false);  // start facts: their own label for good
-  auto first_label = [&](uint32_t f) {
-    (*labelled)[f] = true;
-    for (uint32_t w : units.watchers[f]) {
-      if (--unsat[w] == 0) enqueue(w);
-    }
-  };
-  for (uint32_t f = 0; f < t.facts.size(); ++f) {
-    if (t.initial[f]) fixed[f] = true;
-  }
-  for (const auto& d : t.derived) {
-    if (d.fails >= 0) fixed[static_cast<uint32_t>(d.fails)] = true;  // free, as in h_FF
-  }
+  UnitQueue q(units);
+  const std::vector<bool> fixed = fixed_facts(t);
   for (uint32_t f = 0; f < t.facts.size(); ++f) {
     if (!fixed[f]) continue;
     (*label)[f] = {f};
-    first_label(f);
+    q.first_label(f, labelled);
   }
   for (uint32_t u = 0; u < n; ++u) {
-    if (unsat[u] == 0) enqueue(u);
+    if (q.unsat[u] == 0) q.enqueue(u);
   }
   std::vector<uint32_t> stamp(t.facts.size(), 0), together;
   uint32_t now = 0;
   uint64_t units_done = 0;
-  while (!queue.empty()) {
-    uint32_t u = queue.front();
-    queue.pop_front();
-    queued[u] = false;
+  uint32_t u;
+  while (q.pop(&u)) {
     // The union of the preconditions' labels, stamped.
     ++now;
     together.clear();
@@ -101,7 +130,7 @@ void Landmarks::propagate(const GroundTask& t, uint64_t max_work,
         l = together;
         l.insert(std::lower_bound(l.begin(), l.end(), f), f);
         l.erase(std::unique(l.begin(), l.end()), l.end());
-        first_label(f);
+        q.first_label(f, labelled);
         changed = true;
       } else {
         size_t before = l.size();
@@ -110,10 +139,7 @@ void Landmarks::propagate(const GroundTask& t, uint64_t max_work,
         changed = l.size() != before;
         work_ += before;
       }
-      if (!changed || !(*labelled)[f]) continue;
-      for (uint32_t w : units.watchers[f]) {
-        if (unsat[w] == 0) enqueue(w);
-      }
+      if (changed && (*labelled)[f]) q.changed(f);
     }
   }
 }
