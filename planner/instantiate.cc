@@ -380,54 +380,62 @@ bool same_atom(const EffectPattern& e, ir::FluentId f, const std::vector<ValueId
   return e.fluent == f && e.args == args;
 }
 
+// Does effect i of inst lose to another of its effects, or undo its target?
+// Only what always happens settles: a conditional target loses nothing
+// (where its condition fails the other effect stands), and two conditional
+// effects, or one and an unconditional one, are ordered when applied
+// (apply_effects), except that the target keeps its value where it is
+// unconditional.
+bool effect_lost(const StepInstance& inst, const Atom& target, bool adds_win, size_t i) {
+  const auto& fx = inst.effects;
+  const EffectPattern& e = fx[i];
+  if (!ground_effect(e)) return false;
+  if (inst.target_when == 0 && same_atom(e, target.fluent, target.args) && e.value != inst.target.value)
+    return true;
+  if (!e.when.empty()) return false;
+  for (size_t j = 0; j < fx.size(); ++j) {
+    if (j == i || !ground_effect(fx[j]) || !fx[j].when.empty() || !same_atom(fx[j], e.fluent, e.args) ||
+        fx[j].value == e.value)
+      continue;
+    if (adds_win ? e.value == kFalse : j > i) return true;
+  }
+  return false;
+}
+
+// PDDL: a conditional delete target that an add of its atom (which wins
+// where it happens) overrides: never, if the add is unconditional (false);
+// where the add's one condition holds, which the target's conditions then
+// rule out (its negation goes to *also_when), unless they contradict it
+// already. With several conditions it stays as it is: regression may then
+// plan a step that execution shows does not achieve its target, and replans.
+bool conditional_delete_target(const StepInstance& inst, const Atom& target, std::vector<Lit>* also_when) {
+  auto contradicts = [&](Lit c) {
+    for (size_t k = inst.step_pres(); k < inst.pres.size(); ++k) {
+      if (inst.pres[k].second.atom == c.atom && inst.pres[k].second.value != c.value) return true;
+    }
+    return false;
+  };
+  for (const auto& e : inst.effects) {
+    if (!ground_effect(e) || !same_atom(e, target.fluent, target.args) || e.value != kTrue) continue;
+    if (e.when.empty()) return false;
+    if (std::any_of(e.when.begin(), e.when.end(), contradicts)) continue;
+    const Lit d = e.when[0];
+    if (e.when.size() == 1 && (d.value == kTrue || d.value == kFalse))
+      also_when->push_back(Lit{d.atom, d.value == kTrue ? kFalse : kTrue});
+  }
+  return true;
+}
+
 }  // namespace
 
 Instantiator::Settled Instantiator::settle_effects(const StepInstance& inst, StepInstance* settled) const {
   const auto& fx = inst.effects;
   const Atom& target = task_.atoms.get(inst.target.atom);
   const bool adds_win = task_.module.adds_win;
-  // Only what always happens settles: a conditional target loses nothing
-  // (where its condition fails the other effect stands), and two conditional
-  // effects, or one and an unconditional one, are ordered when applied
-  // (apply_effects), except that the target keeps its value where it is
-  // unconditional.
-  auto loses = [&](size_t i) {
-    const EffectPattern& e = fx[i];
-    if (!ground_effect(e)) return false;
-    if (inst.target_when == 0 && same_atom(e, target.fluent, target.args) && e.value != inst.target.value)
-      return true;
-    if (!e.when.empty()) return false;
-    for (size_t j = 0; j < fx.size(); ++j) {
-      if (j == i || !ground_effect(fx[j]) || !fx[j].when.empty() || !same_atom(fx[j], e.fluent, e.args) ||
-          fx[j].value == e.value)
-        continue;
-      if (adds_win ? e.value == kFalse : j > i) return true;
-    }
-    return false;
-  };
-  // PDDL: a conditional delete target that an add of its atom (which wins
-  // where it happens) overrides: never, if the add is unconditional; where
-  // the add's one condition holds, which the target's conditions then rule
-  // out (unless they contradict it already). With several conditions it
-  // stays as it is: regression may then plan a step that execution shows
-  // does not achieve its target, and replans.
   std::vector<Lit> also_when;
-  if (adds_win && inst.target_when > 0 && inst.target.value == kFalse) {
-    auto contradicts = [&](Lit c) {
-      for (size_t k = inst.step_pres(); k < inst.pres.size(); ++k) {
-        if (inst.pres[k].second.atom == c.atom && inst.pres[k].second.value != c.value) return true;
-      }
-      return false;
-    };
-    for (const auto& e : fx) {
-      if (!ground_effect(e) || !same_atom(e, target.fluent, target.args) || e.value != kTrue) continue;
-      if (e.when.empty()) return Settled::kUndone;
-      if (std::any_of(e.when.begin(), e.when.end(), contradicts)) continue;
-      const Lit d = e.when[0];
-      if (e.when.size() == 1 && (d.value == kTrue || d.value == kFalse))
-        also_when.push_back(Lit{d.atom, d.value == kTrue ? kFalse : kTrue});
-    }
-  }
+  if (adds_win && inst.target_when > 0 && inst.target.value == kFalse &&
+      !conditional_delete_target(inst, target, &also_when))
+    return Settled::kUndone;
   std::vector<bool> lost(fx.size(), false);
   bool any = false;
   for (size_t i = 0; i < fx.size(); ++i) {
@@ -446,7 +454,7 @@ Instantiator::Settled Instantiator::settle_effects(const StepInstance& inst, Ste
       if (grounding_) continue;
       return Settled::kUndone;
     }
-    lost[i] = loses(i);
+    lost[i] = effect_lost(inst, target, adds_win, i);
     any = any || lost[i];
     // PDDL: a delete target with an unconditional add of its own atom does
     // not achieve it.
