@@ -113,37 +113,55 @@ bool Server::handle(const std::string& body) {
   return true;
 }
 
-json Server::dispatch(const std::string& method, const json& params, bool* handled) {
-  if (method == "initialize") {
-    initialized_ = true;
-    if (params.contains("workspaceFolders") && params["workspaceFolders"].is_array()) {
-      for (const auto& f : params["workspaceFolders"]) {
-        if (f.is_object() && f.contains("uri") && f["uri"].is_string())
-          folders_.push_back(uri_to_path(f["uri"]));
-      }
-    } else if (params.contains("rootUri") && params["rootUri"].is_string()) {
-      folders_.push_back(uri_to_path(params["rootUri"]));
+// The client's folders, and what this server can do.
+json Server::initialize(const json& params) {
+  initialized_ = true;
+  if (params.contains("workspaceFolders") && params["workspaceFolders"].is_array()) {
+    for (const auto& f : params["workspaceFolders"]) {
+      if (f.is_object() && f.contains("uri") && f["uri"].is_string())
+        folders_.push_back(uri_to_path(f["uri"]));
     }
-    json legend = {{"tokenTypes",
-                    {"keyword", "type", "function", "variable", "parameter", "property", "enumMember",
-                     "comment", "string", "number", "namespace", "macro"}},
-                   {"tokenModifiers", {"declaration", "defaultLibrary"}}};
-    return {{"capabilities",
-             {{"textDocumentSync", {{"openClose", true}, {"change", 1}, {"save", {{"includeText", false}}}}},
-              {"hoverProvider", true},
-              {"definitionProvider", true},
-              {"referencesProvider", true},
-              {"documentSymbolProvider", true},
-              {"workspaceSymbolProvider", true},
-              {"completionProvider", {{"triggerCharacters", {"(", ",", " ", ":"}}}},
-              {"signatureHelpProvider", {{"triggerCharacters", {"(", ","}}}},
-              {"renameProvider", {{"prepareProvider", true}}},
-              {"documentFormattingProvider", true},
-              {"semanticTokensProvider", {{"legend", legend}, {"full", true}}},
-              {"codeActionProvider", {{"codeActionKinds", {"quickfix"}}}},
-              {"foldingRangeProvider", true}}},
-            {"serverInfo", {{"name", "hpn"}}}};
+  } else if (params.contains("rootUri") && params["rootUri"].is_string()) {
+    folders_.push_back(uri_to_path(params["rootUri"]));
   }
+  json legend = {{"tokenTypes",
+                  {"keyword", "type", "function", "variable", "parameter", "property", "enumMember",
+                   "comment", "string", "number", "namespace", "macro"}},
+                 {"tokenModifiers", {"declaration", "defaultLibrary"}}};
+  return {{"capabilities",
+           {{"textDocumentSync", {{"openClose", true}, {"change", 1}, {"save", {{"includeText", false}}}}},
+            {"hoverProvider", true},
+            {"definitionProvider", true},
+            {"referencesProvider", true},
+            {"documentSymbolProvider", true},
+            {"workspaceSymbolProvider", true},
+            {"completionProvider", {{"triggerCharacters", {"(", ",", " ", ":"}}}},
+            {"signatureHelpProvider", {{"triggerCharacters", {"(", ","}}}},
+            {"renameProvider", {{"prepareProvider", true}}},
+            {"documentFormattingProvider", true},
+            {"semanticTokensProvider", {{"legend", legend}, {"full", true}}},
+            {"codeActionProvider", {{"codeActionKinds", {"quickfix"}}}},
+            {"foldingRangeProvider", true}}},
+          {"serverInfo", {{"name", "hpn"}}}};
+}
+
+// A closed document: its overlay goes, its diagnostics are cleared, the rest are published again.
+void Server::did_close(const json& params) {
+  const json& td = params.value("textDocument", json::object());
+  if (td.contains("uri") && td["uri"].is_string()) {
+    std::string path = uri_to_path(td["uri"]);
+    docs_.erase(path);
+    overlay_ = std::make_shared<frontend::SourceManager::Overlay>(*overlay_);
+    overlay_->erase(path);
+    cache_.clear();
+    extra_.clear();
+    notify("textDocument/publishDiagnostics", {{"uri", td["uri"]}, {"diagnostics", json::array()}});
+    publish_all();
+  }
+}
+
+json Server::dispatch(const std::string& method, const json& params, bool* handled) {
+  if (method == "initialize") return initialize(params);
   if (method == "initialized" || method == "$/cancelRequest" || method == "$/setTrace" ||
       method == "workspace/didChangeConfiguration" || method == "workspace/didChangeWatchedFiles")
     return nullptr;
@@ -166,17 +184,7 @@ json Server::dispatch(const std::string& method, const json& params, bool* handl
     return nullptr;
   }
   if (method == "textDocument/didClose") {
-    const json& td = params.value("textDocument", json::object());
-    if (td.contains("uri") && td["uri"].is_string()) {
-      std::string path = uri_to_path(td["uri"]);
-      docs_.erase(path);
-      overlay_ = std::make_shared<frontend::SourceManager::Overlay>(*overlay_);
-      overlay_->erase(path);
-      cache_.clear();
-      extra_.clear();
-      notify("textDocument/publishDiagnostics", {{"uri", td["uri"]}, {"diagnostics", json::array()}});
-      publish_all();
-    }
+    did_close(params);
     return nullptr;
   }
   if (method == "textDocument/didSave") return nullptr;

@@ -47,6 +47,8 @@ class Server {
   };
 
   json dispatch(const std::string& method, const json& params, bool* handled);
+  json initialize(const json& params);
+  void did_close(const json& params);
   void reply(const json& id, const json& result);
   void reply_error(const json& id, int code, const std::string& message);
   void notify(const std::string& method, const json& params);
