@@ -438,6 +438,42 @@ json Server::formatting(const json& params) {
   return {{{"range", range_json(sm.file(f), 0, static_cast<uint32_t>(d->text.size()))}, {"newText", out}}};
 }
 
+namespace {
+
+// The legend's token types, in its order (initialize).
+enum SemanticType {
+  kKeyword,
+  kType,
+  kFunction,
+  kVariable,
+  kParameter,
+  kProperty,
+  kEnumMember,
+  kComment,
+  kString,
+  kNumber,
+  kNamespace,
+  kMacro
+};
+
+// A resolved name's token type; a built-in also gets modifier 2 (defaultLibrary).
+int token_type(const Symbol& s, int* mods) {
+  switch (s.kind) {
+    case SymKind::kDomain:
+    case SymKind::kProblem: return kNamespace;
+    case SymKind::kType: return kType;
+    case SymKind::kFluent: return kProperty;
+    case SymKind::kOperator: return kFunction;
+    case SymKind::kBuiltin: *mods |= 2; return kMacro;
+    case SymKind::kObject:
+    case SymKind::kRegion: return kEnumMember;
+    case SymKind::kVariable: return s.detail.rfind("parameter", 0) == 0 ? kParameter : kVariable;
+  }
+  return -1;
+}
+
+}  // namespace
+
 json Server::semantic_tokens(const json& params) {
   const Document* d = doc(params);
   if (!d) return nullptr;
@@ -449,22 +485,6 @@ json Server::semantic_tokens(const json& params) {
   const auto& sf = a.compilation->sources().file(file);
   const auto& toks = a.index()->tokens(file);
   const auto& occs = a.index()->occurrences();
-  // Legend (initialize): keyword type function variable parameter property enumMember comment string number
-  // namespace macro
-  enum {
-    kKeyword,
-    kType,
-    kFunction,
-    kVariable,
-    kParameter,
-    kProperty,
-    kEnumMember,
-    kComment,
-    kString,
-    kNumber,
-    kNamespace,
-    kMacro
-  };
   uint32_t last_line = 0, last_char = 0;
   size_t oi = std::lower_bound(occs.begin(), occs.end(), file,
                                [](const Occurrence& o, uint32_t fl) { return o.file < fl; }) -
@@ -487,20 +507,7 @@ json Server::semantic_tokens(const json& params) {
       if (o && o->symbol >= 0) {
         const Symbol& s = a.index()->symbols()[static_cast<size_t>(o->symbol)];
         if (o->declaration) mods |= 1;
-        switch (s.kind) {
-          case SymKind::kDomain:
-          case SymKind::kProblem: type = kNamespace; break;
-          case SymKind::kType: type = kType; break;
-          case SymKind::kFluent: type = kProperty; break;
-          case SymKind::kOperator: type = kFunction; break;
-          case SymKind::kBuiltin:
-            type = kMacro;
-            mods |= 2;
-            break;
-          case SymKind::kObject:
-          case SymKind::kRegion: type = kEnumMember; break;
-          case SymKind::kVariable: type = s.detail.rfind("parameter", 0) == 0 ? kParameter : kVariable; break;
-        }
+        type = token_type(s, &mods);
       } else if (builtin_types().count(t.text)) {
         type = kType;
         mods |= 2;
