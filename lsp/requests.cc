@@ -190,6 +190,43 @@ json Server::workspace_symbols(const json& params) {
   return out;
 }
 
+namespace {
+
+// What precedes the cursor at `off`: the tokens (not comments, not the
+// identifier being typed), whether it is inside the '(' of a name, and
+// whether it starts a line.
+struct Before {
+  std::vector<const frontend::Token*> toks;
+  bool in_args = false;
+  bool line_start = false;
+  Tok prev(size_t k) const { return toks.size() > k ? toks[toks.size() - 1 - k]->kind : Tok::kEof; }
+};
+
+Before tokens_before(const frontend::Tokens& toks, const frontend::SourceFile& sf, uint32_t off) {
+  Before b;
+  for (const auto& t : toks) {
+    if (t.kind == Tok::kEof || t.offset >= off) break;
+    if (t.kind == Tok::kComment) continue;
+    b.toks.push_back(&t);
+  }
+  if (!b.toks.empty() && b.toks.back()->kind == Tok::kIdent &&
+      b.toks.back()->offset + b.toks.back()->length >= off)
+    b.toks.pop_back();
+  int depth = 0;
+  for (size_t i = b.toks.size(); i-- > 0;) {
+    if (b.toks[i]->kind == Tok::kRParen) ++depth;
+    if (b.toks[i]->kind == Tok::kLParen && depth-- == 0) {
+      b.in_args = true;
+      break;
+    }
+  }
+  b.line_start =
+      b.toks.empty() || toks.empty() || sf.line_col(off).first != sf.line_col(b.toks.back()->offset).first;
+  return b;
+}
+
+}  // namespace
+
 json Server::completion(const json& params) {
   json items = json::array();
   auto add = [&](const std::string& label, int kind, const std::string& detail,
@@ -207,34 +244,8 @@ json Server::completion(const json& params) {
   if (!at(params, &w)) return {{"isIncomplete", false}, {"items", items}};
   Analysis& a = *w.analysis;
   const auto file = w.file;
-  const auto& sf = *w.source;
   const uint32_t off = w.offset;
-  const auto& toks = a.index()->tokens(file);
-  // The tokens before the cursor, skipping the identifier being typed.
-  std::vector<const frontend::Token*> before;
-  for (const auto& t : toks) {
-    if (t.kind == Tok::kEof || t.offset >= off) break;
-    if (t.kind == Tok::kComment) continue;
-    before.push_back(&t);
-  }
-  if (!before.empty() && before.back()->kind == Tok::kIdent &&
-      before.back()->offset + before.back()->length >= off)
-    before.pop_back();
-  auto prev = [&](size_t k) -> Tok {
-    return before.size() > k ? before[before.size() - 1 - k]->kind : Tok::kEof;
-  };
-  // Inside an unclosed '(' of a name: its arguments.
-  int depth = 0;
-  bool in_args = false;
-  for (size_t i = before.size(); i-- > 0;) {
-    if (before[i]->kind == Tok::kRParen) ++depth;
-    if (before[i]->kind == Tok::kLParen && depth-- == 0) {
-      in_args = true;
-      break;
-    }
-  }
-  bool line_start =
-      before.empty() || toks.empty() || sf.line_col(off).first != sf.line_col(before.back()->offset).first;
+  const Before before = tokens_before(a.index()->tokens(file), *w.source, off);
   int container = a.index()->container_at(file, off);
   const auto& syms = a.index()->symbols();
   auto globals = [&](std::initializer_list<SymKind> kinds, const std::string& builtin_kind = "") {
@@ -254,32 +265,34 @@ json Server::completion(const json& params) {
       add(s.name, 6, s.detail);
     }
   };
-  if (prev(0) == Tok::kPrim) {
+  if (before.prev(0) == Tok::kPrim) {
     globals({SymKind::kBuiltin}, "primitive");
     add("none", 14, "a definitional operator: no primitive");
-  } else if (prev(0) == Tok::kTest) {
+  } else if (before.prev(0) == Tok::kTest) {
     globals({SymKind::kBuiltin}, "test");
-  } else if (prev(0) == Tok::kColon && prev(1) == Tok::kInt && prev(2) == Tok::kPre) {
+  } else if (before.prev(0) == Tok::kColon && before.prev(1) == Tok::kInt && before.prev(2) == Tok::kPre) {
     globals({SymKind::kFluent});
     add("forall", 14, "forall X in SET. LITERAL");
-  } else if (prev(0) == Tok::kEffect || prev(0) == Tok::kAchieves || prev(0) == Tok::kInit ||
-             prev(0) == Tok::kGoal || (prev(0) == Tok::kAnd && !in_args)) {
+  } else if (before.prev(0) == Tok::kEffect || before.prev(0) == Tok::kAchieves ||
+             before.prev(0) == Tok::kInit || before.prev(0) == Tok::kGoal ||
+             (before.prev(0) == Tok::kAnd && !before.in_args)) {
     globals({SymKind::kFluent});
-    if (prev(0) == Tok::kEffect) add("forall", 14, "forall X: TYPE. LITERAL");
-  } else if (prev(0) == Tok::kColon || prev(0) == Tok::kLt) {
+    if (before.prev(0) == Tok::kEffect) add("forall", 14, "forall X: TYPE. LITERAL");
+  } else if (before.prev(0) == Tok::kColon || before.prev(0) == Tok::kLt) {
     globals({SymKind::kType});
     for (const auto& t : builtin_types()) add(t, 7, "built-in type");
-  } else if (in_args || prev(0) == Tok::kAssign || prev(0) == Tok::kIn || prev(0) == Tok::kEqEq ||
-             prev(0) == Tok::kComma || prev(0) == Tok::kLBrace) {
+  } else if (before.in_args || before.prev(0) == Tok::kAssign || before.prev(0) == Tok::kIn ||
+             before.prev(0) == Tok::kEqEq || before.prev(0) == Tok::kComma ||
+             before.prev(0) == Tok::kLBrace) {
     variables();
     globals({SymKind::kObject, SymKind::kRegion});
     globals({SymKind::kBuiltin}, "function");
     globals({SymKind::kBuiltin}, "suggester");
     for (const char* k : {"start", "goal", "home", "nothing", "true", "false", "objects"}) add(k, 14, "");
-  } else if (line_start && container >= 0) {
+  } else if (before.line_start && container >= 0) {
     for (const char* k : {"define", "exists", "pre", "effect", "prim", "cost"}) add(k, 14, "clause");
     snippet("pre", "pre ${1:0}: ${2:Fluent}(${3})", "a precondition at a level");
-  } else if (line_start) {
+  } else if (before.line_start) {
     for (const char* k :
          {"import", "type", "fluent", "operator", "conflict", "object", "init", "goal", "world"})
       add(k, 14, "declaration");
