@@ -147,147 +147,163 @@ void Index::index_file(const frontend::Compilation& c, const ast::File& f) {
   frontend::DiagEngine scratch;
   fi.tokens = frontend::lex(sources_, f.file, scratch, true);
   fi.indexed = true;
+  if (f.kind == ast::File::kDomain) index_domain(c, f, fi);
+  if (f.kind == ast::File::kProblem) index_problem(f, fi);
+}
+
+// A symbol of `fi` named at `loc`, its extent the name.
+Symbol Index::make(const FileInfo& fi, uint32_t file, SymKind k, const std::string& name, ir::SourceLoc loc) {
+  Symbol s;
+  s.kind = k;
+  s.name = name;
+  s.path = fi.path;
+  s.file = file;
+  s.offset = loc.offset;
+  s.length = static_cast<uint32_t>(name.size());
+  s.extent_begin = loc.offset;
+  s.extent_end = loc.offset + s.length;
+  return s;
+}
+
+// A top-level declaration whose keyword is the token before its name.
+int Index::add_top(FileInfo& fi, Symbol s) {
   const auto& toks = fi.tokens;
-  const std::string& text = sf.text;
-  auto make = [&](SymKind k, const std::string& name, ir::SourceLoc loc) {
-    Symbol s;
-    s.kind = k;
-    s.name = name;
-    s.path = fi.path;
-    s.file = f.file;
-    s.offset = loc.offset;
-    s.length = static_cast<uint32_t>(name.size());
-    s.extent_begin = loc.offset;
-    s.extent_end = loc.offset + s.length;
-    return s;
-  };
-  // A top-level declaration whose keyword is the token before its name.
-  auto top = [&](Symbol s) {
-    size_t i = token_at(toks, s.offset);
-    size_t kw = i > 0 ? i - 1 : i;
+  size_t i = token_at(toks, s.offset);
+  size_t kw = i > 0 ? i - 1 : i;
+  s.extent_begin = toks[kw].offset;
+  s.extent_end = extent_end(toks, kw);
+  s.doc = doc_above(toks, kw);
+  int id = add(std::move(s));
+  fi.top.push_back(id);
+  return id;
+}
+
+void Index::index_domain(const frontend::Compilation& c, const ast::File& f, FileInfo& fi) {
+  const auto& toks = fi.tokens;
+  const std::string& text = sources_.file(f.file).text;
+  const ast::Domain& d = f.domain;
+  Symbol ds = make(fi, f.file, SymKind::kDomain, d.name, d.name_loc);
+  ds.detail = "domain " + d.name;
+  int id = add_top(fi, std::move(ds));
+  if (&f == c.domain_ast() || domain_ < 0) domain_ = id;
+  for (const auto& t : d.types) {
+    Symbol s = make(fi, f.file, SymKind::kType, t.name, t.loc);
+    s.detail = "type " + t.name + (t.parent.empty() ? "" : " < " + t.parent);
+    globals_.emplace(t.name, add_top(fi, std::move(s)));
+  }
+  for (const auto& fl : d.fluents) {
+    Symbol s = make(fi, f.file, SymKind::kFluent, fl.name, fl.loc);
+    size_t i = token_at(toks, fl.loc.offset);
+    s.detail = "fluent " + squeeze(text, fl.loc.offset, extent_end(toks, i > 0 ? i - 1 : i));
+    globals_.emplace(fl.name, add_top(fi, std::move(s)));
+  }
+  // Declared built-ins: built-ins with a place (definition, hover with the
+  // declaration's doc comment), still not renamable.
+  for (const auto& b : d.builtins) {
+    Symbol s = make(fi, f.file, SymKind::kBuiltin, b.name, b.loc);
+    s.builtin_kind = b.kind;
+    size_t i = token_at(toks, b.loc.offset);
+    s.detail = squeeze(text, b.loc.offset, extent_end(toks, i > 0 ? i - 1 : i));
+    size_t kw = i >= 2 ? i - 2 : 0;  // `builtin`, before the kind
     s.extent_begin = toks[kw].offset;
-    s.extent_end = extent_end(toks, kw);
+    s.extent_end = extent_end(toks, i > 0 ? i - 1 : i);
     s.doc = doc_above(toks, kw);
-    int id = add(std::move(s));
-    fi.top.push_back(id);
-    return id;
-  };
+    int bid = add(std::move(s));
+    fi.top.push_back(bid);
+    globals_[b.name] = bid;
+  }
+  for (const auto& cd : d.conflicts) {
+    Symbol s = make(fi, f.file, SymKind::kOperator, "conflict", cd.loc);
+    // Conflicts are containers of variables only, not names: kept out of the namespaces.
+    s.length = 0;
+    s.extent_begin = cd.loc.offset;
+    s.extent_end = cd.loc.offset + cd.loc.length;
+    s.detail = "conflict";
+    add(std::move(s));
+  }
   const ir::Module& m = c.module();
   // The lowered operators of this file, by the offset of their names.
   std::unordered_map<uint32_t, const ir::Operator*> lowered_ops;
   for (const auto& o : m.operators) {
     if (o.loc.file == f.file) lowered_ops.emplace(o.loc.offset, &o);
   }
-  if (f.kind == ast::File::kDomain) {
-    const ast::Domain& d = f.domain;
-    Symbol ds = make(SymKind::kDomain, d.name, d.name_loc);
-    ds.detail = "domain " + d.name;
-    int id = top(std::move(ds));
-    if (&f == c.domain_ast() || domain_ < 0) domain_ = id;
-    for (const auto& t : d.types) {
-      Symbol s = make(SymKind::kType, t.name, t.loc);
-      s.detail = "type " + t.name + (t.parent.empty() ? "" : " < " + t.parent);
-      globals_.emplace(t.name, top(std::move(s)));
+  for (const auto& od : d.operators) {
+    auto found = lowered_ops.find(od.name_loc.offset);
+    index_operator(m, f.file, od, found == lowered_ops.end() ? nullptr : found->second, fi);
+  }
+}
+
+// An operator, and its variables: parameters, then define/exists/forall
+// variables (typed as `lowered` has them, when it was lowered).
+void Index::index_operator(const ir::Module& m, uint32_t file, const ast::OperatorDecl& od,
+                           const ir::Operator* lowered, FileInfo& fi) {
+  const auto& toks = fi.tokens;
+  Symbol s = make(fi, file, SymKind::kOperator, od.name, od.name_loc);
+  size_t i = token_at(toks, od.name_loc.offset);
+  size_t brace = i;
+  while (brace < toks.size() && toks[brace].kind != Tok::kLBrace && toks[brace].kind != Tok::kEof) ++brace;
+  s.detail = "operator " + squeeze(sources_.file(file).text, od.name_loc.offset,
+                                   brace < toks.size() ? toks[brace].offset : od.name_loc.offset);
+  int op = add_top(fi, std::move(s));
+  operators_.emplace(od.name, op);
+  auto type_of = [&](const std::string& var) -> std::string {
+    if (!lowered) return "";
+    for (const auto& slot : lowered->slots) {
+      if (m.name(slot.name) == var) return m.type_name(slot.type);
     }
-    for (const auto& fl : d.fluents) {
-      Symbol s = make(SymKind::kFluent, fl.name, fl.loc);
-      size_t i = token_at(toks, fl.loc.offset);
-      s.detail = "fluent " + squeeze(text, fl.loc.offset, extent_end(toks, i > 0 ? i - 1 : i));
-      globals_.emplace(fl.name, top(std::move(s)));
-    }
-    // Declared built-ins: built-ins with a place (definition, hover with the
-    // declaration's doc comment), still not renamable.
-    for (const auto& b : d.builtins) {
-      Symbol s = make(SymKind::kBuiltin, b.name, b.loc);
-      s.builtin_kind = b.kind;
-      size_t i = token_at(toks, b.loc.offset);
-      s.detail = squeeze(text, b.loc.offset, extent_end(toks, i > 0 ? i - 1 : i));
-      size_t kw = i >= 2 ? i - 2 : 0;  // `builtin`, before the kind
-      s.extent_begin = toks[kw].offset;
-      s.extent_end = extent_end(toks, i > 0 ? i - 1 : i);
+    return "";
+  };
+  std::set<std::string> seen;
+  auto var = [&](const std::string& name, ir::SourceLoc loc, const char* how) {
+    if (name.empty() || name == "_" || !seen.insert(name).second) return;
+    Symbol v = make(fi, file, SymKind::kVariable, name, loc);
+    std::string t = type_of(name);
+    v.detail = std::string(how) + " " + name + (t.empty() ? "" : ": " + t);
+    v.container = op;
+    add(std::move(v));
+  };
+  for (const auto& p : od.params) var(p.name, p.loc, "parameter");
+  for (const auto& cl : od.clauses) {
+    if (cl.kind == ast::ClauseKind::kDefine) var(cl.var, cl.var_loc, "define");
+    if (cl.kind == ast::ClauseKind::kExists) var(cl.var, cl.var_loc, "exists");
+    if (cl.forall) var(cl.var, cl.var_loc, "forall");
+  }
+}
+
+void Index::index_problem(const ast::File& f, FileInfo& fi) {
+  const auto& toks = fi.tokens;
+  const std::string& text = sources_.file(f.file).text;
+  const ast::Problem& p = f.problem;
+  Symbol ps = make(fi, f.file, SymKind::kProblem, p.name, p.name_loc);
+  ps.detail = "problem " + p.name + " for " + p.domain;
+  add_top(fi, std::move(ps));
+  for (const auto& od : p.objects) {
+    std::string type = od.type.name.empty()
+                           ? squeeze(text, od.type.loc.offset, od.type.loc.offset + od.type.loc.length)
+                           : od.type.name;
+    for (const auto& [name, loc] : od.names) {
+      Symbol s = make(fi, f.file, SymKind::kObject, name, loc);
+      s.detail = "object ";
+      s.detail += name;
+      s.detail += ": ";
+      s.detail += type;
+      size_t i = token_at(toks, loc.offset);
+      size_t kw = i;
+      while (kw > 0 && !(toks[kw].kind == Tok::kIdent && toks[kw].text == "object")) --kw;
       s.doc = doc_above(toks, kw);
-      int bid = add(std::move(s));
-      fi.top.push_back(bid);
-      globals_[b.name] = bid;
+      int id = add(std::move(s));
+      fi.top.push_back(id);
+      globals_.emplace(name, id);
     }
-    for (const auto& cd : d.conflicts) {
-      Symbol s = make(SymKind::kOperator, "conflict", cd.loc);
-      // Conflicts are containers of variables only, not names: kept out of the namespaces.
-      s.length = 0;
-      s.extent_begin = cd.loc.offset;
-      s.extent_end = cd.loc.offset + cd.loc.length;
-      s.detail = "conflict";
-      add(std::move(s));
-    }
-    for (const auto& od : d.operators) {
-      Symbol s = make(SymKind::kOperator, od.name, od.name_loc);
-      size_t i = token_at(toks, od.name_loc.offset);
-      size_t brace = i;
-      while (brace < toks.size() && toks[brace].kind != Tok::kLBrace && toks[brace].kind != Tok::kEof)
-        ++brace;
-      s.detail = "operator " + squeeze(text, od.name_loc.offset,
-                                       brace < toks.size() ? toks[brace].offset : od.name_loc.offset);
-      int op = top(std::move(s));
-      operators_.emplace(od.name, op);
-      // Its variables: parameters, then define/exists/forall variables.
-      auto found = lowered_ops.find(od.name_loc.offset);
-      const ir::Operator* lowered = found == lowered_ops.end() ? nullptr : found->second;
-      auto type_of = [&](const std::string& var) -> std::string {
-        if (!lowered) return "";
-        for (const auto& slot : lowered->slots) {
-          if (m.name(slot.name) == var) return m.type_name(slot.type);
-        }
-        return "";
-      };
-      std::set<std::string> seen;
-      auto var = [&](const std::string& name, ir::SourceLoc loc, const char* how) {
-        if (name.empty() || name == "_" || !seen.insert(name).second) return;
-        Symbol v = make(SymKind::kVariable, name, loc);
-        std::string t = type_of(name);
-        v.detail = std::string(how) + " " + name + (t.empty() ? "" : ": " + t);
-        v.container = op;
-        add(std::move(v));
-      };
-      for (const auto& p : od.params) var(p.name, p.loc, "parameter");
-      for (const auto& cl : od.clauses) {
-        if (cl.kind == ast::ClauseKind::kDefine) var(cl.var, cl.var_loc, "define");
-        if (cl.kind == ast::ClauseKind::kExists) var(cl.var, cl.var_loc, "exists");
-        if (cl.forall) var(cl.var, cl.var_loc, "forall");
-      }
-    }
-  } else if (f.kind == ast::File::kProblem) {
-    const ast::Problem& p = f.problem;
-    Symbol ps = make(SymKind::kProblem, p.name, p.name_loc);
-    ps.detail = "problem " + p.name + " for " + p.domain;
-    top(std::move(ps));
-    for (const auto& od : p.objects) {
-      std::string type = od.type.name.empty()
-                             ? squeeze(text, od.type.loc.offset, od.type.loc.offset + od.type.loc.length)
-                             : od.type.name;
-      for (const auto& [name, loc] : od.names) {
-        Symbol s = make(SymKind::kObject, name, loc);
-        s.detail = "object ";
-        s.detail += name;
-        s.detail += ": ";
-        s.detail += type;
-        size_t i = token_at(toks, loc.offset);
-        size_t kw = i;
-        while (kw > 0 && !(toks[kw].kind == Tok::kIdent && toks[kw].text == "object")) --kw;
-        s.doc = doc_above(toks, kw);
-        int id = add(std::move(s));
-        fi.top.push_back(id);
-        globals_.emplace(name, id);
-      }
-    }
-    for (const auto& w : p.world) {
-      if (w.kind != ast::WorldItem::kRegion) continue;
-      Symbol s = make(SymKind::kRegion, w.name, w.name_loc);
-      s.detail = "region " + squeeze(text, w.name_loc.offset, w.loc.offset + w.loc.length);
-      s.extent_begin = w.loc.offset;
-      s.extent_end = w.loc.offset + w.loc.length;
-      s.doc = doc_above(toks, token_at(toks, w.loc.offset));
-      globals_.emplace(w.name, add(std::move(s)));
-    }
+  }
+  for (const auto& w : p.world) {
+    if (w.kind != ast::WorldItem::kRegion) continue;
+    Symbol s = make(fi, f.file, SymKind::kRegion, w.name, w.name_loc);
+    s.detail = "region " + squeeze(text, w.name_loc.offset, w.loc.offset + w.loc.length);
+    s.extent_begin = w.loc.offset;
+    s.extent_end = w.loc.offset + w.loc.length;
+    s.doc = doc_above(toks, token_at(toks, w.loc.offset));
+    globals_.emplace(w.name, add(std::move(s)));
   }
 }
 

@@ -92,6 +92,13 @@ class Index {
   };
   int add(Symbol s);
   void index_file(const frontend::Compilation& c, const frontend::ast::File& f);
+  void index_domain(const frontend::Compilation& c, const frontend::ast::File& f, FileInfo& fi);
+  void index_operator(const ir::Module& m, uint32_t file, const frontend::ast::OperatorDecl& od,
+                      const ir::Operator* lowered, FileInfo& fi);
+  void index_problem(const frontend::ast::File& f, FileInfo& fi);
+  static Symbol make(const FileInfo& fi, uint32_t file, SymKind k, const std::string& name,
+                     ir::SourceLoc loc);
+  int add_top(FileInfo& fi, Symbol s);
   void resolve_file(uint32_t file);
 
   const frontend::SourceManager& sources_;
