@@ -339,6 +339,28 @@ ir::Expr Lowerer::lower_candidates(const ast::Expr& e, Scope& s) {
   return out;
 }
 
+// `a + b` and `a - b` over sets: their union and difference; a union of
+// two entity types' sets holds their nearest common ancestor.
+void Lowerer::lower_set_op(bool add, const ir::Expr& a, const ir::Expr& b, ir::SourceLoc loc, ir::Expr* out) {
+  out->kind = add ? ExprKind::kUnion : ExprKind::kDiff;
+  if (!ir::is_collection(m_.types, a.type) || !ir::is_collection(m_.types, b.type)) {
+    diags_.report(DiagKind::TypeMismatch, loc,
+                  {std::string("operands of set '") + (add ? "+" : "-") + "'", "two sets",
+                   tname(a.type) + " and " + tname(b.type)});
+  }
+  ir::TypeRef ea = elem_type(a.type);
+  if (m_.types.kind(ea) == TypeKind::kUnknown) ea = elem_type(b.type);
+  ir::TypeRef eb = elem_type(b.type);
+  if (add && m_.types.kind(ea) == TypeKind::kEntity && m_.types.kind(eb) == TypeKind::kEntity) {
+    ir::TypeId x = m_.types.node(ea).entity, y = m_.types.node(eb).entity;
+    for (int guard = 0; x.valid() && !th_.is_subtype(y, x) && guard < 100000; ++guard) {
+      x = x.index() < th_.parent.size() ? th_.parent[x.index()] : ir::TypeId();
+    }
+    if (x.valid()) ea = m_.types.entity(x);
+  }
+  out->type = m_.types.set_of(ea);
+}
+
 ir::Expr Lowerer::lower_binary(const ast::Expr& e, Scope& s) {
   ir::Expr out;
   out.loc = e.loc;
@@ -392,24 +414,7 @@ ir::Expr Lowerer::lower_binary(const ast::Expr& e, Scope& s) {
       bool sets =
           (ka == TypeKind::kSet || ka == TypeKind::kSeq) || (kb == TypeKind::kSet || kb == TypeKind::kSeq);
       if (sets) {
-        out.kind = add ? ExprKind::kUnion : ExprKind::kDiff;
-        if (!ir::is_collection(m_.types, a.type) || !ir::is_collection(m_.types, b.type)) {
-          diags_.report(DiagKind::TypeMismatch, e.loc,
-                        {std::string("operands of set '") + (add ? "+" : "-") + "'", "two sets",
-                         tname(a.type) + " and " + tname(b.type)});
-        }
-        ir::TypeRef ea = elem_type(a.type);
-        if (m_.types.kind(ea) == TypeKind::kUnknown) ea = elem_type(b.type);
-        // A union of two entity types' sets holds their nearest common ancestor.
-        ir::TypeRef eb = elem_type(b.type);
-        if (add && m_.types.kind(ea) == TypeKind::kEntity && m_.types.kind(eb) == TypeKind::kEntity) {
-          ir::TypeId x = m_.types.node(ea).entity, y = m_.types.node(eb).entity;
-          for (int guard = 0; x.valid() && !th_.is_subtype(y, x) && guard < 100000; ++guard) {
-            x = x.index() < th_.parent.size() ? th_.parent[x.index()] : ir::TypeId();
-          }
-          if (x.valid()) ea = m_.types.entity(x);
-        }
-        out.type = m_.types.set_of(ea);
+        lower_set_op(add, a, b, e.loc, &out);
       } else {
         out.kind = add ? ExprKind::kAdd : ExprKind::kSub;
         need(a, t_real_, add ? "+" : "-");
