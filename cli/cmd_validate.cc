@@ -30,7 +30,7 @@ bool validate_hpn(driver::Pipeline& p, const std::vector<frontend::pddl::PlanSte
     if (!p.task().holds(l, p.world())) {
       p.diags().report(frontend::DiagKind::PlanInvalid, ir::SourceLoc::nowhere(),
                        {"the goal " + p.task().print_lit(l) + " does not hold after " +
-                        std::to_string(plan.size()) + " steps"});
+                        ir::count_of(plan.size(), "step")});
       return false;
     }
   }
@@ -55,14 +55,14 @@ int run_validate(const Context& ctx, const ValidateOptions& o) {
     if (c.pddl_domain() && c.pddl_problem()) {
       double cost = 0;
       if (frontend::pddl::simulate_plan(*c.pddl_domain(), *c.pddl_problem(), plan, p.diags(), &cost)) {
-        std::cout << "valid plan: " << plan.size() << " steps, cost " << cost << "\n";
+        std::cout << "valid plan: " << ir::count_of(plan.size(), "step") << ", cost " << cost << "\n";
         return kExitOk;
       }
     } else if (p.has_world_block()) {
       p.diags().report(frontend::DiagKind::PlanInvalid, p.module().problem.loc,
                        {"validate checks symbolic problems; this one has a world"});
     } else if (validate_hpn(p, plan)) {
-      std::cout << "valid plan: " << plan.size() << " steps\n";
+      std::cout << "valid plan: " << ir::count_of(plan.size(), "step") << "\n";
       return kExitOk;
     }
   }

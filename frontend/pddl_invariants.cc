@@ -36,10 +36,12 @@ std::string Invariants::key_type(const Element& e) const {
   return e.key < 0 ? "" : d_.predicates[e.pred].params[static_cast<size_t>(e.key)].type;
 }
 
-// Which element of g an atom belongs to (by predicate), or null.
+// Which element of g an atom belongs to (by predicate), or null. An atom
+// whose arity is not its predicate's (declared twice, or used wrongly: an
+// error the lowering reports) belongs to none.
 const Element* Invariants::member(const Group& g, const Atom& a) const {
   auto it = pred_index_.find(a.pred);
-  if (it == pred_index_.end()) return nullptr;
+  if (it == pred_index_.end() || a.args.size() != d_.predicates[it->second].params.size()) return nullptr;
   for (const auto& e : g) {
     if (e.pred == it->second) return &e;
   }

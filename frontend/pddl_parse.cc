@@ -7,6 +7,7 @@
 #include <memory>
 #include <span>
 #include <string_view>
+#include <unordered_set>
 
 #include "frontend/parser.h"
 #include "frontend/pddl.h"
@@ -72,6 +73,10 @@ class Tree {
 };
 
 struct Failed {};
+
+// The largest cost or function value read: a plan of 10^8 steps of it, or a
+// relaxed plan of as many facts, still sums to a finite double.
+constexpr double kMaxCost = 1e300;
 
 // The limit reached while reading `path`: E0811, and the file is given up.
 [[noreturn]] void out_of_time(DiagEngine& d, const std::string& path) {
@@ -242,6 +247,12 @@ class Interpreter {
     char* end = nullptr;
     double v = std::strtod(w.c_str(), &end);
     if (!end || *end || !(v >= 0) || !std::isfinite(v)) expected(n, "a non-negative number");
+    // Costs are summed in floating point: two of 1e308 would make an
+    // infinite cost, which reads as unreachable.
+    if (v > kMaxCost) {
+      d_.report(DiagKind::BadNumber, n.loc, {"a cost above 1e300 (sums of costs must stay finite)"});
+      throw Failed{};
+    }
     return v;
   }
 
@@ -456,11 +467,19 @@ class Interpreter {
       } else if (key == ":constants") {
         for (auto& c : typed_list(sec, 1, false)) d->constants.push_back(c);
       } else if (key == ":predicates") {
+        std::unordered_set<std::string> declared;
+        for (const auto& q : d->predicates) declared.insert(q.name);
         for (size_t j = 1; j < sec.kids.size(); ++j) {
           const Node& p = list(*sec.kids[j], "(predicate ?args)");
           if (p.kids.empty()) expected(p, "a predicate name");
-          d->predicates.push_back(
-              Predicate{word(*p.kids[0], "a predicate name"), typed_list(p, 1, true), p.loc});
+          std::string name = word(*p.kids[0], "a predicate name");
+          // Declared twice: every later use would be checked against one of
+          // the two, so the file is given up here.
+          if (!declared.insert(name).second) {
+            d_.report(DiagKind::Duplicate, p.kids[0]->loc, {name, "a predicate"});
+            throw Failed{};
+          }
+          d->predicates.push_back(Predicate{std::move(name), typed_list(p, 1, true), p.loc});
         }
       } else if (key == ":functions") {
         functions(sec, d);
@@ -483,8 +502,11 @@ class Interpreter {
           else
             expected(*sec.kids[j], ":parameters, :precondition or :effect");
         }
-        if ((sec.kids.size() - 2) % 2 != 0)
-          expected(*sec.kids.back(), "a value after " + std::string(sec.kids.back()->text));
+        if ((sec.kids.size() - 2) % 2 != 0) {
+          const Node& last = *sec.kids.back();  // a keyword without its value, or a value without its keyword
+          expected(last, last.list ? ":parameters, :precondition or :effect"
+                                   : "a value after " + std::string(last.text));
+        }
         d->actions.push_back(std::move(a));
       } else if (key == ":derived") {
         if (sec.kids.size() != 3) expected(sec, "(:derived (PREDICATE ?ARGS) CONDITION)");
@@ -501,8 +523,28 @@ class Interpreter {
       } else if (key == ":durative-action" || key == ":constraints") {
         d_.report(DiagKind::PddlUnsupported, sec.kids[0]->loc, {"'" + key + "'"});
       } else {
-        expected(*sec.kids[0], "a domain section (:requirements, :types, :constants, :predicates, :action)");
+        expected(*sec.kids[0],
+                 "a domain section (:requirements, :types, :constants, :predicates, :functions, :action, "
+                 ":derived)");
       }
+    }
+    no_derived_effects(*d);
+  }
+
+  // A derived predicate holds by its rules alone: no action sets it.
+  void no_derived_effects(const Domain& d) {
+    std::unordered_set<std::string> derived;
+    for (const auto& r : d.derived) derived.insert(r.head.pred);
+    if (derived.empty()) return;
+    auto check = [&](const Literal& l) {
+      if (!derived.count(l.atom.pred)) return;
+      d_.report(DiagKind::PddlUnsupported, l.atom.loc,
+                {"the derived predicate '" + l.atom.pred + "' as an action's effect"});
+      throw Failed{};
+    };
+    for (const auto& a : d.actions) {
+      for (const auto& l : a.eff) check(l);
+      for (const auto& c : a.cond_eff) check(c.eff);
     }
   }
 
@@ -510,6 +552,7 @@ class Interpreter {
     p->loc = root.loc;
     p->name_loc = root.kids[1]->loc;
     p->name = word(*list(*root.kids[1], "(problem NAME)").kids.back(), "the problem's name");
+    bool has_goal = false;
     for (size_t i = 2; i < root.kids.size(); ++i) {
       const Node& sec = list(*root.kids[i], "a problem section");
       if (sec.kids.empty()) expected(sec, "a section keyword");
@@ -534,6 +577,8 @@ class Interpreter {
         }
       } else if (key == ":goal") {
         if (sec.kids.size() != 2) expected(sec, "(:goal CONDITION)");
+        if (has_goal) expected(*sec.kids[0], "one (:goal CONDITION) section");
+        has_goal = true;
         p->goal_formula = condition(*sec.kids[1]);
         p->adl_goal = !flatten(p->goal_formula, &p->goal);
         if (p->adl_goal) p->goal.clear();
@@ -542,6 +587,10 @@ class Interpreter {
       } else {
         expected(*sec.kids[0], "a problem section (:domain, :objects, :init, :goal, :metric)");
       }
+    }
+    if (!has_goal) {
+      d_.report(DiagKind::Expected, root.kids[0]->loc, {"a (:goal CONDITION) section", "none"});
+      throw Failed{};
     }
   }
 

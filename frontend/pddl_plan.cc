@@ -287,7 +287,7 @@ bool simulate_plan(const Domain& d, const Problem& p, const std::vector<PlanStep
     // At the plan's last step (nowhere for an empty plan).
     diags.report(
         DiagKind::PlanInvalid, plan.empty() ? ir::SourceLoc::nowhere() : plan.back().loc,
-        {"the goal " + render(*f, none) + " does not hold after " + std::to_string(plan.size()) + " steps"});
+        {"the goal " + render(*f, none) + " does not hold after " + ir::count_of(plan.size(), "step")});
     return false;
   }
   return true;

@@ -82,7 +82,7 @@ TEST(PddlPlan, NamesTheFirstIllegalStepAndWhy) {
   EXPECT_EQ(s.run("(fly x y)\n"), "step 1 (fly x y): no action 'fly' in domain move");
   EXPECT_EQ(s.run("(go x)\n"), "step 1 (go x): 'go' takes 2 arguments, not 1");
   EXPECT_EQ(s.run("(go x w)\n"), "step 1 (go x w): unknown object 'w'");
-  EXPECT_EQ(s.run("(go x y)\n"), "the goal (at z) does not hold after 1 steps");
+  EXPECT_EQ(s.run("(go x y)\n"), "the goal (at z) does not hold after 1 step");
 }
 
 std::string compile_errors(const std::string& domain, const std::string& problem);

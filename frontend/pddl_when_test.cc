@@ -111,7 +111,7 @@ TEST(PddlWhen, ValidationReadsConditionsBeforeTheStep) {
   EXPECT_EQ(off.run("(a o0)\n"), "");
   When on(toggle, 2, "(p o0)", "(p o0)");
   ASSERT_TRUE(on.ok) << on.errors();
-  EXPECT_EQ(on.run("(a o0)\n"), "the goal (p o0) does not hold after 1 steps");
+  EXPECT_EQ(on.run("(a o0)\n"), "the goal (p o0) does not hold after 1 step");
   // Deletes before adds: an unconditional add beside a conditional delete holds.
   When adds("(and (q ?y) (when (s ?y) (not (q ?y))) (done))", 2, "", "(q o0)");
   ASSERT_TRUE(adds.ok) << adds.errors();

@@ -16,6 +16,11 @@ inline std::string ascii_lower(std::string s) {
   return s;
 }
 
+// "1 step", "2 steps": a count and its noun, for messages.
+inline std::string count_of(size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 class SymbolTable {
  public:
   SymbolId intern(std::string_view name) {

@@ -17,6 +17,7 @@ PlanResult FramePlanner::search(const Goal& goal, const Levels& levels, const Se
   if (levels.flat && opt_.flat_fallback.after > 0) stages.push_back(&opt_.flat_fallback);
   PlanResult total;
   uint64_t spent = 0;
+  bool ran = false;
   for (size_t i = 0; i <= stages.size(); ++i) {
     SearchLimits stage = limits;
     if (i > 0) {
@@ -25,10 +26,13 @@ PlanResult FramePlanner::search(const Goal& goal, const Levels& levels, const Se
       stage.weight = stages[i - 1]->weight;
     }
     uint64_t until = i < stages.size() ? stages[i]->after : limits.max_expansions;
-    if (until <= spent) continue;
+    // The last stage runs at least once: with no budget at all
+    // (--max-expansions 0) the search itself says so, or that the goal holds.
+    if (until <= spent && (ran || i < stages.size())) continue;
     bool last = until >= limits.max_expansions;
     stage.max_expansions = std::min(until, limits.max_expansions) - spent;
     PlanResult p = planner::plan(task_, world_, goal, levels, stage);
+    ran = true;
     p.expansions += total.expansions;
     p.generated += total.generated;
     spent = p.expansions;

@@ -39,6 +39,19 @@ TEST(NoPlan, AnActionThatAddsAndDeletesOneAtomLeavesItTrue) {
   }
 }
 
+// No expansions at all (--max-expansions 0) is a limit, in either direction,
+// unless the goal holds at the start: never "no plan" (a new user's trial).
+TEST(NoPlan, NoExpansionBudgetIsALimit) {
+  for (Direction d : {Direction::kProgression, Direction::kRegression}) {
+    Fixture f(kLoop, kLoopProblem);
+    HpnOptions o;
+    o.direction = d;
+    o.max_expansions = 0;
+    RunResult r = run_hpn(*f.task, f.world, o);
+    EXPECT_EQ(r.status, Outcome::kLimit) << r.explanation;
+  }
+}
+
 TEST(NoPlan, ADeleteTargetUndoneByItsOwnAddIsNoAchiever) {
   Fixture f(kLoop, kLoopProblem);
   Rejections rej;

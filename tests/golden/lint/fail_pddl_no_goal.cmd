@@ -1,0 +1,1 @@
+lint ../../pddl/deliver-domain.pddl inputs/pddl_no_goal.pddl

@@ -1,0 +1,5 @@
+(define (domain roads) (:requirements :strips :action-costs)
+  (:predicates (at ?x) (road ?x ?y))
+  (:functions (dist ?x ?y) - number (total-cost) - number)
+  (:action drive :parameters (?x ?y) :precondition (and (at ?x) (road ?x ?y))
+    :effect (and (not (at ?x)) (at ?y) (increase (total-cost) (dist ?x ?y)))))
