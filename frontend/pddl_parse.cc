@@ -439,6 +439,24 @@ class Interpreter {
     act->cond_eff.push_back(std::move(c));
   }
 
+  // (:predicates (p ?a - t) ...); one declared twice is an error.
+  void predicates(const Node& sec, Domain* d) {
+    std::unordered_set<std::string> declared;
+    for (const auto& q : d->predicates) declared.insert(q.name);
+    for (size_t j = 1; j < sec.kids.size(); ++j) {
+      const Node& p = list(*sec.kids[j], "(predicate ?args)");
+      if (p.kids.empty()) expected(p, "a predicate name");
+      std::string name = word(*p.kids[0], "a predicate name");
+      // Declared twice: every later use would be checked against one of
+      // the two, so the file is given up here.
+      if (!declared.insert(name).second) {
+        d_.report(DiagKind::Duplicate, p.kids[0]->loc, {name, "a predicate"});
+        throw Failed{};
+      }
+      d->predicates.push_back(Predicate{std::move(name), typed_list(p, 1, true), p.loc});
+    }
+  }
+
   void domain(const Node& root, Domain* d) {
     d->loc = root.loc;
     d->name_loc = root.kids[1]->loc;
@@ -467,20 +485,7 @@ class Interpreter {
       } else if (key == ":constants") {
         for (auto& c : typed_list(sec, 1, false)) d->constants.push_back(c);
       } else if (key == ":predicates") {
-        std::unordered_set<std::string> declared;
-        for (const auto& q : d->predicates) declared.insert(q.name);
-        for (size_t j = 1; j < sec.kids.size(); ++j) {
-          const Node& p = list(*sec.kids[j], "(predicate ?args)");
-          if (p.kids.empty()) expected(p, "a predicate name");
-          std::string name = word(*p.kids[0], "a predicate name");
-          // Declared twice: every later use would be checked against one of
-          // the two, so the file is given up here.
-          if (!declared.insert(name).second) {
-            d_.report(DiagKind::Duplicate, p.kids[0]->loc, {name, "a predicate"});
-            throw Failed{};
-          }
-          d->predicates.push_back(Predicate{std::move(name), typed_list(p, 1, true), p.loc});
-        }
+        predicates(sec, d);
       } else if (key == ":functions") {
         functions(sec, d);
       } else if (key == ":action") {
