@@ -169,6 +169,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
   p.set_extensions(ext);
   p.compilation().set_deadline(began + std::chrono::duration_cast<planner::Clock::duration>(
                                            std::chrono::duration<double>(std::min(o.timeout, 1e7))));
+  ir::Deadline::set_memory_limit_mb(memory_limit_mb(o));  // reading, translating, the start state
   if (hooks.world) p.set_world_factory(hooks.world);
   if (hooks.on_task) p.set_on_task(hooks.on_task);
   stdlib::WorldOptions wo;
@@ -182,7 +183,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
     r.err = p.errors();
     fill_diagnostics();
     r.code = kExitInputError;
-    if (p.diags().has(frontend::DiagKind::TimeLimit)) {
+    if (p.diags().limit_reached()) {
       r.code = kExitLimit;  // --timeout ended the run while the input was read: a limit, as in a search
       r.out = front_end_limit(o);
     }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cli/numeric_option.h"
-#include "planner/memory.h"
+#include "ir/memory.h"
 #include "planner/names.h"
 
 namespace hpn::cli {
@@ -202,8 +202,12 @@ planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geome
   ho.dead_ends = o.dead_ends.value_or(true);
   ho.mutexes = o.mutexes.value_or(true);
   ho.eliminate = o.eliminate.value_or(true);
-  ho.memory_limit_mb = o.memory_limit_mb ? o.memory_limit_mb : (planner::physical_memory_bytes() >> 20) / 2;
+  ho.memory_limit_mb = memory_limit_mb(o);
   return ho;
+}
+
+uint64_t memory_limit_mb(const SolveOptions& o) {
+  return o.memory_limit_mb ? o.memory_limit_mb : (ir::physical_memory_bytes() >> 20) / 2;
 }
 
 planner::HpnOptions hpn_options(const SolveOptions& o, const ir::Module& m) {

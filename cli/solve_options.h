@@ -34,5 +34,7 @@ bool parse_solve_args(std::vector<std::string> words, SolveOptions* o, std::stri
 planner::HpnOptions hpn_options(const SolveOptions& o, bool grounded, bool geometric);
 // The same, the problem's kind read from its compiled module.
 planner::HpnOptions hpn_options(const SolveOptions& o, const ir::Module& m);
+// --memory-limit in MB, or half the machine's memory when not given.
+uint64_t memory_limit_mb(const SolveOptions& o);
 
 }  // namespace hpn::cli

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/memory.h"
+#include "ir/memory.h"
 
 namespace hpn::cli {
 namespace {
@@ -112,7 +112,7 @@ TEST(SolveOptions, DefaultsCarriedOver) {
   EXPECT_FALSE(h.flat);
   EXPECT_EQ(h.fail_rate, 0);
   EXPECT_EQ(h.seed, 0u);
-  EXPECT_EQ(h.memory_limit_mb, (planner::physical_memory_bytes() >> 20) / 2);
+  EXPECT_EQ(h.memory_limit_mb, (ir::physical_memory_bytes() >> 20) / 2);
 }
 
 TEST(SolveOptions, PddlHasNoExpansionCapUnlessGiven) {

@@ -48,7 +48,9 @@ bool Pipeline::build(const stdlib::WorldOptions& wo) {
   const ir::Module& m = module();
   task_ = std::make_unique<planner::Task>(m, compilation_.deadline());
   if (task_->incomplete) {
-    diags().report(frontend::DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"building the initial state"});
+    ir::Deadline which(compilation_.deadline());  // the clock, else the memory
+    which.passed_now();
+    diags().report_limit(which, "building the initial state");
     return false;
   }
   for (const auto& e : task_->init_errors) diags().report(frontend::DiagKind::Internal, e.loc, {e.message});

@@ -149,7 +149,7 @@ const ast::File* Compilation::load(const std::string& path, ir::SourceLoc from) 
 }
 
 ast::File Compilation::parse_any(uint32_t index) {
-  if (diags_.has(DiagKind::TimeLimit)) {  // out of time reading an earlier file
+  if (diags_.limit_reached()) {  // out of time reading an earlier file
     ast::File none;
     none.file = index;
     return none;
@@ -255,7 +255,7 @@ ir::SourceLoc Compilation::header_loc(const ast::File& f) const {
 
 bool Compilation::compile_files(const ast::File* d, const ast::File* p, const std::string& domain_path,
                                 const std::string& problem_path) {
-  if (diags_.has(DiagKind::TimeLimit)) return false;  // a file was not read to its end
+  if (diags_.limit_reached()) return false;  // a file was not read to its end
   if (!check_files(&d, &p, domain_path, problem_path)) return false;
   if (d->pddl >= 0 && !translate_pddl(&d, &p)) return false;
   return lower_files(d, p);
@@ -322,7 +322,7 @@ bool Compilation::translate_pddl(const ast::File** d, const ast::File** p) {
                   tp ? &tp->problem : nullptr, diags_, deadline_);
   *d = domain_ast_ = &td;
   if (*p) *p = problem_ast_ = tp;
-  return !diags_.has(DiagKind::TimeLimit);  // else what was translated is incomplete
+  return !diags_.limit_reached();  // else what was translated is incomplete
 }
 
 // The lowering to the module, and the verifier on a module without errors.

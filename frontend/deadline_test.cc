@@ -78,5 +78,23 @@ TEST(Deadline, NoDeadlineCompilesTheLargeFiles) {
   EXPECT_TRUE(b.compile_text(kPddlDomain, pddl_problem(400))) << b.diags().diagnostics().size();
 }
 
+// --memory-limit in the front end: past it (1 MB, which any process passes),
+// reading stops with one E0812; without it the same files compile.
+TEST(Deadline, TheMemoryLimitStopsReadingWithE0812) {
+  ir::Deadline::set_memory_limit_mb(1);
+  Compilation c("");
+  EXPECT_FALSE(c.compile_text(kPddlDomain, pddl_problem(40000)));
+  ir::Deadline::set_memory_limit_mb(0);
+  int memory = 0;
+  for (const auto& d : c.diags().diagnostics()) {
+    memory += d.kind == DiagKind::MemoryLimit;
+    EXPECT_NE(d.kind, DiagKind::TimeLimit);
+  }
+  EXPECT_EQ(memory, 1);
+  EXPECT_TRUE(c.diags().limit_reached());
+  Compilation again("");
+  EXPECT_TRUE(again.compile_text(kPddlDomain, pddl_problem(40000)));
+}
+
 }  // namespace
 }  // namespace hpn::frontend

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "frontend/source.h"
+#include "ir/deadline.h"
 #include "ir/source_loc.h"
 
 namespace hpn::frontend {
@@ -49,6 +50,14 @@ class DiagEngine {
   int warning_count() const { return warnings_; }
   bool has_errors() const { return errors_ > 0; }
   bool has(DiagKind kind) const;  // was one of this kind reported?
+  // The time or memory limit ended a phase (E0811, E0812): what it built is
+  // incomplete, and the run is a `limit`.
+  bool limit_reached() const { return has(DiagKind::TimeLimit) || has(DiagKind::MemoryLimit); }
+  // Reports that `limit` ended `phase` ("reading F"): E0812 where the
+  // memory limit did, else E0811.
+  void report_limit(const ir::Deadline& limit, const std::string& phase) {
+    report(limit.memory() ? DiagKind::MemoryLimit : DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {phase});
+  }
   // True once the file has hit the cap; parsers use it to stop early.
   bool file_saturated(uint32_t file) const;
   // Sort by file, then position, and drop exact duplicates.

@@ -150,7 +150,7 @@ Tokens lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_
 
   while (i < src.size() && !diags.file_saturated(file)) {
     if (deadline && deadline->passed()) {
-      diags.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + sm.file(file).path});
+      diags.report_limit(*deadline, "reading " + sm.file(file).path);
       break;
     }
     char c = src[i];

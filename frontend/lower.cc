@@ -304,7 +304,7 @@ void Lowerer::lower_operators() {
 
 bool Lowerer::out_of_time(const char* what, bool often) {
   if (!out_of_time_ && (often ? deadline_.passed() : deadline_.passed_now())) {
-    diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {what});
+    diags_.report_limit(deadline_, what);
     out_of_time_ = true;
   }
   return out_of_time_;

@@ -19,7 +19,7 @@ class Parser {
   ast::File run() {
     ast::File f;
     f.file = file_;
-    if (diags_.has(DiagKind::TimeLimit)) return f;  // lexing stopped
+    if (diags_.limit_reached()) return f;  // lexing stopped
     try {
       if (at(Tok::kEof)) {
         if (!diags_.has_errors())
@@ -742,7 +742,7 @@ class Parser {
   // The limit reached in a long list: E0811, and the file is given up.
   void check_deadline() {
     if (!deadline_.passed()) return;
-    diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path_});
+    diags_.report_limit(deadline_, "reading " + path_);
     throw Abort{};
   }
 

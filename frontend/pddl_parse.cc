@@ -78,9 +78,9 @@ struct Failed {};
 // relaxed plan of as many facts, still sums to a finite double.
 constexpr double kMaxCost = 1e300;
 
-// The limit reached while reading `path`: E0811, and the file is given up.
-[[noreturn]] void out_of_time(DiagEngine& d, const std::string& path) {
-  d.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {"reading " + path});
+// The limit reached while reading `path`: E0811 or E0812, and the file is given up.
+[[noreturn]] void out_of_time(DiagEngine& d, const ir::Deadline& limit, const std::string& path) {
+  d.report_limit(limit, "reading " + path);
   throw Failed{};
 }
 
@@ -104,7 +104,7 @@ class Reader {
     while (true) {
       skip();
       if (i_ >= src_.size()) break;
-      if (deadline_.passed()) out_of_time(d_, path_);
+      if (deadline_.passed()) out_of_time(d_, deadline_, path_);
       char c = src_[i_];
       if (c == '(') {
         if (open.size() > static_cast<size_t>(kMaxNesting)) {
@@ -217,7 +217,7 @@ class Interpreter {
     std::vector<TypedName> out;
     size_t pending = 0;
     for (size_t i = from; i < n.kids.size(); ++i) {
-      if (deadline_.passed()) out_of_time(d_, path_);  // 90,000 objects take 0.1 s
+      if (deadline_.passed()) out_of_time(d_, deadline_, path_);  // 90,000 objects take 0.1 s
       const Node& k = *n.kids[i];
       if (!k.list && k.text == "-") {
         if (i + 1 >= n.kids.size()) expected(k, "a type after '-'");
@@ -462,7 +462,7 @@ class Interpreter {
     d->name_loc = root.kids[1]->loc;
     d->name = word(*list(*root.kids[1], "(domain NAME)").kids.back(), "the domain's name");
     for (size_t i = 2; i < root.kids.size(); ++i) {
-      if (deadline_.passed()) out_of_time(d_, path_);
+      if (deadline_.passed()) out_of_time(d_, deadline_, path_);
       const Node& sec = list(*root.kids[i], "a domain section");
       if (sec.kids.empty()) expected(sec, "a section keyword");
       const std::string& key = word(*sec.kids[0], "a section keyword");
@@ -570,7 +570,7 @@ class Interpreter {
         for (auto& o : typed_list(sec, 1, false)) p->objects.push_back(o);
       } else if (key == ":init") {
         for (size_t j = 1; j < sec.kids.size(); ++j) {
-          if (deadline_.passed()) out_of_time(d_, path_);
+          if (deadline_.passed()) out_of_time(d_, deadline_, path_);
           const Node& a = list(*sec.kids[j], "an atom");
           if (!a.kids.empty() && !a.kids[0]->list && a.kids[0]->text == "=") {
             if (a.kids.size() != 3) expected(a, "(= (FUNCTION ARGS) NUMBER)");

@@ -958,7 +958,7 @@ class Translator {
   // `often`: in a loop over small items, where the clock is read now and then.
   bool out_of_time(const char* what, bool often = false) {
     if (!out_of_time_ && (often ? deadline_.passed() : deadline_.passed_now())) {
-      diags_.report(DiagKind::TimeLimit, ir::SourceLoc::nowhere(), {what});
+      diags_.report_limit(deadline_, what);
       out_of_time_ = true;
     }
     return out_of_time_;

@@ -1,5 +1,5 @@
 # ir: the compiled module, its text dump and its verifier. Depends on nothing.
-add_library(hpn_ir types.cc module.cc dump.cc verify.cc)
+add_library(hpn_ir types.cc module.cc dump.cc verify.cc memory.cc)
 target_include_directories(hpn_ir PUBLIC ${PROJECT_SOURCE_DIR})
 # The stdlib's built-in signatures (builtins.def), read by the front end's
 # type checker and the language server, implemented by stdlib/.

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "ir/memory.h"
 #include "planner/hpn_execute.h"
 #include "planner/hpn_plan.h"
 #include "planner/hpn_postprocess.h"
-#include "planner/memory.h"
 #include "planner/run_text.h"
 
 namespace hpn::planner {
@@ -96,7 +96,7 @@ class Hpn {
     }
     if (r != Ret::kOk) result_.explanation = why;
     result_.stats.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-    result_.stats.peak_memory_mb = static_cast<double>(peak_resident_bytes()) / (1 << 20);
+    result_.stats.peak_memory_mb = static_cast<double>(ir::peak_resident_bytes()) / (1 << 20);
     return std::move(result_);
   }
 

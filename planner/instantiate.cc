@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
+#include "ir/memory.h"
 #include "planner/eval.h"
-#include "planner/memory.h"
 
 namespace hpn::planner {
 
@@ -205,7 +205,7 @@ void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, co
     return;
   }
   if ((walked_ & 16383) == 0 && task_.state.memory_limit_mb &&
-      (resident_bytes() >> 20) > task_.state.memory_limit_mb) {
+      (ir::resident_bytes() >> 20) > task_.state.memory_limit_mb) {
     task_.state.cut = Task::RunState::Cut::kMemory;
     return;
   }

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 
+#include "ir/memory.h"
 #include "planner/conflicts.h"
-#include "planner/memory.h"
 
 namespace hpn::planner {
 
@@ -104,7 +104,7 @@ bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t worl
   }
   if (time_spent(limits, r)) return true;  // cheap next to an expansion
   if (limits.memory_limit_mb && (expansions & 1023) == 0) {
-    uint64_t mb = resident_bytes() >> 20;
+    uint64_t mb = ir::resident_bytes() >> 20;
     if (mb > limits.memory_limit_mb) {
       r->status = PlanStatus::kMemoryLimit;
       r->explanation.push_back("the memory limit of " + std::to_string(limits.memory_limit_mb) +

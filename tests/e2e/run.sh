@@ -357,7 +357,7 @@ expect_code astar-hmax 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --search 
 expect_grep astar-hmax-optimal "$tmp/out" '^solved: problems=1 longest=6 steps=6 '
 expect_code bad-heuristic 2 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --heuristic lmcut
 expect_code memory-limit 5 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --memory-limit 1
-expect_grep memory-limit-why "$tmp/err" 'memory limit of 1 MB was reached'
+expect_grep memory-limit-why "$tmp/err" 'memory limit \(--memory-limit\) was reached while'
 expect_code peak-memory 0 "$hpn" solve "$B/domain.hpn" "$B/problem.hpn" --peak-memory --json
 expect_grep peak-memory-json "$tmp/out" '"peak_memory_mb": [0-9.]+'
 

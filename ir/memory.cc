@@ -1,12 +1,12 @@
 // Memory figures from /proc and getrusage (Linux).
-#include "planner/memory.h"
+#include "ir/memory.h"
 
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
 
-namespace hpn::planner {
+namespace hpn::ir {
 
 uint64_t resident_bytes() {
   FILE* f = std::fopen("/proc/self/statm", "r");
@@ -29,4 +29,4 @@ uint64_t physical_memory_bytes() {
   return pages > 0 && size > 0 ? static_cast<uint64_t>(pages) * static_cast<uint64_t>(size) : 0;
 }
 
-}  // namespace hpn::planner
+}  // namespace hpn::ir
