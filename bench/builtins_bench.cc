@@ -43,13 +43,13 @@ Fixture& fx() {
 
 // Objects a, b, c, d are 0..3; named regions washer 0, storage 1.
 void BM_in_region(benchmark::State& s) {
-  for (auto _ : s) benchmark::DoNotOptimize(fx().w->in_region(0, 1));
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->belief_state().in_region(0, 1));
 }
 void BM_overlaps(benchmark::State& s) {
-  for (auto _ : s) benchmark::DoNotOptimize(fx().w->overlaps(3, 1));
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->belief_state().overlaps(3, 1));
 }
 void BM_clear_except(benchmark::State& s) {
-  for (auto _ : s) benchmark::DoNotOptimize(fx().w->clear_except(1, {0}));
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->belief_state().clear_except(1, {0}));
 }
 void BM_location(benchmark::State& s) {
   auto& f = fx();
@@ -66,8 +66,8 @@ void BM_swept_vol(benchmark::State& s) {
   auto paths =
       f.task->values.get(f.call("suggest_paths", {f.task->object_values[0], loc, f.w->home(), f.start()}))
           .elems;
-  const auto* p = f.w->path_of(paths.at(0));
-  for (auto _ : s) benchmark::DoNotOptimize(f.w->swept(*p, 0));
+  const auto* p = f.w->scene().path_of(paths.at(0));
+  for (auto _ : s) benchmark::DoNotOptimize(f.w->scene().swept(*p, 0));
 }
 // The suggesters keep Minkowski sums (and suggest_paths one path per body
 // and target) across calls: "cold" forgets them before each call, as the
@@ -80,27 +80,27 @@ void forget(benchmark::State& s) {
 void BM_suggest_placements_cold(benchmark::State& s) {
   for (auto _ : s) {
     forget(s);
-    benchmark::DoNotOptimize(fx().w->suggest_placements(0, 1));
+    benchmark::DoNotOptimize(fx().w->suggesters().suggest_placements(0, 1));
   }
 }
 void BM_suggest_placements_kept(benchmark::State& s) {
-  for (auto _ : s) benchmark::DoNotOptimize(fx().w->suggest_placements(0, 1));
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->suggesters().suggest_placements(0, 1));
 }
 void BM_suggest_parking_cold(benchmark::State& s) {
   for (auto _ : s) {
     forget(s);
-    benchmark::DoNotOptimize(fx().w->suggest_parking(2, {}));
+    benchmark::DoNotOptimize(fx().w->suggesters().suggest_parking(2, {}));
   }
 }
 void BM_suggest_parking_kept(benchmark::State& s) {
-  for (auto _ : s) benchmark::DoNotOptimize(fx().w->suggest_parking(2, {}));
+  for (auto _ : s) benchmark::DoNotOptimize(fx().w->suggesters().suggest_parking(2, {}));
 }
 void BM_suggest_paths_cold(benchmark::State& s) {
   auto& f = fx();
-  auto places = f.w->suggest_placements(0, 1);
+  auto places = f.w->suggesters().suggest_placements(0, 1);
   for (auto _ : s) {
     forget(s);
-    benchmark::DoNotOptimize(f.w->suggest_paths(0, places.at(0)));
+    benchmark::DoNotOptimize(f.w->suggesters().suggest_paths(0, places.at(0)));
   }
 }
 

@@ -16,25 +16,25 @@ ordered_json xy(const geometry::Vec2& p) { return {um(p.x()), um(p.y())}; }
 }  // namespace
 
 BeliefRecorder::BeliefRecorder(const stdlib::GeometricWorld& world) : world_(world) {
-  const auto& beliefs = world.beliefs();
+  const auto& beliefs = world.belief_state().beliefs();
   for (size_t o = 0; o < beliefs.size(); ++o) {
     if (beliefs[o].uncertain()) uncertain_.push_back(static_cast<int>(o));
   }
   initial_ = snapshot();
-  const ir::Module& m = world.module();
+  const ir::Module& m = world.scene().m;
   truth_ = ordered_json::object();
   for (int o : uncertain_) {
-    const auto& t = world.truth()[static_cast<size_t>(o)];
+    const auto& t = world.belief_state().truth()[static_cast<size_t>(o)];
     truth_[m.name(m.problem.objects[static_cast<size_t>(o)].name)] = {um(t.x), um(t.y), um(t.theta)};
   }
 }
 
 ordered_json BeliefRecorder::snapshot() const {
-  const ir::Module& m = world_.module();
+  const ir::Module& m = world_.scene().m;
   ordered_json out = ordered_json::object();
   for (int o : uncertain_) {
-    const auto& b = world_.beliefs()[static_cast<size_t>(o)];
-    const auto& body = world_.bodies()[static_cast<size_t>(o)];
+    const auto& b = world_.belief_state().beliefs()[static_cast<size_t>(o)];
+    const auto& body = world_.scene().bodies[static_cast<size_t>(o)];
     ordered_json j;
     if (body.held) {
       j["held"] = true;
@@ -56,11 +56,11 @@ ordered_json BeliefRecorder::snapshot() const {
 }
 
 void BeliefRecorder::on_step(const planner::ExecutedStep& step) {
-  const ir::Module& m = world_.module();
+  const ir::Module& m = world_.scene().m;
   ordered_json s = {{"step", steps_.size() + 1}};
   if (step.ok && m.name(step.prim) == "look") {
     ordered_json seen = ordered_json::array();
-    for (const auto& d : world_.last_detections())
+    for (const auto& d : world_.belief_state().detections())
       seen.push_back(
           {{"body", m.name(m.problem.objects[static_cast<size_t>(d.body)].name)}, {"at", xy(d.at)}});
     s["detections"] = seen;
@@ -71,7 +71,7 @@ void BeliefRecorder::on_step(const planner::ExecutedStep& step) {
 
 ordered_json BeliefRecorder::document(const planner::RunResult& run) const {
   ordered_json d;
-  d["confidence"] = world_.module().problem.world.belief.confidence;
+  d["confidence"] = world_.scene().m.problem.world.belief.confidence;
   d["believed"] = run.believed < 0 ? ordered_json(nullptr) : ordered_json(um(run.believed));
   d["truth"] = truth_;
   d["initial"] = initial_;

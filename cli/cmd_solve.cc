@@ -101,7 +101,7 @@ void attach_recorders(const SolveOptions& o, driver::Pipeline& p, StepRecorders*
     rec->viewer = std::make_unique<RunRecorder>(p.task(), p.geometric());
     ho->on_step = [rec](const planner::ExecutedStep& s) { rec->viewer->on_step(s); };
   }
-  if (o.json && p.geometric() && p.geometric()->belief()) {
+  if (o.json && p.geometric() && p.geometric()->belief_state().belief()) {
     rec->beliefs = std::make_unique<BeliefRecorder>(*p.geometric());
     ho->on_step = [rec](const planner::ExecutedStep& s) {
       if (rec->viewer) rec->viewer->on_step(s);

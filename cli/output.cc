@@ -179,14 +179,14 @@ nlohmann::ordered_json made_regions(const stdlib::GeometricWorld& world, const T
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (size_t i = 0; i < s.args.size(); ++i) {
     planner::ValueId v = s.args[i];
-    const geometry::Region* area = world.region_area(v);
+    const geometry::Region* area = world.scene().region_area(v);
     if (!area ||
         std::find(task.region_values.begin(), task.region_values.end(), v) != task.region_values.end())
       continue;
     nlohmann::ordered_json r = {{"arg", i}, {"value", task.print(v)}};
     int body = -1;
     geometry::Pose2 pose;
-    if (world.footprint_of(v, &body, &pose)) {
+    if (world.scene().footprint_of(v, &body, &pose)) {
       r["footprint"] = m.name(m.problem.objects[static_cast<size_t>(body)].name);
       r["pose"] = pose_json(pose);
     } else {
@@ -212,8 +212,8 @@ void add_geometry(const stdlib::GeometricWorld& world, const RunResult& r, const
     if (o < 0) return nullptr;
     return m.name(m.problem.objects[static_cast<size_t>(o)].name);
   };
-  const auto& done = world.done();
-  const auto& executed = world.executed();
+  const auto& done = world.executor().done();
+  const auto& executed = world.executor().executed();
   size_t ok =
       static_cast<size_t>(std::count_if(r.steps.begin(), r.steps.end(), [](const auto& s) { return s.ok; }));
   if (ok != done.size()) return;  // a world wrapped by another: its record is not the run's

@@ -71,7 +71,7 @@ ordered_json rings(const geometry::Region& r, double tol = 0) {
 
 // Where body o truly is: in a partially observed world not where it is believed.
 const geometry::Pose2& true_pose(const stdlib::GeometricWorld& w, size_t o) {
-  return w.belief() ? w.truth()[o] : w.bodies()[o].pose;
+  return w.belief_state().belief() ? w.belief_state().truth()[o] : w.scene().bodies[o].pose;
 }
 
 }  // namespace
@@ -82,8 +82,8 @@ ordered_json RunRecorder::belief_now() const {
   ordered_json out = ordered_json::array();
   for (int o : uncertain_) {
     ordered_json modes = ordered_json::array();
-    if (!geo_->bodies()[static_cast<size_t>(o)].held) {
-      for (const auto& m : geo_->beliefs()[static_cast<size_t>(o)].modes)
+    if (!geo_->scene().bodies[static_cast<size_t>(o)].held) {
+      for (const auto& m : geo_->belief_state().beliefs()[static_cast<size_t>(o)].modes)
         modes.push_back({mm(m.mean.x()), mm(m.mean.y()), mm(m.sigma), std::lround(m.w * 1000)});
     }
     out.push_back({o, modes});
@@ -94,17 +94,17 @@ ordered_json RunRecorder::belief_now() const {
 RunRecorder::RunRecorder(const planner::Task& task, const stdlib::GeometricWorld* world)
     : task_(task), geo_(world) {
   if (geo_) {
-    motions_seen_ = geo_->executed().size();
-    for (size_t o = 0; o < geo_->bodies().size(); ++o) {
+    motions_seen_ = geo_->executor().executed().size();
+    for (size_t o = 0; o < geo_->scene().bodies.size(); ++o) {
       const auto& p = true_pose(*geo_, o);
-      last_bodies_.push_back({mm(p.x), mm(p.y), mrad(p.theta), geo_->bodies()[o].held});
+      last_bodies_.push_back({mm(p.x), mm(p.y), mrad(p.theta), geo_->scene().bodies[o].held});
     }
-    for (size_t o = 0; geo_->belief() && o < geo_->beliefs().size(); ++o) {
-      if (geo_->beliefs()[o].uncertain()) uncertain_.push_back(static_cast<int>(o));
+    for (size_t o = 0; geo_->belief_state().belief() && o < geo_->belief_state().beliefs().size(); ++o) {
+      if (geo_->belief_state().beliefs()[o].uncertain()) uncertain_.push_back(static_cast<int>(o));
     }
-    if (geo_->belief()) {
+    if (geo_->belief_state().belief()) {
       initial_belief_ = belief_now();
-      initial_truth_ = geo_->truth();
+      initial_truth_ = geo_->belief_state().truth();
     }
   }
   initial_ = literals_now();
@@ -125,12 +125,13 @@ std::vector<std::string> RunRecorder::literals_now() const {
 
 ordered_json bodies_json(const stdlib::GeometricWorld& world) {
   ordered_json out = ordered_json::array();
-  const auto& bodies = world.bodies();
-  const ir::Module& m = world.module();
+  const auto& bodies = world.scene().bodies;
+  const ir::Module& m = world.scene().m;
   for (size_t o = 0; o < bodies.size(); ++o) {
     if (!bodies[o].present) continue;
     // Where each body truly is (in a partially observed world, not where it is believed).
-    const geometry::Pose2& at = world.belief() ? world.truth()[o] : bodies[o].pose;
+    const geometry::Pose2& at =
+        world.belief_state().belief() ? world.belief_state().truth()[o] : bodies[o].pose;
     out.push_back({{"name", m.name(m.problem.objects[o].name)},
                    {"x", mm(at.x)},
                    {"y", mm(at.y)},
@@ -148,26 +149,26 @@ void RunRecorder::on_step(const planner::ExecutedStep& step) {
   ordered_json f;
   if (geo_) {
     ordered_json motions = ordered_json::array();
-    const auto& executed = geo_->executed();
+    const auto& executed = geo_->executor().executed();
     for (size_t i = motions_seen_; i < executed.size(); ++i) {
       const auto& e = executed[i];
       ordered_json poses = ordered_json::array();
       for (const auto& p : e.path.poses) poses.push_back(pose(p));
       motions.push_back({{"carried", e.carried},
                          {"poses", poses},
-                         {"swept", rings(geo_->swept(e.path, e.carried), 0.003)}});
+                         {"swept", rings(geo_->scene().swept(e.path, e.carried), 0.003)}});
     }
     motions_seen_ = executed.size();
     f["motions"] = motions;
     // The regions the step named (a placement, a room), drawn highlighted.
     ordered_json named = ordered_json::array();
     for (planner::ValueId a : step.args) {
-      if (const geometry::Region* r = geo_->region_area(a)) named.push_back(rings(*r));
+      if (const geometry::Region* r = geo_->scene().region_area(a)) named.push_back(rings(*r));
     }
     f["regions"] = named;
     // The bodies that moved or were picked up or put down: [index, x, y, theta, held].
     ordered_json moved = ordered_json::array();
-    const auto& bodies = geo_->bodies();
+    const auto& bodies = geo_->scene().bodies;
     for (size_t o = 0; o < bodies.size(); ++o) {
       const auto& p = true_pose(*geo_, o);
       ordered_json now = {mm(p.x), mm(p.y), mrad(p.theta), bodies[o].held};
@@ -178,9 +179,9 @@ void RunRecorder::on_step(const planner::ExecutedStep& step) {
     }
     f["moved"] = moved;
     // Whatever its name, a step that put a body down (the world's record of it).
-    bool placed = step.ok && !geo_->done().empty() && geo_->done().back().put_down >= 0;
-    if (placed && geo_->last_slip() > 1e-9) f["slip"] = mm(geo_->last_slip());
-    if (geo_->belief()) f["belief"] = belief_now();
+    bool placed = step.ok && !geo_->executor().done().empty() && geo_->executor().done().back().put_down >= 0;
+    if (placed && geo_->executor().last_slip() > 1e-9) f["slip"] = mm(geo_->executor().last_slip());
+    if (geo_->belief_state().belief()) f["belief"] = belief_now();
   }
   std::vector<std::string> now = literals_now();
   std::set<std::string> before(last_.begin(), last_.end()), after(now.begin(), now.end());
@@ -197,17 +198,17 @@ void RunRecorder::on_step(const planner::ExecutedStep& step) {
 
 ordered_json RunRecorder::scene() const {
   if (!geo_) return nullptr;
-  const ir::Module& m = geo_->module();
+  const ir::Module& m = geo_->scene().m;
   const ir::WorldSpec& ws = m.problem.world;
   ordered_json s;
-  s["workspace"] = rings(geo_->workspace());
-  s["obstacles"] = rings(geo_->obstacles());
+  s["workspace"] = rings(geo_->scene().layout.workspace);
+  s["obstacles"] = rings(geo_->scene().layout.obstacles);
   ordered_json regions = ordered_json::array();
   for (const auto& r : ws.regions)
     regions.push_back({{"name", m.name(r.name)}, {"points", points(polygon(r.area))}});
   s["regions"] = regions;
   ordered_json bodies = ordered_json::array();
-  const auto& start = geo_->initial_bodies();
+  const auto& start = geo_->scene().initial;
   for (size_t o = 0; o < start.size(); ++o) {
     const auto& b = start[o];
     // The body's pose in the robot's frame while it is carried: the inverse of its grip.
@@ -215,12 +216,12 @@ ordered_json RunRecorder::scene() const {
     bodies.push_back({{"name", m.name(m.problem.objects[o].name)},
                       {"present", b.present},
                       {"shape", points(b.shape)},
-                      {"pose", pose(geo_->belief() ? initial_truth_[o] : b.pose)},
+                      {"pose", pose(geo_->belief_state().belief() ? initial_truth_[o] : b.pose)},
                       {"held", b.held},
                       {"carry", pose(carry)}});
   }
   s["bodies"] = bodies;
-  if (geo_->belief()) s["belief"] = initial_belief_;
+  if (geo_->belief_state().belief()) s["belief"] = initial_belief_;
   const ir::Pose& h = ws.has_home ? ws.home : ws.robot_pose;
   s["robot"] = {{"shape", points(polygon(ws.robot_shape))},
                 {"home", pose(geometry::Pose2{h.x, h.y, h.theta})}};

@@ -1,6 +1,8 @@
 // The Python world (py_world.h).
 #include "python/py_world.h"
 
+#include "ir/stdlib_signatures.h"
+
 namespace hpn::python {
 
 using planner::ValueId;
@@ -103,35 +105,33 @@ planner::CallResult PyWorld::call(ir::BuiltinId fn, const std::vector<ValueId>& 
 // conflicts on must_overlap prune nothing), and flat_plan reads the state.
 bool PyWorld::prelude_default(ir::BuiltinId fn, const std::vector<ValueId>& args, planner::CallResult* out) {
   planner::Task& task = bridge_.task();
-  const std::string& n = name(fn);
-  if (n == "flat_plan" && args.size() == 1) {
+  using stdlib::Builtin;
+  const Builtin n = stdlib::builtin_of(fn);
+  if (n == Builtin::kFlatPlan && args.size() == 1) {
     *out = planner::CallResult{true, task.values.boolean(task.values.is_flat_start(args[0])), ""};
     return true;
   }
-  if (n == "look_cost" && args.size() == 1) {
+  if (n == Builtin::kLookCost && args.size() == 1) {
     *out = planner::CallResult{true, task.values.real(1), ""};
     return true;
   }
-  if (n == "suggest_looks" || n == "suggest_looks_away") {
+  if (n == Builtin::kSuggestLooks || n == Builtin::kSuggestLooksAway) {
     // A world that does not look knows every pose: nothing to look for.
     *out = planner::CallResult{true, task.values.seq({}), ""};
     out->not_applicable = true;
     return true;
   }
-  if (n == "must_overlap") {
+  if (n == Builtin::kMustOverlap) {
     *out = planner::CallResult{true, planner::kFalse, ""};
     return true;
   }
-  if (n == "suggest_sources" && args.size() == 2) {
-    for (size_t b = 0; b < m_.builtins.size(); ++b) {
-      if (m_.builtins[b].name != "location") continue;
-      planner::CallResult at = call(ir::BuiltinId(static_cast<uint32_t>(b)), args);
-      if (!at.ok) return false;
-      std::vector<ValueId> one;
-      if (at.value != planner::kNothing) one.push_back(at.value);
-      *out = planner::CallResult{true, task.values.seq(std::move(one)), ""};
-      return true;
-    }
+  if (n == Builtin::kSuggestSources && args.size() == 2) {
+    planner::CallResult at = call(ir::BuiltinId(static_cast<uint32_t>(Builtin::kLocation)), args);
+    if (!at.ok) return false;
+    std::vector<ValueId> one;
+    if (at.value != planner::kNothing) one.push_back(at.value);
+    *out = planner::CallResult{true, task.values.seq(std::move(one)), ""};
+    return true;
   }
   return false;
 }

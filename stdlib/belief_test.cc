@@ -114,13 +114,13 @@ sensor range 3 noise 0.01 miss 0)";
 TEST(BeliefWorld, TheTruthIsDrawnFromThePriorAndTheViewIsTheMostLikely) {
   TestWorld t(kRoom, "a, b");
   ASSERT_NE(t.w, nullptr);
-  ASSERT_NE(t.w->belief(), nullptr);
-  const auto& bodies = t.w->bodies();
+  ASSERT_NE(t.w->belief_state().belief(), nullptr);
+  const auto& bodies = t.w->scene().bodies;
   EXPECT_EQ(bodies[0].pose.x, 2);  // the most likely mode
   EXPECT_EQ(bodies[0].pose.y, 3);
-  const auto& truth = t.w->truth()[0];
+  const auto& truth = t.w->belief_state().truth()[0];
   EXPECT_TRUE((truth.x == 2 && truth.y == 3) || (truth.x == 4.5 && truth.y == 1));
-  EXPECT_LT(std::hypot(t.w->truth()[1].x - 3, t.w->truth()[1].y - 1), 0.5);
+  EXPECT_LT(std::hypot(t.w->belief_state().truth()[1].x - 3, t.w->belief_state().truth()[1].y - 1), 0.5);
   // Believed at its most likely pose with 0.7: not with the confidence.
   ValueId at = t.call("location", {t.obj("a"), t.start()});
   EXPECT_FALSE(t.test("in_region", {t.obj("a"), at}));
@@ -138,19 +138,19 @@ TEST(BeliefWorld, ALookFindsTheBodyOrMovesTheBeliefOn) {
   ASSERT_FALSE(paths.empty());
   auto r = t.w->execute(t.primitive("look", {looks[0], paths[0]}));
   ASSERT_TRUE(r.ok) << r.reason;
-  const auto& belief = t.w->beliefs()[0];
-  bool there = t.w->truth()[0].x == 2;
+  const auto& belief = t.w->belief_state().beliefs()[0];
+  bool there = t.w->belief_state().truth()[0].x == 2;
   // miss 0: seen where it is, ruled out where it is not.
   EXPECT_FALSE(belief.uncertain());
   EXPECT_EQ(belief.modes[0].mean.x(), there ? 2 : 4.5);
-  EXPECT_EQ(t.w->last_detections().size(), there ? 1u : 0u);
+  EXPECT_EQ(t.w->belief_state().detections().size(), there ? 1u : 0u);
 }
 
 TEST(BeliefWorld, KnownBodiesOfferNoLook) {
   TestWorld t("workspace rect(0, 0, 6, 4)\nrobot box(0.4, 0.4) at (0.5, 0.5)\nbody a box(0.2, 0.2) at (2, 2)",
               "a");
   ASSERT_NE(t.w, nullptr);
-  EXPECT_EQ(t.w->belief(), nullptr);
+  EXPECT_EQ(t.w->belief_state().belief(), nullptr);
   ValueId at = t.call("location", {t.obj("a"), t.start()});
   auto r = t.w->call(t.builtin("suggest_looks"), {t.obj("a"), at, t.start()});
   EXPECT_TRUE(r.ok);
@@ -171,7 +171,7 @@ TEST(BeliefWorld, APickAimedTooFarFromTheTruthFailsAndTellsTheBelief) {
     testing::Loaded l(kTestDomain, problem, WorldOptions{seed, 0}, false);
     GeometricWorld* w = l.p.geometric();
     ASSERT_NE(w, nullptr);
-    double off = std::hypot(w->truth()[0].x - 3, w->truth()[0].y - 2);
+    double off = std::hypot(w->belief_state().truth()[0].x - 3, w->belief_state().truth()[0].y - 2);
     if (off <= 0.02 || (off <= 0.04 && missed) || (off > 0.04 && touched)) continue;
     planner::Task& task = *l.task();
     ValueId a = l.obj("a");
@@ -186,15 +186,16 @@ TEST(BeliefWorld, APickAimedTooFarFromTheTruthFailsAndTellsTheBelief) {
     s.prim_args = {a, at, path};
     auto r = w->execute(s);
     EXPECT_FALSE(r.ok);
-    EXPECT_EQ(w->held(), -1);
+    EXPECT_EQ(w->scene().held, -1);
     if (off <= 0.04) {
       missed = true;
       EXPECT_NE(r.reason.find("grasp missed"), std::string::npos) << r.reason;
-      EXPECT_NEAR(w->beliefs()[0].modes[0].sigma, 0.1, 1e-12);
+      EXPECT_NEAR(w->belief_state().beliefs()[0].modes[0].sigma, 0.1, 1e-12);
     } else if (r.reason.find("hits body 'a'") != std::string::npos) {
       touched = true;
-      EXPECT_LT(w->beliefs()[0].modes[0].sigma, 0.011);  // detected, with the sensor's noise
-      EXPECT_LT(std::hypot(w->bodies()[0].pose.x - w->truth()[0].x, w->bodies()[0].pose.y - w->truth()[0].y),
+      EXPECT_LT(w->belief_state().beliefs()[0].modes[0].sigma, 0.011);  // detected, with the sensor's noise
+      EXPECT_LT(std::hypot(w->scene().bodies[0].pose.x - w->belief_state().truth()[0].x,
+                           w->scene().bodies[0].pose.y - w->belief_state().truth()[0].y),
                 0.04);
     }
   }

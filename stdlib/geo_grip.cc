@@ -10,11 +10,11 @@
 // of "must move first"); untangle_grips then changes single grips until no
 // cycle is left. The order (rank_bodies) is what suggest_paths keeps a path
 // through clutter to: crossing only bodies ranked earlier.
+#include "stdlib/geo_grip.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-
-#include "stdlib/geo_world.h"
 
 namespace hpn::stdlib {
 
@@ -108,22 +108,22 @@ size_t untangle_grips(const std::vector<std::vector<GripOption>>& options, std::
   return now.first;
 }
 
-std::vector<GripOption> GeometricWorld::grip_options(size_t o) const {
-  const Body& b = bodies_[o];
-  Footprint robot = robot_footprint(-1, kReachMargin);
+std::vector<GripOption> grip_options(const Scene& s, size_t o) {
+  const Body& b = s.bodies[o];
+  Footprint robot = s.robot_footprint(-1, kReachMargin);
   std::vector<GripOption> out;
   // The robot standing at `at`, if clear of the fixed obstacles, with the
   // bodies it meets there.
   auto add = [&](const Pose2& at) {
-    if (fixed_.collides(robot, at)) return;
-    out.push_back({at, movable_.collisions(robot, at, {static_cast<int>(o)})});
+    if (s.layout.fixed.collides(robot, at)) return;
+    out.push_back({at, s.movable.collisions(robot, at, {static_cast<int>(o)})});
   };
-  add(Pose2{b.pose.x, b.pose.y, home_.theta});
+  add(Pose2{b.pose.x, b.pose.y, s.layout.home.theta});
   if (!out.empty() && out[0].met.empty()) return out;  // over it, touching nothing
   Polygon2 body = geometry::transformed(b.shape, Pose2{0, 0, b.pose.theta});
-  Polygon2 bare = geometry::transformed(robot_shape_, Pose2{0, 0, home_.theta});
+  Polygon2 bare = geometry::transformed(s.layout.robot_shape, Pose2{0, 0, s.layout.home.theta});
   Vec2 centre = b.pose.position();
-  Vec2 to_body = centre - home_.position();
+  Vec2 to_body = centre - s.layout.home.position();
   double facing = to_body.norm() > 1e-9 ? std::atan2(to_body.y(), to_body.x()) : 0.0;
   for (int k = 0; k < kSides; ++k) {
     // k = 0 faces the body from home's side, then alternately either way.
@@ -131,9 +131,10 @@ std::vector<GripOption> GeometricWorld::grip_options(size_t o) const {
     double phi = facing + step * (2 * M_PI / kSides);
     Vec2 u(std::cos(phi), std::sin(phi));
     double d = support(bare, u) + support(body, -u) + kGripGap;
-    Pose2 at{centre.x() - d * u.x(), centre.y() - d * u.y(), home_.theta};
+    Pose2 at{centre.x() - d * u.x(), centre.y() - d * u.y(), s.layout.home.theta};
     // Beside it, the robot must also get home with the body held so.
-    if (fixed_.collides(carrying_footprint(&b.shape, geometry::relative(b.pose, at), kReachMargin), home_)) {
+    if (s.layout.fixed.collides(s.carrying_footprint(&b.shape, geometry::relative(b.pose, at), kReachMargin),
+                                s.layout.home)) {
       continue;
     }
     add(at);
@@ -141,23 +142,24 @@ std::vector<GripOption> GeometricWorld::grip_options(size_t o) const {
   return out;
 }
 
-void GeometricWorld::choose_grips() {
+void choose_grips(Scene* scene) {
+  Scene& s = *scene;
   // Nearest home first: a body farther in avoids standing on a nearer one
   // that would have to stand on it. Each body takes the option with the
   // fewest bodies in a mutual block (whose own grip, chosen already, touches
   // it: each would have to move before the other), then the fewest met;
   // the first on a tie (over the body, then the sides from home's).
   std::vector<size_t> order;
-  for (size_t o = 0; o < bodies_.size(); ++o) {
-    if (bodies_[o].present) order.push_back(o);
+  for (size_t o = 0; o < s.bodies.size(); ++o) {
+    if (s.bodies[o].present) order.push_back(o);
   }
-  auto dist = [&](size_t o) { return (bodies_[o].pose.position() - home_.position()).norm(); };
+  auto dist = [&](size_t o) { return (s.bodies[o].pose.position() - s.layout.home.position()).norm(); };
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return dist(a) < dist(b); });
-  std::vector<std::vector<GripOption>> options(bodies_.size());
-  std::vector<size_t> choice(bodies_.size(), 0);
-  std::vector<const std::vector<int>*> touches(bodies_.size(), nullptr);
+  std::vector<std::vector<GripOption>> options(s.bodies.size());
+  std::vector<size_t> choice(s.bodies.size(), 0);
+  std::vector<const std::vector<int>*> touches(s.bodies.size(), nullptr);
   for (size_t o : order) {
-    options[o] = grip_options(o);
+    options[o] = grip_options(s, o);
     std::pair<size_t, size_t> best{SIZE_MAX, SIZE_MAX};
     for (size_t i = 0; i < options[o].size(); ++i) {
       size_t mutual = 0;
@@ -174,29 +176,30 @@ void GeometricWorld::choose_grips() {
   for (size_t o : order) {
     // With no option (the fixed obstacles crowd it everywhere) the robot
     // stands over it and the motion planner will say where it cannot go.
-    Pose2 at = options[o].empty() ? Pose2{bodies_[o].pose.x, bodies_[o].pose.y, home_.theta}
+    Pose2 at = options[o].empty() ? Pose2{s.bodies[o].pose.x, s.bodies[o].pose.y, s.layout.home.theta}
                                   : options[o][choice[o]].at;
-    bodies_[o].grip = geometry::relative(bodies_[o].pose, at);
+    s.bodies[o].grip = geometry::relative(s.bodies[o].pose, at);
   }
 }
 
-void GeometricWorld::rank_bodies() {
+void rank_bodies(Scene* scene) {
+  Scene& s = *scene;
   // before[a]: the bodies the robot touches standing to grasp a.
-  std::vector<std::vector<size_t>> before(bodies_.size());
-  std::vector<double> dist(bodies_.size(), 0);
+  std::vector<std::vector<size_t>> before(s.bodies.size());
+  std::vector<double> dist(s.bodies.size(), 0);
   std::vector<size_t> present;
-  for (size_t a = 0; a < bodies_.size(); ++a) {
-    if (!bodies_[a].present) continue;
+  for (size_t a = 0; a < s.bodies.size(); ++a) {
+    if (!s.bodies[a].present) continue;
     present.push_back(a);
-    dist[a] = (bodies_[a].pose.position() - home_.position()).norm();
-    Footprint fp = robot_footprint(-1, kPlanningMargin);  // the robot, not its load
-    Pose2 at = grasp_pose(static_cast<int>(a), bodies_[a].pose);
-    for (int hit : movable_.collisions(fp, at, {static_cast<int>(a)}))
+    dist[a] = (s.bodies[a].pose.position() - s.layout.home.position()).norm();
+    Footprint fp = s.robot_footprint(-1, kPlanningMargin);  // the robot, not its load
+    Pose2 at = s.grasp_pose(static_cast<int>(a), s.bodies[a].pose);
+    for (int hit : s.movable.collisions(fp, at, {static_cast<int>(a)}))
       before[a].push_back(static_cast<size_t>(hit));
   }
   // Repeatedly the nearest body whose predecessors are all ranked; when
   // a cycle leaves none, the nearest body left.
-  std::vector<bool> ranked(bodies_.size(), false);
+  std::vector<bool> ranked(s.bodies.size(), false);
   for (int r = 0; r < static_cast<int>(present.size()); ++r) {
     size_t pick = SIZE_MAX, fallback = SIZE_MAX;
     for (size_t a : present) {
@@ -207,7 +210,7 @@ void GeometricWorld::rank_bodies() {
     }
     if (pick == SIZE_MAX) pick = fallback;
     ranked[pick] = true;
-    bodies_[pick].rank = r;
+    s.bodies[pick].rank = r;
   }
 }
 

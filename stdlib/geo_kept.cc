@@ -2,20 +2,20 @@
 // sums of a body's mirrored shape with the obstacles or a region (neither
 // ever changes) and their unmerged pieces, the placements inside a space,
 // each other body's clearance (the body grown by the shape and by the robot
-// standing at its grip) while that body stands still, and the free space of
+// standing at its grip) while that body stands still, the free space of
 // the robot's inscribed disc per state, which tells when a motion search
-// cannot succeed.
+// cannot succeed, and the paths that could not be planned in a state.
 #include <cmath>
 
-#include "stdlib/geo_world.h"
+#include "stdlib/geo_cache.h"
 
 namespace hpn::stdlib {
 
-Region GeometricWorld::robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape,
-                                       const Pose2& robot_at) const {
+Region GeoCache::robot_clearance(const std::vector<Polygon2>& others, const Polygon2& shape,
+                                 const Pose2& robot_at) const {
   constexpr double kClearance = 0.03;  // metres between the robot and a neighbour
   Region bodies = Region::from_polygons(others);
-  Polygon2 robot = geometry::transformed(robot_shape_, robot_at);
+  Polygon2 robot = geometry::transformed(s_.layout.robot_shape, robot_at);
   Region out = bodies.minkowski(geometry::reflected(shape));
   for (const auto& piece : geometry::convex_pieces(robot)) {
     out = out.unite(bodies.minkowski(geometry::reflected(geometry::inflate_convex(piece, kClearance))));
@@ -23,19 +23,19 @@ Region GeometricWorld::robot_clearance(const std::vector<Polygon2>& others, cons
   return out;
 }
 
-const Region& GeometricWorld::grown_by(int o, uint32_t what) const {
-  return grown_by(o, bodies_[static_cast<size_t>(o)].pose.theta, what);
+const Region& GeoCache::grown_by(int o, uint32_t what) {
+  return grown_by(o, s_.bodies[static_cast<size_t>(o)].pose.theta, what);
 }
 
-const Region& GeometricWorld::grown_by(int o, double theta, uint32_t what) const {
+const Region& GeoCache::grown_by(int o, double theta, uint32_t what) {
   auto key = std::make_tuple(o, theta_key(theta), what);
   auto it = grown_by_.find(key);
   if (it != grown_by_.end()) return it->second;
-  const Region& r = what == kObstaclesKey ? obstacle_region_ : regions_[what].area;
-  return grown_by_.emplace(key, r.minkowski(geometry::reflected(oriented_shape(o, theta)))).first->second;
+  const Region& r = what == kObstaclesKey ? s_.layout.obstacles : s_.regions[what].area;
+  return grown_by_.emplace(key, r.minkowski(geometry::reflected(s_.oriented_shape(o, theta)))).first->second;
 }
 
-const GeometricWorld::Pieces& GeometricWorld::grown_parts(int o, double theta, uint32_t region) const {
+const GeoCache::Pieces& GeoCache::grown_parts(int o, double theta, uint32_t region) {
   auto key = std::make_tuple(o, theta_key(theta), region);
   auto [it, fresh] = grown_pieces_.try_emplace(key);
   GrownPieces& g = it->second;
@@ -46,48 +46,49 @@ const GeometricWorld::Pieces& GeometricWorld::grown_parts(int o, double theta, u
     // share (inside their union) is inside one of them.
     constexpr double kSeam = 1e-7;
     for (const auto& p :
-         regions_[region].area.minkowski_pieces(geometry::reflected(oriented_shape(o, theta)))) {
+         s_.regions[region].area.minkowski_pieces(geometry::reflected(s_.oriented_shape(o, theta)))) {
       g.pieces.push_back(Region::Component{geometry::inflate_convex(p, kSeam), {}});
     }
   }
   return g.pieces;
 }
 
-const Region& GeometricWorld::free_within(int o, const std::vector<uint32_t>* within) const {
-  return free_within(o, bodies_[static_cast<size_t>(o)].pose.theta, within);
+const Region& GeoCache::free_within(int o, const std::vector<uint32_t>* within) {
+  return free_within(o, s_.bodies[static_cast<size_t>(o)].pose.theta, within);
 }
 
-const Region& GeometricWorld::free_within(int o, double theta, const std::vector<uint32_t>* within) const {
+const Region& GeoCache::free_within(int o, double theta, const std::vector<uint32_t>* within) {
   auto key = std::make_tuple(o, theta_key(theta), within ? *within : std::vector<uint32_t>{});
   auto it = within_free_.find(key);
   if (it != within_free_.end()) return it->second;
-  Region space = workspace_;
+  Region space = s_.layout.workspace;
   if (within) {
     Region inside;
-    for (uint32_t w : *within) inside = inside.unite(regions_[w].area);
-    space = inside.intersect(workspace_);
+    for (uint32_t w : *within) inside = inside.unite(s_.regions[w].area);
+    space = inside.intersect(s_.layout.workspace);
   }
-  return within_free_.emplace(key, geometry::placements_within(space, oriented_shape(o, theta)))
+  return within_free_.emplace(key, geometry::placements_within(space, s_.oriented_shape(o, theta)))
       .first->second;
 }
 
-std::vector<const Region*> GeometricWorld::others_clearance(int o) const {
-  return others_clearance(o, bodies_[static_cast<size_t>(o)].pose.theta);
+std::vector<const Region*> GeoCache::others_clearance(int o) {
+  return others_clearance(o, s_.bodies[static_cast<size_t>(o)].pose.theta);
 }
 
-std::vector<const Region*> GeometricWorld::others_clearance(int o, double theta) const {
+std::vector<const Region*> GeoCache::others_clearance(int o, double theta) {
   // Per other body where it stands, kept while it stands there: bodies that
   // do not move are not grown again in the next state.
   std::vector<const Region*> out;
-  for (size_t p = 0; p < bodies_.size(); ++p) {
-    if (static_cast<int>(p) == o || !bodies_[p].present || bodies_[p].held) continue;
-    const Pose2& at = bodies_[p].pose;
+  for (size_t p = 0; p < s_.bodies.size(); ++p) {
+    if (static_cast<int>(p) == o || !s_.bodies[p].present || s_.bodies[p].held) continue;
+    const Pose2& at = s_.bodies[p].pose;
     auto key = std::make_tuple(o, theta_key(theta), static_cast<int>(p), std::llround(at.x * 1e9),
                                std::llround(at.y * 1e9), std::llround(at.theta * 1e9));
     auto it = clearance_of_.find(key);
     if (it == clearance_of_.end()) {
-      Pose2 robot_at = grasp_pose(o, Pose2{0, 0, theta});
-      it = clearance_of_.emplace(key, robot_clearance({body_shape_at(p)}, oriented_shape(o, theta), robot_at))
+      Pose2 robot_at = s_.grasp_pose(o, Pose2{0, 0, theta});
+      it = clearance_of_
+               .emplace(key, robot_clearance({s_.body_shape_at(p)}, s_.oriented_shape(o, theta), robot_at))
                .first;
     }
     out.push_back(&it->second);
@@ -95,24 +96,25 @@ std::vector<const Region*> GeometricWorld::others_clearance(int o, double theta)
   return out;
 }
 
-bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int ignore) const {
+bool GeoCache::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int ignore) {
   if (!disc_) {
     // The largest disc about the robot's reference point inside its shape,
     // as an octagon inscribed in it (1 mm smaller, so never larger).
-    double r = geometry::clearance_inside(robot_shape_, {}, Vec2(0, 0)) - 1e-3;
+    double r = geometry::clearance_inside(s_.layout.robot_shape, {}, Vec2(0, 0)) - 1e-3;
     Disc d;
     if (r > 0.01) {
       for (int k = 0; k < 8; ++k)
         d.shape.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
-      d.room = geometry::placements_within(workspace_, d.shape).subtract(obstacle_region_.minkowski(d.shape));
+      d.room = geometry::placements_within(s_.layout.workspace, d.shape)
+                   .subtract(s_.layout.obstacles.minkowski(d.shape));
     }
     disc_ = std::make_unique<Disc>(std::move(d));
   }
   Disc& d = *disc_;
   if (d.shape.pts.empty()) return true;
-  if (d.version != version_) {
+  if (d.version != s_.version) {
     d.free.clear();
-    d.version = version_;
+    d.version = s_.version;
   }
   const Region* free = &d.room;
   if (bodies) {
@@ -121,9 +123,9 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
       // Each convex piece of a body grown by the disc is the hull of their
       // vertex sums: one union and one difference for all the bodies.
       std::vector<Polygon2> grown;
-      for (size_t p = 0; p < bodies_.size(); ++p) {
-        if (static_cast<int>(p) == ignore || !bodies_[p].present || bodies_[p].held) continue;
-        for (const auto& piece : geometry::convex_pieces(body_shape_at(p))) {
+      for (size_t p = 0; p < s_.bodies.size(); ++p) {
+        if (static_cast<int>(p) == ignore || !s_.bodies[p].present || s_.bodies[p].held) continue;
+        for (const auto& piece : geometry::convex_pieces(s_.body_shape_at(p))) {
           std::vector<Vec2> sums;
           for (const Vec2& a : piece.pts) {
             for (const Vec2& b : d.shape.pts) sums.push_back(a + b);
@@ -149,8 +151,7 @@ bool GeometricWorld::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies
   return a < 0 || b < 0 || a == b;
 }
 
-void GeometricWorld::forget_kept() {
-  path_index_.clear();
+void GeoCache::forget() {
   failed_paths_.clear();
   corridors_.clear();
   grown_by_.clear();
@@ -160,6 +161,20 @@ void GeometricWorld::forget_kept() {
   disc_.reset();
 }
 
-long long GeometricWorld::theta_key(double theta) { return std::llround(geometry::wrap_angle(theta) * 1e9); }
+long long GeoCache::theta_key(double theta) { return std::llround(geometry::wrap_angle(theta) * 1e9); }
+
+const std::string* GeoCache::failed_path(int o, uint32_t target) {
+  // A path that could not be planned in this state is not sought again in it.
+  if (failed_paths_version_ != s_.version) {
+    failed_paths_.clear();
+    failed_paths_version_ = s_.version;
+  }
+  auto it = failed_paths_.find({o, target});
+  return it == failed_paths_.end() ? nullptr : &it->second;
+}
+
+void GeoCache::path_failed(int o, uint32_t target, const std::string& why) {
+  failed_paths_.emplace(std::make_pair(o, target), why);
+}
 
 }  // namespace hpn::stdlib

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "geometry/grid.h"
-#include "stdlib/geo_world.h"
+#include "stdlib/geo_suggesters.h"
 
 namespace hpn::stdlib {
 
@@ -65,22 +65,20 @@ double angle_gap(double a, double b) { return std::fabs(geometry::wrap_angle(a -
 
 }  // namespace
 
-std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Vec2& near, double spacing,
-                                              size_t count, const Footprint& carrying) const {
+std::vector<Vec2> Suggesters::pick_points(const Region& free, const Vec2& near, double spacing, size_t count,
+                                          const Footprint& carrying) {
   return pick_points(
       free, [&](const Vec2& p) { return (p - near).squaredNorm(); }, spacing, count, carrying);
 }
 
-std::vector<Vec2> GeometricWorld::pick_points(const Region& free,
-                                              const std::function<double(const Vec2&)>& cost, double spacing,
-                                              size_t count, const Footprint& carrying) const {
-  return pick_points(free, Excluded{}, cost, spacing, count, carrying, Pose2{0, 0, home_.theta});
+std::vector<Vec2> Suggesters::pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
+                                          double spacing, size_t count, const Footprint& carrying) {
+  return pick_points(free, Excluded{}, cost, spacing, count, carrying, Pose2{0, 0, s_.layout.home.theta});
 }
 
-std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Excluded& exclude,
-                                              const std::function<double(const Vec2&)>& cost, double spacing,
-                                              size_t count, const Footprint& carrying,
-                                              const Pose2& robot_at) const {
+std::vector<Vec2> Suggesters::pick_points(const Region& free, const Excluded& exclude,
+                                          const std::function<double(const Vec2&)>& cost, double spacing,
+                                          size_t count, const Footprint& carrying, const Pose2& robot_at) {
   std::vector<Vec2> out;
   if (free.empty() || count == 0) return out;
   geometry::Box2 b = free.bounds();
@@ -100,7 +98,7 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Excluded
     for (const auto& part : e->components()) excluded.push_back({&part.outer, &part.holes});
   }
   for (uint32_t a : exclude.avoid) {
-    for (const auto& part : grown_parts(exclude.body, exclude.theta, a)) {
+    for (const auto& part : cache_.grown_parts(exclude.body, exclude.theta, a)) {
       excluded.push_back({&part.outer, &part.holes});
     }
   }
@@ -128,7 +126,8 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Excluded
       bool apart = true;
       for (const Vec2& q : out) apart = apart && (p - q).norm() >= separation;
       if (!apart) continue;
-      if (!reachable_pose(Pose2{p.x() + robot_at.x, p.y() + robot_at.y, robot_at.theta}, carrying)) continue;
+      if (!s_.reachable_pose(Pose2{p.x() + robot_at.x, p.y() + robot_at.y, robot_at.theta}, carrying))
+        continue;
       out.push_back(p);
       if (out.size() >= count) break;
     }
@@ -140,7 +139,7 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Excluded
     // (boundary included) against free minus the excluded.
     Region rest = free;
     for (const Region* e : exclude.regions) rest = rest.subtract(*e);
-    for (uint32_t a : exclude.avoid) rest = rest.subtract(grown_by(exclude.body, exclude.theta, a));
+    for (uint32_t a : exclude.avoid) rest = rest.subtract(cache_.grown_by(exclude.body, exclude.theta, a));
     cands.clear();
     for (const auto& c : rest.components()) {
       for (const Vec2& p : thin_points(c.outer, spacing)) cands.push_back(p);
@@ -154,9 +153,9 @@ std::vector<Vec2> GeometricWorld::pick_points(const Region& free, const Excluded
   return out;
 }
 
-std::vector<double> GeometricWorld::orientations(int o, const Region& area) const {
+std::vector<double> Suggesters::orientations(int o, const Region& area) const {
   constexpr size_t kMost = 16;
-  const Body& b = bodies_[static_cast<size_t>(o)];
+  const Body& b = s_.bodies[static_cast<size_t>(o)];
   double now = geometry::wrap_angle(b.pose.theta);
   std::vector<double> out{now};
   auto add = [&](double t) {
@@ -205,41 +204,41 @@ std::vector<double> GeometricWorld::orientations(int o, const Region& area) cons
   return out;
 }
 
-GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const Region& inside,
-                                                    const std::vector<uint32_t>& avoid, bool parking,
-                                                    size_t count,
-                                                    const std::function<double(const Vec2&)>& cost,
-                                                    double spacing) {
+Suggesters::Found Suggesters::placements_at(int o, double theta, const Region& inside,
+                                            const std::vector<uint32_t>& avoid, bool parking, size_t count,
+                                            const std::function<double(const Vec2&)>& cost, double spacing) {
   Found f;
-  Polygon2 shape = oriented_shape(o, theta);
+  Polygon2 shape = s_.oriented_shape(o, theta);
   Region within = geometry::placements_within(inside, shape);
   if (within.empty()) return f;
   f.stage = 1;
-  Footprint carrying = robot_footprint(o, kReachMargin);
-  Pose2 robot_at = grasp_pose(o, Pose2{0, 0, theta});
+  Footprint carrying = s_.robot_footprint(o, kReachMargin);
+  Pose2 robot_at = s_.grasp_pose(o, Pose2{0, 0, theta});
   std::vector<Vec2> pts;
   if (parking) {
     // Everything blocked is tested point by point, never subtracted.
-    Excluded blocked{others_clearance(o, theta), o, theta, avoid};
-    blocked.regions.insert(blocked.regions.begin(), &grown_by(o, theta, kObstaclesKey));
+    Excluded blocked{cache_.others_clearance(o, theta), o, theta, avoid};
+    blocked.regions.insert(blocked.regions.begin(), &cache_.grown_by(o, theta, GeoCache::kObstaclesKey));
     pts = pick_points(within, blocked, cost, spacing, count, carrying, robot_at);
-    if (pts.empty() && pick_points(within, Excluded{{&grown_by(o, theta, kObstaclesKey)}, -1, 0, {}}, cost,
-                                   spacing, 1, carrying, robot_at)
-                           .empty()) {
-      f.stage = within.subtract(grown_by(o, theta, kObstaclesKey)).empty() ? 1 : 2;
+    if (pts.empty() &&
+        pick_points(within, Excluded{{&cache_.grown_by(o, theta, GeoCache::kObstaclesKey)}, -1, 0, {}}, cost,
+                    spacing, 1, carrying, robot_at)
+            .empty()) {
+      f.stage = within.subtract(cache_.grown_by(o, theta, GeoCache::kObstaclesKey)).empty() ? 1 : 2;
     } else {
       f.stage = 3;
     }
   } else {
     Region fixed_free = within;
-    if (!obstacle_region_.empty()) fixed_free = within.subtract(grown_by(o, theta, kObstaclesKey));
+    if (!s_.layout.obstacles.empty())
+      fixed_free = within.subtract(cache_.grown_by(o, theta, GeoCache::kObstaclesKey));
     if (fixed_free.empty()) return f;
     f.stage = 2;
     // Clear placements leave room for the robot too: it stands at its grip
     // to put it down, and to pick it up again. The regions to avoid are
     // avoided by both kinds.
     Excluded avoided{{}, o, theta, avoid};
-    Excluded clear_of{others_clearance(o, theta), o, theta, avoid};
+    Excluded clear_of{cache_.others_clearance(o, theta), o, theta, avoid};
     pts = pick_points(fixed_free, clear_of, cost, spacing, count, carrying, robot_at);
     f.clear = pts.size();
     if (pts.size() < count) {
@@ -255,12 +254,12 @@ GeometricWorld::Found GeometricWorld::placements_at(int o, double theta, const R
   return f;
 }
 
-std::string GeometricWorld::no_fit_reason(int o, const std::string& where, int stage, size_t tried) const {
-  const Body& b = bodies_[static_cast<size_t>(o)];
+std::string Suggesters::no_fit_reason(int o, const std::string& where, int stage, size_t tried) const {
+  const Body& b = s_.bodies[static_cast<size_t>(o)];
   geometry::Box2 box = geometry::bounds(b.shape);
   char size[64];
   std::snprintf(size, sizeof size, "%.3g x %.3g m", box.size().x(), box.size().y());
-  std::string name = m_.name(m_.problem.objects[static_cast<size_t>(o)].name);
+  std::string name = s_.m.name(s_.m.problem.objects[static_cast<size_t>(o)].name);
   std::string turns =
       " (" + std::to_string(tried) + (tried == 1 ? " orientation tried)" : " orientations tried)");
   switch (stage) {

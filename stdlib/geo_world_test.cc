@@ -53,7 +53,7 @@ TEST(GeoWorld, RegionFunctions) {
   EXPECT_EQ(t.call("contains", {t.region("left"), t.region("strip")}), planner::kTrue);
   EXPECT_EQ(t.call("contains", {t.region("strip"), t.region("left")}), planner::kFalse);
   ValueId loc = t.call("location", {t.obj("a"), t.start()});
-  EXPECT_NEAR(t.w->footprint_region(0).area(), 0.16, 1e-9);
+  EXPECT_NEAR(t.w->scene().footprint_region(0).area(), 0.16, 1e-9);
   EXPECT_EQ(t.call("contains", {loc, loc}), planner::kTrue);
   EXPECT_EQ(t.call("location", {t.obj("a"), t.start()}), loc);  // the same footprint, the same value
 }
@@ -100,15 +100,15 @@ TEST(GeoWorld, SweptVolumeOfStraightAndTurningPaths) {
   ASSERT_TRUE(t.w);
   // A 0.5 m square robot driving 4 m straight sweeps 4.5 x 0.5.
   geometry::Path2 straight{{geometry::Pose2{1, 1, 0}, geometry::Pose2{5, 1, 0}}};
-  EXPECT_NEAR(t.w->swept(straight, -1).area(), 4.5 * 0.5, 1e-9);
+  EXPECT_NEAR(t.w->scene().swept(straight, -1).area(), 4.5 * 0.5, 1e-9);
   // Turning in place by 90 degrees sweeps the disc of the half-diagonal, approximately.
   geometry::Path2 turn{{geometry::Pose2{5, 3, 0}, geometry::Pose2{5, 3, M_PI / 2}}};
   double r = std::sqrt(0.5) / 2;
-  double a = t.w->swept(turn, -1).area();
+  double a = t.w->scene().swept(turn, -1).area();
   EXPECT_GT(a, 0.25);
   EXPECT_LT(a, M_PI * r * r + 1e-6);
   // Carrying a body adds its footprint.
-  EXPECT_GT(t.w->swept(straight, 0).area(), 4.5 * 0.5 - 1e-9);
+  EXPECT_GT(t.w->scene().swept(straight, 0).area(), 4.5 * 0.5 - 1e-9);
 }
 
 // Two rooms, a wall at x = 5 with doorways at y 0.5-1.5 and 4.5-5.5; a crate
@@ -147,8 +147,8 @@ TEST(GeoWorld, SuggestersAndPrimitives) {
   auto shelf = t.seq(t.call("suggest_placements", {t.obj("a"), t.region("shelf"), t.start()}));
   ASSERT_FALSE(shelf.empty());
   for (ValueId p : shelf) {
-    EXPECT_TRUE(t.w->region_area(t.region("shelf"))->contains(*t.w->region_area(p)));
-    EXPECT_FALSE(t.w->region_area(p)->overlaps(t.w->footprint_region(2)));
+    EXPECT_TRUE(t.w->scene().region_area(t.region("shelf"))->contains(*t.w->scene().region_area(p)));
+    EXPECT_FALSE(t.w->scene().region_area(p)->overlaps(t.w->scene().footprint_region(2)));
   }
   auto places = t.seq(t.call("suggest_placements", {t.obj("a"), t.region("dock"), t.start()}));
   ASSERT_FALSE(places.empty());
@@ -176,7 +176,7 @@ TEST(GeoWorld, SuggestersAndPrimitives) {
   EXPECT_FALSE(again.ok);  // the hand is full
   auto placed = t.w->execute(t.primitive("place", {t.obj("a"), places[0], shelf_path[0]}));
   ASSERT_TRUE(placed.ok) << placed.reason;
-  const auto& pa = t.w->bodies()[0].pose;
+  const auto& pa = t.w->scene().bodies[0].pose;
   EXPECT_TRUE(pa.x >= 6.2 && pa.x <= 7.3 && pa.y >= 0.7 && pa.y <= 1.8) << pa.x << ", " << pa.y;
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), t.region("dock")}));
   EXPECT_TRUE(t.test("in_region", {t.obj("a"), places[0]}));
@@ -231,14 +231,14 @@ TEST(GeoWorld, AMotionIsRefusedThroughAWallOutOfTheWorkspaceAndIntoABody) {
     return p;
   };
   std::string why;
-  EXPECT_FALSE(t.w->motion_clear(line(1, 1, 8, 1), -1, -1, &why));
+  EXPECT_FALSE(t.w->executor().motion_clear(line(1, 1, 8, 1), -1, -1, &why));
   EXPECT_EQ(why, "the motion hits an obstacle");
-  EXPECT_FALSE(t.w->motion_clear(line(1, 1, 1, 6), -1, -1, &why));
+  EXPECT_FALSE(t.w->executor().motion_clear(line(1, 1, 1, 6), -1, -1, &why));
   EXPECT_EQ(why, "the motion leaves the workspace");
-  EXPECT_FALSE(t.w->motion_clear(line(6, 3, 9, 3), -1, -1, &why));
+  EXPECT_FALSE(t.w->executor().motion_clear(line(6, 3, 9, 3), -1, -1, &why));
   EXPECT_EQ(why, "the motion hits body 'a'");
-  EXPECT_TRUE(t.w->motion_clear(line(6, 3, 9, 3), -1, 0, &why)) << why;
-  EXPECT_TRUE(t.w->motion_clear(line(1, 3, 7, 3), -1, -1, &why)) << why;
+  EXPECT_TRUE(t.w->executor().motion_clear(line(6, 3, 9, 3), -1, 0, &why)) << why;
+  EXPECT_TRUE(t.w->executor().motion_clear(line(1, 3, 7, 3), -1, -1, &why)) << why;
 }
 
 TEST(GeoWorld, SuggestPathsPassesBodiesWhereThereIsRoomAndNotWhereThereIsNone) {
@@ -299,22 +299,22 @@ TEST(GeoWorld, RandomWorldProperties) {
     World t(block, objs);
     ASSERT_TRUE(t.w) << block;
     ValueId home = t.w->home();
-    const auto& bodies = t.w->bodies();
+    const auto& bodies = t.w->scene().bodies;
     for (size_t o = 0; o < bodies.size(); ++o) {
       ValueId ov = t.task->object_values[o];
       ValueId avoid = t.task->values.set({t.region("zone")});
       for (ValueId park : t.seq(t.call("suggest_parking", {ov, avoid, t.start()}))) {
         ++checked_parkings;
         // Never in the avoided zone, on an obstacle or on another body; inside the workspace.
-        const geometry::Region* area = t.w->region_area(park);
+        const geometry::Region* area = t.w->scene().region_area(park);
         ASSERT_NE(area, nullptr);
         EXPECT_NEAR(area->area(), 0.4 * 0.3, 1e-9);
         EXPECT_EQ(t.call("overlaps_region", {park, t.region("zone")}), planner::kFalse);
-        EXPECT_FALSE(area->overlaps(t.w->obstacles()));
-        EXPECT_TRUE(t.w->workspace().contains(*area));
+        EXPECT_FALSE(area->overlaps(t.w->scene().layout.obstacles));
+        EXPECT_TRUE(t.w->scene().layout.workspace.contains(*area));
         for (size_t q = 0; q < bodies.size(); ++q) {
           if (q != o) {
-            EXPECT_FALSE(area->overlaps(t.w->footprint_region(static_cast<int>(q))));
+            EXPECT_FALSE(area->overlaps(t.w->scene().footprint_region(static_cast<int>(q))));
           }
         }
       }
@@ -323,17 +323,17 @@ TEST(GeoWorld, RandomWorldProperties) {
       for (ValueId p : paths) {
         ++checked_paths;
         // Clear of fixed obstacles when re-checked at 2 mm, and so is its swept area.
-        EXPECT_TRUE(t.w->path_clear_of_fixed(p, 0.002));
-        const geometry::Region* sv = t.w->region_area(t.call("swept_vol", {p}));
+        EXPECT_TRUE(t.w->executor().path_clear_of_fixed(p, 0.002));
+        const geometry::Region* sv = t.w->scene().region_area(t.call("swept_vol", {p}));
         ASSERT_NE(sv, nullptr);
-        EXPECT_FALSE(sv->overlaps(t.w->obstacles()));
-        EXPECT_TRUE(t.w->workspace().contains(*sv));
+        EXPECT_FALSE(sv->overlaps(t.w->scene().layout.obstacles));
+        EXPECT_TRUE(t.w->scene().layout.workspace.contains(*sv));
         // The overlaps test (doubles first, CGAL only at contact) agrees with CGAL's.
         uint32_t svh = t.handle(t.call("swept_vol", {p}));
         for (size_t q = 0; q < bodies.size(); ++q) {
           ++checked_overlaps;
-          EXPECT_EQ(t.w->overlaps(static_cast<int>(q), svh),
-                    t.w->footprint_region(static_cast<int>(q)).overlaps(*sv));
+          EXPECT_EQ(t.w->belief_state().overlaps(static_cast<int>(q), svh),
+                    t.w->scene().footprint_region(static_cast<int>(q)).overlaps(*sv));
         }
       }
       // Pick it and put it in the zone, where a placement is suggested.

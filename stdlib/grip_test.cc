@@ -39,7 +39,7 @@ TEST(Grip, NeighboursTooCloseToStandOverAreGraspedFromTheSide) {
               "a, b");
   ASSERT_TRUE(t.w);
   bool side = false;
-  for (const auto& body : t.w->bodies()) side = side || std::hypot(body.grip.x, body.grip.y) > 0.1;
+  for (const auto& body : t.w->scene().bodies) side = side || std::hypot(body.grip.x, body.grip.y) > 0.1;
   EXPECT_TRUE(side);
   planner::ValueId pa = 0, pb = 0;
   planner::ValueId to_a = path_to(t, "a", &pa), to_b = path_to(t, "b", &pb);
@@ -197,7 +197,7 @@ TEST(Grip, ClutterWhereTheNearestGripsBlockEachOther) {
   body o24 box(0.081, 0.131) at (0.869, 0.993, 1.458))",
               objects);
   ASSERT_TRUE(t.w);
-  const auto& bodies = t.w->bodies();
+  const auto& bodies = t.w->scene().bodies;
   EXPECT_GT(std::hypot(bodies[0].grip.x, bodies[0].grip.y), 0.1);  // beside the target
   for (size_t i = 0; i < bodies.size(); ++i) {
     for (size_t j = i + 1; j < bodies.size(); ++j) {

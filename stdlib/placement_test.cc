@@ -257,10 +257,10 @@ TEST(Placements, TurnedPlacementKeepsItsOrientation) {
   ASSERT_TRUE(t.w->execute(t.primitive("pick", {t.obj("a"), loc, to_a[0]})).ok);
   auto placed = t.w->execute(t.primitive("place", {t.obj("a"), r.placements[0], to_p[0]}));
   ASSERT_TRUE(placed.ok) << placed.reason;
-  double turned = std::fmod(std::fabs(t.w->bodies()[0].pose.theta), M_PI / 2);
+  double turned = std::fmod(std::fabs(t.w->scene().bodies[0].pose.theta), M_PI / 2);
   EXPECT_NEAR(turned, M_PI / 4, 1e-9);
   // The robot ended its path turned too: it carries the body rigidly.
-  const auto* path = t.w->path_of(to_p[0]);
+  const auto* path = t.w->scene().path_of(to_p[0]);
   ASSERT_NE(path, nullptr);
   EXPECT_NEAR(std::fmod(std::fabs(path->poses.back().theta), M_PI / 2), M_PI / 4, 1e-9);
 }

@@ -18,7 +18,7 @@ void draw_belief(const ir::Module& m, const GeometricWorld& g, bool after_run, g
   for (const auto& b : m.problem.world.bodies) {
     if (!b.uncertain()) continue;
     size_t o = b.object.index();
-    const auto& shape = g.initial_bodies()[o].shape;
+    const auto& shape = g.scene().initial[o].shape;
     auto mode = [&](double x, double y, double sigma, double w, const char* colour) {
       svg->polygon(geometry::transformed(shape, Pose2{x, y, b.pose.theta}),
                    Style{colour, colour, 0.012, 0.15 + 0.5 * w, true});
@@ -26,8 +26,9 @@ void draw_belief(const ir::Module& m, const GeometricWorld& g, bool after_run, g
     };
     if (b.prior.empty()) mode(b.pose.x, b.pose.y, b.sigma, 1, "#8ecae6");
     for (const auto& c : b.prior) mode(c.pose.x, c.pose.y, 0, c.p, "#8ecae6");
-    if (!after_run || g.bodies()[o].held || !g.beliefs()[o].uncertain()) continue;
-    for (const auto& md : g.beliefs()[o].modes) mode(md.mean.x(), md.mean.y(), md.sigma, md.w, "#9b5de5");
+    if (!after_run || g.scene().bodies[o].held || !g.belief_state().beliefs()[o].uncertain()) continue;
+    for (const auto& md : g.belief_state().beliefs()[o].modes)
+      mode(md.mean.x(), md.mean.y(), md.sigma, md.w, "#9b5de5");
   }
 }
 }  // namespace
@@ -36,12 +37,12 @@ DrawResult draw_svg(const ir::Module& m, const GeometricWorld* g, const planner:
                     const std::string& path) {
   if (!g) return DrawResult::kNoWorld;
   using geometry::Style;
-  geometry::Box2 view = g->workspace().bounds();
+  geometry::Box2 view = g->scene().layout.workspace.bounds();
   view.lo -= geometry::Vec2(0.5, 0.5);
   view.hi += geometry::Vec2(0.5, 0.5);
   geometry::Svg svg(view);
   svg.title(m.name(m.problem.name) + " (" + m.name(m.domain_name) + ")");
-  svg.region(g->workspace(), Style{"#fafafa", "#222", 0.03, 1, false});
+  svg.region(g->scene().layout.workspace, Style{"#fafafa", "#222", 0.03, 1, false});
   static const char* colours[] = {"#ffd166", "#06d6a0", "#118ab2", "#ef476f", "#8338ec", "#fb8500"};
   const auto& regions = m.problem.world.regions;
   for (size_t i = 0; i < regions.size(); ++i) {
@@ -52,27 +53,28 @@ DrawResult draw_svg(const ir::Module& m, const GeometricWorld* g, const planner:
     svg.label(geometry::Vec2((rb.lo.x() + rb.hi.x()) / 2, rb.hi.y() - 0.15), m.name(regions[i].name), 0.2,
               "#333");
   }
-  svg.region(g->obstacles(), Style{"#555", "#333", 0.01, 1, false});
+  svg.region(g->scene().layout.obstacles, Style{"#555", "#333", 0.01, 1, false});
   if (run) {
-    for (const auto& e : g->executed()) {
-      svg.region(g->swept(e.path, e.carried), Style{"#f4a261", "none", 0.0, 0.15, false});
+    for (const auto& e : g->executor().executed()) {
+      svg.region(g->scene().swept(e.path, e.carried), Style{"#f4a261", "none", 0.0, 0.15, false});
     }
-    for (const auto& e : g->executed()) {
+    for (const auto& e : g->executor().executed()) {
       svg.path(e.path, Style{"none", e.carried >= 0 ? "#e76f51" : "#264653", 0.025, 0.8, e.carried < 0});
     }
   }
-  const auto& start = g->initial_bodies();
-  const auto& now = g->bodies();
-  if (g->belief()) draw_belief(m, *g, run != nullptr, &svg);
+  const auto& start = g->scene().initial;
+  const auto& now = g->scene().bodies;
+  if (g->belief_state().belief()) draw_belief(m, *g, run != nullptr, &svg);
   for (size_t o = 0; o < now.size(); ++o) {
     if (!start[o].present) continue;
     std::string name = m.name(m.problem.objects[o].name);
-    if (run && !g->belief()) {
+    if (run && !g->belief_state().belief()) {
       svg.polygon(geometry::transformed(start[o].shape, start[o].pose), Style{"none", "#888", 0.02, 1, true});
     }
     if (now[o].held) continue;
     // Where the body truly is (docs/belief.md: not where it is believed).
-    auto shape = geometry::transformed(now[o].shape, g->belief() ? g->truth()[o] : now[o].pose);
+    auto shape = geometry::transformed(
+        now[o].shape, g->belief_state().belief() ? g->belief_state().truth()[o] : now[o].pose);
     svg.polygon(shape, Style{"#8ecae6", "#023047", 0.02, 1, false});
     svg.label(geometry::centroid(shape), name, 0.2, "#023047");
   }

@@ -1,0 +1,141 @@
+// The paths suggester: a path from home to where the robot stands to grasp
+// a body at a placement (or to look for it), planned with OMPL past the
+// fixed obstacles and, where it can be, past the bodies, and kept: one
+// path per body and target serves every state.
+#include <algorithm>
+
+#include "geometry/motion.h"
+#include "stdlib/geo_suggesters.h"
+
+namespace hpn::stdlib {
+
+namespace {
+constexpr int kAroundRounds = 4;  // suggest_paths' tries around later bodies
+}  // namespace
+
+std::vector<uint32_t> Suggesters::suggest_paths(int o, uint32_t to) {
+  uint32_t target_region = to;
+  // A look for o (a region suggest_looks made) stands back from where it
+  // looks, so that what may be there does not stand in its way.
+  const bool look = s_.regions[to].owner != o && s_.regions[to].looks_for == o;
+  if (!look && s_.regions[to].owner != o) {
+    std::vector<uint32_t> c = suggest_placements(o, to);
+    if (c.empty()) return {};  // with suggest_placements' reason
+    target_region = c.front();
+  }
+  empty_reason_.clear();
+  // Paths avoid the fixed obstacles alone, which never move: one path per
+  // body and target serves every state, so the path a step was planned with
+  // at one level is the path it is refined with at the next.
+  auto known = s_.path_index.find({o, target_region});
+  if (known != s_.path_index.end()) return {known->second};
+  // A path that could not be planned in this state is not sought again in
+  // it: parking calls plan the paths of the bodies leaving with theirs
+  // (plan_leaving_paths), outside the Task's memo of built-in calls.
+  if (const std::string* failed = cache_.failed_path(o, target_region)) {
+    empty_reason_ = *failed;
+    return {};
+  }
+  geometry::MotionRequest req;
+  req.bounds = s_.layout.bounds;
+  req.footprint = s_.robot_footprint(o, kPlanningMargin);
+  req.from = s_.layout.home;
+  req.to = look ? bs_.view_pose(o, s_.regions[to].pose) : s_.grasp_pose(o, s_.regions[target_region].pose);
+  // Around the bodies that are down if that can be done (a path that stands
+  // clear of them needs nothing moved), else through them; and when that
+  // path crosses bodies after o in the order of moving them (Body::rank),
+  // around those where it can be done. The last try keeps clutter solvable:
+  // when every path crosses only bodies before its own, no two bodies each
+  // stand in the other's way, so some order of moving them exists.
+  // A search that cannot succeed spends its whole budget: it is skipped when
+  // even the robot's inscribed disc cannot get there.
+  req.avoid = {{&s_.layout.fixed, {}}, {&s_.movable, {o}}};
+  req.time_limit = 0.2;
+  std::optional<Path2> path;
+  if (cache_.disc_may_pass(req.from.position(), req.to.position(), true, o))
+    path = geometry::plan_motion(req);
+  if (!path) {
+    req.avoid.pop_back();  // the fixed obstacles alone
+    req.time_limit = 2.0;
+    if (cache_.disc_may_pass(req.from.position(), req.to.position(), false, o))
+      path = geometry::plan_motion(req);
+    if (path) around_later_bodies(o, req, &*path);
+  }
+  if (!path) {
+    std::string name = s_.m.name(s_.m.problem.objects[static_cast<size_t>(o)].name);
+    Footprint carrying = s_.robot_footprint(o, kPlanningMargin);
+    auto what_at = [&](const Pose2& q) {
+      return s_.layout.fixed.first_collision(carrying, q) == kBoundaryOwner ? "leaves the workspace"
+                                                                            : "meets a fixed obstacle";
+    };
+    if (s_.layout.fixed.collides(carrying, req.from)) {
+      empty_reason_ = std::string("the robot carrying ") + name + " " + what_at(req.from) +
+                      " at home (paths keep 1 cm clear)";
+    } else if (s_.layout.fixed.collides(carrying, req.to)) {
+      empty_reason_ = "the robot carrying " + name + " " + what_at(req.to) +
+                      " (paths keep 1 cm clear) where it would stand to reach " +
+                      s_.region_label(target_region);
+    } else if (!cache_.disc_may_pass(req.from.position(), req.to.position(), false, o)) {
+      empty_reason_ = "no way from home to " + s_.region_label(target_region) + " past the fixed obstacles";
+    } else {
+      empty_reason_ = "the motion planner found no path from home to " + s_.region_label(target_region) +
+                      " for the robot carrying " + name;
+    }
+    cache_.path_failed(o, target_region, empty_reason_);
+    return {};
+  }
+  PathRec rec;
+  rec.path = std::move(*path);
+  rec.object = o;
+  s_.paths.push_back(std::move(rec));
+  uint32_t handle = static_cast<uint32_t>(s_.paths.size() - 1);
+  s_.path_index.emplace(std::make_pair(o, target_region), handle);
+  return {handle};
+}
+
+void Suggesters::around_later_bodies(int o, geometry::MotionRequest req, Path2* path) const {
+  // Bodies ranked before o, and those the robot touches where it stands
+  // at the end (in the way whatever the path), may be crossed.
+  std::vector<int> crossable{o};
+  for (size_t q = 0; q < s_.bodies.size(); ++q) {
+    if (static_cast<int>(q) == o || !s_.bodies[q].present || s_.bodies[q].held) continue;
+    if (s_.bodies[q].rank < s_.bodies[static_cast<size_t>(o)].rank) crossable.push_back(static_cast<int>(q));
+  }
+  for (const Pose2& end : {req.to, req.from}) {
+    for (int hit : s_.movable.collisions(req.footprint, end, crossable)) crossable.push_back(hit);
+  }
+  // Later bodies the path crosses are then avoided a few at a time: those
+  // this path crosses, then also those the new path crosses, and so on
+  // (fewer obstacles than all the later bodies at once, so a way around
+  // is found more often; each try has a quarter of the first one's budget).
+  Footprint carried = s_.robot_footprint(o);
+  auto crossed_later = [&](const Path2& p) {
+    std::vector<int> out, skip = crossable;
+    for (const Pose2& q : geometry::densify(p, 0.02, 0.05).poses) {
+      for (int hit : s_.movable.collisions(carried, q, skip)) {
+        out.push_back(hit);
+        skip.push_back(hit);
+      }
+    }
+    return out;
+  };
+  std::vector<int> avoided;
+  for (int round = 0; round < kAroundRounds; ++round) {
+    std::vector<int> more = crossed_later(*path);
+    if (more.empty()) break;
+    avoided.insert(avoided.end(), more.begin(), more.end());
+    std::vector<int> others;  // every body but the avoided
+    for (size_t q = 0; q < s_.bodies.size(); ++q) {
+      if (std::find(avoided.begin(), avoided.end(), static_cast<int>(q)) == avoided.end()) {
+        others.push_back(static_cast<int>(q));
+      }
+    }
+    req.avoid = {{&s_.layout.fixed, {}}, {&s_.movable, others}};
+    req.time_limit = 0.05;
+    auto around = geometry::plan_motion(req);
+    if (!around) break;
+    *path = std::move(*around);
+  }
+}
+
+}  // namespace hpn::stdlib

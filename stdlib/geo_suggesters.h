@@ -1,0 +1,110 @@
+// The suggesters of the geometric world (docs/builtins.md): a few
+// deterministic candidates each, best first, as handles into the scene's
+// arenas. Placements and parking places come from free space tested point
+// by point (geo_place.cc, geo_suggest.cc), paths from OMPL (geo_paths.cc),
+// where to look from the belief (geo_looks.cc). Each reads the scene, the
+// cache and the belief state, adds the regions and paths it hands out to
+// the scene's arenas, and says why when it finds nothing (empty_reason).
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "geometry/motion.h"
+#include "stdlib/geo_belief_state.h"
+#include "stdlib/geo_cache.h"
+#include "stdlib/geo_scene.h"
+
+namespace hpn::stdlib {
+
+class Suggesters {
+ public:
+  Suggesters(Scene& scene, GeoCache& cache, const BeliefState& beliefs)
+      : s_(scene), cache_(cache), bs_(beliefs) {}
+
+  std::vector<uint32_t> suggest_placements(int o, uint32_t region);
+  // Where o may be picked from: its footprint now (unless held); for a flat
+  // PLAN call also suggest_placements' answers in every named region.
+  std::vector<uint32_t> suggest_sources(int o, bool flat);
+  // The same, overlapping none of `avoid`: places in a region that leave
+  // room for what the goal still needs (nothing when avoid is empty).
+  std::vector<uint32_t> suggest_placements_avoiding(int o, uint32_t region,
+                                                    const std::vector<uint32_t>& avoid);
+  // Inside the union of `within` when it is given.
+  std::vector<uint32_t> suggest_parking(int o, const std::vector<uint32_t>& avoid,
+                                        const std::vector<uint32_t>* within = nullptr);
+  std::vector<uint32_t> suggest_paths(int o, uint32_t to);
+  std::vector<uint32_t> suggest_looks(int o, uint32_t region);
+  std::vector<uint32_t> suggest_looks_away(int o, uint32_t region);
+  // Why the last suggester call returned nothing ("" when it returned
+  // something): the reason an explanation quotes. A call of the world
+  // clears it first; the world says why for the arguments it refuses.
+  const std::string& empty_reason() const { return empty_reason_; }
+  void set_empty_reason(std::string why) { empty_reason_ = std::move(why); }
+
+  // Grid points of `free`, spread apart, where the robot carrying a body
+  // fits standing at its grip, nearest `near` first (then by position, for
+  // determinism). A free region too thin for the grid (a degenerate fit
+  // grown by the boundary tolerance) gives points from its own geometry.
+  std::vector<Vec2> pick_points(const Region& free, const Vec2& near, double spacing, size_t count,
+                                const Footprint& carrying);
+
+ private:
+  // What pick_points leaves out: regions, and the regions `avoid` grown by
+  // body `body` at `theta` (as grown_parts); nothing is merged with anything
+  // else.
+  struct Excluded {
+    std::vector<const Region*> regions;
+    int body = -1;
+    double theta = 0;
+    std::vector<uint32_t> avoid;
+  };
+  // The same best first by `cost`, with the robot standing at `robot_at`
+  // from the point, over free minus the union of `exclude`, never computed.
+  std::vector<Vec2> pick_points(const Region& free, const std::function<double(const Vec2&)>& cost,
+                                double spacing, size_t count, const Footprint& carrying);
+  std::vector<Vec2> pick_points(const Region& free, const Excluded& exclude,
+                                const std::function<double(const Vec2&)>& cost, double spacing, size_t count,
+                                const Footprint& carrying, const Pose2& robot_at);
+  // Orientations to try for body o in `area`: its current one first, then
+  // those that lay one of its edges along one of the area's edges, then its
+  // quarter turns (docs/builtins.md, "Orientations").
+  std::vector<double> orientations(int o, const Region& area) const;
+  // Placements of o at orientation theta inside `inside` (geo_place.cc),
+  // best first by `cost`. For a placement: clear of the obstacles, those
+  // clear of the other bodies first (`clear` of them), then up to one more
+  // that is not. For parking: clear of the obstacles, the other bodies and
+  // the regions in `avoid`. `stage` says how far the search got.
+  struct Found {
+    std::vector<Pose2> poses;
+    size_t clear = 0;
+    int stage = 0;  // 0 nothing inside, 1 none clear of obstacles, 2 none reachable or free, 3 found
+  };
+  Found placements_at(int o, double theta, const Region& inside, const std::vector<uint32_t>& avoid,
+                      bool parking, size_t count, const std::function<double(const Vec2&)>& cost,
+                      double spacing);
+  // "a (0.5 x 0.5 m) fits no placement inside bin ..." for the furthest stage reached.
+  std::string no_fit_reason(int o, const std::string& where, int stage, size_t tried) const;
+  // Plans the paths of the other bodies that overlap a region of `avoid`
+  // (the ones that are to leave it too), so that parking o keeps off them.
+  void plan_leaving_paths(int o, const std::vector<uint32_t>& avoid);
+  // A path for o through bodies (`req` planned past the fixed obstacles
+  // alone) replaced, where the motion planner finds one, by a path around
+  // the bodies ranked after o that it crosses (suggest_paths).
+  void around_later_bodies(int o, geometry::MotionRequest req, Path2* path) const;
+  // Is body o uncertain and down, so that there is something to look for?
+  // Otherwise empty_reason_ says why not.
+  bool may_look_for(int o);
+  // One region per mode of o's belief, to look at it: its footprint at the
+  // mode grown by three deviations; `none` is the reason when there is none.
+  // `away`: the look is planned on not seeing o there.
+  std::vector<uint32_t> look_regions(int o, const std::vector<size_t>& modes, const std::string& none,
+                                     bool away = false);
+
+  Scene& s_;
+  GeoCache& cache_;
+  const BeliefState& bs_;
+  std::string empty_reason_;
+};
+
+}  // namespace hpn::stdlib
