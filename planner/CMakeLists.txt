@@ -1,7 +1,7 @@
 # planner: states, goals, regression, conflicts, heuristics, best-first search, the HPN recursion
 # and the symbolic world. Depends on ir only (worlds plug in through world.h).
 add_library(hpn_planner values.cc state.cc task.cc eval.cc instantiate.cc conflicts.cc
-  instance_cache.cc goal_count_heuristic.cc relaxed_heuristic.cc grounding.cc mutex.cc
+  instance_cache.cc goal_count_heuristic.cc relaxed_heuristic.cc heuristics.cc grounding.cc mutex.cc
   forward_relaxed.cc forward_search.cc landmarks.cc
   action_elimination.cc
   serialize.cc

@@ -2,6 +2,7 @@
 #include "planner/forward_relaxed.h"
 
 #include <algorithm>
+#include <memory>
 
 namespace hpn::planner {
 
@@ -135,11 +136,6 @@ bool ForwardRelaxed::explore(const uint64_t* state) {
 
 double ForwardRelaxed::estimate(const uint64_t* state, std::vector<uint32_t>* preferred) {
   if (preferred) preferred->clear();
-  if (kind_ == HeuristicKind::kGoalCount) {
-    double n = 0;
-    for (uint32_t g : t_.goal) n += !has(state, g);
-    return n;
-  }
   if (!explore(state)) return kInfiniteCost;
   if (kind_ == HeuristicKind::kHff || preferred) {
     double h = relaxed_plan(state, preferred);
@@ -192,6 +188,16 @@ std::vector<uint32_t> ForwardRelaxed::unreachable_goal(const uint64_t* state) {
     if (cost_[g] == kInfiniteCost) out.push_back(g);
   }
   return out;
+}
+
+std::unique_ptr<StateHeuristic> make_hmax_progression(const GroundTask& task, bool unit_costs) {
+  return std::make_unique<ForwardRelaxed>(task, HeuristicKind::kHmax, unit_costs);
+}
+std::unique_ptr<StateHeuristic> make_hadd_progression(const GroundTask& task, bool unit_costs) {
+  return std::make_unique<ForwardRelaxed>(task, HeuristicKind::kHadd, unit_costs);
+}
+std::unique_ptr<StateHeuristic> make_hff_progression(const GroundTask& task, bool unit_costs) {
+  return std::make_unique<ForwardRelaxed>(task, HeuristicKind::kHff, unit_costs);
 }
 
 }  // namespace hpn::planner

@@ -1,5 +1,5 @@
-// The heuristics of the forward search, on a ground task (grounding.h): goal
-// count, and h_max, h_add and h_FF from one relaxed exploration forward from
+// The relaxed heuristics of the forward search, on a ground task
+// (grounding.h): h_max, h_add and h_FF from one relaxed exploration forward from
 // the state (Bonet and Geffner's HSP; Hoffmann and Nebel's FF), which prices
 // every fact at once, Dijkstra-style, and stops once the goal's facts are
 // priced. h_FF's relaxed plan also names the preferred (helpful) actions: its
@@ -15,7 +15,7 @@
 
 namespace hpn::planner {
 
-class ForwardRelaxed {
+class ForwardRelaxed : public StateHeuristic {
  public:
   // With `unit_costs`, every action is priced 1, whatever it costs (for a
   // greedy search, as lama-first's heuristics are: docs/planner.md).
@@ -24,13 +24,13 @@ class ForwardRelaxed {
   // The estimate for the state (a bitset over the task's facts):
   // kInfiniteCost when the goal is unreachable even ignoring what actions
   // undo. With `preferred`, also the relaxed plan's actions applicable in
-  // the state, in ascending order (for goal count: none).
-  double estimate(const uint64_t* state, std::vector<uint32_t>* preferred);
+  // the state, in ascending order.
+  double estimate(const uint64_t* state, std::vector<uint32_t>* preferred) override;
   // The work done so far: facts and actions touched, a deterministic
   // measure of time (about 10^8 a second here).
-  uint64_t work() const { return work_; }
+  uint64_t work() const override { return work_; }
   // The goal's facts the relaxed exploration from the state does not reach.
-  std::vector<uint32_t> unreachable_goal(const uint64_t* state);
+  std::vector<uint32_t> unreachable_goal(const uint64_t* state) override;
 
  private:
   static bool has(const uint64_t* state, uint32_t f) { return (state[f / 64] >> (f % 64)) & 1; }

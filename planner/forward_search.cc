@@ -52,7 +52,7 @@ class ForwardSearch {
         words_((t_.facts.size() + 63) / 64 + 1),  // at least one word, so a state has an address
         // A greedy search's estimates count actions, not their costs, as
         // lama-first's do (measured: flashfill, docs/planner.md).
-        heuristic_(t_, limits.heuristic, limits.search == SearchKind::kGbfs),
+        heuristic_(make_state_heuristic(limits.heuristic, t_, limits.search == SearchKind::kGbfs)),
         slots_(size_t{1} << bits_, kEmpty),
         open_(limits.preferred),
         lm_open_(limits.preferred),
@@ -116,7 +116,7 @@ class ForwardSearch {
     return std::move(result_);
   }
 
-  uint64_t work() const { return heuristic_.work() + scans_; }
+  uint64_t work() const { return heuristic_->work() + scans_; }
   // Whether the search stopped to be restarted with landmarks.
   bool restart() const { return restart_; }
   // Counts on from an earlier search's expansions and successors.
@@ -232,11 +232,11 @@ class ForwardSearch {
     for (uint32_t f = 0; f < t_.facts.size(); ++f) {
       if (t_.initial[f]) scratch_[f / 64] |= uint64_t{1} << (f % 64);
     }
-    double h = heuristic_.estimate(scratch_.data(), nullptr);
+    double h = heuristic_->estimate(scratch_.data(), nullptr);
     if (h == kInfiniteCost) {
       result_.status = PlanStatus::kNoPlan;
       result_.exhaustive = true;
-      for (uint32_t f : heuristic_.unreachable_goal(scratch_.data())) {
+      for (uint32_t f : heuristic_->unreachable_goal(scratch_.data())) {
         result_.explanation.push_back("no sequence of actions from the current state achieves " +
                                       task_.print_lit(Lit::unpack(t_.facts[f])) +
                                       ", even ignoring what actions undo");
@@ -272,7 +272,7 @@ class ForwardSearch {
   // preferred actions); false for a dead end.
   bool evaluate(uint32_t id) {
     Node& n = nodes_[id];
-    n.h = heuristic_.estimate(state(id), limits_.preferred ? &preferred_ : nullptr);
+    n.h = heuristic_->estimate(state(id), limits_.preferred ? &preferred_ : nullptr);
     n.evaluated = true;
     have_preferred_ = true;
     if (n.h == kInfiniteCost) {
@@ -290,7 +290,7 @@ class ForwardSearch {
     ++result_.expansions;
     scans_ +=
         t_.actions.size() / 8;  // an expansion's fixed cost in work units (kImproveWork was set with it)
-    if (limits_.preferred && !have_preferred_) heuristic_.estimate(state(id), &preferred_);
+    if (limits_.preferred && !have_preferred_) heuristic_->estimate(state(id), &preferred_);
     have_preferred_ = false;
     applicable(state(id), &applicable_);
     for (uint32_t a : applicable_) {
@@ -323,7 +323,7 @@ class ForwardSearch {
       }
       double h = nodes_[id].h;
       if (!limits_.lazy_evaluation) {
-        h = heuristic_.estimate(scratch_.data(), nullptr);
+        h = heuristic_->estimate(scratch_.data(), nullptr);
         if (h == kInfiniteCost) {
           ++dead_ends_;
           continue;
@@ -436,7 +436,7 @@ class ForwardSearch {
   std::vector<uint32_t> fired_;       // scratch of apply_conditional(): the conditional effects that happen
   std::vector<uint32_t> atom_facts_;  // scratch of facts_of_atom()
   size_t words_;
-  ForwardRelaxed heuristic_;
+  std::unique_ptr<StateHeuristic> heuristic_;
   std::vector<Node> nodes_;
   // words_ per node, in chunks of kChunkStates: never moved once written
   // (a growing vector's copies took a quarter of depot p10's time), and left

@@ -192,5 +192,37 @@ TEST(Progression, AGreedySearchsEstimatesCountActions) {
   }
 }
 
+// Every heuristic of the registry (heuristics.def) has a progression
+// factory: goal count counts the goal's facts a state lacks and never finds
+// the goal unreachable; the relaxed ones price the same task as ForwardRelaxed.
+TEST(Progression, TheRegistryMakesEveryHeuristicForStates) {
+  GroundTask t;
+  t.facts = {1, 2, 3, 4};  // start, middle, goal, a second goal no action adds
+  t.initial = {true, false, false, false};
+  GroundAction a, b;
+  a.pre = {0};
+  a.add = {1};
+  b.pre = {1};
+  b.add = {2};
+  t.actions = {a, b};
+  t.goal = {2};
+  const uint64_t start[1] = {1}, middle[1] = {3}, done[1] = {7};
+  auto count = make_state_heuristic(HeuristicKind::kGoalCount, t, false);
+  EXPECT_EQ(count->estimate(start, nullptr), 1);
+  EXPECT_EQ(count->estimate(done, nullptr), 0);
+  for (auto h : {HeuristicKind::kHadd, HeuristicKind::kHff, HeuristicKind::kHmax}) {
+    auto made = make_state_heuristic(h, t, false);
+    EXPECT_EQ(made->estimate(start, nullptr), 2) << heuristic_name(h);
+    EXPECT_EQ(made->estimate(middle, nullptr), 1) << heuristic_name(h);
+  }
+  t.goal = {2, 3};
+  count = make_state_heuristic(HeuristicKind::kGoalCount, t, false);
+  EXPECT_EQ(count->estimate(start, nullptr), 2);
+  EXPECT_TRUE(count->unreachable_goal(start).empty());
+  auto add = make_state_heuristic(HeuristicKind::kHadd, t, false);
+  EXPECT_EQ(add->estimate(start, nullptr), kInfiniteCost);
+  EXPECT_EQ(add->unreachable_goal(start), std::vector<uint32_t>{3});
+}
+
 }  // namespace
 }  // namespace hpn::planner

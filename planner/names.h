@@ -1,6 +1,7 @@
 // The one name table of each planner enum a user names (docs/cli.md): the
 // command line's parser, checks and help, the printers and the tests all
-// read these, so a new search, heuristic or direction is one row here.
+// read these, so a new search or direction is one row here (a heuristic's
+// row is in heuristics.def).
 #pragma once
 #include <cstddef>
 #include <string>
@@ -18,10 +19,11 @@ struct Named {
 
 inline constexpr Named<SearchKind> kSearchNames[] = {
     {SearchKind::kAstar, "astar"}, {SearchKind::kWastar, "wastar"}, {SearchKind::kGbfs, "gbfs"}};
-inline constexpr Named<HeuristicKind> kHeuristicNames[] = {{HeuristicKind::kGoalCount, "goal-count"},
-                                                           {HeuristicKind::kHmax, "hmax"},
-                                                           {HeuristicKind::kHadd, "hadd"},
-                                                           {HeuristicKind::kHff, "hff"}};
+inline constexpr Named<HeuristicKind> kHeuristicNames[] = {
+#define HPN_HEURISTIC(id, name, ...) {HeuristicKind::id, name},
+#include "planner/heuristics.def"
+#undef HPN_HEURISTIC
+};
 inline constexpr Named<Direction> kDirectionNames[] = {{Direction::kRegression, "regression"},
                                                        {Direction::kProgression, "progression"}};
 

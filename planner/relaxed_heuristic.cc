@@ -6,8 +6,6 @@
 #include <queue>
 #include <unordered_map>
 
-#include "planner/names.h"
-
 namespace hpn::planner {
 namespace {
 
@@ -255,25 +253,17 @@ std::unique_ptr<Heuristic> make_relaxed_heuristic(RelaxedKind kind, Task& task, 
   return std::make_unique<RelaxedHeuristic>(kind, task, world, levels, root, instances);
 }
 
-bool parse_heuristic(const std::string& name, HeuristicKind* out) {
-  return parse_name(kHeuristicNames, name, out);
+std::unique_ptr<Heuristic> make_hmax_regression(Task& task, World& world, const Levels& levels,
+                                                const Goal& root, InstanceCache& instances) {
+  return make_relaxed_heuristic(RelaxedKind::kMax, task, world, levels, root, instances);
 }
-const char* heuristic_name(HeuristicKind k) { return name_of(kHeuristicNames, k); }
-bool parse_search(const std::string& name, SearchKind* out) { return parse_name(kSearchNames, name, out); }
-const char* search_name(SearchKind k) { return name_of(kSearchNames, k); }
-
-std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, Task& task, World& world, const Levels& levels,
-                                          const Goal& root, InstanceCache& instances) {
-  switch (kind) {
-    case HeuristicKind::kGoalCount: return make_goal_count_heuristic(task, world);
-    case HeuristicKind::kHmax:
-      return make_relaxed_heuristic(RelaxedKind::kMax, task, world, levels, root, instances);
-    case HeuristicKind::kHadd:
-      return make_relaxed_heuristic(RelaxedKind::kAdd, task, world, levels, root, instances);
-    case HeuristicKind::kHff:
-      return make_relaxed_heuristic(RelaxedKind::kFF, task, world, levels, root, instances);
-  }
-  return make_goal_count_heuristic(task, world);
+std::unique_ptr<Heuristic> make_hadd_regression(Task& task, World& world, const Levels& levels,
+                                                const Goal& root, InstanceCache& instances) {
+  return make_relaxed_heuristic(RelaxedKind::kAdd, task, world, levels, root, instances);
+}
+std::unique_ptr<Heuristic> make_hff_regression(Task& task, World& world, const Levels& levels,
+                                               const Goal& root, InstanceCache& instances) {
+  return make_relaxed_heuristic(RelaxedKind::kFF, task, world, levels, root, instances);
 }
 
 }  // namespace hpn::planner
