@@ -8,6 +8,7 @@
 
 #include "planner/conflicts.h"
 #include "planner/mutex.h"
+#include "planner/node_index.h"
 #include "planner/open_lists.h"
 #include "planner/search.h"
 
@@ -57,68 +58,6 @@ struct Node {
   void goal(Goal* out) const { out->assign_canonical(lits, n_lits, hash); }
 };
 
-struct OpenEntry {
-  double f;
-  double h;
-  uint32_t id;
-  bool rest = false;  // the second half of a node's expansion (see expand)
-  bool operator>(const OpenEntry& o) const {
-    if (f != o.f) return f > o.f;
-    if (rest != o.rest) return rest;
-    if (h != o.h) return h > o.h;
-    return id > o.id;
-  }
-};
-
-// The best node of each goal seen: open addressing with linear probing over
-// (32 bits of hash, node id) pairs, 8 bytes a slot, so a probe touches one
-// array and a goal's literals are compared only when the hashes agree. A
-// goal is stored once, in its node; a cheaper path to it overwrites the
-// slot's id. Never erased.
-class GoalIndex {
- public:
-  static constexpr uint32_t kEmpty = UINT32_MAX;
-  struct Slot {
-    uint32_t tag = 0;  // the hash's low 32 bits
-    uint32_t id = kEmpty;
-  };
-  explicit GoalIndex(const std::deque<Node>& nodes) : nodes_(nodes), slots_(size_t{1} << bits_) {}
-
-  // The slot holding g's node, or the empty slot where g would go.
-  Slot& slot(const Goal& g) {
-    size_t mask = slots_.size() - 1;
-    for (size_t i = start(g.hash());; i = (i + 1) & mask) {
-      Slot& s = slots_[i];
-      if (s.id == kEmpty || (s.tag == static_cast<uint32_t>(g.hash()) && nodes_[s.id].same_goal(g))) return s;
-    }
-  }
-  // Fills an empty slot returned by slot(); may grow, invalidating slots.
-  void fill(Slot& s, const Goal& g, uint32_t id) {
-    s.tag = static_cast<uint32_t>(g.hash());
-    s.id = id;
-    if (++count_ * 2 > slots_.size()) grow();
-  }
-
- private:
-  size_t start(uint64_t h) const { return static_cast<size_t>((h * 0x9E3779B97F4A7C15ull) >> (64 - bits_)); }
-  void grow() {
-    std::vector<Slot> old(size_t{1} << ++bits_);
-    old.swap(slots_);
-    size_t mask = slots_.size() - 1;
-    for (const Slot& s : old) {
-      if (s.id == kEmpty) continue;
-      size_t i = start(nodes_[s.id].hash);
-      while (slots_[i].id != kEmpty) i = (i + 1) & mask;
-      slots_[i] = s;
-    }
-  }
-
-  const std::deque<Node>& nodes_;
-  unsigned bits_ = 10;
-  std::vector<Slot> slots_;
-  size_t count_ = 0;
-};
-
 constexpr uint32_t kNoParent = UINT32_MAX;
 
 class EagerSearch {
@@ -134,7 +73,7 @@ class EagerSearch {
         conflicts_(task, world, levels.flat),
         heuristic_(make_heuristic(limits.heuristic, task, world, levels, root, cache_)),
         mutexes_(task, world, levels, root, cache_, limits.mutexes),
-        best_(nodes_),
+        best_(10),
         open_(limits.preferred),
         root_unified_(root.size(), false),
         calls_seen_(task.world_calls()),
@@ -157,8 +96,13 @@ class EagerSearch {
   }
 
  private:
-  double f_of(double g, double h) const {
-    return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h;
+  double f_of(double g, double h) const { return priority(limits_.search, limits_.weight, g, h); }
+  // The index's questions: is node id's goal g, and the hash of node id's goal.
+  auto same_as(const Goal& g) const {
+    return [this, &g](uint32_t id) { return nodes_[id].same_goal(g); };
+  }
+  auto rehash() const {
+    return [this](uint32_t id) { return nodes_[id].hash; };
   }
 
   // Every estimate is 0 on a goal that holds, so only those are checked.
@@ -191,7 +135,7 @@ class EagerSearch {
     }
     double h = heuristic_->estimate(root_);
     uint32_t id = add_node(root_, 0, h, satisfied(root_, h), kNoParent, {}, {});
-    best_.fill(best_.slot(root_), root_, id);
+    best_.fill(best_.slot(root_.hash(), same_as(root_)), root_.hash(), id, rehash());
     push(id, false);
     return true;
   }
@@ -331,9 +275,9 @@ class EagerSearch {
     }
     double ng = nodes_[parent].g + s.cost;
     if (penalised_) ng += limits_.penalties->of(s);
-    GoalIndex::Slot& slot = best_.slot(pre_);
+    NodeIndex::Slot& slot = best_.slot(pre_.hash(), same_as(pre_));
     uint32_t nid;
-    if (slot.id != GoalIndex::kEmpty) {
+    if (slot.id != NodeIndex::kEmpty) {
       // A goal seen before (so consistent): kept unless this path is cheaper.
       Node& old = nodes_[slot.id];
       if (old.satisfied) ng += first_penalty(s);
@@ -366,7 +310,7 @@ class EagerSearch {
       bool sat = satisfied(pre_, h);
       if (sat) ng += first_penalty(s);
       nid = add_node(pre_, ng, h, sat, parent, op, s.env);
-      best_.fill(slot, pre_, nid);
+      best_.fill(slot, pre_.hash(), nid, rehash());
     }
     ++result_.generated;
     push(nid, limits_.preferred && heuristic_->helpful(lit, s));
@@ -454,7 +398,7 @@ class EagerSearch {
   std::deque<Node> nodes_;  // stable references while it grows
   Arena<uint64_t> goal_arena_;
   Arena<ValueId> env_arena_;
-  GoalIndex best_;
+  NodeIndex best_;             // the best node of each goal seen
   OpenLists<OpenEntry> open_;  // every node; the successors through helpful operators
   std::vector<bool> root_unified_;
   uint64_t clock_tick_ = 0, calls_seen_;

@@ -153,6 +153,29 @@ ValueId Evaluator::arith(const ir::Expr& e, ValueId a, ValueId b) {
   return task_.values.real(r);
 }
 
+namespace {
+// The operators Evaluator::binary computes.
+bool binary_kind(ExprKind k) {
+  switch (k) {
+    case ExprKind::kEq:
+    case ExprKind::kNe:
+    case ExprKind::kLt:
+    case ExprKind::kLe:
+    case ExprKind::kGt:
+    case ExprKind::kGe:
+    case ExprKind::kIn:
+    case ExprKind::kNotIn:
+    case ExprKind::kUnion:
+    case ExprKind::kDiff:
+    case ExprKind::kAdd:
+    case ExprKind::kSub:
+    case ExprKind::kMul:
+    case ExprKind::kDiv: return true;
+    default: return false;
+  }
+}
+}  // namespace
+
 ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
   switch (e.kind) {
     case ExprKind::kVar:
@@ -164,54 +187,10 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
     case ExprKind::kStart: return task_.values.state(flat_start_);
     case ExprKind::kGoal: return task_.values.intern(Value::of(VKind::kGoal));
     case ExprKind::kHome: return world_.home();
-    case ExprKind::kCall: {
-      std::vector<ValueId> args;
-      for (const auto& k : e.kids) {
-        ValueId v = eval(k, env);
-        if (v == kNoValue) return kNoValue;
-        args.push_back(v);
-      }
-      const auto& sig = task_.module.builtins[e.ref];
-      if (sig.kind == ir::BuiltinKind::kTest) {
-        ValueId v = world_.test(ir::BuiltinId(e.ref), args);
-        return v == kNoValue ? fail("test '" + sig.name + "' could not be evaluated") : v;
-      }
-      CallResult r = task_.call(ir::BuiltinId(e.ref), args, world_);
-      if (!r.ok) return fail(sig.name + ": " + r.error);
-      not_applicable_ = r.not_applicable && task_.values.get(r.value).elems.empty();
-      if (!r.note.empty() && task_.values.get(r.value).elems.empty()) {
-        std::string call = sig.name + "(";
-        for (size_t i = 0; i < args.size(); ++i) call += (i ? ", " : "") + task_.print(args[i]);
-        empty_note_ = call + ") returned nothing: " + r.note;
-      }
-      return r.value;
-    }
+    case ExprKind::kCall: return call(e, env);
     case ExprKind::kObjects: return task_.objects_of(ir::TypeId(e.ref));
-    case ExprKind::kSetLit: {
-      std::vector<ValueId> elems;
-      for (const auto& k : e.kids) {
-        ValueId v = eval(k, env);
-        if (v == kNoValue) return kNoValue;
-        elems.push_back(v);
-      }
-      return task_.values.set(std::move(elems));
-    }
-    case ExprKind::kCandidates: {
-      std::vector<ValueId> elems;
-      for (const auto& k : e.kids) {
-        ValueId v = eval(k, env);
-        if (v == kNoValue) return kNoValue;
-        const Value& x = task_.values.get(v);
-        if (x.kind == VKind::kSeq || x.kind == VKind::kSet) {
-          for (ValueId el : x.elems) {
-            if (el != kNothing) elems.push_back(el);
-          }
-        } else if (v != kNothing) {
-          elems.push_back(v);
-        }
-      }
-      return task_.values.seq(std::move(elems));
-    }
+    case ExprKind::kSetLit: return elements(e, env, false);
+    case ExprKind::kCandidates: return elements(e, env, true);
     case ExprKind::kCompr: return compr(e, env);
     case ExprKind::kAnd:
     case ExprKind::kOr: {
@@ -241,51 +220,99 @@ ValueId Evaluator::eval(const ir::Expr& e, std::vector<ValueId>& env) {
     if (a == kNoValue) return a;
     ValueId b = eval(e.kids[1], env);
     if (b == kNoValue) return b;
-    const ValueTable& vt = task_.values;
-    switch (e.kind) {
-      case ExprKind::kEq: return vt.boolean(vt.equal(a, b));
-      case ExprKind::kNe: return vt.boolean(!vt.equal(a, b));
-      case ExprKind::kLt:
-      case ExprKind::kLe:
-      case ExprKind::kGt:
-      case ExprKind::kGe: {
-        if (!vt.is_numeric(a) || !vt.is_numeric(b)) return fail("comparison of non-numbers");
-        double p = vt.number(a), q = vt.number(b);
-        bool r = e.kind == ExprKind::kLt   ? p < q
-                 : e.kind == ExprKind::kLe ? p <= q
-                 : e.kind == ExprKind::kGt ? p > q
-                                           : p >= q;
-        return vt.boolean(r);
-      }
-      case ExprKind::kIn:
-      case ExprKind::kNotIn: {
-        const Value& s = vt.get(b);
-        bool found = false;
-        for (ValueId x : s.elems) found = found || vt.equal(x, a);
-        return vt.boolean(found == (e.kind == ExprKind::kIn));
-      }
-      case ExprKind::kUnion:
-      case ExprKind::kDiff: {
-        std::vector<ValueId> out;
-        const auto& xs = vt.get(a).elems;
-        const auto& ys = vt.get(b).elems;
-        for (ValueId x : xs) {
-          bool in_y = false;
-          for (ValueId y : ys) in_y = in_y || y == x;
-          if (e.kind == ExprKind::kUnion || !in_y) out.push_back(x);
-        }
-        if (e.kind == ExprKind::kUnion) out.insert(out.end(), ys.begin(), ys.end());
-        return task_.values.set(std::move(out));
-      }
-      case ExprKind::kAdd:
-      case ExprKind::kSub:
-      case ExprKind::kMul:
-      case ExprKind::kDiv: return arith(e, a, b);
-      default: break;
-    }
+    if (binary_kind(e.kind)) return binary(e, a, b);
   }
   ValueId c = constant_value(task_, e);
   return c == kNoValue ? fail(std::string("cannot evaluate ") + ir::expr_kind_name(e.kind)) : c;
+}
+
+ValueId Evaluator::call(const ir::Expr& e, std::vector<ValueId>& env) {
+  std::vector<ValueId> args;
+  for (const auto& k : e.kids) {
+    ValueId v = eval(k, env);
+    if (v == kNoValue) return kNoValue;
+    args.push_back(v);
+  }
+  const auto& sig = task_.module.builtins[e.ref];
+  if (sig.kind == ir::BuiltinKind::kTest) {
+    ValueId v = world_.test(ir::BuiltinId(e.ref), args);
+    return v == kNoValue ? fail("test '" + sig.name + "' could not be evaluated") : v;
+  }
+  CallResult r = task_.call(ir::BuiltinId(e.ref), args, world_);
+  if (!r.ok) return fail(sig.name + ": " + r.error);
+  not_applicable_ = r.not_applicable && task_.values.get(r.value).elems.empty();
+  if (!r.note.empty() && task_.values.get(r.value).elems.empty()) {
+    std::string text = sig.name + "(";
+    for (size_t i = 0; i < args.size(); ++i) text += (i ? ", " : "") + task_.print(args[i]);
+    empty_note_ = text + ") returned nothing: " + r.note;
+  }
+  return r.value;
+}
+
+ValueId Evaluator::elements(const ir::Expr& e, std::vector<ValueId>& env, bool candidates) {
+  std::vector<ValueId> elems;
+  for (const auto& k : e.kids) {
+    ValueId v = eval(k, env);
+    if (v == kNoValue) return kNoValue;
+    const Value& x = task_.values.get(v);
+    if (!candidates) {
+      elems.push_back(v);
+    } else if (x.kind == VKind::kSeq || x.kind == VKind::kSet) {
+      // A candidate list flattens sequences and sets and drops `nothing`.
+      for (ValueId el : x.elems) {
+        if (el != kNothing) elems.push_back(el);
+      }
+    } else if (v != kNothing) {
+      elems.push_back(v);
+    }
+  }
+  return candidates ? task_.values.seq(std::move(elems)) : task_.values.set(std::move(elems));
+}
+
+ValueId Evaluator::binary(const ir::Expr& e, ValueId a, ValueId b) {
+  const ValueTable& vt = task_.values;
+  switch (e.kind) {
+    case ExprKind::kEq: return vt.boolean(vt.equal(a, b));
+    case ExprKind::kNe: return vt.boolean(!vt.equal(a, b));
+    case ExprKind::kLt:
+    case ExprKind::kLe:
+    case ExprKind::kGt:
+    case ExprKind::kGe: {
+      if (!vt.is_numeric(a) || !vt.is_numeric(b)) return fail("comparison of non-numbers");
+      double p = vt.number(a), q = vt.number(b);
+      bool r = e.kind == ExprKind::kLt   ? p < q
+               : e.kind == ExprKind::kLe ? p <= q
+               : e.kind == ExprKind::kGt ? p > q
+                                         : p >= q;
+      return vt.boolean(r);
+    }
+    case ExprKind::kIn:
+    case ExprKind::kNotIn: {
+      const Value& s = vt.get(b);
+      bool found = false;
+      for (ValueId x : s.elems) found = found || vt.equal(x, a);
+      return vt.boolean(found == (e.kind == ExprKind::kIn));
+    }
+    case ExprKind::kUnion:
+    case ExprKind::kDiff: {
+      std::vector<ValueId> out;
+      const auto& xs = vt.get(a).elems;
+      const auto& ys = vt.get(b).elems;
+      for (ValueId x : xs) {
+        bool in_y = false;
+        for (ValueId y : ys) in_y = in_y || y == x;
+        if (e.kind == ExprKind::kUnion || !in_y) out.push_back(x);
+      }
+      if (e.kind == ExprKind::kUnion) out.insert(out.end(), ys.begin(), ys.end());
+      return task_.values.set(std::move(out));
+    }
+    case ExprKind::kAdd:
+    case ExprKind::kSub:
+    case ExprKind::kMul:
+    case ExprKind::kDiv: return arith(e, a, b);
+    default: break;
+  }
+  return kNoValue;  // not reached: binary_kind(e.kind)
 }
 
 }  // namespace hpn::planner

@@ -33,6 +33,12 @@ class Evaluator {
  private:
   ValueId fail(std::string why);
   ValueId compr(const ir::Expr& e, std::vector<ValueId>& env);
+  // A built-in's call (a test asks the world; a function or suggester goes
+  // through the task's memo); a set literal or a candidate list (which
+  // flattens sequences and drops `nothing`); a binary operator on values.
+  ValueId call(const ir::Expr& e, std::vector<ValueId>& env);
+  ValueId elements(const ir::Expr& e, std::vector<ValueId>& env, bool candidates);
+  ValueId binary(const ir::Expr& e, ValueId a, ValueId b);
   ValueId known_arg(const ir::Expr& e, size_t i, const std::vector<ValueId>& env) const;
   ValueId arith(const ir::Expr& e, ValueId a, ValueId b);
   bool match(const ir::Expr& pat, ValueId v, std::vector<ValueId>& env, std::vector<uint32_t>* bound);

@@ -15,6 +15,7 @@
 
 #include "planner/forward_relaxed.h"
 #include "planner/landmarks.h"
+#include "planner/node_index.h"
 #include "planner/open_lists.h"
 #include "planner/search.h"
 
@@ -53,7 +54,7 @@ class ForwardSearch {
         // A greedy search's estimates count actions, not their costs, as
         // lama-first's do (measured: flashfill, docs/planner.md).
         heuristic_(make_state_heuristic(limits.heuristic, t_, limits.search == SearchKind::kGbfs)),
-        slots_(size_t{1} << bits_, kEmpty),
+        index_(12),
         open_(limits.preferred),
         lm_open_(limits.preferred),
         scratch_(words_, 0) {
@@ -135,17 +136,6 @@ class ForwardSearch {
     bool expanded;
     bool evaluated;  // h is the node's own
   };
-  struct OpenEntry {
-    double f;
-    double h;
-    uint32_t id;
-    bool operator>(const OpenEntry& o) const {
-      if (f != o.f) return f > o.f;
-      if (h != o.h) return h > o.h;
-      return id > o.id;
-    }
-  };
-  static constexpr uint32_t kEmpty = UINT32_MAX;
 
   const uint64_t* state(uint32_t id) const {
     return &states_[id / kChunkStates][static_cast<size_t>(id % kChunkStates) * words_];
@@ -154,29 +144,19 @@ class ForwardSearch {
   bool goal_holds(const uint64_t* s) const {
     return std::all_of(t_.goal.begin(), t_.goal.end(), [&](uint32_t f) { return has(s, f); });
   }
-  double f_of(double g, double h) const {
-    return limits_.search == SearchKind::kGbfs ? h : g + limits_.weight * h;
-  }
+  double f_of(double g, double h) const { return priority(limits_.search, limits_.weight, g, h); }
   static size_t hash_of(const uint64_t* s, size_t n) {
     size_t h = 0x9E3779B97F4A7C15ull;
     for (size_t i = 0; i < n; ++i) h = (h ^ s[i]) * 0xBF58476D1CE4E5B9ull;
     return h ^ (h >> 31);
   }
 
-  // The slot of the state's node, or the empty slot where it would go.
-  uint32_t& slot(const uint64_t* s, size_t hash) {
-    size_t mask = slots_.size() - 1;
-    for (size_t i = hash & mask;; i = (i + 1) & mask) {
-      uint32_t id = slots_[i];
-      if (id == kEmpty || std::equal(s, s + words_, state(id))) return slots_[i];
-    }
+  // The index's questions: is node id's state s, and the hash of node id's state.
+  auto same_as(const uint64_t* s) const {
+    return [this, s](uint32_t id) { return std::equal(s, s + words_, state(id)); };
   }
-  void grow() {
-    std::vector<uint32_t> old(slots_.size() * 2, kEmpty);
-    old.swap(slots_);
-    for (uint32_t id : old) {
-      if (id != kEmpty) slot(state(id), hash_of(state(id), words_)) = id;
-    }
+  auto rehash() const {
+    return [this](uint32_t id) { return hash_of(state(id), words_); };
   }
 
   uint32_t add_node(const uint64_t* s, double g, double h, uint32_t parent, uint32_t action) {
@@ -245,8 +225,8 @@ class ForwardSearch {
     }
     uint32_t id = add_node(scratch_.data(), 0, h, kRoot, 0);
     nodes_[id].evaluated = true;
-    slot(state(id), hash_of(state(id), words_)) = id;
-    ++count_;
+    size_t hash = hash_of(state(id), words_);
+    index_.fill(index_.slot(hash, same_as(state(id))), hash, id, rehash());
     push(id, false);
     return true;
   }
@@ -310,15 +290,16 @@ class ForwardSearch {
       if (g >= cost_bound_) continue;  // no cheaper than the plan to improve on
       bool preferred = limits_.preferred && std::binary_search(preferred_.begin(), preferred_.end(), a);
       size_t hash = hash_of(scratch_.data(), words_);
-      uint32_t& at = slot(scratch_.data(), hash);
-      if (at != kEmpty) {
-        Node& old = nodes_[at];
+      NodeIndex::Slot& at = index_.slot(hash, same_as(scratch_.data()));
+      if (at.id != NodeIndex::kEmpty) {
+        uint32_t seen = at.id;
+        Node& old = nodes_[seen];
         if (limits_.search == SearchKind::kGbfs || old.g <= g) continue;
         old.g = g;  // reopened through a cheaper path
         old.parent = id;
         old.action = a;
         old.expanded = false;
-        push(at, preferred);
+        push(seen, preferred);
         continue;
       }
       double h = nodes_[id].h;
@@ -330,10 +311,9 @@ class ForwardSearch {
         }
       }
       uint32_t nid = add_node(scratch_.data(), g, h, id, a);
-      at = nid;
       ++result_.generated;
       push(nid, preferred);
-      if (++count_ * 2 > slots_.size()) grow();
+      index_.fill(at, hash, nid, rehash());
     }
   }
 
@@ -444,9 +424,7 @@ class ForwardSearch {
   // (zeroing one chunk of 60,000-fact states took 40 ms).
   static constexpr uint32_t kChunkStates = 4096;
   std::vector<std::unique_ptr<uint64_t[]>> states_;
-  unsigned bits_ = 12;
-  std::vector<uint32_t> slots_;  // node ids by state hash, linear probing
-  size_t count_ = 0;
+  NodeIndex index_;            // node ids by state
   OpenLists<OpenEntry> open_;  // every node; the successors through preferred actions
   // The work after which the search stops for a restart with landmarks
   // (UINT64_MAX: never); null without landmarks, or where there are none.
@@ -494,20 +472,12 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
   uint64_t budget = std::min(limits.improve_work, kImproveRatio * first->work());
   if (out->status != PlanStatus::kFound || first->work() >= budget) return true;
   // A cheaper plan, sought on what is left of the improvement's budget.
-  SearchLimits better = limits;
-  better.search = SearchKind::kWastar;
-  better.weight = kImproveWeight;
+  SearchLimits better = restaged(limits, SearchKind::kWastar, limits.heuristic, kImproveWeight);
   better.landmarks = false;
   ForwardSearch second(task, inst, root, levels, better, ground_task, out->cost, budget - first->work());
   PlanResult q = second.run();
-  q.expansions += out->expansions;
-  q.generated += out->generated;
-  if (q.status == PlanStatus::kFound) {
-    *out = std::move(q);
-  } else {
-    out->expansions = q.expansions;
-    out->generated = q.generated;
-  }
+  bool cheaper = q.status == PlanStatus::kFound;
+  fold_stage(out, std::move(q), cheaper);
   return true;
 }
 

@@ -19,24 +19,18 @@ PlanResult FramePlanner::search(const Goal& goal, const Levels& levels, const Se
   uint64_t spent = 0;
   bool ran = false;
   for (size_t i = 0; i <= stages.size(); ++i) {
-    SearchLimits stage = limits;
-    if (i > 0) {
-      stage.search = stages[i - 1]->search;
-      stage.heuristic = stages[i - 1]->heuristic;
-      stage.weight = stages[i - 1]->weight;
-    }
+    SearchLimits stage =
+        i == 0 ? limits
+               : restaged(limits, stages[i - 1]->search, stages[i - 1]->heuristic, stages[i - 1]->weight);
     uint64_t until = i < stages.size() ? stages[i]->after : limits.max_expansions;
     // The last stage runs at least once: with no budget at all
     // (--max-expansions 0) the search itself says so, or that the goal holds.
     if (until <= spent && (ran || i < stages.size())) continue;
     bool last = until >= limits.max_expansions;
     stage.max_expansions = std::min(until, limits.max_expansions) - spent;
-    PlanResult p = planner::plan(task_, world_, goal, levels, stage);
+    fold_stage(&total, planner::plan(task_, world_, goal, levels, stage));
     ran = true;
-    p.expansions += total.expansions;
-    p.generated += total.generated;
-    spent = p.expansions;
-    total = std::move(p);
+    spent = total.expansions;
     if (total.status != PlanStatus::kExpansionLimit || last) break;
   }
   return total;

@@ -46,13 +46,8 @@ bool PostProcessor::peephole(const Goal& goal, const Levels& alpha, const Search
     // A* (w = 1.5) on h_FF, which finds a short flat plan where A* on goal
     // count spends the budget on a plateau (9 blocks: 30,407 expansions
     // against 2,690, for 20 steps where the optimum is 18).
-    SearchLimits informed = budget;
-    informed.search = SearchKind::kWastar;
-    informed.heuristic = HeuristicKind::kHff;
-    informed.weight = kPeepholeWeight;
-    PlanResult r = plan(task_, world_, goal, flat, informed);
-    r.expansions += q.expansions;
-    q = std::move(r);
+    SearchLimits informed = restaged(budget, SearchKind::kWastar, HeuristicKind::kHff, kPeepholeWeight);
+    fold_stage(&q, plan(task_, world_, goal, flat, informed));
   }
   PeepholeStats& ps = stats_.peephole;
   ++ps.plans;

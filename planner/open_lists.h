@@ -1,5 +1,5 @@
-// The open lists of both searches: binary heaps of entries (smallest
-// first), one for every node and one for the successors through helpful or
+// The open lists of both searches: binary heaps of entries (OpenEntry,
+// smallest first), one for every node and one for the successors through helpful or
 // preferred operators, served in turn; each time the best h improves the
 // second gets kBoost turns ahead (LAMA's boost; measured forward: a boost of
 // 0 or 100 left 5 and 3 IPC instances slower than lama-first).
@@ -12,6 +12,28 @@
 #include "planner/heuristic.h"
 
 namespace hpn::planner {
+
+// An entry of either search's open lists, smallest first: by f, then the
+// first half of a node's expansion before its rest (regression's partial
+// expansion, eager_search.cc), then by the smaller h, then by the earlier
+// node, so the same input always gives the same order.
+struct OpenEntry {
+  double f;
+  double h;
+  uint32_t id;
+  bool rest = false;  // the second half of a node's expansion
+  bool operator>(const OpenEntry& o) const {
+    if (f != o.f) return f > o.f;
+    if (rest != o.rest) return rest;
+    if (h != o.h) return h > o.h;
+    return id > o.id;
+  }
+};
+
+// A node's f: g + w·h for A* and weighted A*, h alone for greedy search.
+inline double priority(SearchKind search, double weight, double g, double h) {
+  return search == SearchKind::kGbfs ? h : g + weight * h;
+}
 
 template <class Entry>
 class OpenLists {

@@ -197,6 +197,25 @@ void timed_out_is_no_verdict(const Task& task, PlanResult* r) {
 
 }  // namespace
 
+SearchLimits restaged(const SearchLimits& base, SearchKind search, HeuristicKind heuristic, double weight) {
+  SearchLimits out = base;
+  out.search = search;
+  out.heuristic = heuristic;
+  out.weight = weight;
+  return out;
+}
+
+void fold_stage(PlanResult* run, PlanResult stage, bool adopt) {
+  stage.expansions += run->expansions;
+  stage.generated += run->generated;
+  if (adopt) {
+    *run = std::move(stage);
+  } else {
+    run->expansions = stage.expansions;
+    run->generated = stage.generated;
+  }
+}
+
 PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels,
                 const SearchLimits& limits) {
   const auto previous = task.state.deadline;
@@ -216,14 +235,13 @@ PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels
   PlanResult c = plan_once(task, world, root, levels, exact);
   task.state.deadline = previous;
   timed_out_is_no_verdict(task, &c);
-  c.expansions += r.expansions;
-  c.generated += r.generated;
-  const char* note = c.status == PlanStatus::kNoPlan
+  fold_stage(&r, std::move(c));
+  const char* note = r.status == PlanStatus::kNoPlan
                          ? "the dead-end test's verdict was confirmed by a search without it"
                          : "the dead-end test found no plan, which a search without it did not confirm:";
-  c.explanation.insert(c.explanation.begin(), note);
-  say_how_searched(&c);
-  return c;
+  r.explanation.insert(r.explanation.begin(), note);
+  say_how_searched(&r);
+  return r;
 }
 
 }  // namespace hpn::planner

@@ -146,6 +146,17 @@ struct PlanResult {
 
 PlanResult plan(Task& task, World& world, const Goal& root, const Levels& levels, const SearchLimits& limits);
 
+// Iterated search: one search after another, each a stage (HPN's fallback
+// stages, hpn_plan.cc; the dead-end test's confirmation, search.cc; the
+// peephole's second try, hpn_postprocess.cc; progression's improvement,
+// forward_search.cc). A stage's limits are `base` with another search,
+// heuristic and weight.
+SearchLimits restaged(const SearchLimits& base, SearchKind search, HeuristicKind heuristic, double weight);
+// Folds a stage's result into the run's so far: the stage's counts include
+// every stage before it, and its result replaces the run's when `adopt`
+// (else the run keeps its own result, with the counts).
+void fold_stage(PlanResult* run, PlanResult stage, bool adopt = true);
+
 // The two searches behind plan(). progression_plan() is false, leaving *out
 // alone, when the task does not ground (grounding.h).
 PlanResult regression_plan(Task& task, World& world, const Goal& root, const Levels& levels,

@@ -29,7 +29,6 @@ class BeliefState {
   bool build(const WorldOptions& options, std::vector<WorldIssue>* issues);
 
   const Belief* belief() const { return belief_.get(); }
-  Belief* belief() { return belief_.get(); }
   const std::vector<BodyBelief>& beliefs() const { return beliefs_; }
   const std::vector<Pose2>& truth() const { return truth_; }
   const std::vector<Detection>& detections() const { return last_detections_; }  // of the last look
