@@ -439,6 +439,62 @@ ir::Expr Lowerer::lower_binary(const ast::Expr& e, Scope& s) {
   return out;
 }
 
+// `start`, `goal` and `home`: what the planner or the world knows, never
+// a problem's constant.
+ir::Expr Lowerer::lower_context(const ast::Expr& e, Scope& s) {
+  ir::Expr out;
+  out.loc = e.loc;
+  if (s.mode == Scope::kProblem) {
+    diags_.report(DiagKind::NotConstant, e.loc,
+                  {"init and goal", e.kind == ast::ExprKind::kStart  ? "start"
+                                    : e.kind == ast::ExprKind::kGoal ? "goal"
+                                                                     : "home"});
+    out.kind = ExprKind::kNothing;
+    out.type = t_unknown_;
+    return out;
+  }
+  out.kind = e.kind == ast::ExprKind::kStart  ? ExprKind::kStart
+             : e.kind == ast::ExprKind::kGoal ? ExprKind::kGoal
+                                              : ExprKind::kHome;
+  out.type = e.kind == ast::ExprKind::kStart ? t_state_ : e.kind == ast::ExprKind::kGoal ? t_goal_ : t_pose_;
+  return out;
+}
+
+ir::Expr Lowerer::lower_objects(const ast::Expr& e) {
+  ir::Expr out;
+  out.loc = e.loc;
+  const GlobalName* g = global(e.name);
+  if (!g || g->kind != GlobalName::kType) {
+    diags_.report(DiagKind::UnknownType, e.name_loc,
+                  {e.name, did_you_mean(e.name, names_of(GlobalName::kType))});
+    out.kind = ExprKind::kSetLit;
+    out.type = m_.types.set_of(t_unknown_);
+    return out;
+  }
+  out.kind = ExprKind::kObjects;
+  out.ref = g->index;
+  out.type = m_.types.set_of(entity_type(g->index));
+  return out;
+}
+
+ir::Expr Lowerer::lower_set_literal(const ast::Expr& e, Scope& s) {
+  ir::Expr out;
+  out.loc = e.loc;
+  out.kind = ExprKind::kSetLit;
+  ir::TypeRef elem = t_unknown_;
+  for (const auto& k : e.kids) {
+    ir::Expr x = lower_expr(*k, s);
+    if (m_.types.kind(elem) == TypeKind::kUnknown)
+      elem = x.type;
+    else if (!ir::comparable(m_.types, th_, x.type, elem)) {
+      diags_.report(DiagKind::TypeMismatch, x.loc, {"set element", tname(elem), tname(x.type)});
+    }
+    out.kids.push_back(std::move(x));
+  }
+  out.type = m_.types.set_of(elem);
+  return out;
+}
+
 ir::Expr Lowerer::lower_expr(const ast::Expr& e, Scope& s) {
   ir::Expr out;
   out.loc = e.loc;
@@ -471,53 +527,10 @@ ir::Expr Lowerer::lower_expr(const ast::Expr& e, Scope& s) {
       return out;
     case ast::ExprKind::kStart:
     case ast::ExprKind::kGoal:
-    case ast::ExprKind::kHome:
-      if (s.mode == Scope::kProblem) {
-        diags_.report(DiagKind::NotConstant, e.loc,
-                      {"init and goal", e.kind == ast::ExprKind::kStart  ? "start"
-                                        : e.kind == ast::ExprKind::kGoal ? "goal"
-                                                                         : "home"});
-        out.kind = ExprKind::kNothing;
-        out.type = t_unknown_;
-        return out;
-      }
-      out.kind = e.kind == ast::ExprKind::kStart  ? ExprKind::kStart
-                 : e.kind == ast::ExprKind::kGoal ? ExprKind::kGoal
-                                                  : ExprKind::kHome;
-      out.type = e.kind == ast::ExprKind::kStart  ? t_state_
-                 : e.kind == ast::ExprKind::kGoal ? t_goal_
-                                                  : t_pose_;
-      return out;
+    case ast::ExprKind::kHome: return lower_context(e, s);
     case ast::ExprKind::kCall: return lower_call(e, s);
-    case ast::ExprKind::kObjects: {
-      const GlobalName* g = global(e.name);
-      if (!g || g->kind != GlobalName::kType) {
-        diags_.report(DiagKind::UnknownType, e.name_loc,
-                      {e.name, did_you_mean(e.name, names_of(GlobalName::kType))});
-        out.kind = ExprKind::kSetLit;
-        out.type = m_.types.set_of(t_unknown_);
-        return out;
-      }
-      out.kind = ExprKind::kObjects;
-      out.ref = g->index;
-      out.type = m_.types.set_of(entity_type(g->index));
-      return out;
-    }
-    case ast::ExprKind::kSetLit: {
-      out.kind = ExprKind::kSetLit;
-      ir::TypeRef elem = t_unknown_;
-      for (const auto& k : e.kids) {
-        ir::Expr x = lower_expr(*k, s);
-        if (m_.types.kind(elem) == TypeKind::kUnknown)
-          elem = x.type;
-        else if (!ir::comparable(m_.types, th_, x.type, elem)) {
-          diags_.report(DiagKind::TypeMismatch, x.loc, {"set element", tname(elem), tname(x.type)});
-        }
-        out.kids.push_back(std::move(x));
-      }
-      out.type = m_.types.set_of(elem);
-      return out;
-    }
+    case ast::ExprKind::kObjects: return lower_objects(e);
+    case ast::ExprKind::kSetLit: return lower_set_literal(e, s);
     case ast::ExprKind::kCandidates: return lower_candidates(e, s);
     case ast::ExprKind::kCompr: return lower_compr(e, s);
     case ast::ExprKind::kBinary: return lower_binary(e, s);

@@ -78,6 +78,9 @@ class Lowerer {
   ir::Expr lower_binary(const ast::Expr& e, Scope& s);
   void lower_set_op(bool add, const ir::Expr& a, const ir::Expr& b, ir::SourceLoc loc, ir::Expr* out);
   ir::Expr lower_candidates(const ast::Expr& e, Scope& s);
+  ir::Expr lower_context(const ast::Expr& e, Scope& s);  // start, goal, home
+  ir::Expr lower_objects(const ast::Expr& e);            // objects(T)
+  ir::Expr lower_set_literal(const ast::Expr& e, Scope& s);
   ir::Expr lower_pattern(const ast::Expr& e, Scope& s, ir::TypeRef type, std::vector<std::string>* fresh);
   void check_assignable(ir::TypeRef from, ir::TypeRef to, ir::SourceLoc loc, const std::string& what);
   uint32_t add_slot(Scope& s, const std::string& name, ir::TypeRef type, ir::SlotKind kind,

@@ -197,177 +197,229 @@ const char* Instantiator::effect_pattern(const ir::Operator& o, const ir::Clause
   return nullptr;
 }
 
+// The walk over an operator's clauses for one target: each clause binds a
+// slot, records a precondition, an effect, the primitive or the cost, or
+// rejects the instance, and the walk goes on with the next; a complete
+// instance is settled and yielded.
+class Instantiator::Walk {
+ public:
+  Walk(Instantiator& in, const ir::Operator& o, const Goal& g, bool fixed,
+       const std::function<void(StepInstance&)>& yield)
+      : in_(in), o_(o), g_(g), fixed_(fixed), yield_(yield) {}
+
+  void from(size_t ci, StepInstance& inst) {
+    if (out_of_budget()) return;
+    if (ci == o_.clauses.size()) return done(inst);
+    switch (o_.clauses[ci].kind) {
+      case ClauseKind::kDefine: return define(ci, inst);
+      case ClauseKind::kExists: return exists(ci, inst);
+      case ClauseKind::kPre: return pre(ci, inst);
+      case ClauseKind::kPreForall: return pre_forall(ci, inst);
+      case ClauseKind::kEffect:
+      case ClauseKind::kEffectForall: return effects(ci, inst);
+      case ClauseKind::kPrim: return prim(ci, inst);
+      case ClauseKind::kCost: return cost(ci, inst);
+    }
+  }
+
+ private:
+  // The run's time and memory limits, read every 256 and 16,384 steps.
+  bool out_of_budget() {
+    if (in_.task_.state.cut_short()) return true;
+    if ((++in_.walked_ & 255) == 0 && std::chrono::steady_clock::now() > in_.task_.state.deadline) {
+      in_.task_.state.cut = Task::RunState::Cut::kTime;
+      return true;
+    }
+    if ((in_.walked_ & 16383) == 0 && in_.task_.state.memory_limit_mb &&
+        (ir::resident_bytes() >> 20) > in_.task_.state.memory_limit_mb) {
+      in_.task_.state.cut = Task::RunState::Cut::kMemory;
+      return true;
+    }
+    return false;
+  }
+  void done(StepInstance& inst) {
+    StepInstance settled;
+    switch (in_.settle_effects(inst, &settled)) {
+      case Settled::kAsIs: return yield_(inst);
+      case Settled::kChanged: return yield_(settled);
+      case Settled::kUndone:
+        return in_.reject(o_, "an add effect of the same action keeps its target from holding");
+    }
+  }
+  const std::string& slot_name(ir::SlotId s) const { return in_.task_.module.name(o_.slots[s.index()].name); }
+  void define(size_t ci, StepInstance& inst);
+  void exists(size_t ci, StepInstance& inst);
+  void pre(size_t ci, StepInstance& inst);
+  void pre_forall(size_t ci, StepInstance& inst);
+  void effects(size_t ci, StepInstance& inst);
+  void prim(size_t ci, StepInstance& inst);
+  void cost(size_t ci, StepInstance& inst);
+
+  Instantiator& in_;
+  const ir::Operator& o_;
+  const Goal& g_;
+  const bool fixed_;
+  const std::function<void(StepInstance&)>& yield_;
+};
+
 void Instantiator::walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
                         const std::function<void(StepInstance&)>& yield) {
-  if (task_.state.cut_short()) return;
-  if ((++walked_ & 255) == 0 && std::chrono::steady_clock::now() > task_.state.deadline) {
-    task_.state.cut = Task::RunState::Cut::kTime;
-    return;
-  }
-  if ((walked_ & 16383) == 0 && task_.state.memory_limit_mb &&
-      (ir::resident_bytes() >> 20) > task_.state.memory_limit_mb) {
-    task_.state.cut = Task::RunState::Cut::kMemory;
-    return;
-  }
-  if (ci == o.clauses.size()) {
-    StepInstance settled;
-    switch (settle_effects(inst, &settled)) {
-      case Settled::kAsIs: return yield(inst);
-      case Settled::kChanged: return yield(settled);
-      case Settled::kUndone:
-        return reject(o, "an add effect of the same action keeps its target from holding");
-    }
-    return;
-  }
-  const ir::Clause& c = o.clauses[ci];
+  Walk(*this, o, g, fixed, yield).from(ci, inst);
+}
+
+void Instantiator::Walk::define(size_t ci, StepInstance& inst) {
+  const ir::Clause& c = o_.clauses[ci];
   std::vector<ValueId>& env = inst.env;
-  const std::string& opname = task_.module.name(o.name);
-  auto var = [&](ir::SlotId s) { return task_.module.name(o.slots[s.index()].name); };
-  switch (c.kind) {
-    case ClauseKind::kDefine: {
-      if (fixed) return walk(o, ci + 1, inst, g, fixed, yield);
-      Evaluator ev(task_, world_, &g, flat_start_);
-      ValueId v = ev.eval(c.expr, env);
-      if (v == kNoValue) return reject(o, "define " + var(c.slot) + ": " + ev.error());
-      env[c.slot.index()] = v;
-      walk(o, ci + 1, inst, g, fixed, yield);
+  if (fixed_) return from(ci + 1, inst);
+  Evaluator ev(in_.task_, in_.world_, &g_, in_.flat_start_);
+  ValueId v = ev.eval(c.expr, env);
+  if (v == kNoValue) return in_.reject(o_, "define " + slot_name(c.slot) + ": " + ev.error());
+  env[c.slot.index()] = v;
+  from(ci + 1, inst);
+  env[c.slot.index()] = kNoValue;
+}
+
+void Instantiator::Walk::exists(size_t ci, StepInstance& inst) {
+  const ir::Clause& c = o_.clauses[ci];
+  std::vector<ValueId>& env = inst.env;
+  if (fixed_) return from(ci + 1, inst);
+  Evaluator ev(in_.task_, in_.world_, &g_, in_.flat_start_);
+  ValueId v = ev.eval(c.expr, env);
+  if (v == kNoValue) return in_.reject(o_, "exists " + slot_name(c.slot) + ": " + ev.error());
+  std::vector<ValueId> cands = in_.task_.values.get(v).elems;  // copy: values may grow
+  // Bound already only by unifying a wide operator's side effect
+  // (instances_by_effect): then that candidate alone.
+  const ValueId bound = env[c.slot.index()];
+  bool any = false;
+  for (ValueId x : cands) {
+    if (x == kNothing || !in_.task_.has_type(x, o_.slots[c.slot.index()].type)) continue;
+    if (bound != kNoValue && !in_.task_.values.equal(x, bound)) continue;
+    any = true;
+    env[c.slot.index()] = x;
+    from(ci + 1, inst);
+  }
+  env[c.slot.index()] = bound;
+  if (!any && bound == kNoValue) {
+    if (ev.not_applicable()) return;
+    const std::string& note = ev.empty_note();
+    // A PDDL action's equalities are translated to `exists _eqN`.
+    if (in_.task_.module.effects_mirrored && slot_name(c.slot).rfind("_eq", 0) == 0)
+      return in_.reject(o_, "its equality preconditions do not hold");
+    in_.reject(o_, "no candidates for " + slot_name(c.slot) + (note.empty() ? "" : " (" + note + ")"));
+  }
+}
+
+void Instantiator::Walk::pre(size_t ci, StepInstance& inst) {
+  const ir::Clause& c = o_.clauses[ci];
+  std::vector<ValueId>& env = inst.env;
+  Lit l;
+  if (!in_.ground(c.lit, env, g_, &l)) return in_.reject(o_, "a precondition could not be evaluated");
+  if (in_.task_.is_static(l.atom)) {
+    // Constant for the whole run: it holds now and always, or never.
+    if (in_.task_.holds(l, in_.world_)) return from(ci + 1, inst);
+    if (!o_.wide || !c.when_target) return in_.reject_never(o_, l);
+    // A wide operator's target that never happens in this instance,
+    // which stands for the action's other effects: the target's
+    // condition becomes one that never holds (the target and its negation).
+    const Lit off{inst.target.atom, inst.target.value == kTrue ? kFalse : kTrue};
+    inst.pres.emplace_back(c.level, inst.target);
+    inst.pres.emplace_back(c.level, off);
+    inst.target_when += 2;
+    from(ci + 1, inst);
+    inst.target_when -= 2;
+    inst.pres.resize(inst.pres.size() - 2);
+    return;
+  }
+  inst.pres.emplace_back(c.level, l);
+  inst.target_when += c.when_target;
+  from(ci + 1, inst);
+  inst.target_when -= c.when_target;
+  inst.pres.pop_back();
+}
+
+void Instantiator::Walk::pre_forall(size_t ci, StepInstance& inst) {
+  const ir::Clause& c = o_.clauses[ci];
+  std::vector<ValueId>& env = inst.env;
+  Evaluator ev(in_.task_, in_.world_, &g_, in_.flat_start_);
+  ValueId v = ev.eval(c.expr, env);
+  if (v == kNoValue) return in_.reject(o_, "forall: " + ev.error());
+  std::vector<ValueId> elems = in_.task_.values.get(v).elems;
+  size_t mark = inst.pres.size();
+  for (ValueId x : elems) {
+    env[c.slot.index()] = x;
+    Lit l;
+    if (!in_.ground(c.lit, env, g_, &l)) {
       env[c.slot.index()] = kNoValue;
-      return;
-    }
-    case ClauseKind::kExists: {
-      if (fixed) return walk(o, ci + 1, inst, g, fixed, yield);
-      Evaluator ev(task_, world_, &g, flat_start_);
-      ValueId v = ev.eval(c.expr, env);
-      if (v == kNoValue) return reject(o, "exists " + var(c.slot) + ": " + ev.error());
-      std::vector<ValueId> cands = task_.values.get(v).elems;  // copy: values may grow
-      // Bound already only by unifying a wide operator's side effect
-      // (instances_by_effect): then that candidate alone.
-      const ValueId bound = env[c.slot.index()];
-      bool any = false;
-      for (ValueId x : cands) {
-        if (x == kNothing || !task_.has_type(x, o.slots[c.slot.index()].type)) continue;
-        if (bound != kNoValue && !task_.values.equal(x, bound)) continue;
-        any = true;
-        env[c.slot.index()] = x;
-        walk(o, ci + 1, inst, g, fixed, yield);
-      }
-      env[c.slot.index()] = bound;
-      if (!any && bound == kNoValue) {
-        if (ev.not_applicable()) return;
-        const std::string& note = ev.empty_note();
-        // A PDDL action's equalities are translated to `exists _eqN`.
-        if (task_.module.effects_mirrored && var(c.slot).rfind("_eq", 0) == 0)
-          return reject(o, "its equality preconditions do not hold");
-        reject(o, "no candidates for " + var(c.slot) + (note.empty() ? "" : " (" + note + ")"));
-      }
-      return;
-    }
-    case ClauseKind::kPre: {
-      Lit l;
-      if (!ground(c.lit, env, g, &l)) return reject(o, "a precondition could not be evaluated");
-      if (task_.is_static(l.atom)) {
-        // Constant for the whole run: it holds now and always, or never.
-        if (task_.holds(l, world_)) return walk(o, ci + 1, inst, g, fixed, yield);
-        if (!o.wide || !c.when_target) return reject_never(o, l);
-        // A wide operator's target that never happens in this instance,
-        // which stands for the action's other effects: the target's
-        // condition becomes one that never holds (the target and its negation).
-        const Lit off{inst.target.atom, inst.target.value == kTrue ? kFalse : kTrue};
-        inst.pres.emplace_back(c.level, inst.target);
-        inst.pres.emplace_back(c.level, off);
-        inst.target_when += 2;
-        walk(o, ci + 1, inst, g, fixed, yield);
-        inst.target_when -= 2;
-        inst.pres.resize(inst.pres.size() - 2);
-        return;
-      }
-      inst.pres.emplace_back(c.level, l);
-      inst.target_when += c.when_target;
-      walk(o, ci + 1, inst, g, fixed, yield);
-      inst.target_when -= c.when_target;
-      inst.pres.pop_back();
-      return;
-    }
-    case ClauseKind::kPreForall: {
-      Evaluator ev(task_, world_, &g, flat_start_);
-      ValueId v = ev.eval(c.expr, env);
-      if (v == kNoValue) return reject(o, "forall: " + ev.error());
-      std::vector<ValueId> elems = task_.values.get(v).elems;
-      size_t mark = inst.pres.size();
-      for (ValueId x : elems) {
-        env[c.slot.index()] = x;
-        Lit l;
-        if (!ground(c.lit, env, g, &l)) {
-          env[c.slot.index()] = kNoValue;
-          inst.pres.resize(mark);
-          return reject(o, "a quantified precondition could not be evaluated");
-        }
-        if (task_.is_static(l.atom)) {
-          if (task_.holds(l, world_)) continue;
-          env[c.slot.index()] = kNoValue;
-          inst.pres.resize(mark);
-          return reject_never(o, l);
-        }
-        inst.pres.emplace_back(c.level, l);
-      }
-      env[c.slot.index()] = kNoValue;
-      walk(o, ci + 1, inst, g, fixed, yield);
       inst.pres.resize(mark);
-      return;
+      return in_.reject(o_, "a quantified precondition could not be evaluated");
     }
-    case ClauseKind::kEffect:
-    case ClauseKind::kEffectForall: {
-      // A run of side effects in one frame, not one each: they never
-      // branch, and a wide operator has thousands (ir::Operator::wide).
-      const size_t mark = inst.effects.size();
-      size_t cj = ci;
-      for (; cj < o.clauses.size() &&
-             (o.clauses[cj].kind == ClauseKind::kEffect || o.clauses[cj].kind == ClauseKind::kEffectForall);
-           ++cj) {
-        // An instance of thousands of effects reads the clock every 256 of them too.
-        if (((cj - ci) & 255) == 255 && std::chrono::steady_clock::now() > task_.state.deadline) {
-          task_.state.cut = Task::RunState::Cut::kTime;
-          inst.effects.resize(mark);
-          return;
-        }
-        const char* why = effect_pattern(o, o.clauses[cj], env, g, &inst.effects);
-        if (why) {
-          inst.effects.resize(mark);
-          return reject(o, why);
-        }
-      }
-      walk(o, cj, inst, g, fixed, yield);
+    if (in_.task_.is_static(l.atom)) {
+      if (in_.task_.holds(l, in_.world_)) continue;
+      env[c.slot.index()] = kNoValue;
+      inst.pres.resize(mark);
+      return in_.reject_never(o_, l);
+    }
+    inst.pres.emplace_back(c.level, l);
+  }
+  env[c.slot.index()] = kNoValue;
+  from(ci + 1, inst);
+  inst.pres.resize(mark);
+}
+
+void Instantiator::Walk::effects(size_t ci, StepInstance& inst) {
+  std::vector<ValueId>& env = inst.env;
+  // A run of side effects in one frame, not one each: they never
+  // branch, and a wide operator has thousands (ir::Operator::wide).
+  const size_t mark = inst.effects.size();
+  size_t cj = ci;
+  for (; cj < o_.clauses.size() &&
+         (o_.clauses[cj].kind == ClauseKind::kEffect || o_.clauses[cj].kind == ClauseKind::kEffectForall);
+       ++cj) {
+    // An instance of thousands of effects reads the clock every 256 of them too.
+    if (((cj - ci) & 255) == 255 && std::chrono::steady_clock::now() > in_.task_.state.deadline) {
+      in_.task_.state.cut = Task::RunState::Cut::kTime;
       inst.effects.resize(mark);
       return;
     }
-    case ClauseKind::kPrim: {
-      Evaluator ev(task_, world_, &g, flat_start_);
-      std::vector<ValueId> args;
-      for (const auto& a : c.args) {
-        ValueId v = ev.eval(a, env);
-        if (v == kNoValue) return reject(o, "prim arguments: " + ev.error());
-        args.push_back(v);
-      }
-      inst.has_prim = true;
-      inst.prim = c.prim;
-      inst.prim_builtin = c.prim_builtin;
-      inst.prim_args = std::move(args);
-      walk(o, ci + 1, inst, g, fixed, yield);
-      return;
-    }
-    case ClauseKind::kCost: {
-      Evaluator ev(task_, world_, &g, flat_start_);
-      ValueId v = ev.eval(c.expr, env);
-      if (v == kNoValue || !task_.values.is_numeric(v) || task_.values.number(v) < 0) {
-        return reject(o, "cost of " + opname + " is not a non-negative number");
-      }
-      double saved = inst.cost;
-      inst.cost = task_.values.number(v);
-      walk(o, ci + 1, inst, g, fixed, yield);
-      inst.cost = saved;
-      return;
+    const char* why = in_.effect_pattern(o_, o_.clauses[cj], env, g_, &inst.effects);
+    if (why) {
+      inst.effects.resize(mark);
+      return in_.reject(o_, why);
     }
   }
+  from(cj, inst);
+  inst.effects.resize(mark);
+}
+
+void Instantiator::Walk::prim(size_t ci, StepInstance& inst) {
+  const ir::Clause& c = o_.clauses[ci];
+  std::vector<ValueId>& env = inst.env;
+  Evaluator ev(in_.task_, in_.world_, &g_, in_.flat_start_);
+  std::vector<ValueId> args;
+  for (const auto& a : c.args) {
+    ValueId v = ev.eval(a, env);
+    if (v == kNoValue) return in_.reject(o_, "prim arguments: " + ev.error());
+    args.push_back(v);
+  }
+  inst.has_prim = true;
+  inst.prim = c.prim;
+  inst.prim_builtin = c.prim_builtin;
+  inst.prim_args = std::move(args);
+  from(ci + 1, inst);
+}
+
+void Instantiator::Walk::cost(size_t ci, StepInstance& inst) {
+  const ir::Clause& c = o_.clauses[ci];
+  std::vector<ValueId>& env = inst.env;
+  Evaluator ev(in_.task_, in_.world_, &g_, in_.flat_start_);
+  ValueId v = ev.eval(c.expr, env);
+  if (v == kNoValue || !in_.task_.values.is_numeric(v) || in_.task_.values.number(v) < 0) {
+    return in_.reject(o_, "cost of " + in_.task_.module.name(o_.name) + " is not a non-negative number");
+  }
+  double saved = inst.cost;
+  inst.cost = in_.task_.values.number(v);
+  from(ci + 1, inst);
+  inst.cost = saved;
 }
 
 namespace {

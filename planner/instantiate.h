@@ -118,6 +118,7 @@ class Instantiator {
   bool unify(const ir::Operator& o, const ir::Literal& pattern, Lit lit, std::vector<ValueId>& env);
   void walk(const ir::Operator& o, size_t ci, StepInstance& inst, const Goal& g, bool fixed,
             const std::function<void(StepInstance&)>& yield);
+  class Walk;  // walk()'s clause by clause (instantiate.cc)
   bool ground(const ir::Literal& l, std::vector<ValueId>& env, const Goal& g, Lit* out);
   const char* effect_pattern(const ir::Operator& o, const ir::Clause& c, std::vector<ValueId>& env,
                              const Goal& g, std::vector<EffectPattern>* out);
