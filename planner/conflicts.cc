@@ -38,71 +38,71 @@ ConflictChecker::ConflictChecker(Task& task, World& world, bool flat_start)
       p.args.push_back(compile(l.value, f.value));
       pats.push_back(std::move(p));
     }
-    patterns_.push_back(std::move(pats));
+    c_.patterns.push_back(std::move(pats));
     const ir::Expr& w = c.when;
     bool ne = c.has_when && w.kind == ir::ExprKind::kNe && w.kids.size() == 2 &&
               w.kids[0].kind == ir::ExprKind::kVar && w.kids[1].kind == ir::ExprKind::kVar;
-    when_ne_.emplace_back(ne ? w.kids[0].ref : UINT32_MAX, ne ? w.kids[1].ref : UINT32_MAX);
+    c_.when_ne.emplace_back(ne ? w.kids[0].ref : UINT32_MAX, ne ? w.kids[1].ref : UINT32_MAX);
   }
   size_t nf = m.fluents.size();
-  fluents_ = nf;
+  j_.fluents = nf;
   if (nf <= kDensePairFluents)
-    pair_fluents_.assign(nf * nf, false);
+    j_.matrix.assign(nf * nf, false);
   else
-    partners_.resize(nf);
+    j_.partners.resize(nf);
   for (size_t c = 0; c < m.conflicts.size(); ++c) {
     bool pair = m.conflicts[c].lits.size() == 2;
-    is_pair_.push_back(pair);
+    c_.is_pair.push_back(pair);
     if (!pair) {
-      has_general_ = true;
+      c_.has_general = true;
       continue;
     }
-    pair_list_.push_back(c);
+    c_.pair_list.push_back(c);
     size_t fa = m.conflicts[c].lits[0].fluent.index(), fb = m.conflicts[c].lits[1].fluent.index();
-    if (partners_.empty()) {
-      pair_fluents_[fa * nf + fb] = pair_fluents_[fb * nf + fa] = true;
+    if (j_.partners.empty()) {
+      j_.matrix[fa * nf + fb] = j_.matrix[fb * nf + fa] = true;
     } else {
-      partners_[fa].push_back(static_cast<uint32_t>(fb));
-      partners_[fb].push_back(static_cast<uint32_t>(fa));
+      j_.partners[fa].push_back(static_cast<uint32_t>(fb));
+      j_.partners[fb].push_back(static_cast<uint32_t>(fa));
     }
   }
-  for (auto& p : partners_) {
+  for (auto& p : j_.partners) {
     std::sort(p.begin(), p.end());
     p.erase(std::unique(p.begin(), p.end()), p.end());
   }
-  by_fluent_.resize(task.module.fluents.size());
-  buckets_.resize(task.module.fluents.size());
-  relevant_.assign(task.module.fluents.size(), false);
+  c_.by_fluent.resize(task.module.fluents.size());
+  s_.buckets.resize(task.module.fluents.size());
+  c_.relevant.assign(task.module.fluents.size(), false);
   for (size_t c = 0; c < task.module.conflicts.size(); ++c) {
     for (const auto& l : task.module.conflicts[c].lits) {
-      auto& v = by_fluent_[l.fluent.index()];
+      auto& v = c_.by_fluent[l.fluent.index()];
       if (v.empty() || v.back() != c) v.push_back(c);
-      relevant_[l.fluent.index()] = true;
+      c_.relevant[l.fluent.index()] = true;
     }
   }
 }
 
 void ConflictChecker::undo(size_t mark) {
-  while (trail_.size() > mark) {
-    env_[trail_.back()] = kNoValue;
-    trail_.pop_back();
+  while (s_.trail.size() > mark) {
+    s_.env[s_.trail.back()] = kNoValue;
+    s_.trail.pop_back();
   }
 }
 
 bool ConflictChecker::match_arg(const PatArg& a, ValueId v) {
   switch (a.kind) {
     case PatArg::kSlot: {
-      ValueId& slot = env_[a.slot];
+      ValueId& slot = s_.env[a.slot];
       if (slot != kNoValue) return task_.values.equal(slot, v);
       if (a.check_type && !task_.has_type(v, a.expr->type)) return false;
       slot = v;
-      trail_.push_back(a.slot);
+      s_.trail.push_back(a.slot);
       return true;
     }
     case PatArg::kConst: return task_.values.equal(a.value, v);
     case PatArg::kExpr: {
       Evaluator ev(task_, world_, nullptr, flat_start_);
-      ValueId x = ev.eval(*a.expr, env_);
+      ValueId x = ev.eval(*a.expr, s_.env);
       return x != kNoValue && task_.values.equal(x, v);
     }
   }
@@ -121,20 +121,20 @@ bool ConflictChecker::match_lit(const Pattern& pat, Lit lit) {
 bool ConflictChecker::when_holds(size_t conflict) {
   const ir::Conflict& c = task_.module.conflicts[conflict];
   if (!c.has_when) return true;
-  auto [a, b] = when_ne_[conflict];
-  if (a != UINT32_MAX && env_[a] != kNoValue && env_[b] != kNoValue)
-    return !task_.values.equal(env_[a], env_[b]);
+  auto [a, b] = c_.when_ne[conflict];
+  if (a != UINT32_MAX && s_.env[a] != kNoValue && s_.env[b] != kNoValue)
+    return !task_.values.equal(s_.env[a], s_.env[b]);
   Evaluator ev(task_, world_, nullptr, flat_start_);
-  return ev.eval(c.when, env_) == kTrue;
+  return ev.eval(c.when, s_.env) == kTrue;
 }
 
 bool ConflictChecker::pair_conflicts(Lit a, Lit b) {
-  for (size_t c : pair_list_) {
-    const std::vector<Pattern>& p = patterns_[c];
+  for (size_t c : c_.pair_list) {
+    const std::vector<Pattern>& p = c_.patterns[c];
     for (int order = 0; order < 2; ++order) {
       Lit x = order ? b : a, y = order ? a : b;
-      env_.assign(task_.module.conflicts[c].slots.size(), kNoValue);
-      trail_.clear();
+      s_.env.assign(task_.module.conflicts[c].slots.size(), kNoValue);
+      s_.trail.clear();
       if (match_lit(p[0], x) && match_lit(p[1], y) && when_holds(c)) return true;
     }
   }
@@ -143,60 +143,60 @@ bool ConflictChecker::pair_conflicts(Lit a, Lit b) {
 
 size_t ConflictChecker::memo_slot(uint64_t x, uint64_t y) const {
   uint64_t h = (x * 0x9E3779B97F4A7C15ull) ^ (y * 0xC2B2AE3D27D4EB4Full);
-  return static_cast<size_t>(h >> 32) & (pair_memo_.size() - 1);
+  return static_cast<size_t>(h >> 32) & (d_.memo.size() - 1);
 }
 
 bool ConflictChecker::pair_conflicts_memo(Lit a, Lit b) {
-  if (pair_memo_.empty()) pair_memo_.resize(size_t{1} << 16);
+  if (d_.memo.empty()) d_.memo.resize(size_t{1} << 16);
   uint64_t x = std::min(a.packed(), b.packed()), y = std::max(a.packed(), b.packed());
-  PairMemo& m = pair_memo_[memo_slot(x, y)];
+  PairMemo& m = d_.memo[memo_slot(x, y)];
   if (m.state == 0 || m.a != x || m.b != y)
     m = PairMemo{x, y, static_cast<uint8_t>(pair_conflicts(a, b) ? 2 : 1)};
   return m.state == 2;
 }
 
 uint32_t ConflictChecker::dense_id(Lit l) {
-  if (l.atom >= atom_first_.size()) atom_first_.resize(l.atom + 1, kNoDense);
-  uint32_t* link = &atom_first_[l.atom];
+  if (l.atom >= d_.atom_first.size()) d_.atom_first.resize(l.atom + 1, kNoDense);
+  uint32_t* link = &d_.atom_first[l.atom];
   while (*link != kNoDense) {
-    if (dense_[*link].first == l.value) return *link;
-    link = &dense_[*link].second;
+    if (d_.dense[*link].first == l.value) return *link;
+    link = &d_.dense[*link].second;
   }
-  if (dense_.size() >= kMaxDense) return kNoDense;
-  uint32_t id = static_cast<uint32_t>(dense_.size());
+  if (d_.dense.size() >= kMaxDense) return kNoDense;
+  uint32_t id = static_cast<uint32_t>(d_.dense.size());
   *link = id;
-  dense_.push_back({l.value, kNoDense});
-  dense_lit_.push_back(l);
-  if (dense_.size() > cap_) {
-    size_t cap = std::max<size_t>(64, cap_ * 2);
+  d_.dense.push_back({l.value, kNoDense});
+  d_.dense_lit.push_back(l);
+  if (d_.dense.size() > d_.cap) {
+    size_t cap = std::max<size_t>(64, d_.cap * 2);
     std::vector<uint8_t> m(cap * cap, 0);
-    for (size_t i = 0; i < cap_; ++i) std::copy_n(&matrix_[i * cap_], cap_, &m[i * cap]);
-    matrix_.swap(m);
-    cap_ = cap;
+    for (size_t i = 0; i < d_.cap; ++i) std::copy_n(&d_.matrix[i * d_.cap], d_.cap, &m[i * cap]);
+    d_.matrix.swap(m);
+    d_.cap = cap;
   }
   return id;
 }
 
 bool ConflictChecker::pair_conflicts_dense(uint32_t i, uint32_t j) {
-  uint8_t& cell = matrix_[i * cap_ + j];
-  if (cell == 0) cell = matrix_[j * cap_ + i] = pair_conflicts(dense_lit_[i], dense_lit_[j]) ? 2 : 1;
+  uint8_t& cell = d_.matrix[i * d_.cap + j];
+  if (cell == 0) cell = d_.matrix[j * d_.cap + i] = pair_conflicts(d_.dense_lit[i], d_.dense_lit[j]) ? 2 : 1;
   return cell == 2;
 }
 
-// Pair conflicts among lits_ with at least one fresh literal: each fresh
+// Pair conflicts among s_.lits with at least one fresh literal: each fresh
 // literal against every other literal whose fluent a pair conflict joins to
 // its own (two fresh literals are checked once).
 bool ConflictChecker::pairs_inconsistent(const std::vector<uint64_t>& fresh) {
-  lit_dense_.clear();
-  for (const Lit& l : lits_) lit_dense_.push_back(dense_id(l));
-  for (size_t i = 0; i < lits_.size(); ++i) {
-    if (!std::binary_search(fresh.begin(), fresh.end(), lits_[i].packed())) continue;
-    for (size_t j = 0; j < lits_.size(); ++j) {
-      if (j == i || !joined(lit_fluent_[i], lit_fluent_[j])) continue;
-      if (j < i && std::binary_search(fresh.begin(), fresh.end(), lits_[j].packed())) continue;
-      bool conflict = lit_dense_[i] != kNoDense && lit_dense_[j] != kNoDense
-                          ? pair_conflicts_dense(lit_dense_[i], lit_dense_[j])
-                          : pair_conflicts_memo(lits_[i], lits_[j]);
+  s_.lit_dense.clear();
+  for (const Lit& l : s_.lits) s_.lit_dense.push_back(dense_id(l));
+  for (size_t i = 0; i < s_.lits.size(); ++i) {
+    if (!std::binary_search(fresh.begin(), fresh.end(), s_.lits[i].packed())) continue;
+    for (size_t j = 0; j < s_.lits.size(); ++j) {
+      if (j == i || !joined(s_.lit_fluent[i], s_.lit_fluent[j])) continue;
+      if (j < i && std::binary_search(fresh.begin(), fresh.end(), s_.lits[j].packed())) continue;
+      bool conflict = s_.lit_dense[i] != kNoDense && s_.lit_dense[j] != kNoDense
+                          ? pair_conflicts_dense(s_.lit_dense[i], s_.lit_dense[j])
+                          : pair_conflicts_memo(s_.lits[i], s_.lits[j]);
       if (conflict) return true;
     }
   }
@@ -205,23 +205,23 @@ bool ConflictChecker::pairs_inconsistent(const std::vector<uint64_t>& fresh) {
 
 // The goal's literals as the shared matcher sees them: conflict literal
 // `anchor_pos` tries only the fresh literal `anchor`, the others their
-// fluent's bucket; arguments bind in env_ and are taken back through the trail.
+// fluent's bucket; arguments bind in s_.env and are taken back through the trail.
 struct ConflictChecker::Side {
   ConflictChecker& cc;
   size_t conflict, anchor_pos, anchor;
   std::span<const size_t> candidates(size_t k) const {
     if (k == anchor_pos) return {&anchor, 1};
-    return cc.bucket(cc.patterns_[conflict][k].fluent);
+    return cc.bucket(cc.c_.patterns[conflict][k].fluent);
   }
-  bool match(size_t k, size_t i) { return cc.match_lit(cc.patterns_[conflict][k], cc.lits_[i]); }
-  size_t mark() const { return cc.trail_.size(); }
+  bool match(size_t k, size_t i) { return cc.match_lit(cc.c_.patterns[conflict][k], cc.s_.lits[i]); }
+  size_t mark() const { return cc.s_.trail.size(); }
   void undo(size_t mark) { cc.undo(mark); }
   bool done() { return cc.when_holds(conflict); }
 };
 
 bool ConflictChecker::match_from(size_t conflict, size_t anchor_pos, size_t anchor_lit) {
   Side side{*this, conflict, anchor_pos, anchor_lit};
-  return ir::match_conflict(side, patterns_[conflict].size(), &used_);
+  return ir::match_conflict(side, c_.patterns[conflict].size(), &s_.used);
 }
 
 bool ConflictChecker::inconsistent(const Goal& g, const std::vector<uint64_t>* fresh, std::string* why) {
@@ -235,42 +235,43 @@ bool ConflictChecker::inconsistent(const Goal& g, const std::vector<uint64_t>* f
     return true;
   }
   if (task_.module.conflicts.empty()) return false;
-  std::vector<Lit>& lits = lits_;
+  std::vector<Lit>& lits = s_.lits;
   lits.clear();
-  lit_fluent_.clear();
+  s_.lit_fluent.clear();
   for (size_t i = 0; i < g.size(); ++i) {
     lits.push_back(g.at(i));
-    lit_fluent_.push_back(task_.atoms.fluent(lits.back().atom).index());
+    s_.lit_fluent.push_back(task_.atoms.fluent(lits.back().atom).index());
   }
   // With fresh literals, pair conflicts go through the pair memo; the
   // general matcher (and its buckets) is needed only for the others.
-  bool fast = fresh && !why && !pair_list_.empty();
+  bool fast = fresh && !why && !c_.pair_list.empty();
   if (fast && pairs_inconsistent(*fresh)) return true;
-  if (fast && !has_general_) return false;
-  for (uint32_t f : touched_) buckets_[f].clear();
-  touched_.clear();
+  if (fast && !c_.has_general) return false;
+  for (uint32_t f : s_.touched) s_.buckets[f].clear();
+  s_.touched.clear();
   for (size_t i = 0; i < g.size(); ++i) {
-    uint32_t f = lit_fluent_[i];
-    if (!relevant_[f]) continue;
-    if (buckets_[f].empty()) touched_.push_back(f);
-    buckets_[f].push_back(i);
+    uint32_t f = s_.lit_fluent[i];
+    if (!c_.relevant[f]) continue;
+    if (s_.buckets[f].empty()) s_.touched.push_back(f);
+    s_.buckets[f].push_back(i);
   }
   for (size_t li = 0; li < lits.size(); ++li) {
     if (fresh && !std::binary_search(fresh->begin(), fresh->end(), lits[li].packed())) continue;
     ir::FluentId f = task_.atoms.fluent(lits[li].atom);
-    if (!relevant_[f.index()]) continue;
-    for (size_t c : by_fluent_[f.index()]) {
-      if (fast && is_pair_[c]) continue;
+    if (!c_.relevant[f.index()]) continue;
+    for (size_t c : c_.by_fluent[f.index()]) {
+      if (fast && c_.is_pair[c]) continue;
       const ir::Conflict& con = task_.module.conflicts[c];
       for (size_t k = 0; k < con.lits.size(); ++k) {
         if (con.lits[k].fluent != f) continue;
-        env_.assign(con.slots.size(), kNoValue);
-        trail_.clear();
-        used_.clear();
+        s_.env.assign(con.slots.size(), kNoValue);
+        s_.trail.clear();
+        s_.used.clear();
         if (match_from(c, k, li)) {
           if (!why) return true;
           std::string s;
-          for (size_t u = 0; u < used_.size(); ++u) s += (u ? " and " : "") + task_.print_lit(lits[used_[u]]);
+          for (size_t u = 0; u < s_.used.size(); ++u)
+            s += (u ? " and " : "") + task_.print_lit(lits[s_.used[u]]);
           *why = s + " conflict";
           return true;
         }

@@ -7,13 +7,11 @@
 namespace hpn::planner {
 
 ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind, bool unit_costs)
-    : t_(task),
-      kind_(kind),
-      cost_(task.facts.size()),
-      best_(task.facts.size()),
-      done_(task.facts.size()),
-      marked_action_(task.actions.size(), false),
-      is_goal_(task.facts.size(), false) {
+    : t_(task), kind_(kind), is_goal_(task.facts.size(), false) {
+  p_.cost.resize(task.facts.size());
+  p_.best.resize(task.facts.size());
+  p_.done.resize(task.facts.size());
+  rp_.action.assign(task.actions.size(), false);
   for (uint32_t g : task.goal) is_goal_[g] = true;
   for (const auto& a : task.actions) {
     double c = unit_costs ? 1 : a.inst.cost;
@@ -28,31 +26,31 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind, bool 
   // (priced 0): what makes a rule fail is not relaxed, and a free fact never
   // makes a state a dead end it is not.
   std::vector<std::vector<uint32_t>> watchers(task.facts.size());
-  add_begin_.push_back(0);
-  pre_begin_.push_back(0);
+  u_.add_begin.push_back(0);
+  u_.pre_begin.push_back(0);
   for_each_relaxed_unit(
       task, [&](uint32_t a, const std::vector<uint32_t>& pre, const uint32_t* add, size_t adds) {
-        auto u = static_cast<uint32_t>(owner_.size());
-        owner_.push_back(a);
-        if (pre.empty()) no_pre_.push_back(u);
+        auto u = static_cast<uint32_t>(u_.owner.size());
+        u_.owner.push_back(a);
+        if (pre.empty()) u_.no_pre.push_back(u);
         for (uint32_t f : pre) watchers[f].push_back(u);
-        pre_count_.push_back(static_cast<uint32_t>(pre.size()));
-        pres_.insert(pres_.end(), pre.begin(), pre.end());
-        pre_begin_.push_back(static_cast<uint32_t>(pres_.size()));
-        action_cost_.push_back(a == kNoAction ? 0 : unit_costs ? 1 : task.actions[a].inst.cost);
-        adds_.insert(adds_.end(), add, add + adds);
-        add_begin_.push_back(static_cast<uint32_t>(adds_.size()));
+        u_.pre_count.push_back(static_cast<uint32_t>(pre.size()));
+        u_.pres.insert(u_.pres.end(), pre.begin(), pre.end());
+        u_.pre_begin.push_back(static_cast<uint32_t>(u_.pres.size()));
+        u_.action_cost.push_back(a == kNoAction ? 0 : unit_costs ? 1 : task.actions[a].inst.cost);
+        u_.adds.insert(u_.adds.end(), add, add + adds);
+        u_.add_begin.push_back(static_cast<uint32_t>(u_.adds.size()));
       });
   free_.assign(task.facts.size(), false);
   for (const auto& d : task.derived) {
     if (d.fails >= 0) free_[static_cast<uint32_t>(d.fails)] = true;
   }
-  pending_.resize(owner_.size());
-  marked_.assign(owner_.size(), false);
-  watch_begin_.push_back(0);
+  p_.pending.resize(u_.owner.size());
+  rp_.unit.assign(u_.owner.size(), false);
+  u_.watch_begin.push_back(0);
   for (const auto& w : watchers) {
-    watch_.insert(watch_.end(), w.begin(), w.end());
-    watch_begin_.push_back(static_cast<uint32_t>(watch_.size()));
+    u_.watch.insert(u_.watch.end(), w.begin(), w.end());
+    u_.watch_begin.push_back(static_cast<uint32_t>(u_.watch.size()));
   }
 }
 
@@ -60,77 +58,77 @@ ForwardRelaxed::ForwardRelaxed(const GroundTask& task, HeuristicKind kind, bool 
 // every action's cost is a small whole number (PDDL's unit costs), else
 // from a heap.
 bool ForwardRelaxed::explore(const uint64_t* state) {
-  std::fill(cost_.begin(), cost_.end(), kInfiniteCost);
-  std::fill(best_.begin(), best_.end(), -1);
-  std::fill(done_.begin(), done_.end(), false);
-  for (size_t a = 0; a < pending_.size(); ++a) pending_[a] = Pending{0.0, pre_count_[a]};
-  for (auto& b : buckets_) b.clear();
-  work_ += t_.facts.size() + owner_.size();
+  std::fill(p_.cost.begin(), p_.cost.end(), kInfiniteCost);
+  std::fill(p_.best.begin(), p_.best.end(), -1);
+  std::fill(p_.done.begin(), p_.done.end(), false);
+  for (size_t a = 0; a < p_.pending.size(); ++a) p_.pending[a] = Pending{0.0, u_.pre_count[a]};
+  for (auto& b : p_.buckets) b.clear();
+  work_ += t_.facts.size() + u_.owner.size();
   size_t queued = 0;
   auto enqueue = [&](double c, uint32_t f) {
     ++queued;
     // h_add's sums can double with every layer (2^28 on 28 layers): a price
     // past the buckets goes to the heap, after every bucket.
     if (!integral_ || c >= kMaxBuckets) {
-      heap_.emplace(c, f);
+      p_.heap.emplace(c, f);
       return;
     }
     size_t i = static_cast<size_t>(c);
-    if (i >= buckets_.size()) buckets_.resize(i + 1);
-    buckets_[i].push_back(f);
+    if (i >= p_.buckets.size()) p_.buckets.resize(i + 1);
+    p_.buckets[i].push_back(f);
   };
   // An action reached at `value` (its preconditions' sum or max): its adds
   // at that price plus its cost.
   auto reach = [&](uint32_t a, double value) {
-    double c = value + action_cost_[a];
-    for (uint32_t i = add_begin_[a]; i < add_begin_[a + 1]; ++i) {
-      uint32_t e = adds_[i];
-      if (c < cost_[e]) {
-        cost_[e] = c;
-        best_[e] = static_cast<int32_t>(a);
+    double c = value + u_.action_cost[a];
+    for (uint32_t i = u_.add_begin[a]; i < u_.add_begin[a + 1]; ++i) {
+      uint32_t e = u_.adds[i];
+      if (c < p_.cost[e]) {
+        p_.cost[e] = c;
+        p_.best[e] = static_cast<int32_t>(a);
         enqueue(c, e);
       }
     }
   };
   for (uint32_t f = 0; f < t_.facts.size(); ++f) {
     if (has(state, f) || free_[f]) {
-      cost_[f] = 0;
+      p_.cost[f] = 0;
       enqueue(0, f);
     }
   }
-  for (uint32_t a : no_pre_) reach(a, 0);
+  for (uint32_t a : u_.no_pre) reach(a, 0);
   size_t goal_left = 0;
   for (uint32_t g : t_.goal) goal_left += !has(state, g);
   size_t bucket = 0;
-  head_ = 0;
+  p_.head = 0;
   const bool max = kind_ == HeuristicKind::kHmax;
   while (queued > 0 && goal_left > 0) {
     uint32_t f;
     if (integral_) {
-      while (bucket < buckets_.size() && head_ == buckets_[bucket].size()) {
+      while (bucket < p_.buckets.size() && p_.head == p_.buckets[bucket].size()) {
         ++bucket;
-        head_ = 0;
+        p_.head = 0;
       }
     }
-    if (integral_ && bucket < buckets_.size()) {
-      f = buckets_[bucket][head_++];
+    if (integral_ && bucket < p_.buckets.size()) {
+      f = p_.buckets[bucket][p_.head++];
     } else {
-      f = heap_.top().second;
-      heap_.pop();
+      f = p_.heap.top().second;
+      p_.heap.pop();
     }
     --queued;
-    if (done_[f]) continue;
-    done_[f] = true;
-    double c = cost_[f];
+    if (p_.done[f]) continue;
+    p_.done[f] = true;
+    double c = p_.cost[f];
     if (is_goal_[f] && !has(state, f)) --goal_left;
-    work_ += watch_begin_[f + 1] - watch_begin_[f];
-    for (uint32_t i = watch_begin_[f]; i < watch_begin_[f + 1]; ++i) {
-      Pending& p = pending_[watch_[i]];
+    work_ += u_.watch_begin[f + 1] - u_.watch_begin[f];
+    for (uint32_t i = u_.watch_begin[f]; i < u_.watch_begin[f + 1]; ++i) {
+      Pending& p = p_.pending[u_.watch[i]];
       p.value = max ? std::max(p.value, c) : p.value + c;
-      if (--p.unsat == 0) reach(watch_[i], p.value);
+      if (--p.unsat == 0) reach(u_.watch[i], p.value);
     }
   }
-  while (!heap_.empty()) heap_.pop();
+  while (!p_.heap.empty()) p_.heap.pop();
   return goal_left == 0;
 }
 
@@ -142,36 +140,36 @@ double ForwardRelaxed::estimate(const uint64_t* state, std::vector<uint32_t>* pr
     if (kind_ == HeuristicKind::kHff) return h;
   }
   double h = 0;
-  for (uint32_t g : t_.goal) h = kind_ == HeuristicKind::kHmax ? std::max(h, cost_[g]) : h + cost_[g];
+  for (uint32_t g : t_.goal) h = kind_ == HeuristicKind::kHmax ? std::max(h, p_.cost[g]) : h + p_.cost[g];
   return h;
 }
 
 double ForwardRelaxed::relaxed_plan(const uint64_t* state, std::vector<uint32_t>* preferred) {
   double h = 0;
-  stack_.assign(t_.goal.begin(), t_.goal.end());
-  plan_.clear();
-  while (!stack_.empty()) {
-    uint32_t f = stack_.back();
-    stack_.pop_back();
-    int32_t best = best_[f];
+  rp_.stack.assign(t_.goal.begin(), t_.goal.end());
+  rp_.plan.clear();
+  while (!rp_.stack.empty()) {
+    uint32_t f = rp_.stack.back();
+    rp_.stack.pop_back();
+    int32_t best = p_.best[f];
     if (has(state, f) || best < 0) continue;
     auto u = static_cast<uint32_t>(best);
-    if (marked_[u]) continue;
-    marked_[u] = true;
-    plan_.push_back(u);
+    if (rp_.unit[u]) continue;
+    rp_.unit[u] = true;
+    rp_.plan.push_back(u);
     // An action counts once, however many of its effects the plan uses.
-    const uint32_t a = owner_[u];
-    if (a != kNoAction && !marked_action_[a]) {
-      h += action_cost_[u];
-      marked_action_[a] = true;
+    const uint32_t a = u_.owner[u];
+    if (a != kNoAction && !rp_.action[a]) {
+      h += u_.action_cost[u];
+      rp_.action[a] = true;
     }
-    for (uint32_t i = pre_begin_[u]; i < pre_begin_[u + 1]; ++i) stack_.push_back(pres_[i]);
+    for (uint32_t i = u_.pre_begin[u]; i < u_.pre_begin[u + 1]; ++i) rp_.stack.push_back(u_.pres[i]);
   }
-  for (uint32_t u : plan_) {
-    marked_[u] = false;
-    uint32_t a = owner_[u];
-    if (a == kNoAction || !marked_action_[a]) continue;
-    marked_action_[a] = false;
+  for (uint32_t u : rp_.plan) {
+    rp_.unit[u] = false;
+    uint32_t a = u_.owner[u];
+    if (a == kNoAction || !rp_.action[a]) continue;
+    rp_.action[a] = false;
     if (!preferred) continue;
     const auto& pre = t_.actions[a].pre;
     if (std::all_of(pre.begin(), pre.end(), [&](uint32_t p) { return has(state, p); }))
@@ -185,7 +183,7 @@ std::vector<uint32_t> ForwardRelaxed::unreachable_goal(const uint64_t* state) {
   explore(state);
   std::vector<uint32_t> out;
   for (uint32_t g : t_.goal) {
-    if (cost_[g] == kInfiniteCost) out.push_back(g);
+    if (p_.cost[g] == kInfiniteCost) out.push_back(g);
   }
   return out;
 }

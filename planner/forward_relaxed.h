@@ -42,36 +42,46 @@ class ForwardRelaxed : public StateHeuristic {
   const GroundTask& t_;
   HeuristicKind kind_;
   // The task in flat arrays of relaxed units (an action, or one of its
-  // conditional effects: owner_ gives the action): by fact, the units
-  // needing it (watch_ from watch_begin_[f] to watch_begin_[f + 1]); by
-  // unit, its adds and preconditions likewise, its precondition count and
-  // its action's cost.
-  std::vector<uint32_t> watch_, watch_begin_, adds_, add_begin_, pres_, pre_begin_, pre_count_, owner_;
-  std::vector<double> action_cost_;
-  std::vector<uint32_t> no_pre_;                    // units without preconditions
+  // conditional effects: owner gives the action): by fact, the units
+  // needing it (watch from watch_begin[f] to watch_begin[f + 1]); by unit,
+  // its adds and preconditions likewise, its precondition count and its
+  // action's cost.
+  struct Units {
+    std::vector<uint32_t> watch, watch_begin, adds, add_begin, pres, pre_begin, pre_count, owner;
+    std::vector<double> action_cost;
+    std::vector<uint32_t> no_pre;  // units without preconditions
+  } u_;
   static constexpr uint32_t kNoAction = kRuleUnit;  // the owner of a derived fluent's rule
   std::vector<bool> free_;                          // by fact: priced 0 in every state
-  std::vector<double> cost_;                        // by fact
-  std::vector<int32_t> best_;                       // by fact: its cheapest achiever (a unit)
-  std::vector<bool> done_;                          // by fact: priced for good
+  std::vector<bool> is_goal_;                       // by fact
+  // One exploration's prices, and its queue: facts by integer price in
+  // buckets while every action costs a whole number up to kMaxBucketCost
+  // (`integral_`), else in a heap.
   struct Pending {
     double value = 0;    // the sum or max of its priced preconditions' prices
     uint32_t unsat = 0;  // its preconditions not priced yet
   };
-  std::vector<Pending> pending_;     // by unit
-  std::vector<uint32_t> stack_;      // scratch of relaxed_plan()
-  std::vector<bool> marked_;         // by unit: in the relaxed plan
-  std::vector<bool> marked_action_;  // by action: priced in the relaxed plan
-  std::vector<uint32_t> plan_;       // the marked units
-  std::vector<bool> is_goal_;        // by fact
-  uint64_t work_ = 0;
+  struct Prices {
+    std::vector<double> cost;                    // by fact
+    std::vector<int32_t> best;                   // by fact: its cheapest achiever (a unit)
+    std::vector<bool> done;                      // by fact: priced for good
+    std::vector<Pending> pending;                // by unit
+    std::vector<std::vector<uint32_t>> buckets;  // facts queued, by integer price
+    size_t head = 0;                             // the next of the bucket being priced
+    using Entry = std::pair<double, uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  } p_;
   static constexpr double kMaxBucketCost = 100;
   static constexpr double kMaxBuckets = 1 << 16;  // integral prices queued by bucket below it
-  bool integral_ = true;                          // every action costs a whole number up to that
-  std::vector<std::vector<uint32_t>> buckets_;    // facts queued, by integer price
-  size_t head_ = 0;                               // the next of the bucket being priced
-  using Entry = std::pair<double, uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  // otherwise
+  bool integral_ = true;
+  // relaxed_plan()'s marks.
+  struct Marks {
+    std::vector<uint32_t> stack;  // scratch
+    std::vector<bool> unit;       // by unit: in the relaxed plan
+    std::vector<bool> action;     // by action: priced in the relaxed plan
+    std::vector<uint32_t> plan;   // the marked units
+  } rp_;
+  uint64_t work_ = 0;
 };
 
 }  // namespace hpn::planner
