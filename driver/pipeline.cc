@@ -47,14 +47,14 @@ bool Pipeline::load_text(const std::string& domain_text, const std::string& prob
 bool Pipeline::build(const stdlib::WorldOptions& wo) {
   const ir::Module& m = module();
   task_ = std::make_unique<planner::Task>(m, compilation_.deadline());
-  if (task_->incomplete) {
+  if (task_->incomplete()) {
     ir::Deadline which(compilation_.deadline());  // the clock, else the memory
     which.passed_now();
     diags().report_limit(which, "building the initial state");
     return false;
   }
-  for (const auto& e : task_->init_errors) diags().report(frontend::DiagKind::Internal, e.loc, {e.message});
-  if (!task_->init_errors.empty()) return false;
+  for (const auto& e : task_->init_errors()) diags().report(frontend::DiagKind::Internal, e.loc, {e.message});
+  if (!task_->init_errors().empty()) return false;
   if (on_task_) on_task_(m, *task_);
   if (world_factory_ && !m.problem.world.present) {
     diags().report(

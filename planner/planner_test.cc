@@ -498,10 +498,10 @@ TEST(Hpn, ALongGoalIsNamedByItsFirstLiterals) {
 TEST(Hpn, ATaskBuiltPastItsDeadlineIsIncomplete) {
   Fixture f(kBlocks, kSussman);
   Task late(f.c.module(), Clock::now() - std::chrono::seconds(1));
-  EXPECT_TRUE(late.incomplete);
+  EXPECT_TRUE(late.incomplete());
   Task in_time(f.c.module(), Clock::now() + std::chrono::seconds(60));
-  EXPECT_FALSE(in_time.incomplete);
-  EXPECT_FALSE(f.task->incomplete);
+  EXPECT_FALSE(in_time.incomplete());
+  EXPECT_FALSE(f.task->incomplete());
 }
 
 }  // namespace

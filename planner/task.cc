@@ -18,44 +18,44 @@ struct Task::Builder {
       if (limit.passed()) return false;
       Value v = Value::of(VKind::kEntity);
       v.i = static_cast<int64_t>(i);
-      t.object_values_.push_back(t.values.intern(v));
-      t.object_names_.push_back(m.name(m.problem.objects[i].name));
+      t.p_.object_values.push_back(t.values.intern(v));
+      t.p_.object_names.push_back(m.name(m.problem.objects[i].name));
     }
     return true;
   }
 
   // Each entity's type and the subtype relation (for has_type), and the regions.
   void types() {
-    t.entity_type_.assign(t.values.size(), ir::TypeId());
+    t.types_.entity.assign(t.values.size(), ir::TypeId());
     for (size_t i = 0; i < t.object_values.size(); ++i)
-      t.entity_type_[t.object_values[i]] = m.problem.objects[i].type;
+      t.types_.entity[t.object_values[i]] = m.problem.objects[i].type;
     size_t nt = m.entity_types.size();
-    t.subtype_.assign(nt * nt, false);
+    t.types_.subtype.assign(nt * nt, false);
     for (size_t a = 0; a < nt; ++a) {
       for (size_t b = 0; b < nt; ++b) {
-        t.subtype_[a * nt + b] = t.hierarchy.is_subtype(ir::TypeId(static_cast<uint32_t>(a)),
-                                                        ir::TypeId(static_cast<uint32_t>(b)));
+        t.types_.subtype[a * nt + b] = t.hierarchy().is_subtype(ir::TypeId(static_cast<uint32_t>(a)),
+                                                                ir::TypeId(static_cast<uint32_t>(b)));
       }
     }
     for (size_t i = 0; i < m.problem.world.regions.size(); ++i) {
-      t.region_values_.push_back(
+      t.p_.region_values.push_back(
           t.values.named_region(static_cast<uint32_t>(i), m.name(m.problem.world.regions[i].name)));
     }
   }
 
   // Which fluents no operator writes, and every operator's writes by fluent.
   void writers() {
-    t.static_.assign(m.fluents.size(), true);
-    t.writers_.resize(m.fluents.size());
+    t.writes_.fluent_static.assign(m.fluents.size(), true);
+    t.writes_.writers.resize(m.fluents.size());
     for (size_t f = 0; f < m.fluents.size(); ++f)
-      t.static_[f] = !m.fluents[f].computed && !m.fluents[f].derived;
+      t.writes_.fluent_static[f] = !m.fluents[f].computed && !m.fluents[f].derived;
     for (const auto& o : m.operators) {
-      t.static_[o.target.fluent.index()] = false;
-      t.writers_[o.target.fluent.index()].emplace_back(&o, &o.target);
+      t.writes_.fluent_static[o.target.fluent.index()] = false;
+      t.writes_.writers[o.target.fluent.index()].emplace_back(&o, &o.target);
       for (const auto& c : o.clauses) {
         if (c.kind == ir::ClauseKind::kEffect || c.kind == ir::ClauseKind::kEffectForall) {
-          t.static_[c.lit.fluent.index()] = false;
-          t.writers_[c.lit.fluent.index()].emplace_back(&o, &c.lit);
+          t.writes_.fluent_static[c.lit.fluent.index()] = false;
+          t.writes_.writers[c.lit.fluent.index()].emplace_back(&o, &c.lit);
         }
       }
     }
@@ -81,7 +81,7 @@ struct Task::Builder {
       if (ground(l, &lit))
         t.state.store.set(lit.atom, lit.value);
       else
-        t.init_errors_.push_back({l.loc, "cannot evaluate this init literal"});
+        t.p_.init_errors.push_back({l.loc, "cannot evaluate this init literal"});
     }
     return true;
   }
@@ -90,9 +90,9 @@ struct Task::Builder {
     for (const auto& l : m.problem.goal) {
       Lit lit;
       if (ground(l, &lit))
-        t.goal_.push_back(lit);
+        t.p_.goal.push_back(lit);
       else
-        t.init_errors_.push_back({l.loc, "cannot evaluate this goal literal"});
+        t.p_.init_errors.push_back({l.loc, "cannot evaluate this goal literal"});
     }
   }
 
@@ -108,37 +108,37 @@ struct Task::Builder {
         g.body.push_back(l);
       }
       if (!ok) {
-        t.init_errors_.push_back({a.head.loc, "cannot evaluate this derived rule"});
+        t.p_.init_errors.push_back({a.head.loc, "cannot evaluate this derived rule"});
         continue;
       }
       g.head = head.atom;
       g.stratum = a.stratum;
-      t.axioms_.add(std::move(g));
+      t.p_.axioms.add(std::move(g));
     }
     return true;
   }
 };
 
 Task::Task(const ir::Module& m, std::chrono::steady_clock::time_point deadline)
-    : hierarchy_(m.hierarchy()), module(m) {
+    : p_(m.hierarchy()), module(m) {
   ir::Deadline limit(deadline);
   Builder b{*this, m, limit};
   if (!b.objects()) {
-    incomplete_ = true;
+    p_.incomplete = true;
     return;
   }
   b.types();
   b.writers();
   if (!b.init()) {
-    incomplete_ = true;
+    p_.incomplete = true;
     return;
   }
   b.goal();
   if (!b.rules() || limit.passed_now()) {
-    incomplete_ = true;
+    p_.incomplete = true;
     return;
   }
-  if (!axioms_.empty()) axioms_.derive(state.store);
+  if (!p_.axioms.empty()) p_.axioms.derive(state.store);
 }
 
 bool Task::is_bool(ir::FluentId f) const {
@@ -151,15 +151,15 @@ ValueId Task::current(AtomId atom, World& world) {
   const Atom& a = atoms.get(atom);
   const ir::Fluent& f = module.fluent(a.fluent);
   if (!f.computed) return stored_value(state.store, atom);
-  if (atom >= test_memo_.size()) test_memo_.resize(atom + 1, {0, kNoValue});
-  auto& slot = test_memo_[atom];
+  if (atom >= memo_.tests.size()) memo_.tests.resize(atom + 1, {0, kNoValue});
+  auto& slot = memo_.tests[atom];
   uint64_t key = world.version() + 1;
   if (slot.first != key) {
     // The atom's args are copied: the world may intern atoms while testing.
     std::vector<ValueId> args = a.args;
-    ++world_calls_;
+    ++memo_.world_calls;
     ValueId v = world.test(f.test, args);
-    test_memo_[atom] = {key, v};
+    memo_.tests[atom] = {key, v};
     return v;
   }
   return slot.second;
@@ -184,15 +184,15 @@ ValueId Task::stored_value(const Store& s, AtomId atom) const {
 
 bool Task::is_static(AtomId atom) {
   ir::FluentId f = atoms.fluent(atom);
-  if (static_[f.index()]) return true;
+  if (writes_.fluent_static[f.index()]) return true;
   if (module.fluent(f).computed || module.fluent(f).derived) return false;
-  if (atom >= atom_static_.size()) atom_static_.resize(atoms.size(), -1);
-  int8_t& memo = atom_static_[atom];
+  if (atom >= writes_.atom_static.size()) writes_.atom_static.resize(atoms.size(), -1);
+  int8_t& memo = writes_.atom_static[atom];
   if (memo >= 0) return memo == 1;
   std::vector<ValueId> args = atoms.get(atom).args;  // a copy: interning below may move the table
   bool any = false;
   std::vector<ValueId> env;
-  for (const auto& [op, lit] : writers_[f.index()]) {
+  for (const auto& [op, lit] : writes_.writers[f.index()]) {
     bool may = true;
     env.assign(op->slots.size(), kNoValue);
     for (size_t i = 0; i < lit->args.size() && may; ++i) {
@@ -208,7 +208,7 @@ bool Task::is_static(AtomId atom) {
     // far (a type predicate such as truck(?x), say), hold now or never.
     for (size_t ci = 0; ci < op->clauses.size() && may; ++ci) {
       const ir::Clause& c = op->clauses[ci];
-      if (c.kind != ir::ClauseKind::kPre || !static_[c.lit.fluent.index()]) continue;
+      if (c.kind != ir::ClauseKind::kPre || !writes_.fluent_static[c.lit.fluent.index()]) continue;
       std::vector<ValueId> pargs;
       for (const auto& e : c.lit.args) {
         ValueId v = e.kind == ir::ExprKind::kVar ? env[e.ref] : constant_value(*this, e);
@@ -247,8 +247,9 @@ bool Task::has_type(ValueId v, ir::TypeRef t) const {
     case ir::TypeKind::kNothing: return k == VKind::kNone;
     case ir::TypeKind::kAnyEntity: return k == VKind::kEntity;
     case ir::TypeKind::kEntity:
-      return k == VKind::kEntity && v < entity_type_.size() && entity_type_[v].valid() && n.entity.valid() &&
-             subtype_[entity_type_[v].index() * module.entity_types.size() + n.entity.index()];
+      return k == VKind::kEntity && v < types_.entity.size() && types_.entity[v].valid() &&
+             n.entity.valid() &&
+             types_.subtype[types_.entity[v].index() * module.entity_types.size() + n.entity.index()];
     case ir::TypeKind::kSet:
     case ir::TypeKind::kSeq:
       if (k != VKind::kSet && k != VKind::kSeq) return false;
@@ -261,13 +262,13 @@ bool Task::has_type(ValueId v, ir::TypeRef t) const {
 }
 
 ValueId Task::objects_of(ir::TypeId type) {
-  if (objects_memo_.empty()) objects_memo_.assign(module.entity_types.size(), kNoValue);
-  ValueId& v = objects_memo_[type.index()];
+  if (memo_.objects.empty()) memo_.objects.assign(module.entity_types.size(), kNoValue);
+  ValueId& v = memo_.objects[type.index()];
   if (v != kNoValue) return v;
   std::vector<ValueId> elems;
   const auto& objs = module.problem.objects;
   for (size_t i = 0; i < objs.size(); ++i) {
-    if (hierarchy.is_subtype(objs[i].type, type)) elems.push_back(object_values[i]);
+    if (hierarchy().is_subtype(objs[i].type, type)) elems.push_back(object_values[i]);
   }
   v = values.set(std::move(elems));
   return v;
@@ -281,11 +282,11 @@ size_t Task::CallKeyHash::operator()(const CallKey& k) const {
 
 CallResult Task::call(ir::BuiltinId b, const std::vector<ValueId>& args, World& world) {
   CallKey key{b.value, world.version(), args};
-  auto it = call_memo_.find(key);
-  if (it != call_memo_.end()) return it->second;
-  ++world_calls_;
+  auto it = memo_.calls.find(key);
+  if (it != memo_.calls.end()) return it->second;
+  ++memo_.world_calls;
   CallResult r = world.call(b, args);
-  call_memo_.emplace(std::move(key), r);
+  memo_.calls.emplace(std::move(key), r);
   return r;
 }
 

@@ -43,27 +43,31 @@ class Task {
   };
 
  private:
-  ir::TypeHierarchy hierarchy_;
-  std::vector<ValueId> object_values_, region_values_;
-  std::vector<std::string> object_names_;
-  std::vector<Lit> goal_;
-  std::vector<InitError> init_errors_;
-  Axioms axioms_;
-  bool incomplete_ = false;
+  // The problem, built by the constructor and read through the members below.
+  struct Problem {
+    explicit Problem(const ir::TypeHierarchy& h) : hierarchy(h) {}
+    ir::TypeHierarchy hierarchy;
+    std::vector<ValueId> object_values, region_values;
+    std::vector<std::string> object_names;
+    std::vector<Lit> goal;
+    std::vector<InitError> init_errors;
+    Axioms axioms;
+    bool incomplete = false;
+  } p_;
 
  public:
   // The problem, read-only.
   const ir::Module& module;
-  const ir::TypeHierarchy& hierarchy = hierarchy_;
-  const std::vector<ValueId>& object_values = object_values_;  // by ObjectId, interned in declaration order
-  const std::vector<ValueId>& region_values = region_values_;  // by RegionId
-  const std::vector<std::string>& object_names = object_names_;
-  const std::vector<Lit>& goal = goal_;  // the top goal, in the order written
-  const std::vector<InitError>& init_errors = init_errors_;
-  const bool& incomplete = incomplete_;
+  const std::vector<ValueId>& object_values = p_.object_values;  // by ObjectId, interned in declaration order
+  const std::vector<ValueId>& region_values = p_.region_values;  // by RegionId
+  const std::vector<std::string>& object_names = p_.object_names;
+  const std::vector<Lit>& goal = p_.goal;  // the top goal, in the order written
   // The problem's ground rules of derived fluents: the store always holds
   // what they derive (recomputed after every change, Instantiator::apply_effects).
-  const Axioms& axioms = axioms_;
+  const Axioms& axioms = p_.axioms;
+  const ir::TypeHierarchy& hierarchy() const { return p_.hierarchy; }
+  const std::vector<InitError>& init_errors() const { return p_.init_errors; }
+  bool incomplete() const { return p_.incomplete; }
 
   // The interning tables: they only grow.
   ValueTable values;
@@ -110,7 +114,7 @@ class Task {
   CallResult call(ir::BuiltinId b, const std::vector<ValueId>& args, World& world);
   // How many times the world was asked (memo misses): the search reads the
   // clock after any of them, and otherwise only now and then.
-  uint64_t world_calls() const { return world_calls_; }
+  uint64_t world_calls() const { return memo_.world_calls; }
 
   std::string print(ValueId v) const { return values.print(v, object_names); }
   std::string print_atom(AtomId a) const;
@@ -130,18 +134,25 @@ class Task {
   struct CallKeyHash {
     size_t operator()(const CallKey& k) const;
   };
-  std::unordered_map<CallKey, CallResult, CallKeyHash> call_memo_;
-  uint64_t world_calls_ = 0;
-  std::vector<std::pair<uint64_t, ValueId>> test_memo_;  // by atom: (version + 1, value)
-  std::vector<ValueId> objects_memo_;                    // by TypeId
+  struct Memos {
+    std::unordered_map<CallKey, CallResult, CallKeyHash> calls;
+    uint64_t world_calls = 0;
+    std::vector<std::pair<uint64_t, ValueId>> tests;  // by atom: (version + 1, value)
+    std::vector<ValueId> objects;                     // by TypeId
+  } memo_;
   // For has_type without walking the hierarchy: each entity value's declared
   // type (by ValueId; invalid for other values) and the subtype relation.
-  std::vector<ir::TypeId> entity_type_;
-  std::vector<bool> subtype_;        // [sub * entity types + super]
-  std::vector<bool> static_;         // by FluentId: no operator touches the fluent at all
-  std::vector<int8_t> atom_static_;  // by AtomId: -1 undecided, 0, 1
-  // The targets and side effects of every operator, by fluent, with the operator.
-  std::vector<std::vector<std::pair<const ir::Operator*, const ir::Literal*>>> writers_;
+  struct Types {
+    std::vector<ir::TypeId> entity;
+    std::vector<bool> subtype;  // [sub * entity types + super]
+  } types_;
+  // What operators write, for is_static.
+  struct Writes {
+    std::vector<bool> fluent_static;  // by FluentId: no operator touches the fluent at all
+    std::vector<int8_t> atom_static;  // by AtomId: -1 undecided, 0, 1
+    // The targets and side effects of every operator, by fluent, with the operator.
+    std::vector<std::vector<std::pair<const ir::Operator*, const ir::Literal*>>> writers;
+  } writes_;
 };
 
 }  // namespace hpn::planner
