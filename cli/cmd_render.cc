@@ -9,6 +9,7 @@
 #include "cli/viewer_page.h"
 #include "cli/viewer_record.h"
 #include "driver/pipeline.h"
+#include "stdlib/draw.h"
 
 namespace hpn::cli {
 

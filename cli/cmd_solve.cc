@@ -17,6 +17,7 @@
 #include "cli/viewer_record.h"
 #include "driver/extensions.h"
 #include "driver/pipeline.h"
+#include "stdlib/draw.h"
 #include "stdlib/geo_world.h"
 
 namespace hpn::cli {

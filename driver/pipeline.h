@@ -14,7 +14,7 @@
 #include "planner/hpn.h"
 #include "planner/task.h"
 #include "planner/world.h"
-#include "stdlib/world_factory.h"
+#include "stdlib/world_options.h"
 
 namespace hpn::stdlib {
 class GeometricWorld;

@@ -15,7 +15,7 @@
 #include "stdlib/geo_belief.h"
 #include "stdlib/geo_cache.h"
 #include "stdlib/geo_scene.h"
-#include "stdlib/world_factory.h"
+#include "stdlib/world_options.h"
 
 namespace hpn::stdlib {
 

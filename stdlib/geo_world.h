@@ -29,7 +29,7 @@
 #include "stdlib/geo_grip.h"
 #include "stdlib/geo_scene.h"
 #include "stdlib/geo_suggesters.h"
-#include "stdlib/world_factory.h"
+#include "stdlib/world_options.h"
 
 namespace hpn::stdlib {
 

@@ -1,29 +1,11 @@
-// The world's options (seed, slip) and its start-state issues, and the SVG
-// drawing of worlds and runs.
-// The implementation lives over geometry/ and is the only place that knows
-// both the planner's values and the geometric types.
+// The SVG drawing of geometric worlds and runs (draw.cc, over geometry/svg.h).
 #pragma once
-#include <memory>
 #include <string>
-#include <vector>
 
 #include "ir/module.h"
 #include "planner/hpn.h"
-#include "planner/task.h"
-#include "planner/world.h"
 
 namespace hpn::stdlib {
-
-struct WorldOptions {
-  uint64_t seed = 0;
-  double slip = 0;
-};
-
-// A problem with the world's start state, located in the problem file.
-struct WorldIssue {
-  ir::SourceLoc loc;
-  std::string message;
-};
 
 class GeometricWorld;
 

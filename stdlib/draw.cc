@@ -1,5 +1,5 @@
 // The SVG drawing of worlds and runs.
-#include "stdlib/world_factory.h"
+#include "stdlib/draw.h"
 
 #include <fstream>
 
