@@ -69,6 +69,7 @@ TEST(Region, BooleansAndContainment) {
   double t = 0;
   for (const auto& tri : ring.triangles()) t += signed_area(tri);
   EXPECT_NEAR(t, 12, 1e-9);
+  EXPECT_TRUE(Region().triangles().empty());  // no obstacles: nothing to triangulate
 }
 
 TEST(Region, MinkowskiAndPlacements) {

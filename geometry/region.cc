@@ -249,6 +249,7 @@ const std::vector<Region::Component>& Region::components() const {
 }
 
 std::vector<Polygon2> Region::triangles() const {
+  if (empty()) return {};  // (CGAL's triangulation of nothing has no face to start from)
   CDT cdt;
   for (const auto& c : components()) {
     std::vector<const Polygon2*> rings{&c.outer};
