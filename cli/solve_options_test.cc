@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ir/memory.h"
+#include "planner/names.h"
 
 namespace hpn::cli {
 namespace {
@@ -306,7 +307,9 @@ TEST(SolveOptions, ArgsKeepTheirSpaces) {
 
 TEST(SolveOptions, UsageErrors) {
   EXPECT_EQ(parse_error("--search dfs"), "--search: dfs not in {astar,wastar,gbfs}");
-  EXPECT_EQ(parse_error("--heuristic lmcut"), "--heuristic: lmcut not in {goal-count,hmax,hadd,hff}");
+  std::string names;
+  for (const auto& n : planner::names_of(planner::kHeuristicNames)) names += (names.empty() ? "" : ",") + n;
+  EXPECT_EQ(parse_error("--heuristic lmcut"), "--heuristic: lmcut not in {" + names + "}");
   EXPECT_EQ(parse_error("--direction sideways"), "--direction: sideways not in {regression,progression}");
   for (const char* name : {"--preferred", "--peephole", "--serialize", "--partial", "--dead-ends",
                            "--mutexes", "--eliminate", "--lazy", "--improve", "--landmarks"}) {

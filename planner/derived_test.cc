@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/hpn.h"
+#include "planner/names.h"
 #include "planner/search.h"
 #include "planner/testing.h"
 
@@ -38,8 +39,7 @@ TEST(Derived, TheStoreHoldsWhatTheRulesDerive) {
 }
 
 TEST(Derived, ForwardPlansThroughThemOnEverySearch) {
-  for (auto h :
-       {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+  for (auto h : values_of(kHeuristicNames)) {
     for (auto s : {SearchKind::kAstar, SearchKind::kGbfs}) {
       Fixture f(kLine, kProblem);
       HpnOptions o;

@@ -7,6 +7,7 @@
 
 #include "planner/forward_relaxed.h"
 #include "planner/hpn.h"
+#include "planner/names.h"
 #include "planner/search.h"
 #include "planner/testing.h"
 
@@ -43,8 +44,7 @@ SearchLimits forward(SearchKind s, HeuristicKind h) {
 
 TEST(Progression, EverySearchAndHeuristicExecutesWithoutDeviation) {
   for (auto s : {SearchKind::kAstar, SearchKind::kWastar, SearchKind::kGbfs}) {
-    for (auto h :
-         {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+    for (auto h : values_of(kHeuristicNames)) {
       for (bool lazy : {false, true}) {
         Fixture f(kGripperDomain, problem(4));
         HpnOptions o;
@@ -207,6 +207,12 @@ TEST(Progression, TheRegistryMakesEveryHeuristicForStates) {
   t.actions = {a, b};
   t.goal = {2};
   const uint64_t start[1] = {1}, middle[1] = {3}, done[1] = {7};
+  for (HeuristicKind h : values_of(kHeuristicNames)) {
+    auto made = make_state_heuristic(h, t, false);
+    ASSERT_TRUE(made) << heuristic_name(h);
+    EXPECT_EQ(made->estimate(done, nullptr), 0) << heuristic_name(h);
+    EXPECT_GT(made->estimate(start, nullptr), 0) << heuristic_name(h);
+  }
   auto count = make_state_heuristic(HeuristicKind::kGoalCount, t, false);
   EXPECT_EQ(count->estimate(start, nullptr), 1);
   EXPECT_EQ(count->estimate(done, nullptr), 0);

@@ -16,7 +16,7 @@ PlanResult FramePlanner::search(const Goal& goal, const Levels& levels, const Se
   if (opt_.fallback.after > 0) stages.push_back(&opt_.fallback);
   if (levels.flat && opt_.flat_fallback.after > 0) stages.push_back(&opt_.flat_fallback);
   PlanResult total;
-  uint64_t spent = 0;
+  uint64_t spent = 0, share = 0;
   bool ran = false;
   for (size_t i = 0; i <= stages.size(); ++i) {
     SearchLimits stage =
@@ -27,11 +27,17 @@ PlanResult FramePlanner::search(const Goal& goal, const Levels& levels, const Se
     // (--max-expansions 0) the search itself says so, or that the goal holds.
     if (until <= spent && (ran || i < stages.size())) continue;
     bool last = until >= limits.max_expansions;
-    stage.max_expansions = std::min(until, limits.max_expansions) - spent;
+    stage.max_expansions = share = std::min(until, limits.max_expansions) - spent;
     fold_stage(&total, planner::plan(task_, world_, goal, levels, stage));
     ran = true;
     spent = total.expansions;
     if (total.status != PlanStatus::kExpansionLimit || last) break;
+  }
+  if (total.status == PlanStatus::kExpansionLimit && share != limits.max_expansions) {
+    // The call's budget, as the user gave it, not the last stage's share of it.
+    for (auto& line : total.explanation) {
+      if (line == expansion_limit_text(share)) line = expansion_limit_text(limits.max_expansions);
+    }
   }
   return total;
 }

@@ -47,6 +47,15 @@ const char* name_of(const Named<E> (&table)[N], E value) {
   return "?";
 }
 
+// Every value of `table`, in its order (tests that cover every search or
+// heuristic read these, so a new row is tested too).
+template <class E, size_t N>
+std::vector<E> values_of(const Named<E> (&table)[N]) {
+  std::vector<E> out;
+  for (const auto& row : table) out.push_back(row.value);
+  return out;
+}
+
 // Every name of `table`, in its order.
 template <class E, size_t N>
 std::vector<std::string> names_of(const Named<E> (&table)[N]) {

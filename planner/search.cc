@@ -89,11 +89,14 @@ bool time_spent(const SearchLimits& limits, PlanResult* r) {
   return true;
 }
 
+std::string expansion_limit_text(uint64_t max_expansions) {
+  return "the expansion limit of " + std::to_string(max_expansions) + " was reached";
+}
+
 bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t world_calls, PlanResult* r) {
   if (expansions >= limits.max_expansions) {
     r->status = PlanStatus::kExpansionLimit;
-    r->explanation.push_back("the expansion limit of " + std::to_string(limits.max_expansions) +
-                             " was reached");
+    r->explanation.push_back(expansion_limit_text(limits.max_expansions));
     return true;
   }
   if (limits.max_world_calls != UINT64_MAX && world_calls > limits.max_world_calls) {

@@ -176,6 +176,8 @@ bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& leve
 // Whether a budget of `limits` is spent after `expansions` and `world_calls`
 // missed built-in calls; if so, says which in r's status and explanation.
 bool budget_spent(const SearchLimits& limits, uint64_t expansions, uint64_t world_calls, PlanResult* r);
+// "the expansion limit of N was reached", as budget_spent says it.
+std::string expansion_limit_text(uint64_t max_expansions);
 // Has limits.deadline passed? If so, r says so (the time part of budget_spent).
 bool time_spent(const SearchLimits& limits, PlanResult* r);
 

@@ -8,6 +8,7 @@
 #include "planner/action_elimination.h"
 #include "planner/heuristic.h"
 #include "planner/mutex.h"
+#include "planner/names.h"
 #include "planner/testing.h"
 
 namespace hpn::planner {
@@ -78,8 +79,7 @@ TEST(Heuristic, ValuesOnSussman) {
   EXPECT_LE(hff, hadd);  // shared instances are counted once
   // A goal that holds now costs nothing under every heuristic.
   Goal now({lit(f, "OnTable", {"a"}).packed(), lit(f, "Clear", {"b"}).packed()});
-  for (auto k :
-       {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+  for (auto k : values_of(kHeuristicNames)) {
     EXPECT_EQ(estimate(k, f, now), 0) << heuristic_name(k);
   }
 }
@@ -108,8 +108,7 @@ operator Tape(O: Object) achieves Taped(O) { prim tape(O) }
 }
 
 TEST(Heuristic, NamesRoundTrip) {
-  for (auto k :
-       {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+  for (auto k : values_of(kHeuristicNames)) {
     HeuristicKind back;
     ASSERT_TRUE(parse_heuristic(heuristic_name(k), &back));
     EXPECT_EQ(back, k);
@@ -187,8 +186,7 @@ TEST(Search, FirstStepPenaltyTriesAnotherOrder) {
 
 TEST(Search, EveryAlgorithmAndHeuristicSolvesAndExecutes) {
   for (auto s : {SearchKind::kAstar, SearchKind::kWastar, SearchKind::kGbfs}) {
-    for (auto h :
-         {HeuristicKind::kGoalCount, HeuristicKind::kHmax, HeuristicKind::kHadd, HeuristicKind::kHff}) {
+    for (auto h : values_of(kHeuristicNames)) {
       for (bool preferred : {false, true}) {
         Fixture f(kBlocks, kReverse);
         HpnOptions o;

@@ -65,16 +65,24 @@ std::vector<uint32_t> Suggesters::suggest_paths(int o, uint32_t to) {
     std::string name = s_.m.name(s_.m.problem.objects[static_cast<size_t>(o)].name);
     Footprint carrying = s_.robot_footprint(o, kPlanningMargin);
     auto what_at = [&](const Pose2& q) {
-      return s_.layout.fixed.first_collision(carrying, q) == kBoundaryOwner ? "leaves the workspace"
-                                                                            : "meets a fixed obstacle";
+      return s_.layout.fixed.first_collision(carrying, q) == kBoundaryOwner
+                 ? "comes within 1 cm of the workspace's edge"
+                 : "comes within 1 cm of a fixed obstacle";
     };
+    const RegionRec& target = s_.regions[target_region];
+    const Body& body = s_.bodies[static_cast<size_t>(o)];
+    const bool where_it_stands = target.owner == o && !body.held && target.pose.x == body.pose.x &&
+                                 target.pose.y == body.pose.y && target.pose.theta == body.pose.theta;
     if (s_.layout.fixed.collides(carrying, req.from)) {
       empty_reason_ = std::string("the robot carrying ") + name + " " + what_at(req.from) +
                       " at home (paths keep 1 cm clear)";
+    } else if (s_.layout.fixed.collides(carrying, req.to) && where_it_stands) {
+      empty_reason_ = name + " cannot be picked up where it stands: the robot carrying it " +
+                      what_at(req.to) + " where it would stand to grasp it (paths keep 1 cm clear)";
     } else if (s_.layout.fixed.collides(carrying, req.to)) {
       empty_reason_ = "the robot carrying " + name + " " + what_at(req.to) +
-                      " (paths keep 1 cm clear) where it would stand to reach " +
-                      s_.region_label(target_region);
+                      " where it would stand to reach " + s_.region_label(target_region) +
+                      " (paths keep 1 cm clear)";
     } else if (!cache_.disc_may_pass(req.from.position(), req.to.position(), false, o)) {
       empty_reason_ = "no way from home to " + s_.region_label(target_region) + " past the fixed obstacles";
     } else {
