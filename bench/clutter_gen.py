@@ -37,6 +37,33 @@ def separated(a, b):
     return False
 
 
+def sample(rng, n, placed, centre, spread, width, height, tries):
+    """n obstruction blocks (x, y, w, h, theta): centres Gaussian about
+    `centre`, sides of 0.05-0.2 m, turned at random, inside the width x
+    height room and 1 cm clear of every polygon of `placed` (which each new
+    block joins); exits when fewer fit in `tries` draws."""
+    bodies = []
+    while len(bodies) < n and tries > 0:
+        tries -= 1
+        x, y = rng.gauss(centre[0], spread), rng.gauss(centre[1], spread)
+        w, h = rng.uniform(0.05, 0.2), rng.uniform(0.05, 0.2)
+        th = rng.uniform(0, math.pi)
+        c = corners(x, y, w, h, th)
+        if any(not (0.02 < px < width - 0.02 and 0.02 < py < height - 0.02) for px, py in c):
+            continue
+        if all(separated(c, p) for p in placed):
+            placed.append(c)
+            bodies.append((x, y, w, h, th))
+    if len(bodies) < n:
+        sys.exit(f"only {len(bodies)} obstructions fit")
+    return bodies
+
+
+def print_bodies(names, bodies):
+    for m, (x, y, w, h, th) in zip(names, bodies):
+        print(f"  body {m} box({w:.3f}, {h:.3f}) at ({x:.3f}, {y:.3f}, {th:.3f})")
+
+
 def main():
     n, seed = int(sys.argv[1]), int(sys.argv[2])
     rng = random.Random(seed)
@@ -46,21 +73,7 @@ def main():
     # Keep the robot's start corner and the goal corner free.
     placed.append(corners(0.25, 0.25, 0.5, 0.5, 0.0))
     placed.append(corners(size - 0.3, size - 0.3, 0.6, 0.6, 0.0))
-    bodies = []
-    tries = 0
-    while len(bodies) < n and tries < 100000:
-        tries += 1
-        x, y = rng.gauss(tx, 0.25), rng.gauss(ty, 0.25)
-        w, h = rng.uniform(0.05, 0.2), rng.uniform(0.05, 0.2)
-        th = rng.uniform(0, math.pi)
-        c = corners(x, y, w, h, th)
-        if any(not (0.02 < px < size - 0.02 and 0.02 < py < size - 0.02) for px, py in c):
-            continue
-        if all(separated(c, p) for p in placed):
-            placed.append(c)
-            bodies.append((x, y, w, h, th))
-    if len(bodies) < n:
-        sys.exit(f"only {len(bodies)} obstructions fit")
+    bodies = sample(rng, n, placed, (tx, ty), 0.25, size, size, 100000)
     names = [f"o{i}" for i in range(n)]
     print(f"# Cluttered retrieval: N={n}, seed {seed} (bench/clutter_gen.py)")
     print(f"problem clutter_{n}_{seed} for swap\n")
@@ -71,8 +84,7 @@ def main():
     g = size - 0.1
     print(f"  region goal_area = rect({g - 0.3:.2f}, {g - 0.3:.2f}, {g:.2f}, {g:.2f})")
     print(f"  body target box(0.14, 0.14) at ({tx}, {ty})")
-    for m, (x, y, w, h, th) in zip(names, bodies):
-        print(f"  body {m} box({w:.3f}, {h:.3f}) at ({x:.3f}, {y:.3f}, {th:.3f})")
+    print_bodies(names, bodies)
     print("}\n")
     print("init Holding() = nothing")
     print("goal In(target, goal_area)")

@@ -18,12 +18,11 @@ the target (Gaussian, sigma 0.3 m), each clear of the walls, the other
 blocks, the robot's start corner and the goal area by 1 cm. The goal: the
 target inside a 0.35 m goal area in the north-west corner; the robot starts
 in the south-west one."""
-import math
 import random
 import sys
 
 sys.path.insert(0, __import__("os").path.dirname(__import__("os").path.abspath(__file__)))
-from clutter_gen import corners, separated  # noqa: E402
+from clutter_gen import corners, print_bodies, sample  # noqa: E402
 
 LAYOUTS = ("open", "wall", "corner", "shelf", "doorways")
 
@@ -71,20 +70,7 @@ def main():
     placed.append(corners(tx, ty, 0.14, 0.14, 0.0))
     placed.append(corners(0.3, 0.3, 0.6, 0.6, 0.0))                 # the robot's start corner
     placed.append(corners(0.3, height - 0.3, 0.6, 0.6, 0.0))        # the goal corner
-    bodies, tries = [], 0
-    while len(bodies) < n and tries < 200000:
-        tries += 1
-        x, y = rng.gauss(cx, spread), rng.gauss(cy, spread)
-        w, h = rng.uniform(0.05, 0.2), rng.uniform(0.05, 0.2)
-        th = rng.uniform(0, math.pi)
-        c = corners(x, y, w, h, th)
-        if any(not (0.02 < px < width - 0.02 and 0.02 < py < height - 0.02) for px, py in c):
-            continue
-        if all(separated(c, p) for p in placed):
-            placed.append(c)
-            bodies.append((x, y, w, h, th))
-    if len(bodies) < n:
-        sys.exit(f"only {len(bodies)} obstructions fit")
+    bodies = sample(rng, n, placed, (cx, cy), spread, width, height, 200000)
     names = [f"o{i}" for i in range(n)]
     print(f"# Cluttered retrieval, layout {name}: N={n}, seed {seed} (bench/clutter_layouts_gen.py)")
     print(f"problem clutter_{name}_{n}_{seed} for swap\n")
@@ -96,8 +82,7 @@ def main():
         print(f"  obstacle rect({w[0]:.3f}, {w[1]:.3f}, {w[2]:.3f}, {w[3]:.3f})")
     print(f"  region goal_area = rect(0.1, {height - 0.45:.2f}, 0.45, {height - 0.1:.2f})")
     print(f"  body target box(0.14, 0.14) at ({tx:.3f}, {ty:.3f})")
-    for m, (x, y, w, h, th) in zip(names, bodies):
-        print(f"  body {m} box({w:.3f}, {h:.3f}) at ({x:.3f}, {y:.3f}, {th:.3f})")
+    print_bodies(names, bodies)
     print("}\n")
     print("init Holding() = nothing")
     print("goal In(target, goal_area)")
