@@ -90,6 +90,20 @@ struct RenderOptions {
 };
 int run_render(const Context& ctx, const RenderOptions& o);
 
+struct RecordOptions {
+  std::string domain, problem, out;  // out empty or "-": stdout
+  uint64_t steps = 200, seed = 0;
+  uint64_t refusals = 4;  // refused steps recorded per transition, at most
+};
+int run_record(const Context& ctx, const RecordOptions& o);
+
+struct LearnOptions {
+  std::vector<std::string> files;
+  std::string out, name;  // out empty or "-": stdout; name empty: the recorded domain's + "_learned"
+  uint64_t holdout = 5;   // every Nth transition is held out to prune preconditions (0: none)
+};
+int run_learn(const Context& ctx, const LearnOptions& o);
+
 // `hpn lsp`: the language server over stdio (lsp/server.h).
 int run_lsp(const Context& ctx);
 

@@ -46,6 +46,8 @@ struct Options {
   ValidateOptions validate;
   ExportOptions exp;
   TestOptions test;
+  RecordOptions record;
+  LearnOptions learn;
   bool lsp_stdio = false;
   std::string help_topic;
 };
@@ -104,6 +106,31 @@ CLI::App* add_export(CLI::App& app, ExportOptions& eo) {
   return exp;
 }
 
+CLI::App* add_record(CLI::App& app, RecordOptions& ro) {
+  auto* record = app.add_subcommand(
+      "record",
+      "walk a symbolic problem's world with random primitives and write its transitions as JSON lines");
+  record->add_option("domain", ro.domain, "the domain file")->required();
+  record->add_option("problem", ro.problem, "the problem file")->required();
+  add_integer_option(*record, "--steps", ro.steps, 0, kMaxInteger, "transitions to record (default 200)");
+  add_integer_option(*record, "--seed", ro.seed, 0, kMaxInteger, "seed of the walk (default 0)");
+  add_integer_option(*record, "--refusals", ro.refusals, 0, 1000,
+                     "refused steps to record per transition, at most (default 4)");
+  record->add_option("-o,--output", ro.out, "the JSON-lines file to write (default: stdout)");
+  return record;
+}
+
+CLI::App* add_learn(CLI::App& app, LearnOptions& lo) {
+  auto* learn = app.add_subcommand("learn", "learn a .hpn domain from transitions written by hpn record");
+  learn->add_option("files", lo.files, "the JSON-lines files")->required();
+  learn->add_option("-o,--output", lo.out, "the domain file to write (default: stdout)");
+  learn->add_option("--name", lo.name,
+                    "the learned domain's name (default: the recorded one's, plus _learned)");
+  add_integer_option(*learn, "--holdout", lo.holdout, 0, kMaxInteger,
+                     "hold out every Nth transition to prune preconditions with (default 5; 0: none)");
+  return learn;
+}
+
 // Every command but `help`, in the order `hpn --help` lists them.
 std::vector<Command> add_commands(CLI::App& app, Options& o) {
   std::vector<Command> c;
@@ -124,6 +151,8 @@ std::vector<Command> add_commands(CLI::App& app, Options& o) {
   c.push_back(
       {add_validate(app, o.validate), [&o](const Context& ctx) { return run_validate(ctx, o.validate); }});
   c.push_back({add_export(app, o.exp), [&o](const Context& ctx) { return run_export(ctx, o.exp); }});
+  c.push_back({add_record(app, o.record), [&o](const Context& ctx) { return run_record(ctx, o.record); }});
+  c.push_back({add_learn(app, o.learn), [&o](const Context& ctx) { return run_learn(ctx, o.learn); }});
   auto* test = app.add_subcommand("test", "run golden-output tests (P.hpn beside P.expected)");
   test->add_option("paths", o.test.paths, "files and folders to search (default .)");
   test->add_flag("--update", o.test.update, "rewrite the expected files instead of comparing");

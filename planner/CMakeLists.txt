@@ -6,7 +6,7 @@ add_library(hpn_planner values.cc state.cc task.cc eval.cc instantiate.cc confli
   action_elimination.cc
   serialize.cc
   search.cc eager_search.cc hpn.cc hpn_plan.cc hpn_postprocess.cc hpn_execute.cc run_text.cc
-  symbolic_world.cc replay.cc axioms.cc)
+  symbolic_world.cc replay.cc random_walk.cc axioms.cc)
 target_link_libraries(hpn_planner PUBLIC hpn_ir)
 
 if(BUILD_TESTING)

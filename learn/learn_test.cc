@@ -1,0 +1,148 @@
+// Tests of learning operators from transitions (learner.h, records.h).
+#include <gtest/gtest.h>
+
+#include "learn/learner.h"
+
+namespace hpn::learn {
+namespace {
+
+const char* kHeader =
+    R"({"hpn_record":1,"domain":"toy","problem":"p","seed":0,"types":[["Block",null]],"objects":[["a","Block"],["b","Block"],["c","Block"]]})";
+
+std::string line(const std::string& prim, const std::string& args, const std::string& before,
+                 const std::string& after, const std::string& refused = "[]") {
+  return R"({"prim":")" + prim + R"(","args":)" + args + R"(,"before":)" + before + R"(,"after":)" + after +
+         R"(,"refused":)" + refused + "}\n";
+}
+
+TEST(Records, ReadsHeaderAndTransitions) {
+  Records r;
+  std::string error;
+  std::string text =
+      std::string(kHeader) + "\n" +
+      line("pickup", R"(["a"])", R"([["Clear",["a"],true],["Hand",[],null]])", R"([["Hand",[],"a"]])");
+  ASSERT_TRUE(read_records("x.jsonl", text, &r, &error)) << error;
+  ASSERT_EQ(r.transitions.size(), 1u);
+  EXPECT_EQ(r.transitions[0].step.prim, "pickup");
+  EXPECT_EQ(r.transitions[0].before.size(), 2u);
+  EXPECT_EQ(r.transitions[0].line, 2u);
+  EXPECT_EQ(r.episodes[0].objects.size(), 3u);
+}
+
+TEST(Records, MalformedLinesAreErrorsAtTheirLine) {
+  Records r;
+  std::string error;
+  EXPECT_FALSE(read_records("x.jsonl", std::string(kHeader) + "\n{\"prim\": 3, \"args\": []}\n", &r, &error));
+  EXPECT_EQ(error.rfind("x.jsonl:2:1: expected a primitive's name as a string", 0), 0u) << error;
+  EXPECT_FALSE(read_records("y.jsonl", "not json\n", &r, &error));
+  EXPECT_EQ(error.rfind("y.jsonl:1:", 0), 0u) << error;
+  EXPECT_FALSE(read_records("z.jsonl", "", &r, &error));
+  EXPECT_EQ(error.rfind("z.jsonl:1:1: expected the header", 0), 0u) << error;
+  EXPECT_FALSE(
+      read_records("w.jsonl", std::string(kHeader) + "\n" + line("p", R"(["zz"])", "[]", "[]"), &r, &error));
+  EXPECT_NE(error.find("'zz' is not an object"), std::string::npos) << error;
+}
+
+// pickup(X) needs Clear(X) and an empty hand; the data also happens to
+// show OnTable(X) each time but once, and that once is held out.
+Records pickups(bool with_refusal) {
+  Records r;
+  std::string text = std::string(kHeader) + "\n";
+  auto t = [&](const std::string& x, bool on_table) {
+    std::string before = R"([["Clear",[")" + x + R"("],true],["Hand",[],null])" +
+                         (on_table ? R"(,["OnTable",[")" + x + R"("],true])" : "") + "]";
+    std::string after =
+        R"([["Hand",[],")" + x + R"("])" + (on_table ? R"(,["OnTable",[")" + x + R"("],true])" : "") + "]";
+    std::string refused = with_refusal ? R"([["pickup",["c"]]])" : "[]";
+    text += line("pickup", "[\"" + x + "\"]", before, after, refused);
+  };
+  t("a", true);
+  t("b", true);
+  t("a", true);
+  t("b", false);  // the 4th: held out with --holdout 4
+  std::string error;
+  EXPECT_TRUE(read_records("p.jsonl", text, &r, &error)) << error;
+  // A state where c is clear and on the table, the hand empty, but c is not
+  // on the table: refused (added by hand, as a world would refuse it).
+  return r;
+}
+
+TEST(Learner, PreconditionsAreWhatAlwaysHeldAndHeldOutDataDropsCoincidences) {
+  LearnedDomain d;
+  std::string error;
+  LearnSettings s;
+  s.holdout = 0;
+  ASSERT_TRUE(learn_domain(pickups(false), s, &d, &error)) << error;
+  ASSERT_EQ(d.operators.size(), 1u);
+  EXPECT_EQ(d.operators[0].pre.size(), 2u);  // Clear(X), Hand() = nothing: OnTable failed once
+  s.holdout = 4;
+  LearnedDomain h;
+  ASSERT_TRUE(learn_domain(pickups(false), s, &h, &error)) << error;
+  ASSERT_EQ(h.operators.size(), 1u);
+  EXPECT_EQ(h.operators[0].pre.size(), 2u);
+  EXPECT_EQ(h.operators[0].dropped, 1u);
+  EXPECT_EQ(h.held_out, 1u);
+  EXPECT_EQ(h.held_out_covered, 1u);
+  std::string text = write_domain(h);
+  EXPECT_NE(text.find("operator PickupHand(B1: Block)\n  achieves Hand() = B1\n{\n  pre: Clear(B1)\n  pre: "
+                      "Hand() = nothing\n"
+                      "  effect Clear(B1) = false\n  prim pickup(B1)\n}\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("fluent Hand(): Block?"), std::string::npos) << text;
+}
+
+TEST(Learner, ClustersByLiftedEffects) {
+  Records r;
+  std::string text = std::string(kHeader) + "\n";
+  // move(x, y): x leaves wherever it was (not an argument) for y.
+  text += line("move", R"(["a","b"])", R"([["On",["a","c"],true]])", R"([["On",["a","b"],true]])");
+  text += line("move", R"(["b","c"])", R"([["On",["b","a"],true]])", R"([["On",["b","c"],true]])");
+  text +=
+      line("move", R"(["a","b"])", R"([["On",["a","b"],true]])", R"([["On",["a","b"],true]])");  // no change
+  std::string error;
+  ASSERT_TRUE(read_records("m.jsonl", text, &r, &error)) << error;
+  LearnedDomain d;
+  LearnSettings s;
+  s.holdout = 0;
+  ASSERT_TRUE(learn_domain(r, s, &d, &error)) << error;
+  ASSERT_EQ(d.operators.size(), 2u);
+  const LearnedOperator& m = d.operators[0];
+  EXPECT_EQ(m.support, 2u);
+  ASSERT_EQ(m.types.size(), 3u);  // x, y and where x was: an aux variable
+  ASSERT_EQ(m.effects.size(), 2u);
+  ASSERT_EQ(m.pre.size(), 1u);
+  EXPECT_EQ(m.pre[0].args, (std::vector<int>{0, 2}));
+  EXPECT_TRUE(d.operators[1].effects.empty());
+}
+
+TEST(Learner, ARefusedStepKeepsThePreconditionThatRefusedIt) {
+  // Held out: pickup(b) without OnTable(b); the refusal of pickup(c), where
+  // c was clear, the hand empty, and c not on the table, says OnTable matters.
+  Records r;
+  std::string text = std::string(kHeader) + "\n";
+  auto before = [](const std::string& x, bool t) {
+    return R"([["Clear",[")" + x + R"("],true],["Clear",["c"],true],["Hand",[],null])" +
+           (t ? R"(,["OnTable",[")" + x + R"("],true])" : "") + "]";
+  };
+  auto after = [](const std::string& x, bool t) {
+    return R"([["Clear",["c"],true],["Hand",[],")" + x + R"("])" +
+           (t ? R"(,["OnTable",[")" + x + R"("],true])" : "") + "]";
+  };
+  text += line("pickup", R"(["a"])", before("a", true), after("a", true), R"([["pickup",["c"]]])");
+  text += line("pickup", R"(["b"])", before("b", false), after("b", false));
+  std::string error;
+  ASSERT_TRUE(read_records("r.jsonl", text, &r, &error)) << error;
+  LearnedDomain d;
+  LearnSettings s;
+  s.holdout = 2;
+  ASSERT_TRUE(learn_domain(r, s, &d, &error)) << error;
+  ASSERT_EQ(d.operators.size(), 1u);
+  EXPECT_EQ(d.operators[0].pre.size(), 3u);
+  EXPECT_EQ(d.operators[0].kept_by_refusal, 1u);
+  EXPECT_EQ(d.held_out_covered, 0u);
+  EXPECT_EQ(d.refusals_admitted, 0u);
+}
+
+}  // namespace
+}  // namespace hpn::learn

@@ -1,0 +1,339 @@
+// Learning operators from transitions (learner.h).
+#include "learn/learner.h"
+
+#include <algorithm>
+#include <functional>
+#include <set>
+
+namespace hpn::learn {
+namespace {
+
+// The entity types, read from the headers, with the one query learning
+// needs: the most specific type every object seen in a place belongs to.
+class Types {
+ public:
+  explicit Types(const Records& r) : parent_(r.type_parent) {}
+  // "" when the two have no common ancestor.
+  std::string common(const std::string& a, const std::string& b) const {
+    if (a.empty() || a == b) return b;
+    if (a == kRoot || b == kRoot) return kRoot;
+    std::set<std::string> up;
+    for (std::string t = a; !t.empty(); t = parent_.at(t)) up.insert(t);
+    for (std::string t = b; !t.empty(); t = parent_.at(t)) {
+      if (up.count(t)) return t;
+    }
+    return kRoot;
+  }
+  bool is_a(const std::string& t, const std::string& ancestor) const {
+    if (ancestor == kRoot) return true;
+    for (std::string u = t; !u.empty(); u = parent_.at(u)) {
+      if (u == ancestor) return true;
+    }
+    return false;
+  }
+  // Stands for a type above two unrelated roots (write_domain declares it).
+  static constexpr const char* kRoot = "Thing";
+
+ private:
+  const std::map<std::string, std::string>& parent_;
+};
+
+bool read_signatures(const Records& r, const Types& types, LearnedDomain* d, std::string* error) {
+  auto see = [&](const Literal& l, const Episode& ep) {
+    auto [it, fresh] = d->fluents.emplace(l.fluent, Signature{});
+    Signature& s = it->second;
+    if (fresh) {
+      s.params.assign(l.args.size(), "");
+      s.value = l.boolean ? "bool" : "";
+    }
+    if (s.params.size() != l.args.size() || (s.value == "bool") != l.boolean) {
+      *error = "fluent '" + l.fluent + "' is recorded with " + std::to_string(l.args.size()) +
+               " arguments or values of another kind than before (" + ep.file + ")";
+      return false;
+    }
+    for (size_t i = 0; i < l.args.size(); ++i)
+      s.params[i] = types.common(s.params[i], ep.object_type.at(l.args[i]));
+    if (l.value == "nothing")
+      s.optional = true;
+    else if (!l.boolean)
+      s.value = types.common(s.value, ep.object_type.at(l.value));
+    return true;
+  };
+  for (const auto& t : r.transitions) {
+    const Episode& ep = r.episodes[t.episode];
+    for (const auto* lits : {&t.before, &t.after}) {
+      for (const auto& l : *lits) {
+        if (!see(l, ep)) return false;
+      }
+    }
+  }
+  for (auto& [name, s] : d->fluents) {
+    if (s.value.empty()) s.value = Types::kRoot;  // only ever `nothing`
+  }
+  return true;
+}
+
+// One transition lifted: its objects as variables (the primitive's
+// arguments first, then the other objects its effects name, in the order of
+// its sorted effects), its lifted effects, and the lifted literals that held
+// before it (those whose objects are all variables).
+struct Lifted {
+  std::vector<std::string> objects;  // by variable
+  std::vector<int> prim_args;
+  std::vector<LiftedLiteral> effects;
+  std::set<LiftedLiteral> before;
+  std::string key;  // primitive, argument pattern and effects: the cluster
+};
+
+std::string text_of(const LiftedLiteral& l) {
+  std::string s = l.fluent + "(";
+  for (size_t i = 0; i < l.args.size(); ++i) s += (i ? "," : "") + std::to_string(l.args[i]);
+  return s + ")=" + (l.var >= 0 ? "#" + std::to_string(l.var) : l.value);
+}
+
+Lifted lift(const Transition& t) {
+  Lifted out;
+  std::map<std::string, int> var;
+  auto var_of = [&](const std::string& o) {
+    auto [it, fresh] = var.emplace(o, static_cast<int>(out.objects.size()));
+    if (fresh) out.objects.push_back(o);
+    return it->second;
+  };
+  for (const auto& a : t.step.args) out.prim_args.push_back(var_of(a));
+  // Effects: every atom whose value differs after.
+  using Atom = std::pair<std::string, std::vector<std::string>>;
+  std::map<Atom, const Literal*> before, after;
+  for (const auto& l : t.before) before[{l.fluent, l.args}] = &l;
+  for (const auto& l : t.after) after[{l.fluent, l.args}] = &l;
+  std::vector<Literal> changed;
+  for (const auto& [atom, l] : after) {
+    auto b = before.find(atom);
+    if (b == before.end() || b->second->value != l->value) changed.push_back(*l);
+  }
+  for (const auto& [atom, l] : before) {
+    if (l->boolean && !after.count(atom)) changed.push_back(Literal{l->fluent, l->args, "false", true});
+  }
+  // The order aux variables are numbered in: by fluent, then by the
+  // arguments already variables, so that it does not depend on names.
+  auto shape = [&](const Literal& l) {
+    std::vector<int> a;
+    for (const auto& o : l.args) a.push_back(var.count(o) ? var.at(o) : 1 << 20);
+    return std::make_tuple(l.fluent, a, l.boolean ? l.value : "");
+  };
+  std::stable_sort(changed.begin(), changed.end(),
+                   [&](const Literal& a, const Literal& b) { return shape(a) < shape(b); });
+  for (const auto& l : changed) {
+    LiftedLiteral e{l.fluent, {}, -1, ""};
+    for (const auto& o : l.args) e.args.push_back(var_of(o));
+    if (l.boolean || l.value == "nothing")
+      e.value = l.value;
+    else
+      e.var = var_of(l.value);
+    out.effects.push_back(e);
+  }
+  std::sort(out.effects.begin(), out.effects.end());
+  for (const auto& l : t.before) {
+    LiftedLiteral p{l.fluent, {}, -1, ""};
+    bool all = true;
+    for (const auto& o : l.args) {
+      auto it = var.find(o);
+      if (it == var.end())
+        all = false;
+      else
+        p.args.push_back(it->second);
+    }
+    if (l.boolean || l.value == "nothing")
+      p.value = l.value;
+    else if (var.count(l.value))
+      p.var = var.at(l.value);
+    else
+      all = false;
+    if (all) out.before.insert(p);
+  }
+  out.key = t.step.prim + "(";
+  for (int a : out.prim_args) out.key += std::to_string(a) + ",";
+  out.key += ")";
+  for (const auto& e : out.effects) out.key += " " + text_of(e);
+  return out;
+}
+
+// A cluster of transitions with the same lifted effects, becoming one
+// learned operator.
+struct Cluster {
+  LearnedOperator op;
+  std::set<LiftedLiteral> pre;
+  std::vector<size_t> train, held;  // transition indices
+  std::vector<Lifted> lifted_held;
+};
+
+// Does `pre` admit primitive step `s` in state `state` (a refused one), for
+// some binding of the variables its arguments leave free?
+bool admits(const Cluster& c, const std::set<LiftedLiteral>& pre, const Step& s,
+            const std::set<Literal>& state, const Episode& ep, const Types& types) {
+  const LearnedOperator& op = c.op;
+  if (s.prim != op.prim || s.args.size() != op.prim_args.size()) return false;
+  std::vector<std::string> bound(op.types.size());
+  for (size_t k = 0; k < s.args.size(); ++k) {
+    std::string& b = bound[op.prim_args[k]];
+    if (!b.empty() && b != s.args[k]) return false;
+    if (!types.is_a(ep.object_type.at(s.args[k]), op.types[op.prim_args[k]])) return false;
+    b = s.args[k];
+  }
+  std::function<bool(size_t)> bind = [&](size_t v) -> bool {
+    if (v == bound.size()) {
+      for (const auto& p : pre) {
+        Literal l{p.fluent, {}, p.var >= 0 ? bound[p.var] : p.value, p.var < 0 && p.value == "true"};
+        for (int a : p.args) l.args.push_back(bound[a]);
+        if (!state.count(l)) return false;
+      }
+      return true;
+    }
+    if (!bound[v].empty()) return bind(v + 1);
+    for (const auto& o : ep.objects) {
+      if (!types.is_a(ep.object_type.at(o), op.types[v])) continue;
+      bound[v] = o;
+      if (bind(v + 1)) return true;
+    }
+    bound[v].clear();
+    return false;
+  };
+  return bind(0);
+}
+
+size_t admitted_refusals(const Cluster& c, const std::set<LiftedLiteral>& pre, const Records& r,
+                         const std::vector<std::set<Literal>>& states, const Types& types) {
+  size_t n = 0;
+  for (size_t i = 0; i < r.transitions.size(); ++i) {
+    const Transition& t = r.transitions[i];
+    for (const auto& s : t.refused) n += admits(c, pre, s, states[i], r.episodes[t.episode], types);
+  }
+  return n;
+}
+
+std::string source_of(const Records& r, size_t i) {
+  const Transition& t = r.transitions[i];
+  std::string f = r.episodes[t.episode].file;
+  auto slash = f.find_last_of('/');
+  if (slash != std::string::npos) f = f.substr(slash + 1);
+  return f + ":" + std::to_string(t.line);
+}
+
+}  // namespace
+
+bool learn_domain(const Records& r, const LearnSettings& s, LearnedDomain* d, std::string* error) {
+  Types types(r);
+  d->types = r.types;
+  d->type_parent = r.type_parent;
+  d->transitions = r.transitions.size();
+  for (const auto& ep : r.episodes) d->files.push_back(ep.file);
+  d->name = s.name;
+  if (d->name.empty())
+    d->name = (r.episodes.empty() ? std::string("domain") : r.episodes[0].domain) + "_learned";
+  if (!read_signatures(r, types, d, error)) return false;
+
+  std::vector<std::set<Literal>> states;
+  for (const auto& t : r.transitions) states.emplace_back(t.before.begin(), t.before.end());
+  std::map<std::string, size_t> index;  // cluster key -> clusters
+  std::vector<Cluster> clusters;
+  std::vector<std::string> prims;  // in first-seen order
+  for (size_t i = 0; i < r.transitions.size(); ++i) {
+    const Transition& t = r.transitions[i];
+    if (std::find(prims.begin(), prims.end(), t.step.prim) == prims.end()) prims.push_back(t.step.prim);
+    Lifted l = lift(t);
+    auto [it, fresh] = index.emplace(l.key, clusters.size());
+    if (fresh) {
+      clusters.emplace_back();
+      Cluster& c = clusters.back();
+      c.op.prim = t.step.prim;
+      c.op.prim_args = l.prim_args;
+      c.op.effects = l.effects;
+      c.op.types.assign(l.objects.size(), "");
+    }
+    Cluster& c = clusters[it->second];
+    const Episode& ep = r.episodes[t.episode];
+    for (size_t v = 0; v < l.objects.size(); ++v)
+      c.op.types[v] = types.common(c.op.types[v], ep.object_type.at(l.objects[v]));
+    bool held = s.holdout > 0 && i % s.holdout == s.holdout - 1;
+    if (held) {
+      c.held.push_back(i);
+      c.lifted_held.push_back(std::move(l));
+      continue;
+    }
+    if (c.train.empty())
+      c.pre = l.before;
+    else {
+      std::set<LiftedLiteral> both;
+      std::set_intersection(c.pre.begin(), c.pre.end(), l.before.begin(), l.before.end(),
+                            std::inserter(both, both.begin()));
+      c.pre = std::move(both);
+    }
+    c.train.push_back(i);
+  }
+  for (Cluster& c : clusters) {
+    // A cluster seen only in held-out data is learned from it.
+    if (c.train.empty()) {
+      c.pre = c.lifted_held[0].before;
+      for (const auto& l : c.lifted_held) {
+        std::set<LiftedLiteral> both;
+        std::set_intersection(c.pre.begin(), c.pre.end(), l.before.begin(), l.before.end(),
+                              std::inserter(both, both.begin()));
+        c.pre = std::move(both);
+      }
+      c.train = c.held;
+      c.held.clear();
+      continue;
+    }
+    d->held_out += c.held.size();
+    size_t admitted = admitted_refusals(c, c.pre, r, states, types);
+    for (const auto& h : c.lifted_held) {
+      bool covered = true;
+      std::vector<LiftedLiteral> missing;
+      for (const auto& p : c.pre) {
+        if (!h.before.count(p)) missing.push_back(p);
+      }
+      for (const auto& m : missing) {
+        std::set<LiftedLiteral> fewer = c.pre;
+        fewer.erase(m);
+        if (admitted_refusals(c, fewer, r, states, types) > admitted) {
+          ++c.op.kept_by_refusal;
+          covered = false;
+          continue;
+        }
+        c.pre = std::move(fewer);
+        ++c.op.dropped;
+      }
+      d->held_out_covered += covered;
+    }
+  }
+  for (const auto& t : r.transitions) d->refusals += t.refused.size();
+  for (Cluster& c : clusters) {
+    c.op.pre.assign(c.pre.begin(), c.pre.end());
+    c.op.support = c.train.size() + c.held.size();
+    for (size_t k = 0; k < c.train.size() && k < 3; ++k) c.op.sources.push_back(source_of(r, c.train[k]));
+  }
+  // Refused steps some learned operator would take: preconditions the data
+  // could not show (a literal that must be false, say).
+  for (size_t i = 0; i < r.transitions.size(); ++i) {
+    const Transition& t = r.transitions[i];
+    for (const auto& st : t.refused) {
+      for (const Cluster& c : clusters) {
+        if (admits(c, c.pre, st, states[i], r.episodes[t.episode], types)) {
+          ++d->refusals_admitted;
+          break;
+        }
+      }
+    }
+  }
+  for (const auto& p : prims) {
+    std::vector<const Cluster*> of;
+    for (const auto& c : clusters) {
+      if (c.op.prim == p) of.push_back(&c);
+    }
+    std::stable_sort(of.begin(), of.end(),
+                     [](const Cluster* a, const Cluster* b) { return a->op.support > b->op.support; });
+    for (const Cluster* c : of) d->operators.push_back(c->op);
+  }
+  return true;
+}
+
+}  // namespace hpn::learn

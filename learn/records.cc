@@ -1,0 +1,159 @@
+// Reading `hpn record`'s JSON lines (records.h).
+#include "learn/records.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace hpn::learn {
+namespace {
+
+using json = nlohmann::json;
+
+// A malformed line: thrown inside the reader, caught once with its place.
+struct Bad {
+  std::string what;
+  size_t col = 1;
+};
+
+const json& field(const json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key)) throw Bad{std::string("expected a field \"") + key + "\""};
+  return j.at(key);
+}
+
+std::string text_of(const json& j, const char* what) {
+  if (!j.is_string()) throw Bad{std::string("expected ") + what + " as a string, found " + j.dump()};
+  return j.get<std::string>();
+}
+
+std::vector<std::string> names_of(const json& j, const char* what) {
+  if (!j.is_array()) throw Bad{std::string("expected ") + what + " as an array, found " + j.dump()};
+  std::vector<std::string> out;
+  for (const auto& e : j) out.push_back(text_of(e, what));
+  return out;
+}
+
+Literal literal_of(const json& j, const Episode& ep) {
+  if (!j.is_array() || j.size() != 3)
+    throw Bad{"expected a literal as [fluent, [args], value], found " + j.dump()};
+  Literal l;
+  l.fluent = text_of(j[0], "a fluent name");
+  l.args = names_of(j[1], "a literal's arguments");
+  for (const auto& a : l.args) {
+    if (!ep.object_type.count(a)) throw Bad{"'" + a + "' is not an object of the header"};
+  }
+  if (j[2].is_boolean()) {
+    if (!j[2].get<bool>()) throw Bad{"a false literal is not recorded: " + j.dump()};
+    l.value = "true";
+    l.boolean = true;
+  } else if (j[2].is_null()) {
+    l.value = "nothing";
+  } else {
+    l.value = text_of(j[2], "a literal's value");
+    if (!ep.object_type.count(l.value)) throw Bad{"value '" + l.value + "' is not an object of the header"};
+  }
+  return l;
+}
+
+std::vector<Literal> literals_of(const json& j, const Episode& ep) {
+  if (!j.is_array()) throw Bad{"expected literals as an array, found " + j.dump()};
+  std::vector<Literal> out;
+  for (const auto& e : j) out.push_back(literal_of(e, ep));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Step step_of(const json& prim, const json& args, const Episode& ep) {
+  Step s;
+  s.prim = text_of(prim, "a primitive's name");
+  s.args = names_of(args, "a primitive's arguments");
+  for (const auto& a : s.args) {
+    if (!ep.object_type.count(a)) throw Bad{"'" + a + "' is not an object of the header"};
+  }
+  return s;
+}
+
+void read_header(const json& h, Records* out, Episode* ep) {
+  if (!h.is_object() || !h.contains("hpn_record"))
+    throw Bad{"expected the header of `hpn record` (a line with \"hpn_record\") first"};
+  if (field(h, "hpn_record") != 1) throw Bad{"unknown record version " + field(h, "hpn_record").dump()};
+  ep->domain = text_of(field(h, "domain"), "the domain");
+  ep->problem = text_of(field(h, "problem"), "the problem");
+  for (const auto& t : field(h, "types")) {
+    if (!t.is_array() || t.size() != 2) throw Bad{"expected a type as [name, parent], found " + t.dump()};
+    std::string name = text_of(t[0], "a type name");
+    std::string parent = t[1].is_null() ? "" : text_of(t[1], "a parent type");
+    auto [it, fresh] = out->type_parent.emplace(name, parent);
+    if (fresh)
+      out->types.push_back(name);
+    else if (it->second != parent)
+      throw Bad{"type '" + name + "' has parent '" + parent + "' here and '" + it->second +
+                "' in an earlier file"};
+  }
+  for (const auto& o : field(h, "objects")) {
+    if (!o.is_array() || o.size() != 2) throw Bad{"expected an object as [name, type], found " + o.dump()};
+    std::string name = text_of(o[0], "an object name"), type = text_of(o[1], "an object's type");
+    if (!out->type_parent.count(type))
+      throw Bad{"object '" + name + "' has the undeclared type '" + type + "'"};
+    if (ep->object_type.emplace(name, type).second) ep->objects.push_back(name);
+  }
+}
+
+}  // namespace
+
+bool read_records(const std::string& file, const std::string& text, Records* out, std::string* error) {
+  std::istringstream in(text);
+  std::string line;
+  size_t n = 0;
+  Episode ep;
+  ep.file = file;
+  bool header = false;
+  try {
+    while (std::getline(in, line)) {
+      ++n;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      json j;
+      try {
+        j = json::parse(line);
+      } catch (const json::parse_error& e) {
+        std::string why = e.what();
+        auto colon = why.find("syntax error");
+        throw Bad{colon == std::string::npos ? why : why.substr(colon), e.byte > 0 ? e.byte : 1};
+      }
+      if (!header) {
+        read_header(j, out, &ep);
+        header = true;
+        continue;
+      }
+      Transition t;
+      const json& prim = field(j, "prim");
+      t.step = step_of(prim, field(j, "args"), ep);
+      t.before = literals_of(field(j, "before"), ep);
+      t.after = literals_of(field(j, "after"), ep);
+      if (j.contains("refused")) {
+        for (const auto& r : field(j, "refused")) {
+          if (!r.is_array() || r.size() != 2)
+            throw Bad{"expected a refused step as [prim, [args]], found " + r.dump()};
+          t.refused.push_back(step_of(r[0], r[1], ep));
+        }
+      }
+      t.episode = out->episodes.size();
+      t.line = n;
+      out->transitions.push_back(std::move(t));
+    }
+  } catch (const json::exception& e) {  // a field of the wrong kind nlohmann itself refused
+    *error = file + ":" + std::to_string(n) + ":1: " + e.what();
+    return false;
+  } catch (const Bad& b) {
+    *error = file + ":" + std::to_string(n) + ":" + std::to_string(b.col) + ": " + b.what;
+    return false;
+  }
+  if (!header) {
+    *error = file + ":1:1: expected the header of `hpn record`, found an empty file";
+    return false;
+  }
+  out->episodes.push_back(std::move(ep));
+  return true;
+}
+
+}  // namespace hpn::learn

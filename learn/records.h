@@ -1,0 +1,57 @@
+// The transitions `hpn record` writes (docs/learning.md), read back for
+// `hpn learn`: each file's header (its types and objects) and its lines.
+// Nothing here knows the domain they came from; a malformed file is an
+// error at its line, `FILE:LINE:COL: ...`.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hpn::learn {
+
+// A stored literal as recorded: `value` is "true" for a true bool, "nothing",
+// or an object's name (a bool that is false is not recorded).
+struct Literal {
+  std::string fluent;
+  std::vector<std::string> args;
+  std::string value;
+  bool boolean = false;
+  bool operator<(const Literal& o) const {
+    if (fluent != o.fluent) return fluent < o.fluent;
+    if (args != o.args) return args < o.args;
+    return value < o.value;
+  }
+  bool operator==(const Literal& o) const { return fluent == o.fluent && args == o.args && value == o.value; }
+};
+
+struct Step {
+  std::string prim;
+  std::vector<std::string> args;
+};
+
+struct Transition {
+  Step step;
+  std::vector<Literal> before, after;  // sorted
+  std::vector<Step> refused;           // in `before`
+  size_t episode = 0;                  // index in Records::episodes
+  size_t line = 0;                     // in its file, from 1
+};
+
+// One recorded walk: one file.
+struct Episode {
+  std::string file, domain, problem;
+  std::map<std::string, std::string> object_type;
+  std::vector<std::string> objects;  // in declaration order
+};
+
+struct Records {
+  std::map<std::string, std::string> type_parent;  // "" for a root
+  std::vector<std::string> types;                  // in first-seen order
+  std::vector<Episode> episodes;
+  std::vector<Transition> transitions;  // file by file, in order
+};
+
+// Adds the file's walk to `out`; false with `*error` (`FILE:LINE:COL: ...`).
+bool read_records(const std::string& file, const std::string& text, Records* out, std::string* error);
+
+}  // namespace hpn::learn
