@@ -1,9 +1,9 @@
 // `hpn learn FILE.jsonl... -o learned.hpn`: a .hpn domain learned from the
 // transitions `hpn record` wrote (learn/learner.h), in `hpn fmt`'s layout,
 // checked by compiling it before it is written.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "cli/commands.h"
 #include "driver/pipeline.h"
@@ -18,18 +18,36 @@ int run_learn(const Context& ctx, const LearnOptions& o) {
     return kExitInputError;
   }
   learn::Records records;
+  frontend::SourceManager sm;
   auto bad = [&](const std::string& what) {
     diags.report(frontend::DiagKind::BadRecord, ir::SourceLoc::nowhere(), {what});
-    std::cerr << diags.render_text(frontend::SourceManager{});
+    std::cerr << diags.render_text(sm);
     return kExitInputError;
   };
   for (const auto& f : o.files) {
-    std::ifstream in(f, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string error;
-    if (!learn::read_records(f, text.str(), &records, &error)) return bad(error);
+    uint32_t file = 0;
+    std::string read_error;
+    if (!sm.load(f, &file, &read_error)) {
+      diags.report(frontend::DiagKind::CannotRead, ir::SourceLoc::nowhere(), {f, read_error});
+      std::cerr << diags.render_text(sm);
+      return kExitInputError;
+    }
+    const frontend::SourceFile& src = sm.file(file);
+    learn::RecordError e;
+    if (!learn::read_records(f, src.text, &records, &e)) {
+      // At the line and column, with the line and a caret.
+      uint32_t line = static_cast<uint32_t>(std::min(e.line, src.line_starts.size()));
+      uint32_t start = line ? src.line_starts[line - 1] : 0;
+      uint32_t offset = std::min<uint32_t>(start + static_cast<uint32_t>(e.col - 1),
+                                           static_cast<uint32_t>(src.text.size()));
+      diags.report(frontend::DiagKind::BadRecord, ir::SourceLoc::make(file, offset, 1), {e.message});
+      std::cerr << diags.render_text(sm);
+      return kExitInputError;
+    }
   }
+  if (records.skipped_transitions)
+    std::cerr << "hpn: left out " << ir::count_of(records.skipped_transitions, "transition")
+              << " whose primitive takes a pose, region or path (hpn learn learns symbolic operators)\n";
   if (records.transitions.empty()) return bad("the records hold no transitions to learn from");
   learn::LearnSettings s;
   s.name = o.name;

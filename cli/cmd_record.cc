@@ -55,12 +55,15 @@ json header_json(const ir::Module& m, const RecordOptions& o) {
   json objects = json::array();
   for (const auto& ob : m.problem.objects)
     objects.push_back(json::array({m.name(ob.name), m.name(m.entity_types[ob.type.index()].name)}));
+  json regions = json::array();
+  for (const auto& r : m.problem.world.regions) regions.push_back(m.name(r.name));
   return json{{"hpn_record", 1},
               {"domain", m.name(m.domain_name)},
               {"problem", m.name(m.problem.name)},
               {"seed", o.seed},
               {"types", types},
-              {"objects", objects}};
+              {"objects", objects},
+              {"regions", regions}};
 }
 
 }  // namespace
@@ -68,11 +71,6 @@ json header_json(const ir::Module& m, const RecordOptions& o) {
 int run_record(const Context& ctx, const RecordOptions& o) {
   driver::Pipeline p(ctx.stdlib_dir);
   if (!p.load(o.domain, o.problem)) {
-    std::cerr << p.errors();
-    return kExitInputError;
-  }
-  if (p.has_world_block()) {
-    p.diags().report(frontend::DiagKind::RecordsSymbolic, p.module().problem.loc);
     std::cerr << p.errors();
     return kExitInputError;
   }

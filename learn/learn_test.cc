@@ -17,11 +17,11 @@ std::string line(const std::string& prim, const std::string& args, const std::st
 
 TEST(Records, ReadsHeaderAndTransitions) {
   Records r;
-  std::string error;
+  RecordError error;
   std::string text =
       std::string(kHeader) + "\n" +
       line("pickup", R"(["a"])", R"([["Clear",["a"],true],["Hand",[],null]])", R"([["Hand",[],"a"]])");
-  ASSERT_TRUE(read_records("x.jsonl", text, &r, &error)) << error;
+  ASSERT_TRUE(read_records("x.jsonl", text, &r, &error)) << error.message;
   ASSERT_EQ(r.transitions.size(), 1u);
   EXPECT_EQ(r.transitions[0].step.prim, "pickup");
   EXPECT_EQ(r.transitions[0].before.size(), 2u);
@@ -31,16 +31,35 @@ TEST(Records, ReadsHeaderAndTransitions) {
 
 TEST(Records, MalformedLinesAreErrorsAtTheirLine) {
   Records r;
+  RecordError e;
   std::string error;
-  EXPECT_FALSE(read_records("x.jsonl", std::string(kHeader) + "\n{\"prim\": 3, \"args\": []}\n", &r, &error));
+  EXPECT_FALSE(read_records("x.jsonl", std::string(kHeader) + "\n{\"prim\": 3, \"args\": []}\n", &r, &e));
+  error = e.text("x.jsonl");
   EXPECT_EQ(error.rfind("x.jsonl:2:1: expected a primitive's name as a string", 0), 0u) << error;
-  EXPECT_FALSE(read_records("y.jsonl", "not json\n", &r, &error));
+  EXPECT_FALSE(read_records("y.jsonl", "not json\n", &r, &e));
+  error = e.text("y.jsonl");
   EXPECT_EQ(error.rfind("y.jsonl:1:", 0), 0u) << error;
-  EXPECT_FALSE(read_records("z.jsonl", "", &r, &error));
+  EXPECT_FALSE(read_records("z.jsonl", "", &r, &e));
+  error = e.text("z.jsonl");
   EXPECT_EQ(error.rfind("z.jsonl:1:1: expected the header", 0), 0u) << error;
-  EXPECT_FALSE(
-      read_records("w.jsonl", std::string(kHeader) + "\n" + line("p", R"(["zz"])", "[]", "[]"), &r, &error));
+  EXPECT_FALSE(read_records(
+      "w.jsonl", std::string(kHeader) + "\n" + line("p", "[]", R"([["F",["zz"],true]])", "[]"), &r, &e));
+  error = e.text("w.jsonl");
   EXPECT_NE(error.find("'zz' is not an object"), std::string::npos) << error;
+}
+
+TEST(Records, GeometricStepsAndRegionLiteralsAreLeftOut) {
+  Records r;
+  RecordError e;
+  std::string header = std::string(kHeader);
+  header.insert(header.size() - 1, R"(,"regions":["shelf"])");
+  std::string text = header + "\n" + line("pick", R"(["a","region#3"])", "[]", "[]") +
+                     line("wash", R"(["a"])", R"([["In",["a","shelf"],true],["Dirty",["a"],true]])", "[]");
+  ASSERT_TRUE(read_records("g.jsonl", text, &r, &e)) << e.message;
+  EXPECT_EQ(r.skipped_transitions, 1u);
+  EXPECT_EQ(r.skipped_literals, 1u);
+  ASSERT_EQ(r.transitions.size(), 1u);
+  EXPECT_EQ(r.transitions[0].before.size(), 1u);
 }
 
 // pickup(X) needs Clear(X) and an empty hand; the data also happens to
@@ -60,8 +79,8 @@ Records pickups(bool with_refusal) {
   t("b", true);
   t("a", true);
   t("b", false);  // the 4th: held out with --holdout 4
-  std::string error;
-  EXPECT_TRUE(read_records("p.jsonl", text, &r, &error)) << error;
+  RecordError error;
+  EXPECT_TRUE(read_records("p.jsonl", text, &r, &error)) << error.message;
   // A state where c is clear and on the table, the hand empty, but c is not
   // on the table: refused (added by hand, as a world would refuse it).
   return r;
@@ -100,8 +119,9 @@ TEST(Learner, ClustersByLiftedEffects) {
   text += line("move", R"(["b","c"])", R"([["On",["b","a"],true]])", R"([["On",["b","c"],true]])");
   text +=
       line("move", R"(["a","b"])", R"([["On",["a","b"],true]])", R"([["On",["a","b"],true]])");  // no change
+  RecordError re;
+  ASSERT_TRUE(read_records("m.jsonl", text, &r, &re)) << re.message;
   std::string error;
-  ASSERT_TRUE(read_records("m.jsonl", text, &r, &error)) << error;
   LearnedDomain d;
   LearnSettings s;
   s.holdout = 0;
@@ -131,8 +151,9 @@ TEST(Learner, ARefusedStepKeepsThePreconditionThatRefusedIt) {
   };
   text += line("pickup", R"(["a"])", before("a", true), after("a", true), R"([["pickup",["c"]]])");
   text += line("pickup", R"(["b"])", before("b", false), after("b", false));
+  RecordError re;
+  ASSERT_TRUE(read_records("r.jsonl", text, &r, &re)) << re.message;
   std::string error;
-  ASSERT_TRUE(read_records("r.jsonl", text, &r, &error)) << error;
   LearnedDomain d;
   LearnSettings s;
   s.holdout = 2;

@@ -33,14 +33,23 @@ std::vector<std::string> names_of(const json& j, const char* what) {
   return out;
 }
 
-Literal literal_of(const json& j, const Episode& ep) {
+bool is_region(const Episode& ep, const std::string& name) {
+  return std::find(ep.regions.begin(), ep.regions.end(), name) != ep.regions.end();
+}
+
+// False for a literal over a named region, which learning leaves out.
+bool literal_of(const json& j, const Episode& ep, Literal* out) {
   if (!j.is_array() || j.size() != 3)
     throw Bad{"expected a literal as [fluent, [args], value], found " + j.dump()};
-  Literal l;
+  Literal& l = *out;
   l.fluent = text_of(j[0], "a fluent name");
   l.args = names_of(j[1], "a literal's arguments");
+  bool region = false;
   for (const auto& a : l.args) {
-    if (!ep.object_type.count(a)) throw Bad{"'" + a + "' is not an object of the header"};
+    if (is_region(ep, a))
+      region = true;
+    else if (!ep.object_type.count(a))
+      throw Bad{"'" + a + "' is not an object of the header"};
   }
   if (j[2].is_boolean()) {
     if (!j[2].get<bool>()) throw Bad{"a false literal is not recorded: " + j.dump()};
@@ -50,27 +59,36 @@ Literal literal_of(const json& j, const Episode& ep) {
     l.value = "nothing";
   } else {
     l.value = text_of(j[2], "a literal's value");
-    if (!ep.object_type.count(l.value)) throw Bad{"value '" + l.value + "' is not an object of the header"};
+    if (is_region(ep, l.value))
+      region = true;
+    else if (!ep.object_type.count(l.value))
+      throw Bad{"value '" + l.value + "' is not an object of the header"};
   }
-  return l;
+  return !region;
 }
 
-std::vector<Literal> literals_of(const json& j, const Episode& ep) {
+std::vector<Literal> literals_of(const json& j, const Episode& ep, size_t* skipped) {
   if (!j.is_array()) throw Bad{"expected literals as an array, found " + j.dump()};
   std::vector<Literal> out;
-  for (const auto& e : j) out.push_back(literal_of(e, ep));
+  for (const auto& e : j) {
+    Literal l;
+    if (literal_of(e, ep, &l))
+      out.push_back(std::move(l));
+    else
+      ++*skipped;
+  }
   std::sort(out.begin(), out.end());
   return out;
 }
 
-Step step_of(const json& prim, const json& args, const Episode& ep) {
-  Step s;
-  s.prim = text_of(prim, "a primitive's name");
-  s.args = names_of(args, "a primitive's arguments");
-  for (const auto& a : s.args) {
-    if (!ep.object_type.count(a)) throw Bad{"'" + a + "' is not an object of the header"};
+// False for a step that takes a value no object names.
+bool step_of(const json& prim, const json& args, const Episode& ep, Step* s) {
+  s->prim = text_of(prim, "a primitive's name");
+  s->args = names_of(args, "a primitive's arguments");
+  for (const auto& a : s->args) {
+    if (!ep.object_type.count(a)) return false;
   }
-  return s;
+  return true;
 }
 
 void read_header(const json& h, Records* out, Episode* ep) {
@@ -97,11 +115,12 @@ void read_header(const json& h, Records* out, Episode* ep) {
       throw Bad{"object '" + name + "' has the undeclared type '" + type + "'"};
     if (ep->object_type.emplace(name, type).second) ep->objects.push_back(name);
   }
+  if (h.contains("regions")) ep->regions = names_of(h.at("regions"), "a region's name");
 }
 
 }  // namespace
 
-bool read_records(const std::string& file, const std::string& text, Records* out, std::string* error) {
+bool read_records(const std::string& file, const std::string& text, Records* out, RecordError* error) {
   std::istringstream in(text);
   std::string line;
   size_t n = 0;
@@ -127,29 +146,36 @@ bool read_records(const std::string& file, const std::string& text, Records* out
       }
       Transition t;
       const json& prim = field(j, "prim");
-      t.step = step_of(prim, field(j, "args"), ep);
-      t.before = literals_of(field(j, "before"), ep);
-      t.after = literals_of(field(j, "after"), ep);
+      bool symbolic = step_of(prim, field(j, "args"), ep, &t.step);
+      size_t skipped = 0;
+      t.before = literals_of(field(j, "before"), ep, &skipped);
+      t.after = literals_of(field(j, "after"), ep, &skipped);
       if (j.contains("refused")) {
         for (const auto& r : field(j, "refused")) {
           if (!r.is_array() || r.size() != 2)
             throw Bad{"expected a refused step as [prim, [args]], found " + r.dump()};
-          t.refused.push_back(step_of(r[0], r[1], ep));
+          Step s;
+          if (step_of(r[0], r[1], ep, &s)) t.refused.push_back(std::move(s));
         }
       }
+      if (!symbolic) {
+        ++out->skipped_transitions;
+        continue;
+      }
+      out->skipped_literals += skipped;
       t.episode = out->episodes.size();
       t.line = n;
       out->transitions.push_back(std::move(t));
     }
   } catch (const json::exception& e) {  // a field of the wrong kind nlohmann itself refused
-    *error = file + ":" + std::to_string(n) + ":1: " + e.what();
+    *error = RecordError{n, 1, e.what()};
     return false;
   } catch (const Bad& b) {
-    *error = file + ":" + std::to_string(n) + ":" + std::to_string(b.col) + ": " + b.what;
+    *error = RecordError{n, b.col, b.what};
     return false;
   }
   if (!header) {
-    *error = file + ":1:1: expected the header of `hpn record`, found an empty file";
+    *error = RecordError{1, 1, "expected the header of `hpn record`, found an empty file"};
     return false;
   }
   out->episodes.push_back(std::move(ep));

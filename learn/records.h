@@ -1,7 +1,7 @@
 // The transitions `hpn record` writes (docs/learning.md), read back for
 // `hpn learn`: each file's header (its types and objects) and its lines.
 // Nothing here knows the domain they came from; a malformed file is an
-// error at its line, `FILE:LINE:COL: ...`.
+// error at its line and column.
 #pragma once
 #include <map>
 #include <string>
@@ -42,6 +42,7 @@ struct Episode {
   std::string file, domain, problem;
   std::map<std::string, std::string> object_type;
   std::vector<std::string> objects;  // in declaration order
+  std::vector<std::string> regions;  // the world's named regions, if any
 };
 
 struct Records {
@@ -49,9 +50,22 @@ struct Records {
   std::vector<std::string> types;                  // in first-seen order
   std::vector<Episode> episodes;
   std::vector<Transition> transitions;  // file by file, in order
+  // Left out: transitions whose primitive took a value no object names (a
+  // pose, region or path a suggester chose in a geometric world), and
+  // literals over the world's named regions.
+  size_t skipped_transitions = 0, skipped_literals = 0;
 };
 
-// Adds the file's walk to `out`; false with `*error` (`FILE:LINE:COL: ...`).
-bool read_records(const std::string& file, const std::string& text, Records* out, std::string* error);
+// Where a file is malformed: 1-based line and column (in bytes), and why.
+struct RecordError {
+  size_t line = 1, col = 1;
+  std::string message;
+  std::string text(const std::string& file) const {
+    return file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + message;
+  }
+};
+
+// Adds the file's walk to `out`; false with `*error`.
+bool read_records(const std::string& file, const std::string& text, Records* out, RecordError* error);
 
 }  // namespace hpn::learn

@@ -13,7 +13,7 @@ if(BUILD_TESTING)
   add_executable(planner_test planner_test.cc search_test.cc forward_search_test.cc replay_test.cc
                  serialize_test.cc no_plan_test.cc eval_test.cc conflicts_test.cc grounding_test.cc
                  instance_cache_test.cc derived_test.cc relevance_test.cc landmarks_test.cc
-                 wide_test.cc)
+                 wide_test.cc random_walk_test.cc)
   target_link_libraries(planner_test PRIVATE hpn_planner hpn_pipeline GTest::gtest_main)
   target_compile_definitions(planner_test PRIVATE HPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(planner_test DISCOVERY_TIMEOUT 60)

@@ -17,6 +17,7 @@ void RandomWalk::candidate_targets(ir::FluentId f, std::vector<Lit>* out) {
   const ir::Fluent& fl = task_.module.fluent(f);
   std::vector<ValueId> values{kTrue, kFalse, kNothing};
   values.insert(values.end(), task_.object_values.begin(), task_.object_values.end());
+  values.insert(values.end(), task_.region_values.begin(), task_.region_values.end());
   std::vector<ValueId> admitted;
   for (ValueId v : values) {
     if (task_.has_type(v, fl.value)) admitted.push_back(v);
@@ -24,8 +25,10 @@ void RandomWalk::candidate_targets(ir::FluentId f, std::vector<Lit>* out) {
   std::vector<std::vector<ValueId>> domains;
   for (const auto& p : fl.params) {
     domains.emplace_back();
-    for (ValueId v : task_.object_values) {
-      if (task_.has_type(v, p.type)) domains.back().push_back(v);
+    for (const auto* vs : {&task_.object_values, &task_.region_values}) {
+      for (ValueId v : *vs) {
+        if (task_.has_type(v, p.type)) domains.back().push_back(v);
+      }
     }
     if (domains.back().empty()) return;
   }
@@ -74,7 +77,7 @@ void RandomWalk::options(std::vector<PrimitiveOption>* ok, std::vector<Primitive
   for (size_t i = 0; i < all.size(); ++i) (applicable[i] ? ok : refused)->push_back(std::move(all[i]));
 }
 
-std::vector<Lit> RandomWalk::holding() const {
+std::vector<Lit> RandomWalk::holding() {
   std::vector<Lit> out;
   const Store& s = task_.state.store;
   for (AtomId a = 0; a < task_.atoms.size(); ++a) {
@@ -82,6 +85,17 @@ std::vector<Lit> RandomWalk::holding() const {
     ValueId v = task_.stored_value(s, a);
     bool boolean = task_.is_bool(task_.atoms.fluent(a));
     if (boolean ? v == kTrue : v != kNoValue) out.push_back(Lit{a, v});
+  }
+  // Computed atoms over the problem's objects and named regions only (not
+  // over the regions and paths suggesters made), asked of the world.
+  std::vector<Lit> computed;
+  for (size_t f = 0; f < task_.module.fluents.size(); ++f) {
+    if (task_.module.fluents[f].computed)
+      candidate_targets(ir::FluentId(static_cast<uint32_t>(f)), &computed);
+  }
+  for (Lit l : computed) {
+    bool boolean = task_.is_bool(task_.atoms.fluent(l.atom));
+    if ((!boolean || l.value == kTrue) && task_.current(l.atom, world_) == l.value) out.push_back(l);
   }
   return out;
 }

@@ -27,7 +27,7 @@ struct PrimitiveOption {
 struct WalkStep {
   std::string prim;
   std::vector<ValueId> args;
-  std::vector<Lit> before, after;  // the stored literals that hold, in atom order
+  std::vector<Lit> before, after;  // the literals that hold (holding()), in atom order
   // Steps the world refused in `before`: instantiable, some precondition false.
   std::vector<PrimitiveOption> refused;
 };
@@ -42,8 +42,9 @@ class RandomWalk {
   // Applies a random applicable step and records it with up to `refusals`
   // random refused ones; false (nothing changed) at a dead end.
   bool step(size_t refusals, WalkStep* out);
-  // The stored literals that hold now: true bools and every other set value.
-  std::vector<Lit> holding() const;
+  // The literals that hold now: true bools and every other set value, of
+  // stored atoms and of computed ones over the objects and named regions.
+  std::vector<Lit> holding();
 
  private:
   void candidate_targets(ir::FluentId f, std::vector<Lit>* out);

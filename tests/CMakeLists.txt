@@ -101,3 +101,7 @@ add_test(NAME geo_check_corrupt
          COMMAND ${HPN_GEO_CHECK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/geo_check/test_corrupt.py
                  $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})
 set_tests_properties(geo_check_corrupt PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Operators learned from random walks, end to end (docs/learning.md).
+add_test(NAME learn_end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/learn/run.sh $<TARGET_FILE:hpn> ${PROJECT_SOURCE_DIR})
+set_tests_properties(learn_end_to_end PROPERTIES TIMEOUT 600)

@@ -1,0 +1,2 @@
+learn inputs/learn/unknown_object.jsonl
+# covers E0814
