@@ -4,7 +4,7 @@
   python3 bench/learn_bench.py BUILD [--tests N] [--budgets 10,20,...] [--no-write]
 
 For each domain of bench/learn_gen.py and each budget B of transitions:
-record random walks of B transitions in all over five training problems
+record random walks of B transitions in all, as evenly as B divides, over five training problems
 (seeds 1-5, `hpn record --seed` the problem's), learn a domain from them
 (`hpn learn --name DOMAIN`), and solve N fresh problems (seeds 101 on) with
 it, each plan checked by `hpn validate` against the original domain. The
@@ -44,8 +44,8 @@ def expansions(out):
 SOLVE_ARGS = []
 
 
-def solve(hpn, domain, problem, plan, timeout):
-    r = run([hpn, "solve", domain, problem, "--plan-out", plan, "--timeout", str(timeout), *SOLVE_ARGS],
+def solve(hpn, domain, problem, plan, timeout, args=()):
+    r = run([hpn, "solve", domain, problem, "--plan-out", plan, "--timeout", str(timeout), *args, *SOLVE_ARGS],
             timeout + 30)
     if r is None or r.returncode != 0:
         return None
@@ -55,13 +55,10 @@ def solve(hpn, domain, problem, plan, timeout):
 def learn(hpn, domain, budget, work):
     """Records `budget` transitions over the training problems; learns."""
     files = []
-    per = -(-budget // TRAIN)
-    left = budget
     for seed in range(1, TRAIN + 1):
-        steps = min(per, left)
-        if steps <= 0:
+        steps = budget // TRAIN + (seed <= budget % TRAIN)  # as even as it divides
+        if steps == 0:
             break
-        left -= steps
         prob = os.path.join(work, f"train{seed}.hpn")
         with open(prob, "w") as f:
             f.write(learn_gen.problem(domain, seed))
@@ -78,45 +75,56 @@ def learn(hpn, domain, budget, work):
     return out
 
 
+MODES = {"regression": [], "progression": ["--direction", "progression"]}
+
+
 def measure(hpn, domain, budgets, tests, timeout):
     rows, least = [], None
     with tempfile.TemporaryDirectory() as work:
         original = os.path.join(ROOT, learn_gen.DOMAINS[domain])
-        fresh, base = [], []
+        fresh = []
         for i in range(tests):
             p = os.path.join(work, f"fresh{i}.hpn")
             with open(p, "w") as f:
                 f.write(learn_gen.problem(domain, 101 + i, learn_gen.fresh_size(domain, 101 + i)))
             fresh.append(p)
-            base.append(solve(hpn, original, p, os.path.join(work, "base.plan"), timeout))
-        base_ok = [e for e in base if e is not None]
+        base = {}
+        for mode, args in MODES.items():
+            base[mode] = [solve(hpn, original, p, os.path.join(work, "base.plan"), timeout, args) for p in fresh]
         for b in budgets:
             learned = learn(hpn, domain, b, work)
-            solved, valid, exp = 0, 0, []
-            for p in fresh:
-                plan = os.path.join(work, "fresh.plan")
-                e = solve(hpn, learned, p, plan, timeout)
-                if e is None:
-                    continue
-                solved += 1
-                exp.append(e)
-                v = run([hpn, "validate", original, p, plan])
-                valid += v is not None and v.returncode == 0
-            ops = len(re.findall(r"^operator ", open(learned).read(), re.M))
-            med = f"{statistics.median(exp):g}" if exp else "-"
-            rows.append(f"| {domain} | {b} | {ops} | {solved}/{tests} | {valid}/{solved} | {med} | "
-                        f"{statistics.median(base_ok):g} |")
+            cells, every = [], True
+            for mode, args in MODES.items():
+                solved, valid, exp = 0, 0, []
+                for p in fresh:
+                    plan = os.path.join(work, "fresh.plan")
+                    e = solve(hpn, learned, p, plan, timeout, args)
+                    if e is None:
+                        continue
+                    solved += 1
+                    exp.append(e)
+                    v = run([hpn, "validate", original, p, plan])
+                    valid += v is not None and v.returncode == 0
+                ok = [e for e in base[mode] if e is not None]
+                med = f"{statistics.median(exp):g}" if exp else "-"
+                orig = f"{statistics.median(ok):g}" if ok else "-"
+                cells.append(f"{solved}/{tests} ({len(ok)}) | {valid}/{solved} | {med} ({orig})")
+                every = every and solved == tests and valid == tests
+            text = open(learned).read()
+            ops = len(re.findall(r"^operator ", text, re.M))
+            conflicts = len(re.findall(r"^conflict ", text, re.M))
+            rows.append(f"| {domain} | {b} | {ops} | {conflicts} | " + " | ".join(cells) + " |")
             print(rows[-1], flush=True)
-            if least is None and solved == tests and valid == tests:
+            if least is None and every:
                 least = b
-    return rows, least, len(base_ok)
+    return rows, least
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build")
     ap.add_argument("--tests", type=int, default=20)
-    ap.add_argument("--budgets", default="10,20,50,100,200,500,1000")
+    ap.add_argument("--budgets", default="5,10,20,50,100,200,500")
     ap.add_argument("--timeout", type=float, default=10)
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--solve-args", default="", help="more options of hpn solve, for both domains")
@@ -126,23 +134,27 @@ def main():
     budgets = [int(b) for b in a.budgets.split(",")]
     rows, summary = [], []
     for d in learn_gen.DOMAINS:
-        r, least, base = measure(hpn, d, budgets, a.tests, a.timeout)
+        r, least = measure(hpn, d, budgets, a.tests, a.timeout)
         rows += r
-        summary.append(f"{d}: {least if least is not None else f'more than {budgets[-1]}'}"
-                       f" (the original domain solves {base}/{a.tests})")
+        summary.append(f"{d}: {least if least is not None else f'more than {budgets[-1]}'}")
     if a.no_write:
         return
     intro = ("Operators learned from random walks (`hpn record`, `hpn learn`; docs/learning.md). For each "
              f"budget, random walks of that many transitions in all over {TRAIN} training problems of "
-             "`bench/learn_gen.py` (seeds 1-5); the learned domain then solves "
-             f"{a.tests} fresh problems (seeds 101 on, `--timeout {a.timeout:g}`), and `hpn validate` checks "
-             "every plan against the original domain. *operators*: the learned domain's .hpn operators (one per "
-             "effect of each learned cluster); *valid*: plans the original domain accepts, of those solved; "
-             "*expansions*: the median, with the original domain's beside it.\n\n"
-             "Transitions until every fresh problem solved with a valid plan: " + "; ".join(summary) + ".\n\n"
+             "`bench/learn_gen.py` (seeds 1-5, sizes in its small range); the learned domain then solves "
+             f"{a.tests} fresh problems larger than any walked (seeds 101 on, `bench/learn_gen.py`'s "
+             f"`fresh_size`, `--timeout {a.timeout:g}`), by regression (hpn's default for .hpn) and by "
+             "progression (`--direction progression`), and `hpn validate` checks every plan against the "
+             "original domain. *operators*: the learned domain's .hpn operators (one per effect of each learned "
+             "cluster); *conflicts*: its learned invariants; *solved*: with, in brackets, how many the original "
+             "domain solves the same way; *valid*: plans the original accepts, of those solved; *expansions*: "
+             "the median, the original domain's in brackets.\n\n"
+             "Transitions until every fresh problem solved, both ways, with a valid plan: " + "; ".join(summary) +
+             ".\n\n"
              f"`python3 bench/learn_bench.py build --tests {a.tests} --budgets {a.budgets}`")
     table_section("learning", "## Learning operators from transitions", intro,
-                  ["domain", "transitions", "operators", "solved", "valid", "expansions", "original's"], rows)
+                  ["domain", "transitions", "operators", "conflicts", "solved, regression", "valid",
+                   "expansions", "solved, progression", "valid", "expansions"], rows)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 # learn: operators learned from recorded transitions (docs/learning.md).
 # Reads JSON, writes .hpn text; depends on no other hpn folder.
-add_library(hpn_learn records.cc learner.cc write_domain.cc)
+add_library(hpn_learn records.cc learner.cc invariants.cc write_domain.cc)
 target_link_libraries(hpn_learn PUBLIC nlohmann_json::nlohmann_json)
 
 if(BUILD_TESTING)

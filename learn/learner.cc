@@ -5,38 +5,11 @@
 #include <functional>
 #include <set>
 
+#include "learn/invariants.h"
+#include "learn/types.h"
+
 namespace hpn::learn {
 namespace {
-
-// The entity types, read from the headers, with the one query learning
-// needs: the most specific type every object seen in a place belongs to.
-class Types {
- public:
-  explicit Types(const Records& r) : parent_(r.type_parent) {}
-  // "" when the two have no common ancestor.
-  std::string common(const std::string& a, const std::string& b) const {
-    if (a.empty() || a == b) return b;
-    if (a == kRoot || b == kRoot) return kRoot;
-    std::set<std::string> up;
-    for (std::string t = a; !t.empty(); t = parent_.at(t)) up.insert(t);
-    for (std::string t = b; !t.empty(); t = parent_.at(t)) {
-      if (up.count(t)) return t;
-    }
-    return kRoot;
-  }
-  bool is_a(const std::string& t, const std::string& ancestor) const {
-    if (ancestor == kRoot) return true;
-    for (std::string u = t; !u.empty(); u = parent_.at(u)) {
-      if (u == ancestor) return true;
-    }
-    return false;
-  }
-  // Stands for a type above two unrelated roots (write_domain declares it).
-  static constexpr const char* kRoot = "Thing";
-
- private:
-  const std::map<std::string, std::string>& parent_;
-};
 
 bool read_signatures(const Records& r, const Types& types, LearnedDomain* d, std::string* error) {
   auto see = [&](const Literal& l, const Episode& ep) {
@@ -218,122 +191,151 @@ std::string source_of(const Records& r, size_t i) {
   return f + ":" + std::to_string(t.line);
 }
 
+// The steps of learn_domain, over one set of records.
+class Learner {
+ public:
+  Learner(const Records& r, const LearnSettings& s, LearnedDomain* d) : r_(r), s_(s), d_(d), types_(r) {
+    for (const auto& t : r.transitions) states_.emplace_back(t.before.begin(), t.before.end());
+  }
+
+  bool run(std::string* error) {
+    d_->types = r_.types;
+    d_->type_parent = r_.type_parent;
+    d_->transitions = r_.transitions.size();
+    for (const auto& ep : r_.episodes) d_->files.push_back(ep.file);
+    d_->name = s_.name;
+    if (d_->name.empty())
+      d_->name = (r_.episodes.empty() ? std::string("domain") : r_.episodes[0].domain) + "_learned";
+    if (!read_signatures(r_, types_, d_, error)) return false;
+    cluster();
+    for (Cluster& c : clusters_) prune(c);
+    count_refusals();
+    order();
+    if (s_.conflicts) d_->conflicts = learn_conflicts(r_, d_->fluents, d_->operators, types_);
+    return true;
+  }
+
+ private:
+  static void intersect(std::set<LiftedLiteral>& pre, const std::set<LiftedLiteral>& with) {
+    std::set<LiftedLiteral> both;
+    std::set_intersection(pre.begin(), pre.end(), with.begin(), with.end(),
+                          std::inserter(both, both.begin()));
+    pre = std::move(both);
+  }
+
+  // Lifts every transition into its cluster: training ones intersect the
+  // preconditions, held-out ones wait for prune().
+  void cluster() {
+    std::map<std::string, size_t> index;  // cluster key -> clusters_
+    for (size_t i = 0; i < r_.transitions.size(); ++i) {
+      const Transition& t = r_.transitions[i];
+      if (std::find(prims_.begin(), prims_.end(), t.step.prim) == prims_.end()) prims_.push_back(t.step.prim);
+      Lifted l = lift(t);
+      auto [it, fresh] = index.emplace(l.key, clusters_.size());
+      if (fresh) {
+        clusters_.emplace_back();
+        Cluster& c = clusters_.back();
+        c.op.prim = t.step.prim;
+        c.op.prim_args = l.prim_args;
+        c.op.effects = l.effects;
+        c.op.types.assign(l.objects.size(), "");
+      }
+      Cluster& c = clusters_[it->second];
+      const Episode& ep = r_.episodes[t.episode];
+      for (size_t v = 0; v < l.objects.size(); ++v)
+        c.op.types[v] = types_.common(c.op.types[v], ep.object_type.at(l.objects[v]));
+      if (s_.holdout > 0 && i % s_.holdout == s_.holdout - 1) {
+        c.held.push_back(i);
+        c.lifted_held.push_back(std::move(l));
+        continue;
+      }
+      if (c.train.empty())
+        c.pre = l.before;
+      else
+        intersect(c.pre, l.before);
+      c.train.push_back(i);
+    }
+  }
+
+  // Held-out transitions drop the preconditions they lack, unless a
+  // refused step would then be admitted.
+  void prune(Cluster& c) {
+    if (c.train.empty()) {  // seen only in held-out data: learned from it
+      c.pre = c.lifted_held[0].before;
+      for (const auto& l : c.lifted_held) intersect(c.pre, l.before);
+      c.train = c.held;
+      c.held.clear();
+    } else {
+      d_->held_out += c.held.size();
+      size_t admitted = admitted_refusals(c, c.pre, r_, states_, types_);
+      for (const auto& h : c.lifted_held) {
+        bool covered = true;
+        std::vector<LiftedLiteral> missing;
+        for (const auto& p : c.pre) {
+          if (!h.before.count(p)) missing.push_back(p);
+        }
+        for (const auto& m : missing) {
+          std::set<LiftedLiteral> fewer = c.pre;
+          fewer.erase(m);
+          if (admitted_refusals(c, fewer, r_, states_, types_) > admitted) {
+            ++c.op.kept_by_refusal;
+            covered = false;
+            continue;
+          }
+          c.pre = std::move(fewer);
+          ++c.op.dropped;
+        }
+        d_->held_out_covered += covered;
+      }
+    }
+    c.op.pre.assign(c.pre.begin(), c.pre.end());
+    c.op.support = c.train.size() + c.held.size();
+    for (size_t k = 0; k < c.train.size() && k < 3; ++k) c.op.sources.push_back(source_of(r_, c.train[k]));
+  }
+
+  // Refused steps some learned operator would take: preconditions the data
+  // could not show (a literal that must be false, say).
+  void count_refusals() {
+    for (size_t i = 0; i < r_.transitions.size(); ++i) {
+      const Transition& t = r_.transitions[i];
+      d_->refusals += t.refused.size();
+      for (const auto& st : t.refused) {
+        for (const Cluster& c : clusters_) {
+          if (admits(c, c.pre, st, states_[i], r_.episodes[t.episode], types_)) {
+            ++d_->refusals_admitted;
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  // By primitive in first-seen order, then by support, descending.
+  void order() {
+    for (const auto& p : prims_) {
+      std::vector<const Cluster*> of;
+      for (const auto& c : clusters_) {
+        if (c.op.prim == p) of.push_back(&c);
+      }
+      std::stable_sort(of.begin(), of.end(),
+                       [](const Cluster* a, const Cluster* b) { return a->op.support > b->op.support; });
+      for (const Cluster* c : of) d_->operators.push_back(c->op);
+    }
+  }
+
+  const Records& r_;
+  const LearnSettings& s_;
+  LearnedDomain* d_;
+  Types types_;
+  std::vector<std::set<Literal>> states_;  // each transition's state before
+  std::vector<Cluster> clusters_;
+  std::vector<std::string> prims_;  // in first-seen order
+};
+
 }  // namespace
 
 bool learn_domain(const Records& r, const LearnSettings& s, LearnedDomain* d, std::string* error) {
-  Types types(r);
-  d->types = r.types;
-  d->type_parent = r.type_parent;
-  d->transitions = r.transitions.size();
-  for (const auto& ep : r.episodes) d->files.push_back(ep.file);
-  d->name = s.name;
-  if (d->name.empty())
-    d->name = (r.episodes.empty() ? std::string("domain") : r.episodes[0].domain) + "_learned";
-  if (!read_signatures(r, types, d, error)) return false;
-
-  std::vector<std::set<Literal>> states;
-  for (const auto& t : r.transitions) states.emplace_back(t.before.begin(), t.before.end());
-  std::map<std::string, size_t> index;  // cluster key -> clusters
-  std::vector<Cluster> clusters;
-  std::vector<std::string> prims;  // in first-seen order
-  for (size_t i = 0; i < r.transitions.size(); ++i) {
-    const Transition& t = r.transitions[i];
-    if (std::find(prims.begin(), prims.end(), t.step.prim) == prims.end()) prims.push_back(t.step.prim);
-    Lifted l = lift(t);
-    auto [it, fresh] = index.emplace(l.key, clusters.size());
-    if (fresh) {
-      clusters.emplace_back();
-      Cluster& c = clusters.back();
-      c.op.prim = t.step.prim;
-      c.op.prim_args = l.prim_args;
-      c.op.effects = l.effects;
-      c.op.types.assign(l.objects.size(), "");
-    }
-    Cluster& c = clusters[it->second];
-    const Episode& ep = r.episodes[t.episode];
-    for (size_t v = 0; v < l.objects.size(); ++v)
-      c.op.types[v] = types.common(c.op.types[v], ep.object_type.at(l.objects[v]));
-    bool held = s.holdout > 0 && i % s.holdout == s.holdout - 1;
-    if (held) {
-      c.held.push_back(i);
-      c.lifted_held.push_back(std::move(l));
-      continue;
-    }
-    if (c.train.empty())
-      c.pre = l.before;
-    else {
-      std::set<LiftedLiteral> both;
-      std::set_intersection(c.pre.begin(), c.pre.end(), l.before.begin(), l.before.end(),
-                            std::inserter(both, both.begin()));
-      c.pre = std::move(both);
-    }
-    c.train.push_back(i);
-  }
-  for (Cluster& c : clusters) {
-    // A cluster seen only in held-out data is learned from it.
-    if (c.train.empty()) {
-      c.pre = c.lifted_held[0].before;
-      for (const auto& l : c.lifted_held) {
-        std::set<LiftedLiteral> both;
-        std::set_intersection(c.pre.begin(), c.pre.end(), l.before.begin(), l.before.end(),
-                              std::inserter(both, both.begin()));
-        c.pre = std::move(both);
-      }
-      c.train = c.held;
-      c.held.clear();
-      continue;
-    }
-    d->held_out += c.held.size();
-    size_t admitted = admitted_refusals(c, c.pre, r, states, types);
-    for (const auto& h : c.lifted_held) {
-      bool covered = true;
-      std::vector<LiftedLiteral> missing;
-      for (const auto& p : c.pre) {
-        if (!h.before.count(p)) missing.push_back(p);
-      }
-      for (const auto& m : missing) {
-        std::set<LiftedLiteral> fewer = c.pre;
-        fewer.erase(m);
-        if (admitted_refusals(c, fewer, r, states, types) > admitted) {
-          ++c.op.kept_by_refusal;
-          covered = false;
-          continue;
-        }
-        c.pre = std::move(fewer);
-        ++c.op.dropped;
-      }
-      d->held_out_covered += covered;
-    }
-  }
-  for (const auto& t : r.transitions) d->refusals += t.refused.size();
-  for (Cluster& c : clusters) {
-    c.op.pre.assign(c.pre.begin(), c.pre.end());
-    c.op.support = c.train.size() + c.held.size();
-    for (size_t k = 0; k < c.train.size() && k < 3; ++k) c.op.sources.push_back(source_of(r, c.train[k]));
-  }
-  // Refused steps some learned operator would take: preconditions the data
-  // could not show (a literal that must be false, say).
-  for (size_t i = 0; i < r.transitions.size(); ++i) {
-    const Transition& t = r.transitions[i];
-    for (const auto& st : t.refused) {
-      for (const Cluster& c : clusters) {
-        if (admits(c, c.pre, st, states[i], r.episodes[t.episode], types)) {
-          ++d->refusals_admitted;
-          break;
-        }
-      }
-    }
-  }
-  for (const auto& p : prims) {
-    std::vector<const Cluster*> of;
-    for (const auto& c : clusters) {
-      if (c.op.prim == p) of.push_back(&c);
-    }
-    std::stable_sort(of.begin(), of.end(),
-                     [](const Cluster* a, const Cluster* b) { return a->op.support > b->op.support; });
-    for (const Cluster* c : of) d->operators.push_back(c->op);
-  }
-  return true;
+  return Learner(r, s, d).run(error);
 }
 
 }  // namespace hpn::learn

@@ -51,9 +51,18 @@ struct LearnedOperator {
   size_t kept_by_refusal = 0;        // drops a refused step vetoed
 };
 
+// A learned invariant, written as a `conflict`: no state has both literals
+// (their variables bound alike, and `distinct` pairs to different objects).
+struct LearnedConflict {
+  LiftedLiteral a, b;
+  std::vector<std::string> types;             // of each variable
+  std::vector<std::pair<int, int>> distinct;  // `when X != Y`
+};
+
 struct LearnSettings {
-  std::string name;    // the domain's; empty: the recorded one's + "_learned"
-  size_t holdout = 5;  // every Nth transition is held out (0: none)
+  std::string name;       // the domain's; empty: the recorded one's + "_learned"
+  size_t holdout = 5;     // every Nth transition is held out (0: none)
+  bool conflicts = true;  // learn invariants (invariants.h)
 };
 
 struct LearnedDomain {
@@ -62,6 +71,7 @@ struct LearnedDomain {
   std::map<std::string, std::string> type_parent;
   std::map<std::string, Signature> fluents;
   std::vector<LearnedOperator> operators;  // by primitive, then by support, descending
+  std::vector<LearnedConflict> conflicts;
   size_t transitions = 0, held_out = 0, held_out_covered = 0, refusals = 0, refusals_admitted = 0;
   std::vector<std::string> files;
 };

@@ -2,6 +2,7 @@
 #include "learn/records.h"
 
 #include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -81,14 +82,28 @@ std::vector<Literal> literals_of(const json& j, const Episode& ep, size_t* skipp
   return out;
 }
 
-// False for a step that takes a value no object names.
+// A value the planner printed without a name (`region#25`, `path#3`, a
+// number, a set): not an identifier.
+bool unnamed(const std::string& v) {
+  if (v.empty() || !(std::isalpha(static_cast<unsigned char>(v[0])) || v[0] == '_')) return true;
+  for (char c : v) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return true;
+  }
+  return false;
+}
+
+// False for a step that takes a named region or a value no name denotes
+// (a suggester's); a name the header does not declare is an error.
 bool step_of(const json& prim, const json& args, const Episode& ep, Step* s) {
   s->prim = text_of(prim, "a primitive's name");
   s->args = names_of(args, "a primitive's arguments");
+  bool symbolic = true;
   for (const auto& a : s->args) {
-    if (!ep.object_type.count(a)) return false;
+    if (ep.object_type.count(a)) continue;
+    if (!unnamed(a) && !is_region(ep, a)) throw Bad{"'" + a + "' is not an object of the header"};
+    symbolic = false;
   }
-  return true;
+  return symbolic;
 }
 
 void read_header(const json& h, Records* out, Episode* ep) {
@@ -105,14 +120,23 @@ void read_header(const json& h, Records* out, Episode* ep) {
     if (fresh)
       out->types.push_back(name);
     else if (it->second != parent)
-      throw Bad{"type '" + name + "' has parent '" + parent + "' here and '" + it->second +
-                "' in an earlier file"};
+      throw Bad{std::string("type '")
+                    .append(name)
+                    .append("' has parent '")
+                    .append(parent)
+                    .append("' here and '")
+                    .append(it->second)
+                    .append("' in an earlier file")};
   }
   for (const auto& o : field(h, "objects")) {
     if (!o.is_array() || o.size() != 2) throw Bad{"expected an object as [name, type], found " + o.dump()};
     std::string name = text_of(o[0], "an object name"), type = text_of(o[1], "an object's type");
     if (!out->type_parent.count(type))
-      throw Bad{"object '" + name + "' has the undeclared type '" + type + "'"};
+      throw Bad{std::string("object '")
+                    .append(name)
+                    .append("' has the undeclared type '")
+                    .append(type)
+                    .append("'")};
     if (ep->object_type.emplace(name, type).second) ep->objects.push_back(name);
   }
   if (h.contains("regions")) ep->regions = names_of(h.at("regions"), "a region's name");

@@ -50,9 +50,9 @@ struct Records {
   std::vector<std::string> types;                  // in first-seen order
   std::vector<Episode> episodes;
   std::vector<Transition> transitions;  // file by file, in order
-  // Left out: transitions whose primitive took a value no object names (a
-  // pose, region or path a suggester chose in a geometric world), and
-  // literals over the world's named regions.
+  // Left out: transitions whose primitive took a named region or a value
+  // no name denotes (a pose, region or path a suggester chose in a
+  // geometric world), and literals over the world's named regions.
   size_t skipped_transitions = 0, skipped_literals = 0;
 };
 

@@ -99,6 +99,16 @@ void write_operator(std::ostream& out, const LearnedOperator& op, size_t target,
   out << ")\n}\n";
 }
 
+void write_conflict(std::ostream& out, const LearnedConflict& c) {
+  LearnedOperator vars;
+  vars.types = c.types;
+  const std::vector<std::string> names = var_names(vars);
+  out << "conflict " << literal(c.a, names, true) << ", " << literal(c.b, names, true);
+  for (size_t i = 0; i < c.distinct.size(); ++i)
+    out << (i ? " or " : " when ") << names[c.distinct[i].first] << " != " << names[c.distinct[i].second];
+  out << "\n";
+}
+
 }  // namespace
 
 std::string write_domain(const LearnedDomain& d) {
@@ -139,6 +149,10 @@ std::string write_domain(const LearnedDomain& d) {
     for (size_t i = 0; i < s.params.size(); ++i)
       out << (i ? ", " : "") << "x" << i + 1 << ": " << s.params[i];
     out << "): " << s.value << (s.optional ? "?" : "") << "\n";
+  }
+  if (!d.conflicts.empty()) {
+    out << "\n# Invariants: no recorded state has both, and every operator keeps them.\n";
+    for (const auto& c : d.conflicts) write_conflict(out, c);
   }
   std::set<std::string> used;
   std::map<std::string, size_t> clusters_of;

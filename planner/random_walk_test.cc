@@ -16,6 +16,7 @@ const char* kSussman =
 
 std::vector<std::string> names(Task& t, const std::vector<ValueId>& vs) {
   std::vector<std::string> out;
+  out.reserve(vs.size());
   for (ValueId v : vs) out.push_back(t.print(v));
   return out;
 }
@@ -27,6 +28,7 @@ TEST(RandomWalk, OptionsSplitApplicableFromRefused) {
   std::vector<PrimitiveOption> ok, refused;
   w.options(&ok, &refused);
   std::vector<std::string> got;
+  got.reserve(ok.size());
   for (const auto& o : ok) got.push_back(o.prim + "(" + names(*f.task, o.args)[0] + ")");
   // From the start: unstack c from a, or pick up b.
   ASSERT_EQ(ok.size(), 2u);
