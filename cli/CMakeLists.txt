@@ -8,9 +8,9 @@ add_custom_command(
     -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
   DEPENDS ${HPN_VIEWER_ASSETS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
   COMMENT "Embedding the HTML viewer")
-add_library(hpn_cli belief_json.cc cmd_lint.cc cmd_solve.cc cmd_test.cc cmd_render.cc cmd_validate.cc cmd_export.cc cmd_record.cc cmd_learn.cc output.cc
+add_library(hpn_cli belief_json.cc cmd_lint.cc cmd_solve.cc cmd_test.cc cmd_render.cc cmd_validate.cc cmd_export.cc cmd_record.cc cmd_learn.cc cmd_train.cc output.cc
   solve_options.cc numeric_option.cc viewer_record.cc viewer_page.cc cmd_lsp.cc ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc)
-target_link_libraries(hpn_cli PUBLIC hpn_frontend hpn_planner hpn_stdlib hpn_pipeline hpn_lsp hpn_learn nlohmann_json::nlohmann_json CLI11::CLI11
+target_link_libraries(hpn_cli PUBLIC hpn_frontend hpn_planner hpn_stdlib hpn_pipeline hpn_lsp hpn_learn hpn_ranker nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE hpn_geometry)
 add_executable(hpn main.cc)
 target_link_libraries(hpn PRIVATE hpn_cli CLI11::CLI11)

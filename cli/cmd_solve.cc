@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
 
 #include "cli/belief_json.h"
 #include "cli/output.h"
@@ -17,6 +19,7 @@
 #include "cli/viewer_record.h"
 #include "driver/extensions.h"
 #include "driver/pipeline.h"
+#include "learn/ranker.h"
 #include "stdlib/draw.h"
 #include "stdlib/geo_world.h"
 
@@ -128,10 +131,51 @@ void render_run(const SolveOptions& o, driver::Pipeline& p, const planner::RunRe
   }
 }
 
+// The world's options: the seed and slip, and where --experience and
+// --suggester-model ask for it, the log of suggester calls and the ranker
+// (false, with the message, for a model that cannot be loaded).
+bool world_options(const SolveOptions& o, stdlib::WorldOptions* wo,
+                   std::vector<stdlib::SuggestionCall>* calls, learn::Ranker* ranker, std::string* err) {
+  wo->seed = o.seed;
+  wo->slip = o.slip;
+  if (!o.experience.empty()) wo->calls = calls;
+  if (o.suggester_model.empty()) return true;
+  std::string why;
+  if (!ranker->load(o.suggester_model, &why)) {
+    *err = "hpn: error: " + why + "\n";
+    return false;
+  }
+  wo->ranker = [ranker](const std::vector<std::vector<float>>& rows) { return ranker->score(rows); };
+  return true;
+}
+
+// One JSON line per suggester call of the run: its candidates in the order
+// handed out, each with its features and whether an executed step of the
+// run took it (docs/learning.md).
+bool append_experience(const SolveOptions& o, driver::Pipeline& p, const planner::RunResult& run,
+                       const std::vector<stdlib::SuggestionCall>& calls) {
+  std::set<planner::ValueId> used;
+  for (const auto& s : run.steps) {
+    if (s.ok) used.insert(s.args.begin(), s.args.end());
+  }
+  std::ofstream out(o.experience, std::ios::app);
+  const std::string problem = p.module().name(p.module().problem.name);
+  const bool solved = run.status == planner::Outcome::kSolved;
+  for (const auto& c : calls) {
+    nlohmann::ordered_json cands = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < c.candidates.size(); ++i)
+      cands.push_back({{"features", c.features[i]}, {"used", used.count(c.candidates[i]) > 0}});
+    nlohmann::ordered_json line{{"problem", problem},       {"seed", o.seed}, {"solved", solved},
+                                {"suggester", c.suggester}, {"body", c.body}, {"candidates", cands}};
+    out << line.dump() << "\n";
+  }
+  return static_cast<bool>(out);
+}
+
 // The files the options ask for (--tree-dot, --plan-out, --html, --svg); one
 // that cannot be written is an error in p's diagnostics.
 void write_requested_files(const SolveOptions& o, driver::Pipeline& p, const planner::RunResult& run,
-                           const StepRecorders& rec) {
+                           const StepRecorders& rec, const std::vector<stdlib::SuggestionCall>& calls) {
   auto& diags = p.diags();
   auto cannot_write = [&](const std::string& path) {
     diags.report(frontend::DiagKind::CannotWrite, ir::SourceLoc::nowhere(), {path, ""});
@@ -142,6 +186,7 @@ void write_requested_files(const SolveOptions& o, driver::Pipeline& p, const pla
     cannot_write(o.html);
   if (!o.svg.empty() && stdlib::draw_svg(p.module(), p.geometric(), &run, o.svg) != stdlib::DrawResult::kOk)
     cannot_write(o.svg);
+  if (!o.experience.empty() && !append_experience(o, p, run, calls)) cannot_write(o.experience);
 }
 
 }  // namespace
@@ -174,8 +219,12 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
   if (hooks.world) p.set_world_factory(hooks.world);
   if (hooks.on_task) p.set_on_task(hooks.on_task);
   stdlib::WorldOptions wo;
-  wo.seed = o.seed;
-  wo.slip = o.slip;
+  std::vector<stdlib::SuggestionCall> calls;
+  learn::Ranker ranker;
+  if (!world_options(o, &wo, &calls, &ranker, &r.err)) {
+    r.code = kExitInputError;
+    return r;
+  }
   auto fill_diagnostics = [&] {
     for (const auto& d : p.diags().diagnostics())
       r.diagnostics.push_back(frontend::view_of(p.compilation().sources(), d));
@@ -214,7 +263,7 @@ SolveOutput solve_to_strings(const Context& ctx, const SolveOptions& o, const So
   }
   if (!o.peak_memory) run.stats.peak_memory_mb = -1;  // it varies from run to run: only when asked
   render_run(o, p, run, rec, &r);
-  write_requested_files(o, p, run, rec);
+  write_requested_files(o, p, run, rec, calls);
   r.err += p.errors();
   fill_diagnostics();
   // The run's outcome, unless a file it was asked to write is missing.

@@ -63,6 +63,9 @@ struct SolveOptions {
       landmarks;
   uint64_t memory_limit_mb = 0;  // 0: half the machine's memory
   std::string svg, tree_dot, plan_out, html;
+  // docs/learning.md: append every suggester call's candidates to this file;
+  // order suggesters' candidates by this model (`hpn train`'s).
+  std::string experience, suggester_model;
   std::vector<std::string> plugins;  // --plugin: shared libraries of built-ins (docs/extending.md)
 };
 int run_solve(const Context& ctx, const SolveOptions& o);
@@ -103,6 +106,13 @@ struct LearnOptions {
   uint64_t holdout = 5;   // every Nth transition is held out to prune preconditions (0: none)
 };
 int run_learn(const Context& ctx, const LearnOptions& o);
+
+struct TrainOptions {
+  std::vector<std::string> files;
+  std::string out;
+  uint64_t seed = 0, rounds = 60;
+};
+int run_train(const Context& ctx, const TrainOptions& o);
 
 // `hpn lsp`: the language server over stdio (lsp/server.h).
 int run_lsp(const Context& ctx);

@@ -48,6 +48,7 @@ struct Options {
   TestOptions test;
   RecordOptions record;
   LearnOptions learn;
+  TrainOptions train;
   bool lsp_stdio = false;
   std::string help_topic;
 };
@@ -131,6 +132,16 @@ CLI::App* add_learn(CLI::App& app, LearnOptions& lo) {
   return learn;
 }
 
+CLI::App* add_train(CLI::App& app, TrainOptions& to) {
+  auto* train = app.add_subcommand(
+      "train", "fit a model that ranks suggesters' candidates from what hpn solve --experience wrote");
+  train->add_option("files", to.files, "the experience files")->required();
+  train->add_option("-o,--output", to.out, "the model file to write (XGBoost's JSON)")->required();
+  add_integer_option(*train, "--seed", to.seed, 0, kMaxInteger, "seed of the training (default 0)");
+  add_integer_option(*train, "--rounds", to.rounds, 1, 10000, "boosting rounds (default 60)");
+  return train;
+}
+
 // Every command but `help`, in the order `hpn --help` lists them.
 std::vector<Command> add_commands(CLI::App& app, Options& o) {
   std::vector<Command> c;
@@ -153,6 +164,7 @@ std::vector<Command> add_commands(CLI::App& app, Options& o) {
   c.push_back({add_export(app, o.exp), [&o](const Context& ctx) { return run_export(ctx, o.exp); }});
   c.push_back({add_record(app, o.record), [&o](const Context& ctx) { return run_record(ctx, o.record); }});
   c.push_back({add_learn(app, o.learn), [&o](const Context& ctx) { return run_learn(ctx, o.learn); }});
+  c.push_back({add_train(app, o.train), [&o](const Context& ctx) { return run_train(ctx, o.train); }});
   auto* test = app.add_subcommand("test", "run golden-output tests (P.hpn beside P.expected)");
   test->add_option("paths", o.test.paths, "files and folders to search (default .)");
   test->add_flag("--update", o.test.update, "rewrite the expected files instead of comparing");

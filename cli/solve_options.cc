@@ -114,6 +114,11 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
                  "write the run as one self-contained HTML page: the world with a timeline, the tree, the "
                  "statistics (docs/viewer.md)");
   app.add_option("--plan-out", o.plan_out, "write the executed primitives in the IPC plan format");
+  app.add_option("--experience", o.experience,
+                 "append every suggester call's candidates, their features and which one the executed plan "
+                 "used to this JSON-lines file, for hpn train (docs/learning.md)");
+  app.add_option("--suggester-model", o.suggester_model,
+                 "order each suggester's candidates by this model of hpn train (docs/learning.md)");
 }
 
 bool parse_solve_words(const std::string& text, SolveOptions* o, std::string* error) {

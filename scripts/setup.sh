@@ -6,7 +6,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 packages="cmake ninja-build g++ ccache python3 libeigen3-dev libfcl-dev libompl-dev libcgal-dev
-  libboost-filesystem-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
+  libxgboost-dev libboost-filesystem-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
   python3-dev pybind11-dev python3-shapely"
 missing=""
 for p in $packages; do

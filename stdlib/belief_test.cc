@@ -168,7 +168,9 @@ TEST(BeliefWorld, APickAimedTooFarFromTheTruthFailsAndTellsTheBelief) {
     std::string problem = std::string("problem p for t\nobject a: Object\nworld {\n") +
                           "workspace rect(0, 0, 6, 4)\nrobot box(0.4, 0.4) at (0.5, 0.5)\n"
                           "body a box(0.2, 0.2) at (3, 2) sigma 0.05\n}\ninit Holding() = nothing\n";
-    testing::Loaded l(kTestDomain, problem, WorldOptions{seed, 0}, false);
+    WorldOptions wo;
+    wo.seed = seed;
+    testing::Loaded l(kTestDomain, problem, wo, false);
     GeometricWorld* w = l.p.geometric();
     ASSERT_NE(w, nullptr);
     double off = std::hypot(w->belief_state().truth()[0].x - 3, w->belief_state().truth()[0].y - 2);

@@ -7,6 +7,7 @@
 
 #include "geometry/motion.h"
 #include "ir/stdlib_signatures.h"
+#include "stdlib/geo_features.h"
 
 namespace hpn::stdlib {
 
@@ -60,7 +61,9 @@ GeometricWorld::GeometricWorld(const ir::Module& m, planner::Task& task, const W
       cache_(scene_),
       belief_state_(scene_, cache_),
       suggesters_(scene_, cache_, belief_state_),
-      executor_(scene_, belief_state_, suggesters_, options.slip) {}
+      executor_(scene_, belief_state_, suggesters_, options.slip),
+      ranker_(options.ranker),
+      calls_(options.calls) {}
 
 std::unique_ptr<GeometricWorld> GeometricWorld::create(const ir::Module& m, planner::Task& task,
                                                        const WorldOptions& options,
@@ -380,7 +383,8 @@ bool GeometricWorld::call_suggester(ir::BuiltinId fn, const std::vector<ValueId>
   int o = -1;
   auto body = [&] { return body_of(scene_, args[0], &o, r); };
   auto regions = [&](size_t i) { return regions_in(scene_, args[i]); };
-  auto answer = [&](const std::vector<uint32_t>& handles, bool paths = false) {
+  auto answer = [&](std::vector<uint32_t> handles, bool paths = false) {
+    rank_candidates(scene_, which, o, &handles, paths, ranker_, calls_);
     r->value = seq_of(scene_, handles, paths);
     return true;
   };

@@ -82,6 +82,8 @@ class GeometricWorld : public planner::World {
   BeliefState belief_state_;
   Suggesters suggesters_;
   Executor executor_;
+  CandidateScorer ranker_;              // orders suggesters' candidates, if given
+  std::vector<SuggestionCall>* calls_;  // logs every suggester call, if given
 };
 
 }  // namespace hpn::stdlib

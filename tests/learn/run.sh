@@ -83,5 +83,45 @@ planted_rejected() {
 }
 check "the planted bug's plans are rejected by the original" bash -c "! cmp -s '$work/planted.hpn' '$work/blocks.hpn'"
 check "some plan of the planted bug is rejected" planted_rejected
+# Suggesters that learn: --experience logs every suggester call of a world's
+# run (candidates, 8 features each, which the executed plan used); hpn train
+# is deterministic; a model trained to prefer each call's last candidate
+# puts it first, and the run still solves (checked in the world by solve).
+wash="$src/examples/wash"
+check "--experience logs the suggester calls" bash -c "
+  '$hpn' solve '$wash/domain.hpn' '$wash/problem.hpn' --experience '$work/exp.jsonl' > /dev/null &&
+  python3 -c \"
+import json, sys
+calls = [json.loads(l) for l in open('$work/exp.jsonl')]
+used = [c for c in calls if any(x['used'] for x in c['candidates'])]
+assert calls and used, 'no calls or none used'
+assert all(len(x['features']) == 8 for c in calls for x in c['candidates'])
+assert all(c['solved'] and c['problem'] == 'wash_one' for c in calls)
+\""
+python3 -c "
+import json
+out = open('$work/last.jsonl', 'w')
+for l in open('$work/exp.jsonl'):
+    c = json.loads(l)
+    for i, x in enumerate(c['candidates']):
+        x['used'] = i == len(c['candidates']) - 1
+    out.write(json.dumps(c) + '\n')
+"
+check "train" "$hpn" train "$work/last.jsonl" -o "$work/last.json"
+check "train is deterministic" bash -c "'$hpn' train '$work/last.jsonl' -o '$work/again.json' && cmp '$work/last.json' '$work/again.json'"
+check "a model puts the candidates it prefers first" bash -c "
+  '$hpn' solve '$wash/domain.hpn' '$wash/problem.hpn' --suggester-model '$work/last.json' \
+    --experience '$work/ranked.jsonl' > /dev/null &&
+  python3 -c \"
+import json
+calls = [json.loads(l) for l in open('$work/ranked.jsonl')]
+multi = [c for c in calls if len(c['candidates']) > 1]
+assert multi, 'no call with two candidates'
+last_first = sum(c['candidates'][0]['features'][1] == len(c['candidates']) - 1 for c in multi)
+assert last_first == len(multi), f'{last_first} of {len(multi)} calls put their last candidate first'
+\""
+check "a file that is not a model is refused" bash -c "
+  echo '{' > '$work/bad.json'; ! '$hpn' solve '$wash/domain.hpn' '$wash/problem.hpn' --suggester-model '$work/bad.json' 2> '$work/err' &&
+  grep -q 'is not a model hpn train wrote' '$work/err'"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
