@@ -2,6 +2,7 @@
 // transitions `hpn record` wrote (learn/learner.h), in `hpn fmt`'s layout,
 // checked by compiling it before it is written.
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iostream>
 
@@ -10,6 +11,17 @@
 #include "learn/learner.h"
 
 namespace hpn::cli {
+namespace {
+
+bool identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return s != "domain" && s != "problem";
+}
+
+}  // namespace
 
 int run_learn(const Context& ctx, const LearnOptions& o) {
   frontend::DiagEngine diags;
@@ -50,6 +62,12 @@ int run_learn(const Context& ctx, const LearnOptions& o) {
               << " whose primitive takes a pose, region or path (hpn learn learns symbolic operators)\n";
   if (records.transitions.empty()) return bad("the records hold no transitions to learn from");
   learn::LearnSettings s;
+  if (!o.name.empty() && !identifier(o.name)) {
+    diags.report(frontend::DiagKind::Usage, ir::SourceLoc::nowhere(),
+                 {"--name '" + o.name + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)"});
+    std::cerr << diags.render_text(sm);
+    return kExitUsage;
+  }
   s.name = o.name;
   s.holdout = o.holdout;
   learn::LearnedDomain d;
@@ -70,8 +88,17 @@ int run_learn(const Context& ctx, const LearnOptions& o) {
       std::cerr << diags.render_text(frontend::SourceManager{});
       return kExitInputError;
     }
-    std::cerr << "learned " << ir::count_of(d.operators.size(), "operator cluster") << " from "
-              << ir::count_of(d.transitions, "transition") << " into " << o.out << "\n";
+    size_t written = 0, idle = 0;
+    for (const auto& op : d.operators) {
+      written += op.effects.size();
+      idle += op.effects.empty();
+    }
+    std::cerr << "learned " << ir::count_of(written, "operator") << " from "
+              << ir::count_of(d.operators.size(), "cluster") << " of "
+              << ir::count_of(d.transitions, "transition");
+    if (idle)
+      std::cerr << " (" << ir::count_of(idle, "cluster") << " changed nothing, and gives no operator)";
+    std::cerr << " into " << o.out << "\n";
   }
   return kExitOk;
 }

@@ -109,8 +109,7 @@ CLI::App* add_export(CLI::App& app, ExportOptions& eo) {
 
 CLI::App* add_record(CLI::App& app, RecordOptions& ro) {
   auto* record = app.add_subcommand(
-      "record",
-      "walk a symbolic problem's world with random primitives and write its transitions as JSON lines");
+      "record", "walk a problem's world with random primitives and write its transitions as JSON lines");
   record->add_option("domain", ro.domain, "the domain file")->required();
   record->add_option("problem", ro.problem, "the problem file")->required();
   add_integer_option(*record, "--steps", ro.steps, 0, kMaxInteger, "transitions to record (default 200)");

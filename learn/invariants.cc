@@ -53,8 +53,9 @@ class Synthesis {
       }
     }
     std::vector<LearnedConflict> out;
+    std::set<std::string> seen;
     for (size_t i = 0; i < cands_.size(); ++i) {
-      if (alive_[i]) out.push_back(cands_[i]);
+      if (alive_[i] && seen.insert(canonical(cands_[i])).second) out.push_back(cands_[i]);
     }
     return out;
   }
@@ -63,7 +64,31 @@ class Synthesis {
   bool compatible(const std::string& a, const std::string& b) const {
     return types_.is_a(a, b) || types_.is_a(b, a);
   }
-  std::string narrower(const std::string& a, const std::string& b) const { return types_.is_a(a, b) ? a : b; }
+
+  // The same text for a conflict and for its literals swapped: the smaller
+  // of the two renderings, variables numbered by first appearance.
+  static std::string canonical(const LearnedConflict& c) {
+    auto render = [&](const LiftedLiteral& x, const LiftedLiteral& y) {
+      std::map<int, int> num;
+      std::string out;
+      auto var = [&](int v) {
+        return std::to_string(num.emplace(v, static_cast<int>(num.size())).first->second);
+      };
+      for (const auto* l : {&x, &y}) {
+        out += l->fluent + "(";
+        for (int a : l->args) out += var(a) + ",";
+        out += ")=" + (l->var >= 0 ? "#" + var(l->var) : l->value) + ";";
+      }
+      std::set<std::string> pairs;
+      for (auto [u, w] : c.distinct) {
+        std::string a = var(u), b = var(w);
+        pairs.insert(std::min(a, b) + "!=" + std::max(a, b));
+      }
+      for (const auto& p : pairs) out += p + ";";
+      return out;
+    };
+    return std::min(render(c.a, c.b), render(c.b, c.a));
+  }
 
   // Every pair (A, B): A is fluent F over fresh variables (and its value a
   // variable, for an entity-valued F); each slot of B is one of A's
@@ -72,8 +97,25 @@ class Synthesis {
   void generate() {
     std::vector<std::string> names;
     for (const auto& [n, s] : fluents_) names.push_back(n);
-    for (size_t i = 0; i < names.size(); ++i) {
-      for (size_t j = i; j < names.size(); ++j) generate_pair(names[i], names[j]);
+    // A fluent no learned operator changes keeps its initial value: a
+    // "conflict" over it would say only what the recorded problems' inits
+    // happened to hold, which a fresh problem need not.
+    // Nor would one over two fluents no operator makes hold (a key only
+    // ever picked up, a door only unlocked): only the inits would keep it.
+    std::set<std::string> changed, made;
+    for (const auto& op : ops_) {
+      for (const auto& e : op.effects) {
+        changed.insert(e.fluent);
+        if (e.value != "false") made.insert(e.fluent);
+      }
+    }
+    // Both orders of two fluents: a variable takes the type of its first
+    // place, so A's type must fit B's place (conflicts equal but for their
+    // order are written once, unique()).
+    for (const auto& f : names) {
+      for (const auto& g : names) {
+        if (changed.count(f) && changed.count(g) && (made.count(f) || made.count(g))) generate_pair(f, g);
+      }
     }
   }
 
@@ -103,7 +145,7 @@ class Synthesis {
       }
       for (int v = 0; v <= n; ++v) {
         if (v == n && fresh) continue;
-        if (v < n && !compatible(base.types[v], slots[s])) continue;
+        if (v < n && !types_.is_a(base.types[v], slots[s])) continue;
         choice[s] = v;
         pick(s + 1, fresh + (v == n));
       }
@@ -131,8 +173,6 @@ class Synthesis {
       if (v == n) {
         fresh_var = n;
         types.push_back(slots[s]);
-      } else {
-        types[v] = narrower(types[v], slots[s]);
       }
       bool value_slot = G.value != "bool" && s + 1 == slots.size();
       if (value_slot)

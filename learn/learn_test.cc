@@ -165,5 +165,71 @@ TEST(Learner, ARefusedStepKeepsThePreconditionThatRefusedIt) {
   EXPECT_EQ(d.refusals_admitted, 0u);
 }
 
+// move(X, Y) needs the door between them not locked: no transition shows it
+// (a false literal is not recorded), but a refused step through a locked
+// door does, so it is learned as a precondition `= false`.
+TEST(Learner, ARefusedStepTeachesAPreconditionThatMustBeFalse) {
+  Records r;
+  RecordError re;
+  std::string header = R"({"hpn_record":1,"domain":"doors","problem":"p","seed":0,"types":[["Room",null]],)"
+                       R"("objects":[["a","Room"],["b","Room"],["c","Room"]]})";
+  auto at = [](const std::string& x, bool locked) {
+    return R"([["At",[")" + x + R"("],true])" + (locked ? R"(,["Locked",["b","c"],true])" : "") + "]";
+  };
+  std::string text = header + "\n";
+  text += line("move", R"(["a","b"])", at("a", true), at("b", true));
+  text += line("move", R"(["b","a"])", at("b", true), at("a", true), R"([["move",["b","c"]]])");
+  text += line("move", R"(["a","c"])", at("a", false), at("c", false));
+  ASSERT_TRUE(read_records("d.jsonl", text, &r, &re)) << re.message;
+  LearnedDomain d;
+  LearnSettings s;
+  s.holdout = 0;
+  std::string error;
+  ASSERT_TRUE(learn_domain(r, s, &d, &error)) << error;
+  ASSERT_EQ(d.operators.size(), 1u);
+  const LearnedOperator& m = d.operators[0];
+  EXPECT_EQ(m.negatives, 1u);
+  EXPECT_EQ(d.refusals_admitted, 0u);
+  std::string text_out = write_domain(d);
+  EXPECT_NE(text_out.find("pre: Locked(R1, R2) = false"), std::string::npos) << text_out;
+}
+
+TEST(Records, TypesMustBeDeclaredAndAcyclic) {
+  Records r;
+  RecordError e;
+  std::string h =
+      R"({"hpn_record":1,"domain":"d","problem":"p","seed":0,"types":[["Key","Itme"]],"objects":[]})";
+  EXPECT_FALSE(read_records("t.jsonl", h + "\n", &r, &e));
+  EXPECT_EQ(e.message, "type 'Key' has the undeclared parent 'Itme'");
+  Records r2;
+  std::string cyc =
+      R"({"hpn_record":1,"domain":"d","problem":"p","seed":0,"types":[["A","B"],["B","A"]],"objects":[]})";
+  EXPECT_FALSE(read_records("t.jsonl", cyc + "\n", &r2, &e));
+  EXPECT_NE(e.message.find("is its own ancestor"), std::string::npos) << e.message;
+}
+
+// Names that are not identifiers are written as identifiers, and the type
+// above unrelated roots takes a name no recorded type has.
+TEST(Learner, NamesBecomeIdentifiersAndTheRootTypeIsFresh) {
+  Records r;
+  RecordError re;
+  std::string header =
+      R"({"hpn_record":1,"domain":"grip-strips","problem":"p","seed":0,"types":[["Thing",null],["object",null]],)"
+      R"("objects":[["a","Thing"],["b","object"]]})";
+  std::string text = header + "\n" +
+                     line("pick-up", R"(["a","b"])", R"([["at-robby",["a"],true],["near",["b"],true]])",
+                          R"([["at-robby",["a"],true],["near",["a"],true]])");
+  ASSERT_TRUE(read_records("n.jsonl", text, &r, &re)) << re.message;
+  LearnedDomain d;
+  std::string error;
+  ASSERT_TRUE(learn_domain(r, LearnSettings{}, &d, &error)) << error;
+  std::string out = write_domain(d);
+  EXPECT_NE(out.find("domain grip_strips_learned"), std::string::npos) << out;
+  EXPECT_NE(out.find("type Thing_\ntype Thing < Thing_\ntype object_ < Thing_\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("fluent near(x1: Thing_): bool"), std::string::npos) << out;
+  EXPECT_NE(out.find("prim pick_up("), std::string::npos) << out;
+  EXPECT_NE(out.find("pre: at_robby("), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace hpn::learn

@@ -41,7 +41,7 @@ bool read_signatures(const Records& r, const Types& types, LearnedDomain* d, std
     }
   }
   for (auto& [name, s] : d->fluents) {
-    if (s.value.empty()) s.value = Types::kRoot;  // only ever `nothing`
+    if (s.value.empty()) s.value = types.root();  // only ever `nothing`
   }
   return true;
 }
@@ -137,6 +137,7 @@ struct Cluster {
   std::set<LiftedLiteral> pre;
   std::vector<size_t> train, held;  // transition indices
   std::vector<Lifted> lifted_held;
+  std::vector<std::set<LiftedLiteral>> befores;  // every transition's lifted state before
 };
 
 // Does `pre` admit primitive step `s` in state `state` (a refused one), for
@@ -155,15 +156,23 @@ bool admits(const Cluster& c, const std::set<LiftedLiteral>& pre, const Step& s,
   std::function<bool(size_t)> bind = [&](size_t v) -> bool {
     if (v == bound.size()) {
       for (const auto& p : pre) {
-        Literal l{p.fluent, {}, p.var >= 0 ? bound[p.var] : p.value, p.var < 0 && p.value == "true"};
+        // A precondition `= false` of a bool: its atom must not hold.
+        bool negative = p.var < 0 && p.value == "false";
+        Literal l{p.fluent,
+                  {},
+                  negative     ? "true"
+                  : p.var >= 0 ? bound[p.var]
+                               : p.value,
+                  p.var < 0 && p.value != "nothing"};
         for (int a : p.args) l.args.push_back(bound[a]);
-        if (!state.count(l)) return false;
+        if (state.count(l) == negative) return false;
       }
       return true;
     }
     if (!bound[v].empty()) return bind(v + 1);
     for (const auto& o : ep.objects) {
       if (!types.is_a(ep.object_type.at(o), op.types[v])) continue;
+      if (std::find(bound.begin(), bound.end(), o) != bound.end()) continue;  // distinct objects
       bound[v] = o;
       if (bind(v + 1)) return true;
     }
@@ -200,6 +209,7 @@ class Learner {
 
   bool run(std::string* error) {
     d_->types = r_.types;
+    d_->root = types_.root();
     d_->type_parent = r_.type_parent;
     d_->transitions = r_.transitions.size();
     for (const auto& ep : r_.episodes) d_->files.push_back(ep.file);
@@ -241,6 +251,7 @@ class Learner {
         c.op.types.assign(l.objects.size(), "");
       }
       Cluster& c = clusters_[it->second];
+      c.befores.push_back(l.before);
       const Episode& ep = r_.episodes[t.episode];
       for (size_t v = 0; v < l.objects.size(); ++v)
         c.op.types[v] = types_.common(c.op.types[v], ep.object_type.at(l.objects[v]));
@@ -288,13 +299,74 @@ class Learner {
         d_->held_out_covered += covered;
       }
     }
+    negatives(c);
     c.op.pre.assign(c.pre.begin(), c.pre.end());
     c.op.support = c.train.size() + c.held.size();
     for (size_t k = 0; k < c.train.size() && k < 3; ++k) c.op.sources.push_back(source_of(r_, c.train[k]));
   }
 
+  // Preconditions that must be false, for the refused steps the operator
+  // would still take: among the bool literals over its variables that held
+  // before none of its transitions, greedily the one that refuses the most
+  // of them, until none refuses more.
+  void negatives(Cluster& c) {
+    std::vector<std::pair<size_t, const Step*>> admitted;
+    for (size_t i = 0; i < r_.transitions.size(); ++i) {
+      for (const auto& st : r_.transitions[i].refused) {
+        if (admits(c, c.pre, st, states_[i], r_.episodes[r_.transitions[i].episode], types_))
+          admitted.push_back({i, &st});
+      }
+    }
+    if (admitted.empty()) return;
+    std::vector<LiftedLiteral> candidates;
+    const int k = static_cast<int>(c.op.types.size());
+    for (const auto& entry : d_->fluents) {
+      const std::string& name = entry.first;
+      const Signature& sig = entry.second;
+      if (sig.value != "bool") continue;
+      std::vector<int> args(sig.params.size(), 0);
+      std::function<void(size_t)> each = [&](size_t i) {
+        if (i == args.size()) {
+          LiftedLiteral l{name, args, -1, "true"};
+          bool never = true;
+          for (const auto& b : c.befores) never = never && !b.count(l);
+          l.value = "false";
+          if (never) candidates.push_back(l);
+          return;
+        }
+        for (int v = 0; v < k; ++v) {
+          if (!types_.is_a(c.op.types[v], sig.params[i])) continue;
+          args[i] = v;
+          each(i + 1);
+        }
+      };
+      each(0);
+    }
+    while (!admitted.empty()) {
+      size_t best = 0, refused = 0;
+      for (size_t j = 0; j < candidates.size(); ++j) {
+        std::set<LiftedLiteral> more = c.pre;
+        more.insert(candidates[j]);
+        size_t n = 0;
+        for (auto [i, st] : admitted)
+          n += !admits(c, more, *st, states_[i], r_.episodes[r_.transitions[i].episode], types_);
+        if (n > refused) best = j, refused = n;
+      }
+      if (refused == 0) break;
+      c.pre.insert(candidates[best]);
+      ++c.op.negatives;
+      std::set<LiftedLiteral>& pre = c.pre;
+      admitted.erase(std::remove_if(admitted.begin(), admitted.end(),
+                                    [&](const std::pair<size_t, const Step*>& a) {
+                                      return !admits(c, pre, *a.second, states_[a.first],
+                                                     r_.episodes[r_.transitions[a.first].episode], types_);
+                                    }),
+                     admitted.end());
+    }
+  }
+
   // Refused steps some learned operator would take: preconditions the data
-  // could not show (a literal that must be false, say).
+  // could not show.
   void count_refusals() {
     for (size_t i = 0; i < r_.transitions.size(); ++i) {
       const Transition& t = r_.transitions[i];

@@ -49,6 +49,7 @@ struct LearnedOperator {
   std::vector<std::string> sources;  // FILE:LINE of the first few
   size_t dropped = 0;                // preconditions the held-out ones dropped
   size_t kept_by_refusal = 0;        // drops a refused step vetoed
+  size_t negatives = 0;              // preconditions `= false` refused steps called for
 };
 
 // A learned invariant, written as a `conflict`: no state has both literals
@@ -69,6 +70,7 @@ struct LearnedDomain {
   std::string name;
   std::vector<std::string> types;
   std::map<std::string, std::string> type_parent;
+  std::string root;  // the type above unrelated roots, declared where used (types.h)
   std::map<std::string, Signature> fluents;
   std::vector<LearnedOperator> operators;  // by primitive, then by support, descending
   std::vector<LearnedConflict> conflicts;

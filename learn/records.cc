@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 namespace hpn::learn {
@@ -127,6 +128,18 @@ void read_header(const json& h, Records* out, Episode* ep) {
                     .append("' here and '")
                     .append(it->second)
                     .append("' in an earlier file")};
+  }
+  for (const auto& [name, parent] : out->type_parent) {
+    if (!parent.empty() && !out->type_parent.count(parent))
+      throw Bad{std::string("type '")
+                    .append(name)
+                    .append("' has the undeclared parent '")
+                    .append(parent)
+                    .append("'")};
+    std::set<std::string> up;
+    for (std::string t = name; !t.empty(); t = out->type_parent.at(t)) {
+      if (!up.insert(t).second) throw Bad{std::string("type '").append(name).append("' is its own ancestor")};
+    }
   }
   for (const auto& o : field(h, "objects")) {
     if (!o.is_array() || o.size() != 2) throw Bad{"expected an object as [name, type], found " + o.dump()};

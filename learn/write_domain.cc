@@ -13,6 +13,23 @@
 namespace hpn::learn {
 namespace {
 
+// A recorded name as a .hpn identifier: PDDL's `at-robby` is `at_robby`, a
+// reserved word or a problem's statement word gets a `_` after it.
+std::string id(const std::string& name) {
+  static const std::set<std::string> reserved{
+      "domain",    "problem", "for",      "import", "type",   "fluent", "test",      "operator",
+      "achieves",  "define",  "exists",   "in",     "pre",    "effect", "forall",    "prim",
+      "none",      "cost",    "conflict", "when",   "and",    "or",     "not",       "true",
+      "false",     "nothing", "goal",     "start",  "home",   "init",   "world",     "objects",
+      "object",    "bool",    "int",      "real",   "region", "pose",   "path",      "set",
+      "workspace", "robot",   "obstacle", "body",   "sensor", "grasp",  "confidence"};
+  std::string out;
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
+  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "x" + out;
+  if (reserved.count(out)) out += "_";
+  return out;
+}
+
 std::string camel(const std::string& s) {
   std::string out;
   bool up = true;
@@ -41,7 +58,7 @@ std::vector<std::string> var_names(const LearnedOperator& op) {
 }
 
 std::string literal(const LiftedLiteral& l, const std::vector<std::string>& names, bool as_pre) {
-  std::string s = l.fluent + "(";
+  std::string s = id(l.fluent) + "(";
   for (size_t i = 0; i < l.args.size(); ++i) s += (i ? ", " : "") + names[l.args[i]];
   s += ")";
   if (l.var >= 0) return s + " = " + names[l.var];
@@ -68,7 +85,7 @@ void write_operator(std::ostream& out, const LearnedOperator& op, size_t target,
   if (!params.empty()) {
     out << "(";
     for (size_t i = 0; i < params.size(); ++i)
-      out << (i ? ", " : "") << names[params[i]] << ": " << op.types[params[i]];
+      out << (i ? ", " : "") << names[params[i]] << ": " << id(op.types[params[i]]);
     out << ")";
   }
   out << "\n  achieves " << literal(t, names, false) << "\n{\n";
@@ -77,7 +94,7 @@ void write_operator(std::ostream& out, const LearnedOperator& op, size_t target,
   std::vector<int> bound = params;
   for (size_t v = 0; v < op.types.size(); ++v) {
     if (std::find(bound.begin(), bound.end(), static_cast<int>(v)) != bound.end()) continue;
-    out << "  exists " << names[v] << " in objects(" << op.types[v] << ")";
+    out << "  exists " << names[v] << " in objects(" << id(op.types[v]) << ")";
     std::vector<std::string> others;
     for (int b : bound) {
       if (op.types[b] == op.types[v]) others.push_back(names[b]);
@@ -94,7 +111,7 @@ void write_operator(std::ostream& out, const LearnedOperator& op, size_t target,
   for (size_t e = 0; e < op.effects.size(); ++e) {
     if (e != target) out << "  effect " << literal(op.effects[e], names, false) << "\n";
   }
-  out << "  prim " << op.prim << "(";
+  out << "  prim " << id(op.prim) << "(";
   for (size_t i = 0; i < op.prim_args.size(); ++i) out << (i ? ", " : "") << names[op.prim_args[i]];
   out << ")\n}\n";
 }
@@ -124,31 +141,34 @@ std::string write_domain(const LearnedDomain& d) {
   if (d.refusals)
     out << "# Of " << d.refusals << " refused steps recorded, " << d.refusals_admitted
         << " would be taken by these operators.\n";
-  out << "domain " << d.name << "\n\n";
+  out << "domain " << id(d.name) << "\n\n";
   bool need_root = false;
   for (const auto& [f, s] : d.fluents) {
-    for (const auto& p : s.params) need_root = need_root || p == "Thing";
-    need_root = need_root || s.value == "Thing";
+    for (const auto& p : s.params) need_root = need_root || p == d.root;
+    need_root = need_root || s.value == d.root;
   }
   for (const auto& op : d.operators) {
-    for (const auto& t : op.types) need_root = need_root || t == "Thing";
+    for (const auto& t : op.types) need_root = need_root || t == d.root;
   }
-  if (need_root) out << "type Thing\n";
+  for (const auto& c : d.conflicts) {
+    for (const auto& t : c.types) need_root = need_root || t == d.root;
+  }
+  if (need_root) out << "type " << d.root << "\n";
   for (const auto& t : d.types) {
     const std::string& parent = d.type_parent.at(t);
-    out << "type " << t;
+    out << "type " << id(t);
     if (!parent.empty())
-      out << " < " << parent;
-    else if (need_root && t != "Thing")
-      out << " < Thing";
+      out << " < " << id(parent);
+    else if (need_root)
+      out << " < " << d.root;
     out << "\n";
   }
   out << "\n";
   for (const auto& [name, s] : d.fluents) {
-    out << "fluent " << name << "(";
+    out << "fluent " << id(name) << "(";
     for (size_t i = 0; i < s.params.size(); ++i)
-      out << (i ? ", " : "") << "x" << i + 1 << ": " << s.params[i];
-    out << "): " << s.value << (s.optional ? "?" : "") << "\n";
+      out << (i ? ", " : "") << "x" << i + 1 << ": " << id(s.params[i]);
+    out << "): " << (s.value == "bool" ? s.value : id(s.value)) << (s.optional ? "?" : "") << "\n";
   }
   if (!d.conflicts.empty()) {
     out << "\n# Invariants: no recorded state has both, and every operator keeps them.\n";
@@ -157,7 +177,7 @@ std::string write_domain(const LearnedDomain& d) {
   std::set<std::string> used;
   std::map<std::string, size_t> clusters_of;
   for (const auto& op : d.operators) {
-    size_t cluster = clusters_of[op.prim]++;
+    size_t cluster = op.effects.empty() ? clusters_of[op.prim] : clusters_of[op.prim]++;
     out << "\n# " << op.prim << ", cluster " << cluster + 1 << ": " << op.support << " transitions (";
     for (size_t k = 0; k < op.sources.size(); ++k) out << (k ? ", " : "") << op.sources[k];
     out << (op.support > op.sources.size() ? ", ...)" : ")");
@@ -166,6 +186,9 @@ std::string write_domain(const LearnedDomain& d) {
           << (op.dropped == 1 ? "" : "s");
       if (op.kept_by_refusal) out << ", refused steps kept " << op.kept_by_refusal;
     }
+    if (op.negatives)
+      out << "; " << op.negatives << " precondition" << (op.negatives == 1 ? "" : "s")
+          << " that must be false, for refused steps";
     out << "\n";
     for (size_t e = 0; e < op.effects.size(); ++e) {
       const LiftedLiteral& t = op.effects[e];

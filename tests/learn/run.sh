@@ -83,6 +83,20 @@ planted_rejected() {
 }
 check "the planted bug's plans are rejected by the original" bash -c "! cmp -s '$work/planted.hpn' '$work/blocks.hpn'"
 check "some plan of the planted bug is rejected" planted_rejected
+# A precondition that must be false (a door not locked) is learned from the
+# refused steps: the learned domain's plan for a fresh problem with two
+# locked doors is accepted by the original.
+for seed in 1 2 3; do
+  "$hpn" record "$src/tests/learn/doors.hpn" "$src/tests/learn/doors_train.hpn" --steps 100 --seed "$seed" \
+    -o "$work/doors-$seed.jsonl" 2> /dev/null
+done
+check "doors: learn" "$hpn" learn "$work"/doors-?.jsonl -o "$work/doors.hpn" --name doors
+check "doors: the door must not be locked" grep -q 'pre: Locked(R., R.) = false' "$work/doors.hpn"
+check "doors: a fresh problem's plan is valid" bash -c "
+  '$hpn' solve '$work/doors.hpn' '$src/tests/learn/doors_fresh.hpn' --plan-out '$work/doors.plan' > /dev/null &&
+  '$hpn' validate '$src/tests/learn/doors.hpn' '$src/tests/learn/doors_fresh.hpn' '$work/doors.plan'"
+check "--name must be an identifier" bash -c "
+  '$hpn' learn '$work/doors-1.jsonl' --name 'foo bar' 2> '$work/err'; [ \$? -eq 2 ] && grep -q 'not an identifier' '$work/err'"
 # Suggesters that learn: --experience logs every suggester call of a world's
 # run (candidates, 8 features each, which the executed plan used); hpn train
 # is deterministic; a model trained to prefer each call's last candidate
