@@ -42,6 +42,7 @@ def expansions(out):
 
 
 SOLVE_ARGS = []
+LEARN_ARGS = []
 
 
 def solve(hpn, domain, problem, plan, timeout, args=()):
@@ -69,7 +70,7 @@ def learn(hpn, domain, budget, work):
             sys.exit(f"hpn record failed: {r.stderr if r else 'timeout'}")
         files.append(rec)
     out = os.path.join(work, "learned.hpn")
-    r = run([hpn, "learn", *files, "-o", out, "--name", domain])
+    r = run([hpn, "learn", *files, "-o", out, "--name", domain, *LEARN_ARGS])
     if r is None or r.returncode != 0:
         sys.exit(f"hpn learn failed: {r.stderr if r else 'timeout'}")
     return out
@@ -128,8 +129,10 @@ def main():
     ap.add_argument("--timeout", type=float, default=10)
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--solve-args", default="", help="more options of hpn solve, for both domains")
+    ap.add_argument("--learn-args", default="", help="more options of hpn learn (--levels)")
     a = ap.parse_args()
     SOLVE_ARGS.extend(a.solve_args.split())
+    LEARN_ARGS.extend(a.learn_args.split())
     hpn = os.path.join(a.build, "cli", "hpn")
     budgets = [int(b) for b in a.budgets.split(",")]
     rows, summary = [], []

@@ -70,6 +70,7 @@ int run_learn(const Context& ctx, const LearnOptions& o) {
   }
   s.name = o.name;
   s.holdout = o.holdout;
+  s.levels = o.levels;
   learn::LearnedDomain d;
   std::string error;
   if (!learn::learn_domain(records, s, &d, &error)) return bad(error);

@@ -104,6 +104,7 @@ struct LearnOptions {
   std::vector<std::string> files;
   std::string out, name;  // out empty or "-": stdout; name empty: the recorded domain's + "_learned"
   uint64_t holdout = 5;   // every Nth transition is held out to prune preconditions (0: none)
+  bool levels = false;    // propose abstraction levels
 };
 int run_learn(const Context& ctx, const LearnOptions& o);
 

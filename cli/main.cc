@@ -128,6 +128,9 @@ CLI::App* add_learn(CLI::App& app, LearnOptions& lo) {
                     "the learned domain's name (default: the recorded one's, plus _learned)");
   add_integer_option(*learn, "--holdout", lo.holdout, 0, kMaxInteger,
                      "hold out every Nth transition to prune preconditions with (default 5; 0: none)");
+  learn->add_flag("--levels", lo.levels,
+                  "propose abstraction levels: a precondition that usually held a few steps earlier goes to "
+                  "level 1 (docs/learning.md)");
   return learn;
 }
 

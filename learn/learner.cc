@@ -137,7 +137,9 @@ struct Cluster {
   std::set<LiftedLiteral> pre;
   std::vector<size_t> train, held;  // transition indices
   std::vector<Lifted> lifted_held;
-  std::vector<std::set<LiftedLiteral>> befores;  // every transition's lifted state before
+  std::vector<std::set<LiftedLiteral>> befores;   // every transition's lifted state before
+  std::vector<size_t> members;                    // every transition, in order (as befores)
+  std::vector<std::vector<std::string>> objects;  // each one's objects, by variable
 };
 
 // Does `pre` admit primitive step `s` in state `state` (a refused one), for
@@ -252,6 +254,8 @@ class Learner {
       }
       Cluster& c = clusters_[it->second];
       c.befores.push_back(l.before);
+      c.members.push_back(i);
+      c.objects.push_back(l.objects);
       const Episode& ep = r_.episodes[t.episode];
       for (size_t v = 0; v < l.objects.size(); ++v)
         c.op.types[v] = types_.common(c.op.types[v], ep.object_type.at(l.objects[v]));
@@ -301,6 +305,7 @@ class Learner {
     }
     negatives(c);
     c.op.pre.assign(c.pre.begin(), c.pre.end());
+    if (s_.levels) propose_levels(c);
     c.op.support = c.train.size() + c.held.size();
     for (size_t k = 0; k < c.train.size() && k < 3; ++k) c.op.sources.push_back(source_of(r_, c.train[k]));
   }
@@ -362,6 +367,31 @@ class Learner {
                                                      r_.episodes[r_.transitions[a.first].episode], types_);
                                     }),
                      admitted.end());
+    }
+  }
+
+  // Abstraction levels, proposed from the data: a precondition that
+  // already held a few steps before most of the cluster's transitions (the
+  // state kLookback transitions earlier in the same walk) is one the world
+  // is usually in, postponed to level 1, as HPN's domains postpone an empty
+  // hand; the others stay at level 0. Negative ones stay at 0.
+  void propose_levels(Cluster& c) {
+    constexpr size_t kLookback = 3;
+    c.op.pre_levels.assign(c.op.pre.size(), 0);
+    for (size_t k = 0; k < c.op.pre.size(); ++k) {
+      const LiftedLiteral& p = c.op.pre[k];
+      if (p.var < 0 && p.value == "false") continue;
+      size_t counted = 0, held = 0;
+      for (size_t m = 0; m < c.members.size(); ++m) {
+        size_t i = c.members[m];
+        if (i < kLookback || r_.transitions[i - kLookback].episode != r_.transitions[i].episode) continue;
+        const std::vector<std::string>& obj = c.objects[m];
+        Literal l{p.fluent, {}, p.var >= 0 ? obj[p.var] : p.value, p.var < 0 && p.value == "true"};
+        for (int a : p.args) l.args.push_back(obj[a]);
+        ++counted;
+        held += states_[i - kLookback].count(l) > 0;
+      }
+      if (counted && 2 * held >= counted) c.op.pre_levels[k] = 1;
     }
   }
 

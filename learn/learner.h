@@ -45,6 +45,7 @@ struct LearnedOperator {
   std::vector<int> prim_args;      // variables
   std::vector<std::string> types;  // of each variable
   std::vector<LiftedLiteral> pre, effects;
+  std::vector<uint32_t> pre_levels;  // each precondition's level (empty: all 0)
   size_t support = 0;                // training transitions of its cluster
   std::vector<std::string> sources;  // FILE:LINE of the first few
   size_t dropped = 0;                // preconditions the held-out ones dropped
@@ -64,6 +65,7 @@ struct LearnSettings {
   std::string name;       // the domain's; empty: the recorded one's + "_learned"
   size_t holdout = 5;     // every Nth transition is held out (0: none)
   bool conflicts = true;  // learn invariants (invariants.h)
+  bool levels = false;    // propose abstraction levels (learner.cc, propose_levels)
 };
 
 struct LearnedDomain {

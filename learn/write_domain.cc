@@ -107,7 +107,11 @@ void write_operator(std::ostream& out, const LearnedOperator& op, size_t target,
     out << "\n";
     bound.push_back(static_cast<int>(v));
   }
-  for (const auto& p : op.pre) out << "  pre: " << literal(p, names, true) << "\n";
+  for (size_t k = 0; k < op.pre.size(); ++k) {
+    uint32_t level = k < op.pre_levels.size() ? op.pre_levels[k] : 0;
+    out << "  pre" << (level ? " " + std::to_string(level) : "") << ": " << literal(op.pre[k], names, true)
+        << "\n";
+  }
   for (size_t e = 0; e < op.effects.size(); ++e) {
     if (e != target) out << "  effect " << literal(op.effects[e], names, false) << "\n";
   }

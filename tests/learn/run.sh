@@ -70,6 +70,11 @@ for d in blocks gripper delivery; do
   check "$d: fresh problems, regression (the default)" solve_fresh "$d" "$work/$d.hpn"
   check "$d: fresh problems, progression" solve_fresh "$d" "$work/$d.hpn" --direction progression
 done
+# Proposed abstraction levels: the learned blocks domain with them still
+# solves the fresh problems with valid plans, and has a level-1 precondition.
+check "blocks --levels: learn" "$hpn" learn "$work"/blocks-?.jsonl -o "$work/blocks_levels.hpn" --name blocks --levels
+check "blocks --levels: a precondition at level 1" grep -q '^  pre 1: ' "$work/blocks_levels.hpn"
+check "blocks --levels: fresh problems" solve_fresh blocks "$work/blocks_levels.hpn"
 # A planted bug: blocks' stack without Clear(B2) stacks on covered blocks.
 sed '/^operator StackOn(/,/^}/{/pre: Clear(B2)/d}' "$work/blocks.hpn" > "$work/planted.hpn"
 planted_rejected() {
