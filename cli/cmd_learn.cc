@@ -2,7 +2,6 @@
 // transitions `hpn record` wrote (learn/learner.h), in `hpn fmt`'s layout,
 // checked by compiling it before it is written.
 #include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <iostream>
 
@@ -11,17 +10,6 @@
 #include "learn/learner.h"
 
 namespace hpn::cli {
-namespace {
-
-bool identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  for (char c : s) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  }
-  return s != "domain" && s != "problem";
-}
-
-}  // namespace
 
 int run_learn(const Context& ctx, const LearnOptions& o) {
   frontend::DiagEngine diags;
@@ -62,7 +50,7 @@ int run_learn(const Context& ctx, const LearnOptions& o) {
               << " whose primitive takes a pose, region or path (hpn learn learns symbolic operators)\n";
   if (records.transitions.empty()) return bad("the records hold no transitions to learn from");
   learn::LearnSettings s;
-  if (!o.name.empty() && !identifier(o.name)) {
+  if (!o.name.empty() && (!learn::is_identifier(o.name) || o.name == "domain" || o.name == "problem")) {
     diags.report(frontend::DiagKind::Usage, ir::SourceLoc::nowhere(),
                  {"--name '" + o.name + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)"});
     std::cerr << diags.render_text(sm);

@@ -83,16 +83,6 @@ std::vector<Literal> literals_of(const json& j, const Episode& ep, size_t* skipp
   return out;
 }
 
-// A value the planner printed without a name (`region#25`, `path#3`, a
-// number, a set): not an identifier.
-bool unnamed(const std::string& v) {
-  if (v.empty() || !(std::isalpha(static_cast<unsigned char>(v[0])) || v[0] == '_')) return true;
-  for (char c : v) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return true;
-  }
-  return false;
-}
-
 // False for a step that takes a named region or a value no name denotes
 // (a suggester's); a name the header does not declare is an error.
 bool step_of(const json& prim, const json& args, const Episode& ep, Step* s) {
@@ -101,7 +91,7 @@ bool step_of(const json& prim, const json& args, const Episode& ep, Step* s) {
   bool symbolic = true;
   for (const auto& a : s->args) {
     if (ep.object_type.count(a)) continue;
-    if (!unnamed(a) && !is_region(ep, a)) throw Bad{"'" + a + "' is not an object of the header"};
+    if (is_identifier(a) && !is_region(ep, a)) throw Bad{"'" + a + "' is not an object of the header"};
     symbolic = false;
   }
   return symbolic;

@@ -3,6 +3,7 @@
 // Nothing here knows the domain they came from; a malformed file is an
 // error at its line and column.
 #pragma once
+#include <cctype>
 #include <map>
 #include <string>
 #include <vector>
@@ -55,6 +56,16 @@ struct Records {
   // geometric world), and literals over the world's named regions.
   size_t skipped_transitions = 0, skipped_literals = 0;
 };
+
+// Is `s` an identifier, [A-Za-z_][A-Za-z0-9_]* (as a name the planner printed
+// is, and a value it printed without a name, `region#25`, is not)?
+inline bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
 
 // Where a file is malformed: 1-based line and column (in bytes), and why.
 struct RecordError {
