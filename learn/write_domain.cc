@@ -57,13 +57,12 @@ std::vector<std::string> var_names(const LearnedOperator& op) {
   return out;
 }
 
-std::string literal(const LiftedLiteral& l, const std::vector<std::string>& names, bool as_pre) {
+std::string literal(const LiftedLiteral& l, const std::vector<std::string>& names) {
   std::string s = id(l.fluent) + "(";
   for (size_t i = 0; i < l.args.size(); ++i) s += (i ? ", " : "") + names[l.args[i]];
   s += ")";
   if (l.var >= 0) return s + " = " + names[l.var];
   if (l.value == "true") return s;
-  (void)as_pre;
   return s + " = " + l.value;
 }
 
@@ -88,7 +87,7 @@ void write_operator(std::ostream& out, const LearnedOperator& op, size_t target,
       out << (i ? ", " : "") << names[params[i]] << ": " << id(op.types[params[i]]);
     out << ")";
   }
-  out << "\n  achieves " << literal(t, names, false) << "\n{\n";
+  out << "\n  achieves " << literal(t, names) << "\n{\n";
   // The other variables, each distinct from the earlier ones of its type
   // (a transition's objects are distinct by construction).
   std::vector<int> bound = params;
@@ -109,11 +108,10 @@ void write_operator(std::ostream& out, const LearnedOperator& op, size_t target,
   }
   for (size_t k = 0; k < op.pre.size(); ++k) {
     uint32_t level = k < op.pre_levels.size() ? op.pre_levels[k] : 0;
-    out << "  pre" << (level ? " " + std::to_string(level) : "") << ": " << literal(op.pre[k], names, true)
-        << "\n";
+    out << "  pre" << (level ? " " + std::to_string(level) : "") << ": " << literal(op.pre[k], names) << "\n";
   }
   for (size_t e = 0; e < op.effects.size(); ++e) {
-    if (e != target) out << "  effect " << literal(op.effects[e], names, false) << "\n";
+    if (e != target) out << "  effect " << literal(op.effects[e], names) << "\n";
   }
   out << "  prim " << id(op.prim) << "(";
   for (size_t i = 0; i < op.prim_args.size(); ++i) out << (i ? ", " : "") << names[op.prim_args[i]];
@@ -124,7 +122,7 @@ void write_conflict(std::ostream& out, const LearnedConflict& c) {
   LearnedOperator vars;
   vars.types = c.types;
   const std::vector<std::string> names = var_names(vars);
-  out << "conflict " << literal(c.a, names, true) << ", " << literal(c.b, names, true);
+  out << "conflict " << literal(c.a, names) << ", " << literal(c.b, names);
   for (size_t i = 0; i < c.distinct.size(); ++i)
     out << (i ? " or " : " when ") << names[c.distinct[i].first] << " != " << names[c.distinct[i].second];
   out << "\n";
