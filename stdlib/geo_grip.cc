@@ -21,7 +21,8 @@ namespace hpn::stdlib {
 namespace {
 
 constexpr double kGripGap = 0.01;  // metres between the robot's front and the body
-constexpr int kSides = 8;          // headings tried, every 45 degrees
+constexpr int kSides = 8;          // headings tried first, every 45 degrees
+constexpr int kHalfSides = 8;      // then the headings halfway between them
 
 // How far polygon p (about its own origin) reaches in direction u.
 double support(const Polygon2& p, const Vec2& u) {
@@ -125,9 +126,14 @@ std::vector<GripOption> grip_options(const Scene& s, size_t o) {
   Vec2 centre = b.pose.position();
   Vec2 to_body = centre - s.layout.home.position();
   double facing = to_body.norm() > 1e-9 ? std::atan2(to_body.y(), to_body.x()) : 0.0;
-  for (int k = 0; k < kSides; ++k) {
-    // k = 0 faces the body from home's side, then alternately either way.
-    int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
+  for (int k = 0; k < kSides + kHalfSides; ++k) {
+    // k = 0 faces the body from home's side, then alternately either way;
+    // then the same from halfway between (a body in a corner may be reached
+    // only at an angle that keeps both the robot and, at home, its load
+    // clear of the walls).
+    int j = k % kSides;
+    int side = (j + 1) / 2 * (j % 2 == 1 ? 1 : -1);
+    double step = side + (k < kSides ? 0.0 : 0.5);
     double phi = facing + step * (2 * M_PI / kSides);
     Vec2 u(std::cos(phi), std::sin(phi));
     double d = support(bare, u) + support(body, -u) + kGripGap;

@@ -56,6 +56,26 @@ TEST(Grip, NeighboursTooCloseToStandOverAreGraspedFromTheSide) {
   ASSERT_TRUE(placed.ok) << placed.reason;
 }
 
+TEST(Grip, ABodyTuckedIntoTheFarCornerIsReachedAtAnAngle) {
+  // Over the box, or straight beside it, the robot leaves the workspace;
+  // at 45 degrees it fits, but the box it holds would, at home, stick out
+  // through the south wall. Halfway between (about 26 degrees) both fit.
+  TestWorld t(R"(workspace rect(0, 0, 3, 3)
+  robot box(0.2, 0.2) at (0.25, 0.25)
+  body a box(0.14, 0.14) at (2.915, 0.085))",
+              "a");
+  ASSERT_TRUE(t.w);
+  planner::ValueId p = 0;
+  path_to(t, "a", &p);
+  ASSERT_NE(p, 0u);
+  planner::ValueId loc = t.call("location", {t.obj("a"), t.start()});
+  auto picked = t.w->execute(t.primitive("pick", {t.obj("a"), loc, p}));
+  ASSERT_TRUE(picked.ok) << picked.reason;
+  const Body& a = t.w->scene().bodies[0];
+  double heading = std::atan2(a.grip.y, a.grip.x);  // from the body to where the robot stands
+  EXPECT_GT(std::fabs(std::remainder(heading, M_PI / 4)), 0.1) << heading;
+}
+
 // Do two convex polygons overlap? (separating axes)
 bool convex_overlap(const Polygon2& a, const Polygon2& b) {
   for (const Polygon2* p : {&a, &b}) {
@@ -198,7 +218,10 @@ TEST(Grip, ClutterWhereTheNearestGripsBlockEachOther) {
               objects);
   ASSERT_TRUE(t.w);
   const auto& bodies = t.w->scene().bodies;
-  EXPECT_GT(std::hypot(bodies[0].grip.x, bodies[0].grip.y), 0.1);  // beside the target
+  // With eight sides only, the robot over the target touched o20 and every
+  // grip of o20 touched the target: untangling moved the target's grip
+  // beside it. With the halfway sides o20 has a grip clear of the target.
+  // Either way no two bodies stand each in the other's way.
   for (size_t i = 0; i < bodies.size(); ++i) {
     for (size_t j = i + 1; j < bodies.size(); ++j) {
       auto stands_on = [&](size_t a, size_t b) {
