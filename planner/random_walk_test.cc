@@ -9,11 +9,6 @@
 namespace hpn::planner {
 namespace {
 
-const std::string kBlocks = read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn");
-const char* kSussman =
-    "problem s for blocks\nobject a, b, c: Block\ninit Holding() = nothing\n"
-    "init On(c, a), OnTable(a), OnTable(b), Clear(c), Clear(b)\ngoal On(a, b) and On(b, c)\n";
-
 std::vector<std::string> names(Task& t, const std::vector<ValueId>& vs) {
   std::vector<std::string> out;
   out.reserve(vs.size());
@@ -22,7 +17,7 @@ std::vector<std::string> names(Task& t, const std::vector<ValueId>& vs) {
 }
 
 TEST(RandomWalk, OptionsSplitApplicableFromRefused) {
-  Fixture f(kBlocks, kSussman);
+  Fixture f(kBlocksDomain, kSussmanProblem);
   ASSERT_TRUE(f.task);
   RandomWalk w(*f.task, f.world, 0);
   std::vector<PrimitiveOption> ok, refused;
@@ -41,7 +36,7 @@ TEST(RandomWalk, OptionsSplitApplicableFromRefused) {
 // Every recorded step replays in the domain (hpn validate's replay), each
 // `after` is the next `before`, and refused steps do not run.
 TEST(RandomWalk, StepsReplayAndRefusalsAreRefused) {
-  Fixture f(kBlocks, kSussman);
+  Fixture f(kBlocksDomain, kSussmanProblem);
   ASSERT_TRUE(f.task);
   RandomWalk w(*f.task, f.world, 7);
   std::vector<PrimitiveStep> plan;
@@ -56,19 +51,19 @@ TEST(RandomWalk, StepsReplayAndRefusalsAreRefused) {
     last = s.after;
     plan.push_back({s.prim, names(*f.task, s.args)});
     for (const auto& r : s.refused) {
-      Fixture g(kBlocks, kSussman);
+      Fixture g(kBlocksDomain, kSussmanProblem);
       std::vector<PrimitiveStep> tried = plan;
       tried.back() = {r.prim, names(*f.task, r.args)};
       EXPECT_EQ(replay_primitives(*g.task, g.world, tried).failed, tried.size() - 1);
     }
   }
-  Fixture g(kBlocks, kSussman);
+  Fixture g(kBlocksDomain, kSussmanProblem);
   EXPECT_EQ(replay_primitives(*g.task, g.world, plan).failed, plan.size());
 }
 
 TEST(RandomWalk, TheSameSeedWalksTheSameWay) {
   auto walk = [](uint64_t seed) {
-    Fixture f(kBlocks, kSussman);
+    Fixture f(kBlocksDomain, kSussmanProblem);
     RandomWalk w(*f.task, f.world, seed);
     std::string out;
     WalkStep s;

@@ -9,13 +9,8 @@
 namespace hpn::planner {
 namespace {
 
-const std::string kBlocks = read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn");
-const char* kSussman =
-    "problem s for blocks\nobject a, b, c: Block\ninit Holding() = nothing\n"
-    "init On(c, a), OnTable(a), OnTable(b), Clear(c), Clear(b)\ngoal On(a, b) and On(b, c)\n";
-
 TEST(Replay, AValidPlanRunsAndReachesTheGoal) {
-  Fixture f(kBlocks, kSussman);
+  Fixture f(kBlocksDomain, kSussmanProblem);
   ASSERT_TRUE(f.task);
   ReplayOutcome r = replay_primitives(*f.task, f.world,
                                       {{"unstack", {"c", "a"}},
@@ -29,14 +24,14 @@ TEST(Replay, AValidPlanRunsAndReachesTheGoal) {
 }
 
 TEST(Replay, StopsAtTheFirstStepThatCannotRun) {
-  Fixture f(kBlocks, kSussman);
+  Fixture f(kBlocksDomain, kSussmanProblem);
   ASSERT_TRUE(f.task);
   ReplayOutcome r = replay_primitives(*f.task, f.world, {{"unstack", {"c", "a"}}, {"pickup", {"b"}}});
   EXPECT_EQ(r.failed, 1u);
   EXPECT_EQ(r.why, "precondition Holding() = nothing (level 0) does not hold");
-  Fixture g(kBlocks, kSussman);
+  Fixture g(kBlocksDomain, kSussmanProblem);
   EXPECT_EQ(replay_primitives(*g.task, g.world, {{"pickup", {"d"}}}).why, "unknown object 'd'");
-  Fixture h(kBlocks, kSussman);
+  Fixture h(kBlocksDomain, kSussmanProblem);
   EXPECT_EQ(replay_primitives(*h.task, h.world, {{"fly", {"a"}}}).why, "no operator has the primitive 'fly'");
 }
 

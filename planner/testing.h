@@ -66,6 +66,13 @@ struct Fixture {
   }
 };
 
+// The blocks example's domain, and the Sussman anomaly in it (c on a, b on
+// the table; a on b on c wanted), for the tests of replays and random walks.
+inline const std::string kBlocksDomain = read(HPN_SOURCE_DIR "/examples/blocks/domain.hpn");
+inline const char* const kSussmanProblem =
+    "problem s for blocks\nobject a, b, c: Block\ninit Holding() = nothing\n"
+    "init On(c, a), OnTable(a), OnTable(b), Clear(c), Clear(b)\ngoal On(a, b) and On(b, c)\n";
+
 // STRIPS gripper (IPC 1998), for the tests on ground PDDL tasks.
 inline const std::string kGripperDomain = R"((define (domain gripper-strips)
    (:predicates (room ?r) (ball ?b) (gripper ?g) (at-robby ?r) (at ?b ?r) (free ?g) (carry ?o ?g))

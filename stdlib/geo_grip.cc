@@ -126,11 +126,15 @@ std::vector<GripOption> grip_options(const Scene& s, size_t o) {
   Vec2 centre = b.pose.position();
   Vec2 to_body = centre - s.layout.home.position();
   double facing = to_body.norm() > 1e-9 ? std::atan2(to_body.y(), to_body.x()) : 0.0;
+  const size_t over = out.size();
   for (int k = 0; k < kSides + kHalfSides; ++k) {
     // k = 0 faces the body from home's side, then alternately either way;
-    // then the same from halfway between (a body in a corner may be reached
-    // only at an angle that keeps both the robot and, at home, its load
-    // clear of the walls).
+    // then, unless one of those sides meets no body, the same from halfway
+    // between (a body in a corner may be reached only at an angle that
+    // keeps both the robot and, at home, its load clear of the walls).
+    if (k == kSides && std::any_of(out.begin() + static_cast<std::ptrdiff_t>(over), out.end(),
+                                   [](const GripOption& g) { return g.met.empty(); }))
+      break;
     int j = k % kSides;
     int side = (j + 1) / 2 * (j % 2 == 1 ? 1 : -1);
     double step = side + (k < kSides ? 0.0 : 0.5);

@@ -220,8 +220,9 @@ TEST(Grip, ClutterWhereTheNearestGripsBlockEachOther) {
   const auto& bodies = t.w->scene().bodies;
   // With eight sides only, the robot over the target touched o20 and every
   // grip of o20 touched the target: untangling moved the target's grip
-  // beside it. With the halfway sides o20 has a grip clear of the target.
-  // Either way no two bodies stand each in the other's way.
+  // beside it. Every side of o20 meets a body, so the halfway sides are
+  // tried too, and one of them is clear of the target. Either way no two
+  // bodies stand each in the other's way.
   for (size_t i = 0; i < bodies.size(); ++i) {
     for (size_t j = i + 1; j < bodies.size(); ++j) {
       auto stands_on = [&](size_t a, size_t b) {
