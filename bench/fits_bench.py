@@ -25,7 +25,8 @@ from results_md import write_section  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # The least number of steps each problem can be solved in (no-plan: none).
-LEAST = {"exact_bin": 2, "slot": 4, "diamond": 2, "lengthwise": 2, "blocked": 4, "walled_bin": 2, "no_fit": None}
+LEAST = {"exact_bin": 2, "slot": 4, "diamond": 2, "lengthwise": 2, "blocked": 4, "walled_bin": 2, "no_fit": None,
+         "home_bin": None}
 
 
 RUNS = 5

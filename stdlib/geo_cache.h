@@ -25,7 +25,8 @@ class GeoCache {
   explicit GeoCache(const Scene& scene) : s_(scene) {}
 
   using Pieces = std::vector<Region::Component>;
-  // The key of the obstacles in grown_by (a region's is its handle).
+  // The key of the obstacles in grown_by (a region's is its handle): the
+  // fixed obstacles and the robot standing at home.
   static constexpr uint32_t kObstaclesKey = UINT32_MAX;
   // The region `what` (or the obstacles) grown by body o's mirrored shape,
   // at o's current orientation or at `theta`.

@@ -123,10 +123,16 @@ ExecResult Executor::place(int o, uint32_t at, uint32_t path) {
     return {false, why + " carrying '" + name + "'"};
   }
   Footprint body_fp({b.shape});
+  // The robot returns home after putting the body down: home must stay clear of it.
+  geometry::CollisionScene home;
+  home.add(0, geometry::transformed(s_.layout.robot_shape, s_.layout.home));
   auto free_at = [&](const Pose2& pose) {
-    return !s_.layout.fixed.collides(body_fp, pose) && !bs_.true_scene().collides(body_fp, pose, {o});
+    return !s_.layout.fixed.collides(body_fp, pose) && !bs_.true_scene().collides(body_fp, pose, {o}) &&
+           !home.collides(body_fp, pose);
   };
   if (!free_at(r.pose)) {
+    if (home.collides(body_fp, r.pose))
+      return {false, "'" + name + "' put down there would stand where the robot returns to, at home"};
     last_hit_ = bs_.true_scene().first_collision(body_fp, r.pose, {o});
     observe_contact();
     return {false, "the placement of '" + name + "' is not free"};

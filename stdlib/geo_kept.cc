@@ -31,7 +31,16 @@ const Region& GeoCache::grown_by(int o, double theta, uint32_t what) {
   auto key = std::make_tuple(o, theta_key(theta), what);
   auto it = grown_by_.find(key);
   if (it != grown_by_.end()) return it->second;
-  const Region& r = what == kObstaclesKey ? s_.layout.obstacles : s_.regions[what].area;
+  if (what == kObstaclesKey) {
+    // The robot at home counts as an obstacle: a body put down there would
+    // leave it nowhere to return to.
+    Polygon2 home =
+        geometry::inflate_convex(geometry::transformed(s_.layout.robot_shape, s_.layout.home), kReachMargin);
+    Region blocked = s_.layout.obstacles.unite(Region::from_polygons({home}));
+    return grown_by_.emplace(key, blocked.minkowski(geometry::reflected(s_.oriented_shape(o, theta))))
+        .first->second;
+  }
+  const Region& r = s_.regions[what].area;
   return grown_by_.emplace(key, r.minkowski(geometry::reflected(s_.oriented_shape(o, theta)))).first->second;
 }
 

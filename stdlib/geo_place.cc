@@ -230,8 +230,7 @@ Suggesters::Found Suggesters::placements_at(int o, double theta, const Region& i
     }
   } else {
     Region fixed_free = within;
-    if (!s_.layout.obstacles.empty())
-      fixed_free = within.subtract(cache_.grown_by(o, theta, GeoCache::kObstaclesKey));
+    fixed_free = within.subtract(cache_.grown_by(o, theta, GeoCache::kObstaclesKey));
     if (fixed_free.empty()) return f;
     f.stage = 2;
     // Clear placements leave room for the robot too: it stands at its grip
@@ -265,7 +264,8 @@ std::string Suggesters::no_fit_reason(int o, const std::string& where, int stage
   switch (stage) {
     case 0: return name + " (" + size + ") fits no placement inside " + where + turns;
     case 1:
-      return name + " (" + size + ") fits no placement inside " + where + " clear of fixed obstacles" + turns;
+      return name + " (" + size + ") fits no placement inside " + where +
+             " clear of fixed obstacles and of the robot at home" + turns;
     default:
       return "the robot carrying " + name + " cannot stand at any placement inside " + where +
              " 1 cm clear of the fixed obstacles, as paths need" + turns;
