@@ -75,6 +75,7 @@ class Hpn {
     exec_.start();
     result_.peephole_enabled = opt_.peephole;
     Ret r = hpn(top, alpha, 0, result_.tree, &why);
+    if (r == Ret::kBudget && no_plan_left(top, alpha, &why)) r = Ret::kNoPlan;
     result_.final_holds = true;
     for (Lit l : task_.goal) {
       result_.final_literals.push_back(l);
@@ -167,6 +168,22 @@ class Hpn {
       return std::string("the goal holds in the true world but is believed only with probability ") + buf;
     }
     return "";
+  }
+
+  // When the replanning budget is spent, a flat PLAN call for the top goal
+  // in the current state: if it finds no plan, the run ends no-plan (a
+  // target walled in, a body no grip can take) with that search's reasons,
+  // rather than "failed" as though the world had kept deviating. If it
+  // finds one, or stops at a limit, the run ends as it would have.
+  bool no_plan_left(const Goal& top, const Levels& alpha, std::string* why) {
+    Levels flat = alpha;
+    flat.flat = true;
+    PlanResult q = planner_.search(top, flat, frame_limits());
+    result_.stats.expansions += q.expansions;
+    if (q.status != PlanStatus::kNoPlan) return false;
+    *why = "no plan for the top goal {" + join(print_goal(top)) + "} in the current state (a flat search):\n  " +
+           join_lines(q.explanation) + "\n  (before that, " + why->substr(0, why->find(" (")) + ")";
+    return true;
   }
 
   std::vector<std::string> print_goal(const Goal& g) {

@@ -459,7 +459,7 @@ while IFS= read -r p; do
   name=$(grep -oE '^problem [A-Za-z0-9_]+ for [A-Za-z0-9_]+' "$p" | awk '{print $4}')
   [ -f "$(dirname "$p")/$name.hpn" ] && domain="$(dirname "$p")/$name.hpn"
   want=0
-  case "$p" in */impossible.hpn|*/no_room.hpn|*/no_fit.hpn|*/home_bin.hpn) want=3 ;; esac
+  case "$p" in */impossible.hpn|*/no_room.hpn|*/no_fit.hpn|*/home_bin.hpn|*/walled_in.hpn|*/against_edge.hpn) want=3 ;; esac
   expect_code "solve ${p#$src/}" "$want" "$hpn" solve "$domain" "$p" $opts
 done < <(find "$ex" -name '*.hpn' | sort)
 # ... and it found every one: as many as there are plain goldens P.expected
