@@ -79,9 +79,15 @@ std::vector<frontend::DiagView> lint_files(const Context& ctx, const std::vector
   std::set<std::string> seen;
   std::vector<frontend::DiagView> all;
   for (const auto& u : plan_units(files)) {
-    frontend::Compilation c(ctx.stdlib_dir);
+    driver::Pipeline pipeline(ctx.stdlib_dir);
+    pipeline.set_extensions(&ext);
+    frontend::Compilation& c = pipeline.compilation();
     for (const auto& [origin, lines] : ext.declarations()) c.add_registered(origin, lines);
-    if (compile_unit(c, u)) frontend::lint_module(c.module(), c.diags(), {u.problems_follow});
+    if (compile_unit(c, u)) {
+      frontend::lint_module(c.module(), c.diags(), {u.problems_follow});
+      // A problem that compiles is also checked as solve would start it.
+      if (!u.problem.empty() && !c.diags().has_errors()) pipeline.check_start_state();
+    }
     c.diags().sort();
     // Print each diagnostic once, even when a domain is checked alone and with its problem.
     for (const auto& d : c.diags().diagnostics()) {

@@ -88,6 +88,13 @@ bool Pipeline::build(const stdlib::WorldOptions& wo) {
   return true;
 }
 
+bool Pipeline::check_start_state(const stdlib::WorldOptions& wo) {
+  for (const auto& sig : module().builtins) {
+    if (sig.declared() && !(ext_ && ext_->find(sig.name))) return true;
+  }
+  return build(wo);
+}
+
 // Every declared built-in needs an implementation before planning starts: a
 // registered one of the same kind, or a world from outside, which answers
 // whatever it is asked.

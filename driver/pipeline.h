@@ -64,6 +64,13 @@ class Pipeline {
   bool load_text(const std::string& domain_text, const std::string& problem_text,
                  const stdlib::WorldOptions& wo = {});
 
+  // After a compilation made through compilation() directly (lint): builds
+  // the task and world as load() does, so the start state's problems (a body
+  // outside the workspace, the robot on a body) are diagnostics there too.
+  // A module with a declared built-in that nothing loaded implements (a
+  // plugin's, linted without it) is left unbuilt: true, nothing reported.
+  bool check_start_state(const stdlib::WorldOptions& wo = {});
+
   // Runs HPN on the task and world that load() built.
   planner::RunResult run(const planner::HpnOptions& options);
 

@@ -169,6 +169,7 @@ struct Domain {
 struct Number {
   double value = 0;
   Loc loc;
+  bool out_of_range = false;  // already reported by the lexer: no further check of it
 };
 
 struct PointExpr {

@@ -210,6 +210,7 @@ Tokens lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_
         double v = std::strtod(text.c_str(), nullptr);
         if (!std::isfinite(v)) diags.report(DiagKind::RealOutOfRange, loc(start, i - start), {clip(text)});
         t.rval = std::isfinite(v) ? v : 0;
+        t.out_of_range = !std::isfinite(v);
       } else {
         uint64_t v = 0;
         bool overflow = false;
@@ -223,6 +224,7 @@ Tokens lex(const SourceManager& sm, uint32_t file, DiagEngine& diags, bool keep_
         }
         if (overflow) diags.report(DiagKind::IntTooLarge, loc(start, i - start), {clip(text)});
         t.ival = overflow ? 0 : static_cast<int64_t>(v);
+        t.out_of_range = overflow;
         t.rval = static_cast<double>(t.ival);
       }
       t.text = text.size() > 64 ? text.substr(0, 64) : text;

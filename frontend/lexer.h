@@ -85,6 +85,7 @@ struct Token {
   uint32_t newlines_before = 0;
   int64_t ival = 0;
   double rval = 0;
+  bool out_of_range = false;  // a number too large, reported here, its value 0
   std::string text;  // identifier name, string value, comment text, or number spelling
 };
 

@@ -2,6 +2,7 @@
 // geometry library), init and goal, and the problem-wide checks: stored
 // fluents that must be initialised (those with atoms: every parameter type
 // has a value in the problem), init set twice, inconsistent goals.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -87,6 +88,15 @@ void Lowerer::check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::
 ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s) {
   ir::Polygon p;
   p.loc = s.loc;
+  // A number the lexer already rejected (1e999) stands as 0: judging the
+  // shape it belongs to would add a second, misleading error.
+  bool rejected =
+      std::any_of(s.nums.begin(), s.nums.end(), [](const ast::Number& n) { return n.out_of_range; });
+  for (const auto& pt : s.points) rejected = rejected || pt.x.out_of_range || pt.y.out_of_range;
+  if (rejected) {
+    p.pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    return p;
+  }
   if (s.kind == ast::ShapeExpr::kPolygon) {
     for (const auto& pt : s.points) p.pts.push_back({pt.x.value, pt.y.value});
     check_polygon(p, s.loc, "polygon");
@@ -153,10 +163,14 @@ void Lowerer::lower_world() {
         if (once(&w.has_robot, item, "robot")) {
           w.robot_shape = lower_area(item.shape);
           w.robot_pose = pose(item.pose);
+          if (!w.has_home) w.home_loc = item.loc;
         }
         break;
       case ast::WorldItem::kHome:
-        if (once(&w.has_home, item, "home")) w.home = pose(item.pose);
+        if (once(&w.has_home, item, "home")) {
+          w.home = pose(item.pose);
+          w.home_loc = item.loc;
+        }
         break;
       case ast::WorldItem::kRegion: break;  // collected with the problem's names
       case ast::WorldItem::kObstacle: w.obstacles.push_back(lower_area(item.shape)); break;

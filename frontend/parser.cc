@@ -777,8 +777,9 @@ class Parser {
     ir::SourceLoc l = loc_of(cur());
     bool neg = accept(Tok::kMinus);
     if (!at(Tok::kInt) && !at(Tok::kReal)) error_expected("a number");
-    double v = advance().rval;
-    return ast::Number{neg ? -v : v, span(l)};
+    const Token& t = advance();
+    double v = t.rval;
+    return ast::Number{neg ? -v : v, span(l), t.out_of_range};
   }
 
   ast::PointExpr parse_point() {

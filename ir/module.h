@@ -231,6 +231,7 @@ struct WorldSpec {
   Pose robot_pose;
   bool has_home = false;
   Pose home;
+  SourceLoc home_loc;  // the `home` line, else the `robot` line: where the start pose was written
   std::vector<NamedRegion> regions;  // indexed by RegionId
   std::vector<Polygon> obstacles;
   std::vector<Body> bodies;

@@ -181,8 +181,9 @@ class Hpn {
     PlanResult q = planner_.search(top, flat, frame_limits());
     result_.stats.expansions += q.expansions;
     if (q.status != PlanStatus::kNoPlan) return false;
-    *why = "no plan for the top goal {" + join(print_goal(top)) + "} in the current state (a flat search):\n  " +
-           join_lines(q.explanation) + "\n  (before that, " + why->substr(0, why->find(" (")) + ")";
+    *why = "no plan for the top goal {" + join(print_goal(top)) +
+           "} in the current state (a flat search):\n  " + join_lines(q.explanation) + "\n  (before that, " +
+           why->substr(0, why->find(" (")) + ")";
     return true;
   }
 

@@ -162,16 +162,17 @@ void GeometricWorld::check_start(std::vector<WorldIssue>* issues) {
   choose_grips(&scene_);
   rank_bodies(&scene_);
   Footprint robot({l.robot_shape});
+  const ir::SourceLoc& at_home = ws.home_loc.valid ? ws.home_loc : ws.loc;
   int hit = l.fixed.first_collision(robot, l.home);
   if (hit == kBoundaryOwner) {
-    issues->push_back({ws.loc, "the robot's home pose is not inside the workspace"});
+    issues->push_back({at_home, "the robot's home pose is not inside the workspace"});
   } else if (hit >= 0) {
-    issues->push_back({ws.loc, "the robot collides with an obstacle at its home pose"});
+    issues->push_back({at_home, "the robot collides with an obstacle at its home pose"});
   }
   int body_hit = scene_.movable.first_collision(robot, l.home);
   if (body_hit >= 0) {
-    issues->push_back(
-        {ws.loc, "the robot starts in collision with body '" + name_of(static_cast<size_t>(body_hit)) + "'"});
+    issues->push_back({at_home, "the robot starts in collision with body '" +
+                                    name_of(static_cast<size_t>(body_hit)) + "'"});
   }
 }
 
