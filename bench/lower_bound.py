@@ -27,7 +27,11 @@ Steps counted:
   prelude only Stow and Vacate make a body leave a room, and both put it
   down. This one is a bound on the plans of the domain's operators (what
   `--flat` searches), not on every sequence the world accepts: there the
-  last such body could stay held while its room is cleaned.
+  last such body could stay held while its room is cleaned;
+* where no body can stand clear of every room to clean, each body on the
+  floor of the room cleaned first a second pick and place (it leaves for a
+  room cleaned later, and must leave that one too): the room with the
+  fewest such bodies is counted. The same domain-operator caveat applies.
 
 "Cannot be reached without moving body Y" is decided on a relaxation of the
 world that can only make the robot's task easier: the robot shrunk to the
@@ -254,7 +258,32 @@ def bound(text):
                        "picked and put down elsewhere (Stow and Vacate, the only operators that make a body "
                        "leave a room, put it down; the world itself would let the last one stay held, one "
                        "step fewer)")
+    first = _first_room_moves(w, sorted(set(w["bodies"]) - goal_bodies), set(rooms), text)
+    if first:
+        steps += 2 * len(first[1])
+        reasons.append(f"{2 * len(first[1])}: {', '.join(first[1])} moved twice: every body in the room cleaned "
+                       f"first (at best {first[0]}) leaves it for a room cleaned later, and leaves that one "
+                       "too, since no place for it lies outside every room to clean")
     return steps, reasons
+
+
+def _first_room_moves(w, bodies, rooms, text):
+    """(room, bodies) for the room cleaned first: when no body can stand
+    clear of every room to clean (the disk inscribed in its footprint fits
+    nowhere in the workspace off the obstacles and those rooms), each body
+    on that room's floor leaves it for a room cleaned later and must leave
+    that one too: a second pick and place. The room with fewest such
+    bodies is the best case. None where a room to clean is clean already."""
+    if not rooms or re.search(r"^init\b[^\n]*\b(Vacuumed|Mopped)\(", text, re.M):
+        return None
+    spare = w["workspace"].difference(unary_union([w["regions"][r] for r in rooms] + w["obstacles"]))
+    stuck = [b for b in bodies if spare.buffer(-(_inradius(w["bodies"][b][1]) - 1e-3), SEGS).is_empty]
+    best = None
+    for r in sorted(rooms):
+        inside = [b for b in stuck if w["bodies"][b][0].intersection(w["regions"][r]).area > 0]
+        if best is None or len(inside) < len(best[1]):
+            best = (r, inside)
+    return best if best and best[1] else None
 
 
 if __name__ == "__main__":

@@ -33,6 +33,23 @@ def bound_with(b_pose):
     return lower_bound.bound(CORRIDOR.replace("B_POSE", b_pose))
 
 
+TWO_ROOMS = """problem p for clean_house
+object a, b: Object
+world {
+  workspace rect(0, 0, 8, 4)
+  robot box(0.5, 0.5) at (2, 2)
+  region west = rect(0, 0, 3.9, 4)
+  region east = rect(4.1, 0, 8, 4)
+  obstacle rect(3.9, 0, 4.1, 1.4)
+  obstacle rect(3.9, 2.6, 4.1, 4)
+  body a box(0.4, 0.4) at (1, 1)
+  body b box(0.4, 0.4) at (6, 1)
+}
+init Holding() = nothing
+goal GOAL
+"""
+
+
 class LowerBoundTest(unittest.TestCase):
     def test_paper_examples(self):
         def of(name):
@@ -86,6 +103,21 @@ class LowerBoundTest(unittest.TestCase):
         self.assertEqual(steps, 7)
         self.assertIn("2: b is in the way of placing a in storage", why)
 
+
+    def test_first_room_cleaned_moves_its_bodies_twice(self):
+        # Both rooms to clean and nowhere else to stand: the body of the room
+        # cleaned first goes to the other room and must leave it again.
+        steps, why = lower_bound.bound(TWO_ROOMS.replace("GOAL", "Vacuumed(west) and Vacuumed(east)"))
+        self.assertEqual(steps, 2 + 4 + 2, why)
+        self.assertTrue(any("moved twice" in line for line in why), why)
+
+    def test_a_room_left_dirty_is_a_place_to_stand(self):
+        self.assertEqual(lower_bound.bound(TWO_ROOMS.replace("GOAL", "Vacuumed(west)"))[0], 1 + 2)
+
+    def test_a_room_with_no_body_is_cleaned_first(self):
+        text = TWO_ROOMS.replace("GOAL", "Vacuumed(west) and Vacuumed(east)").replace(
+            "body b box(0.4, 0.4) at (6, 1)", "body b box(0.4, 0.4) at (1, 3)")
+        self.assertEqual(lower_bound.bound(text)[0], 2 + 4)
 
 if __name__ == "__main__":
     unittest.main()
