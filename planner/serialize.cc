@@ -86,7 +86,48 @@ class Serializer {
       if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
       if (all_pres_hold(left[i].inst) && valid_with({}, left, i)) return i;
     }
-    return 0;
+    return least_obstructed(left);
+  }
+
+  // Where no step may come first with everything it needs in place: the
+  // step with the fewest things in its way now, if strictly fewer than the
+  // plan's first step has and it may come first (the earliest of equals).
+  // Of two rooms with boxes on their floors, the one with fewer is cleaned
+  // first: its boxes, parked in the other, are moved again when that one's
+  // turn comes (bench/lower_bound.py counts the same).
+  size_t least_obstructed(const std::vector<PlanStep>& left) {
+    size_t best = 0, fewest = obstructions(left[0].inst);
+    for (size_t i = 1; i < left.size(); ++i) {
+      if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
+      size_t n = obstructions(left[i].inst);
+      if (n < fewest && valid_with({}, left, i)) {
+        best = i;
+        fewest = n;
+      }
+    }
+    return best;
+  }
+
+  // The preconditions of `s` (at every level) that fail now, each that a
+  // definitional instance choosing nothing achieves counted as the
+  // preconditions of it that fail (ClearX of a room: the bodies on it).
+  size_t obstructions(const StepInstance& s) {
+    std::set<uint64_t> failing;
+    for (const auto& [level, p] : s.pres) {
+      if (task_.holds(p, world_)) continue;
+      bool expanded = false;
+      for (ir::OperatorId op : expanders_[task_.atoms.fluent(p.atom).index()]) {
+        inst_.instances(op, p, goal_, [&](StepInstance& d) {
+          if (d.has_prim) return;
+          expanded = true;
+          for (const auto& [l2, q] : d.pres) {
+            if (!task_.holds(q, world_)) failing.insert(q.packed());
+          }
+        });
+      }
+      if (!expanded) failing.insert(p.packed());
+    }
+    return failing.size();
   }
 
   // Where the plan's first step has another step's subject in its way (a

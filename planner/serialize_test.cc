@@ -59,6 +59,24 @@ operator Aside(O: Object, X: Object) achieves WayFree(O, X) {
 }
 )";
 
+// Cleaning a room needs it empty (level 1), which a definitional step
+// makes so once every box is out of it; boxes go out to the hall one by one.
+const std::string kBoxes = R"(domain b
+type Room
+type Box
+fluent On(b: Box, r: Room): bool
+fluent Empty(r: Room): bool
+fluent Vacuumed(r: Room): bool
+fluent Mopped(r: Room): bool
+operator Out(B: Box, R: Room) achieves On(B, R) = false { prim out(B, R) }
+operator Clear(R: Room) achieves Empty(R) {
+  pre 0: forall B in objects(Box). On(B, R) = false
+  prim none
+}
+operator Vacuum(R: Room) achieves Vacuumed(R) { pre 1: Empty(R) prim vacuum(R) }
+operator Mop(R: Room) achieves Mopped(R) { pre 0: Vacuumed(R) pre 1: Empty(R) prim mop(R) }
+)";
+
 std::vector<std::string> run(const std::string& domain, const std::string& problem, bool serialize) {
   Fixture f(domain, problem);
   HpnOptions o;
@@ -104,6 +122,29 @@ TEST(Serialize, DoesFirstWhatStandsInTheWayOfTheFirstStep) {
   // Done first, a is never moved aside.
   const std::vector<std::string> serial = {"do(a)", "do(c)", "do(b)"};
   EXPECT_EQ(run(kWays, prob, true), serial);
+}
+
+// No room can be cleaned now; r2 has fewer boxes in the way, so it goes
+// first whatever order the goal lists the rooms in.
+TEST(Serialize, StartsWithTheStepWithTheFewestThingsInItsWay) {
+  const std::string base =
+      "problem p for b\nobject r1, r2: Room\nobject x, y, z: Box\n"
+      "init On(x, r1) = true and On(y, r1) = true and On(z, r2) = true\n";
+  bool own_starts_with_r1 = false;
+  for (const char* goal : {"goal Mopped(r1) and Mopped(r2) and Vacuumed(r1) and Vacuumed(r2)\n",
+                           "goal Mopped(r2) and Mopped(r1) and Vacuumed(r2) and Vacuumed(r1)\n"}) {
+    std::vector<std::string> own = run(kBoxes, base + goal, false);
+    for (const std::string& p : own) {
+      if (p.rfind("vacuum(", 0) == 0) {
+        own_starts_with_r1 = own_starts_with_r1 || p == "vacuum(r1)";
+        break;
+      }
+    }
+    const std::vector<std::string> serial = {"out(z, r2)", "vacuum(r2)", "mop(r2)", "out(y, r1)",
+                                             "out(x, r1)", "vacuum(r1)", "mop(r1)"};
+    EXPECT_EQ(run(kBoxes, base + goal, true), serial) << goal;
+  }
+  EXPECT_TRUE(own_starts_with_r1);  // the pass is what orders the rooms
 }
 
 }  // namespace
