@@ -81,6 +81,7 @@ class ExtendedWorld : public planner::World {
   planner::ExecResult execute(const planner::StepInstance& step) override;
   planner::ValueId home() override { return inner_->home(); }
   uint64_t fingerprint() const override { return inner_->fingerprint() ^ changes_; }
+  int move_order(planner::ValueId v) const override { return inner_->move_order(v); }
   std::vector<std::string> errors() const override;
   planner::World& inner() { return *inner_; }
 

@@ -71,7 +71,7 @@ class Serializer {
         break;
       }
     }
-    return 0;
+    return by_move_order(done, left);
   }
 
   // The step to do first: the plan's own when all its preconditions hold
@@ -86,7 +86,37 @@ class Serializer {
       if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
       if (all_pres_hold(left[i].inst) && valid_with({}, left, i)) return i;
     }
+    if (size_t i = by_move_order({}, left); i != 0) return i;
     return least_obstructed(left);
+  }
+
+  // The world's order of moving bodies, where the next step's subject is a
+  // body: the earliest step on the body that order puts first, if earlier
+  // than the next step's and it may come now. Paths to a body cross only
+  // bodies earlier in the order where they can, so a body done in that
+  // order is not moved aside first (a box in a doorway is washed before the
+  // box behind it). Else 0.
+  size_t by_move_order(const std::vector<PlanStep>& done, const std::vector<PlanStep>& left) {
+    int own = order_of(left[0].inst);
+    if (own < 0) return 0;
+    std::vector<std::pair<int, size_t>> earlier;  // (order, step), each body's earliest step
+    std::set<int> seen;
+    for (size_t i = 1; i < left.size(); ++i) {
+      int r = order_of(left[i].inst);
+      if (r < 0 || r >= own || !seen.insert(r).second) continue;
+      if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
+      earlier.emplace_back(r, i);
+    }
+    std::sort(earlier.begin(), earlier.end());
+    for (const auto& [r, i] : earlier) {
+      if (valid_with(done, left, i)) return i;
+    }
+    return 0;
+  }
+
+  int order_of(const StepInstance& s) const {
+    ValueId v = subject(task_, s);
+    return v == kNoValue ? -1 : world_.move_order(v);
   }
 
   // Where no step may come first with everything it needs in place: the

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/hpn.h"
+#include "planner/symbolic_world.h"
 #include "planner/testing.h"
 
 namespace hpn::planner {
@@ -145,6 +146,60 @@ TEST(Serialize, StartsWithTheStepWithTheFewestThingsInItsWay) {
     EXPECT_EQ(run(kBoxes, base + goal, true), serial) << goal;
   }
   EXPECT_TRUE(own_starts_with_r1);  // the pass is what orders the rooms
+}
+
+// A world with an order of moving bodies (as a geometric one has: a box in
+// the doorway before the box behind it): `first` before every other object.
+class OrderedWorld : public SymbolicWorld {
+ public:
+  OrderedWorld(Task& task, std::string first) : SymbolicWorld(task), first_(std::move(first)) {}
+  int move_order(ValueId v) const override {
+    const Value& x = task_.values.get(v);
+    if (x.kind != VKind::kEntity) return -1;
+    return task_.module.name(task_.module.problem.objects[x.i].name) == first_ ? 0 : 1;
+  }
+
+ private:
+  std::string first_;
+};
+
+// Loading an object needs the robot beside it first (level 1): no step
+// can be done at once, so the world's order decides what comes first.
+const std::string kFetch = R"(domain w
+type Object
+fluent Beside(o: Object): bool
+fluent InWasher(o: Object): bool
+fluent Clean(o: Object): bool
+fluent Stored(o: Object): bool
+operator Approach(O: Object) achieves Beside(O) { prim approach(O) }
+operator Load(O: Object) achieves InWasher(O) = true { pre 1: Beside(O) prim load(O) }
+operator Wash(O: Object) achieves Clean(O) { pre 0: InWasher(O) prim wash(O) }
+operator Store(O: Object) achieves Stored(O) {
+  pre 0: Clean(O)
+  pre 1: InWasher(O)
+  effect InWasher(O) = false
+  prim store(O)
+}
+)";
+
+TEST(Serialize, FollowsTheWorldsOrderOfMovingBodies) {
+  for (const char* first : {"a", "b"}) {
+    for (const char* goal : {"goal Stored(a) and Stored(b) and Clean(a) and Clean(b)\n",
+                             "goal Stored(b) and Stored(a) and Clean(b) and Clean(a)\n"}) {
+      Fixture f(kFetch, std::string("problem p for w\nobject a, b: Object\n") + goal);
+      OrderedWorld world(*f.task, first);
+      HpnOptions o;
+      o.peephole = false;
+      o.serialize = true;
+      RunResult r = run_hpn(*f.task, world, o);
+      ASSERT_EQ(r.status, Outcome::kSolved);
+      std::string other = std::string(first) == "a" ? "b" : "a";
+      std::vector<std::string> prims = f.prims(r);
+      ASSERT_EQ(prims.size(), 8u);
+      EXPECT_EQ(prims[0], "approach(" + std::string(first) + ")") << first << " first, " << goal;
+      EXPECT_EQ(prims[4], "approach(" + other + ")") << first << " first, " << goal;
+    }
+  }
 }
 
 }  // namespace

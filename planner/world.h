@@ -116,6 +116,10 @@ class World {
   virtual std::vector<Sighting> sightings() const { return {}; }
   virtual ValueId test_true(ir::BuiltinId t, const std::vector<ValueId>& args) { return test(t, args); }
   virtual double believed(ir::BuiltinId, const std::vector<ValueId>&) { return 1; }
+  // A body's place in the world's order of moving bodies (a path to one
+  // crosses only bodies earlier in it, where it can), from 0; -1 for a
+  // value that is no body, and in a world without such an order.
+  virtual int move_order(ValueId) const { return -1; }
 };
 
 }  // namespace hpn::planner

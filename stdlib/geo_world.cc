@@ -176,6 +176,12 @@ void GeometricWorld::check_start(std::vector<WorldIssue>* issues) {
   }
 }
 
+int GeometricWorld::move_order(ValueId v) const {
+  int o = scene_.object_of(v);
+  if (o < 0 || o >= static_cast<int>(scene_.bodies.size()) || !scene_.bodies[o].present) return -1;
+  return scene_.bodies[o].rank;
+}
+
 uint64_t GeometricWorld::fingerprint() const {
   uint64_t h = 1469598103934665603ull;
   auto mix = [&](int64_t v) { h = (h ^ static_cast<uint64_t>(v)) * 1099511628211ull; };

@@ -50,6 +50,7 @@ class GeometricWorld : public planner::World {
   std::vector<planner::Sighting> sightings() const override { return belief_state_.sightings(); }
   ValueId test_true(ir::BuiltinId test, const std::vector<ValueId>& args) override;
   double believed(ir::BuiltinId test, const std::vector<ValueId>& args) override;
+  int move_order(ValueId v) const override;
 
   // The parts, for drawing, exporting and tests.
   const Scene& scene() const { return scene_; }
