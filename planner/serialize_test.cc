@@ -165,22 +165,15 @@ class OrderedWorld : public SymbolicWorld {
 
 // Loading an object needs the robot beside it first (level 1): no step
 // can be done at once, so the world's order decides what comes first.
-const std::string kFetch = R"(domain w
-type Object
-fluent Beside(o: Object): bool
-fluent InWasher(o: Object): bool
-fluent Clean(o: Object): bool
-fluent Stored(o: Object): bool
-operator Approach(O: Object) achieves Beside(O) { prim approach(O) }
-operator Load(O: Object) achieves InWasher(O) = true { pre 1: Beside(O) prim load(O) }
-operator Wash(O: Object) achieves Clean(O) { pre 0: InWasher(O) prim wash(O) }
-operator Store(O: Object) achieves Stored(O) {
-  pre 0: Clean(O)
-  pre 1: InWasher(O)
-  effect InWasher(O) = false
-  prim store(O)
-}
-)";
+const std::string kFetch = [] {
+  std::string d = kWasher;
+  const std::string load = "operator Load(O: Object) achieves InWasher(O) = true { prim load(O) }";
+  d.replace(d.find(load), load.size(),
+            "fluent Beside(o: Object): bool\n"
+            "operator Approach(O: Object) achieves Beside(O) { prim approach(O) }\n"
+            "operator Load(O: Object) achieves InWasher(O) = true { pre 1: Beside(O) prim load(O) }");
+  return d;
+}();
 
 TEST(Serialize, FollowsTheWorldsOrderOfMovingBodies) {
   for (const char* first : {"a", "b"}) {
