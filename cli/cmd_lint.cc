@@ -64,7 +64,12 @@ bool compile_unit(frontend::Compilation& c, const Unit& u) {
     }
     std::string dname;
     frontend::Compilation::find_domain_for(u.problem, "", &dname);
-    c.diags().report(frontend::DiagKind::NoDomain, ir::SourceLoc::make(idx, 0, 7),
+    // At the `problem` keyword: the first line that begins with it (a
+    // comment above it would otherwise carry the caret).
+    const std::string& text = c.sources().file(idx).text;
+    size_t at = text.rfind("problem", 0) == 0 ? 0 : text.find("\nproblem");
+    at = at == std::string::npos ? 0 : (at == 0 ? 0 : at + 1);
+    c.diags().report(frontend::DiagKind::NoDomain, ir::SourceLoc::make(idx, static_cast<uint32_t>(at), 7),
                      {u.problem, dname.empty() ? "domain.hpn" : dname + ".hpn or domain.hpn"});
     return false;
   }

@@ -20,6 +20,10 @@ using ir::TypeKind;
 namespace {
 
 constexpr double kMaxCoordinate = 1e6;  // metres: beyond this geometry loses precision
+// Metres: a side shorter than this is below the geometry's tolerances (its
+// containment tests grow regions by 1e-6), where a body would be "in" a
+// region it stands beside.
+constexpr double kMinExtent = 1e-5;
 
 double cross(ir::Point o, ir::Point a, ir::Point b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -66,8 +70,10 @@ void Lowerer::check_polygon(const ir::Polygon& p, ir::SourceLoc loc, const std::
     const auto& b = p.pts[(i + 1) % n];
     area += a.x * b.y - b.x * a.y;
   }
-  if (std::fabs(area) < 1e-12) {
-    diags_.report(DiagKind::BadGeometry, loc, {what + " has zero area"});
+  if (std::fabs(area) < 2 * kMinExtent * kMinExtent) {
+    diags_.report(
+        DiagKind::BadGeometry, loc,
+        {what + (area == 0 ? " has zero area" : " has next to no area (under 1e-10 square metres)")});
     return;
   }
   if (n > 2000) return;  // too large to check pairwise here; the geometry layer re-checks
@@ -110,6 +116,10 @@ ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s) {
     } else if (w > kMaxCoordinate || h > kMaxCoordinate) {
       diags_.report(DiagKind::BadGeometry, s.loc, {"box is larger than 1e6 m"});
       w = h = 1;
+    } else if (w < kMinExtent || h < kMinExtent) {
+      diags_.report(DiagKind::BadGeometry, s.loc,
+                    {"box is smaller than 0.01 mm across: width and height need at least 1e-5 m"});
+      w = h = 1;
     }
     x0 = -w / 2, y0 = -h / 2, x1 = w / 2, y1 = h / 2;
   } else {
@@ -123,6 +133,9 @@ ir::Polygon Lowerer::lower_area(const ast::ShapeExpr& s) {
     }
     if (!(x1 > x0) || !(y1 > y0)) {
       diags_.report(DiagKind::BadGeometry, s.loc, {"rect(x0, y0, x1, y1) needs x0 < x1 and y0 < y1"});
+    } else if (x1 - x0 < kMinExtent || y1 - y0 < kMinExtent) {
+      diags_.report(DiagKind::BadGeometry, s.loc,
+                    {"rect is narrower than 0.01 mm: its sides need at least 1e-5 m"});
     }
   }
   p.pts = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};

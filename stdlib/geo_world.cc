@@ -164,15 +164,19 @@ void GeometricWorld::check_start(std::vector<WorldIssue>* issues) {
   Footprint robot({l.robot_shape});
   const ir::SourceLoc& at_home = ws.home_loc.valid ? ws.home_loc : ws.loc;
   int hit = l.fixed.first_collision(robot, l.home);
-  if (hit == kBoundaryOwner) {
+  // The boundary is a band around the workspace: a robot far outside it
+  // meets no part of it, and is outside all the same.
+  bool outside = !l.workspace.contains(Region::from_polygon(geometry::transformed(l.robot_shape, l.home)));
+  if (hit == kBoundaryOwner || outside) {
     issues->push_back({at_home, "the robot's home pose is not inside the workspace"});
   } else if (hit >= 0) {
     issues->push_back({at_home, "the robot collides with an obstacle at its home pose"});
   }
   int body_hit = scene_.movable.first_collision(robot, l.home);
   if (body_hit >= 0) {
-    issues->push_back({at_home, "the robot starts in collision with body '" +
-                                    name_of(static_cast<size_t>(body_hit)) + "'"});
+    std::string where =
+        ws.has_home ? "the robot's home pose is on body '" : "the robot starts in collision with body '";
+    issues->push_back({at_home, where + name_of(static_cast<size_t>(body_hit)) + "'"});
   }
 }
 
