@@ -72,7 +72,8 @@ bool Lowerer::run() {
   // The pass that needs the world.
   if (has_problem_ && in_.problem->has_world) bind_primitives(/*declared_only=*/false);
   if (has_problem_ && !in_.problem->has_world) {
-    check_world_uses();
+    // A world block that failed to parse is not missing: the parse error says why.
+    if (before == 0) check_world_uses();
     bind_primitives(/*declared_only=*/true);
   }
   return diags_.error_count() == before;
@@ -81,10 +82,21 @@ bool Lowerer::run() {
 // A symbolic problem has nothing to run built-ins or computed fluents on.
 // A declared built-in (or a computed fluent over a declared test) runs
 // outside hpn's worlds, so it needs none.
+// One error, at the problem: every use in the domain and the preludes it
+// imports would bury the one fix (a world block) under dozens of them.
 void Lowerer::check_world_uses() {
+  std::vector<std::string> named;
+  size_t missing = 0;
   for (const auto& u : world_uses_) {
-    if (!u.declared) diags_.report(DiagKind::NeedsWorld, u.loc, {u.what, u.name});
+    if (u.declared) continue;
+    if (++missing <= 3) named.push_back(std::string(u.what) + " '" + u.name + "'");
   }
+  if (missing == 0) return;
+  std::string what = named[0];
+  for (size_t i = 1; i < named.size(); ++i)
+    what += (i + 1 == named.size() && missing <= 3 ? " and " : ", ") + named[i];
+  if (missing > 3) what += " and " + std::to_string(missing - 3) + " more";
+  diags_.report(DiagKind::NeedsWorld, in_.problem->name_loc, {in_.problem->name, what});
 }
 
 // The pass that needs the world: only a problem with a world executes

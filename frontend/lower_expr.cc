@@ -182,6 +182,11 @@ ir::Expr Lowerer::lower_name(const ast::Expr& e, Scope& s) {
   std::string hint = did_you_mean(e.name, value_names(s));
   if (looks_variable)
     diags_.report(DiagKind::UnboundVariable, e.loc, {e.name, hint});
+  else if (hint.empty() && in_.problem != nullptr)
+    // A name in a domain that its problem was to supply.
+    diags_.report(
+        DiagKind::UnknownName, e.loc,
+        {e.name, "; problem '" + in_.problem->name + "' declares no object or region '" + e.name + "'"});
   else
     diags_.report(DiagKind::UnknownName, e.loc, {e.name, hint});
   return out;
