@@ -295,9 +295,11 @@ bool Compilation::check_files(const ast::File** dp, const ast::File** pp, const 
     const std::string& for_domain = is_pddl ? pddl_problem->domain : p->problem.domain;
     const std::string& domain_name =
         is_pddl ? pddl_files_[static_cast<size_t>(d->pddl)].domain.name : d->domain.name;
+    // No domain name at all is a syntax error already reported (`problem p d`).
     if (for_domain != domain_name) {
-      diags_.report(DiagKind::DomainMismatch, is_pddl ? pddl_problem->domain_loc : p->problem.domain_loc,
-                    {is_pddl ? pddl_problem->name : p->problem.name, for_domain, domain_name});
+      if (!for_domain.empty() || !diags_.has_errors())
+        diags_.report(DiagKind::DomainMismatch, is_pddl ? pddl_problem->domain_loc : p->problem.domain_loc,
+                      {is_pddl ? pddl_problem->name : p->problem.name, for_domain, domain_name});
       p = nullptr;
     }
   }
@@ -339,6 +341,9 @@ bool Compilation::lower_files(const ast::File* d, const ast::File* p) {
     if (r->kind == ast::File::kDomain) in.registered.push_back(&r->domain);
   }
   // Lower even after syntax errors: the parts that parsed still get checked.
+  // Not after the time limit cut reading short: the files are incomplete,
+  // and what they lack (a type, a fluent) would be reported as unknown.
+  if (diags_.limit_reached()) return false;
   lower(in, diags_, module_.get());
   // The translation writes one operator per effect of each action, the other
   // effects as its side effects: every side effect is some sibling's target.

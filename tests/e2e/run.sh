@@ -156,6 +156,12 @@ expect_grep clutter-final "$tmp/out" '"holds": true'
 expect_code no-progress 4 "$hpn" solve "$I/wash_blind.hpn" "$I/wash_two.hpn" --fail-rate 0.3 --seed 9 \
   --serialize off
 expect_grep no-progress-why "$tmp/err" '^no progress on \{.*\}: the run came back to a state it had left \(visit [0-9]+\), after (pick|place)\(a, '
+# A time limit that cuts reading short ends `limit` with no other error:
+# what the unread rest of the files declares is not reported as unknown.
+for t in 0 0.0005 0.001 0.002 0.004; do
+  expect_code "timeout-$t" 5 "$hpn" solve "$ex/wash/domain.hpn" "$ex/wash/problem.hpn" --timeout "$t"
+  if grep -E "error: (unknown|expected)" "$tmp/err" > /dev/null; then fail=$((fail + 1)); echo "FAIL timeout-$t-errors:"; head -3 "$tmp/err"; else pass=$((pass + 1)); fi
+done
 # Progress: on stderr when it is a terminal (through script(1), when there is
 # one), never otherwise, never with --quiet.
 W="$ex/wash"

@@ -1,0 +1,1 @@
+lint simple.hpn inputs/no_for.hpn
