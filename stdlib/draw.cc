@@ -69,6 +69,16 @@ DrawResult draw_svg(const ir::Module& m, const GeometricWorld* g, const planner:
   }
   const double font = px(12);
   LabelPlacer placer(view, g->scene().layout.obstacles, shapes, font);
+  // Region labels first: the bodies' labels keep clear of them.
+  const auto& regions = m.problem.world.regions;
+  std::vector<geometry::Polygon2> region_shapes;
+  std::vector<Vec2> region_labels;
+  for (const auto& r : regions) {
+    geometry::Polygon2 p;
+    for (const auto& v : r.area.pts) p.pts.emplace_back(v.x, v.y);
+    region_labels.push_back(placer.place_region(p, m.name(r.name), px(13)));
+    region_shapes.push_back(std::move(p));
+  }
   std::vector<PlacedLabel> labels;
   std::vector<std::string> legend;
   for (size_t k = 0; k < shown.size(); ++k) {
@@ -89,13 +99,9 @@ DrawResult draw_svg(const ir::Module& m, const GeometricWorld* g, const planner:
   svg.title(m.name(m.problem.name) + " (" + m.name(m.domain_name) + ")");
   svg.region(g->scene().layout.workspace, Style{"#fafafa", "#222", px(2.4), 1, false});
   static const char* colours[] = {"#ffd166", "#06d6a0", "#118ab2", "#ef476f", "#8338ec", "#fb8500"};
-  const auto& regions = m.problem.world.regions;
   for (size_t i = 0; i < regions.size(); ++i) {
-    geometry::Polygon2 p;
-    for (const auto& v : regions[i].area.pts) p.pts.emplace_back(v.x, v.y);
-    svg.polygon(p, Style{colours[i % 6], colours[i % 6], px(1.6), 0.35, false});
-    geometry::Box2 rb = geometry::bounds(p);  // label along the top edge, clear of bodies
-    svg.label(Vec2((rb.lo.x() + rb.hi.x()) / 2, rb.hi.y() - px(10)), m.name(regions[i].name), px(13), "#333");
+    svg.polygon(region_shapes[i], Style{colours[i % 6], colours[i % 6], px(1.6), 0.35, false});
+    svg.label(region_labels[i], m.name(regions[i].name), px(13), "#333");
   }
   svg.region(g->scene().layout.obstacles, Style{"#555", "#333", px(0.8), 1, false});
   if (run) {

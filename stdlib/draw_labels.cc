@@ -62,6 +62,35 @@ bool LabelPlacer::inside(const Box2& b, size_t own) const {
   return true;
 }
 
+geometry::Vec2 LabelPlacer::place_region(const Polygon2& area, const std::string& text, double font) {
+  const Box2 rb = geometry::bounds(area);
+  const Vec2 half(0.5 * kCharWidth * font * static_cast<double>(std::max<size_t>(text.size(), 1)),
+                  0.5 * font);
+  const double pad = 0.3 * font, line = 1.5 * font;
+  const double mid = (rb.lo.x() + rb.hi.x()) / 2, top = rb.hi.y() - pad - half.y();
+  auto within = [&](const Box2& b) {
+    for (const Vec2& q : {b.lo, b.hi, Vec2(b.lo.x(), b.hi.y()), Vec2(b.hi.x(), b.lo.y())}) {
+      if (geometry::clearance_inside(area, {}, q) < 0) return false;
+    }
+    return true;
+  };
+  const int rows = std::clamp(static_cast<int>((rb.hi.y() - rb.lo.y()) / line), 1, 12);
+  const int steps = std::clamp(static_cast<int>((rb.hi.x() - rb.lo.x()) / half.x()), 1, 24);
+  for (int r = 0; r < rows; ++r) {
+    for (int k = 0; k <= steps; ++k) {
+      // 0, +1, -1, +2, -2, ... half a label's width from the centre
+      const int n = (k + 1) / 2;
+      double off = (k % 2 == 1 ? 1.0 : -1.0) * n * half.x();
+      Vec2 at(mid + off, top - r * line);
+      Box2 b{at - half, at + half};
+      if (!within(b) || !clear(b, SIZE_MAX)) continue;
+      placed_.push_back(b);
+      return at;
+    }
+  }
+  return Vec2(mid, top);
+}
+
 PlacedLabel LabelPlacer::place(size_t i, const std::string& text) {
   PlacedLabel out;
   const Vec2 c = geometry::centroid(bodies_[i]);

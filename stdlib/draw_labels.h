@@ -1,4 +1,5 @@
-// Where the drawing's body labels go (draw.cc): inside a body large enough
+// Where the drawing's labels go (draw.cc). A region's inside it, clear of
+// bodies and obstacles, placed first. A body's: inside a body large enough
 // to hold its name, else beside it, clear of every other body, every
 // obstacle and every label placed before, with a leader line back to the
 // body; where clutter leaves no such place, the body gets a number and its
@@ -27,6 +28,11 @@ class LabelPlacer {
               std::vector<geometry::Polygon2> bodies, double font);
   // The label of body i (its text `text`), placed after those before it.
   PlacedLabel place(size_t i, const std::string& text);
+  // A region's label, in `font`, inside the region and clear of the bodies,
+  // the obstacles and the labels placed before: along its top edge first
+  // (the centre, then out to either side), then row by row lower down;
+  // where nothing is clear, at the top edge's centre. The text's centre.
+  geometry::Vec2 place_region(const geometry::Polygon2& area, const std::string& text, double font);
   // The box a text of `chars` characters takes centred at `c`.
   geometry::Box2 text_box(const geometry::Vec2& c, size_t chars) const;
 

@@ -66,6 +66,31 @@ TEST(Draw, LabelsInClutterMeetNothing) {
   EXPECT_EQ(beside + legend, 30);
 }
 
+// A region's label stays inside the region, off the obstacle that fills the
+// L's corner and off a body on its top edge; two regions drawn on the same
+// rectangle get labels that do not meet.
+TEST(Draw, RegionLabelsStayInsideAndApart) {
+  const Polygon2 ell{{Vec2(0, 0), Vec2(6, 0), Vec2(6, 2), Vec2(2, 2), Vec2(2, 8), Vec2(0, 8)}};
+  const Polygon2 corner = geometry::rectangle(Box2{Vec2(2.1, 2.1), Vec2(6, 8)});
+  const geometry::Region obstacle = geometry::Region::from_polygon(corner);
+  const std::vector<Polygon2> bodies = {square(1, 7.7, 0.25)};
+  LabelPlacer placer(Box2{Vec2(0, 0), Vec2(8, 8)}, obstacle, bodies, 0.2);
+  const double font = 0.25;
+  auto box_at = [&](const Vec2& c, const std::string& text) {
+    Vec2 half(0.5 * 0.62 * font * static_cast<double>(text.size()), 0.5 * font);
+    return Box2{c - half, c + half};
+  };
+  Box2 b = box_at(placer.place_region(ell, "ell", font), "ell");
+  for (const Vec2& q : {b.lo, b.hi, Vec2(b.lo.x(), b.hi.y()), Vec2(b.hi.x(), b.lo.y())})
+    EXPECT_GE(geometry::clearance_inside(ell, {}, q), 0) << q.transpose();
+  EXPECT_FALSE(meet(b, geometry::bounds(corner)));
+  EXPECT_FALSE(meet(b, geometry::bounds(bodies[0])));
+  const Polygon2 shared = geometry::rectangle(Box2{Vec2(6.5, 6), Vec2(7.9, 7.9)});
+  Box2 washer = box_at(placer.place_region(shared, "washer", font), "washer");
+  Box2 storage = box_at(placer.place_region(shared, "storage", font), "storage");
+  EXPECT_FALSE(meet(washer, storage));
+}
+
 TEST(Draw, ANameThatFitsStaysInsideItsBody) {
   LabelPlacer placer(Box2{Vec2(0, 0), Vec2(4, 4)}, geometry::Region(), {square(2, 2, 0.5)}, 0.1);
   PlacedLabel l = placer.place(0, "box");
