@@ -86,7 +86,7 @@ struct Token {
   int64_t ival = 0;
   double rval = 0;
   bool out_of_range = false;  // a number too large, reported here, its value 0
-  std::string text;  // identifier name, string value, comment text, or number spelling
+  std::string text;           // identifier name, string value, comment text, or number spelling
 };
 
 // Lexes `file` (an index into `sm`). Comments are kept only if `keep_comments`.

@@ -65,6 +65,7 @@ class Serializer {
         break;  // the next step on it cannot come yet: keep the order
       }
     }
+    if (size_t i = unblocking(done, left); i != 0) return i;
     for (size_t i = 0; i < left.size(); ++i) {
       if (all_pres_hold(left[i].inst)) {
         if (i == 0 || valid_with(done, left, i)) return i;
@@ -81,7 +82,7 @@ class Serializer {
   // the plan's own.
   size_t first(const std::vector<PlanStep>& left) {
     if (all_pres_hold(left[0].inst)) return 0;
-    if (size_t i = unblocking(left); i != 0) return i;
+    if (size_t i = unblocking({}, left); i != 0) return i;
     for (size_t i = 1; i < left.size(); ++i) {
       if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
       if (all_pres_hold(left[i].inst) && valid_with({}, left, i)) return i;
@@ -160,25 +161,35 @@ class Serializer {
     return failing.size();
   }
 
-  // Where the plan's first step has another step's subject in its way (a
-  // body to be washed next stands on the path of the first one to the
-  // washer), the earliest step on that subject, if it may come first and
-  // the first step's subject is not in its own way: done first, the body
-  // is not moved aside only to be picked again later. Else 0.
-  size_t unblocking(const std::vector<PlanStep>& left) {
+  // Where the next step has another step's subject in its way (a body to
+  // be washed later stands on the path of this one to the washer), the
+  // earliest step on that subject, if it may come now and the next step's
+  // subject is not in its own way: done first, the body is not moved aside
+  // only to be picked again later. That step's own blockers are followed
+  // the same way (a box in the doorway before the box it blocks, before the
+  // box that one blocks). Else 0.
+  size_t unblocking(const std::vector<PlanStep>& done, const std::vector<PlanStep>& left) {
     std::set<ValueId> subjects;
     for (const PlanStep& st : left) subjects.insert(subject(task_, st.inst));
     subjects.erase(kNoValue);
-    ValueId own = subject(task_, left[0].inst);
-    std::set<ValueId> blockers = in_the_way(left[0].inst, subjects);
-    std::set<ValueId> tried;
-    for (size_t i = 1; i < left.size(); ++i) {
-      ValueId b = subject(task_, left[i].inst);
-      if (b == own || blockers.count(b) == 0 || !tried.insert(b).second) continue;
-      if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
-      if (in_the_way(left[i].inst, subjects).count(own) == 0 && valid_with({}, left, i)) return i;
+    size_t at = 0;
+    std::set<ValueId> chain;
+    for (;;) {
+      ValueId own = subject(task_, left[at].inst);
+      if (own == kNoValue || !chain.insert(own).second) break;
+      std::set<ValueId> blockers = in_the_way(left[at].inst, subjects);
+      std::set<ValueId> tried;
+      size_t next = 0;
+      for (size_t i = 0; i < left.size() && next == 0; ++i) {
+        ValueId b = subject(task_, left[i].inst);
+        if (i == at || chain.count(b) != 0 || blockers.count(b) == 0 || !tried.insert(b).second) continue;
+        if (charged_ != nullptr && charged_->of(left[i].inst) > 0) continue;
+        if (in_the_way(left[i].inst, subjects).count(own) == 0 && valid_with(done, left, i)) next = i;
+      }
+      if (next == 0) break;
+      at = next;
     }
-    return 0;
+    return at;
   }
 
   // The `subjects` that stand in the way of `s` now: named in a

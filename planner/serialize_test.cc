@@ -195,5 +195,17 @@ TEST(Serialize, FollowsTheWorldsOrderOfMovingBodies) {
   }
 }
 
+TEST(Serialize, FollowsWhatStandsInTheWayOfWhatStandsInTheWay) {
+  // b stands in c's way and a in b's: a, then b, then c, none moved aside.
+  const std::string prob =
+      "problem p for u\nobject a, b, c: Object\n"
+      "init WayFree(a, b) = true and WayFree(a, c) = true and WayFree(b, c) = true and WayFree(c, a) = true\n"
+      "goal Done(a) and Done(b) and Done(c)\n";
+  // The planner's own order: c first, with b and then a moved aside.
+  EXPECT_EQ(run(kWays, prob, false)[0], "aside(b)");
+  const std::vector<std::string> serial = {"do(a)", "do(b)", "do(c)"};
+  EXPECT_EQ(run(kWays, prob, true), serial);
+}
+
 }  // namespace
 }  // namespace hpn::planner

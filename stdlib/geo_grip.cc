@@ -16,6 +16,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "stdlib/geo_blockers.h"
+
 namespace hpn::stdlib {
 
 namespace {
@@ -206,6 +208,14 @@ void rank_bodies(Scene* scene) {
     Pose2 at = s.grasp_pose(static_cast<int>(a), s.bodies[a].pose);
     for (int hit : s.movable.collisions(fp, at, {static_cast<int>(a)}))
       before[a].push_back(static_cast<size_t>(hit));
+  }
+  // And the bodies on every way there: a box in the only doorway to a room
+  // comes before the boxes in the room.
+  std::vector<std::vector<size_t>> blockers = path_blockers(s);
+  for (size_t a : present) {
+    for (size_t b : blockers[a]) {
+      if (std::find(before[a].begin(), before[a].end(), b) == before[a].end()) before[a].push_back(b);
+    }
   }
   // Repeatedly the nearest body whose predecessors are all ranked; when
   // a cycle leaves none, the nearest body left.

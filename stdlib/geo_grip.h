@@ -29,8 +29,9 @@ std::vector<GripOption> grip_options(const Scene& s, size_t o);
 // first, then untangled.
 void choose_grips(Scene* s);
 // Sets Body::rank from the start state: bodies the robot touches where it
-// stands to grasp a body come before it; otherwise (and to break cycles)
-// bodies nearer home come first.
+// stands to grasp a body, and bodies on every way there (path_blockers),
+// come before it; otherwise (and to break cycles) bodies nearer home come
+// first.
 void rank_bodies(Scene* s);
 
 }  // namespace hpn::stdlib
