@@ -1,15 +1,36 @@
 // path_blockers (geo_blockers.h): one region difference per body, the free
 // room of the robot's inscribed disc less that body grown by the disc, and
-// a component test of home and each grasp pose in it.
+// a component test of home and each grasp pose in it; and the disc's pieces.
 #include "stdlib/geo_blockers.h"
 
 #include <cmath>
 
 namespace hpn::stdlib {
 
-namespace {
+Polygon2 inscribed_disc(const Polygon2& robot_shape) {
+  const double r = geometry::clearance_inside(robot_shape, {}, Vec2(0, 0)) - 1e-3;
+  Polygon2 disc;
+  if (r <= 0.01) return disc;
+  for (int k = 0; k < 8; ++k) disc.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
+  return disc;
+}
 
-// The component of `free` whose inside holds q, or -1.
+Region disc_room(const Layout& l, const Polygon2& disc) {
+  return geometry::placements_within(l.workspace, disc).subtract(l.obstacles.minkowski(disc));
+}
+
+std::vector<Polygon2> grown_by_disc(const Polygon2& shape, const Polygon2& disc) {
+  std::vector<Polygon2> grown;
+  for (const auto& piece : geometry::convex_pieces(shape)) {
+    std::vector<Vec2> sums;
+    for (const Vec2& p : piece.pts) {
+      for (const Vec2& q : disc.pts) sums.push_back(p + q);
+    }
+    grown.push_back(geometry::convex_hull(std::move(sums)));
+  }
+  return grown;
+}
+
 int component_of(const Region& free, const Vec2& q) {
   const auto& parts = free.components();
   for (size_t i = 0; i < parts.size(); ++i) {
@@ -18,18 +39,11 @@ int component_of(const Region& free, const Vec2& q) {
   return -1;
 }
 
-}  // namespace
-
 std::vector<std::vector<size_t>> path_blockers(const Scene& s) {
   std::vector<std::vector<size_t>> out(s.bodies.size());
-  // The largest disc about the robot's reference point inside its shape, as
-  // an octagon 1 mm smaller (as GeoCache::disc_may_pass).
-  const double r = geometry::clearance_inside(s.layout.robot_shape, {}, Vec2(0, 0)) - 1e-3;
-  if (r <= 0.01) return out;
-  Polygon2 disc;
-  for (int k = 0; k < 8; ++k) disc.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
-  const Region room =
-      geometry::placements_within(s.layout.workspace, disc).subtract(s.layout.obstacles.minkowski(disc));
+  const Polygon2 disc = inscribed_disc(s.layout.robot_shape);
+  if (disc.pts.empty()) return out;
+  const Region room = disc_room(s.layout, disc);
   const Vec2 home = s.layout.home.position();
   std::vector<Vec2> grasp(s.bodies.size());
   std::vector<bool> reachable(s.bodies.size(), false);
@@ -42,15 +56,7 @@ std::vector<std::vector<size_t>> path_blockers(const Scene& s) {
   }
   for (size_t b = 0; b < s.bodies.size(); ++b) {
     if (!s.bodies[b].present || s.bodies[b].held) continue;
-    std::vector<Polygon2> grown;
-    for (const auto& piece : geometry::convex_pieces(s.body_shape_at(b))) {
-      std::vector<Vec2> sums;
-      for (const Vec2& p : piece.pts) {
-        for (const Vec2& q : disc.pts) sums.push_back(p + q);
-      }
-      grown.push_back(geometry::convex_hull(std::move(sums)));
-    }
-    const Region free = room.subtract(Region::from_polygons(grown));
+    const Region free = room.subtract(Region::from_polygons(grown_by_disc(s.body_shape_at(b), disc)));
     const int from = component_of(free, home);
     for (size_t a = 0; a < s.bodies.size(); ++a) {
       if (a == b || !reachable[a]) continue;

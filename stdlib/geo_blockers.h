@@ -1,6 +1,9 @@
 // Which bodies stand on every way to another (geo_blockers.cc): for the
 // order of moving bodies (rank_bodies), so that a box in the only doorway to
-// a room is moved before the boxes in that room.
+// a room is moved before the boxes in that room. With the pieces it shares
+// with GeoCache::disc_may_pass: the robot's inscribed disc, the room it has
+// among the fixed obstacles, shapes grown by it, and which part of a free
+// room holds a point.
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -16,5 +19,17 @@ namespace hpn::stdlib {
 // carries, it covers that disc. Empty where the robot has no disc worth
 // testing.
 std::vector<std::vector<size_t>> path_blockers(const Scene& s);
+
+// The largest disc about the robot's reference point inside its shape, as
+// an octagon 1 mm smaller (so never larger); empty when under 1 cm across.
+Polygon2 inscribed_disc(const Polygon2& robot_shape);
+// Where the disc's centre may be: in the workspace, clear of the obstacles.
+Region disc_room(const Layout& l, const Polygon2& disc);
+// A shape grown by the disc, as its convex pieces each grown (the hull of
+// their vertex sums).
+std::vector<Polygon2> grown_by_disc(const Polygon2& shape, const Polygon2& disc);
+// The component of `free` whose inside holds q, or -1 (on an edge, or in
+// no component).
+int component_of(const Region& free, const Vec2& q);
 
 }  // namespace hpn::stdlib

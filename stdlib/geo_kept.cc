@@ -7,6 +7,7 @@
 // cannot succeed, and the paths that could not be planned in a state.
 #include <cmath>
 
+#include "stdlib/geo_blockers.h"
 #include "stdlib/geo_cache.h"
 
 namespace hpn::stdlib {
@@ -107,16 +108,9 @@ std::vector<const Region*> GeoCache::others_clearance(int o, double theta) {
 
 bool GeoCache::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int ignore) {
   if (!disc_) {
-    // The largest disc about the robot's reference point inside its shape,
-    // as an octagon inscribed in it (1 mm smaller, so never larger).
-    double r = geometry::clearance_inside(s_.layout.robot_shape, {}, Vec2(0, 0)) - 1e-3;
     Disc d;
-    if (r > 0.01) {
-      for (int k = 0; k < 8; ++k)
-        d.shape.pts.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4));
-      d.room = geometry::placements_within(s_.layout.workspace, d.shape)
-                   .subtract(s_.layout.obstacles.minkowski(d.shape));
-    }
+    d.shape = inscribed_disc(s_.layout.robot_shape);
+    if (!d.shape.pts.empty()) d.room = disc_room(s_.layout, d.shape);
     disc_ = std::make_unique<Disc>(std::move(d));
   }
   Disc& d = *disc_;
@@ -134,13 +128,7 @@ bool GeoCache::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int 
       std::vector<Polygon2> grown;
       for (size_t p = 0; p < s_.bodies.size(); ++p) {
         if (static_cast<int>(p) == ignore || !s_.bodies[p].present || s_.bodies[p].held) continue;
-        for (const auto& piece : geometry::convex_pieces(s_.body_shape_at(p))) {
-          std::vector<Vec2> sums;
-          for (const Vec2& a : piece.pts) {
-            for (const Vec2& b : d.shape.pts) sums.push_back(a + b);
-          }
-          grown.push_back(geometry::convex_hull(std::move(sums)));
-        }
+        for (Polygon2& g : grown_by_disc(s_.body_shape_at(p), d.shape)) grown.push_back(std::move(g));
       }
       it = d.free.emplace(ignore, grown.empty() ? d.room : d.room.subtract(Region::from_polygons(grown)))
                .first;
@@ -149,14 +137,7 @@ bool GeoCache::disc_may_pass(const Vec2& from, const Vec2& to, bool bodies, int 
   }
   // Which component holds each end; an end on no component's inside (or on
   // an edge) leaves it open.
-  auto component = [&](const Vec2& q) {
-    const auto& parts = free->components();
-    for (size_t i = 0; i < parts.size(); ++i) {
-      if (geometry::clearance_inside(parts[i].outer, parts[i].holes, q) >= 0) return static_cast<int>(i);
-    }
-    return -1;
-  };
-  int a = component(from), b = component(to);
+  int a = component_of(*free, from), b = component_of(*free, to);
   return a < 0 || b < 0 || a == b;
 }
 
