@@ -1,10 +1,14 @@
 // The paths suggester: a path from home to where the robot stands to grasp
 // a body at a placement (or to look for it), planned with OMPL past the
 // fixed obstacles and, where it can be, past the bodies, and kept: one
-// path per body and target serves every state.
+// path per body and target serves every state. Where it must cross bodies,
+// it keeps off those ranked later and those that need its own body moved
+// first (their grasp or their path meets it), so that no two bodies each
+// stand in the other's way.
 #include <algorithm>
 
 #include "geometry/motion.h"
+#include "stdlib/geo_grip.h"
 #include "stdlib/geo_suggesters.h"
 
 namespace hpn::stdlib {
@@ -44,9 +48,12 @@ std::vector<uint32_t> Suggesters::suggest_paths(int o, uint32_t to) {
   // Around the bodies that are down if that can be done (a path that stands
   // clear of them needs nothing moved), else through them; and when that
   // path crosses bodies after o in the order of moving them (Body::rank),
-  // around those where it can be done. The last try keeps clutter solvable:
-  // when every path crosses only bodies before its own, no two bodies each
-  // stand in the other's way, so some order of moving them exists.
+  // or bodies that need o moved first (their grasp or their path meets o),
+  // around those where it can be done. The last tries keep clutter
+  // solvable: when no path crosses a body that needs its own moved first,
+  // no two bodies each stand in the other's way, so some order of moving
+  // them exists. Paths are planned one at a time, as the search asks, so
+  // the rank orders the first ones and what is planned so far the rest.
   // A search that cannot succeed spends its whole budget: it is skipped when
   // even the robot's inscribed disc cannot get there.
   req.avoid = {{&s_.layout.fixed, {}}, {&s_.movable, {o}}};
@@ -101,13 +108,92 @@ std::vector<uint32_t> Suggesters::suggest_paths(int o, uint32_t to) {
   return {handle};
 }
 
-void Suggesters::around_later_bodies(int o, geometry::MotionRequest req, Path2* path) const {
+std::vector<int> Suggesters::needs_first(size_t q) {
+  // Where the robot stands to grasp q, and along the path planned to there.
+  const Body& b = s_.bodies[q];
+  std::vector<int> out =
+      s_.movable.collisions(s_.robot_footprint(-1, kPlanningMargin),
+                            s_.grasp_pose(static_cast<int>(q), b.pose), {static_cast<int>(q)});
+  auto fp = s_.footprint_index.find(std::make_tuple(static_cast<int>(q), b.pose.x, b.pose.y, b.pose.theta));
+  if (fp == s_.footprint_index.end()) return out;
+  auto known = s_.path_index.find({static_cast<int>(q), fp->second});
+  if (known == s_.path_index.end()) return out;
+  auto& [version, crossed] = crossed_[known->second];
+  if (version != s_.version + 1) {
+    crossed = bodies_crossed(s_.paths[known->second].path, static_cast<int>(q));
+    version = s_.version + 1;
+  }
+  for (int c : crossed) {
+    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  return out;
+}
+
+bool Suggesters::regrip(int q, int o) {
+  for (const auto& [key, handle] : s_.path_index) {
+    if (key.first == q) return false;
+  }
+  const Body& b = s_.bodies[static_cast<size_t>(q)];
+  const Pose2 now = s_.grasp_pose(q, b.pose);
+  std::vector<int> met_now = s_.movable.collisions(s_.robot_footprint(-1, kPlanningMargin), now, {q});
+  if (std::find(met_now.begin(), met_now.end(), o) == met_now.end()) return false;
+  const GripOption* best = nullptr;
+  std::vector<GripOption> options = grip_options(s_, static_cast<size_t>(q));
+  for (const GripOption& g : options) {
+    if (std::find(g.met.begin(), g.met.end(), o) != g.met.end()) continue;
+    if (!best || g.met.size() < best->met.size()) best = &g;
+  }
+  if (!best) return false;
+  s_.bodies[static_cast<size_t>(q)].grip = geometry::relative(b.pose, best->at);
+  return true;
+}
+
+std::vector<int> Suggesters::bodies_crossed(const Path2& path, int carried) const {
+  Footprint fp = s_.robot_footprint(carried);
+  std::vector<int> out, skip{carried};
+  for (const Pose2& q : geometry::densify(path, 0.02, 0.05).poses) {
+    for (int hit : s_.movable.collisions(fp, q, skip)) {
+      out.push_back(hit);
+      skip.push_back(hit);
+    }
+  }
+  return out;
+}
+
+std::vector<bool> Suggesters::needing(int o) {
+  // Backwards from o over "q needs p moved first": every q that needs o,
+  // directly or through others.
+  const size_t n = s_.bodies.size();
+  std::vector<std::vector<int>> needed_by(n);
+  for (size_t q = 0; q < n; ++q) {
+    if (static_cast<int>(q) == o || !s_.bodies[q].present || s_.bodies[q].held) continue;
+    for (int p : needs_first(q)) needed_by[static_cast<size_t>(p)].push_back(static_cast<int>(q));
+  }
+  std::vector<bool> out(n, false);
+  std::vector<int> stack{o};
+  while (!stack.empty()) {
+    int p = stack.back();
+    stack.pop_back();
+    for (int q : needed_by[static_cast<size_t>(p)]) {
+      if (out[static_cast<size_t>(q)]) continue;
+      out[static_cast<size_t>(q)] = true;
+      stack.push_back(q);
+    }
+  }
+  return out;
+}
+
+void Suggesters::around_later_bodies(int o, geometry::MotionRequest req, Path2* path) {
   // Bodies ranked before o, and those the robot touches where it stands
-  // at the end (in the way whatever the path), may be crossed.
+  // at the end (in the way whatever the path), may be crossed; but not a
+  // body that needs o moved first (its grasp or its path meets o, or a body
+  // that needs o), which would leave each in the other's way.
+  const std::vector<bool> needs_o = needing(o);
   std::vector<int> crossable{o};
   for (size_t q = 0; q < s_.bodies.size(); ++q) {
     if (static_cast<int>(q) == o || !s_.bodies[q].present || s_.bodies[q].held) continue;
-    if (s_.bodies[q].rank < s_.bodies[static_cast<size_t>(o)].rank) crossable.push_back(static_cast<int>(q));
+    if (s_.bodies[q].rank < s_.bodies[static_cast<size_t>(o)].rank && !needs_o[q])
+      crossable.push_back(static_cast<int>(q));
   }
   for (const Pose2& end : {req.to, req.from}) {
     for (int hit : s_.movable.collisions(req.footprint, end, crossable)) crossable.push_back(hit);
@@ -144,6 +230,33 @@ void Suggesters::around_later_bodies(int o, geometry::MotionRequest req, Path2* 
     if (!around) break;
     *path = std::move(*around);
   }
+  // Still across a body that needs o first: round those alone, if that can
+  // be done, whatever else it crosses.
+  std::vector<int> cycle;
+  for (int q : crossed_later(*path)) {
+    if (needs_o[static_cast<size_t>(q)]) cycle.push_back(q);
+  }
+  if (cycle.empty()) return;
+  // A body that needs o only because the robot, standing to grasp it,
+  // meets o, and whose grip no path uses yet, is held from another side
+  // that meets no such body, where it has one.
+  bool regripped = false;
+  for (int q : cycle) regripped = regrip(q, o) || regripped;
+  if (regripped) {
+    const std::vector<bool> still = needing(o);
+    cycle.erase(
+        std::remove_if(cycle.begin(), cycle.end(), [&](int q) { return !still[static_cast<size_t>(q)]; }),
+        cycle.end());
+    if (cycle.empty()) return;
+  }
+  std::vector<int> others;  // all but the bodies that need o first
+  for (size_t q = 0; q < s_.bodies.size(); ++q) {
+    if (!needs_o[q] || std::find(crossable.begin(), crossable.end(), static_cast<int>(q)) != crossable.end())
+      others.push_back(static_cast<int>(q));
+  }
+  req.avoid = {{&s_.layout.fixed, {}}, {&s_.movable, others}};
+  req.time_limit = 0.2;
+  if (auto around = geometry::plan_motion(req)) *path = std::move(*around);
 }
 
 }  // namespace hpn::stdlib

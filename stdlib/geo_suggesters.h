@@ -7,6 +7,7 @@
 // the scene's arenas, and says why when it finds nothing (empty_reason).
 #pragma once
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -90,8 +91,21 @@ class Suggesters {
   void plan_leaving_paths(int o, const std::vector<uint32_t>& avoid);
   // A path for o through bodies (`req` planned past the fixed obstacles
   // alone) replaced, where the motion planner finds one, by a path around
-  // the bodies ranked after o that it crosses (suggest_paths).
-  void around_later_bodies(int o, geometry::MotionRequest req, Path2* path) const;
+  // the bodies ranked after o that it crosses and the bodies that need o
+  // moved first (needing: each would stand in the other's way); where it
+  // still crosses one of those, that body is held from another side if it
+  // can be (regrip), else the path goes round those bodies alone if it can.
+  void around_later_bodies(int o, geometry::MotionRequest req, Path2* path);
+  // The bodies the robot carrying `carried` meets along the path.
+  std::vector<int> bodies_crossed(const Path2& path, int carried) const;
+  // The bodies to move before q, as far as is known: those the robot meets
+  // standing to grasp q, and those the path planned to q (if any) crosses.
+  std::vector<int> needs_first(size_t q);
+  // Holds q from another side, one where the robot meets neither o nor
+  // more bodies than needed, when it meets o now and no path uses q's grip.
+  bool regrip(int q, int o);
+  // By body: does it need o moved first, directly or through others?
+  std::vector<bool> needing(int o);
   // Is body o uncertain and down, so that there is something to look for?
   // Otherwise empty_reason_ says why not.
   bool may_look_for(int o);
@@ -105,6 +119,9 @@ class Suggesters {
   GeoCache& cache_;
   const BeliefState& bs_;
   std::string empty_reason_;
+  // needs_first's crossings of each path handle, with the scene version
+  // (plus one) they were found in.
+  std::map<uint32_t, std::pair<uint64_t, std::vector<int>>> crossed_;
 };
 
 }  // namespace hpn::stdlib

@@ -150,6 +150,12 @@ I="$src/tests/e2e/inputs"
 # Clutter (bench/clutter_gen.py 10 5): solved, the goal holding in the world.
 expect_code clutter 0 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_10_5.hpn" --json
 expect_grep clutter-final "$tmp/out" '"holds": true'
+# A shelf with 25 obstructions (bench/clutter_layouts_gen.py shelf 25 3): a
+# path that crossed a body whose own path crossed the first's left no order
+# of moving them, and the search spent its budget (limit after 200,000
+# expansions); paths now keep off the bodies that need theirs moved first.
+expect_code clutter-no-mutual-block 0 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_shelf_25_3.hpn" --json --timeout 60
+expect_grep clutter-no-mutual-block-final "$tmp/out" '"holds": true'
 # (Seed 9: since first-step penalties, most seeds of it reach the goal, and
 # with serialization, on by default with a world, all 20 tried do; off, this
 # one still cycles.)
