@@ -148,10 +148,15 @@ bool Suggesters::regrip(int q, int o) {
   return true;
 }
 
-std::vector<int> Suggesters::bodies_crossed(const Path2& path, int carried) const {
-  Footprint fp = s_.robot_footprint(carried);
-  std::vector<int> out, skip{carried};
-  for (const Pose2& q : geometry::densify(path, 0.02, 0.05).poses) {
+std::vector<int> Suggesters::bodies_crossed(const Path2& path, int carried, std::vector<int> skip) const {
+  // Poses 1 cm and 0.02 rad apart, the footprint 5 mm larger: a body the
+  // swept volume meets between two poses is met (a square moving 1 cm
+  // diagonally leaves slivers under 4 mm deep between its two copies).
+  constexpr double kCrossMargin = 0.005;
+  Footprint fp = s_.robot_footprint(carried, kCrossMargin);
+  std::vector<int> out;
+  skip.push_back(carried);
+  for (const Pose2& q : geometry::densify(path, 0.01, 0.02).poses) {
     for (int hit : s_.movable.collisions(fp, q, skip)) {
       out.push_back(hit);
       skip.push_back(hit);
@@ -160,7 +165,7 @@ std::vector<int> Suggesters::bodies_crossed(const Path2& path, int carried) cons
   return out;
 }
 
-std::vector<bool> Suggesters::needing(int o) {
+std::vector<bool> Suggesters::needing(int o, std::vector<int>* through) {
   // Backwards from o over "q needs p moved first": every q that needs o,
   // directly or through others.
   const size_t n = s_.bodies.size();
@@ -170,6 +175,7 @@ std::vector<bool> Suggesters::needing(int o) {
     for (int p : needs_first(q)) needed_by[static_cast<size_t>(p)].push_back(static_cast<int>(q));
   }
   std::vector<bool> out(n, false);
+  if (through) through->assign(n, -1);
   std::vector<int> stack{o};
   while (!stack.empty()) {
     int p = stack.back();
@@ -177,6 +183,7 @@ std::vector<bool> Suggesters::needing(int o) {
     for (int q : needed_by[static_cast<size_t>(p)]) {
       if (out[static_cast<size_t>(q)]) continue;
       out[static_cast<size_t>(q)] = true;
+      if (through) (*through)[static_cast<size_t>(q)] = p;
       stack.push_back(q);
     }
   }
@@ -188,7 +195,8 @@ void Suggesters::around_later_bodies(int o, geometry::MotionRequest req, Path2* 
   // at the end (in the way whatever the path), may be crossed; but not a
   // body that needs o moved first (its grasp or its path meets o, or a body
   // that needs o), which would leave each in the other's way.
-  const std::vector<bool> needs_o = needing(o);
+  std::vector<int> through;
+  const std::vector<bool> needs_o = needing(o, &through);
   std::vector<int> crossable{o};
   for (size_t q = 0; q < s_.bodies.size(); ++q) {
     if (static_cast<int>(q) == o || !s_.bodies[q].present || s_.bodies[q].held) continue;
@@ -202,17 +210,7 @@ void Suggesters::around_later_bodies(int o, geometry::MotionRequest req, Path2* 
   // this path crosses, then also those the new path crosses, and so on
   // (fewer obstacles than all the later bodies at once, so a way around
   // is found more often; each try has a quarter of the first one's budget).
-  Footprint carried = s_.robot_footprint(o);
-  auto crossed_later = [&](const Path2& p) {
-    std::vector<int> out, skip = crossable;
-    for (const Pose2& q : geometry::densify(p, 0.02, 0.05).poses) {
-      for (int hit : s_.movable.collisions(carried, q, skip)) {
-        out.push_back(hit);
-        skip.push_back(hit);
-      }
-    }
-    return out;
-  };
+  auto crossed_later = [&](const Path2& p) { return bodies_crossed(p, o, crossable); };
   std::vector<int> avoided;
   for (int round = 0; round < kAroundRounds; ++round) {
     std::vector<int> more = crossed_later(*path);
@@ -237,11 +235,19 @@ void Suggesters::around_later_bodies(int o, geometry::MotionRequest req, Path2* 
     if (needs_o[static_cast<size_t>(q)]) cycle.push_back(q);
   }
   if (cycle.empty()) return;
-  // A body that needs o only because the robot, standing to grasp it,
-  // meets o, and whose grip no path uses yet, is held from another side
-  // that meets no such body, where it has one.
+  // Along the chain by which such a body needs o (q needs p needs ... o),
+  // the first body that needs the next only because the robot, standing to
+  // grasp it, meets that one, and whose grip no path uses yet, is held from
+  // another side that does not meet it, where it has one.
   bool regripped = false;
-  for (int q : cycle) regripped = regrip(q, o) || regripped;
+  for (int x : cycle) {
+    for (int q = x; q != o && q >= 0; q = through[static_cast<size_t>(q)]) {
+      if (regrip(q, through[static_cast<size_t>(q)])) {
+        regripped = true;
+        break;
+      }
+    }
+  }
   if (regripped) {
     const std::vector<bool> still = needing(o);
     cycle.erase(

@@ -96,16 +96,19 @@ class Suggesters {
   // still crosses one of those, that body is held from another side if it
   // can be (regrip), else the path goes round those bodies alone if it can.
   void around_later_bodies(int o, geometry::MotionRequest req, Path2* path);
-  // The bodies the robot carrying `carried` meets along the path.
-  std::vector<int> bodies_crossed(const Path2& path, int carried) const;
+  // The bodies (but `skip`) the robot carrying `carried` meets along the
+  // path, or comes within 5 mm of: all those its swept volume meets.
+  std::vector<int> bodies_crossed(const Path2& path, int carried, std::vector<int> skip = {}) const;
   // The bodies to move before q, as far as is known: those the robot meets
   // standing to grasp q, and those the path planned to q (if any) crosses.
   std::vector<int> needs_first(size_t q);
   // Holds q from another side, one where the robot meets neither o nor
   // more bodies than needed, when it meets o now and no path uses q's grip.
   bool regrip(int q, int o);
-  // By body: does it need o moved first, directly or through others?
-  std::vector<bool> needing(int o);
+  // By body: does it need o moved first, directly or through others? With
+  // `through`, also the body through which each needs o (o itself if
+  // directly; -1 if not at all).
+  std::vector<bool> needing(int o, std::vector<int>* through = nullptr);
   // Is body o uncertain and down, so that there is something to look for?
   // Otherwise empty_reason_ says why not.
   bool may_look_for(int o);

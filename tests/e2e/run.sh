@@ -156,6 +156,10 @@ expect_grep clutter-final "$tmp/out" '"holds": true'
 # expansions); paths now keep off the bodies that need theirs moved first.
 expect_code clutter-no-mutual-block 0 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_shelf_25_3.hpn" --json --timeout 60
 expect_grep clutter-no-mutual-block-final "$tmp/out" '"holds": true'
+# Shelf seed 1: the same, where one path passes a body by millimetres that
+# its poses 2 cm apart missed and its swept volume meets.
+expect_code clutter-swept-crossing 0 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_shelf_25_1.hpn" --json --timeout 60
+expect_grep clutter-swept-crossing-final "$tmp/out" '"holds": true'
 # (Seed 9: since first-step penalties, most seeds of it reach the goal, and
 # with serialization, on by default with a world, all 20 tried do; off, this
 # one still cycles.)
