@@ -88,7 +88,10 @@ class EagerSearch {
         extract(id);
         return std::move(result_);
       }
-      if (out_of_budget()) return std::move(result_);
+      if (out_of_budget()) {
+        explain_unreached();
+        return std::move(result_);
+      }
       expand(id);
     }
     explain_no_plan();
@@ -344,6 +347,13 @@ class EagerSearch {
     }
     result_.cost = nodes_[id].g;
     result_.status = PlanStatus::kFound;
+  }
+
+  // A limit reached on a root the heuristic found unreachable: why, where
+  // it can say (a cycle of literals each needed for the one before).
+  void explain_unreached() {
+    if (nodes_.empty() || nodes_[0].h != kInfiniteCost) return;
+    for (auto& line : heuristic_->why_unreached(root_)) result_.explanation.push_back(std::move(line));
   }
 
   // No plan: say why, starting with the root literals nothing can achieve.

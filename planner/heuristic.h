@@ -52,6 +52,10 @@ class Heuristic {
   // After estimate(g): is `s`, regressing g's literal `lit`, the instance the
   // relaxed plan chose to achieve it (a helpful operator)?
   virtual bool helpful(Lit /*lit*/, const StepInstance& /*s*/) const { return false; }
+  // After estimate(g) was infinite: why, as lines of an explanation (none
+  // when the heuristic cannot say), e.g. the chain of literals each needed
+  // for the one before that comes back to one of them.
+  virtual std::vector<std::string> why_unreached(const Goal& /*g*/) { return {}; }
 };
 
 // A heuristic of the forward search.

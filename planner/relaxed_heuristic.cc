@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <queue>
+#include <string>
 #include <unordered_map>
 
 namespace hpn::planner {
@@ -34,6 +35,51 @@ class RelaxedHeuristic : public Heuristic {
       h = kind_ == RelaxedKind::kMax ? std::max(h, c) : h + c;
     }
     return h;
+  }
+
+  // From the first literal of g priced infinite: an achiever of it (the
+  // first made), its first precondition priced infinite, and so on, until
+  // a literal comes back or one has no achiever.
+  std::vector<std::string> why_unreached(const Goal& g) override {
+    int32_t f = -1;
+    for (size_t i = 0; i < g.size() && f < 0; ++i) {
+      auto it = index_.find(g.lits()[i]);
+      if (it != index_.end() && facts_[it->second].cost == kInfiniteCost)
+        f = static_cast<int32_t>(it->second);
+    }
+    if (f < 0) return {};
+    std::vector<uint32_t> chain;
+    std::string ending = ", which no step the candidates allow achieves";
+    constexpr size_t kLongest = 32;
+    while (f >= 0 && chain.size() < kLongest) {
+      auto seen = std::find(chain.begin(), chain.end(), static_cast<uint32_t>(f));
+      if (seen != chain.end()) {
+        ending = " again";
+        chain.push_back(static_cast<uint32_t>(f));
+        break;
+      }
+      chain.push_back(static_cast<uint32_t>(f));
+      int32_t next = -1;
+      for (const RInst& r : insts_) {
+        if (std::find(r.adds.begin(), r.adds.end(), static_cast<uint32_t>(f)) == r.adds.end()) continue;
+        for (uint32_t p : r.pres) {
+          if (facts_[p].cost == kInfiniteCost) {
+            next = static_cast<int32_t>(p);
+            break;
+          }
+        }
+        if (next >= 0) break;
+      }
+      f = next;
+    }
+    if (chain.size() == kLongest && ending != " again") ending = ", ...";
+    auto text = [&](uint32_t x) { return task_.print_lit(Lit::unpack(facts_[x].lit)); };
+    std::string s = "with the candidates the suggesters offered, no order of steps reaches " +
+                    text(chain[0]) + " even ignoring what steps undo: it needs ";
+    for (size_t i = 1; i < chain.size(); ++i) s += (i > 1 ? ", which needs " : "") + text(chain[i]);
+    if (chain.size() == 1)
+      s = "with the candidates the suggesters offered, no step achieves " + text(chain[0]);
+    return {s + (chain.size() == 1 ? "" : ending)};
   }
 
   bool helpful(Lit lit, const StepInstance& s) const override {

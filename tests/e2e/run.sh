@@ -160,6 +160,10 @@ expect_grep clutter-no-mutual-block-final "$tmp/out" '"holds": true'
 # its poses 2 cm apart missed and its swept volume meets.
 expect_code clutter-swept-crossing 0 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_shelf_25_1.hpn" --json --timeout 60
 expect_grep clutter-swept-crossing-final "$tmp/out" '"holds": true'
+# Corner seed 1 still has such a cycle: the limit's explanation names it, the
+# literals each needed for the one before until one comes back.
+expect_code clutter-cycle-named 5 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_corner_25_1.hpn" --max-expansions 1000
+expect_grep clutter-cycle-named-why "$tmp/err" '^  with the candidates the suggesters offered, no order of steps reaches Holding\(\) = target even ignoring what steps undo: it needs ClearX\(region#[0-9]+, \{target\}\) = true, which needs .* again$'
 # (Seed 9: since first-step penalties, most seeds of it reach the goal, and
 # with serialization, on by default with a world, all 20 tried do; off, this
 # one still cycles.)
