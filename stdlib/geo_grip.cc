@@ -1,6 +1,7 @@
 // How the robot holds each body, and in what order bodies are moved. One
-// grip per body, chosen from the start state and kept for the whole run (so
-// one path per body and target serves every state). The robot stands over
+// grip per body, chosen from the start state and kept once a path uses it
+// (so one path per body and target serves every state; before that, the
+// paths suggester may hold a body from another side, geo_paths.cc). The robot stands over
 // the body's centre when it can do so clear of the fixed obstacles and of
 // every other body; where neighbours crowd it, it stands beside the body
 // instead, on the side with the fewest bodies in its way (nearest the side

@@ -1,6 +1,8 @@
 // How the robot holds each body, and in what order bodies are moved
 // (geo_grip.cc says how they are chosen): functions of the scene, run once
-// when the world is built and again for a body whose believed pose moves.
+// when the world is built and again for a body whose believed pose moves;
+// grip_options also when the paths suggester holds a body from another side
+// (Suggesters::regrip, geo_paths.cc).
 #pragma once
 #include <cstddef>
 #include <vector>
