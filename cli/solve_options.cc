@@ -93,8 +93,8 @@ void add_solve_options(CLI::App& app, SolveOptions& o) {
              "on or off: prune regressed goals that no reachable state satisfies (h^2 mutexes, where the "
              "task grounds completely; default: on)");
   add_switch(app, "--eliminate", o.eliminate,
-             "on or off: drop the steps of a concrete symbolic plan the rest reaches the goal without "
-             "(default: on)");
+             "on or off: drop the steps of a concrete symbolic plan the rest reaches the goal without, "
+             "and an abstract plan's repeated or unneeded steps (default: on)");
   add_choice(app, "--direction", o.direction, planner::kDirectionNames,
              ": search back from the goal, or forward from the state over the "
              "ground task where it grounds (default: progression for PDDL, regression for .hpn problems)");

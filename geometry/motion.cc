@@ -18,6 +18,18 @@ namespace og = ompl::geometric;
 
 namespace {
 bool seeded = false;
+
+// OMPL's path as poses, its ends exactly the request's.
+Path2 poses_of(const og::PathGeometric& p, const MotionRequest& r) {
+  Path2 out;
+  for (size_t i = 0; i < p.getStateCount(); ++i) {
+    const auto* se2 = p.getState(i)->as<ob::SE2StateSpace::StateType>();
+    out.poses.push_back(Pose2{se2->getX(), se2->getY(), se2->getYaw()});
+  }
+  out.poses.front() = r.from;
+  out.poses.back() = r.to;
+  return out;
+}
 }  // namespace
 
 // OMPL draws each new generator's seed from one process-wide sequence;
@@ -95,22 +107,26 @@ std::optional<Path2> plan_motion(const MotionRequest& r) {
   ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
       ob::PlannerTerminationCondition([&] { return ++iterations > budget; }),
       ob::timedPlannerTerminationCondition(10 * r.time_limit));
-  ob::PlannerStatus status = ss.solve(ptc);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
-  og::PathGeometric path = ss.getSolutionPath();
-  og::PathSimplifier simplifier(ss.getSpaceInformation());
-  simplifier.reduceVertices(path, 0, 0, 0.33);
-  simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
-  simplifier.reduceVertices(path);
-  Path2 out;
-  for (size_t i = 0; i < path.getStateCount(); ++i) {
-    const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
-    out.poses.push_back(Pose2{se2->getX(), se2->getY(), se2->getYaw()});
+  // OMPL checks motions at its own resolution, in its own metric; a path it
+  // accepts can still graze a piece between the poses `clear` checks (1 cm,
+  // 0.02 rad), most often once shortcut round a corner. Then the path as
+  // found is tried, and else a fresh search on what is left of the budget:
+  // giving up there answered "no path" where the first search had one.
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    if (attempt > 0) ss.clear();
+    if (ss.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+    og::PathGeometric found = ss.getSolutionPath();
+    og::PathGeometric path = found;
+    og::PathSimplifier simplifier(ss.getSpaceInformation());
+    simplifier.reduceVertices(path, 0, 0, 0.33);
+    simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
+    simplifier.reduceVertices(path);
+    Path2 out = poses_of(path, r);
+    if (clear(out)) return out;
+    Path2 plain = poses_of(found, r);
+    if (clear(plain)) return plain;
   }
-  out.poses.front() = r.from;
-  out.poses.back() = r.to;
-  if (!clear(out)) return std::nullopt;
-  return out;
+  return std::nullopt;
 }
 
 }  // namespace hpn::geometry

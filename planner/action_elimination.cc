@@ -1,6 +1,10 @@
 // Plan simulation over a copy of the symbolic store, and the elimination loop.
 #include "planner/action_elimination.h"
 
+#include <algorithm>
+
+#include "planner/conflicts.h"
+
 namespace hpn::planner {
 namespace {
 
@@ -85,6 +89,78 @@ size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, con
   Instantiator inst(task, world, nullptr);
   if (!regress_step_goals(inst, goal, levels, steps, &task.state.store)) {
     *steps = std::move(original);  // cannot happen for a plan that simulates; keep what PLAN found
+    return 0;
+  }
+  return dropped;
+}
+
+namespace {
+
+// Is `steps` a plan for `goal` from the state as it is, by regression? Sets
+// each step's g_i on the way (regress_step_goals' loop, with its start).
+bool regresses(Instantiator& inst, ConflictChecker& conflicts, Task& task, World& world, const Goal& goal,
+               const Levels& levels, std::vector<PlanStep>* steps) {
+  Goal g = goal;
+  Goal pre;
+  for (size_t k = steps->size(); k-- > 0;) {
+    (*steps)[k].goal = g;
+    Lit clobbered;
+    const StepInstance& s = (*steps)[k].inst;
+    // The search regresses a step only through its target, so preimage()
+    // does not ask whether the target itself undoes a literal of g.
+    for (size_t i = 0; i < g.size(); ++i) {
+      Lit x = g.at(i);
+      if (x.atom == s.target.atom && !task.values.equal(x.value, s.target.value)) return false;
+    }
+    if (s.conditional() || !inst.preimage(s, s.target, g, levels, &pre, &clobbered)) return false;
+    if (conflicts.inconsistent(pre, nullptr, nullptr)) return false;
+    g = pre;
+  }
+  return task.holds_all(g, world);
+}
+
+}  // namespace
+
+size_t drop_unneeded_steps(Task& task, World& world, const Goal& goal, const Levels& levels,
+                           std::vector<PlanStep>* steps, std::chrono::steady_clock::time_point deadline) {
+  if (steps->size() < 2 || !task.axioms.empty()) return 0;
+  Instantiator inst(task, world, nullptr, levels.flat);
+  ConflictChecker conflicts(task, world, levels.flat);
+  std::vector<PlanStep> original = *steps;
+  // A plan the search found from a state it judged partly (literals that
+  // hold now regressed late) may not pass this test as a whole: then it is
+  // kept as it is.
+  if (!regresses(inst, conflicts, task, world, goal, levels, steps)) {
+    *steps = std::move(original);
+    return 0;
+  }
+  size_t dropped = 0;
+  for (bool again = true; again;) {
+    again = false;
+    for (size_t i = steps->size(); i-- > 0 && steps->size() > 1;) {
+      if (std::chrono::steady_clock::now() > deadline) break;
+      // Only a repeat (an earlier step has its target) or a step nothing
+      // after it needs: the search chose the rest, and the choices of the
+      // steps around them (where a body is put) assume them.
+      const PlanStep& st = (*steps)[i];
+      const auto& after = st.goal.lits();
+      bool needed = std::binary_search(after.begin(), after.end(), st.inst.target.packed());
+      bool repeat = std::any_of(steps->begin(), steps->begin() + static_cast<std::ptrdiff_t>(i),
+                                [&](const PlanStep& e) { return e.inst.target == st.inst.target; });
+      if (needed && !repeat) continue;
+      std::vector<PlanStep> trial;
+      trial.reserve(steps->size() - 1);
+      for (size_t j = 0; j < steps->size(); ++j)
+        if (j != i) trial.push_back((*steps)[j]);
+      if (!regresses(inst, conflicts, task, world, goal, levels, &trial)) continue;
+      *steps = std::move(trial);
+      ++dropped;
+      again = true;
+    }
+  }
+  // The g_i of the plan that remains (a rejected trial left its own).
+  if (!regresses(inst, conflicts, task, world, goal, levels, steps)) {
+    *steps = std::move(original);  // cannot happen: the last plan accepted passed
     return 0;
   }
   return dropped;

@@ -24,3 +24,19 @@ size_t eliminate_redundant_steps(
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 }  // namespace hpn::planner
+
+namespace hpn::planner {
+
+// Drops the steps of any plan (abstract steps too, in any world) that the
+// rest needs not, judged as PLAN judged it: the goal regressed through the
+// steps that remain (Instantiator::preimage) must meet no clobbered
+// literal and no conflict, and what it asks of the start must hold now.
+// Tried from the last step back, repeated while a pass drops one: weighted
+// search in clutter returns abstract plans that clear one swept volume
+// twice, for two steps of one body, where once serves both. Returns how
+// many steps were dropped; the g_i are those of the plan that remains.
+size_t drop_unneeded_steps(
+    Task& task, World& world, const Goal& goal, const Levels& levels, std::vector<PlanStep>* steps,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+
+}  // namespace hpn::planner

@@ -21,9 +21,13 @@ Levels PostProcessor::run(const Goal& goal, const Levels& planned, const SearchL
     concrete_ops[o] = concrete(m, used, ir::OperatorId(static_cast<uint32_t>(o)));
   if (opt_.eliminate)
     eliminate_redundant_steps(task_, world_, goal, used, concrete_ops, &p.steps, limits.deadline);
-  if (opt_.serialize && !used.flat && std::any_of(p.steps.begin(), p.steps.end(), [&](const PlanStep& st) {
-        return !concrete_ops[st.inst.op.index()];
-      }))
+  auto any_abstract = [&] {
+    return std::any_of(p.steps.begin(), p.steps.end(),
+                       [&](const PlanStep& st) { return !concrete_ops[st.inst.op.index()]; });
+  };
+  if (opt_.eliminate && any_abstract())
+    drop_unneeded_steps(task_, world_, goal, used, &p.steps, limits.deadline);
+  if (opt_.serialize && !used.flat && any_abstract())
     serialize_steps(task_, world_, goal, used, &first_penalties_, &p.steps);
   return used;
 }

@@ -220,8 +220,8 @@ TEST(Search, MemoryLimitEndsTheCall) {
   EXPECT_EQ(run_hpn(*g.task, g.world, o).status, Outcome::kLimit);
 }
 
-TEST(ActionElimination, DropsADetourAndRegressesTheGoals) {
-  const std::string dom = R"(domain d
+// A light to switch and a wall to paint by its light: the elimination tests' domain.
+const char* const kLightAndPaint = R"(domain d
 type Object
 fluent Light(): bool
 fluent Painted(): bool
@@ -232,14 +232,19 @@ operator Paint achieves Painted() {
   prim paint()
 }
 )";
-  Fixture f(dom, "problem p for d\ngoal Painted()\n");
+
+// The step of operator `op` that achieves `l`, instantiated against `g`.
+PlanStep step_for(Fixture& f, const Goal& g, uint32_t op, Lit l) {
   Instantiator inst(*f.task, f.world, nullptr);
+  PlanStep st;
+  inst.instances(ir::OperatorId(op), l, g, [&](StepInstance& s) { st.inst = s; });
+  return st;
+}
+
+TEST(ActionElimination, DropsADetourAndRegressesTheGoals) {
+  Fixture f(kLightAndPaint, "problem p for d\ngoal Painted()\n");
   Goal g = f.top();
-  auto step = [&](uint32_t op, Lit l) {
-    PlanStep st;
-    inst.instances(ir::OperatorId(op), l, g, [&](StepInstance& s) { st.inst = s; });
-    return st;
-  };
+  auto step = [&](uint32_t op, Lit l) { return step_for(f, g, op, l); };
   Lit on = lit(f, "Light", {}), off = lit(f, "Light", {}, false), painted = lit(f, "Painted", {});
   std::vector<PlanStep> plan{step(0, on), step(1, off), step(0, on), step(2, painted)};
   std::vector<bool> concrete(3, true);
@@ -260,6 +265,53 @@ operator Paint achieves Painted() {
   concrete[1] = false;
   EXPECT_EQ(eliminate_redundant_steps(*f.task, f.world, g, f.levels(), concrete, &detour), 0u);
   EXPECT_EQ(detour.size(), 4u);
+}
+
+// Regression's judge drops what the rest does not need, from the last step
+// back, and never a step whose removal leaves one whose target undoes a
+// later need: [on, paint, off, on] for "Painted and Light" loses off and an
+// on, not the last on (then off would leave the light off at the end).
+TEST(ActionElimination, DropsUnneededStepsByRegression) {
+  Fixture f(kLightAndPaint, "problem p for d\ngoal Painted() and Light()\n");
+  Goal g = f.top();
+  auto step = [&](uint32_t op, Lit l) { return step_for(f, g, op, l); };
+  Lit on = lit(f, "Light", {}), off = lit(f, "Light", {}, false), painted = lit(f, "Painted", {});
+  std::vector<PlanStep> plan{step(0, on), step(2, painted), step(1, off), step(0, on)};
+  EXPECT_EQ(drop_unneeded_steps(*f.task, f.world, g, f.levels(), &plan,
+                                std::chrono::steady_clock::now() - std::chrono::seconds(1)),
+            0u);
+  EXPECT_EQ(plan.size(), 4u);
+  EXPECT_EQ(drop_unneeded_steps(*f.task, f.world, g, f.levels(), &plan), 2u);
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_EQ(plan[0].inst.op, ir::OperatorId(0));
+  EXPECT_EQ(plan[1].inst.op, ir::OperatorId(2));
+  EXPECT_EQ(plan[1].goal, g);
+  EXPECT_EQ(plan[0].goal, Goal({on.packed()}));
+  // Not a plan from here (nothing switches the light on): left alone.
+  std::vector<PlanStep> broken{step(2, painted), step(0, on)};
+  EXPECT_EQ(drop_unneeded_steps(*f.task, f.world, g, f.levels(), &broken), 0u);
+  EXPECT_EQ(broken.size(), 2u);
+}
+
+// A step kept for its side effect (off cools) is no reason to drop the step
+// after it that undoes its target: the light must end on.
+TEST(ActionElimination, KeepsTheStepThatUndoesATarget) {
+  const std::string dom = R"(domain d
+type Object
+fluent Light(): bool
+fluent Cool(): bool
+operator SwitchOn achieves Light() { prim on() }
+operator SwitchOff achieves Light() = false {
+  effect Cool() = true
+  prim off()
+}
+)";
+  Fixture f(dom, "problem p for d\ninit Light()\ngoal Cool() and Light()\n");
+  Goal g = f.top();
+  auto step = [&](uint32_t op, Lit l) { return step_for(f, g, op, l); };
+  std::vector<PlanStep> plan{step(1, lit(f, "Light", {}, false)), step(0, lit(f, "Light", {}))};
+  EXPECT_EQ(drop_unneeded_steps(*f.task, f.world, g, f.levels(), &plan), 0u);
+  EXPECT_EQ(plan.size(), 2u);
 }
 
 TEST(Statics, TypePredicatesAndUntouchedFluents) {
