@@ -5,6 +5,7 @@
 // open-addressed table; the open lists are binary heaps of (f, h, id).
 #include <algorithm>
 #include <deque>
+#include <iterator>
 
 #include "planner/conflicts.h"
 #include "planner/mutex.h"
@@ -38,24 +39,24 @@ class Arena {
 };
 
 struct Node {
-  const uint64_t* lits;  // the goal: canonical literals, in the arena
+  // The goal, canonical literals in the arena: all of them (a snapshot), or
+  // what it drops from its parent's (n_removed) then what it adds.
+  const uint64_t* lits;
   size_t hash;
   double g;
   double h;
   const ValueId* env;  // the instance's binding, rebuilt on extraction
-  uint32_t n_lits;
+  uint32_t n_lits;     // the goal's size
+  uint32_t n_stored;   // of `lits`
+  uint32_t n_removed;  // of a delta
   uint32_t parent;
   ir::OperatorId op;
   uint32_t n_env;
+  uint8_t chain;    // deltas since the last snapshot up the parents (0: a snapshot)
   bool superseded;  // a cheaper node of the same goal replaced it
   bool expanded;    // popped from some open list already
   bool satisfied;   // the goal holds in the start state
   bool deferred;    // its literals that hold now are still to be regressed
-
-  bool same_goal(const Goal& x) const {
-    return x.hash() == hash && x.size() == n_lits && std::equal(lits, lits + n_lits, x.lits().begin());
-  }
-  void goal(Goal* out) const { out->assign_canonical(lits, n_lits, hash); }
 };
 
 constexpr uint32_t kNoParent = UINT32_MAX;
@@ -101,8 +102,43 @@ class EagerSearch {
  private:
   double f_of(double g, double h) const { return priority(limits_.search, limits_.weight, g, h); }
   // The index's questions: is node id's goal g, and the hash of node id's goal.
-  auto same_as(const Goal& g) const {
-    return [this, &g](uint32_t id) { return nodes_[id].same_goal(g); };
+  auto same_as(const Goal& g) {
+    return [this, &g](uint32_t id) {
+      const Node& n = nodes_[id];
+      if (g.hash() != n.hash || g.size() != n.n_lits) return false;
+      if (n.chain == 0) return std::equal(n.lits, n.lits + n.n_lits, g.lits().begin());
+      goal_of(id, &probe_);
+      return probe_.lits() == g.lits();
+    };
+  }
+  // Node id's goal, rebuilt from the snapshot up its parents through the
+  // deltas down to it: in clutter a subgoal keeps 350 literals, and its
+  // successors a million goals that each differ from their parent's in a
+  // few (2.7 GB of goals stored whole, at 7,400 expansions).
+  void goal_of(uint32_t id, Goal* out) {
+    chain_.clear();
+    uint32_t k = id;
+    for (; nodes_[k].chain != 0; k = nodes_[k].parent) chain_.push_back(k);
+    rebuilt_.assign(nodes_[k].lits, nodes_[k].lits + nodes_[k].n_stored);
+    for (size_t c = chain_.size(); c-- > 0;) {
+      const Node& n = nodes_[chain_[c]];
+      const uint64_t* removed = n.lits;
+      const uint64_t* added = n.lits + n.n_removed;
+      merged_.clear();
+      // What the parent keeps (it has every removed literal), merged with what is added.
+      size_t r = 0, a = 0, n_added = n.n_stored - n.n_removed;
+      for (uint64_t x : rebuilt_) {
+        if (r < n.n_removed && removed[r] == x) {
+          ++r;
+          continue;
+        }
+        while (a < n_added && added[a] < x) merged_.push_back(added[a++]);
+        merged_.push_back(x);
+      }
+      while (a < n_added) merged_.push_back(added[a++]);
+      rebuilt_.swap(merged_);
+    }
+    out->assign_canonical(rebuilt_.data(), rebuilt_.size(), nodes_[id].hash);
   }
   auto rehash() const {
     return [this](uint32_t id) { return nodes_[id].hash; };
@@ -111,12 +147,35 @@ class EagerSearch {
   // Every estimate is 0 on a goal that holds, so only those are checked.
   bool satisfied(const Goal& g, double h) { return h == 0 && task_.holds_all(g, world_); }
 
+  // `from`: the parent's goal (null for the root). A goal is stored as its
+  // difference from the parent's where that is small, else whole, and whole
+  // at least every kChain generations, so rebuilding one is a few merges.
   uint32_t add_node(const Goal& goal, double g, double h, bool sat, uint32_t parent, ir::OperatorId op,
-                    const std::vector<ValueId>& env) {
+                    const std::vector<ValueId>& env, const Goal* from) {
     uint32_t id = static_cast<uint32_t>(nodes_.size());
-    nodes_.push_back(Node{goal_arena_.copy(goal.lits().data(), goal.size()), goal.hash(), g, h,
-                          env_arena_.copy(env.data(), env.size()), static_cast<uint32_t>(goal.size()), parent,
-                          op, static_cast<uint32_t>(env.size()), false, false, sat, false});
+    uint8_t chain = 0;
+    const uint64_t* lits = nullptr;
+    uint32_t n_stored = static_cast<uint32_t>(goal.size()), n_removed = 0;
+    if (from && nodes_[parent].chain + 1 < kChain) {
+      delta_.clear();
+      const auto& a = from->lits();
+      const auto& b = goal.lits();
+      std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(delta_));
+      n_removed = static_cast<uint32_t>(delta_.size());
+      std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(delta_));
+      if (2 * delta_.size() < goal.size()) {
+        chain = static_cast<uint8_t>(nodes_[parent].chain + 1);
+        n_stored = static_cast<uint32_t>(delta_.size());
+        lits = goal_arena_.copy(delta_.data(), delta_.size());
+      }
+    }
+    if (chain == 0) {
+      n_removed = 0;
+      lits = goal_arena_.copy(goal.lits().data(), goal.size());
+    }
+    nodes_.push_back(Node{lits, goal.hash(), g, h, env_arena_.copy(env.data(), env.size()),
+                          static_cast<uint32_t>(goal.size()), n_stored, n_removed, parent, op,
+                          static_cast<uint32_t>(env.size()), chain, false, false, sat, false});
     return id;
   }
 
@@ -137,7 +196,7 @@ class EagerSearch {
       return false;
     }
     double h = heuristic_->estimate(root_);
-    uint32_t id = add_node(root_, 0, h, satisfied(root_, h), kNoParent, {}, {});
+    uint32_t id = add_node(root_, 0, h, satisfied(root_, h), kNoParent, {}, {}, nullptr);
     best_.fill(best_.slot(root_.hash(), same_as(root_)), root_.hash(), id, rehash());
     push(id, false);
     return true;
@@ -179,7 +238,7 @@ class EagerSearch {
   // expansion, nearly all of them achieving what already held.
   void expand(uint32_t id) {
     if (!expanding_held_) ++result_.expansions;  // a node counts once
-    nodes_[id].goal(&current_);
+    goal_of(id, &current_);
     if (limits_.dead_ends && !expanding_held_ && dead_end(current_)) {
       ++dead_ends_;
       return;
@@ -288,7 +347,7 @@ class EagerSearch {
       old.superseded = true;
       double h = old.h;
       bool sat = old.satisfied;
-      nid = add_node(pre_, ng, h, sat, parent, op, s.env);
+      nid = add_node(pre_, ng, h, sat, parent, op, s.env, &g);
       slot.id = nid;
     } else {
       // Only conflicts with a literal new to the preimage can be violated:
@@ -312,7 +371,7 @@ class EagerSearch {
       double h = heuristic_->estimate(pre_);
       bool sat = satisfied(pre_, h);
       if (sat) ng += first_penalty(s);
-      nid = add_node(pre_, ng, h, sat, parent, op, s.env);
+      nid = add_node(pre_, ng, h, sat, parent, op, s.env, &g);
       best_.fill(slot, pre_.hash(), nid, rehash());
     }
     ++result_.generated;
@@ -329,7 +388,7 @@ class EagerSearch {
     for (uint32_t n = id; nodes_[n].parent != kNoParent; n = nodes_[n].parent) {
       const Node& child = nodes_[n];
       Goal parent_goal;
-      nodes_[child.parent].goal(&parent_goal);
+      goal_of(child.parent, &parent_goal);
       PlanStep step;
       std::vector<ValueId> env(child.env, child.env + child.n_env);
       if (!inst_.rebuild(child.op, env, parent_goal, &step.inst)) {
@@ -421,7 +480,11 @@ class EagerSearch {
   Goal current_;                 // the goal being expanded
   bool expanding_held_ = false;  // its half of literals holding now (expand)
   Goal pre_;                     // scratch: a candidate preimage
-  std::vector<uint64_t> fresh_;  // scratch: its literals new from the operator
+  static constexpr uint8_t kChain = 8;
+  Goal probe_;                                      // scratch: same_as's rebuilt goal
+  std::vector<uint32_t> chain_;                     // scratch: goal_of's nodes up to a snapshot
+  std::vector<uint64_t> rebuilt_, merged_, delta_;  // scratch: goal_of's and add_node's literals
+  std::vector<uint64_t> fresh_;                     // scratch: its literals new from the operator
 };
 
 }  // namespace
