@@ -114,13 +114,11 @@ std::vector<int> Suggesters::needs_first(size_t q) {
   std::vector<int> out =
       s_.movable.collisions(s_.robot_footprint(-1, kPlanningMargin),
                             s_.grasp_pose(static_cast<int>(q), b.pose), {static_cast<int>(q)});
-  auto fp = s_.footprint_index.find(std::make_tuple(static_cast<int>(q), b.pose.x, b.pose.y, b.pose.theta));
-  if (fp == s_.footprint_index.end()) return out;
-  auto known = s_.path_index.find({static_cast<int>(q), fp->second});
-  if (known == s_.path_index.end()) return out;
-  auto& [version, crossed] = crossed_[known->second];
+  const uint32_t* known = s_.known_path_handle(q);
+  if (!known) return out;
+  auto& [version, crossed] = crossed_[*known];
   if (version != s_.version + 1) {
-    crossed = bodies_crossed(s_.paths[known->second].path, static_cast<int>(q));
+    crossed = bodies_crossed(s_.paths[*known].path, static_cast<int>(q));
     version = s_.version + 1;
   }
   for (int c : crossed) {

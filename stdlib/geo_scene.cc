@@ -99,11 +99,16 @@ std::string Scene::region_label(uint32_t region) {
 }
 
 const Path2* Scene::known_path_to(size_t q) const {
+  const uint32_t* handle = known_path_handle(q);
+  return handle ? &paths[*handle].path : nullptr;
+}
+
+const uint32_t* Scene::known_path_handle(size_t q) const {
   const Pose2& at = bodies[q].pose;
   auto fp = footprint_index.find(std::make_tuple(static_cast<int>(q), at.x, at.y, at.theta));
   if (fp == footprint_index.end()) return nullptr;
   auto known = path_index.find({static_cast<int>(q), fp->second});
-  return known == path_index.end() ? nullptr : &paths[known->second].path;
+  return known == path_index.end() ? nullptr : &known->second;
 }
 
 bool Scene::in_region_at(int o, const Pose2& pose, uint32_t region) const {

@@ -125,6 +125,8 @@ struct Scene {
   // none yet): the way it will be taken, which the route to it only
   // approximates.
   const Path2* known_path_to(size_t q) const;
+  // The handle of that path in `paths` (null: none yet).
+  const uint32_t* known_path_handle(size_t q) const;
 
   Region footprint_region(int object) const;  // current footprint (empty while held)
   Polygon2 oriented_shape(int o) const;       // the body's shape at its orientation, around the origin
