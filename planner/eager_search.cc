@@ -93,6 +93,12 @@ class EagerSearch {
         explain_unreached();
         return std::move(result_);
       }
+      if (limits_.unreachable_expansions > 0 && nodes_[0].h == kInfiniteCost &&
+          result_.expansions >= limits_.unreachable_expansions) {
+        result_.status = PlanStatus::kExpansionLimit;
+        result_.root_unreachable = true;  // the caller searches again (hpn_plan.cc)
+        return std::move(result_);
+      }
       expand(id);
     }
     explain_no_plan();

@@ -28,7 +28,22 @@ PlanResult FramePlanner::search(const Goal& goal, const Levels& levels, const Se
     if (until <= spent && (ran || i < stages.size())) continue;
     bool last = until >= limits.max_expansions;
     stage.max_expansions = share = std::min(until, limits.max_expansions) - spent;
+    // With a relaxed heuristic in a geometric world, a root it finds
+    // unreachable (bodies each in another's way, over the candidates given)
+    // stops the search early, and the world is asked for other candidates;
+    // without any, the search runs on its whole share as before.
+    if (world_.geometric() && stage.heuristic != HeuristicKind::kGoalCount)
+      stage.unreachable_expansions = kUnreachableExpansions;
     fold_stage(&total, planner::plan(task_, world_, goal, levels, stage));
+    for (int round = 0; total.root_unreachable; ++round) {
+      SearchLimits again = stage;
+      again.max_expansions = share - (total.expansions - spent);
+      if (round >= kAlternativeRounds || !world_.offer_alternatives()) again.unreachable_expansions = 0;
+      fold_stage(&total, planner::plan(task_, world_, goal, levels, again));
+      for (auto& line : total.explanation) {  // the stage's share, not what was left of it
+        if (line == expansion_limit_text(again.max_expansions)) line = expansion_limit_text(share);
+      }
+    }
     ran = true;
     spent = total.expansions;
     if (total.status != PlanStatus::kExpansionLimit || last) break;

@@ -29,6 +29,11 @@ class FramePlanner {
   // (a large geometric problem), the frame plans at its own level as before.
   static constexpr uint64_t kCycleFlatExpansions = 20000;
   static constexpr uint64_t kCycleFlatWorldCalls = 200;
+  // A search whose root the relaxed heuristic finds unreachable stops after
+  // this many expansions to ask the world for other candidates
+  // (World::offer_alternatives), at most this many times.
+  static constexpr uint64_t kUnreachableExpansions = 100;
+  static constexpr int kAlternativeRounds = 8;
 
  private:
   Task& task_;

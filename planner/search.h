@@ -116,6 +116,9 @@ struct SearchLimits : SearchConfig {
   // much more where it would be the plan's first step (the node whose
   // preimage holds now), so a replan tries another order before it.
   const Penalties* first_penalties = nullptr;
+  // Where the relaxed heuristic finds the root unreachable, stop after
+  // this many expansions with PlanResult::root_unreachable (0: never).
+  uint64_t unreachable_expansions = 0;
 };
 
 inline constexpr double kImproveWeight = 1.5;
@@ -141,6 +144,8 @@ struct PlanResult {
   // confirms the answer by a search without it.
   bool exhaustive = false;
   bool judged = false;
+  // Stopped at SearchLimits::unreachable_expansions, the root unreachable.
+  bool root_unreachable = false;
   std::vector<std::string> prunings;
 };
 

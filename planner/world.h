@@ -120,6 +120,11 @@ class World {
   // crosses only bodies earlier in it, where it can), from 0; -1 for a
   // value that is no body, and in a world without such an order.
   virtual int move_order(ValueId) const { return -1; }
+  // The candidates the suggesters gave admit no plan even relaxed (a cycle
+  // of bodies each in another's way): give others, where the world can,
+  // for the calls made from now on (version() changes with them, so the
+  // memo forgets the old answers). False when it has none to give.
+  virtual bool offer_alternatives() { return false; }
 };
 
 }  // namespace hpn::planner

@@ -127,6 +127,47 @@ std::vector<int> Suggesters::needs_first(size_t q) {
   return out;
 }
 
+bool Suggesters::break_cycles() {
+  bool any = false;
+  for (size_t q = 0; q < s_.bodies.size(); ++q) {
+    const Body& b = s_.bodies[q];
+    uint32_t* handle = s_.known_path_handle(q);
+    if (!b.present || b.held || !handle) continue;
+    // q's path crosses a body that needs q moved first: round every body
+    // that does, else round that one alone.
+    const std::vector<bool> needs_q = needing(static_cast<int>(q));
+    std::vector<int> cycle;
+    for (int p : bodies_crossed(s_.paths[*handle].path, static_cast<int>(q)))
+      if (needs_q[static_cast<size_t>(p)]) cycle.push_back(p);
+    if (cycle.empty()) continue;
+    geometry::MotionRequest req;
+    req.bounds = s_.layout.bounds;
+    req.footprint = s_.robot_footprint(static_cast<int>(q), kPlanningMargin);
+    req.from = s_.layout.home;
+    req.to = s_.grasp_pose(static_cast<int>(q), b.pose);
+    req.time_limit = 0.2;
+    std::optional<Path2> round;
+    for (bool all : {true, false}) {
+      std::vector<int> crossed_freely;
+      for (size_t k = 0; k < s_.bodies.size(); ++k) {
+        const bool avoid = all ? needs_q[k] : static_cast<int>(k) == cycle.front();
+        if (!avoid) crossed_freely.push_back(static_cast<int>(k));
+      }
+      req.avoid = {{&s_.layout.fixed, {}}, {&s_.movable, crossed_freely}};
+      round = geometry::plan_motion(req);
+      if (round) break;
+    }
+    if (!round) continue;
+    PathRec rec;
+    rec.path = std::move(*round);
+    rec.object = static_cast<int>(q);
+    s_.paths.push_back(std::move(rec));
+    *handle = static_cast<uint32_t>(s_.paths.size() - 1);
+    any = true;
+  }
+  return any;
+}
+
 bool Suggesters::regrip(int q, int o) {
   for (const auto& [key, handle] : s_.path_index) {
     if (key.first == q) return false;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace hpn::stdlib {
 
@@ -109,6 +110,10 @@ const uint32_t* Scene::known_path_handle(size_t q) const {
   if (fp == footprint_index.end()) return nullptr;
   auto known = path_index.find({static_cast<int>(q), fp->second});
   return known == path_index.end() ? nullptr : &known->second;
+}
+
+uint32_t* Scene::known_path_handle(size_t q) {
+  return const_cast<uint32_t*>(std::as_const(*this).known_path_handle(q));
 }
 
 bool Scene::in_region_at(int o, const Pose2& pose, uint32_t region) const {

@@ -94,6 +94,9 @@ struct Scene {
   planner::Task& task;
   Layout layout;
   uint64_t version = 0;
+  // Bumped when a suggester's answers change within a version (paths planned
+  // again, World::offer_alternatives): the planner's memo is keyed by both.
+  uint64_t memo_epoch = 0;
   std::vector<Body> bodies, initial;
   int held = -1;
   geometry::CollisionScene movable;  // the bodies that are down
@@ -127,6 +130,7 @@ struct Scene {
   const Path2* known_path_to(size_t q) const;
   // The handle of that path in `paths` (null: none yet).
   const uint32_t* known_path_handle(size_t q) const;
+  uint32_t* known_path_handle(size_t q);
 
   Region footprint_region(int object) const;  // current footprint (empty while held)
   Polygon2 oriented_shape(int o) const;       // the body's shape at its orientation, around the origin

@@ -42,6 +42,11 @@ class Suggesters {
   // clears it first; the world says why for the arguments it refuses.
   const std::string& empty_reason() const { return empty_reason_; }
   void set_empty_reason(std::string why) { empty_reason_ = std::move(why); }
+  // For each body q whose path, planned so far, crosses a body p that needs
+  // q moved first (p's grasp or p's path meets q: each in the other's way),
+  // plans q's path again round p alone and hands that one out from now on.
+  // True if one was (World::offer_alternatives).
+  bool break_cycles();
 
   // Grid points of `free`, spread apart, where the robot carrying a body
   // fits standing at its grip, nearest `near` first (then by position, for

@@ -180,6 +180,12 @@ void GeometricWorld::check_start(std::vector<WorldIssue>* issues) {
   }
 }
 
+bool GeometricWorld::offer_alternatives() {
+  if (!suggesters_.break_cycles()) return false;
+  ++scene_.memo_epoch;
+  return true;
+}
+
 int GeometricWorld::move_order(ValueId v) const {
   int o = scene_.object_of(v);
   if (o < 0 || o >= static_cast<int>(scene_.bodies.size()) || !scene_.bodies[o].present) return -1;

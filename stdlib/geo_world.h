@@ -40,7 +40,7 @@ class GeometricWorld : public planner::World {
                                                 const WorldOptions& options, std::vector<WorldIssue>* issues);
 
   bool geometric() const override { return true; }
-  uint64_t version() const override { return scene_.version; }
+  uint64_t version() const override { return scene_.version | (scene_.memo_epoch << 40); }
   ValueId test(ir::BuiltinId test, const std::vector<ValueId>& args) override;
   planner::CallResult call(ir::BuiltinId fn, const std::vector<ValueId>& args) override;
   planner::ExecResult execute(const planner::StepInstance& step) override;
@@ -51,6 +51,7 @@ class GeometricWorld : public planner::World {
   ValueId test_true(ir::BuiltinId test, const std::vector<ValueId>& args) override;
   double believed(ir::BuiltinId test, const std::vector<ValueId>& args) override;
   int move_order(ValueId v) const override;
+  bool offer_alternatives() override;
 
   // The parts, for drawing, exporting and tests.
   const Scene& scene() const { return scene_; }

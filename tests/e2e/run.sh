@@ -164,6 +164,10 @@ expect_grep clutter-swept-crossing-final "$tmp/out" '"holds": true'
 # literals each needed for the one before until one comes back.
 expect_code clutter-cycle-named 5 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_corner_25_1.hpn" --max-expansions 1000
 expect_grep clutter-cycle-named-why "$tmp/err" '^  with the candidates the suggesters offered, no order of steps reaches Holding\(\) = target even ignoring what steps undo: it needs ClearX\(region#[0-9]+, \{target\}\) = true, which needs .* again$'
+# Before that the search stopped early, 100 expansions at a time, to ask the
+# world for other paths (World::offer_alternatives, which re-plans the paths
+# of bodies each in another's way): the limit named is still the call's own.
+expect_grep clutter-cycle-named-limit "$tmp/err" ': the expansion limit of 1000 was reached$'
 # (Seed 9: since first-step penalties, most seeds of it reach the goal, and
 # with serialization, on by default with a world, all 20 tried do; off, this
 # one still cycles.)
