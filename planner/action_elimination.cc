@@ -97,33 +97,33 @@ size_t eliminate_redundant_steps(Task& task, World& world, const Goal& goal, con
 namespace {
 
 // Is `steps` a plan for `goal` from the state as it is, by regression? Sets
-// each step's g_i on the way (regress_step_goals' loop, with its start).
+// each step's g_i on the way. Beyond regress_step_goals: no g_i may give
+// its step's target atom another value (the search regresses a step only
+// through its target, so preimage() does not ask that), none may be
+// inconsistent, and what the first step needs must hold now.
 bool regresses(Instantiator& inst, ConflictChecker& conflicts, Task& task, World& world, const Goal& goal,
                const Levels& levels, std::vector<PlanStep>* steps) {
-  Goal g = goal;
-  Goal pre;
-  for (size_t k = steps->size(); k-- > 0;) {
-    (*steps)[k].goal = g;
-    Lit clobbered;
-    const StepInstance& s = (*steps)[k].inst;
-    // The search regresses a step only through its target, so preimage()
-    // does not ask whether the target itself undoes a literal of g.
-    for (size_t i = 0; i < g.size(); ++i) {
-      Lit x = g.at(i);
-      if (x.atom == s.target.atom && !task.values.equal(x.value, s.target.value)) return false;
+  Goal start;
+  if (!regress_step_goals(inst, goal, levels, steps, nullptr, &start)) return false;
+  for (const PlanStep& st : *steps) {
+    for (size_t i = 0; i < st.goal.size(); ++i) {
+      Lit x = st.goal.at(i);
+      if (x.atom == st.inst.target.atom && !task.values.equal(x.value, st.inst.target.value)) return false;
     }
-    if (s.conditional() || !inst.preimage(s, s.target, g, levels, &pre, &clobbered)) return false;
-    if (conflicts.inconsistent(pre, nullptr, nullptr)) return false;
-    g = pre;
+    if (conflicts.inconsistent(st.goal, nullptr, nullptr)) return false;
   }
-  return task.holds_all(g, world);
+  return !conflicts.inconsistent(start, nullptr, nullptr) && task.holds_all(start, world);
 }
 
 }  // namespace
 
 size_t drop_unneeded_steps(Task& task, World& world, const Goal& goal, const Levels& levels,
                            std::vector<PlanStep>* steps, std::chrono::steady_clock::time_point deadline) {
-  if (steps->size() < 2 || !task.axioms.empty()) return 0;
+  // Conditional steps are regressed through what they do on the way, which
+  // each trial would simulate anew: such plans are kept as they are.
+  if (steps->size() < 2 || !task.axioms.empty() ||
+      std::any_of(steps->begin(), steps->end(), [](const PlanStep& st) { return st.inst.conditional(); }))
+    return 0;
   Instantiator inst(task, world, nullptr, levels.flat);
   ConflictChecker conflicts(task, world, levels.flat);
   std::vector<PlanStep> original = *steps;

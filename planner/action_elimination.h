@@ -23,10 +23,6 @@ size_t eliminate_redundant_steps(
     std::vector<PlanStep>* steps,
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
-}  // namespace hpn::planner
-
-namespace hpn::planner {
-
 // Drops the steps of any plan (abstract steps too, in any world) that the
 // rest needs not, judged as PLAN judged it: the goal regressed through the
 // steps that remain (Instantiator::preimage) must meet no clobbered

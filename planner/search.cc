@@ -50,7 +50,7 @@ Goal explained(const Axioms& axioms, const Goal& g, const Store& s) {
 }  // namespace
 
 bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& levels,
-                        std::vector<PlanStep>* steps, const Store* start) {
+                        std::vector<PlanStep>* steps, const Store* start, Goal* before_first) {
   // Steps with conditional effects are regressed through what they do in
   // the states the plan passes, simulated from `start`; derived literals
   // through what makes them hold there.
@@ -79,6 +79,7 @@ bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& leve
     }
     g = pre;
   }
+  if (before_first) *before_first = std::move(g);
   return true;
 }
 

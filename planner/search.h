@@ -174,9 +174,10 @@ bool progression_plan(Task& task, World& world, const Goal& root, const Levels& 
 // step clobbers what a later one needs: then `steps` is no plan for `goal`.
 // With `start` (the state the plan starts in), steps with conditional
 // effects are regressed through what they do on the way
-// (Instantiator::preimage_in).
+// (Instantiator::preimage_in). With `before`, also what must hold before the
+// first step.
 bool regress_step_goals(Instantiator& inst, const Goal& goal, const Levels& levels,
-                        std::vector<PlanStep>* steps, const Store* start = nullptr);
+                        std::vector<PlanStep>* steps, const Store* start = nullptr, Goal* before = nullptr);
 
 // Whether a budget of `limits` is spent after `expansions` and `world_calls`
 // missed built-in calls; if so, says which in r's status and explanation.
