@@ -50,6 +50,25 @@ TEST(Types, ConvexSeparation) {
   EXPECT_NEAR(convex_separation(a, tri), 1, 1e-12);  // the best axis is an edge normal of the square
 }
 
+TEST(Types, RoundedInflationKeepsOffCornersByTheMargin) {
+  // A square 1.2 margins from a corner along its diagonal: the mitred
+  // offset (1.41 margins out there) meets it, the rounded one does not;
+  // along an edge both move out by the margin.
+  const double m = 0.01, d = 1.2 * m / std::sqrt(2.0);
+  Polygon2 a = box(0, 0, 1, 1);
+  Polygon2 beyond_corner = box(1 + d, 1 + d, 2, 2);
+  EXPECT_LT(convex_separation(inflate_convex(a, m), beyond_corner), 0);
+  Polygon2 r = inflate_rounded(a, m);
+  EXPECT_GT(convex_separation(r, beyond_corner), 0);
+  EXPECT_NEAR(convex_separation(r, box(1 + m, 0.2, 2, 0.8)), 0, 1e-12);
+  for (const Vec2& v : r.pts) {
+    // Every vertex lies on the true offset: the margin from the square.
+    const Vec2 nearest(std::clamp(v.x(), 0.0, 1.0), std::clamp(v.y(), 0.0, 1.0));
+    EXPECT_NEAR((v - nearest).norm(), m, 1e-12);
+  }
+  EXPECT_EQ(r.pts.size(), 12u);
+}
+
 TEST(Region, BooleansAndContainment) {
   Region a = Region::from_polygon(box(0, 0, 2, 2));
   Region b = Region::from_polygon(box(1, 1, 3, 3));

@@ -147,23 +147,52 @@ std::vector<Polygon2> triangulate(const Polygon2& poly) {
   return out;
 }
 
-Polygon2 inflate_convex(const Polygon2& poly, double margin) {
-  Polygon2 p = normalised(poly);
-  size_t n = p.pts.size();
-  if (n < 3 || margin <= 0) return p;
-  Polygon2 out;
+namespace {
+// Each vertex of a convex polygon (counter-clockwise) with the outward unit
+// normals of the edges before and after it, for the offsets below.
+struct Corner {
+  Vec2 at, n1, n2;
+};
+std::vector<Corner> corners_of(const Polygon2& p) {
+  const size_t n = p.pts.size();
+  std::vector<Corner> out;
   for (size_t i = 0; i < n; ++i) {
-    // Offset the two edges meeting at vertex i and intersect them.
     const Vec2& a = p.pts[(i + n - 1) % n];
     const Vec2& b = p.pts[i];
     const Vec2& c = p.pts[(i + 1) % n];
     Vec2 d1 = (b - a).normalized(), d2 = (c - b).normalized();
-    Vec2 n1(d1.y(), -d1.x()), n2(d2.y(), -d2.x());  // outward for counter-clockwise
-    Vec2 bis = n1 + n2;
-    double k = 1 + n1.dot(n2);
-    out.pts.push_back(k > 1e-9 ? Vec2(b + bis * (margin / k)) : Vec2(b + n1 * margin));
+    out.push_back({b, Vec2(d1.y(), -d1.x()), Vec2(d2.y(), -d2.x())});
   }
   return out;
+}
+}  // namespace
+
+Polygon2 inflate_convex(const Polygon2& poly, double margin) {
+  Polygon2 p = normalised(poly);
+  if (p.pts.size() < 3 || margin <= 0) return p;
+  Polygon2 out;
+  for (const Corner& c : corners_of(p)) {
+    // Offset the two edges meeting at the vertex and intersect them.
+    Vec2 bis = c.n1 + c.n2;
+    double k = 1 + c.n1.dot(c.n2);
+    out.pts.push_back(k > 1e-9 ? Vec2(c.at + bis * (margin / k)) : Vec2(c.at + c.n1 * margin));
+  }
+  return out;
+}
+
+Polygon2 inflate_rounded(const Polygon2& poly, double margin) {
+  Polygon2 p = normalised(poly);
+  if (p.pts.size() < 3 || margin <= 0) return p;
+  std::vector<Vec2> pts;
+  for (const Corner& c : corners_of(p)) {
+    // Both edges' offsets end at the vertex moved out along their normals;
+    // between them, the point of the arc on the bisector.
+    Vec2 mid = c.n1 + c.n2;
+    pts.push_back(c.at + c.n1 * margin);
+    if (mid.norm() > 1e-9) pts.push_back(c.at + mid.normalized() * margin);
+    pts.push_back(c.at + c.n2 * margin);
+  }
+  return convex_hull(std::move(pts));
 }
 
 Polygon2 convex_hull(std::vector<Vec2> pts) {

@@ -46,6 +46,11 @@ Polygon2 rectangle(const Box2& b);
 std::vector<Polygon2> triangulate(const Polygon2& p);
 // The convex polygon grown outwards by `margin` (each edge moved out).
 Polygon2 inflate_convex(const Polygon2& p, double margin);
+// The same with each corner cut round by two chords of the arc of radius
+// `margin` about it (at a right angle, within 0.08 margin of the true
+// offset), where inflate_convex reaches 1.4 margin out from a right angle:
+// shapes `margin` apart across a corner then do not meet.
+Polygon2 inflate_rounded(const Polygon2& p, double margin);
 // The convex hull of a set of points (counter-clockwise).
 Polygon2 convex_hull(std::vector<Vec2> pts);
 // Convex pieces: the polygon itself when convex, else its triangles.

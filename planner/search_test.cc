@@ -84,6 +84,29 @@ TEST(Heuristic, ValuesOnSussman) {
   }
 }
 
+// Each of P and Q needs the other first: h_add prices P infinite, and the
+// explanation follows the chain of needs until P comes back.
+TEST(Heuristic, AnUnreachableGoalNamesTheCycleOfNeeds) {
+  const std::string domain =
+      "domain cyc\nfluent P(): bool\nfluent Q(): bool\nfluent R(): bool\n"
+      "operator MakeP achieves P() = true { pre 0: Q() = true\n cost 1 }\n"
+      "operator MakeQ achieves Q() = true { pre 0: P() = true\n cost 1 }\n"
+      "operator MakeR achieves R() = true { pre 0: Q() = true\n cost 1 }\n";
+  Fixture f(domain, "problem c for cyc\ninit P() = false, Q() = false, R() = false\ngoal R() = true\n");
+  Levels levels = f.levels();
+  Instantiator inst(*f.task, f.world, nullptr);
+  InstanceCache cache(*f.task, inst);
+  Goal g = f.top();
+  auto h = make_heuristic(HeuristicKind::kHadd, *f.task, f.world, levels, g, cache);
+  EXPECT_EQ(h->estimate(g), kInfiniteCost);
+  const std::vector<std::string> why = h->why_unreached(g);
+  ASSERT_EQ(why.size(), 1u);
+  EXPECT_EQ(
+      why[0],
+      "with the candidates the suggesters offered, no order of steps reaches R() = true even ignoring what "
+      "steps undo: it needs Q() = true, which needs P() = true, which needs Q() = true again");
+}
+
 TEST(Heuristic, SideEffectsAchieve) {
   // Sealed is set only as a side effect of Pack: the relaxed plan must find it.
   const std::string dom = R"(domain d

@@ -70,4 +70,39 @@ std::vector<std::vector<size_t>> path_blockers(const Scene& s) {
   return out;
 }
 
+DiscRoom::DiscRoom(const Scene& s) : s_(s), disc_(inscribed_disc(s.layout.robot_shape)) {
+  for (Vec2& v : disc_.pts) v *= 0.9;
+  if (!disc_.pts.empty()) room_ = disc_room(s.layout, disc_);
+}
+
+void DiscRoom::update(const std::vector<bool>& standing) {
+  if (disc_.pts.empty()) return;
+  std::vector<Polygon2> grown;
+  for (size_t p = 0; p < s_.bodies.size(); ++p) {
+    if (!standing[p]) continue;
+    for (Polygon2& g : grown_by_disc(s_.body_shape_at(p), disc_)) grown.push_back(std::move(g));
+  }
+  free_ = grown.empty() ? room_ : room_.subtract(Region::from_polygons(grown));
+  home_part_ = component_of(free_, s_.layout.home.position());
+}
+
+bool DiscRoom::reaches(const Vec2& at, size_t q) const {
+  if (disc_.pts.empty() || home_part_ < 0) return true;
+  const int part = component_of(free_, at);
+  if (part >= 0) return part == home_part_;
+  for (const Polygon2& g : grown_by_disc(s_.body_shape_at(q), disc_)) {
+    Vec2 c(0, 0);
+    for (const Vec2& v : g.pts) c += v / static_cast<double>(g.pts.size());
+    for (size_t i = 0; i < g.pts.size(); ++i) {
+      const Vec2& a = g.pts[i];
+      const Vec2& b = g.pts[(i + 1) % g.pts.size()];
+      for (const Vec2& v : {a, Vec2((a + b) / 2)}) {
+        if ((v - c).norm() > 0 && component_of(free_, v + (v - c).normalized() * 2e-3) == home_part_)
+          return true;
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace hpn::stdlib

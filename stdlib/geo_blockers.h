@@ -32,4 +32,28 @@ std::vector<Polygon2> grown_by_disc(const Polygon2& shape, const Polygon2& disc)
 // no component).
 int component_of(const Region& free, const Vec2& q);
 
+// The room of the robot's inscribed disc, shrunk by a tenth, past the fixed
+// obstacles and some of the bodies (update), and whether home's part of it
+// reaches where the robot would stand to grasp a body: a relaxation, false
+// only when no path there can exist past those bodies. Shrunk because the
+// robot standing beside a body touches it, which would put the grasp pose
+// on the edge of that body grown by the whole disc.
+class DiscRoom {
+ public:
+  explicit DiscRoom(const Scene& s);
+  // The bodies standing: those marked, where they are now.
+  void update(const std::vector<bool>& standing);
+  // Does home's part reach `at`, the robot's reference point grasping body
+  // q? Where `at` lies in no part (the robot stands over q, or touches a
+  // body), whether it reaches q's edge: points 2 mm outside the corners and
+  // edge midpoints of q grown by the disc. True when there is no disc.
+  bool reaches(const Vec2& at, size_t q) const;
+
+ private:
+  const Scene& s_;
+  Polygon2 disc_;
+  Region room_, free_;
+  int home_part_ = -1;
+};
+
 }  // namespace hpn::stdlib

@@ -13,10 +13,6 @@
 
 namespace hpn::stdlib {
 
-namespace {
-constexpr int kAroundRounds = 4;  // suggest_paths' tries around later bodies
-}  // namespace
-
 std::vector<uint32_t> Suggesters::suggest_paths(int o, uint32_t to) {
   uint32_t target_region = to;
   // A look for o (a region suggest_looks made) stands back from where it
@@ -188,13 +184,13 @@ bool Suggesters::regrip(int q, int o) {
 }
 
 std::vector<int> Suggesters::bodies_crossed(const Path2& path, int carried, std::vector<int> skip) const {
-  // Poses 1 cm and 0.02 rad apart, the footprint 5 mm larger: a body the
-  // swept volume meets between two poses is met (a square moving 1 cm
-  // diagonally leaves slivers under 4 mm deep between its two copies).
-  constexpr double kCrossMargin = 0.005;
-  Footprint fp = s_.robot_footprint(carried, kCrossMargin);
-  std::vector<int> out;
   skip.push_back(carried);
+  return bodies_crossed(path, s_.robot_footprint(carried, kCrossMargin), std::move(skip));
+}
+
+std::vector<int> Suggesters::bodies_crossed(const Path2& path, const Footprint& fp,
+                                            std::vector<int> skip) const {
+  std::vector<int> out;
   for (const Pose2& q : geometry::densify(path, 0.01, 0.02).poses) {
     for (int hit : s_.movable.collisions(fp, q, skip)) {
       out.push_back(hit);

@@ -159,10 +159,12 @@ Footprint Scene::robot_footprint(int carried, double margin) const {
   return carrying_footprint(nullptr, Pose2{}, margin);
 }
 
-Footprint Scene::carrying_footprint(const Polygon2* shape, const Pose2& grip, double margin) const {
+Footprint Scene::carrying_footprint(const Polygon2* shape, const Pose2& grip, double margin,
+                                    bool rounded) const {
   std::vector<Polygon2> parts;
   auto add = [&](const Polygon2& p) {
-    for (const auto& c : geometry::convex_pieces(p)) parts.push_back(geometry::inflate_convex(c, margin));
+    for (const auto& c : geometry::convex_pieces(p))
+      parts.push_back(rounded ? geometry::inflate_rounded(c, margin) : geometry::inflate_convex(c, margin));
   };
   add(layout.robot_shape);
   if (shape) add(geometry::transformed(*shape, geometry::relative(grip, Pose2{})));

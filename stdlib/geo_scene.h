@@ -142,9 +142,12 @@ struct Scene {
 
   // The robot's footprint carrying body `carried` (-1: nothing), each
   // convex piece inflated by `margin`; the same for a body of `shape` (null:
-  // nothing) held with `grip`.
+  // nothing) held with `grip`; `rounded`: the pieces inflated with their
+  // corners cut round (geometry::inflate_rounded), so that a body `margin`
+  // from a neighbour across a corner may still be carried off.
   Footprint robot_footprint(int carried, double margin = 0) const;
-  Footprint carrying_footprint(const Polygon2* shape, const Pose2& grip, double margin) const;
+  Footprint carrying_footprint(const Polygon2* shape, const Pose2& grip, double margin,
+                               bool rounded = false) const;
   // Where the robot stands to grasp body o at `body_pose` (or to put it there).
   Pose2 grasp_pose(int o, const Pose2& body_pose) const;
   bool reachable_pose(const Pose2& pose, const Footprint& fp) const;  // clear of the fixed obstacles

@@ -47,6 +47,13 @@ class Suggesters {
   // plans q's path again round p alone and hands that one out from now on.
   // True if one was (World::offer_alternatives).
   bool break_cycles();
+  // Plans the pick path of every body that is down in one order of moving
+  // them, outside in: round after round, each body the robot carrying it
+  // reaches from home past the fixed obstacles and every body not yet in
+  // the order (geo_order.cc). Each path so crosses only bodies moved before
+  // its own; bodies never reached keep theirs. Hands those paths out from
+  // now on; once per scene version. Returns the bodies planned, in order.
+  std::vector<int> plan_in_moving_order();
 
   // Grid points of `free`, spread apart, where the robot carrying a body
   // fits standing at its grip, nearest `near` first (then by position, for
@@ -102,8 +109,20 @@ class Suggesters {
   // can be (regrip), else the path goes round those bodies alone if it can.
   void around_later_bodies(int o, geometry::MotionRequest req, Path2* path);
   // The bodies (but `skip`) the robot carrying `carried` meets along the
-  // path, or comes within 5 mm of: all those its swept volume meets.
+  // path, or comes within 5 mm of: all those its swept volume meets. Poses
+  // 1 cm and 0.02 rad apart, the footprint kCrossMargin larger: a body the
+  // swept volume meets between two poses is met (a square moving 1 cm
+  // diagonally leaves slivers under 4 mm deep between its two copies).
+  static constexpr double kCrossMargin = 0.005;
   std::vector<int> bodies_crossed(const Path2& path, int carried, std::vector<int> skip = {}) const;
+  // The same for footprint `fp` (grown by kCrossMargin by the caller).
+  std::vector<int> bodies_crossed(const Path2& path, const Footprint& fp, std::vector<int> skip) const;
+  // A path for `req` (from home to grasp body q held by `grip`) past the
+  // fixed obstacles and the bodies `left`, crossing as few of the others as
+  // a few tries find (geo_order.cc); none if there is none past those.
+  static constexpr int kAroundRounds = 4;  // tries around crossed bodies
+  std::optional<Path2> crossing_fewest(geometry::MotionRequest req, size_t q, const Pose2& grip,
+                                       const std::vector<bool>& left) const;
   // The bodies to move before q, as far as is known: those the robot meets
   // standing to grasp q, and those the path planned to q (if any) crosses.
   std::vector<int> needs_first(size_t q);
@@ -130,6 +149,8 @@ class Suggesters {
   // needs_first's crossings of each path handle, with the scene version
   // (plus one) they were found in.
   std::map<uint32_t, std::pair<uint64_t, std::vector<int>>> crossed_;
+  // The scene version plan_in_moving_order last ran in.
+  uint64_t peeled_version_ = UINT64_MAX;
 };
 
 }  // namespace hpn::stdlib

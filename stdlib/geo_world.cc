@@ -180,8 +180,27 @@ void GeometricWorld::check_start(std::vector<WorldIssue>* issues) {
   }
 }
 
+namespace {
+// Measured on bench/clutter_layouts_gen.py's corners, walls and shelves:
+// with 2, every run break_cycles solved keeps its plan; with 0 or 1, two of
+// them move more bodies (wall 40 seed 3: 46 steps instead of 32).
+constexpr int kBreakRounds = 2;
+}  // namespace
+
 bool GeometricWorld::offer_alternatives() {
-  if (!suggesters_.break_cycles()) return false;
+  // First the paths that close a cycle, planned again one at a time; after
+  // kBreakRounds of that in one scene version, every pick path in one order.
+  if (alternatives_version_ != scene_.version) {
+    alternatives_version_ = scene_.version;
+    alternatives_ = 0;
+  }
+  const bool peel = ++alternatives_ > kBreakRounds;
+  if (peel && !suggesters_.plan_in_moving_order().empty()) {
+    ++scene_.memo_epoch;
+    return true;
+  }
+  // Nothing to break: the one order now, if not tried already.
+  if (!suggesters_.break_cycles() && (peel || suggesters_.plan_in_moving_order().empty())) return false;
   ++scene_.memo_epoch;
   return true;
 }

@@ -83,6 +83,9 @@ class GeometricWorld : public planner::World {
   GeoCache cache_;
   BeliefState belief_state_;
   Suggesters suggesters_;
+  // offer_alternatives' calls in the scene version it was last called in.
+  uint64_t alternatives_version_ = UINT64_MAX;
+  int alternatives_ = 0;
   Executor executor_;
   CandidateScorer ranker_;              // orders suggesters' candidates, if given
   std::vector<SuggestionCall>* calls_;  // logs every suggester call, if given

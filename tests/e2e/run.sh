@@ -160,14 +160,17 @@ expect_grep clutter-no-mutual-block-final "$tmp/out" '"holds": true'
 # its poses 2 cm apart missed and its swept volume meets.
 expect_code clutter-swept-crossing 0 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_shelf_25_1.hpn" --json --timeout 60
 expect_grep clutter-swept-crossing-final "$tmp/out" '"holds": true'
-# Corner seed 1 still has such a cycle: the limit's explanation names it, the
-# literals each needed for the one before until one comes back.
-expect_code clutter-cycle-named 5 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_corner_25_1.hpn" --max-expansions 1000
-expect_grep clutter-cycle-named-why "$tmp/err" '^  with the candidates the suggesters offered, no order of steps reaches Holding\(\) = target even ignoring what steps undo: it needs ClearX\(region#[0-9]+, \{target\}\) = true, which needs .* again$'
-# Before that the search stopped early, 100 expansions at a time, to ask the
-# world for other paths (World::offer_alternatives, which re-plans the paths
-# of bodies each in another's way): the limit named is still the call's own.
-expect_grep clutter-cycle-named-limit "$tmp/err" ': the expansion limit of 1000 was reached$'
+# Corner seed 1 had such a cycle that re-planning the crossing paths one
+# at a time only moved round the bodies; all the pick paths planned in one
+# order of moving the bodies (Suggesters::plan_in_moving_order) leave none.
+# (The explanation of a cycle of needs: Heuristic.AnUnreachableGoalNamesTheCycleOfNeeds.)
+expect_code clutter-moving-order 0 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_corner_25_1.hpn" --json --timeout 60
+expect_grep clutter-moving-order-final "$tmp/out" '"holds": true'
+# Before that the search stops early, 100 expansions at a time, to ask the
+# world for other paths (World::offer_alternatives): the limit named is still
+# the call's own (corner seed 1 with 40 obstructions).
+expect_code clutter-alternatives-limit 5 "$hpn" solve "$ex/swap/domain.hpn" "$I/clutter_corner_40_1.hpn" --max-expansions 1000
+expect_grep clutter-alternatives-limit-named "$tmp/err" ': the expansion limit of 1000 was reached$'
 # (Seed 9: since first-step penalties, most seeds of it reach the goal, and
 # with serialization, on by default with a world, all 20 tried do; off, this
 # one still cycles.)
