@@ -203,11 +203,8 @@ ExecResult Executor::clean_room(uint32_t room, const char* what) {
   Footprint robot = s_.robot_footprint(s_.held);
   std::vector<Vec2> pts = sg_.pick_points(free, (b.lo + b.hi) / 2, 0.1, 1, robot);
   if (pts.empty()) return {false, std::string("the robot does not fit in ") + rname};
-  geometry::MotionRequest req;
-  req.bounds = s_.layout.bounds;
-  req.footprint = s_.robot_footprint(s_.held, 0.01);
-  req.from = s_.layout.home;
-  req.to = Pose2{pts[0].x(), pts[0].y(), s_.layout.home.theta};
+  geometry::MotionRequest req =
+      s_.from_home(s_.robot_footprint(s_.held, 0.01), Pose2{pts[0].x(), pts[0].y(), s_.layout.home.theta});
   req.avoid = {{&s_.layout.fixed, {}},
                {&s_.movable, {}}};  // the robot drives around the bodies that are down
   req.time_limit = 2.0;

@@ -108,12 +108,10 @@ std::vector<int> Suggesters::plan_in_moving_order() {
         }
       }
       for (const Pose2& grip : grips) {
-        geometry::MotionRequest req;
-        req.bounds = s_.layout.bounds;
-        req.footprint = s_.carrying_footprint(&b.shape, grip, kPlanningMargin, true);
-        req.from = s_.layout.home;
-        req.to = geometry::compose(b.pose, grip);
-        req.to.theta = geometry::wrap_angle(req.to.theta);
+        Pose2 at = geometry::compose(b.pose, grip);
+        at.theta = geometry::wrap_angle(at.theta);
+        geometry::MotionRequest req =
+            s_.from_home(s_.carrying_footprint(&b.shape, grip, kPlanningMargin, true), at);
         if (filter && !room.reaches(req.to.position(), q)) continue;
         std::optional<Path2> path = crossing_fewest(req, q, grip, left);
         if (!path) continue;

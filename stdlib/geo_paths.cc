@@ -36,11 +36,9 @@ std::vector<uint32_t> Suggesters::suggest_paths(int o, uint32_t to) {
     empty_reason_ = *failed;
     return {};
   }
-  geometry::MotionRequest req;
-  req.bounds = s_.layout.bounds;
-  req.footprint = s_.robot_footprint(o, kPlanningMargin);
-  req.from = s_.layout.home;
-  req.to = look ? bs_.view_pose(o, s_.regions[to].pose) : s_.grasp_pose(o, s_.regions[target_region].pose);
+  geometry::MotionRequest req = s_.from_home(
+      s_.robot_footprint(o, kPlanningMargin),
+      look ? bs_.view_pose(o, s_.regions[to].pose) : s_.grasp_pose(o, s_.regions[target_region].pose));
   // Around the bodies that are down if that can be done (a path that stands
   // clear of them needs nothing moved), else through them; and when that
   // path crosses bodies after o in the order of moving them (Body::rank),
@@ -136,11 +134,8 @@ bool Suggesters::break_cycles() {
     for (int p : bodies_crossed(s_.paths[*handle].path, static_cast<int>(q)))
       if (needs_q[static_cast<size_t>(p)]) cycle.push_back(p);
     if (cycle.empty()) continue;
-    geometry::MotionRequest req;
-    req.bounds = s_.layout.bounds;
-    req.footprint = s_.robot_footprint(static_cast<int>(q), kPlanningMargin);
-    req.from = s_.layout.home;
-    req.to = s_.grasp_pose(static_cast<int>(q), b.pose);
+    geometry::MotionRequest req = s_.from_home(s_.robot_footprint(static_cast<int>(q), kPlanningMargin),
+                                               s_.grasp_pose(static_cast<int>(q), b.pose));
     req.time_limit = 0.2;
     std::optional<Path2> round;
     for (bool all : {true, false}) {

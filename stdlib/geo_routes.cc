@@ -22,12 +22,9 @@ const std::vector<Vec2>& GeoCache::route_to(const Vec2& target) {
   auto it = routes_.find(key);
   if (it != routes_.end()) return it->second;
   std::vector<Vec2> line{s_.layout.home.position()};
-  geometry::MotionRequest req;
-  req.bounds = s_.layout.bounds;
+  geometry::MotionRequest req = s_.from_home(s_.robot_footprint(-1, kPlanningMargin),
+                                             Pose2{target.x(), target.y(), s_.layout.home.theta});
   req.avoid = {{&s_.layout.fixed, {}}};
-  req.footprint = s_.robot_footprint(-1, kPlanningMargin);
-  req.from = s_.layout.home;
-  req.to = Pose2{target.x(), target.y(), s_.layout.home.theta};
   req.time_limit = 0.5;
   if (!s_.layout.fixed.collides(req.footprint, req.to)) {
     if (auto path = geometry::plan_motion(req)) {

@@ -171,6 +171,15 @@ Footprint Scene::carrying_footprint(const Polygon2* shape, const Pose2& grip, do
   return Footprint(parts);
 }
 
+geometry::MotionRequest Scene::from_home(const Footprint& footprint, const Pose2& to) const {
+  geometry::MotionRequest req;
+  req.bounds = layout.bounds;
+  req.footprint = footprint;
+  req.from = layout.home;
+  req.to = to;
+  return req;
+}
+
 Pose2 Scene::grasp_pose(int o, const Pose2& body_pose) const {
   if (o < 0) return Pose2{body_pose.x, body_pose.y, layout.home.theta};
   Pose2 at = geometry::compose(body_pose, bodies[static_cast<size_t>(o)].grip);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "geometry/collision.h"
+#include "geometry/motion.h"
 #include "geometry/region.h"
 #include "geometry/types.h"
 #include "ir/module.h"
@@ -150,6 +151,9 @@ struct Scene {
                                bool rounded = false) const;
   // Where the robot stands to grasp body o at `body_pose` (or to put it there).
   Pose2 grasp_pose(int o, const Pose2& body_pose) const;
+  // A motion from home to `to` for `footprint` within the layout's bounds;
+  // the caller says what it avoids and for how long it is sought.
+  geometry::MotionRequest from_home(const Footprint& footprint, const Pose2& to) const;
   bool reachable_pose(const Pose2& pose, const Footprint& fp) const;  // clear of the fixed obstacles
   Region swept(const Path2& path, int carried) const;
 };
