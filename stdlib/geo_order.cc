@@ -73,12 +73,7 @@ std::vector<int> Suggesters::plan_in_moving_order() {
   auto regrippable = [&](size_t q) {
     const auto here = s_.footprint_index.find(std::make_tuple(static_cast<int>(q), s_.bodies[q].pose.x,
                                                               s_.bodies[q].pose.y, s_.bodies[q].pose.theta));
-    for (const auto& [key, handle] : s_.path_index) {
-      if (key.first == static_cast<int>(q) &&
-          (here == s_.footprint_index.end() || key.second != here->second))
-        return false;
-    }
-    return true;
+    return !grip_in_use(static_cast<int>(q), here == s_.footprint_index.end() ? nullptr : &here->second);
   };
   DiscRoom room(s_);
   struct Planned {

@@ -159,10 +159,15 @@ bool Suggesters::break_cycles() {
   return any;
 }
 
-bool Suggesters::regrip(int q, int o) {
+bool Suggesters::grip_in_use(int q, const uint32_t* but) const {
   for (const auto& [key, handle] : s_.path_index) {
-    if (key.first == q) return false;
+    if (key.first == q && (!but || key.second != *but)) return true;
   }
+  return false;
+}
+
+bool Suggesters::regrip(int q, int o) {
+  if (grip_in_use(q)) return false;
   const Body& b = s_.bodies[static_cast<size_t>(q)];
   const Pose2 now = s_.grasp_pose(q, b.pose);
   std::vector<int> met_now = s_.movable.collisions(s_.robot_footprint(-1, kPlanningMargin), now, {q});

@@ -129,6 +129,9 @@ class Suggesters {
   // Holds q from another side, one where the robot meets neither o nor
   // more bodies than needed, when it meets o now and no path uses q's grip.
   bool regrip(int q, int o);
+  // Is a path planned for q (but the one to region `but`, when given), so
+  // that changing its grip would change where that path leaves q?
+  bool grip_in_use(int q, const uint32_t* but = nullptr) const;
   // By body: does it need o moved first, directly or through others? With
   // `through`, also the body through which each needs o (o itself if
   // directly; -1 if not at all).
