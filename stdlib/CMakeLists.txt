@@ -3,7 +3,7 @@
 # the .hpn preludes in prelude/.
 add_library(hpn_stdlib
   draw.cc draw_labels.cc geo_world.cc geo_scene.cc geo_kept.cc geo_routes.cc geo_grip.cc geo_blockers.cc geo_suggest.cc geo_place.cc
-  geo_paths.cc geo_order.cc geo_looks.cc geo_belief_state.cc geo_belief.cc geo_exec.cc geo_features.cc)
+  geo_paths.cc geo_order.cc geo_carry.cc geo_looks.cc geo_belief_state.cc geo_belief.cc geo_exec.cc geo_features.cc)
 target_link_libraries(hpn_stdlib PUBLIC hpn_planner hpn_signatures PRIVATE hpn_geometry)
 
 if(BUILD_TESTING)

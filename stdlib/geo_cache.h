@@ -8,6 +8,7 @@
 // obstacles never move), and the paths that could not be planned in this
 // version. It reads the scene and never changes it.
 #pragma once
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -57,6 +58,11 @@ class GeoCache {
   // How many likely future routes (home to each named region and to each
   // other body) a body parked at p would stand in.
   int corridors_blocked(int o, const Vec2& p);
+  // Can the robot carry body o at orientation theta from home to p (the
+  // body's centre) by translation alone, clear of the workspace's edges,
+  // the fixed obstacles and the other bodies' clearance (geo_carry.cc)?
+  // True is certain (a path exists); false is not (turning may pass).
+  bool carry_reaches(int o, double theta, const Vec2& p);
   // Why no path for body o to a target footprint was found in this version
   // (null: none was sought, or one was found); and to remember one.
   const std::string* failed_path(int o, uint32_t target);
@@ -116,6 +122,27 @@ class GeoCache {
     std::map<int, Region> free;  // ignored body -> room clear of the others too, at `version`
   };
   std::unique_ptr<Disc> disc_;
+  // Where body o at theta fits with the robot at its grip, clear of the
+  // workspace's edges and the fixed obstacles (for carry_reaches).
+  const Region& carry_room(int o, double theta);
+  std::map<std::pair<int, long long>, Region> carry_room_;  // (body, orientation)
+  // carry_reaches' grid: the points (x0 + i h, y0 + j h), row by row, home's reaches.
+  struct CarryGrid {
+    double x0 = 0, y0 = 0, h = 1;
+    int nx = 0, ny = 0;
+    std::vector<char> reached;
+    size_t index(const Vec2& p) const {  // of the grid point nearest p inside the grid (none: past the end)
+      long ix = std::lround((p.x() - x0) / h), iy = std::lround((p.y() - y0) / h);
+      if (ix < 0 || iy < 0 || ix >= nx || iy >= ny) return reached.size();
+      return static_cast<size_t>(iy) * static_cast<size_t>(nx) + static_cast<size_t>(ix);
+    }
+    Vec2 point(size_t i) const {
+      const size_t row = i / static_cast<size_t>(nx), col = i % static_cast<size_t>(nx);
+      return {x0 + h * static_cast<double>(col), y0 + h * static_cast<double>(row)};
+    }
+  };
+  std::map<std::pair<int, long long>, CarryGrid> carry_;  // (body, orientation), at carry_version_
+  uint64_t carry_version_ = UINT64_MAX;
   // (body, target footprint) -> why no path was found, in version failed_paths_version_
   std::map<std::pair<int, uint32_t>, std::string> failed_paths_;
   uint64_t failed_paths_version_ = 0;

@@ -149,6 +149,8 @@ void GeoCache::forget() {
   within_free_.clear();
   clearance_of_.clear();
   disc_.reset();
+  carry_.clear();
+  carry_room_.clear();
 }
 
 long long GeoCache::theta_key(double theta) { return std::llround(geometry::wrap_angle(theta) * 1e9); }

@@ -143,8 +143,13 @@ std::vector<uint32_t> Suggesters::suggest_parking(int o, const std::vector<uint3
   // Out of the likely future routes first, then near where the body is.
   Vec2 here = body.pose.position();
   plan_leaving_paths(o, avoid);
-  auto cost = [&](const Vec2& p) { return 1000.0 * cache_.corridors_blocked(o, p) + (p - here).norm(); };
   auto park = [&](double theta) {
+    // Then where the robot surely carries it from home to (a path that
+    // crosses no body needs no body moved first).
+    auto cost = [&](const Vec2& p) {
+      return 1000.0 * cache_.corridors_blocked(o, p) + (cache_.carry_reaches(o, theta, p) ? 0.0 : 100.0) +
+             (p - here).norm();
+    };
     Region free = cache_.free_within(o, theta, within);
     Excluded blocked{cache_.others_clearance(o, theta), o, theta, avoid};
     blocked.regions.insert(blocked.regions.begin(), &cache_.grown_by(o, theta, GeoCache::kObstaclesKey));

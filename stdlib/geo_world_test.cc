@@ -139,6 +139,37 @@ TEST(GeoWorld, ParkingKeepsOffThePathsOfTheBodiesLeavingToo) {
   for (ValueId park : parks) EXPECT_EQ(t.call("overlaps_region", {park, swept}), planner::kFalse);
 }
 
+TEST(GeoWorld, ParkingGoesWhereTheRobotCarriesTheBodyPastNothing) {
+  // A closet 1.6 m wide, b and c side by side in its mouth, a at its
+  // closed end with room about it. The places nearest a, in the closet,
+  // are reached only once b or c is gone; a is parked where the robot
+  // carrying it gets from home without crossing either (with the ranking
+  // off, all three were in the closet).
+  World t(
+      "  workspace rect(0, 0, 10, 6)\n  robot box(0.5, 0.5) at (1, 3)\n"
+      "  obstacle rect(3, 1.8, 7.2, 2.2)\n  obstacle rect(3, 3.8, 7.2, 4.2)\n  obstacle rect(7, 2.2, 7.2, "
+      "3.8)\n"
+      "  body a box(0.4, 0.4) at (6.4, 3)\n  body b box(0.4, 0.4) at (3.5, 2.7)\n  body c box(0.4, 0.4) at "
+      "(3.5, 3.3)");
+  ASSERT_TRUE(t.w);
+  ValueId avoid = t.task->values.set({});
+  std::vector<ValueId> parks = t.seq(t.call("suggest_parking", {t.obj("a"), avoid, t.start()}));
+  ASSERT_FALSE(parks.empty());
+  for (ValueId park : parks) {
+    int body = -1;
+    Pose2 at;
+    ASSERT_TRUE(t.w->scene().footprint_of(park, &body, &at));
+    EXPECT_FALSE(at.x > 3 && at.x < 7 && at.y > 2.2 && at.y < 3.8) << at.x << ", " << at.y;
+    // And the path there crosses neither b nor c.
+    std::vector<ValueId> way = t.seq(t.call("suggest_paths", {t.obj("a"), park, t.w->home(), t.start()}));
+    ASSERT_FALSE(way.empty());
+    ValueId swept = t.call("swept_vol", {way[0]});
+    for (const char* o : {"b", "c"}) {
+      EXPECT_FALSE(t.test("overlaps", {t.obj(o), swept})) << o;
+    }
+  }
+}
+
 TEST(GeoWorld, SuggestersAndPrimitives) {
   World t(kRoom);
   ASSERT_TRUE(t.w);
