@@ -147,7 +147,7 @@ std::vector<uint32_t> Suggesters::suggest_parking(int o, const std::vector<uint3
     // Then where the robot surely carries it from home to (a path that
     // crosses no body needs no body moved first).
     auto cost = [&](const Vec2& p) {
-      return 1000.0 * cache_.corridors_blocked(o, p) + (cache_.carry_reaches(o, theta, p) ? 0.0 : 100.0) +
+      return 1000.0 * cache_.corridors_blocked(o, p) + (cache_.carry_reaches(o, theta, p) ? 0.0 : 1500.0) +
              (p - here).norm();
     };
     Region free = cache_.free_within(o, theta, within);
