@@ -3,6 +3,7 @@
 // from outside in), so that each path crosses only bodies moved before its
 // own and no two bodies each stand in the other's way.
 #include <algorithm>
+#include <optional>
 
 #include "geometry/motion.h"
 #include "stdlib/geo_blockers.h"
@@ -70,10 +71,12 @@ std::vector<int> Suggesters::plan_in_moving_order() {
   // A body no other path is planned for (but its pick from where it is) may
   // be held from another side, when the robot standing to grasp it meets a
   // body not yet in the order.
-  auto regrippable = [&](size_t q) {
-    const auto here = s_.footprint_index.find(std::make_tuple(static_cast<int>(q), s_.bodies[q].pose.x,
-                                                              s_.bodies[q].pose.y, s_.bodies[q].pose.theta));
-    return !grip_in_use(static_cast<int>(q), here == s_.footprint_index.end() ? nullptr : &here->second);
+  auto regrippable = [&](size_t q) { return !grip_in_use(static_cast<int>(q), s_.footprint_here(q)); };
+  // Each body's other grips, found once (the bodies do not move in a call).
+  std::vector<std::optional<std::vector<GripOption>>> options(n);
+  auto options_of = [&](size_t q) -> const std::vector<GripOption>& {
+    if (!options[q]) options[q] = grip_options(s_, q);
+    return *options[q];
   };
   DiscRoom room(s_);
   struct Planned {
@@ -94,7 +97,7 @@ std::vector<int> Suggesters::plan_in_moving_order() {
       const Body& b = s_.bodies[q];
       std::vector<Pose2> grips{b.grip};
       if (filter && regrippable(q)) {
-        for (const GripOption& g : grip_options(s_, q)) {
+        for (const GripOption& g : options_of(q)) {
           const bool clear =
               std::none_of(g.met.begin(), g.met.end(), [&](int p) { return left[static_cast<size_t>(p)]; });
           const Pose2 grip = geometry::relative(b.pose, g.at);
@@ -103,10 +106,8 @@ std::vector<int> Suggesters::plan_in_moving_order() {
         }
       }
       for (const Pose2& grip : grips) {
-        Pose2 at = geometry::compose(b.pose, grip);
-        at.theta = geometry::wrap_angle(at.theta);
-        geometry::MotionRequest req =
-            s_.from_home(s_.carrying_footprint(&b.shape, grip, kPlanningMargin, true), at);
+        geometry::MotionRequest req = s_.from_home(
+            s_.carrying_footprint(&b.shape, grip, kPlanningMargin, true), Scene::grasp_pose(b.pose, grip));
         if (filter && !room.reaches(req.to.position(), q)) continue;
         std::optional<Path2> path = crossing_fewest(req, q, grip, left);
         if (!path) continue;

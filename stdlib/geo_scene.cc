@@ -104,11 +104,16 @@ const Path2* Scene::known_path_to(size_t q) const {
   return handle ? &paths[*handle].path : nullptr;
 }
 
-const uint32_t* Scene::known_path_handle(size_t q) const {
+const uint32_t* Scene::footprint_here(size_t q) const {
   const Pose2& at = bodies[q].pose;
   auto fp = footprint_index.find(std::make_tuple(static_cast<int>(q), at.x, at.y, at.theta));
-  if (fp == footprint_index.end()) return nullptr;
-  auto known = path_index.find({static_cast<int>(q), fp->second});
+  return fp == footprint_index.end() ? nullptr : &fp->second;
+}
+
+const uint32_t* Scene::known_path_handle(size_t q) const {
+  const uint32_t* here = footprint_here(q);
+  if (!here) return nullptr;
+  auto known = path_index.find({static_cast<int>(q), *here});
   return known == path_index.end() ? nullptr : &known->second;
 }
 
@@ -182,7 +187,11 @@ geometry::MotionRequest Scene::from_home(const Footprint& footprint, const Pose2
 
 Pose2 Scene::grasp_pose(int o, const Pose2& body_pose) const {
   if (o < 0) return Pose2{body_pose.x, body_pose.y, layout.home.theta};
-  Pose2 at = geometry::compose(body_pose, bodies[static_cast<size_t>(o)].grip);
+  return grasp_pose(body_pose, bodies[static_cast<size_t>(o)].grip);
+}
+
+Pose2 Scene::grasp_pose(const Pose2& body_pose, const Pose2& grip) {
+  Pose2 at = geometry::compose(body_pose, grip);
   at.theta = geometry::wrap_angle(at.theta);
   return at;
 }

@@ -132,6 +132,8 @@ struct Scene {
   // The handle of that path in `paths` (null: none yet).
   const uint32_t* known_path_handle(size_t q) const;
   uint32_t* known_path_handle(size_t q);
+  // The handle of body q's footprint where it stands now (null: none made).
+  const uint32_t* footprint_here(size_t q) const;
 
   Region footprint_region(int object) const;  // current footprint (empty while held)
   Polygon2 oriented_shape(int o) const;       // the body's shape at its orientation, around the origin
@@ -149,8 +151,10 @@ struct Scene {
   Footprint robot_footprint(int carried, double margin = 0) const;
   Footprint carrying_footprint(const Polygon2* shape, const Pose2& grip, double margin,
                                bool rounded = false) const;
-  // Where the robot stands to grasp body o at `body_pose` (or to put it there).
+  // Where the robot stands to grasp body o at `body_pose` (or to put it
+  // there), with o's grip or with `grip`.
   Pose2 grasp_pose(int o, const Pose2& body_pose) const;
+  static Pose2 grasp_pose(const Pose2& body_pose, const Pose2& grip);
   // A motion from home to `to` for `footprint` within the layout's bounds;
   // the caller says what it avoids and for how long it is sought.
   geometry::MotionRequest from_home(const Footprint& footprint, const Pose2& to) const;
