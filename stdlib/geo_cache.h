@@ -1,12 +1,13 @@
 // What the geometric world keeps between suggester calls (geo_kept.cc,
-// geo_routes.cc), each entry with what makes it valid: Minkowski sums of a
-// body's mirrored shape with the obstacles or a region (neither ever
-// changes) and their unmerged pieces, the placements inside a space, each
-// other body's clearance while that body stands still, the free space of
-// the robot's inscribed disc and the corridors a parked body would block
-// (both per scene version), the bare robot's routes from home (the fixed
-// obstacles never move), and the paths that could not be planned in this
-// version. It reads the scene and never changes it.
+// geo_routes.cc, geo_carry.cc), each entry with what makes it valid:
+// Minkowski sums of a body's mirrored shape with the obstacles or a region
+// (neither ever changes) and their unmerged pieces, the placements inside a
+// space, each other body's clearance while that body stands still, the
+// free space of the robot's inscribed disc, the corridors a parked body
+// would block and where the robot carrying a body surely gets from home
+// (all three per scene version), the bare robot's routes from home (the
+// fixed obstacles never move), and the paths that could not be planned in
+// this version. It reads the scene and never changes it.
 #pragma once
 #include <cmath>
 #include <map>
@@ -133,14 +134,20 @@ class GeoCache {
     std::vector<char> reached;
     size_t index(const Vec2& p) const {  // of the grid point nearest p inside the grid (none: past the end)
       long ix = std::lround((p.x() - x0) / h), iy = std::lround((p.y() - y0) / h);
-      if (ix < 0 || iy < 0 || ix >= nx || iy >= ny) return reached.size();
+      return inside(static_cast<int>(ix), static_cast<int>(iy))
+                 ? cell(static_cast<int>(ix), static_cast<int>(iy))
+                 : reached.size();
+    }
+    size_t cell(int ix, int iy) const {
       return static_cast<size_t>(iy) * static_cast<size_t>(nx) + static_cast<size_t>(ix);
     }
+    bool inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < nx && iy < ny; }
     Vec2 point(size_t i) const {
       const size_t row = i / static_cast<size_t>(nx), col = i % static_cast<size_t>(nx);
       return {x0 + h * static_cast<double>(col), y0 + h * static_cast<double>(row)};
     }
   };
+  CarryGrid carry_grid(int o, double theta);
   std::map<std::pair<int, long long>, CarryGrid> carry_;  // (body, orientation), at carry_version_
   uint64_t carry_version_ = UINT64_MAX;
   // (body, target footprint) -> why no path was found, in version failed_paths_version_

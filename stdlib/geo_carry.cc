@@ -40,68 +40,67 @@ bool GeoCache::carry_reaches(int o, double theta, const Vec2& p) {
   }
   auto key = std::make_pair(o, theta_key(theta));
   auto it = carry_.find(key);
-  if (it == carry_.end()) {
-    const Region& room = carry_room(o, theta);
-    std::vector<geometry::RingsView> parts, near;
-    for (const auto& part : room.components()) parts.push_back({&part.outer, &part.holes});
-    for (const Region* c : others_clearance(o, theta)) {
-      for (const auto& part : c->components()) near.push_back({&part.outer, &part.holes});
-    }
-    CarryGrid g;
-    const geometry::Box2 b = s_.layout.workspace.bounds();
-    g.h = std::clamp(std::min(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y()) / 60, 0.01, 0.05);
-    g.x0 = b.lo.x();
-    g.y0 = b.lo.y();
-    g.nx = static_cast<int>(std::floor((b.hi.x() - b.lo.x()) / g.h)) + 1;
-    g.ny = static_cast<int>(std::floor((b.hi.y() - b.lo.y()) / g.h)) + 1;
-    std::vector<char> free(static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny), 0);
-    g.reached.assign(free.size(), 0);
-    for (const auto& hit : geometry::grid_inside(parts, near, g.x0, g.y0, b.hi.x(), b.hi.y(), g.h, 0,
-                                                 std::numeric_limits<size_t>::max())) {
-      const size_t i = g.index(hit.p);
-      if (i < free.size()) free[i] = 1;
-    }
-    // Home's point: the body's centre with the robot at home, or the free
-    // grid point nearest it (home against a wall).
-    const Vec2 c = s_.layout.home.position() - s_.grasp_pose(o, Pose2{0, 0, theta}).position();
-    size_t start = free.size();
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < free.size(); ++i) {
-      if (!free[i]) continue;
-      double d = (g.point(i) - c).squaredNorm();
-      if (d < best) best = d, start = i;
-    }
-    if (start < free.size()) {
-      std::deque<size_t> open{start};
-      g.reached[start] = 1;
-      while (!open.empty()) {
-        size_t i = open.front();
-        open.pop_front();
-        int ix = static_cast<int>(i % static_cast<size_t>(g.nx)),
-            iy = static_cast<int>(i / static_cast<size_t>(g.nx));
-        const int step[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-        for (const auto& d : step) {
-          int jx = ix + d[0], jy = iy + d[1];
-          if (jx < 0 || jy < 0 || jx >= g.nx || jy >= g.ny) continue;
-          size_t j = static_cast<size_t>(jy) * static_cast<size_t>(g.nx) + static_cast<size_t>(jx);
-          if (free[j] && !g.reached[j]) g.reached[j] = 1, open.push_back(j);
-        }
-      }
-    }
-    it = carry_.emplace(key, std::move(g)).first;
-  }
+  if (it == carry_.end()) it = carry_.emplace(key, carry_grid(o, theta)).first;
   // The grid points about p: reached when one of them is.
   const CarryGrid& g = it->second;
-  int ix = static_cast<int>(std::floor((p.x() - g.x0) / g.h)),
-      iy = static_cast<int>(std::floor((p.y() - g.y0) / g.h));
+  const int ix = static_cast<int>(std::floor((p.x() - g.x0) / g.h)),
+            iy = static_cast<int>(std::floor((p.y() - g.y0) / g.h));
   for (int jy = iy; jy <= iy + 1; ++jy) {
     for (int jx = ix; jx <= ix + 1; ++jx) {
-      if (jx < 0 || jy < 0 || jx >= g.nx || jy >= g.ny) continue;
-      if (g.reached[static_cast<size_t>(jy) * static_cast<size_t>(g.nx) + static_cast<size_t>(jx)])
-        return true;
+      if (g.inside(jx, jy) && g.reached[g.cell(jx, jy)]) return true;
     }
   }
   return false;
+}
+
+GeoCache::CarryGrid GeoCache::carry_grid(int o, double theta) {
+  const Region& room = carry_room(o, theta);
+  std::vector<geometry::RingsView> parts, near;
+  for (const auto& part : room.components()) parts.push_back({&part.outer, &part.holes});
+  for (const Region* c : others_clearance(o, theta)) {
+    for (const auto& part : c->components()) near.push_back({&part.outer, &part.holes});
+  }
+  CarryGrid g;
+  const geometry::Box2 b = s_.layout.workspace.bounds();
+  g.h = std::clamp(std::min(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y()) / 60, 0.01, 0.05);
+  g.x0 = b.lo.x();
+  g.y0 = b.lo.y();
+  g.nx = static_cast<int>(std::floor((b.hi.x() - b.lo.x()) / g.h)) + 1;
+  g.ny = static_cast<int>(std::floor((b.hi.y() - b.lo.y()) / g.h)) + 1;
+  std::vector<char> free(static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny), 0);
+  g.reached.assign(free.size(), 0);
+  for (const auto& hit : geometry::grid_inside(parts, near, g.x0, g.y0, b.hi.x(), b.hi.y(), g.h, 0,
+                                               std::numeric_limits<size_t>::max())) {
+    const size_t i = g.index(hit.p);
+    if (i < free.size()) free[i] = 1;
+  }
+  // Home's point: the body's centre with the robot at home, or the free
+  // grid point nearest it (home against a wall).
+  const Vec2 c = s_.layout.home.position() - s_.grasp_pose(o, Pose2{0, 0, theta}).position();
+  size_t start = free.size();
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < free.size(); ++i) {
+    if (!free[i]) continue;
+    double d = (g.point(i) - c).squaredNorm();
+    if (d < best) best = d, start = i;
+  }
+  if (start == free.size()) return g;
+  std::deque<size_t> open{start};
+  g.reached[start] = 1;
+  while (!open.empty()) {
+    const size_t i = open.front();
+    open.pop_front();
+    const int ix = static_cast<int>(i % static_cast<size_t>(g.nx)),
+              iy = static_cast<int>(i / static_cast<size_t>(g.nx));
+    const int step[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& d : step) {
+      const int jx = ix + d[0], jy = iy + d[1];
+      if (!g.inside(jx, jy)) continue;
+      const size_t j = g.cell(jx, jy);
+      if (free[j] && !g.reached[j]) g.reached[j] = 1, open.push_back(j);
+    }
+  }
+  return g;
 }
 
 }  // namespace hpn::stdlib
